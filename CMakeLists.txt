@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(OrigamicStudio VERSION 0.1.0
+        DESCRIPTION "Origamic-architecture pop-up cards from 3D models"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ORIGAMIC_BUILD_TESTS "Build the unit tests" ON)
+option(ORIGAMIC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ORIGAMIC_WERROR "Treat warnings as errors" OFF)
+option(ORIGAMIC_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+set(ORIGAMIC_TEST_MESH_DIR "${CMAKE_BINARY_DIR}/test-meshes" CACHE PATH
+    "Folder holding the unpacked libcgal-demo meshes (cow.off, elephant.off, ...)")
+
+# One place for warning and sanitizer flags, applied to every project target.
+add_library(origamic_options INTERFACE)
+target_compile_options(origamic_options INTERFACE -Wall -Wextra -Wpedantic)
+if(ORIGAMIC_WERROR)
+  target_compile_options(origamic_options INTERFACE -Werror)
+endif()
+if(ORIGAMIC_SANITIZE)
+  target_compile_options(origamic_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(origamic_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+set(ORIGAMIC_SAMPLE_MODEL "${CMAKE_SOURCE_DIR}/resources/models/bunny.obj")
+
+add_subdirectory(core)
+add_subdirectory(ui)
+add_subdirectory(app)
+
+if(ORIGAMIC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

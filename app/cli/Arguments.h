@@ -1,0 +1,56 @@
+#pragma once
+// Command-line parsing shared by the origamic subcommands: each value is checked where it is read,
+// so a bad argument is reported with its option name and exit code 2.
+
+#include "common/Card.h"
+#include "common/Geometry.h"
+#include "mesh/Placement.h"
+#include "shape/Shape.h"
+
+#include <QCoreApplication>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <stdexcept>
+
+namespace origamic::cli {
+
+/// A bad command line; main prints it with the usage hint and exits 2.
+class UsageError : public std::runtime_error {
+public:
+    explicit UsageError(const QString& message) : std::runtime_error(message.toStdString()), message_(message) {}
+    const QString& message() const { return message_; }
+
+private:
+    QString message_;
+};
+
+/// Walks argv once; options may be given as "--name value" or "--name=value".
+class Arguments {
+    Q_DECLARE_TR_FUNCTIONS(Arguments)
+public:
+    explicit Arguments(QStringList args) : args_(std::move(args)) {}
+
+    bool atEnd() const { return pos_ >= args_.size(); }
+    /// The next token; sets `isOption` when it starts with "--" and splits off an "=value".
+    QString next(bool& isOption);
+    /// The value of the option just read; UsageError when it is missing.
+    QString value(const QString& option);
+
+    static double parseNumber(const QString& option, const QString& text, double min, double max);
+    static int parseInteger(const QString& option, const QString& text, int min, int max);
+    static Vec3 parseVec3(const QString& option, const QString& text);
+    static Orientation parseOrientation(const QString& option, const QString& text);
+    /// "WxH" in millimetres.
+    static void parseCardSize(const QString& option, const QString& text, CardSpec& card);
+    /// "X,Y+X,Y[+...]" card points in mm; several groups separated by ';'.
+    static std::vector<MergeGroup> parseMerges(const QString& option, const QString& text);
+
+private:
+    QStringList args_;
+    qsizetype pos_ = 0;
+    std::optional<QString> pendingValue_;
+};
+
+} // namespace origamic::cli

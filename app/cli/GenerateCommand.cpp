@@ -1,0 +1,214 @@
+#include "cli/GenerateCommand.h"
+
+#include "common/Error.h"
+#include "mesh/Mesh.h"
+#include "output/Export.h"
+#include "pipeline/Pipeline.h"
+
+namespace origamic::cli {
+
+namespace {
+
+QString q(const std::string& s) { return QString::fromStdString(s); }
+QString q(const std::filesystem::path& p) { return QString::fromStdString(p.string()); }
+
+const char* ruleName(PaperRule rule)
+{
+    switch (rule) {
+    case PaperRule::GroundAndBackdrop: return "1";
+    case PaperRule::GroundOrBackdropAndStable: return "2";
+    case PaperRule::TwoStableLayers: return "3";
+    case PaperRule::None: break;
+    }
+    return "-";
+}
+
+} // namespace
+
+QString GenerateCommand::help()
+{
+    return tr("Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]\n"
+              "Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).\n\n")
+        + shapeOptionsHelp()
+        + tr("Layers and layout (thesis sections 4.2 and 5):\n"
+             "  --depth-mode MODE     rank (thesis eq. 4.4) or longest-path (paper eq. 4) (default rank)\n"
+             "  --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)\n"
+             "  --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)\n"
+             "  --min-connection MM   narrowest connection width in mm (default 3)\n"
+             "  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)\n"
+             "  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)\n"
+             "Output:\n"
+             "  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)\n"
+             "  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend\n"
+             "  --paper SIZE          a4 or letter for the PDF (default a4)\n"
+             "  --dxf FILE            DXF for cutting machines (layers CUT, MOUNTAIN, VALLEY, OUTLINE)\n"
+             "  --png FILE            a preview picture\n"
+             "  --report FILE         a JSON report of layers, connections, stability and timings\n"
+             "Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,\n"
+             "3 no rigid card could be made (nothing but the report is written).\n");
+}
+
+int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream& err)
+{
+    Arguments args(argv);
+    ShapeOptions o;
+    PipelineParams params;
+    std::filesystem::path svg, pdf, dxf, png, report;
+    ExportOptions exportOptions;
+    bool haveModel = false;
+    while (!args.atEnd()) {
+        bool isOption = false;
+        const QString t = args.next(isOption);
+        if (t == QLatin1String("-h") || t == QLatin1String("--help")) {
+            out << help();
+            return 0;
+        }
+        if (t == QLatin1String("-o") || t == QLatin1String("--output")) svg = args.value(t).toStdString();
+        else if (t == QLatin1String("--pdf")) pdf = args.value(t).toStdString();
+        else if (t == QLatin1String("--dxf")) dxf = args.value(t).toStdString();
+        else if (t == QLatin1String("--png")) png = args.value(t).toStdString();
+        else if (t == QLatin1String("--report")) report = args.value(t).toStdString();
+        else if (t == QLatin1String("--paper")) {
+            const QString v = args.value(t).toLower();
+            if (v == QLatin1String("a4")) exportOptions.paper = PaperSize::A4;
+            else if (v == QLatin1String("letter")) exportOptions.paper = PaperSize::Letter;
+            else throw UsageError(tr("--paper: expected a4 or letter, got \"%1\"").arg(v));
+        } else if (t == QLatin1String("--depth-mode")) {
+            const QString v = args.value(t);
+            if (v == QLatin1String("rank")) params.layers.mode = DepthMode::Rank;
+            else if (v == QLatin1String("longest-path")) params.layers.mode = DepthMode::LongestPath;
+            else throw UsageError(tr("--depth-mode: expected rank or longest-path, got \"%1\"").arg(v));
+        } else if (t == QLatin1String("--kappa")) params.layers.kappaMm = Arguments::parseNumber(t, args.value(t), 0.5, 100);
+        else if (t == QLatin1String("--epsilon")) params.layout.epsilon = Arguments::parseNumber(t, args.value(t), 0, 1000);
+        else if (t == QLatin1String("--min-connection"))
+            params.layout.minConnectionMm = Arguments::parseNumber(t, args.value(t), 0.1, 200);
+        else if (t == QLatin1String("--vertical-width"))
+            params.layout.verticalWidthMm = Arguments::parseNumber(t, args.value(t), 0.5, 200);
+        else if (t == QLatin1String("--nu")) params.layout.nu = Arguments::parseNumber(t, args.value(t), 1e-6, 1e6);
+        else if (isOption || t.startsWith(QLatin1Char('-'))) {
+            if (!parseShapeOption(args, t, o)) throw UsageError(tr("unknown option %1").arg(t));
+        } else if (!haveModel) {
+            o.model = t.toStdString();
+            haveModel = true;
+        } else
+            throw UsageError(tr("only one MODEL may be given, \"%1\" is a second").arg(t));
+    }
+    if (svg.empty()) throw UsageError(tr("no output file given (-o card.svg)"));
+    if (o.shape.cannyLow > o.shape.cannyHigh)
+        throw UsageError(tr("--canny-low (%1) must not exceed --canny-high (%2)").arg(o.shape.cannyLow).arg(o.shape.cannyHigh));
+    if (!haveModel) {
+        o.model = sampleModelPath();
+        out << tr("no MODEL given: using the bundled Stanford bunny (%1)\n").arg(q(o.model));
+    }
+    params.card = o.card;
+    params.shape = o.shape;
+    params.merges = o.merges;
+
+    try {
+        Stopwatch clock;
+        Scene scene;
+        scene.models.push_back({loadMesh(o.model), o.placement});
+        const double loadMs = clock.elapsedMs();
+        const Mesh& mesh = scene.models.front().mesh;
+        out << tr("read %1: %2 vertices, %3 triangles (%4 degenerate skipped) in %5 ms\n")
+                   .arg(q(o.model))
+                   .arg(mesh.positions.size())
+                   .arg(mesh.triangles.size())
+                   .arg(mesh.report.degenerateSkipped)
+                   .arg(loadMs, 0, 'f', 1);
+
+        CardResult card = generateCard(scene, params);
+        card.times.insert(card.times.begin(), {"load", loadMs});
+        for (const LayerNote& n : card.initialLayers.notes) out << tr("note: %1\n").arg(q(n.message));
+        for (const MergeNote& n : card.shape.mergeNotes)
+            err << tr("warning: merge %1: %2\n").arg(n.group + 1).arg(q(n.message));
+        for (const std::string& line : card.refinementLog) out << tr("refinement: %1\n").arg(q(line));
+        for (const StageTime& t : card.times)
+            out << tr("stage %1: %2 ms\n").arg(q(t.stage)).arg(t.milliseconds, 0, 'f', 1);
+
+        out << tr("%1 segments, %2 layers at first, %3 layers and %4 connections in the card\n")
+                   .arg(card.shape.segmentInfo.size())
+                   .arg(card.initialLayers.layers.size())
+                   .arg(card.layout.layers.layers.size())
+                   .arg(card.layout.connections.size());
+        for (const LayerStability& s : card.stability.layers)
+            out << tr("layer %1: %2, paper rule %3: %4\n")
+                       .arg(s.layer)
+                       .arg(s.rigid ? tr("rigid") : tr("moves"))
+                       .arg(QLatin1String(ruleName(s.paperRule)))
+                       .arg(q(s.reason));
+        out << tr("silhouette IoU %1\n").arg(card.silhouetteIoU, 0, 'f', 3);
+
+        ReportContext context;
+        context.modelPath = o.model.string();
+        context.modelToCard = card.projection.modelToCard.empty() ? Mat4{} : card.projection.modelToCard.front();
+        context.parameters = {{"k", params.shape.k},
+                              {"alpha", params.shape.alpha},
+                              {"beta", params.shape.beta},
+                              {"canny-high", params.shape.cannyHigh},
+                              {"canny-low", params.shape.cannyLow},
+                              {"erode", params.shape.erodePx},
+                              {"kappa", params.layers.kappaMm},
+                              {"epsilon", params.layout.epsilon},
+                              {"min-connection", params.layout.minConnectionMm},
+                              {"vertical-width", params.layout.verticalWidthMm},
+                              {"nu", params.layout.nu},
+                              {"delta11", params.layout.delta11},
+                              {"delta12", params.layout.delta12},
+                              {"delta21", params.layout.delta21},
+                              {"delta22", params.layout.delta22},
+                              {"card-width", params.card.widthMm},
+                              {"card-height", params.card.heightMm},
+                              {"px-per-mm", params.card.pxPerMm}};
+        context.textParameters = {{"depth-mode", params.layers.mode == DepthMode::Rank ? "rank" : "longest-path"},
+                                  {"light", std::to_string(params.shape.light.x) + "," + std::to_string(params.shape.light.y)
+                                                + "," + std::to_string(params.shape.light.z)}};
+        context.silhouetteIoU = card.silhouetteIoU;
+
+        if (!card.rigid()) {
+            err << tr("error: could not make a rigid card: %1\n").arg(q(card.failure));
+            if (!report.empty()) {
+                context.times = card.times;
+                writeReport(card.layout, card.stability, context, report);
+                out << tr("wrote %1\n").arg(q(report));
+            }
+            return 3;
+        }
+
+        clock = Stopwatch();
+        const CardOutline outline = outlineOf(card.layout);
+        clock.lap(card.times, "outline");
+        writeSvg(card.layout, outline, svg, exportOptions);
+        out << tr("wrote %1\n").arg(q(svg));
+        if (!pdf.empty()) {
+            writePdf(card.layout, outline, pdf, exportOptions);
+            out << tr("wrote %1\n").arg(q(pdf));
+        }
+        if (!dxf.empty()) {
+            writeDxf(outline, dxf);
+            out << tr("wrote %1\n").arg(q(dxf));
+        }
+        if (!png.empty()) {
+            writePng(card.layout, outline, png, exportOptions);
+            out << tr("wrote %1\n").arg(q(png));
+        }
+        clock.lap(card.times, "export");
+        if (!report.empty()) {
+            context.times = card.times;
+            writeReport(card.layout, card.stability, context, report);
+            out << tr("wrote %1\n").arg(q(report));
+        }
+        out << tr("the card is rigid\n");
+        return 0;
+    } catch (const InputError& e) {
+        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
+    } catch (const ParameterError& e) {
+        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
+        return 2;
+    } catch (const std::exception& e) {
+        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
+    }
+    return 1;
+}
+
+} // namespace origamic::cli

@@ -1,0 +1,204 @@
+#include "cli/SegmentCommand.h"
+
+#include "common/Error.h"
+#include "common/Stopwatch.h"
+#include "mesh/Mesh.h"
+#include "projection/Projection.h"
+
+#include <QImage>
+
+namespace origamic::cli {
+
+namespace {
+QString ms(double v) { return QString::number(v, 'f', 1); }
+} // namespace
+
+bool parseShapeOption(Arguments& args, const QString& option, ShapeOptions& o)
+{
+    if (option == QLatin1String("--orient"))
+        o.placement.orientation = Arguments::parseOrientation(option, args.value(option));
+    else if (option == QLatin1String("--rotate"))
+        o.placement.rotationDeg = Arguments::parseVec3(option, args.value(option));
+    else if (option == QLatin1String("--scale"))
+        o.placement.scale = Arguments::parseNumber(option, args.value(option), 1e-9, 1e9);
+    else if (option == QLatin1String("--light")) {
+        o.shape.light = Arguments::parseVec3(option, args.value(option));
+        if (length(o.shape.light) == 0)
+            throw UsageError(SegmentCommand::tr("--light: the direction must not be zero"));
+    } else if (option == QLatin1String("--k"))
+        o.shape.k = Arguments::parseNumber(option, args.value(option), 0, 1);
+    else if (option == QLatin1String("--alpha"))
+        o.shape.alpha = Arguments::parseNumber(option, args.value(option), -100, 100);
+    else if (option == QLatin1String("--beta"))
+        o.shape.beta = Arguments::parseNumber(option, args.value(option), 1e-6, 1000);
+    else if (option == QLatin1String("--canny-high"))
+        o.shape.cannyHigh = Arguments::parseNumber(option, args.value(option), 0, 1);
+    else if (option == QLatin1String("--canny-low"))
+        o.shape.cannyLow = Arguments::parseNumber(option, args.value(option), 0, 1);
+    else if (option == QLatin1String("--erode"))
+        o.shape.erodePx = Arguments::parseInteger(option, args.value(option), 0, 100);
+    else if (option == QLatin1String("--merge")) {
+        auto groups = Arguments::parseMerges(option, args.value(option));
+        o.merges.insert(o.merges.end(), groups.begin(), groups.end());
+    } else if (option == QLatin1String("--card"))
+        Arguments::parseCardSize(option, args.value(option), o.card);
+    else if (option == QLatin1String("--px-per-mm"))
+        o.card.pxPerMm = Arguments::parseNumber(option, args.value(option), 0.5, 50);
+    else
+        return false;
+    return true;
+}
+
+QString shapeOptionsHelp()
+{
+    return SegmentCommand::tr(
+        "Model placement:\n"
+        "  --orient UP,FRONT     signed model axes: UP becomes card up, FRONT faces the viewer (default +y,+z)\n"
+        "  --rotate X,Y,Z        extra rotations in degrees about card x, y, z (default 0,0,0)\n"
+        "  --scale S             millimetres per model unit (default: fit the card)\n"
+        "Card:\n"
+        "  --card WxH            flat sheet size in millimetres (default 150x200)\n"
+        "  --px-per-mm N         raster resolution (default 5)\n"
+        "Shape stage (thesis section 4.1):\n"
+        "  --light X,Y,Z         direction towards the light in card space (default -0.45,0.75,0.5)\n"
+        "  --k K                 bi-level shading threshold, n.l >= k is lit, 0..1 (default 0.5)\n"
+        "  --alpha A --beta B    depth remap C'd = clamp(B(A - Cd), 0, 1) (default 1, 1)\n"
+        "  --canny-high H        Canny high threshold, 0..1 (default 0.25)\n"
+        "  --canny-low L         Canny low threshold, 0..H (default 0.1)\n"
+        "  --erode PX            drop pieces thinner than this radius in pixels (default 3)\n"
+        "  --merge \"X,Y+X,Y\"     merge the segments under these card points (mm); repeat or\n"
+        "                        separate groups with ';'\n");
+}
+
+QString SegmentCommand::help()
+{
+    return tr("Usage: origamic segment [MODEL] [options] -o segments.png [--debug-dir DIR]\n"
+              "Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette into segments and writes them as an image.\n\n")
+        + shapeOptionsHelp()
+        + tr("Output:\n"
+             "  -o, --output FILE     the segment image (PNG)\n"
+             "  --debug-dir DIR       also write every stage's image into DIR\n");
+}
+
+std::filesystem::path sampleModelPath()
+{
+    // Installed layout first (bin/../share/origamic-studio), then the source tree the binary was built from.
+    const std::filesystem::path installed =
+        std::filesystem::path(QCoreApplication::applicationDirPath().toStdString()) / ".." / "share" / "origamic-studio"
+        / "models" / "bunny.obj";
+    std::error_code ec;
+    if (std::filesystem::exists(installed, ec)) return installed.lexically_normal();
+    return ORIGAMIC_SAMPLE_MODEL;
+}
+
+bool writeLabelImage(const LabelMap& labels, const std::filesystem::path& path)
+{
+    QImage image(labels.width, labels.height, QImage::Format_RGB888);
+    for (int y = 0; y < labels.height; ++y) {
+        uchar* row = image.scanLine(y);
+        for (int x = 0; x < labels.width; ++x) {
+            const auto c = labels.at(x, y) > 0 ? labelColour(labels.at(x, y)) : std::array<std::uint8_t, 3>{255, 255, 255};
+            row[3 * x] = c[0];
+            row[3 * x + 1] = c[1];
+            row[3 * x + 2] = c[2];
+        }
+    }
+    return image.save(QString::fromStdString(path.string()), "PNG");
+}
+
+int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& err)
+{
+    Arguments args(argv);
+    ShapeOptions o;
+    std::filesystem::path output, debugDir;
+    bool haveModel = false;
+    while (!args.atEnd()) {
+        bool isOption = false;
+        const QString token = args.next(isOption);
+        if (token == QLatin1String("-h") || token == QLatin1String("--help")) {
+            out << help();
+            return 0;
+        }
+        if (token == QLatin1String("-o") || token == QLatin1String("--output"))
+            output = args.value(token).toStdString();
+        else if (token == QLatin1String("--debug-dir"))
+            debugDir = args.value(token).toStdString();
+        else if (isOption || token.startsWith(QLatin1Char('-'))) {
+            if (!parseShapeOption(args, token, o))
+                throw UsageError(tr("unknown option %1").arg(token));
+        } else if (!haveModel) {
+            o.model = token.toStdString();
+            haveModel = true;
+        } else
+            throw UsageError(tr("only one MODEL may be given, \"%1\" is a second").arg(token));
+    }
+    if (!haveModel) {
+        o.model = sampleModelPath();
+        out << tr("no MODEL given: using the bundled Stanford bunny (%1)\n").arg(QString::fromStdString(o.model.string()));
+    }
+    if (output.empty())
+        throw UsageError(tr("no output file given (-o segments.png)"));
+    if (o.shape.cannyLow > o.shape.cannyHigh)
+        throw UsageError(tr("--canny-low (%1) must not exceed --canny-high (%2)").arg(o.shape.cannyLow).arg(o.shape.cannyHigh));
+
+    try {
+        Stopwatch clock;
+        Scene scene;
+        scene.models.push_back({loadMesh(o.model), o.placement});
+        const Mesh& mesh = scene.models.front().mesh;
+        const double loadMs = clock.elapsedMs();
+        out << tr("read %1: %2 vertices, %3 triangles (%4 polygons triangulated, %5 degenerate skipped) in %6 ms\n")
+                   .arg(QString::fromStdString(o.model.string()))
+                   .arg(mesh.positions.size())
+                   .arg(mesh.triangles.size())
+                   .arg(mesh.report.polygonsTriangulated)
+                   .arg(mesh.report.degenerateSkipped)
+                   .arg(ms(loadMs));
+
+        clock = Stopwatch();
+        const ProjectionMaps maps = project(scene, o.card);
+        std::size_t covered = 0;
+        for (auto c : maps.coverage.pixels) covered += c ? 1 : 0;
+        out << tr("projected to %1 x %2 px (%3 px/mm), silhouette %4 px, in %5 ms\n")
+                   .arg(maps.coverage.width)
+                   .arg(maps.coverage.height)
+                   .arg(o.card.pxPerMm)
+                   .arg(covered)
+                   .arg(ms(clock.elapsedMs()));
+        if (covered == 0) {
+            err << tr("error: the model is not visible on the card; check --orient, --rotate and --scale\n");
+            return 1;
+        }
+
+        const ShapeResult result = runShapeStage(maps, o.shape, o.merges);
+        for (const StageTime& t : result.times)
+            out << tr("stage %1: %2 ms\n").arg(QString::fromStdString(t.stage), ms(t.milliseconds));
+        for (const MergeNote& note : result.mergeNotes)
+            err << tr("warning: merge %1: %2\n").arg(note.group + 1).arg(QString::fromStdString(note.message));
+        out << tr("%1 pieces, %2 survived erosion, %3 segments\n")
+                   .arg(result.pieceCount)
+                   .arg(result.survivingPieceCount)
+                   .arg(result.segmentInfo.size());
+
+        if (!writeLabelImage(result.segments, output)) {
+            err << tr("error: could not write %1\n").arg(QString::fromStdString(output.string()));
+            return 1;
+        }
+        out << tr("wrote %1\n").arg(QString::fromStdString(output.string()));
+        if (!debugDir.empty()) {
+            writeStageImages(result, debugDir);
+            out << tr("wrote the stage images to %1\n").arg(QString::fromStdString(debugDir.string()));
+        }
+        return 0;
+    } catch (const InputError& e) {
+        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
+    } catch (const ParameterError& e) {
+        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
+        return 2;
+    } catch (const std::exception& e) {
+        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
+    }
+    return 1;
+}
+
+} // namespace origamic::cli

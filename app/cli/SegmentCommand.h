@@ -1,0 +1,40 @@
+#pragma once
+// `origamic segment`: the shape stage from a model to a segment image.
+
+#include "cli/Arguments.h"
+
+#include <QTextStream>
+
+#include <filesystem>
+
+namespace origamic::cli {
+
+/// Options every pipeline subcommand shares: the model, its placement, the card and the shape parameters.
+struct ShapeOptions {
+    std::filesystem::path model;
+    Placement placement;
+    CardSpec card;
+    ShapeParams shape;
+    std::vector<MergeGroup> merges;
+};
+
+/// Consumes `option` (and its value) when it is a shape option; false when it is not one.
+bool parseShapeOption(Arguments& args, const QString& option, ShapeOptions& out);
+/// The help text for the shared options.
+QString shapeOptionsHelp();
+
+class SegmentCommand {
+    Q_DECLARE_TR_FUNCTIONS(SegmentCommand)
+public:
+    static QString help();
+    /// Returns the process exit code; UsageError escapes for main to report.
+    static int run(const QStringList& args, QTextStream& out, QTextStream& err);
+};
+
+/// The bundled Stanford bunny: the default model everywhere.
+std::filesystem::path sampleModelPath();
+
+/// Writes a label map as a colour PNG (labelColour per label); false on failure.
+bool writeLabelImage(const LabelMap& labels, const std::filesystem::path& path);
+
+} // namespace origamic::cli

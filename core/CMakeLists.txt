@@ -1,0 +1,31 @@
+# origamic_core: the Qt-free pipeline. VTK, OpenCV and Boost are PRIVATE: no public header names them.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
+             FiltersCore IOCore IOGeometry IOPLY jsoncpp)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(DIME REQUIRED IMPORTED_TARGET dime)
+
+add_library(origamic_core STATIC)
+target_include_directories(origamic_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(origamic_core
+  PUBLIC origamic_options
+  PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} Boost::graph Eigen3::Eigen nlohmann_json::nlohmann_json
+          PkgConfig::CAIRO PkgConfig::DIME)
+target_compile_definitions(origamic_core PUBLIC ORIGAMIC_VERSION="${PROJECT_VERSION}")
+
+# Stages in the order data flows.
+add_subdirectory(common)
+add_subdirectory(mesh)
+add_subdirectory(projection)
+add_subdirectory(shape)
+add_subdirectory(layers)
+add_subdirectory(layout)
+add_subdirectory(stability)
+add_subdirectory(output)
+add_subdirectory(pipeline)
+
+vtk_module_autoinit(TARGETS origamic_core MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,42 @@
+#pragma once
+// A dense row-major image, the currency between stages. Row 0 is the top of the picture.
+
+#include <cassert>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace origamic {
+
+template <typename T>
+struct Raster {
+    int width = 0;
+    int height = 0;
+    std::vector<T> pixels;
+
+    Raster() = default;
+    Raster(int w, int h, T fill = T{}) : width(w), height(h), pixels(static_cast<std::size_t>(w) * h, fill) {}
+
+    bool empty() const { return pixels.empty(); }
+    bool contains(int x, int y) const { return x >= 0 && y >= 0 && x < width && y < height; }
+    std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
+    T& at(int x, int y)
+    {
+        assert(contains(x, y));
+        return pixels[index(x, y)];
+    }
+    const T& at(int x, int y) const
+    {
+        assert(contains(x, y));
+        return pixels[index(x, y)];
+    }
+    T* data() { return pixels.data(); }
+    const T* data() const { return pixels.data(); }
+    bool operator==(const Raster&) const = default;
+};
+
+using Mask = Raster<std::uint8_t>;      ///< 0 or 1 (or 0/255 when written as an image).
+using LabelMap = Raster<std::int32_t>;  ///< 0 = background, 1..N = a piece, segment or layer.
+using FloatMap = Raster<float>;
+
+} // namespace origamic

@@ -1,0 +1,369 @@
+// Layout generation (thesis ch. 5): parameters, the pipeline of §5.1–§5.4, and the rigidity-driven
+// reinforcement that replaces the thesis' merge-until-stable loop where the sheet has room.
+#include "layout/LayoutDetail.h"
+
+#include "common/Error.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+namespace origamic {
+
+using namespace layout_detail;
+
+void LayoutParams::validate() const
+{
+    auto finite = [](double v) { return std::isfinite(v); };
+    if (!finite(delta11) || !finite(delta21) || delta11 < 0 || delta21 < 0)
+        throw ParameterError("--delta", "δ11 and δ21 (eqs. 5.1, 5.2) must be finite and ≥ 0");
+    if (!finite(delta12) || !finite(delta22) || delta12 <= 0 || delta22 <= 0)
+        throw ParameterError("--delta", "δ12 and δ22 (eqs. 5.1, 5.2) must be finite and > 0");
+    if (!finite(epsilon) || epsilon < 0) throw ParameterError("--epsilon", "ε (eq. 5.5) must be finite and ≥ 0");
+    if (!finite(minConnectionMm) || minConnectionMm <= 0)
+        throw ParameterError("--min-connection", "the narrowest connection width must be > 0 mm");
+    if (!finite(verticalWidthMm) || verticalWidthMm <= 0)
+        throw ParameterError("--vertical-width", "W_C (eq. 5.6) must be > 0 mm");
+    if (!finite(nu) || nu <= 0) throw ParameterError("--nu", "ν (eq. 5.7) must be finite and > 0");
+}
+
+namespace {
+
+/// An axis-aligned piece of a layer's top: columns [c0, c1), the top rows within [minRow, maxRow].
+struct Window {
+    int c0 = 0, c1 = 0, minRow = 0, maxRow = 0;
+    int width() const { return c1 - c0; }
+};
+
+/// Per run of consecutive columns, the widest window whose bounding box is ≤ band rows high
+/// (§5.2: sub-segment S_i with B height ≤ 2κ/3); widest first, then left to right.
+std::vector<Window> windowsOf(const std::map<int, int>& topRow, int band)
+{
+    std::vector<std::pair<int, int>> tops(topRow.begin(), topRow.end());
+    std::vector<Window> out;
+    for (std::size_t s = 0; s < tops.size();) {
+        std::size_t e = s + 1;
+        while (e < tops.size() && tops[e].first == tops[e - 1].first + 1) ++e;
+        // Two pointers with monotone deques of the running min and max row.
+        std::deque<std::size_t> mn, mx;
+        Window best{tops[s].first, tops[s].first, 0, 0};
+        std::size_t lo = s;
+        for (std::size_t hi = s; hi < e; ++hi) {
+            while (!mn.empty() && tops[mn.back()].second >= tops[hi].second) mn.pop_back();
+            mn.push_back(hi);
+            while (!mx.empty() && tops[mx.back()].second <= tops[hi].second) mx.pop_back();
+            mx.push_back(hi);
+            while (tops[mx.front()].second - tops[mn.front()].second + 1 > band) {
+                ++lo;
+                while (mn.front() < lo) mn.pop_front();
+                while (mx.front() < lo) mx.pop_front();
+            }
+            const int w = static_cast<int>(hi - lo + 1);
+            if (w > best.width())
+                best = {tops[lo].first, tops[hi].first + 1, tops[mn.front()].second, tops[mx.front()].second};
+        }
+        out.push_back(best);
+        s = e;
+    }
+    std::stable_sort(out.begin(), out.end(), [](const Window& a, const Window& b) { return a.width() > b.width(); });
+    return out;
+}
+
+/// A connection to try (§5.4): what it was generated from, so it is regenerated on the current front.
+struct Seed {
+    ConnectionKind kind = ConnectionKind::Horizontal;
+    int source = 0, target = 0;
+    double score = 0;
+    Window window;                               // horizontal
+    std::uint8_t side = 0;                       // vertical
+    std::vector<std::pair<int, int>> border;     // vertical: (row, source column at the border)
+};
+
+Candidate candidateOf(const Context& ctx, const Seed& s, std::string& why)
+{
+    if (s.kind == ConnectionKind::Horizontal)
+        return horizontalCandidate(ctx, s.source, s.target, s.window.c0, s.window.c1, s.window.minRow,
+                                   s.window.maxRow, why);
+    return verticalCandidate(ctx, s.source, s.target, s.side, s.border, why);
+}
+
+std::string describe(const Context& ctx, const Seed& s)
+{
+    const int c0 = s.kind == ConnectionKind::Horizontal ? s.window.c0 : (s.border.empty() ? 0 : s.border.front().second);
+    return std::string(s.kind == ConnectionKind::Horizontal ? "horizontal" : "vertical") + " connection from "
+        + layerName(s.source) + " to " + layerName(s.target) + " near x = "
+        + std::to_string(static_cast<int>(std::lround(ctx.layout->xOfColumnLeft(c0)))) + " mm";
+}
+
+/// True when an already placed connection of the same source covers the candidate (a neighbouring
+/// segment's base was extended over it, §5.2).
+bool alreadyCovered(const Context& ctx, const Candidate& cand)
+{
+    const double half = ctx.layout->card.widthMm / 2;
+    for (const Connection& con : ctx.layout->connections) {
+        if (con.source != cand.con.source || con.kind != cand.con.kind) continue;
+        const int c0 = ctx.toPx(con.x0Mm + half), c1 = ctx.toPx(con.x1Mm + half);
+        const bool overlaps = cand.c0 < c1 && c0 < cand.c1;
+        if (cand.con.kind == ConnectionKind::Vertical ? overlaps && con.target == cand.con.target
+                                                        : overlaps && std::abs(ctx.toPx(con.heightMm) - cand.hPx) <= ctx.bandPx)
+            return true;
+    }
+    return false;
+}
+
+/// Top rows per column of `source` pixels whose upper neighbour satisfies `above` (the topmost one).
+template <typename Pred>
+std::map<int, int> topsOf(const LabelMap& f, int source, Pred above)
+{
+    std::map<int, int> tops;
+    for (int y = 1; y < f.height; ++y)
+        for (int x = 0; x < f.width; ++x)
+            if (f.at(x, y) == source && f.at(x, y - 1) != source && above(f.at(x, y - 1)) && !tops.count(x))
+                tops[x] = y;
+    return tops;
+}
+
+void finish(SheetLayout& layout)
+{
+    rebuild(layout);
+    const std::vector<double> widths = sheetWidthsMm(layout);
+    for (std::size_t i = 0; i < widths.size(); ++i) layout.connections[i].widthMm = widths[i];
+}
+
+} // namespace
+
+SheetLayout layoutCard(const LayerSet& layers, const LayoutParams& params)
+{
+    params.validate();
+    SheetLayout out;
+    out.card = layers.card;
+    out.layers = layers;
+    out.front = layers.labels.empty() ? LabelMap(layers.card.viewWidthPx(), layers.card.viewHeightPx(), 0)
+                                      : layers.labels;
+    for (int v : out.front.pixels)
+        if (v < 0 || static_cast<std::size_t>(v) > layers.layers.size())
+            throw std::invalid_argument("layoutCard: label " + std::to_string(v) + " names no layer");
+    Context ctx = makeContext(out, params);
+
+    // §5.1: contours, scores (eqs. 5.1, 5.2), connecting segments (eqs. 5.3, 5.4).
+    const std::vector<ContourSample> samples = scoreContours(out.front, params);
+    out.contour.reserve(samples.size());
+    for (const ContourSample& s : samples) out.contour.push_back(s.point);
+    const std::vector<ContourSegment> segments = growSegments(samples, out.front.width, out.front.height);
+
+    std::vector<Seed> seeds;
+    for (const ContourSegment& seg : segments) {
+        // Only from the top of the front layer to the bottom of a deeper one (or the backdrop), §5.1.
+        if (ctx.distance(seg.neighbour) >= ctx.distance(seg.layer)) continue;
+        Seed seed;
+        seed.kind = seg.kind;
+        seed.source = seg.layer;
+        seed.target = seg.neighbour;
+        if (seg.kind == ConnectionKind::Horizontal) {
+            std::map<int, int> tops;
+            for (int i : seg.points) {
+                const ContourSample& s = samples[static_cast<std::size_t>(i)];
+                if (!(s.sides & Up)) continue;
+                auto [it, fresh] = tops.emplace(s.point.x, s.point.y);
+                if (!fresh) it->second = std::min(it->second, s.point.y);
+            }
+            if (tops.empty()) continue;
+            seed.window = windowsOf(tops, ctx.bandPx).front();
+            seed.score = ctx.toMm(seed.window.width()) * params.nu;  // eq. 5.7, ℓ·ν
+        } else {
+            // Vertical connections join two layers; the backdrop is reached from a layer's top.
+            if (seg.neighbour == 0) continue;
+            int left = 0, right = 0;
+            for (int i : seg.points) {
+                const std::uint8_t sd = samples[static_cast<std::size_t>(i)].sides;
+                left += (sd & Left) ? 1 : 0;
+                right += (sd & Right) ? 1 : 0;
+            }
+            if (left == 0 && right == 0) continue;
+            seed.side = right >= left ? Right : Left;
+            std::map<int, int> border;
+            for (int i : seg.points) {
+                const ContourSample& s = samples[static_cast<std::size_t>(i)];
+                if (!(s.sides & seed.side)) continue;
+                auto [it, fresh] = border.emplace(s.point.y, s.point.x);
+                if (!fresh) it->second = seed.side == Right ? std::max(it->second, s.point.x) : std::min(it->second, s.point.x);
+            }
+            // The longest run of consecutive rows: the segment as one straight-ish border.
+            std::vector<std::pair<int, int>> rows(border.begin(), border.end()), best, run;
+            for (const auto& r : rows) {
+                if (!run.empty() && r.first != run.back().first + 1) run.clear();
+                run.push_back(r);
+                if (run.size() > best.size()) best = run;
+            }
+            seed.border = best;
+            std::string why;
+            const Candidate probe = verticalCandidate(ctx, seed.source, seed.target, seed.side, seed.border, why);
+            if (!why.empty()) continue;  // too short for ensuring + connecting + eroding parts
+            seed.score = probe.con.score;  // eq. 5.7, H
+        }
+        seeds.push_back(std::move(seed));
+    }
+
+    // §5.4: best score first; ties by source, target and position for a deterministic layout.
+    std::stable_sort(seeds.begin(), seeds.end(), [](const Seed& a, const Seed& b) {
+        if (a.score != b.score) return a.score > b.score;
+        if (a.source != b.source) return a.source < b.source;
+        if (a.target != b.target) return a.target < b.target;
+        return a.window.c0 < b.window.c0;
+    });
+    std::map<int, int> tooNarrow;
+    for (const Seed& seed : seeds) {
+        std::string why;
+        Candidate cand = candidateOf(ctx, seed, why);
+        if (why.empty() && alreadyCovered(ctx, cand)) continue;
+        if (why.empty() && cand.c1 - cand.c0 < ctx.minPx) {
+            ++tooNarrow[seed.source];
+            continue;
+        }
+        if (why.empty()) place(ctx, cand, seed.kind == ConnectionKind::Horizontal, why);
+        if (!why.empty()) out.notes.push_back(describe(ctx, seed) + ": abandoned, " + why);
+    }
+    for (const auto& [layer, count] : tooNarrow)
+        out.notes.push_back(layerName(layer) + ": " + std::to_string(count)
+                            + " connecting segment(s) narrower than --min-connection skipped (§5.4)");
+    for (const Layer& l : out.layers.layers) {
+        const bool has = std::any_of(out.connections.begin(), out.connections.end(),
+                                     [&](const Connection& c) { return c.source == l.id; });
+        if (!has && l.pixelCount != 0)
+            out.notes.push_back(layerName(l.id)
+                                + ": no connection from its top to a deeper layer or the backdrop; it needs "
+                                  "reinforcement or a merge");
+    }
+    finish(out);
+    return out;
+}
+
+bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params)
+{
+    params.validate();
+    if (layer < 1 || static_cast<std::size_t>(layer) > layout.layers.layers.size()) return false;
+    if (layout.sheet.empty()) rebuild(layout);
+    Context ctx = makeContext(layout, params);
+    const int dL = ctx.distance(layer);
+    std::string why;
+    bool changed = false;
+
+    // What holds the layer now, read from the folds (GEOMETRY.md): a ground fold, and a
+    // connection of its own that folds into something deeper.
+    bool onGround = false, toDeeper = false;
+    for (const Fold& f : layout.folds) {
+        const Patch& v = layout.patches[static_cast<std::size_t>(f.verticalPatch)];
+        const Patch& h = layout.patches[static_cast<std::size_t>(f.horizontalPatch)];
+        if (v.kind == PatchKind::Layer && v.layer == layer && h.kind == PatchKind::Ground) onGround = true;
+        if (h.kind == PatchKind::Connection && layout.connections[static_cast<std::size_t>(h.connection)].source == layer
+            && ctx.toPx(v.distanceMm) < dL)
+            toDeeper = true;
+    }
+
+    // (c) Widen its connections that are narrower than --min-connection (§5.4 rule 1).
+    const std::vector<double> widths = sheetWidthsMm(layout);
+    for (std::size_t i = 0; i < widths.size(); ++i) {
+        const Connection& con = layout.connections[i];
+        if ((con.source != layer && con.target != layer) || widths[i] >= params.minConnectionMm) continue;
+        for (int dir : {-1, 1}) changed = extendConnection(ctx, static_cast<int>(i), dir, false, why) || changed;
+    }
+
+    // (a) No connection back to a deeper patch: add one on its widest free top stretch. When no
+    // stretch passes ε (eq. 5.5), physics wins: the least eroding one is better than a falling card.
+    if (!toDeeper) {
+        LayoutParams relaxed = params;
+        relaxed.epsilon = std::numeric_limits<double>::max();
+        std::string firstWhy;
+        for (const LayoutParams* attempt : std::array<const LayoutParams*, 2>{&params, &relaxed}) {
+            Context actx = makeContext(layout, *attempt);
+            const LabelMap& f = layout.front;
+            const auto tops = topsOf(f, layer, [&](int above) { return actx.distance(above) < dL; });
+            for (const Window& w : windowsOf(tops, actx.bandPx)) {
+                if (w.width() < actx.minPx) break;
+                std::map<int, int> votes;
+                for (int c = w.c0; c < w.c1; ++c) ++votes[f.at(c, tops.at(c) - 1)];
+                const int target = std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) {
+                                       return a.second < b.second;
+                                   })->first;
+                why.clear();
+                Candidate cand = horizontalCandidate(actx, layer, target, w.c0, w.c1, w.minRow, w.maxRow, why);
+                if (!why.empty()) continue;
+                cand.con.reinforcement = true;
+                if (place(actx, cand, true, why)) {
+                    changed = true;
+                    break;
+                }
+            }
+            if (changed) break;
+            if (firstWhy.empty()) firstWhy = why;
+        }
+        ctx = makeContext(layout, params);
+        if (!changed && !firstWhy.empty())
+            layout.notes.push_back(layerName(layer) + ": no connection to a deeper patch could be added, " + firstWhy);
+        else if (changed && !firstWhy.empty())
+            layout.notes.push_back(layerName(layer) + ": reinforced with a connection beyond ε, " + firstWhy);
+        why.clear();
+    }
+
+    // (b) Floating: a strip from the front layer below, at their boundary, that also folds into the
+    // backdrop beside the layer: pinned to two rigid verticals it is rigid, and holds the layer.
+    if (!onGround) {
+        int best = -1;
+        double bestWidth = -1;
+        for (std::size_t i = 0; i < layout.connections.size(); ++i) {
+            const Connection& con = layout.connections[i];
+            if (con.target == layer && con.kind == ConnectionKind::Horizontal && ctx.distance(con.source) > dL
+                && con.x1Mm - con.x0Mm > bestWidth) {
+                best = static_cast<int>(i);
+                bestWidth = con.x1Mm - con.x0Mm;
+            }
+        }
+        if (best < 0) {
+            // The front neighbour below: most of the layer's bottom pixels rest on it.
+            const LabelMap& f = layout.front;
+            std::map<int, int> below;
+            for (int y = 0; y + 1 < f.height; ++y)
+                for (int x = 0; x < f.width; ++x)
+                    if (f.at(x, y) == layer && f.at(x, y + 1) > 0 && ctx.distance(f.at(x, y + 1)) > dL)
+                        ++below[f.at(x, y + 1)];
+            int front = 0, count = 0;
+            for (const auto& [id, n] : below)
+                if (n > count) {
+                    front = id;
+                    count = n;
+                }
+            if (front > 0) {
+                const auto tops = topsOf(f, front, [&](int above) { return above == layer; });
+                for (const Window& w : windowsOf(tops, ctx.bandPx)) {
+                    if (w.width() < ctx.minPx) break;
+                    Candidate cand = horizontalCandidate(ctx, front, layer, w.c0, w.c1, w.minRow, w.maxRow, why);
+                    if (!why.empty()) continue;
+                    cand.con.reinforcement = true;
+                    if (place(ctx, cand, true, why)) {
+                        best = static_cast<int>(layout.connections.size()) - 1;
+                        changed = true;
+                        break;
+                    }
+                }
+            } else
+                why = "no front layer below it";
+        }
+        bool reached = false;
+        std::string sideWhy;
+        if (best >= 0)
+            for (int dir : {-1, 1}) reached = extendConnection(ctx, best, dir, true, sideWhy) || reached;
+        changed = changed || reached;
+        if (!reached)
+            layout.notes.push_back(layerName(layer) + ": floats, and no strip to the backdrop could be added beside it, "
+                                   + (best < 0 ? why : sideWhy));
+    }
+
+    if (changed) finish(layout);
+    return changed;
+}
+
+} // namespace origamic

@@ -1,0 +1,31 @@
+#pragma once
+// Layout generation (thesis ch. 5): layers onto the sheet, contours scored (eqs. 5.1, 5.2),
+// connecting segments grown (5.3, 5.4), horizontal (§5.2) and vertical (§5.3) connections,
+// placed best first (§5.4, eq. 5.7).
+
+#include "layout/SheetLayout.h"
+
+namespace origamic {
+
+struct LayoutParams {
+    double delta11 = 0.05, delta12 = 1.0;  ///< Eq. 5.1: S_H = (1/|slope| + δ11)·δ12.
+    double delta21 = 0.05, delta22 = 1.0;  ///< Eq. 5.2: S_V = (|slope| + δ21)·δ22.
+    double epsilon = 0.6;        ///< Eq. 5.5: largest erosion Δ (pixels of source eaten per base pixel).
+    double minConnectionMm = 3;  ///< "Good connection" rule 1 (§5.4): narrowest width, mm.
+    double verticalWidthMm = 4;  ///< W_C of §5.3 / eq. 5.6, mm.
+    double nu = 1.0;             ///< ν of eq. 5.7, weighs horizontal against vertical scores.
+    void validate() const;       ///< Throws ParameterError naming the option.
+};
+
+/// Puts `layers` on the sheet (front layers claim first), generates and places connections,
+/// and derives patches and folds. The result obeys GEOMETRY.md; its rigidity is checked apart.
+SheetLayout layoutCard(const LayerSet& layers, const LayoutParams& params);
+
+/// Tries to make layer `layer` rigid by adding or widening connections (e.g. a horizontal strip
+/// from a rigid front layer that also reaches the backdrop); true when it changed the layout.
+bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params);
+
+/// Rebuilds sheet, patches and folds from layout.front and layout.connections.
+void rebuildSheet(SheetLayout& layout);
+
+} // namespace origamic

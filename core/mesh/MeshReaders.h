@@ -1,0 +1,55 @@
+#pragma once
+// Private to core/mesh: the per-format readers and the shared raw-mesh-to-Mesh conversion.
+// Not installed and not included outside core/mesh; still free of VTK so it stays cheap to include.
+
+#include "mesh/Mesh.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace origamic::detail {
+
+/// Polygons as read, before triangulation and validation. Indices stay signed so a reader can
+/// pass through whatever the file said and let buildMesh report it with the right location.
+struct RawMesh {
+    std::vector<Vec3> positions;
+    std::vector<std::size_t> faceStart{0};  ///< CSR offsets into `indices`; faces = size() - 1.
+    std::vector<std::int64_t> indices;
+    std::vector<std::size_t> faceLine;    ///< Source line per face when known (text formats), else empty.
+    std::vector<std::size_t> vertexLine;  ///< Source line per vertex when known, else empty.
+    std::size_t linesOrPoints = 0;        ///< Line and point cells the reader already dropped.
+    std::size_t degenerateDropped = 0;    ///< Degenerate triangles the reader (VTK) already dropped.
+
+    std::size_t faceCount() const { return faceStart.size() - 1; }
+    void endFace() { faceStart.push_back(indices.size()); }
+};
+
+/// Validates and triangulates `raw` into a Mesh: fans polygons, drops degenerate triangles,
+/// rejects NaN/Inf and out-of-range indices, computes normals. Throws InputError.
+Mesh buildMesh(RawMesh raw, const std::string& file, const std::string& format);
+
+/// Whole-file helpers; they throw InputError naming `file`.
+std::string readWholeFile(const std::filesystem::path& path, const std::string& file);
+
+/// Parses a decimal number the way the text formats write them ("1", "-2.5e3", "+4", "nan").
+bool parseDouble(std::string_view token, double& out);
+bool parseInt(std::string_view token, std::int64_t& out);
+
+/// The OFF reader (no VTK reader exists). `bytes` is the whole file, already known to be non-empty.
+RawMesh readOff(const std::string& bytes, const std::string& file);
+
+// Pre-validation run before a file is handed to VTK; each throws InputError on a fault.
+void checkObjText(const std::string& bytes, const std::string& file);
+/// Returns true for binary STL; `declaredTriangles` is the facet count the file declares.
+bool checkStl(const std::string& bytes, const std::string& file, std::size_t& declaredTriangles);
+void checkPly(const std::string& bytes, const std::string& file);
+void checkGltf(const std::filesystem::path& path, const std::string& bytes, const std::string& file);
+
+// VTK-backed readers (VtkReaders.cpp); they assume the checks above passed.
+enum class VtkFormat { Obj, Ply, Stl, Gltf, Glb };
+RawMesh readWithVtk(VtkFormat format, const std::filesystem::path& path, const std::string& file);
+
+} // namespace origamic::detail

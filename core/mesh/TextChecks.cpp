@@ -1,0 +1,195 @@
+// Pre-validation of OBJ and STL before VTK sees them: VTK's readers turn NaN into 0, pass
+// out-of-range OBJ indices straight through, and guess the STL flavour; we check all of that here.
+
+#include "common/Error.h"
+#include "mesh/MeshReaders.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace origamic::detail {
+
+namespace {
+
+std::string at(std::size_t line) { return "line " + std::to_string(line); }
+
+std::string quoted(std::string_view token)
+{
+    std::string s(token.substr(0, 32));
+    for (char& c : s)
+        if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+    return "'" + s + (token.size() > 32 ? "...'" : "'");
+}
+
+/// Calls fn(lineNumber, line) for each line, without the trailing "\r\n".
+template <typename Fn>
+void forEachLine(std::string_view text, Fn&& fn)
+{
+    std::size_t line = 1, pos = 0;
+    while (pos < text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string_view::npos) end = text.size();
+        std::string_view l = text.substr(pos, end - pos);
+        if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
+        fn(line, l);
+        pos = end + 1;
+        ++line;
+    }
+}
+
+std::vector<std::string_view> split(std::string_view line)
+{
+    std::vector<std::string_view> out;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        if (i > start) out.push_back(line.substr(start, i - start));
+    }
+    return out;
+}
+
+/// Rejects text files with control bytes (other than whitespace): they are binary or corrupt.
+void requireText(const std::string& bytes, const std::string& file, const char* what)
+{
+    std::size_t line = 1;
+    for (std::size_t i = 0; i < bytes.size(); ++i) {
+        const auto c = static_cast<unsigned char>(bytes[i]);
+        if (c == '\n') ++line;
+        if (c < 0x20 && c != '\n' && c != '\r' && c != '\t' && c != '\f' && c != '\v')
+            throw InputError(file, at(line), std::string("binary or garbage data in ") + what + " text (byte " +
+                                                 std::to_string(i) + ")");
+    }
+}
+
+void checkCoordinates(const std::vector<std::string_view>& words, std::size_t first, std::size_t line,
+                      const std::string& file, const char* what)
+{
+    if (words.size() < first + 3)
+        throw InputError(file, at(line), std::string(what) + " needs three coordinates");
+    for (std::size_t k = first; k < first + 3; ++k) {
+        double v = 0;
+        if (!parseDouble(words[k], v))
+            throw InputError(file, at(line), std::string("bad ") + what + " coordinate " + quoted(words[k]));
+        if (!std::isfinite(v))
+            throw InputError(file, at(line), std::string(what) + " has a " + (std::isnan(v) ? "NaN" : "infinite") +
+                                                 " coordinate " + quoted(words[k]));
+    }
+}
+
+} // namespace
+
+void checkObjText(const std::string& bytes, const std::string& file)
+{
+    requireText(bytes, file, "OBJ");
+    std::int64_t vertices = 0;
+    std::vector<std::pair<std::size_t, std::int64_t>> forward;  // indices ahead of the vertices seen so far
+    std::size_t recognised = 0;
+    forEachLine(bytes, [&](std::size_t line, std::string_view text) {
+        const auto words = split(text);
+        if (words.empty() || words[0].front() == '#') return;
+        const std::string_view key = words[0];
+        if (key == "v") {
+            checkCoordinates(words, 1, line, file, "vertex");
+            ++vertices;
+            ++recognised;
+        } else if (key == "f" || key == "l" || key == "p") {
+            ++recognised;
+            if (words.size() < 2) throw InputError(file, at(line), std::string("'") + std::string(key) + "' without vertices");
+            for (std::size_t k = 1; k < words.size(); ++k) {
+                const std::string_view ref = words[k].substr(0, words[k].find('/'));
+                std::int64_t idx = 0;
+                if (!parseInt(ref, idx)) throw InputError(file, at(line), "bad vertex index " + quoted(words[k]));
+                if (idx == 0) throw InputError(file, at(line), "vertex index 0 (OBJ indices start at 1)");
+                if (idx < 0) {
+                    // Relative index: counts back from the last vertex defined so far.
+                    if (-idx > vertices)
+                        throw InputError(file, at(line), "relative vertex index " + std::to_string(idx) +
+                                                             " points before the first vertex (" +
+                                                             std::to_string(vertices) + " defined so far)");
+                } else if (idx > vertices) {
+                    forward.emplace_back(line, idx);
+                }
+            }
+        } else if (key == "vt" || key == "vn" || key == "vp" || key == "g" || key == "o" || key == "s" ||
+                   key == "usemtl" || key == "mtllib") {
+            ++recognised;
+        }
+    });
+    for (const auto& [line, idx] : forward)
+        if (idx > vertices)
+            throw InputError(file, at(line), "vertex index " + std::to_string(idx) + " out of range (the file has " +
+                                                 std::to_string(vertices) + " vertices)");
+    if (recognised == 0) throw InputError(file, "", "not an OBJ file: no OBJ statements found");
+    if (vertices == 0) throw InputError(file, "", "no vertices ('v' lines) in the OBJ file");
+}
+
+bool checkStl(const std::string& bytes, const std::string& file, std::size_t& declaredTriangles)
+{
+    if (bytes.size() >= 84) {
+        std::uint32_t n = 0;
+        std::memcpy(&n, bytes.data() + 80, sizeof n);  // STL is little-endian, as is every host we build for
+        const std::uint64_t expected = 84 + 50 * static_cast<std::uint64_t>(n);
+        if (bytes.size() == expected) {
+            for (std::uint32_t t = 0; t < n; ++t) {
+                float c[12];
+                std::memcpy(c, bytes.data() + 84 + 50 * static_cast<std::size_t>(t), sizeof c);
+                for (int k = 3; k < 12; ++k)  // the facet normal (first three) is ignored, so may be junk
+                    if (!std::isfinite(c[k]))
+                        throw InputError(file, "face " + std::to_string(t),
+                                         std::string("triangle has a ") + (std::isnan(c[k]) ? "NaN" : "infinite") +
+                                             " coordinate");
+            }
+            declaredTriangles = n;
+            if (n == 0) throw InputError(file, "byte 80", "binary STL declares 0 triangles: no triangles");
+            return true;
+        }
+    }
+    std::size_t s = 0;
+    while (s < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[s]))) ++s;
+    const bool solid = bytes.compare(s, 5, "solid") == 0;
+    if (!solid || bytes.find('\0') != std::string::npos) {
+        if (bytes.size() < 84)
+            throw InputError(file, "byte " + std::to_string(bytes.size()),
+                             "truncated binary STL: " + std::to_string(bytes.size()) + " bytes, the header alone needs 84");
+        std::uint32_t n = 0;
+        std::memcpy(&n, bytes.data() + 80, sizeof n);
+        const std::uint64_t expected = 84 + 50 * static_cast<std::uint64_t>(n);
+        throw InputError(file, "byte 80",
+                         std::string(bytes.size() < expected ? "truncated" : "corrupt") + " binary STL: header declares " +
+                             std::to_string(n) + " triangles (" + std::to_string(expected) +
+                             " bytes) but the file has " + std::to_string(bytes.size()) + " bytes");
+    }
+    requireText(bytes, file, "ASCII STL");
+    std::size_t facets = 0, vertices = 0, lastLine = 0;
+    bool ended = false;
+    forEachLine(bytes, [&](std::size_t line, std::string_view text) {
+        lastLine = line;
+        const auto words = split(text);
+        if (words.empty()) return;
+        if (words[0] == "facet") {
+            if (vertices != facets * 3)
+                throw InputError(file, at(line), "facet " + std::to_string(facets) + " starts before the previous one has 3 vertices");
+            ++facets;
+        } else if (words[0] == "vertex") {
+            checkCoordinates(words, 1, line, file, "vertex");
+            if (++vertices > facets * 3) throw InputError(file, at(line), "more than 3 vertices in a facet");
+        } else if (words[0] == "endsolid") {
+            ended = true;
+        }
+    });
+    if (vertices != facets * 3)
+        throw InputError(file, at(lastLine), "truncated ASCII STL: the last facet has " +
+                                                 std::to_string(vertices - (facets - 1) * 3) + " of 3 vertices");
+    if (!ended) throw InputError(file, at(lastLine), "truncated ASCII STL: no 'endsolid'");
+    if (facets == 0) throw InputError(file, "", "no triangles (ASCII STL without facets)");
+    declaredTriangles = facets;
+    return false;
+}
+
+} // namespace origamic::detail

@@ -1,0 +1,266 @@
+// PDF (1:1 on A4 or Letter, scale bar and legend) and PNG preview, both drawn with cairo (Export.h).
+#include "output/Export.h"
+#include "output/ExportCommon.h"
+
+#include <cairo-pdf.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+namespace origamic {
+
+namespace {
+
+using namespace exportdetail;
+
+constexpr double kPointsPerMm = 72.0 / 25.4;
+constexpr double kMarginMm = 10;
+const char* const kFontFamily = "Noto Sans CJK SC";  // fontconfig falls back to Noto Sans / sans-serif
+
+struct SurfaceDeleter {
+    void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+    void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using Context = std::unique_ptr<cairo_t, ContextDeleter>;
+
+void setColour(cairo_t* cr, const Rgb& c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
+
+void setDash(cairo_t* cr, const std::vector<double>& dash)
+{
+    cairo_set_dash(cr, dash.data(), static_cast<int>(dash.size()), 0);
+}
+
+/// Maps sheet mm to the current user space (mm) with the sheet's top-left corner at (ox, oy).
+struct PageFrame {
+    double ox = 0, oy = 0, W = 0, H = 0;
+    double x(double sx) const { return ox + sx + W / 2; }
+    double y(double v) const { return oy + H / 2 - v; }
+};
+
+void drawShading(cairo_t* cr, const SheetLayout& layout, const PageFrame& at)
+{
+    const auto shades = patchShades(layout);
+    const double p = layout.card.pxPerMm;
+    std::vector<std::vector<PixelRect>> byPatch(shades.size());
+    for (const PixelRect& r : patchRects(layout.sheet))
+        if (static_cast<std::size_t>(r.patch) < shades.size()) byPatch[static_cast<std::size_t>(r.patch)].push_back(r);
+    // One path per patch: rectangles filled separately would leave antialiasing seams between them.
+    for (std::size_t i = 0; i < byPatch.size(); ++i) {
+        if (!shades[i] || byPatch[i].empty()) continue;
+        for (const PixelRect& r : byPatch[i])
+            cairo_rectangle(cr, at.ox + r.c0 / p, at.oy + r.r0 / p, (r.c1 - r.c0) / p, (r.r1 - r.r0) / p);
+        setColour(cr, *shades[i]);
+        cairo_fill(cr);
+    }
+}
+
+/// Outline, cuts and folds; `minWidth` keeps lines visible on coarse raster previews.
+void drawLines(cairo_t* cr, const CardOutline& outline, const PageFrame& at, double minWidth)
+{
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    setColour(cr, kOutlineColour);
+    cairo_set_line_width(cr, std::max(kOutlineWidthMm, minWidth));
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_rectangle(cr, at.ox, at.oy, at.W, at.H);
+    cairo_stroke(cr);
+
+    setColour(cr, kCutColour);
+    cairo_set_line_width(cr, std::max(kLineWidthMm, minWidth));
+    for (const CutPath& c : outline.cuts) {
+        if (c.segments.empty()) continue;
+        cairo_move_to(cr, at.x(c.segments.front().p0.x), at.y(c.segments.front().p0.v));
+        for (const CubicSegment& s : c.segments)
+            cairo_curve_to(cr, at.x(s.c0.x), at.y(s.c0.v), at.x(s.c1.x), at.y(s.c1.v), at.x(s.p1.x), at.y(s.p1.v));
+        if (c.closed) cairo_close_path(cr);
+        cairo_stroke(cr);
+    }
+    for (const FoldLine& f : outline.folds) {
+        const bool mountain = f.kind == FoldKind::Mountain;
+        setColour(cr, mountain ? kMountainColour : kValleyColour);
+        setDash(cr, mountain ? kMountainDash : kValleyDash);
+        cairo_move_to(cr, at.x(f.a.x), at.y(f.a.v));
+        cairo_line_to(cr, at.x(f.b.x), at.y(f.b.v));
+        cairo_stroke(cr);
+    }
+    cairo_set_dash(cr, nullptr, 0, 0);
+}
+
+void drawLabels(cairo_t* cr, const SheetLayout& layout, const PageFrame& at, double size)
+{
+    cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, size);
+    cairo_set_source_rgb(cr, 0.38, 0.38, 0.38);
+    for (const LayerLabel& l : layerLabels(layout)) {
+        const std::string text = std::to_string(l.layer);
+        cairo_text_extents_t e;
+        cairo_text_extents(cr, text.c_str(), &e);
+        cairo_move_to(cr, at.x(l.at.x) - e.width / 2 - e.x_bearing, at.y(l.at.v) + e.height / 2);
+        cairo_show_text(cr, text.c_str());
+    }
+}
+
+double textWidth(cairo_t* cr, const std::string& s)
+{
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, s.c_str(), &e);
+    return e.x_advance;
+}
+
+/// Legend items and the 50 mm scale bar in one row starting at (x, baseline y), font `size` mm.
+void drawLegendRow(cairo_t* cr, const PrintTexts& t, double x, double y, double size)
+{
+    cairo_set_font_size(cr, size);
+    const double sample = 8, gap = 1.5, itemGap = 5;
+    struct Item {
+        const std::string* text;
+        Rgb colour;
+        const std::vector<double>* dash;
+        double width;
+    };
+    const std::vector<double> solid;
+    const Item items[] = {{&t.cut, kCutColour, &solid, kLineWidthMm * 1.5},
+                          {&t.mountain, kMountainColour, &kMountainDash, kLineWidthMm * 1.5},
+                          {&t.valley, kValleyColour, &kValleyDash, kLineWidthMm * 1.5},
+                          {&t.outline, kOutlineColour, &solid, kOutlineWidthMm * 2}};
+    for (const Item& it : items) {
+        setColour(cr, it.colour);
+        cairo_set_line_width(cr, it.width);
+        setDash(cr, *it.dash);
+        cairo_move_to(cr, x, y - size * 0.35);
+        cairo_line_to(cr, x + sample, y - size * 0.35);
+        cairo_stroke(cr);
+        cairo_set_dash(cr, nullptr, 0, 0);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_move_to(cr, x + sample + gap, y);
+        cairo_show_text(cr, it.text->c_str());
+        x += sample + gap + textWidth(cr, *it.text) + itemGap;
+    }
+    // Scale bar: 50 mm with a tick every 10 mm, so the print can be checked with a ruler.
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.3);
+    const double by = y - size * 0.35;
+    cairo_move_to(cr, x, by);
+    cairo_line_to(cr, x + 50, by);
+    for (int k = 0; k <= 5; ++k) {
+        cairo_move_to(cr, x + 10 * k, by - (k % 5 == 0 ? 1.5 : 0.8));
+        cairo_line_to(cr, x + 10 * k, by);
+    }
+    cairo_stroke(cr);
+    cairo_move_to(cr, x + 50 + gap, y);
+    cairo_show_text(cr, t.scaleBar.c_str());
+}
+
+double legendRowWidth(cairo_t* cr, const PrintTexts& t, double size)
+{
+    cairo_set_font_size(cr, size);
+    double w = 0;
+    for (const std::string* s : {&t.cut, &t.mountain, &t.valley, &t.outline}) w += 8 + 1.5 + textWidth(cr, *s) + 5;
+    return w + 50 + 1.5 + textWidth(cr, t.scaleBar);
+}
+
+/// Shows `text` at (x, y) shrunk so that it is at most `maxWidth` wide.
+void fitText(cairo_t* cr, const std::string& text, double x, double y, double size, double maxWidth)
+{
+    cairo_set_font_size(cr, size);
+    const double w = textWidth(cr, text);
+    if (w > maxWidth && w > 0) cairo_set_font_size(cr, size * maxWidth / w);
+    cairo_move_to(cr, x, y);
+    cairo_show_text(cr, text.c_str());
+}
+
+void checkCairo(cairo_status_t status, const std::filesystem::path& path)
+{
+    if (status != CAIRO_STATUS_SUCCESS) throw std::runtime_error(cannotWrite(path, cairo_status_to_string(status)));
+}
+
+} // namespace
+
+void writePdf(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
+              const ExportOptions& options)
+{
+    const double W = outline.widthMm, H = outline.heightMm;
+    const bool a4 = options.paper == PaperSize::A4;
+    const double shortSide = a4 ? 210 : 215.9, longSide = a4 ? 297 : 279.4;
+    const char* paperName = a4 ? "A4 (210 x 297 mm)" : "Letter (215.9 x 279.4 mm)";
+    // Portrait or landscape, whichever fits 1:1 with the margins; prefer more room for the legend.
+    double pw = 0, ph = 0;
+    for (const auto& [w, h] : {std::pair{shortSide, longSide}, std::pair{longSide, shortSide}}) {
+        if (W + 2 * kMarginMm > w || H + 2 * kMarginMm > h) continue;
+        if (pw == 0 || h - H > ph - H) pw = w, ph = h;
+    }
+    if (pw == 0)
+        throw std::runtime_error("card " + num(W) + " x " + num(H) + " mm does not fit on " + paperName
+                                 + " at 1:1 with " + num(kMarginMm) + " mm margins, portrait or landscape ("
+                                 + path.string() + ")");
+
+    Surface surface(cairo_pdf_surface_create(path.c_str(), pw * kPointsPerMm, ph * kPointsPerMm));
+    checkCairo(cairo_surface_status(surface.get()), path);
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, options.texts.title.c_str());
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "Origamic Studio " ORIGAMIC_VERSION);
+    Context cr(cairo_create(surface.get()));
+    cairo_scale(cr.get(), kPointsPerMm, kPointsPerMm);  // user units are mm from here on
+    cairo_select_font_face(cr.get(), kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+
+    // Roomy pages get a title above and the legend below the sheet; tight ones use the margins.
+    const double spare = ph - H - 2 * kMarginMm;
+    const bool roomy = spare >= 30;
+    PageFrame at;
+    at.W = W;
+    at.H = H;
+    at.ox = (pw - W) / 2;
+    at.oy = roomy ? kMarginMm + 9 : (ph - H) / 2;
+    const double textWidthMax = pw - 2 * kMarginMm;
+
+    if (options.shadeLayers) drawShading(cr.get(), layout, at);
+    drawLines(cr.get(), outline, at, 0);
+    drawLabels(cr.get(), layout, at, 3);
+
+    cairo_set_source_rgb(cr.get(), 0, 0, 0);
+    const double titleSize = roomy ? 5 : 3.5;
+    fitText(cr.get(), options.texts.title, kMarginMm, at.oy - (roomy ? 4 : 2), titleSize, textWidthMax);
+    const double bottom = at.oy + H;
+    double legendSize = roomy ? 3 : 2.5;
+    const double rowWidth = legendRowWidth(cr.get(), options.texts, legendSize);
+    if (rowWidth > textWidthMax) legendSize *= textWidthMax / rowWidth;
+    cairo_set_source_rgb(cr.get(), 0, 0, 0);
+    fitText(cr.get(), options.texts.instructions, kMarginMm, bottom + (roomy ? 7 : 3.5), roomy ? 3.5 : 2.5,
+            textWidthMax);
+    drawLegendRow(cr.get(), options.texts, kMarginMm, bottom + (roomy ? 15 : 7.5), legendSize);
+
+    cairo_show_page(cr.get());
+    cr.reset();
+    cairo_surface_finish(surface.get());
+    checkCairo(cairo_surface_status(surface.get()), path);
+}
+
+void writePng(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
+              const ExportOptions& options)
+{
+    const double s = options.pngPxPerMm > 0 ? options.pngPxPerMm : 6;
+    const int wPx = std::max(1, static_cast<int>(std::lround(outline.widthMm * s)));
+    const int hPx = std::max(1, static_cast<int>(std::lround(outline.heightMm * s)));
+    Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, wPx, hPx));
+    checkCairo(cairo_surface_status(surface.get()), path);
+    Context cr(cairo_create(surface.get()));
+    cairo_set_source_rgb(cr.get(), 1, 1, 1);
+    cairo_paint(cr.get());
+    cairo_scale(cr.get(), s, s);
+    PageFrame at;
+    at.W = outline.widthMm;
+    at.H = outline.heightMm;
+    if (options.shadeLayers) drawShading(cr.get(), layout, at);
+    drawLines(cr.get(), outline, at, 1.0 / s);
+    drawLabels(cr.get(), layout, at, 3);
+    cr.reset();
+    cairo_surface_flush(surface.get());
+    checkCairo(cairo_surface_write_to_png(surface.get(), path.c_str()), path);
+}
+
+} // namespace origamic

@@ -1,0 +1,401 @@
+// Pixel boundaries of the sheet → fold lines and fitted cut curves (CardOutline.h).
+//
+// Work happens on the pixel lattice (vertex (i, j) = column boundary i, row boundary j) in pixel
+// units; only at the end are points mapped to mm with the same formulas the folds use, so chain
+// ends that sit on fold ends are bit-identical to them.
+#include "output/CardOutline.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <set>
+
+namespace origamic {
+
+namespace {
+
+struct P2 {
+    double x = 0, y = 0;  // lattice units: x = column boundary, y = row boundary (down)
+};
+P2 operator+(P2 a, P2 b) { return {a.x + b.x, a.y + b.y}; }
+P2 operator-(P2 a, P2 b) { return {a.x - b.x, a.y - b.y}; }
+P2 operator*(P2 a, double s) { return {a.x * s, a.y * s}; }
+double norm(P2 a) { return std::hypot(a.x, a.y); }
+P2 unit(P2 a)
+{
+    const double l = norm(a);
+    return l > 0 ? a * (1 / l) : P2{};
+}
+
+double distToSegment(P2 p, P2 a, P2 b)
+{
+    const P2 ab = b - a;
+    const double l2 = ab.x * ab.x + ab.y * ab.y;
+    double t = l2 > 0 ? ((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / l2 : 0;
+    t = std::clamp(t, 0.0, 1.0);
+    return norm(p - (a + ab * t));
+}
+
+P2 bezierAt(P2 p0, P2 c0, P2 c1, P2 p1, double t)
+{
+    const double s = 1 - t;
+    return p0 * (s * s * s) + c0 * (3 * s * s * t) + c1 * (3 * s * t * t) + p1 * (t * t * t);
+}
+
+/// Sheet lattice with cut and fold edges marked.
+class Lattice {
+public:
+    explicit Lattice(const SheetLayout& layout) : sheet_(layout.sheet), cols_(sheet_.width), rows_(sheet_.height)
+    {
+        vcut_.assign(static_cast<std::size_t>((cols_ + 1) * rows_), 0);
+        hcut_.assign(static_cast<std::size_t>(cols_ * (rows_ + 1)), 0);
+        hfold_.assign(hcut_.size(), 0);
+        const double p = layout.card.pxPerMm;
+        frontRows_ = layout.front.height > 0 ? layout.front.height : rows_ / 2;
+        // Fold edges from the layout's folds: they are authoritative, not re-derived here.
+        for (const Fold& f : layout.folds) {
+            const int j = frontRows_ - static_cast<int>(std::lround(f.vMm * p));
+            const int c0 = static_cast<int>(std::lround((f.x0Mm + layout.card.widthMm / 2) * p));
+            const int c1 = static_cast<int>(std::lround((f.x1Mm + layout.card.widthMm / 2) * p));
+            if (j < 0 || j > rows_) continue;
+            for (int c = std::max(0, c0); c < std::min(cols_, c1); ++c) hfold_[hIndex(c, j)] = 1;
+        }
+        for (int r = 0; r < rows_; ++r)
+            for (int c = 1; c < cols_; ++c)
+                if (sheet_.at(c - 1, r) != sheet_.at(c, r)) vcut_[vIndex(c, r)] = 1;
+        for (int j = 1; j < rows_; ++j)
+            for (int c = 0; c < cols_; ++c)
+                if (sheet_.at(c, j - 1) != sheet_.at(c, j) && !hfold_[hIndex(c, j)]) hcut_[hIndex(c, j)] = 1;
+    }
+
+    int cols() const { return cols_; }
+    int rows() const { return rows_; }
+    int frontRows() const { return frontRows_; }
+    std::size_t vIndex(int i, int r) const { return static_cast<std::size_t>(r * (cols_ + 1) + i); }
+    std::size_t hIndex(int c, int j) const { return static_cast<std::size_t>(j * cols_ + c); }
+    int vertexId(int i, int j) const { return j * (cols_ + 1) + i; }
+
+    /// Cut edges at vertex (i, j) as neighbour directions: 0 right, 1 down, 2 left, 3 up.
+    std::array<bool, 4> cutDirs(int i, int j) const
+    {
+        return {i < cols_ && hcut_[hIndex(i, j)] != 0, j < rows_ && vcut_[vIndex(i, j)] != 0,
+                i > 0 && hcut_[hIndex(i - 1, j)] != 0, j > 0 && vcut_[vIndex(i, j - 1)] != 0};
+    }
+    bool touchesFold(int i, int j) const
+    {
+        return (i < cols_ && hfold_[hIndex(i, j)]) || (i > 0 && hfold_[hIndex(i - 1, j)]);
+    }
+    int distinctAround(int i, int j) const
+    {
+        std::set<int> values;
+        for (int dj = -1; dj <= 0; ++dj)
+            for (int di = -1; di <= 0; ++di)
+                if (sheet_.contains(i + di, j + dj)) values.insert(sheet_.at(i + di, j + dj));
+        return static_cast<int>(values.size());
+    }
+    bool isEnd(int i, int j) const
+    {
+        const auto d = cutDirs(i, j);
+        const int degree = d[0] + d[1] + d[2] + d[3];
+        if (degree == 0) return false;
+        return degree != 2 || touchesFold(i, j) || distinctAround(i, j) >= 3;
+    }
+    // Edge identity for the visited set: vertical edges first, then horizontal.
+    std::size_t edgeKey(int i, int j, int dir) const
+    {
+        switch (dir) {
+        case 0: return vcut_.size() + hIndex(i, j);
+        case 1: return vIndex(i, j);
+        case 2: return vcut_.size() + hIndex(i - 1, j);
+        default: return vIndex(i, j - 1);
+        }
+    }
+    std::size_t edgeCount() const { return vcut_.size() + hcut_.size(); }
+
+private:
+    const LabelMap& sheet_;
+    int cols_, rows_;
+    int frontRows_ = 0;
+    std::vector<std::uint8_t> vcut_, hcut_, hfold_;
+};
+
+constexpr double kMinDiagonalStraightPx = 8;  // shorter slanted collinear spans belong to a curve
+constexpr int kDi[4] = {1, 0, -1, 0};
+constexpr int kDj[4] = {0, 1, 0, -1};
+
+struct Chain {
+    std::vector<std::array<int, 2>> vertices;  // lattice vertices; closed chains do not repeat the first
+    bool closed = false;
+};
+
+std::vector<Chain> traceChains(const Lattice& lat)
+{
+    std::vector<Chain> chains;
+    std::vector<std::uint8_t> used(lat.edgeCount(), 0);
+    auto walk = [&](int i0, int j0, int dir0, bool stopAtStart) {
+        Chain ch;
+        ch.vertices.push_back({i0, j0});
+        int i = i0, j = j0, dir = dir0;
+        for (;;) {
+            used[lat.edgeKey(i, j, dir)] = 1;
+            i += kDi[dir];
+            j += kDj[dir];
+            if (stopAtStart && i == i0 && j == j0) {
+                ch.closed = true;
+                break;
+            }
+            ch.vertices.push_back({i, j});
+            if (lat.isEnd(i, j)) break;
+            const auto d = lat.cutDirs(i, j);
+            int next = -1;
+            for (int k = 0; k < 4; ++k)
+                if (d[k] && !used[lat.edgeKey(i, j, k)]) next = k;
+            if (next < 0) break;
+            dir = next;
+        }
+        return ch;
+    };
+    // Open chains from every end vertex first; what remains are closed loops.
+    for (int pass = 0; pass < 2; ++pass)
+        for (int j = 0; j <= lat.rows(); ++j)
+            for (int i = 0; i <= lat.cols(); ++i) {
+                if ((pass == 0) != lat.isEnd(i, j)) continue;
+                const auto d = lat.cutDirs(i, j);
+                for (int k = 0; k < 4; ++k)
+                    if (d[k] && !used[lat.edgeKey(i, j, k)]) chains.push_back(walk(i, j, k, pass == 1));
+            }
+    return chains;
+}
+
+/// Curve fitting of one chain in lattice units.
+class ChainFitter {
+public:
+    ChainFitter(const Chain& chain, double tolPx) : tol_(tolPx), closed_(chain.closed)
+    {
+        const auto& vs = chain.vertices;
+        const std::size_t n = vs.size();
+        const std::size_t edges = closed_ ? n : n - 1;
+        auto vtx = [&](std::size_t k) { return P2{double(vs[k % n][0]), double(vs[k % n][1])}; };
+        // A turn between two straight runs of at least two edges is a real corner, kept sharp;
+        // one-pixel jogs are staircase noise and get smoothed through the edge midpoints.
+        std::vector<int> runLen(edges, 0);
+        auto dirOf = [&](std::size_t e) { return unit(vtx(e + 1) - vtx(e)); };
+        auto sameDir = [&](std::size_t a, std::size_t b) {
+            const P2 da = dirOf(a), db = dirOf(b);
+            return da.x == db.x && da.y == db.y;
+        };
+        for (std::size_t e = 0; e < edges;) {
+            std::size_t f = e;
+            while (f + 1 < edges && sameDir(f, f + 1)) ++f;
+            for (std::size_t k = e; k <= f; ++k) runLen[k] = static_cast<int>(f - e + 1);
+            e = f + 1;
+        }
+        if (closed_ && edges > 1 && sameDir(edges - 1, 0) && runLen[0] != static_cast<int>(edges)) {
+            const int merged = runLen[0] + runLen[edges - 1];
+            for (std::size_t k = 0; k < edges && sameDir(k, 0); ++k) runLen[k] = merged;
+            for (std::size_t k = edges; k-- > 0 && sameDir(k, 0);) runLen[k] = merged;
+        }
+        std::vector<bool> corner(n, false);
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!closed_ && (k == 0 || k == n - 1)) continue;
+            const std::size_t before = (k + edges - 1) % edges, after = k % edges;
+            if (!sameDir(before, after) && runLen[before] >= 2 && runLen[after] >= 2) corner[k] = true;
+        }
+        // Start a closed chain at a corner when it has one, so every piece has fixed ends.
+        std::size_t start = 0;
+        if (closed_)
+            for (std::size_t k = 0; k < n; ++k)
+                if (corner[k]) {
+                    start = k;
+                    break;
+                }
+        cyclic_ = closed_ && !corner[start];
+        for (std::size_t e = 0; e < edges; ++e) {
+            const std::size_t k = (start + e) % n;
+            pts_.push_back({vtx(k), corner[k] || (!closed_ && e == 0), false});
+            pts_.push_back({(vtx(k) + vtx(k + 1)) * 0.5, false, true});
+        }
+        pts_.push_back({vtx(closed_ ? start : n - 1), true, false});
+        if (cyclic_) pts_.front().fixed = pts_.back().fixed = true;
+    }
+
+    std::vector<std::array<P2, 4>> fit()
+    {
+        // Pieces between fixed points, each simplified then fitted.
+        std::vector<std::size_t> knots;
+        std::size_t a = 0;
+        for (std::size_t k = 1; k < pts_.size(); ++k)
+            if (pts_[k].fixed) {
+                simplify(a, k, knots);
+                a = k;
+            }
+        knots.push_back(pts_.size() - 1);
+        knots_ = knots;
+        std::vector<std::array<P2, 4>> out;
+        for (std::size_t s = 0; s + 1 < knots_.size(); ++s) out.push_back(fitSpan(s));
+        return out;
+    }
+
+private:
+    struct Pt {
+        P2 p;
+        bool fixed = false;     // chain end or sharp corner
+        bool midpoint = false;  // edge midpoint: preferred place for a knot
+    };
+
+    /// Douglas–Peucker on [a, b]: every lattice point in between within tol of the chord.
+    /// Appends a and the knots inside (not b).
+    void simplify(std::size_t a, std::size_t b, std::vector<std::size_t>& knots) const
+    {
+        std::vector<std::pair<std::size_t, std::size_t>> stack{{a, b}};
+        std::vector<std::size_t> found{a};
+        while (!stack.empty()) {
+            auto [i, j] = stack.back();
+            stack.pop_back();
+            if (j <= i + 1) continue;
+            double worst = -1, worstCand = -1;
+            std::size_t at = i + 1, atCand = 0;
+            for (std::size_t k = i + 1; k < j; ++k) {
+                const double d = chordDistance(k, i, j);
+                if (d > worst) worst = d, at = k;
+                if (pts_[k].midpoint && d > worstCand) worstCand = d, atCand = k;
+            }
+            if (worst <= tol_) continue;
+            const std::size_t split = worstCand >= 0 ? atCand : at;
+            found.push_back(split);
+            stack.push_back({i, split});
+            stack.push_back({split, j});
+        }
+        std::sort(found.begin(), found.end());
+        knots.insert(knots.end(), found.begin(), found.end());
+    }
+
+    double chordDistance(std::size_t k, std::size_t i, std::size_t j) const
+    {
+        return distToSegment(pts_[k].p, pts_[i].p, pts_[j].p);
+    }
+
+    /// A span along a pixel row or column, or a long slanted line, stays straight; short slanted
+    /// collinear bits of a curve's staircase do not, or the curve would show facets.
+    bool straightSpan(std::size_t s) const
+    {
+        const std::size_t i = knots_[s], j = knots_[s + 1];
+        const P2 d = pts_[j].p - pts_[i].p;
+        const bool axis = d.x == 0 || d.y == 0;
+        if (knots_.size() > 2 && !axis && norm(d) < kMinDiagonalStraightPx) return false;
+        for (std::size_t k = i + 1; k < j; ++k)
+            if (chordDistance(k, i, j) > 1e-9) return false;
+        return true;
+    }
+
+    /// Unit tangent at knot s (Catmull-Rom direction), or none at a corner.
+    std::pair<bool, P2> tangentAt(std::size_t s) const
+    {
+        const std::size_t last = knots_.size() - 1;
+        const bool wraps = cyclic_ && (s == 0 || s == last);
+        if (!wraps && pts_[knots_[s]].fixed) return {false, {}};
+        const std::size_t prevSpan = s == 0 ? last - 1 : s - 1, nextSpan = s == last ? 0 : s;
+        // Beside a straight span the curve leaves along it, so the straight run stays G1.
+        if (straightSpan(nextSpan) && !straightSpan(prevSpan))
+            return {true, unit(pts_[knots_[nextSpan + 1]].p - pts_[knots_[nextSpan]].p)};
+        if (straightSpan(prevSpan) && !straightSpan(nextSpan))
+            return {true, unit(pts_[knots_[prevSpan + 1]].p - pts_[knots_[prevSpan]].p)};
+        const P2 prev = pts_[knots_[prevSpan]].p, here = pts_[knots_[s]].p, next = pts_[knots_[nextSpan + 1]].p;
+        const P2 din = unit(here - prev), dout = unit(next - here);
+        // Turns sharper than ~60° are corners of the shape, not something to round off.
+        if (din.x * dout.x + din.y * dout.y < 0.5) return {false, {}};
+        return {true, unit(next - prev)};
+    }
+
+    std::array<P2, 4> fitSpan(std::size_t s) const
+    {
+        const std::size_t i = knots_[s], j = knots_[s + 1];
+        const P2 a = pts_[i].p, b = pts_[j].p;
+        const std::array<P2, 4> straight{a, a + (b - a) * (1.0 / 3), a + (b - a) * (2.0 / 3), b};
+        if (straightSpan(s)) return straight;
+        const double len = norm(b - a);
+        const P2 chordDir = unit(b - a);
+        auto [hasT0, t0] = tangentAt(s);
+        auto [hasT1, t1] = tangentAt(s + 1);
+        if (!hasT0) t0 = chordDir;
+        if (!hasT1) t1 = chordDir;
+        const std::array<P2, 4> curve{a, a + t0 * (len / 3), b - t1 * (len / 3), b};
+        // Keep the curve only if it stays within the tolerance of the staircase; the chord always does.
+        return deviation(curve, i, j) <= tol_ ? curve : straight;
+    }
+
+    /// Largest distance between the Bézier and the lattice polyline pts_[i..j], both ways (sampled).
+    double deviation(const std::array<P2, 4>& c, std::size_t i, std::size_t j) const
+    {
+        constexpr int kSamples = 48;
+        std::vector<P2> samples;
+        for (int k = 0; k <= kSamples; ++k) samples.push_back(bezierAt(c[0], c[1], c[2], c[3], double(k) / kSamples));
+        double worst = 0;
+        for (const P2& q : samples) {
+            double best = std::numeric_limits<double>::max();
+            for (std::size_t k = i; k < j; ++k) best = std::min(best, distToSegment(q, pts_[k].p, pts_[k + 1].p));
+            worst = std::max(worst, best);
+        }
+        for (std::size_t k = i; k <= j; ++k) {
+            double best = std::numeric_limits<double>::max();
+            for (std::size_t m = 0; m + 1 < samples.size(); ++m)
+                best = std::min(best, distToSegment(pts_[k].p, samples[m], samples[m + 1]));
+            worst = std::max(worst, best);
+        }
+        return worst;
+    }
+
+    double tol_;
+    bool closed_;
+    bool cyclic_ = false;
+    std::vector<Pt> pts_;
+    std::vector<std::size_t> knots_;
+};
+
+} // namespace
+
+CardOutline outlineOf(const SheetLayout& layout, double toleranceMm)
+{
+    CardOutline out;
+    out.widthMm = layout.card.widthMm;
+    out.heightMm = layout.card.heightMm;
+    for (const Fold& f : layout.folds) {
+        FoldLine line;
+        line.a = {f.x0Mm, f.vMm};
+        line.b = {f.x1Mm, f.vMm};
+        line.kind = f.kind;
+        line.verticalPatch = f.verticalPatch;
+        line.horizontalPatch = f.horizontalPatch;
+        out.folds.push_back(line);
+    }
+    if (layout.sheet.empty()) return out;
+
+    const Lattice lat(layout);
+    const double p = layout.card.pxPerMm;
+    const double halfW = layout.card.widthMm / 2;
+    const int frontRows = lat.frontRows();
+    // Same expressions as Fold::x0Mm and Fold::vMm, so shared lattice points compare equal.
+    auto toSheet = [&](P2 q) -> SheetPoint {
+        const bool onLatticeX = q.x == std::floor(q.x), onLatticeY = q.y == std::floor(q.y);
+        const double x = onLatticeX ? static_cast<int>(q.x) / p - halfW : q.x / p - halfW;
+        const double v = onLatticeY ? (frontRows - static_cast<int>(q.y)) / p : (frontRows - q.y) / p;
+        return {x, v};
+    };
+    const double tolPx = std::max(1e-6, toleranceMm * p);
+    for (const Chain& chain : traceChains(lat)) {
+        if (chain.vertices.size() < 2) continue;
+        ChainFitter fitter(chain, tolPx);
+        CutPath path;
+        path.closed = chain.closed;
+        for (const auto& c : fitter.fit()) path.segments.push_back({toSheet(c[0]), toSheet(c[1]), toSheet(c[2]), toSheet(c[3])});
+        // Exactly shared end points between consecutive pieces (and around a loop).
+        for (std::size_t k = 0; k + 1 < path.segments.size(); ++k) path.segments[k + 1].p0 = path.segments[k].p1;
+        if (path.closed && !path.segments.empty()) path.segments.back().p1 = path.segments.front().p0;
+        if (!path.segments.empty()) out.cuts.push_back(std::move(path));
+    }
+    return out;
+}
+
+} // namespace origamic

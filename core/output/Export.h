@@ -1,0 +1,60 @@
+#pragma once
+// Writers for the card: SVG (mm, Inkscape layers per line kind), PDF (1:1 with scale bar and
+// legend), DXF (layers CUT, MOUNTAIN, VALLEY, OUTLINE), PNG preview, and the JSON report.
+
+#include "common/Geometry.h"
+#include "common/Stopwatch.h"
+#include "layout/SheetLayout.h"
+#include "output/CardOutline.h"
+#include "stability/Stability.h"
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace origamic {
+
+enum class PaperSize { A4, Letter };
+
+/// Texts printed on the PDF, passed in already translated (core has no Qt).
+struct PrintTexts {
+    std::string title = "Origamic architecture card";
+    std::string cut = "Cut";
+    std::string mountain = "Mountain fold";
+    std::string valley = "Valley fold";
+    std::string outline = "Sheet border";
+    std::string scaleBar = "50 mm";
+    std::string instructions = "Cut the solid lines, score and fold the dashed lines, open to 90°.";
+};
+
+struct ExportOptions {
+    PaperSize paper = PaperSize::A4;
+    PrintTexts texts;
+    double pngPxPerMm = 6;
+    bool shadeLayers = true;  ///< Fill layers by depth in the preview and in the SVG's shading group.
+};
+
+/// Throws std::runtime_error naming the file when it cannot be written.
+void writeSvg(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
+              const ExportOptions& options = {});
+/// Throws when the card does not fit the page at 1:1.
+void writePdf(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
+              const ExportOptions& options = {});
+void writeDxf(const CardOutline& outline, const std::filesystem::path& path);
+void writePng(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
+              const ExportOptions& options = {});
+
+/// Everything the JSON report (docs/report-format.md) carries beyond the layout itself.
+struct ReportContext {
+    std::string modelPath;
+    Mat4 modelToCard;
+    std::map<std::string, double> parameters;  ///< Name as on the command line → value.
+    std::map<std::string, std::string> textParameters;
+    StageTimes times;
+    double silhouetteIoU = 0;  ///< Front view of the pop-up against the model's silhouette.
+};
+
+void writeReport(const SheetLayout& layout, const StabilityReport& stability, const ReportContext& context,
+                 const std::filesystem::path& path);
+
+} // namespace origamic

@@ -1,0 +1,54 @@
+#pragma once
+// Internal to core/output: what the writers share (colours, shading rectangles, number format).
+// Not part of the public contract; no third-party library appears here.
+
+#include "output/CardOutline.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace origamic::exportdetail {
+
+struct Rgb {
+    double r = 0, g = 0, b = 0;
+};
+
+// Line kinds: one place for the colours and dashes every format uses (mm).
+inline constexpr Rgb kCutColour{0, 0, 0};
+inline constexpr Rgb kMountainColour{0xd0 / 255.0, 0, 0};
+inline constexpr Rgb kValleyColour{0, 0x50 / 255.0, 0xd0 / 255.0};
+inline constexpr Rgb kOutlineColour{0x99 / 255.0, 0x99 / 255.0, 0x99 / 255.0};
+inline constexpr double kLineWidthMm = 0.2;
+inline constexpr double kOutlineWidthMm = 0.1;
+inline const std::vector<double> kMountainDash{3, 1, 0.6, 1};
+inline const std::vector<double> kValleyDash{2, 1};
+
+/// Fill per patch id: layers by depth rank, connections a lighter tint of their source; none for
+/// backdrop and ground (the paper itself).
+std::vector<std::optional<Rgb>> patchShades(const SheetLayout& layout);
+
+/// Sheet pixels of one patch merged into rectangles (row runs stacked while identical).
+struct PixelRect {
+    int c0 = 0, c1 = 0, r0 = 0, r1 = 0;  ///< Columns [c0, c1), rows [r0, r1).
+    int patch = 0;
+};
+std::vector<PixelRect> patchRects(const LabelMap& sheet);
+
+/// One label per layer: a point inside its largest patch, near that patch's centroid.
+struct LayerLabel {
+    int layer = 0;
+    SheetPoint at;
+};
+std::vector<LayerLabel> layerLabels(const SheetLayout& layout);
+
+/// At most 4 decimals, no trailing zeros, never "-0".
+std::string num(double value);
+
+/// Cubic flattened to points (excluding the start) with chord error ≤ toleranceMm.
+void flatten(const CubicSegment& s, double toleranceMm, std::vector<SheetPoint>& out);
+
+std::string cannotWrite(const std::filesystem::path& path, const std::string& reason);
+
+} // namespace origamic::exportdetail

@@ -1,0 +1,54 @@
+#pragma once
+// The whole method in one call: scene → projection → shape → layers → layout → stability →
+// refinement until the card is rigid (thesis §5.4, GEOMETRY.md), with each stage timed.
+
+#include "common/Stopwatch.h"
+#include "layers/Layers.h"
+#include "layout/Layout.h"
+#include "mesh/Placement.h"
+#include "projection/Projection.h"
+#include "shape/Shape.h"
+#include "stability/Stability.h"
+
+#include <string>
+#include <vector>
+
+namespace origamic {
+
+struct PipelineParams {
+    CardSpec card;
+    ShapeParams shape;
+    LayerParams layers;
+    LayoutParams layout;
+    std::vector<MergeGroup> merges;
+    std::vector<GraphEdit> edits;
+    int maxRefinements = 60;  ///< Reinforce-or-merge rounds before giving up.
+    void validate() const;    ///< Throws ParameterError naming the first bad parameter.
+};
+
+struct CardResult {
+    ProjectionMaps projection;
+    ShapeResult shape;
+    LayerSet initialLayers;            ///< Before the refinement merged any layer.
+    SheetLayout layout;                ///< The final layout.
+    StabilityReport stability;         ///< Of the final layout.
+    StabilityReport initialStability;  ///< Of the first layout, before refinement (for teaching).
+    std::vector<std::string> refinementLog;  ///< One line per reinforcement or merge.
+    std::string failure;               ///< Empty when rigid; else why the card could not be made rigid.
+    double silhouetteIoU = 0;          ///< Pop-up front view against the model's silhouette.
+    StageTimes times;
+    bool rigid() const { return failure.empty() && stability.rigid; }
+};
+
+/// Runs every stage. Never throws for a card that cannot be made rigid: `failure` says why.
+/// Throws ParameterError for bad parameters.
+CardResult generateCard(const Scene& scene, const PipelineParams& params);
+
+/// The refinement alone: lays out `layers`, then reinforces or merges unstable layers (§5.4
+/// priorities) until the linkage is rigid. Fills layout, stability, log and failure of `result`.
+void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult& result);
+
+/// Intersection over union of the pop-up's front view (layer patches at 90°) and the silhouette.
+double silhouetteIoU(const SheetLayout& layout, const Mask& silhouette);
+
+} // namespace origamic

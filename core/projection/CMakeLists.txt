@@ -1,0 +1,1 @@
+target_sources(origamic_core PRIVATE Projection.h Projection.cpp)

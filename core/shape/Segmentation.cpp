@@ -1,0 +1,387 @@
+// From edge maps to segments (thesis §4.1): pieces, erosion of insignificant pieces, growth of the
+// survivors over the silhouette, user merges, and per-segment depth (eq. 4.3).
+
+#include "shape/Shape.h"
+#include "shape/ShapeDetail.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <set>
+#include <utility>
+
+namespace origamic {
+namespace detail {
+
+int relabelRasterOrder(LabelMap& labels)
+{
+    std::int32_t maxLabel = 0;
+    for (std::int32_t l : labels.pixels) maxLabel = std::max(maxLabel, l);
+    std::vector<std::int32_t> map(static_cast<std::size_t>(maxLabel) + 1, 0);
+    std::int32_t next = 0;
+    for (std::int32_t& l : labels.pixels) {
+        if (l <= 0) {
+            l = 0;
+            continue;
+        }
+        std::int32_t& m = map[static_cast<std::size_t>(l)];
+        if (m == 0) m = ++next;
+        l = m;
+    }
+    return next;
+}
+
+} // namespace detail
+
+namespace {
+
+cv::Mat wrap(const Mask& m) { return cv::Mat(m.height, m.width, CV_8U, const_cast<std::uint8_t*>(m.data())); }
+
+// Distance of each labelled pixel to its label's outline (pixels with another label, or the image
+// edge, among their 8 neighbours), over the bounding box of the labels only.
+struct InteriorDistance {
+    int x0 = 0, y0 = 0;
+    cv::Mat dist;  ///< CV_32F, bounding-box sized; empty when there are no labels.
+};
+
+InteriorDistance interiorDistance(const LabelMap& labels)
+{
+    InteriorDistance out;
+    const int W = labels.width, H = labels.height;
+    int minX = W, minY = H, maxX = -1, maxY = -1;
+    for (int y = 0; y < H; ++y) {
+        const std::int32_t* row = labels.data() + labels.index(0, y);
+        for (int x = 0; x < W; ++x)
+            if (row[x]) {
+                minX = std::min(minX, x);
+                maxX = std::max(maxX, x);
+                minY = std::min(minY, y);
+                maxY = std::max(maxY, y);
+            }
+    }
+    if (maxX < 0) return out;
+    out.x0 = minX;
+    out.y0 = minY;
+    cv::Mat interior(maxY - minY + 1, maxX - minX + 1, CV_8U, cv::Scalar(0));
+    for (int y = std::max(1, minY); y <= std::min(H - 2, maxY); ++y) {
+        const std::int32_t* up = labels.data() + labels.index(0, y - 1);
+        const std::int32_t* mid = labels.data() + labels.index(0, y);
+        const std::int32_t* down = labels.data() + labels.index(0, y + 1);
+        std::uint8_t* dst = interior.ptr<std::uint8_t>(y - minY);
+        for (int x = std::max(1, minX); x <= std::min(W - 2, maxX); ++x) {
+            const std::int32_t l = mid[x];
+            if (l == 0) continue;
+            dst[x - minX] = up[x - 1] == l && up[x] == l && up[x + 1] == l && mid[x - 1] == l && mid[x + 1] == l &&
+                     down[x - 1] == l && down[x] == l && down[x + 1] == l;
+        }
+    }
+    // Exact Euclidean distances, so "at least r from the outline" means a disc of radius r fits.
+    cv::distanceTransform(interior, out.dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    return out;
+}
+
+} // namespace
+
+int splitPieces(const Mask& coverage, const Mask& edgesA, const Mask& edgesB, LabelMap& pieces)
+{
+    Mask free(coverage.width, coverage.height, 0);
+    for (std::size_t i = 0; i < coverage.pixels.size(); ++i)
+        free.pixels[i] = coverage.pixels[i] && !edgesA.pixels[i] && !edgesB.pixels[i];
+    pieces = LabelMap(coverage.width, coverage.height, 0);
+    if (coverage.empty()) return 0;
+    cv::Mat labels(coverage.height, coverage.width, CV_32S, pieces.data());
+    cv::connectedComponents(wrap(free), labels, 4, CV_32S);
+    // OpenCV's label order depends on the algorithm it picks; raster order keeps results stable.
+    return detail::relabelRasterOrder(pieces);
+}
+
+int erodeAndGrow(const LabelMap& pieces, const Mask& coverage, int radiusPx, LabelMap& segments, int* survivors)
+{
+    const int W = coverage.width, H = coverage.height;
+    segments = LabelMap(W, H, 0);
+    if (survivors) *survivors = 0;
+    if (coverage.empty()) return 0;
+
+    std::int32_t pieceCount = 0;
+    for (std::int32_t l : pieces.pixels) pieceCount = std::max(pieceCount, l);
+    std::vector<int> size(static_cast<std::size_t>(pieceCount) + 1, 0);
+    for (std::int32_t l : pieces.pixels)
+        if (l > 0) ++size[static_cast<std::size_t>(l)];
+
+    // A piece survives an erosion with a disc of radius r (as cv::erode with a (2r+1) disc) iff some
+    // pixel lies at least r from its outline, i.e. at least r + 1 from any other pixel.
+    std::vector<char> survives(static_cast<std::size_t>(pieceCount) + 1, radiusPx <= 0 ? 1 : 0);
+    survives[0] = 0;
+    if (radiusPx > 0) {
+        const InteriorDistance dist = interiorDistance(pieces);
+        for (int y = 0; y < dist.dist.rows; ++y) {
+            const float* d = dist.dist.ptr<float>(y);
+            const std::int32_t* l = pieces.data() + pieces.index(dist.x0, dist.y0 + y);
+            for (int x = 0; x < dist.dist.cols; ++x)
+                if (l[x] > 0 && d[x] >= float(radiusPx) - 1e-3f) survives[static_cast<std::size_t>(l[x])] = 1;
+        }
+    }
+    int surviving = 0;
+    for (std::size_t l = 1; l < survives.size(); ++l) surviving += survives[l];
+    if (survivors) *survivors = surviving;
+
+    // Every silhouette component needs a seed: without survivors it keeps its largest piece.
+    LabelMap components(W, H, 0);
+    cv::Mat compMat(H, W, CV_32S, components.data());
+    cv::connectedComponents(wrap(coverage), compMat, 8, CV_32S);
+    const int componentCount = detail::relabelRasterOrder(components);
+    std::vector<char> componentSeeded(static_cast<std::size_t>(componentCount) + 1, 0);
+    std::vector<std::int32_t> bestPiece(static_cast<std::size_t>(componentCount) + 1, 0);
+    std::vector<std::int32_t> firstPixel(static_cast<std::size_t>(componentCount) + 1, -1);
+    for (std::size_t i = 0; i < pieces.pixels.size(); ++i) {
+        const std::int32_t c = components.pixels[i];
+        if (c == 0) continue;
+        const auto ci = static_cast<std::size_t>(c);
+        if (firstPixel[ci] < 0) firstPixel[ci] = static_cast<std::int32_t>(i);
+        const std::int32_t p = pieces.pixels[i];
+        if (p <= 0) continue;
+        if (survives[static_cast<std::size_t>(p)]) componentSeeded[ci] = 1;
+        const std::int32_t b = bestPiece[ci];
+        if (b == 0 || size[static_cast<std::size_t>(p)] > size[static_cast<std::size_t>(b)] ||
+            (size[static_cast<std::size_t>(p)] == size[static_cast<std::size_t>(b)] && p < b))
+            bestPiece[ci] = p;
+    }
+    std::vector<std::int32_t> extraSeedPixel;  // Components made only of edge pixels.
+    for (int c = 1; c <= componentCount; ++c) {
+        const auto ci = static_cast<std::size_t>(c);
+        if (componentSeeded[ci]) continue;
+        if (bestPiece[ci] > 0) survives[static_cast<std::size_t>(bestPiece[ci])] = 1;
+        else extraSeedPixel.push_back(firstPixel[ci]);
+    }
+
+    // Seeds: surviving pieces keep all their pixels.
+    constexpr std::int32_t kInf = std::numeric_limits<std::int32_t>::max();
+    std::vector<std::int32_t> dist(pieces.pixels.size(), kInf);
+    for (std::size_t i = 0; i < pieces.pixels.size(); ++i) {
+        const std::int32_t p = pieces.pixels[i];
+        if (p > 0 && coverage.pixels[i] && survives[static_cast<std::size_t>(p)]) {
+            segments.pixels[i] = p;
+            dist[i] = 0;
+        }
+    }
+    std::int32_t nextLabel = pieceCount;
+    for (std::int32_t i : extraSeedPixel) {
+        segments.pixels[static_cast<std::size_t>(i)] = ++nextLabel;
+        dist[static_cast<std::size_t>(i)] = 0;
+    }
+
+    // Geodesic growth inside the silhouette: Dijkstra with chamfer weights 5 (side) and 7
+    // (diagonal) over a ring of buckets (Dial), so fronts advance round and ties break in a fixed order.
+    constexpr int kSide = 5, kDiag = 7, kRing = kDiag + 1;
+    const int offX[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+    const int offY[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+    const int cost[8] = {kSide, kSide, kSide, kSide, kDiag, kDiag, kDiag, kDiag};
+    std::vector<std::vector<std::int32_t>> ring(kRing);
+    std::size_t pending = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const std::size_t i = coverage.index(x, y);
+            if (dist[i] != 0) continue;
+            bool frontier = false;  // Only seed pixels next to unlabelled silhouette pixels can spread.
+            for (int k = 0; k < 8 && !frontier; ++k) {
+                const int nx = x + offX[k], ny = y + offY[k];
+                if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
+                const std::size_t j = coverage.index(nx, ny);
+                frontier = coverage.pixels[j] && dist[j] == kInf;
+            }
+            if (frontier) {
+                ring[0].push_back(static_cast<std::int32_t>(i));
+                ++pending;
+            }
+        }
+    for (std::int32_t d = 0; pending > 0; ++d) {
+        auto& bucket = ring[static_cast<std::size_t>(d % kRing)];
+        for (std::size_t b = 0; b < bucket.size(); ++b) {
+            const std::int32_t i = bucket[b];
+            if (dist[static_cast<std::size_t>(i)] != d) continue;  // A stale entry: reached cheaper later.
+            const int x = i % W, y = i / W;
+            for (int k = 0; k < 8; ++k) {
+                const int nx = x + offX[k], ny = y + offY[k];
+                if (nx < 0 || ny < 0 || nx >= W || ny >= H) continue;
+                const std::size_t j = coverage.index(nx, ny);
+                if (!coverage.pixels[j]) continue;
+                const std::int32_t nd = d + cost[k];
+                if (nd < dist[j]) {
+                    dist[j] = nd;
+                    segments.pixels[j] = segments.pixels[static_cast<std::size_t>(i)];
+                    ring[static_cast<std::size_t>(nd % kRing)].push_back(static_cast<std::int32_t>(j));
+                    ++pending;
+                }
+            }
+        }
+        pending -= bucket.size();
+        bucket.clear();
+    }
+    return detail::relabelRasterOrder(segments);
+}
+
+namespace {
+
+struct UnionFind {
+    std::vector<int> parent;
+    explicit UnionFind(int n) : parent(static_cast<std::size_t>(n)) { std::iota(parent.begin(), parent.end(), 0); }
+    int find(int a)
+    {
+        while (parent[static_cast<std::size_t>(a)] != a) {
+            parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
+            a = parent[static_cast<std::size_t>(a)];
+        }
+        return a;
+    }
+    void unite(int a, int b)
+    {
+        a = find(a);
+        b = find(b);
+        if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
+};
+
+std::string describePoint(std::size_t index, const Vec2& p)
+{
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "point %zu (%.1f, %.1f mm)", index + 1, p.x, p.y);
+    return buf;
+}
+
+} // namespace
+
+int applyMerges(const LabelMap& segments, const std::vector<MergeGroup>& groups, const CardSpec& card,
+                LabelMap& merged, std::vector<MergeNote>& notes)
+{
+    const int W = segments.width, H = segments.height;
+    merged = segments;
+    std::int32_t maxLabel = 0;
+    for (std::int32_t l : segments.pixels) maxLabel = std::max(maxLabel, l);
+    if (groups.empty()) return detail::relabelRasterOrder(merged);
+
+    // Pairs of segments with 8-adjacent pixels (each pair once, smaller label first).
+    std::set<std::pair<int, int>> adjacent;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const int l = segments.at(x, y);
+            if (l == 0) continue;
+            const int nx[4] = {x + 1, x - 1, x, x + 1}, ny[4] = {y, y + 1, y + 1, y + 1};
+            for (int k = 0; k < 4; ++k) {
+                if (!segments.contains(nx[k], ny[k])) continue;
+                const int m = segments.at(nx[k], ny[k]);
+                if (m != 0 && m != l) adjacent.insert({std::min(l, m), std::max(l, m)});
+            }
+        }
+
+    // The segment under a card point; outside the silhouette, the nearest segment pixel within 2 mm.
+    const int snapPx = static_cast<int>(std::ceil(2.0 * card.pxPerMm));
+    auto labelAt = [&](const Vec2& p) -> int {
+        const Vec2 f = card.cardToPixel(p.x, p.y);
+        if (!std::isfinite(f.x) || !std::isfinite(f.y)) return 0;
+        const long cx = std::lround(f.x), cy = std::lround(f.y);
+        if (cx >= 0 && cy >= 0 && cx < W && cy < H && segments.at(int(cx), int(cy)) != 0)
+            return segments.at(int(cx), int(cy));
+        double best = std::numeric_limits<double>::infinity();
+        int label = 0;
+        const double limit = 2.0 * card.pxPerMm;
+        for (long y = std::max(0L, cy - snapPx); y <= std::min<long>(H - 1, cy + snapPx); ++y)
+            for (long x = std::max(0L, cx - snapPx); x <= std::min<long>(W - 1, cx + snapPx); ++x) {
+                const int l = segments.at(int(x), int(y));
+                if (l == 0) continue;
+                const double d2 = double(x - cx) * double(x - cx) + double(y - cy) * double(y - cy);
+                if (d2 <= limit * limit && d2 < best) {
+                    best = d2;
+                    label = l;
+                }
+            }
+        return label;
+    };
+
+    UnionFind uf(maxLabel + 1);
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+        const MergeGroup& group = groups[g];
+        std::vector<int> pointRoot(group.size(), 0);
+        for (std::size_t i = 0; i < group.size(); ++i) {
+            const int l = labelAt(group[i]);
+            if (l == 0) {
+                notes.push_back({static_cast<int>(g), describePoint(i, group[i]) +
+                                                          " lies outside the silhouette (more than 2 mm away); ignored"});
+                continue;
+            }
+            pointRoot[i] = uf.find(l);
+        }
+        // Connected parts of the group's (already merged) segments under adjacency.
+        std::vector<int> roots;
+        for (int r : pointRoot)
+            if (r != 0 && std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
+        if (roots.size() < 2) continue;
+        UnionFind part(maxLabel + 1);
+        for (const auto& [a, b] : adjacent) {
+            const int ra = uf.find(a), rb = uf.find(b);
+            if (ra != rb && std::find(roots.begin(), roots.end(), ra) != roots.end() &&
+                std::find(roots.begin(), roots.end(), rb) != roots.end())
+                part.unite(ra, rb);
+        }
+        const int firstPart = part.find(roots.front());
+        for (std::size_t i = 0; i < group.size(); ++i)
+            if (pointRoot[i] != 0 && part.find(pointRoot[i]) != firstPart)
+                notes.push_back({static_cast<int>(g), describePoint(i, group[i]) +
+                                                          " is in a segment that is not a neighbour of the group's "
+                                                          "first segment; its connected part was merged on its own"});
+        // Unite every root with its part's representative (part.find gives the smallest root in the part).
+        for (int r : roots) uf.unite(r, part.find(r));
+    }
+    for (std::int32_t& l : merged.pixels)
+        if (l > 0) l = uf.find(l);
+    return detail::relabelRasterOrder(merged);
+}
+
+std::vector<Segment> describeSegments(const LabelMap& segments, const FloatMap& remappedDepth, const CardSpec& card)
+{
+    std::int32_t n = 0;
+    for (std::int32_t l : segments.pixels) n = std::max(n, l);
+    std::vector<Segment> info(static_cast<std::size_t>(n));
+    if (n == 0) return info;
+    std::vector<double> sum(static_cast<std::size_t>(n), 0.0);
+    std::vector<float> bestDist(static_cast<std::size_t>(n), -1.0f);
+    std::vector<std::pair<int, int>> bestPixel(static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < info.size(); ++i) {
+        info[i].label = static_cast<int>(i) + 1;
+        info[i].bboxX0 = segments.width;
+        info[i].bboxY0 = segments.height;
+        info[i].bboxX1 = -1;
+        info[i].bboxY1 = -1;
+    }
+    const InteriorDistance dist = interiorDistance(segments);
+    for (int y = dist.y0; y < dist.y0 + dist.dist.rows; ++y) {
+        const float* d = dist.dist.ptr<float>(y - dist.y0);
+        for (int x = dist.x0; x < dist.x0 + dist.dist.cols; ++x) {
+            const std::size_t idx = segments.index(x, y);
+            const std::int32_t l = segments.pixels[idx];
+            if (l <= 0) continue;
+            const auto s = static_cast<std::size_t>(l - 1);
+            Segment& seg = info[s];
+            ++seg.pixelCount;
+            sum[s] += remappedDepth.pixels[idx];  // Eq. 4.3 numerator: sum of C'_d over the segment.
+            seg.bboxX0 = std::min(seg.bboxX0, x);
+            seg.bboxY0 = std::min(seg.bboxY0, y);
+            seg.bboxX1 = std::max(seg.bboxX1, x);
+            seg.bboxY1 = std::max(seg.bboxY1, y);
+            if (d[x - dist.x0] > bestDist[s]) {
+                bestDist[s] = d[x - dist.x0];
+                bestPixel[s] = {x, y};
+            }
+        }
+    }
+    for (std::size_t s = 0; s < info.size(); ++s) {
+        if (info[s].pixelCount > 0) info[s].meanDepth = sum[s] / info[s].pixelCount;  // Eq. 4.3.
+        info[s].anchorMm = card.pixelToCard(bestPixel[s].first, bestPixel[s].second);
+    }
+    return info;
+}
+
+} // namespace origamic

@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""Regenerates docs/results.md: `origamic generate` on each real mesh, with a picture of each layout.
+
+Run after a release build (scripts/setup.sh); the meshes come from Debian's libcgal-demo, unpacked
+by the test configure step into build/release/test-meshes.
+"""
+import json
+import pathlib
+import platform
+import subprocess
+import sys
+
+root = pathlib.Path(__file__).resolve().parent.parent
+build = root / "build" / "release"
+cli = build / "app" / "origamic"
+meshes = build / "test-meshes"
+images = root / "docs" / "images" / "results"
+images.mkdir(parents=True, exist_ok=True)
+work = build / "results"
+work.mkdir(parents=True, exist_ok=True)
+
+models = [
+    ("bunny", root / "resources" / "models" / "bunny.obj", "+y,+z"),
+    ("cow", meshes / "cow.off", "+y,+z"),
+    ("elephant", meshes / "elephant.off", "+y,+z"),
+    ("dino", meshes / "dino.off", "+y,+x"),
+    ("pig", meshes / "pig.off", "+y,+z"),
+]
+
+rows = []
+sections = []
+for name, path, orient in models:
+    svg, report, png = work / f"{name}.svg", work / f"{name}.json", images / f"{name}.png"
+    run = subprocess.run([str(cli), "generate", str(path), "--orient", orient, "-o", str(svg),
+                          "--png", str(png), "--report", str(report)], capture_output=True, text=True)
+    checker = subprocess.run([str(build / "tests" / "checker" / "check_card_svg"), str(svg)],
+                             capture_output=True, text=True) if svg.exists() else None
+    if not report.exists():
+        rows.append(f"| {name} | – | – | – | failed (exit {run.returncode}) | – | – | – |")
+        continue
+    r = json.loads(report.read_text())
+    layers = r["layers"]
+    cons = r["connections"]
+    hor = sum(1 for c in cons if c["kind"] == "horizontal")
+    times = r.get("times_ms", {})
+    total = sum(times.values())
+    verdict = "rigid" if r["stability"]["rigid"] else "not rigid"
+    check = {0: "valid, rigid", 1: "invalid", 3: "valid, not rigid"}.get(checker.returncode, "unreadable") if checker else "–"
+    rows.append(f"| {name} | {len(layers)} | {hor} / {len(cons) - hor} | {r['silhouette_iou']:.3f} | {verdict} "
+                f"| {check} | {total:.0f} | exit {run.returncode} |")
+    stage_list = ", ".join(f"{k} {v:.1f}" for k, v in times.items())
+    sections.append(f"### {name}\n\n![{name} layout](images/results/{name}.png)\n\n"
+                    f"Times (ms): {stage_list}.\n")
+
+cpu = subprocess.run(["sh", "-c", "lscpu | sed -n 's/^Model name: *//p'"], capture_output=True, text=True).stdout.strip()
+doc = ["# Results on real meshes", "",
+       "Produced by `scripts/results.py` from a release build: `origamic generate MODEL --orient UP,FRONT`",
+       "with every other parameter at its default. *Checker* is the independent SVG checker",
+       "(`tests/checker`), which reads only the SVG. IoU compares the pop-up's front view with the",
+       "model's silhouette (target ≥ 0.85).", "",
+       f"Machine: {cpu}, {platform.machine()}, 2 cores.", "",
+       "| model | layers | connections (horizontal / vertical) | IoU | stability | checker | total ms | CLI |",
+       "|---|---|---|---|---|---|---|---|", *rows, "", *sections]
+(root / "docs" / "results.md").write_text("\n".join(doc) + "\n")
+print("\n".join(rows))
+sys.exit(0)

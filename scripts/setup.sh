@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 machine to a working Origamic Studio:
+#   scripts/setup.sh          install what is missing, build, run the main job on the bundled bunny
+#   scripts/setup.sh --test   the same, then run every test (what CI runs)
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+mode="run"
+case "${1:-}" in
+  "" | --run) mode="run" ;;
+  --test) mode="test" ;;
+  -h | --help) sed -n '2,4p' "$0"; exit 0 ;;
+  *) echo "setup.sh: unknown argument '$1' (use --test or nothing)" >&2; exit 2 ;;
+esac
+
+# Debian packages the build, the tests and the studio need (Qt 6, VTK 9.1, OpenCV 4.6, Boost 1.74).
+packages=(
+  build-essential cmake pkg-config git
+  qt6-base-dev libqt6opengl6-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libgl-dev
+  libvtk9-dev libopencv-dev libboost-graph-dev libeigen3-dev
+  libcairo2-dev libdime-dev nlohmann-json3-dev libpugixml-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+if [ "$mode" = test ]; then
+  # Real meshes for the tests (shared/DATA.md), a virtual display for GUI tests, CJK fonts.
+  packages+=(libcgal-demo xvfb xauth libglx-mesa0 libgl1-mesa-dri fonts-noto-cjk librsvg2-bin poppler-utils)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "== installing ${#missing[@]} Debian packages: ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+echo "== configuring and building (release preset)"
+cmake --preset release >/dev/null
+cmake --build --preset release -j "$(nproc)"
+
+out="$here/build/release/sample"
+mkdir -p "$out"
+if [ "$mode" = run ]; then
+  echo "== main job: the command-line tool on the bundled bunny"
+  build/release/app/origamic segment resources/models/bunny.obj -o "$out/bunny-segments.png" \
+    --debug-dir "$out/bunny-stages"
+  exit 0
+fi
+
+echo "== tests"
+ctest --preset release -j "$(nproc)"

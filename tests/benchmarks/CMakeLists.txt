@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(bench_shape ShapeBenchmark.cpp)
+target_link_libraries(bench_shape PRIVATE origamic_core origamic_test_support benchmark::benchmark)

@@ -1,0 +1,155 @@
+// Projection and shape-stage timings on real meshes at 512², 1024² and 2048² (docs/performance.md).
+
+#include "mesh/Mesh.h"
+#include "projection/Projection.h"
+#include "shape/Shape.h"
+
+#include "TestPaths.h"
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace origamic {
+namespace {
+
+// A card whose front view is n x n pixels: 100 mm wide, a 100 mm backdrop.
+CardSpec squareView(int n)
+{
+    CardSpec card;
+    card.widthMm = 100;
+    card.heightMm = 200;
+    card.pxPerMm = n / 100.0;
+    return card;
+}
+
+const Scene& scene(const std::string& which)
+{
+    static std::map<std::string, std::unique_ptr<Scene>> cache;
+    auto& slot = cache[which];
+    if (!slot) {
+        slot = std::make_unique<Scene>();
+        SceneModel model{loadMesh(which == "bunny" ? test::sampleModel() : test::cgalMesh("bunny00.off")), {}};
+        model.placement.orientation.front = Axis::PosZ;  // Side view for both bunnies.
+        slot->models.push_back(std::move(model));
+    }
+    return *slot;
+}
+
+// Everything upstream of a step, computed once per (mesh, size).
+struct Prepared {
+    ProjectionMaps maps;
+    ShapeResult result;
+};
+
+const Prepared& prepared(const std::string& which, int n)
+{
+    static std::map<std::pair<std::string, int>, std::unique_ptr<Prepared>> cache;
+    auto& slot = cache[{which, n}];
+    if (!slot) {
+        slot = std::make_unique<Prepared>();
+        slot->maps = project(scene(which), squareView(n));
+        slot->result = runShapeStage(slot->maps, ShapeParams{});
+    }
+    return *slot;
+}
+
+void label(benchmark::State& state, const std::string& which)
+{
+    const auto& p = prepared(which, static_cast<int>(state.range(0)));
+    std::size_t triangles = 0;
+    for (const auto& m : scene(which).models) triangles += m.mesh.triangles.size();
+    state.SetLabel(which + " " + std::to_string(triangles) + " tris, " + std::to_string(p.result.segmentInfo.size()) +
+                   " segments");
+}
+
+void BM_Project(benchmark::State& state, const std::string& which)
+{
+    const CardSpec card = squareView(static_cast<int>(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(project(scene(which), card));
+    label(state, which);
+}
+
+void BM_Shading(benchmark::State& state, const std::string& which)
+{
+    const auto& p = prepared(which, static_cast<int>(state.range(0)));
+    const ShapeParams params;
+    for (auto _ : state) benchmark::DoNotOptimize(bilevelShading(p.maps, params.light, params.k));
+    label(state, which);
+}
+
+void BM_DepthRemap(benchmark::State& state, const std::string& which)
+{
+    const auto& p = prepared(which, static_cast<int>(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(remapDepth(depthMap(p.maps), p.maps.coverage, 1, 1));
+    label(state, which);
+}
+
+void BM_Edges(benchmark::State& state, const std::string& which)
+{
+    const auto& p = prepared(which, static_cast<int>(state.range(0)));
+    const ShapeParams params;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(detectEdges(p.result.shading, p.maps.coverage, params.cannyHigh, params.cannyLow));
+        benchmark::DoNotOptimize(detectEdges(p.result.remappedDepth, p.maps.coverage, params.cannyHigh, params.cannyLow));
+    }
+    label(state, which);
+}
+
+void BM_Pieces(benchmark::State& state, const std::string& which)
+{
+    const auto& p = prepared(which, static_cast<int>(state.range(0)));
+    LabelMap pieces;
+    for (auto _ : state) benchmark::DoNotOptimize(splitPieces(p.maps.coverage, p.result.shadingEdges, p.result.depthEdges, pieces));
+    label(state, which);
+}
+
+void BM_ErodeAndGrow(benchmark::State& state, const std::string& which)
+{
+    const auto& p = prepared(which, static_cast<int>(state.range(0)));
+    LabelMap segments;
+    for (auto _ : state) benchmark::DoNotOptimize(erodeAndGrow(p.result.pieces, p.maps.coverage, ShapeParams{}.erodePx, segments));
+    label(state, which);
+}
+
+void BM_DescribeSegments(benchmark::State& state, const std::string& which)
+{
+    const auto& p = prepared(which, static_cast<int>(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(describeSegments(p.result.segments, p.result.remappedDepth, p.maps.card));
+    label(state, which);
+}
+
+void BM_ShapeStage(benchmark::State& state, const std::string& which)
+{
+    const auto& p = prepared(which, static_cast<int>(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(runShapeStage(p.maps, ShapeParams{}));
+    label(state, which);
+}
+
+void BM_Whole(benchmark::State& state, const std::string& which)
+{
+    const CardSpec card = squareView(static_cast<int>(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(runShapeStage(project(scene(which), card), ShapeParams{}));
+    label(state, which);
+}
+
+#define ORIGAMIC_SHAPE_BENCH(fn)                                                                      \
+    BENCHMARK_CAPTURE(fn, bunny, std::string("bunny"))->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond); \
+    BENCHMARK_CAPTURE(fn, bunny00, std::string("bunny00"))->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)
+
+ORIGAMIC_SHAPE_BENCH(BM_Project);
+ORIGAMIC_SHAPE_BENCH(BM_Shading);
+ORIGAMIC_SHAPE_BENCH(BM_DepthRemap);
+ORIGAMIC_SHAPE_BENCH(BM_Edges);
+ORIGAMIC_SHAPE_BENCH(BM_Pieces);
+ORIGAMIC_SHAPE_BENCH(BM_ErodeAndGrow);
+ORIGAMIC_SHAPE_BENCH(BM_DescribeSegments);
+ORIGAMIC_SHAPE_BENCH(BM_ShapeStage);
+ORIGAMIC_SHAPE_BENCH(BM_Whole);
+
+} // namespace
+} // namespace origamic
+
+BENCHMARK_MAIN();

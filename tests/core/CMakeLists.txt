@@ -1,0 +1,7 @@
+add_subdirectory(mesh)
+add_subdirectory(projection)
+add_subdirectory(shape)
+add_subdirectory(layers)
+add_subdirectory(layout)
+add_subdirectory(stability)
+add_subdirectory(output)

@@ -1,0 +1,328 @@
+// The writers: SVG read back textually, PDF rasterized by poppler, DXF read back by dime, PNG size,
+// and the JSON report against docs/report-format.md.
+#include "HandLayouts.h"
+#include "RunProcess.h"
+#include "output/Export.h"
+
+#include <dime/Input.h>
+#include <dime/Model.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+using namespace origamic;
+using namespace origamic::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path outDir()
+{
+    const fs::path d = fs::temp_directory_path() / "origamic_test_output";
+    fs::create_directories(d);
+    return d;
+}
+
+std::string slurp(const fs::path& p)
+{
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+std::string attr(const std::string& element, const std::string& name)
+{
+    std::smatch m;
+    const std::regex re("\\s" + name + "=\"([^\"]*)\"");
+    return std::regex_search(element, m, re) ? m[1].str() : std::string();
+}
+
+std::vector<std::string> elements(const std::string& xml, const std::string& tag)
+{
+    std::vector<std::string> out;
+    const std::regex re("<" + tag + "\\s[^>]*>");
+    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), re); it != std::sregex_iterator(); ++it)
+        out.push_back(it->str());
+    return out;
+}
+
+StabilityReport handStability()
+{
+    StabilityReport s;
+    LayerStability l;
+    l.layer = 1;
+    l.paperRule = PaperRule::GroundAndBackdrop;
+    l.paperStable = true;
+    l.rigid = true;
+    l.reason = "stands on the ground and is held by the backdrop";
+    s.layers.push_back(l);
+    s.linkage.freePatches = 2;
+    s.linkage.constraintRows = 6;
+    s.linkage.rank = 6;
+    s.linkage.degreesOfFreedom = 0;
+    s.paperStable = true;
+    s.rigid = true;
+    return s;
+}
+
+} // namespace
+
+TEST(Svg, BoxCardHasLayersUnitsAndExactFolds)
+{
+    const SheetLayout l = boxCard();
+    const CardOutline o = outlineOf(l);
+    const fs::path path = outDir() / "box.svg";
+    writeSvg(l, o, path);
+    const std::string svg = slurp(path);
+    const auto roots = elements(svg, "svg");
+    ASSERT_EQ(roots.size(), 1u);
+    EXPECT_EQ(attr(roots[0], "width"), "100mm");
+    EXPECT_EQ(attr(roots[0], "height"), "100mm");
+    EXPECT_EQ(attr(roots[0], "viewBox"), "0 0 100 100");
+    EXPECT_EQ(attr(roots[0], "xmlns"), "http://www.w3.org/2000/svg");
+    EXPECT_EQ(attr(roots[0], "xmlns:inkscape"), "http://www.inkscape.org/namespaces/inkscape");
+
+    // Layers in order, each an Inkscape layer.
+    std::vector<std::string> ids;
+    for (const std::string& g : elements(svg, "g")) {
+        EXPECT_EQ(attr(g, "inkscape:groupmode"), "layer");
+        ids.push_back(attr(g, "id"));
+    }
+    EXPECT_EQ(ids, (std::vector<std::string>{"shading", "cut", "mountain", "valley", "outline", "labels"}));
+    EXPECT_NE(svg.find("inkscape:label=\"Cut\""), std::string::npos);
+    EXPECT_NE(svg.find("<style>"), std::string::npos);
+    EXPECT_NE(svg.find(".mountain{"), std::string::npos);
+
+    int mountains = 0, valleys = 0;
+    for (const std::string& line : elements(svg, "line")) {
+        const std::string cls = attr(line, "class");
+        ASSERT_TRUE(cls == "mountain" || cls == "valley") << line;
+        (cls == "mountain" ? mountains : valleys)++;
+        EXPECT_EQ(attr(line, "y1"), attr(line, "y2"));
+        const double y = std::stod(attr(line, "y1"));
+        bool matches = false;
+        for (const Fold& f : l.folds)
+            matches = matches || ((f.kind == FoldKind::Mountain) == (cls == "mountain") && std::abs(50 - f.vMm - y) < 1e-9);
+        EXPECT_TRUE(matches) << line;
+        EXPECT_FALSE(attr(line, "stroke").empty());  // styled without CSS too
+        EXPECT_FALSE(attr(line, "stroke-dasharray").empty());
+    }
+    EXPECT_EQ(mountains, 1);  // top of the box
+    EXPECT_EQ(valleys, 4);    // ground, backdrop, two central pieces
+
+    const auto paths = elements(svg, "path");
+    int cuts = 0;
+    for (const std::string& p : paths) {
+        if (attr(p, "class") != "cut") continue;
+        ++cuts;
+        const std::string d = attr(p, "d");
+        EXPECT_TRUE(std::regex_match(d, std::regex("[MLCZ0-9. -]+"))) << d;
+        EXPECT_FALSE(std::regex_search(d, std::regex("\\.\\d{5}"))) << d;
+        EXPECT_EQ(attr(p, "stroke"), "#000000");
+        EXPECT_EQ(attr(p, "fill"), "none");
+        // The box sides sit at svg x = 30 and 70.
+        EXPECT_TRUE(std::regex_search(d, std::regex("^M (30|70) "))) << d;
+    }
+    EXPECT_GE(cuts, 2);
+    const auto rects = elements(svg, "rect");
+    ASSERT_EQ(rects.size(), 1u);
+    EXPECT_EQ(attr(rects[0], "class"), "outline");
+    EXPECT_EQ(attr(rects[0], "width"), "100");
+}
+
+TEST(Svg, UnwritablePathThrowsNamingIt)
+{
+    const SheetLayout l = boxCard();
+    const fs::path bad = outDir() / "no-such-dir" / "x.svg";
+    try {
+        writeSvg(l, outlineOf(l), bad);
+        FAIL() << "no exception";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot write " + bad.string() + ": "), std::string::npos) << e.what();
+    }
+}
+
+TEST(Svg, SupportedStaircaseRendersWithRsvg)
+{
+    const SheetLayout l = supportedStaircaseCard();
+    const fs::path svg = outDir() / "supported-staircase.svg", png = outDir() / "supported-staircase-rsvg.png";
+    writeSvg(l, outlineOf(l), svg);
+    const ProcessResult r = runCommand("command -v rsvg-convert >/dev/null || exit 77; rsvg-convert -d 150 -p 150 -o "
+                                       + quoted(png.string()) + " " + quoted(svg.string()));
+    if (r.exitCode == 77) GTEST_SKIP() << "rsvg-convert not installed";
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::exists(png));
+}
+
+TEST(Pdf, BoxCardIsAPdfThatPopplerRenders)
+{
+    const SheetLayout l = supportedStaircaseCard();
+    const fs::path path = outDir() / "staircase.pdf";
+    ExportOptions opt;
+    opt.texts.title = "支撑楼梯 — supported staircase";
+    opt.texts.cut = "剪切";
+    writePdf(l, outlineOf(l), path, opt);
+    EXPECT_EQ(slurp(path).substr(0, 5), "%PDF-");
+    const fs::path prefix = outDir() / "staircase-pdf";
+    const ProcessResult r = runCommand("pdftoppm -png -r 50 -singlefile " + quoted(path.string()) + " "
+                                       + quoted(prefix.string()));
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::exists(prefix.string() + ".png"));
+    // A4 portrait at 50 dpi: 210 mm → 413 px wide.
+    const ProcessResult info = runCommand("pdfinfo " + quoted(path.string()));
+    EXPECT_NE(info.output.find("595.276 x 841.89"), std::string::npos) << info.output;
+}
+
+TEST(Pdf, LetterLandscapeWhenOnlyThatFits)
+{
+    LayoutBuilder b(CardSpec{250, 150, 1});
+    const SheetLayout l = b.build();
+    const fs::path path = outDir() / "wide.pdf";
+    ExportOptions opt;
+    opt.paper = PaperSize::Letter;
+    writePdf(l, outlineOf(l), path, opt);
+    const ProcessResult info = runCommand("pdfinfo " + quoted(path.string()));
+    EXPECT_NE(info.output.find("792 x 612"), std::string::npos) << info.output;
+}
+
+TEST(Pdf, SheetLargerThanThePageThrows)
+{
+    LayoutBuilder b(CardSpec{300, 300, 1});
+    const SheetLayout l = b.build();
+    for (PaperSize paper : {PaperSize::A4, PaperSize::Letter}) {
+        ExportOptions opt;
+        opt.paper = paper;
+        try {
+            writePdf(l, outlineOf(l), outDir() / "big.pdf", opt);
+            FAIL() << "no exception";
+        } catch (const std::runtime_error& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("300 x 300 mm"), std::string::npos) << what;
+            EXPECT_NE(what.find(paper == PaperSize::A4 ? "A4" : "Letter"), std::string::npos) << what;
+        }
+    }
+}
+
+TEST(Dxf, LayersLinesAndReadBack)
+{
+    CardSpec card{100, 100, 4};
+    LayoutBuilder b(card);
+    const int a = b.layer(10, -20, 20, 0, 30);
+    for (int r = 0; r < card.viewHeightPx(); ++r) {  // a round bump: curved cuts to flatten
+        const double y = card.pixelToCard(0, r).y, dy = y - 15;
+        if (std::abs(dy) < 10) b.paint(a, 20 - 1, 20 + std::sqrt(100 - dy * dy), y - 0.1, y + 0.1);
+    }
+    b.connect(a, 0, 30, -20, 20);
+    const SheetLayout l = b.build();
+    const fs::path path = outDir() / "bump.dxf";
+    writeDxf(outlineOf(l), path);
+    writePng(l, outlineOf(l), outDir() / "bump.png");  // for a look at the curves
+    const std::string dxf = slurp(path);
+    for (const char* layer : {"CUT", "MOUNTAIN", "VALLEY", "OUTLINE"})
+        EXPECT_NE(dxf.find(std::string("\n") + layer + "\n"), std::string::npos) << layer;
+    EXPECT_NE(dxf.find("\nLINE\n"), std::string::npos);
+    EXPECT_NE(dxf.find("\nPOLYLINE\n"), std::string::npos);
+    EXPECT_NE(dxf.find("$INSUNITS"), std::string::npos);
+
+    dimeInput in;
+    ASSERT_TRUE(in.setFile(path.c_str()));
+    dimeModel model;
+    EXPECT_TRUE(model.read(&in));
+    EXPECT_GE(model.getNumLayers(), 4);
+    EXPECT_NE(model.getLayer("VALLEY"), nullptr);
+}
+
+TEST(Png, PixelSizeFollowsTheOption)
+{
+    const SheetLayout l = supportedStaircaseCard();
+    const fs::path path = outDir() / "staircase.png";
+    ExportOptions opt;
+    opt.pngPxPerMm = 4;
+    writePng(l, outlineOf(l), path, opt);
+    const std::string bytes = slurp(path);
+    ASSERT_GE(bytes.size(), 24u);
+    EXPECT_EQ(bytes.substr(1, 3), "PNG");
+    EXPECT_EQ(bytes.substr(12, 4), "IHDR");
+    auto be32 = [&](std::size_t at) {
+        std::uint32_t v = 0;
+        for (std::size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
+        return v;
+    };
+    EXPECT_EQ(be32(16), 400u);
+    EXPECT_EQ(be32(20), 400u);
+}
+
+TEST(Report, HasEveryDocumentedKey)
+{
+    const SheetLayout l = boxCard();
+    ReportContext ctx;
+    ctx.modelPath = "models/box.off";
+    ctx.modelToCard(0, 3) = 12.5;
+    ctx.parameters["kappa"] = 6;
+    ctx.textParameters["depth-mode"] = "rank";
+    ctx.times = {{"mesh", 1.5}, {"layout", 2.5}};
+    ctx.silhouetteIoU = 0.93;
+    const fs::path path = outDir() / "box.json";
+    writeReport(l, handStability(), ctx, path);
+    const std::string text = slurp(path);
+    EXPECT_NE(text.find("\n  \"central_fold\""), std::string::npos);  // pretty, 2-space
+    const nlohmann::json j = nlohmann::json::parse(text);
+    for (const char* key : {"format", "version", "units", "sheet", "central_fold", "model", "model_to_card", "layers",
+                            "connections", "patches", "folds", "stability", "parameters", "times_ms",
+                            "silhouette_iou", "notes"})
+        EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_EQ(j["format"], "origamic-card-report");
+    EXPECT_EQ(j["version"], 1);
+    EXPECT_EQ(j["units"], "mm");
+    EXPECT_EQ(j["sheet"]["width"], 100.0);
+    EXPECT_EQ(j["sheet"]["height"], 100.0);
+    EXPECT_EQ(j["sheet"]["px_per_mm"], 2.0);
+    EXPECT_EQ(j["central_fold"]["v"], 0);
+    EXPECT_EQ(j["central_fold"]["y_svg"], 50.0);
+    ASSERT_EQ(j["model_to_card"].size(), 16u);
+    EXPECT_EQ(j["model_to_card"][3], 12.5);
+    ASSERT_EQ(j["layers"].size(), 1u);
+    for (const char* key : {"id", "depth_rank", "distance", "mean_depth", "area_mm2", "touches_ground", "paper_rule",
+                            "paper_stable", "rigid", "moving_patches", "reason"})
+        EXPECT_TRUE(j["layers"][0].contains(key)) << key;
+    EXPECT_EQ(j["layers"][0]["paper_rule"], 1);
+    EXPECT_DOUBLE_EQ(j["layers"][0]["area_mm2"].get<double>(), 40.0 * 30.0);
+    ASSERT_EQ(j["connections"].size(), 1u);
+    for (const char* key : {"index", "source", "target", "kind", "height", "x0", "x1", "width", "score", "erosion", "reinforcement"})
+        EXPECT_TRUE(j["connections"][0].contains(key)) << key;
+    EXPECT_EQ(j["connections"][0]["kind"], "horizontal");
+    EXPECT_EQ(j["patches"].size(), l.patches.size());
+    for (const auto& p : j["patches"]) {
+        for (const char* key : {"id", "kind", "vertical", "layer", "connection", "area_mm2"})
+            EXPECT_TRUE(p.contains(key)) << key;
+        EXPECT_TRUE(p.contains("distance") || p.contains("height"));
+    }
+    ASSERT_EQ(j["folds"].size(), l.folds.size());
+    for (const auto& f : j["folds"])
+        for (const char* key : {"kind", "v", "x0", "x1", "vertical_patch", "horizontal_patch"})
+            EXPECT_TRUE(f.contains(key)) << key;
+    for (const char* key : {"rigid", "paper_stable", "degrees_of_freedom", "free_patches", "constraint_rows", "rank",
+                            "moving_patches"})
+        EXPECT_TRUE(j["stability"].contains(key)) << key;
+    EXPECT_EQ(j["parameters"]["kappa"], 6.0);
+    EXPECT_EQ(j["parameters"]["depth-mode"], "rank");
+    EXPECT_DOUBLE_EQ(j["times_ms"]["total"].get<double>(), 4.0);
+    EXPECT_DOUBLE_EQ(j["silhouette_iou"].get<double>(), 0.93);
+}
+
+TEST(Report, CarriesTheLinkageVerdict)
+{
+    // With the colleague's assessStability: the two-step staircase is not rigid, and the report says so.
+    const SheetLayout l = staircaseCard();
+    const fs::path path = outDir() / "staircase.json";
+    writeReport(l, assessStability(l), ReportContext{}, path);
+    const nlohmann::json j = nlohmann::json::parse(slurp(path));
+    EXPECT_FALSE(j["stability"]["rigid"].get<bool>());
+    EXPECT_EQ(j["stability"]["degrees_of_freedom"], 2);
+    EXPECT_EQ(j["layers"].size(), 2u);
+}

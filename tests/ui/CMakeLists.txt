@@ -1,0 +1,19 @@
+# GUI tests: Qt Test programs that need an X server with GLX (QOpenGLWidget cannot run on the
+# offscreen platform), so CTest starts each under its own Xvfb via xvfb-run.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets)
+find_program(ORIGAMIC_XVFB_RUN xvfb-run)
+
+add_executable(test_ui ModelLightViewTest.cpp)
+set_target_properties(test_ui PROPERTIES AUTOMOC ON)
+target_link_libraries(test_ui PRIVATE origamic_ui origamic_core origamic_options Qt6::Test Qt6::Widgets)
+target_compile_definitions(test_ui PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}")
+
+if(ORIGAMIC_XVFB_RUN)
+  add_test(NAME ui.ModelLightView
+           COMMAND ${ORIGAMIC_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui>)
+  # Screenshots go to the build tree; point the variable at docs/images to refresh the docs.
+  set_tests_properties(ui.ModelLightView PROPERTIES TIMEOUT 180
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+else()
+  message(WARNING "xvfb-run not found (Debian packages xvfb, xauth): the GUI tests are not registered.")
+endif()

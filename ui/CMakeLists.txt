@@ -1,0 +1,17 @@
+# origamic_ui: Qt widgets of the studio. VTK stays PRIVATE: public headers only forward-declare it.
+# Debian's VTK Qt module is built for Qt 5, so VTK is hosted in a plain QOpenGLWidget instead and the
+# VTK components are listed explicitly (without them find_package drags in GUISupportQt / Qt 5).
+# Not InteractionStyle: through FiltersExtraction it needs MPI, whose find module needs language C.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMath CommonTransforms
+             FiltersCore FiltersSources RenderingCore RenderingOpenGL2 RenderingUI)
+
+add_library(origamic_ui STATIC
+  vtk/VtkOpenGLWidget.h vtk/VtkOpenGLWidget.cpp
+  views/ModelLightView.h views/ModelLightView.cpp)
+set_target_properties(origamic_ui PROPERTIES AUTOMOC ON)
+target_include_directories(origamic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(origamic_ui
+  PUBLIC origamic_core origamic_options Qt6::Widgets Qt6::OpenGLWidgets
+  PRIVATE Qt6::OpenGL ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS origamic_ui MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,71 @@
+#pragma once
+// The model & light view: the placed model seen from the card's front (orthographic, looking along
+// -z at the backdrop), the bi-level shading n.l >= k previewed live, a draggable light handle, and
+// numeric fields for the model rotation, the light direction and k.
+
+#include "common/Card.h"
+#include "common/Geometry.h"
+#include "mesh/Mesh.h"
+#include "mesh/Placement.h"
+
+#include <QColor>
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+
+namespace origamic::ui {
+
+class VtkOpenGLWidget;
+
+/// What the view shows: a mesh in model units and where it sits on the card.
+struct ModelLightScene {
+    Mesh mesh;  ///< Positions, triangles and per-vertex normals (recomputed when missing).
+    CardSpec card;
+    /// Used when modelToCard is empty: the view re-places the model with core's modelToCard on every
+    /// rotation, exactly as the pipeline does. Its rotationDeg is the view's starting rotation.
+    Placement placement;
+    /// A fixed row-major model-to-card matrix instead of `placement`; the view's rotation then turns
+    /// the model about its own centre on top of it.
+    std::optional<Mat4> modelToCard;
+};
+
+class ModelLightView : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit ModelLightView(QWidget* parent = nullptr);
+    ~ModelLightView() override;
+
+    void setScene(const ModelLightScene& scene);
+
+    Vec3 rotation() const;     ///< Degrees about card x, then y, then z.
+    Vec3 light() const;        ///< Unit direction towards the light, card space.
+    double threshold() const;  ///< k of n.l >= k.
+    Mat4 currentModelToCard() const;
+
+    VtkOpenGLWidget* vtkWidget() const;
+
+    /// The two shading colours, so screenshots can be checked.
+    static QColor litColor();
+    static QColor darkColor();
+
+public slots:
+    void setRotation(double xDeg, double yDeg, double zDeg);
+    /// Any non-zero vector; it is normalised. A zero vector is ignored.
+    void setLight(double x, double y, double z);
+    void setThreshold(double k);
+    /// When on, a plain left drag moves the light instead of rotating the model.
+    void setLightDragMode(bool on);
+
+signals:
+    void rotationChanged(double xDeg, double yDeg, double zDeg);
+    void lightChanged(double x, double y, double z);
+    void thresholdChanged(double k);
+
+private:
+    struct Private;
+    std::unique_ptr<Private> d;
+};
+
+} // namespace origamic::ui

@@ -194,4 +194,25 @@ Mesh loadMesh(const std::filesystem::path& path)
     return mesh;
 }
 
+void Mesh::updateClosed()
+{
+    // Each directed edge must appear exactly once and its reverse once: a closed, consistently wound surface.
+    std::vector<std::uint64_t> directed;
+    directed.reserve(triangles.size() * 3);
+    for (const auto& t : triangles)
+        for (int k = 0; k < 3; ++k)
+            directed.push_back((std::uint64_t(t[static_cast<std::size_t>(k)]) << 32) | t[static_cast<std::size_t>((k + 1) % 3)]);
+    std::sort(directed.begin(), directed.end());
+    closedOutward = !directed.empty() && std::adjacent_find(directed.begin(), directed.end()) == directed.end();
+    for (std::size_t i = 0; closedOutward && i < directed.size(); ++i) {
+        const std::uint64_t reverse = (directed[i] << 32) | (directed[i] >> 32);
+        closedOutward = std::binary_search(directed.begin(), directed.end(), reverse);
+    }
+    if (!closedOutward) return;
+    double volume = 0;  // divergence theorem: positive when the triangles face outwards
+    for (const auto& t : triangles)
+        volume += dot(positions[t[0]], cross(positions[t[1]], positions[t[2]]));
+    closedOutward = volume > 0;
+}
+
 } // namespace origamic

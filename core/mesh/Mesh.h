@@ -27,7 +27,12 @@ struct Mesh {
     std::vector<Vec3> normals;                            ///< One per position, unit length.
     std::string name;                                     ///< File stem, for messages.
     MeshLoadReport report;
+    /// Watertight and oriented outwards (every directed edge once, positive volume): back faces
+    /// can never be seen, so the projection skips them. Set by loadMesh or updateClosed().
+    bool closedOutward = false;
 
+    /// Recomputes closedOutward from the triangles.
+    void updateClosed();
     /// Axis-aligned bounds of the positions; {min, max}.
     std::array<Vec3, 2> bounds() const;
     /// Recomputes area-weighted vertex normals from the triangles.

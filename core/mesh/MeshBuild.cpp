@@ -91,6 +91,7 @@ Mesh buildMesh(RawMesh raw, const std::string& file, const std::string& format)
     }
     mesh.positions = std::move(raw.positions);
     mesh.computeNormals();
+    mesh.updateClosed();
     return mesh;
 }
 

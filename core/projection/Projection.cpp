@@ -118,6 +118,10 @@ ProjectionMaps project(const Scene& scene, const CardSpec& card)
             sv[v] = s;
         }
 
+        // A mirroring placement reverses the winding, so the front faces' normals point away.
+        const bool mirrored = m.m[0] * (m.m[5] * m.m[10] - m.m[6] * m.m[9]) - m.m[1] * (m.m[4] * m.m[10] - m.m[6] * m.m[8])
+                + m.m[2] * (m.m[4] * m.m[9] - m.m[5] * m.m[8])
+            < 0;
         for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
             const auto& tri = mesh.triangles[t];
             if (tri[0] >= sv.size() || tri[1] >= sv.size() || tri[2] >= sv.size()) continue;
@@ -125,6 +129,12 @@ ProjectionMaps project(const Scene& scene, const CardSpec& card)
             if (!a.valid || !b.valid || !c.valid) continue;
             std::int64_t area = edge(a, b, c.x, c.y);
             if (area == 0) continue;
+            if (mesh.closedOutward) {
+                // A closed surface hides its back faces behind its front ones: skip them (half the work).
+                const Vec3& p0 = cp[tri[0]];
+                const Vec3 n = cross(cp[tri[1]] - p0, cp[tri[2]] - p0);
+                if (mirrored ? n.z >= 0 : n.z <= 0) continue;
+            }
             if (area < 0) {  // Rasterize both windings (open meshes show their back faces).
                 std::swap(b, c);
                 area = -area;

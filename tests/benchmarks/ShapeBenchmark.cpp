@@ -4,7 +4,10 @@
 #include "projection/Projection.h"
 #include "shape/Shape.h"
 
+#include "SyntheticScenes.h"
 #include "TestPaths.h"
+
+#include "pipeline/Pipeline.h"
 
 #include <benchmark/benchmark.h>
 
@@ -31,7 +34,10 @@ const Scene& scene(const std::string& which)
     auto& slot = cache[which];
     if (!slot) {
         slot = std::make_unique<Scene>();
-        SceneModel model{loadMesh(which == "bunny" ? test::sampleModel() : test::cgalMesh("bunny00.off")), {}};
+        SceneModel model{which == "sphere100k" ? test::makeSphere({0, 0, 0}, 1, 224, 224)
+                                               : loadMesh(which == "bunny" ? test::sampleModel() : test::cgalMesh("bunny00.off")),
+                         {}};
+        model.mesh.updateClosed();
         model.placement.orientation.front = Axis::PosZ;  // Side view for both bunnies.
         slot->models.push_back(std::move(model));
     }
@@ -140,6 +146,8 @@ void BM_Whole(benchmark::State& state, const std::string& which)
     BENCHMARK_CAPTURE(fn, bunny00, std::string("bunny00"))->Arg(512)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)
 
 ORIGAMIC_SHAPE_BENCH(BM_Project);
+// The "100k triangles at 1024²" case: a UV sphere of 224 x 224 quads (100,352 triangles).
+BENCHMARK_CAPTURE(BM_Project, sphere100k, std::string("sphere100k"))->Arg(1024)->Unit(benchmark::kMillisecond);
 ORIGAMIC_SHAPE_BENCH(BM_Shading);
 ORIGAMIC_SHAPE_BENCH(BM_DepthRemap);
 ORIGAMIC_SHAPE_BENCH(BM_Edges);
@@ -148,6 +156,23 @@ ORIGAMIC_SHAPE_BENCH(BM_ErodeAndGrow);
 ORIGAMIC_SHAPE_BENCH(BM_DescribeSegments);
 ORIGAMIC_SHAPE_BENCH(BM_ShapeStage);
 ORIGAMIC_SHAPE_BENCH(BM_Whole);
+
+/// The whole pipeline of `origamic generate` (projection to a rigid layout, no file output).
+void BM_Pipeline(benchmark::State& state, const std::string& which)
+{
+    PipelineParams params;
+    params.card = squareView(static_cast<int>(state.range(0)));
+    std::size_t layers = 0;
+    bool rigid = false;
+    for (auto _ : state) {
+        const CardResult r = generateCard(scene(which), params);
+        layers = r.layout.layers.layers.size();
+        rigid = r.rigid();
+        benchmark::DoNotOptimize(layers);
+    }
+    state.SetLabel(which + ": " + std::to_string(layers) + " layers, " + (rigid ? "rigid" : "not rigid"));
+}
+BENCHMARK_CAPTURE(BM_Pipeline, bunny, std::string("bunny"))->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 } // namespace
 } // namespace origamic

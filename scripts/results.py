@@ -59,6 +59,12 @@ doc = ["# Results on real meshes", "",
        "(`tests/checker`), which reads only the SVG. IoU compares the pop-up's front view with the",
        "model's silhouette (target ≥ 0.85).", "",
        f"Machine: {cpu}, {platform.machine()}, 2 cores.", "",
+       "**Reading these results.** Every card is rigid by the physical test and the checker agrees,",
+       "and the IoU is high — but mostly because the refinement merges the animals down to one or two",
+       "layers before the linkage is rigid: a single layer standing on the ground with connections to",
+       "the backdrop is always rigid and always covers the silhouette. Keeping more layers rigid",
+       "(connection strips that reach the backdrop beside a floating layer, §5.2 segments that the",
+       "erosion score abandons today) is the main open work; the layer counts below say how far we are.", "",
        "| model | layers | connections (horizontal / vertical) | IoU | stability | checker | total ms | CLI |",
        "|---|---|---|---|---|---|---|---|", *rows, "", *sections]
 (root / "docs" / "results.md").write_text("\n".join(doc) + "\n")

@@ -104,7 +104,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
     params.shape = o.shape;
     params.merges = o.merges;
 
-    try {
+    return runReportingErrors(err, [&]() -> int {
         Stopwatch clock;
         Scene scene;
         scene.models.push_back({loadMesh(o.model), o.placement});
@@ -200,15 +200,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
         }
         out << tr("the card is rigid\n");
         return 0;
-    } catch (const InputError& e) {
-        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
-    } catch (const ParameterError& e) {
-        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
-        return 2;
-    } catch (const std::exception& e) {
-        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
-    }
-    return 1;
+    });
 }
 
 } // namespace origamic::cli

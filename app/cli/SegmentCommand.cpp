@@ -80,6 +80,21 @@ QString SegmentCommand::help()
              "  --debug-dir DIR       also write every stage's image into DIR\n");
 }
 
+int runReportingErrors(QTextStream& err, const std::function<int()>& body)
+{
+    try {
+        return body();
+    } catch (const InputError& e) {
+        err << SegmentCommand::tr("error: %1\n").arg(QString::fromStdString(e.what()));
+    } catch (const ParameterError& e) {
+        err << SegmentCommand::tr("error: %1\n").arg(QString::fromStdString(e.what()));
+        return 2;
+    } catch (const std::exception& e) {
+        err << SegmentCommand::tr("error: %1\n").arg(QString::fromStdString(e.what()));
+    }
+    return 1;
+}
+
 std::filesystem::path sampleModelPath()
 {
     // Installed layout first (bin/../share/origamic-studio), then the source tree the binary was built from.
@@ -141,7 +156,7 @@ int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
     if (o.shape.cannyLow > o.shape.cannyHigh)
         throw UsageError(tr("--canny-low (%1) must not exceed --canny-high (%2)").arg(o.shape.cannyLow).arg(o.shape.cannyHigh));
 
-    try {
+    return runReportingErrors(err, [&]() -> int {
         Stopwatch clock;
         Scene scene;
         scene.models.push_back({loadMesh(o.model), o.placement});
@@ -190,15 +205,7 @@ int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
             out << tr("wrote the stage images to %1\n").arg(QString::fromStdString(debugDir.string()));
         }
         return 0;
-    } catch (const InputError& e) {
-        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
-    } catch (const ParameterError& e) {
-        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
-        return 2;
-    } catch (const std::exception& e) {
-        err << tr("error: %1\n").arg(QString::fromStdString(e.what()));
-    }
-    return 1;
+    });
 }
 
 } // namespace origamic::cli

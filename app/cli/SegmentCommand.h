@@ -6,6 +6,7 @@
 #include <QTextStream>
 
 #include <filesystem>
+#include <functional>
 
 namespace origamic::cli {
 
@@ -30,6 +31,10 @@ public:
     /// Returns the process exit code; UsageError escapes for main to report.
     static int run(const QStringList& args, QTextStream& out, QTextStream& err);
 };
+
+/// Runs a command's work; a bad file (exit 1), a bad parameter (exit 2) or any other failure
+/// (exit 1) is reported on `err` as one line instead of escaping.
+int runReportingErrors(QTextStream& err, const std::function<int()>& body);
 
 /// The bundled Stanford bunny: the default model everywhere.
 std::filesystem::path sampleModelPath();

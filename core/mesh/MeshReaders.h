@@ -4,10 +4,12 @@
 
 #include "mesh/Mesh.h"
 
+#include <cctype>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace origamic::detail {
@@ -51,5 +53,31 @@ void checkGltf(const std::filesystem::path& path, const std::string& bytes, cons
 // VTK-backed readers (VtkReaders.cpp); they assume the checks above passed.
 enum class VtkFormat { Obj, Ply, Stl, Gltf, Glb };
 RawMesh readWithVtk(VtkFormat format, const std::filesystem::path& path, const std::string& file);
+
+/// Whitespace-separated tokens of a text line, shared by the text-format checks.
+inline std::vector<std::string_view> split(std::string_view line)
+{
+    std::vector<std::string_view> out;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+        if (i > start) out.push_back(line.substr(start, i - start));
+    }
+    return out;
+}
+
+/// "line N", the location of an error in a text file.
+inline std::string at(std::size_t line) { return "line " + std::to_string(line); }
+
+/// A token for an error message: at most 32 characters, unprintable ones shown as '?'.
+inline std::string quoted(std::string_view token)
+{
+    std::string s(token.substr(0, 32));
+    for (char& c : s)
+        if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
+    return "'" + s + (token.size() > 32 ? "...'" : "'");
+}
 
 } // namespace origamic::detail

@@ -71,15 +71,7 @@ private:
     std::size_t line_ = 1;
 };
 
-std::string at(std::size_t line) { return "line " + std::to_string(line); }
 
-std::string quoted(std::string_view token)
-{
-    std::string s(token.substr(0, 32));
-    for (char& c : s)
-        if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
-    return "'" + s + (token.size() > 32 ? "...'" : "'");
-}
 
 /// Header keyword flags; `valid` false when the word is not an OFF keyword.
 struct OffHeader {

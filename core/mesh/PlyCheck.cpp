@@ -45,20 +45,7 @@ std::pair<int, bool> scalarType(std::string_view t)
     return {0, false};
 }
 
-std::vector<std::string_view> split(std::string_view line)
-{
-    std::vector<std::string_view> out;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-        const std::size_t start = i;
-        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-        if (i > start) out.push_back(line.substr(start, i - start));
-    }
-    return out;
-}
 
-std::string at(std::size_t line) { return "line " + std::to_string(line); }
 
 /// Reads one binary scalar of `size` bytes at `p` as a double, honouring the file's byte order.
 double readScalar(const char* p, int size, bool isFloat, Encoding enc)

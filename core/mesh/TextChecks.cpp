@@ -15,15 +15,7 @@ namespace origamic::detail {
 
 namespace {
 
-std::string at(std::size_t line) { return "line " + std::to_string(line); }
 
-std::string quoted(std::string_view token)
-{
-    std::string s(token.substr(0, 32));
-    for (char& c : s)
-        if (!std::isprint(static_cast<unsigned char>(c))) c = '?';
-    return "'" + s + (token.size() > 32 ? "...'" : "'");
-}
 
 /// Calls fn(lineNumber, line) for each line, without the trailing "\r\n".
 template <typename Fn>
@@ -41,18 +33,6 @@ void forEachLine(std::string_view text, Fn&& fn)
     }
 }
 
-std::vector<std::string_view> split(std::string_view line)
-{
-    std::vector<std::string_view> out;
-    std::size_t i = 0;
-    while (i < line.size()) {
-        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-        const std::size_t start = i;
-        while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
-        if (i > start) out.push_back(line.substr(start, i - start));
-    }
-    return out;
-}
 
 /// Rejects text files with control bytes (other than whitespace): they are binary or corrupt.
 void requireText(const std::string& bytes, const std::string& file, const char* what)

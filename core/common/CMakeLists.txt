@@ -1,1 +1,1 @@
-target_sources(origamic_core PRIVATE Geometry.h Raster.h Error.h Stopwatch.h Card.h)
+target_sources(origamic_core PRIVATE Geometry.h Raster.h Error.h Stopwatch.h Card.h Memory.h Memory.cpp)

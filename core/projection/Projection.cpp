@@ -4,6 +4,8 @@
 
 #include "projection/Projection.h"
 
+#include "common/Memory.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -71,6 +73,7 @@ inline Vec3 apply3(const std::array<double, 9>& n, const Vec3& v)
 
 ProjectionMaps project(const Scene& scene, const CardSpec& card)
 {
+    retainLargeAllocations();
     const int W = card.viewWidthPx(), H = card.viewHeightPx();
     ProjectionMaps maps;
     maps.card = card;

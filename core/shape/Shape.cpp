@@ -1,6 +1,7 @@
 // Shading and depth images of the front view (thesis §4.1, eqs. 4.1 and 4.2) and the whole stage.
 
 #include "shape/Shape.h"
+#include "common/Memory.h"
 #include "shape/ShapeDetail.h"
 
 #include "common/Error.h"
@@ -63,6 +64,7 @@ FloatMap remapDepth(const FloatMap& depth, const Mask& coverage, double alpha, d
 ShapeResult runShapeStage(const ProjectionMaps& maps, const ShapeParams& params, const std::vector<MergeGroup>& merges)
 {
     params.validate();
+    retainLargeAllocations();
     ShapeResult r;
     Stopwatch watch;
     r.shading = bilevelShading(maps, params.light, params.k);

@@ -8,7 +8,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMath C
 
 add_library(origamic_ui STATIC
   vtk/VtkOpenGLWidget.h vtk/VtkOpenGLWidget.cpp
-  views/ModelLightView.h views/ModelLightView.cpp)
+  views/ModelLightView.h views/ModelLightView.cpp
+  views/SegmentCanvas.h views/SegmentCanvas.cpp
+  views/LayoutView.h views/LayoutView.cpp)
 set_target_properties(origamic_ui PROPERTIES AUTOMOC ON)
 target_include_directories(origamic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_ui

@@ -4,7 +4,10 @@
 #include "cli/SegmentCommand.h"
 
 #include <QCoreApplication>
+#include <QLibraryInfo>
+#include <QLocale>
 #include <QTextStream>
+#include <QTranslator>
 
 #include <cstdio>
 
@@ -25,6 +28,37 @@ public:
     }
 };
 
+/// The translation to use: "zh_CN", "zh_TW" or empty for English (the source language).
+/// ORIGAMIC_LANGUAGE=zh_CN|zh_TW|en overrides the system locale; any other value is ignored.
+QString chosenLanguage()
+{
+    const QString forced = qEnvironmentVariable("ORIGAMIC_LANGUAGE").trimmed().replace(QLatin1Char('-'), QLatin1Char('_'));
+    if (forced.compare(QLatin1String("zh_CN"), Qt::CaseInsensitive) == 0) return QStringLiteral("zh_CN");
+    if (forced.compare(QLatin1String("zh_TW"), Qt::CaseInsensitive) == 0) return QStringLiteral("zh_TW");
+    if (forced.compare(QLatin1String("en"), Qt::CaseInsensitive) == 0) return QString();
+
+    const QLocale locale = QLocale::system();
+    if (locale.language() != QLocale::Chinese) return QString();
+    const auto territory = locale.territory();
+    if (locale.script() == QLocale::TraditionalChineseScript || territory == QLocale::Taiwan
+        || territory == QLocale::HongKong || territory == QLocale::Macao)
+        return QStringLiteral("zh_TW");
+    return QStringLiteral("zh_CN");
+}
+
+/// Installs the embedded origamic translation and, when the system has it, Qt's own qtbase one.
+void installTranslations(QCoreApplication& app)
+{
+    const QString language = chosenLanguage();
+    if (language.isEmpty()) return;
+    auto* own = new QTranslator(&app);
+    if (own->load(QStringLiteral(":/i18n/origamic_%1.qm").arg(language)))
+        QCoreApplication::installTranslator(own);
+    auto* qt = new QTranslator(&app);
+    if (qt->load(QStringLiteral("qtbase_%1").arg(language), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        QCoreApplication::installTranslator(qt);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -32,6 +66,7 @@ int main(int argc, char** argv)
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("origamic"));
     QCoreApplication::setApplicationVersion(QStringLiteral(ORIGAMIC_VERSION));
+    installTranslations(app);
     QTextStream out(stdout), err(stderr);
 
     QStringList args = QCoreApplication::arguments();

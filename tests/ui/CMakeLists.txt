@@ -17,3 +17,14 @@ if(ORIGAMIC_XVFB_RUN)
 else()
   message(WARNING "xvfb-run not found (Debian packages xvfb, xauth): the GUI tests are not registered.")
 endif()
+
+# Plain-QWidget views paint without OpenGL, so they run on the offscreen platform, no X server.
+add_executable(test_views ViewsTest.cpp)
+set_target_properties(test_views PROPERTIES AUTOMOC ON)
+target_link_libraries(test_views PRIVATE origamic_ui origamic_core origamic_options Qt6::Test Qt6::Widgets)
+target_compile_definitions(test_views PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}"
+  ORIGAMIC_DOCS_IMAGES="${CMAKE_SOURCE_DIR}/docs/images")
+add_test(NAME ui.views COMMAND test_views)
+# Screenshots go to the build tree in test runs; point the variable at docs/images to refresh the docs.
+set_tests_properties(ui.views PROPERTIES TIMEOUT 180
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")

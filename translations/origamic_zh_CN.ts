@@ -1,0 +1,688 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>Arguments</name>
+    <message>
+        <location filename="../app/cli/Arguments.cpp" line="+10"/>
+        <source>unexpected value &quot;%1&quot;</source>
+        <translation>不应有的值“%1”</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>%1 needs a value</source>
+        <translation>%1 需要一个值</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1: &quot;%2&quot; is not a number</source>
+        <translation>%1：“%2”不是数字</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+11"/>
+        <source>%1: %2 is outside [%3, %4]</source>
+        <translation>%1：%2 超出范围 [%3, %4]</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>%1: &quot;%2&quot; is not a whole number</source>
+        <translation>%1：“%2”不是整数</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: expected three numbers X,Y,Z, got &quot;%2&quot;</source>
+        <translation>%1：应为 X,Y,Z 三个数，实际收到“%2”</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: expected UP,FRONT such as +y,+z, got &quot;%2&quot;</source>
+        <translation>%1：应为 UP,FRONT 形式（如 +y,+z），实际收到“%2”</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: axes are +x, -x, +y, -y, +z or -z, got &quot;%2&quot;</source>
+        <translation>%1：坐标轴须为 +x、-x、+y、-y、+z 或 -z，实际收到“%2”</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: the up and front axes must be perpendicular, got &quot;%2&quot;</source>
+        <translation>%1：上方轴与正面轴必须互相垂直，实际收到“%2”</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1: expected WIDTHxHEIGHT in millimetres such as 150x200, got &quot;%2&quot;</source>
+        <translation>%1：应为以毫米为单位的 WIDTHxHEIGHT（如 150x200），实际收到“%2”</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1: a point is X,Y in card millimetres, got &quot;%2&quot;</source>
+        <translation>%1：点的格式为 X,Y（卡片坐标，单位毫米），实际收到“%2”</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: a merge joins at least two points, &quot;%2&quot; has one</source>
+        <translation>%1：每次合并至少需要两个点，“%2”只有一个</translation>
+    </message>
+</context>
+<context>
+    <name>Cli</name>
+    <message>
+        <location filename="../app/cli/main.cpp" line="+18"/>
+        <source>Usage: origamic COMMAND [options]
+Turns a 3D model into an origamic-architecture pop-up card.
+
+Commands:
+  segment    project a model and cut its silhouette into segments (thesis section 4.1)
+  generate   make a rigid, printable pop-up card (SVG, PDF, DXF, PNG, JSON report)
+
+  origamic COMMAND --help    options of a command
+  origamic --version         the version
+</source>
+        <translation>用法：origamic COMMAND [选项]
+将 3D 模型转换为纸雕立体卡片。
+
+命令：
+  segment    投影模型，并将其剪影分割为区块（学位论文第 4.1 节）
+  generate   制作刚性、可打印的纸雕立体卡片（SVG、PDF、DXF、PNG、JSON 报告）
+
+  origamic COMMAND --help    查看命令的选项
+  origamic --version         显示版本
+</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>origamic: unknown command &quot;%1&quot;
+</source>
+        <translation>origamic：未知命令“%1”
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>origamic %1: %2
+</source>
+        <translation>origamic %1：%2
+</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Try &apos;origamic %1 --help&apos;.
+</source>
+        <translation>请运行“origamic %1 --help”查看帮助。
+</translation>
+    </message>
+</context>
+<context>
+    <name>GenerateCommand</name>
+    <message>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+30"/>
+        <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
+Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
+
+</source>
+        <translation>用法：origamic generate [MODEL] [选项] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
+由 MODEL（默认：随附的兔子模型）制作刚性的 90 度纸雕立体卡片。
+
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Layers and layout (thesis sections 4.2 and 5):
+  --depth-mode MODE     rank (thesis eq. 4.4) or longest-path (paper eq. 4) (default rank)
+  --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)
+  --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)
+  --min-connection MM   narrowest connection width in mm (default 3)
+  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)
+  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)
+Output:
+  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)
+  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend
+  --paper SIZE          a4 or letter for the PDF (default a4)
+  --dxf FILE            DXF for cutting machines (layers CUT, MOUNTAIN, VALLEY, OUTLINE)
+  --png FILE            a preview picture
+  --report FILE         a JSON report of layers, connections, stability and timings
+Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
+3 no rigid card could be made (nothing but the report is written).
+</source>
+        <translation>图层与展开图（学位论文第 4.2 节与第 5 节）：
+  --depth-mode MODE     rank（学位论文的式 4.4）或 longest-path（论文的式 4）（默认 rank）
+  --kappa K             相邻图层之间的深度间距，单位 mm（kappa，即 delta-d）（默认 6）
+  --epsilon E           水平连接的最大侵蚀分数，式 5.5（默认 0.6）
+  --min-connection MM   连接的最小宽度，单位 mm（默认 3）
+  --vertical-width MM   垂直连接的宽度 W_C，式 5.6（默认 4）
+  --nu V                水平连接分数的权重，式 5.7（默认 1）
+输出：
+  -o, --output FILE     SVG 格式的展开图（单位 mm；含切割线、山折线、谷折线与轮廓线图层）
+  --pdf FILE            1:1 可打印的 PDF，附比例尺与图例
+  --paper SIZE          PDF 的纸张尺寸：a4 或 letter（默认 a4）
+  --dxf FILE            供切割机使用的 DXF（图层 CUT、MOUNTAIN、VALLEY、OUTLINE）
+  --png FILE            预览图
+  --report FILE         JSON 报告，包含图层、连接、稳定性与耗时
+退出状态：0 已写出刚性卡片，1 输入文件有误，2 参数有误，
+3 无法制作刚性卡片（只写出报告）。
+</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>--paper: expected a4 or letter, got &quot;%1&quot;</source>
+        <translation>--paper：应为 a4 或 letter，实际收到“%1”</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>--depth-mode: expected rank or longest-path, got &quot;%1&quot;</source>
+        <translation>--depth-mode：应为 rank 或 longest-path，实际收到“%1”</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>unknown option %1</source>
+        <translation>未知选项 %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>only one MODEL may be given, &quot;%1&quot; is a second</source>
+        <translation>只能指定一个 MODEL，“%1”是第二个</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>no output file given (-o card.svg)</source>
+        <translation>未指定输出文件（-o card.svg）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--canny-low (%1) must not exceed --canny-high (%2)</source>
+        <translation>--canny-low（%1）不得大于 --canny-high（%2）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>no MODEL given: using the bundled Stanford bunny (%1)
+</source>
+        <translation>未指定 MODEL：使用随附的斯坦福兔子模型（%1）
+</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>read %1: %2 vertices, %3 triangles (%4 degenerate skipped) in %5 ms
+</source>
+        <translation>已读取 %1：%2 个顶点，%3 个三角形（跳过 %4 个退化三角形），耗时 %5 ms
+</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>note: %1
+</source>
+        <translation>提示：%1
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>warning: merge %1: %2
+</source>
+        <translation>警告：第 %1 组合并：%2
+</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>refinement: %1
+</source>
+        <translation>细化：%1
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stage %1: %2 ms
+</source>
+        <translation>阶段 %1：%2 ms
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 segments, %2 layers at first, %3 layers and %4 connections in the card
+</source>
+        <translation>%1 个区块，初始 %2 个图层，卡片最终有 %3 个图层与 %4 个连接
+</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>layer %1: %2, paper rule %3: %4
+</source>
+        <translation>图层 %1：%2，论文规则 %3：%4
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rigid</source>
+        <translation>刚性</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>moves</source>
+        <translation>可活动</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>silhouette IoU %1
+</source>
+        <translation>剪影 IoU %1
+</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>error: could not make a rigid card: %1
+</source>
+        <translation>错误：无法制作刚性卡片：%1
+</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+9"/>
+        <location line="+3"/>
+        <location line="+4"/>
+        <location line="+4"/>
+        <location line="+6"/>
+        <source>wrote %1
+</source>
+        <translation>已写入 %1
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the card is rigid
+</source>
+        <translation>卡片为刚性
+</translation>
+    </message>
+</context>
+<context>
+    <name>SegmentCommand</name>
+    <message>
+        <location filename="../app/cli/SegmentCommand.cpp" line="+27"/>
+        <source>--light: the direction must not be zero</source>
+        <translation>--light：方向不能为零向量</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Model placement:
+  --orient UP,FRONT     signed model axes: UP becomes card up, FRONT faces the viewer (default +y,+z)
+  --rotate X,Y,Z        extra rotations in degrees about card x, y, z (default 0,0,0)
+  --scale S             millimetres per model unit (default: fit the card)
+Card:
+  --card WxH            flat sheet size in millimetres (default 150x200)
+  --px-per-mm N         raster resolution (default 5)
+Shape stage (thesis section 4.1):
+  --light X,Y,Z         direction towards the light in card space (default -0.45,0.75,0.5)
+  --k K                 bi-level shading threshold, n.l &gt;= k is lit, 0..1 (default 0.5)
+  --alpha A --beta B    depth remap C&apos;d = clamp(B(A - Cd), 0, 1) (default 1, 1)
+  --canny-high H        Canny high threshold, 0..1 (default 0.25)
+  --canny-low L         Canny low threshold, 0..H (default 0.1)
+  --erode PX            drop pieces thinner than this radius in pixels (default 3)
+  --merge &quot;X,Y+X,Y&quot;     merge the segments under these card points (mm); repeat or
+                        separate groups with &apos;;&apos;
+</source>
+        <translation>模型摆放：
+  --orient UP,FRONT     带正负号的模型轴：UP 成为卡片的上方，FRONT 朝向观看者（默认 +y,+z）
+  --rotate X,Y,Z        绕卡片 x、y、z 轴的额外旋转，单位为度（默认 0,0,0）
+  --scale S             每个模型单位对应的毫米数（默认：适应卡片大小）
+卡片：
+  --card WxH            展平纸张的尺寸，单位毫米（默认 150x200）
+  --px-per-mm N         栅格分辨率（默认 5）
+形状阶段（学位论文第 4.1 节）：
+  --light X,Y,Z         卡片空间中指向光源的方向（默认 -0.45,0.75,0.5）
+  --k K                 双阶着色阈值，n.l &gt;= k 视为受光，0..1（默认 0.5）
+  --alpha A --beta B    深度重映射 C&apos;d = clamp(B(A - Cd), 0, 1)（默认 1, 1）
+  --canny-high H        Canny 高阈值，0..1（默认 0.25）
+  --canny-low L         Canny 低阈值，0..H（默认 0.1）
+  --erode PX            去除比此半径（像素）更细的碎片（默认 3）
+  --merge &quot;X,Y+X,Y&quot;     合并这些卡片坐标点（mm）所在的区块；可重复指定，
+                        或用 &apos;;&apos; 分隔多组
+</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Usage: origamic segment [MODEL] [options] -o segments.png [--debug-dir DIR]
+Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette into segments and writes them as an image.
+
+</source>
+        <translation>用法：origamic segment [MODEL] [选项] -o segments.png [--debug-dir DIR]
+将 MODEL（默认：随附的兔子模型）投影到卡片上，把其剪影分割为区块，并输出为图像。
+
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Output:
+  -o, --output FILE     the segment image (PNG)
+  --debug-dir DIR       also write every stage&apos;s image into DIR
+</source>
+        <translation>输出：
+  -o, --output FILE     区块图像（PNG）
+  --debug-dir DIR       同时将各阶段的图像写入 DIR
+</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+2"/>
+        <location line="+3"/>
+        <source>error: %1
+</source>
+        <translation>错误：%1
+</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>unknown option %1</source>
+        <translation>未知选项 %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>only one MODEL may be given, &quot;%1&quot; is a second</source>
+        <translation>只能指定一个 MODEL，“%1”是第二个</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>no MODEL given: using the bundled Stanford bunny (%1)
+</source>
+        <translation>未指定 MODEL：使用随附的斯坦福兔子模型（%1）
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>no output file given (-o segments.png)</source>
+        <translation>未指定输出文件（-o segments.png）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--canny-low (%1) must not exceed --canny-high (%2)</source>
+        <translation>--canny-low（%1）不得大于 --canny-high（%2）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>read %1: %2 vertices, %3 triangles (%4 polygons triangulated, %5 degenerate skipped) in %6 ms
+</source>
+        <translation>已读取 %1：%2 个顶点，%3 个三角形（三角化 %4 个多边形，跳过 %5 个退化三角形），耗时 %6 ms
+</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>projected to %1 x %2 px (%3 px/mm), silhouette %4 px, in %5 ms
+</source>
+        <translation>已投影为 %1 x %2 px（%3 px/mm），剪影 %4 px，耗时 %5 ms
+</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>error: the model is not visible on the card; check --orient, --rotate and --scale
+</source>
+        <translation>错误：模型在卡片上不可见；请检查 --orient、--rotate 和 --scale
+</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>stage %1: %2 ms
+</source>
+        <translation>阶段 %1：%2 ms
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>warning: merge %1: %2
+</source>
+        <translation>警告：第 %1 组合并：%2
+</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 pieces, %2 survived erosion, %3 segments
+</source>
+        <translation>%1 个碎片，侵蚀后保留 %2 个，得到 %3 个区块
+</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>error: could not write %1
+</source>
+        <translation>错误：无法写入 %1
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>wrote %1
+</source>
+        <translation>已写入 %1
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>wrote the stage images to %1
+</source>
+        <translation>已将各阶段的图像写入 %1
+</translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui::LayoutView</name>
+    <message>
+        <location filename="../ui/views/LayoutView.cpp" line="+54"/>
+        <source>rule 1 (ground and backdrop)</source>
+        <translation>规则 1（地板与背板）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rule 2 (ground or backdrop, and a stable layer)</source>
+        <translation>规则 2（地板或背板，加上一个稳定图层）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rule 3 (two stable layers)</source>
+        <translation>规则 3（两个稳定图层）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>none of the three rules</source>
+        <translation>三条规则均不满足</translation>
+    </message>
+    <message>
+        <location line="+67"/>
+        <source>Layer %1, %2 mm in front of the backdrop</source>
+        <translation>图层 %1，位于背板前方 %2 mm</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>horizontal</source>
+        <translation>水平</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>vertical</source>
+        <translation>垂直</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>score %1, width %2 mm, %3</source>
+        <translation>%3连接，分数 %1，宽度 %2 mm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> (reinforcement)</source>
+        <translation>（加固）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+connects layer %1 to %2</source>
+        <translation>
+连接图层 %1 与%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the backdrop</source>
+        <translation>背板</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>layer %1</source>
+        <translation>图层 %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Backdrop</source>
+        <translation>背板</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Ground</source>
+        <translation>地板</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Layer %1 is not rigid: %2</source>
+        <translation>图层 %1 非刚性：%2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Paper rules: %1</source>
+        <translation>
+论文规则：%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Moving patches: %1</source>
+        <translation>
+可活动的面片：%1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>none listed</source>
+        <translation>未列出</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Cut</source>
+        <translation>切割线</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Mountain fold</source>
+        <translation>山折</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Valley fold</source>
+        <translation>谷折</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> at v = %1 mm</source>
+        <translation>（位于 v = %1 mm）</translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui::ModelLightView</name>
+    <message>
+        <location filename="../ui/views/ModelLightView.cpp" line="+485"/>
+        <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
+        <translation>拖动可旋转模型。按住 Shift 拖动，或拖动太阳图标，可移动光源。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Model rotation</source>
+        <translation>模型旋转</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>About X:</source>
+        <translation>绕 X 轴：</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>About Y:</source>
+        <translation>绕 Y 轴：</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>About Z:</source>
+        <translation>绕 Z 轴：</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Light direction</source>
+        <translation>光源方向</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>X:</source>
+        <translation>X：</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Y:</source>
+        <translation>Y：</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Z:</source>
+        <translation>Z：</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Drag moves the light</source>
+        <translation>拖动时移动光源</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Shading</source>
+        <translation>着色</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>A surface is lit where n·l ≥ k.</source>
+        <translation>当 n·l ≥ k 时，表面受光。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Threshold k:</source>
+        <translation>阈值 k：</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Drag: rotate the model
+Shift+drag or drag the sun: move the light</source>
+        <translation>拖动：旋转模型
+按住 Shift 拖动或拖动太阳图标：移动光源</translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui::SegmentCanvas</name>
+    <message>
+        <location filename="../ui/views/SegmentCanvas.cpp" line="+32"/>
+        <source>Click a segment to select it, shift-click a neighbour to add it, M merges, Esc clears.</source>
+        <translation>单击区块可将其选中，按住 Shift 单击相邻区块可加入选择，按 M 合并，按 Esc 清除选择。</translation>
+    </message>
+    <message>
+        <location line="+108"/>
+        <source>Select at least two neighbouring segments to merge.</source>
+        <translation>请至少选择两个相邻的区块再合并。</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>No segments yet: generate a card first.</source>
+        <translation>尚无区块：请先生成卡片。</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Segment %1 does not touch the selection; only neighbours can be merged.</source>
+        <translation>区块 %1 与所选区块不相邻；只能合并相邻的区块。</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Segment %1: depth %2, %3 px (%4 mm²)</source>
+        <translation>区块 %1：深度 %2，%3 px（%4 mm²）</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,688 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_TW">
+<context>
+    <name>Arguments</name>
+    <message>
+        <location filename="../app/cli/Arguments.cpp" line="+10"/>
+        <source>unexpected value &quot;%1&quot;</source>
+        <translation>不應有的值「%1」</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>%1 needs a value</source>
+        <translation>%1 需要一個值</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1: &quot;%2&quot; is not a number</source>
+        <translation>%1：「%2」不是數字</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+11"/>
+        <source>%1: %2 is outside [%3, %4]</source>
+        <translation>%1：%2 超出範圍 [%3, %4]</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>%1: &quot;%2&quot; is not a whole number</source>
+        <translation>%1：「%2」不是整數</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: expected three numbers X,Y,Z, got &quot;%2&quot;</source>
+        <translation>%1：應為 X,Y,Z 三個數值，實際收到「%2」</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: expected UP,FRONT such as +y,+z, got &quot;%2&quot;</source>
+        <translation>%1：應為 UP,FRONT 形式（例如 +y,+z），實際收到「%2」</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: axes are +x, -x, +y, -y, +z or -z, got &quot;%2&quot;</source>
+        <translation>%1：座標軸須為 +x、-x、+y、-y、+z 或 -z，實際收到「%2」</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: the up and front axes must be perpendicular, got &quot;%2&quot;</source>
+        <translation>%1：上方軸與正面軸必須互相垂直，實際收到「%2」</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1: expected WIDTHxHEIGHT in millimetres such as 150x200, got &quot;%2&quot;</source>
+        <translation>%1：應為以公釐為單位的 WIDTHxHEIGHT（例如 150x200），實際收到「%2」</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1: a point is X,Y in card millimetres, got &quot;%2&quot;</source>
+        <translation>%1：點的格式為 X,Y（卡片座標，單位公釐），實際收到「%2」</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: a merge joins at least two points, &quot;%2&quot; has one</source>
+        <translation>%1：每次合併至少需要兩個點，「%2」只有一個</translation>
+    </message>
+</context>
+<context>
+    <name>Cli</name>
+    <message>
+        <location filename="../app/cli/main.cpp" line="+18"/>
+        <source>Usage: origamic COMMAND [options]
+Turns a 3D model into an origamic-architecture pop-up card.
+
+Commands:
+  segment    project a model and cut its silhouette into segments (thesis section 4.1)
+  generate   make a rigid, printable pop-up card (SVG, PDF, DXF, PNG, JSON report)
+
+  origamic COMMAND --help    options of a command
+  origamic --version         the version
+</source>
+        <translation>用法：origamic COMMAND [選項]
+將 3D 模型轉換為紙雕立體卡片。
+
+命令：
+  segment    投影模型，並將其剪影分割為區塊（學位論文第 4.1 節）
+  generate   製作剛性、可列印的紙雕立體卡片（SVG、PDF、DXF、PNG、JSON 報告）
+
+  origamic COMMAND --help    查看命令的選項
+  origamic --version         顯示版本
+</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>origamic: unknown command &quot;%1&quot;
+</source>
+        <translation>origamic：未知的命令「%1」
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>origamic %1: %2
+</source>
+        <translation>origamic %1：%2
+</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Try &apos;origamic %1 --help&apos;.
+</source>
+        <translation>請執行「origamic %1 --help」查看說明。
+</translation>
+    </message>
+</context>
+<context>
+    <name>GenerateCommand</name>
+    <message>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+30"/>
+        <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
+Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
+
+</source>
+        <translation>用法：origamic generate [MODEL] [選項] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
+由 MODEL（預設：隨附的兔子模型）製作剛性的 90 度紙雕立體卡片。
+
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Layers and layout (thesis sections 4.2 and 5):
+  --depth-mode MODE     rank (thesis eq. 4.4) or longest-path (paper eq. 4) (default rank)
+  --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)
+  --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)
+  --min-connection MM   narrowest connection width in mm (default 3)
+  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)
+  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)
+Output:
+  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)
+  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend
+  --paper SIZE          a4 or letter for the PDF (default a4)
+  --dxf FILE            DXF for cutting machines (layers CUT, MOUNTAIN, VALLEY, OUTLINE)
+  --png FILE            a preview picture
+  --report FILE         a JSON report of layers, connections, stability and timings
+Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
+3 no rigid card could be made (nothing but the report is written).
+</source>
+        <translation>圖層與展開圖（學位論文第 4.2 節與第 5 節）：
+  --depth-mode MODE     rank（學位論文的式 4.4）或 longest-path（論文的式 4）（預設 rank）
+  --kappa K             相鄰圖層之間的深度間距，單位 mm（kappa，即 delta-d）（預設 6）
+  --epsilon E           水平連接的最大侵蝕分數，式 5.5（預設 0.6）
+  --min-connection MM   連接的最小寬度，單位 mm（預設 3）
+  --vertical-width MM   垂直連接的寬度 W_C，式 5.6（預設 4）
+  --nu V                水平連接分數的權重，式 5.7（預設 1）
+輸出：
+  -o, --output FILE     SVG 格式的展開圖（單位 mm；含切割線、山摺線、谷摺線與輪廓線圖層）
+  --pdf FILE            1:1 可列印的 PDF，附比例尺與圖例
+  --paper SIZE          PDF 的紙張尺寸：a4 或 letter（預設 a4）
+  --dxf FILE            供切割機使用的 DXF（圖層 CUT、MOUNTAIN、VALLEY、OUTLINE）
+  --png FILE            預覽圖
+  --report FILE         JSON 報告，包含圖層、連接、穩定性與耗時
+結束狀態：0 已寫出剛性卡片，1 輸入檔案有誤，2 參數有誤，
+3 無法製作剛性卡片（只寫出報告）。
+</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>--paper: expected a4 or letter, got &quot;%1&quot;</source>
+        <translation>--paper：應為 a4 或 letter，實際收到「%1」</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>--depth-mode: expected rank or longest-path, got &quot;%1&quot;</source>
+        <translation>--depth-mode：應為 rank 或 longest-path，實際收到「%1」</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>unknown option %1</source>
+        <translation>未知的選項 %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>only one MODEL may be given, &quot;%1&quot; is a second</source>
+        <translation>只能指定一個 MODEL，「%1」是第二個</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>no output file given (-o card.svg)</source>
+        <translation>未指定輸出檔案（-o card.svg）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--canny-low (%1) must not exceed --canny-high (%2)</source>
+        <translation>--canny-low（%1）不得大於 --canny-high（%2）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>no MODEL given: using the bundled Stanford bunny (%1)
+</source>
+        <translation>未指定 MODEL：使用隨附的史丹佛兔子模型（%1）
+</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>read %1: %2 vertices, %3 triangles (%4 degenerate skipped) in %5 ms
+</source>
+        <translation>已讀取 %1：%2 個頂點，%3 個三角形（略過 %4 個退化三角形），耗時 %5 ms
+</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>note: %1
+</source>
+        <translation>提示：%1
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>warning: merge %1: %2
+</source>
+        <translation>警告：第 %1 組合併：%2
+</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>refinement: %1
+</source>
+        <translation>細化：%1
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stage %1: %2 ms
+</source>
+        <translation>階段 %1：%2 ms
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 segments, %2 layers at first, %3 layers and %4 connections in the card
+</source>
+        <translation>%1 個區塊，初始 %2 個圖層，卡片最終有 %3 個圖層與 %4 個連接
+</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>layer %1: %2, paper rule %3: %4
+</source>
+        <translation>圖層 %1：%2，論文規則 %3：%4
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rigid</source>
+        <translation>剛性</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>moves</source>
+        <translation>可活動</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>silhouette IoU %1
+</source>
+        <translation>剪影 IoU %1
+</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>error: could not make a rigid card: %1
+</source>
+        <translation>錯誤：無法製作剛性卡片：%1
+</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+9"/>
+        <location line="+3"/>
+        <location line="+4"/>
+        <location line="+4"/>
+        <location line="+6"/>
+        <source>wrote %1
+</source>
+        <translation>已寫入 %1
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the card is rigid
+</source>
+        <translation>卡片為剛性
+</translation>
+    </message>
+</context>
+<context>
+    <name>SegmentCommand</name>
+    <message>
+        <location filename="../app/cli/SegmentCommand.cpp" line="+27"/>
+        <source>--light: the direction must not be zero</source>
+        <translation>--light：方向不能為零向量</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Model placement:
+  --orient UP,FRONT     signed model axes: UP becomes card up, FRONT faces the viewer (default +y,+z)
+  --rotate X,Y,Z        extra rotations in degrees about card x, y, z (default 0,0,0)
+  --scale S             millimetres per model unit (default: fit the card)
+Card:
+  --card WxH            flat sheet size in millimetres (default 150x200)
+  --px-per-mm N         raster resolution (default 5)
+Shape stage (thesis section 4.1):
+  --light X,Y,Z         direction towards the light in card space (default -0.45,0.75,0.5)
+  --k K                 bi-level shading threshold, n.l &gt;= k is lit, 0..1 (default 0.5)
+  --alpha A --beta B    depth remap C&apos;d = clamp(B(A - Cd), 0, 1) (default 1, 1)
+  --canny-high H        Canny high threshold, 0..1 (default 0.25)
+  --canny-low L         Canny low threshold, 0..H (default 0.1)
+  --erode PX            drop pieces thinner than this radius in pixels (default 3)
+  --merge &quot;X,Y+X,Y&quot;     merge the segments under these card points (mm); repeat or
+                        separate groups with &apos;;&apos;
+</source>
+        <translation>模型擺放：
+  --orient UP,FRONT     帶正負號的模型軸：UP 成為卡片的上方，FRONT 朝向觀看者（預設 +y,+z）
+  --rotate X,Y,Z        繞卡片 x、y、z 軸的額外旋轉，單位為度（預設 0,0,0）
+  --scale S             每個模型單位對應的公釐數（預設：配合卡片大小）
+卡片：
+  --card WxH            攤平紙張的尺寸，單位公釐（預設 150x200）
+  --px-per-mm N         點陣解析度（預設 5）
+形狀階段（學位論文第 4.1 節）：
+  --light X,Y,Z         卡片空間中指向光源的方向（預設 -0.45,0.75,0.5）
+  --k K                 雙階著色門檻值，n.l &gt;= k 視為受光，0..1（預設 0.5）
+  --alpha A --beta B    深度重新對應 C&apos;d = clamp(B(A - Cd), 0, 1)（預設 1, 1）
+  --canny-high H        Canny 高門檻值，0..1（預設 0.25）
+  --canny-low L         Canny 低門檻值，0..H（預設 0.1）
+  --erode PX            去除比此半徑（像素）更細的碎片（預設 3）
+  --merge &quot;X,Y+X,Y&quot;     合併這些卡片座標點（mm）所在的區塊；可重複指定，
+                        或用 &apos;;&apos; 分隔多組
+</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Usage: origamic segment [MODEL] [options] -o segments.png [--debug-dir DIR]
+Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette into segments and writes them as an image.
+
+</source>
+        <translation>用法：origamic segment [MODEL] [選項] -o segments.png [--debug-dir DIR]
+將 MODEL（預設：隨附的兔子模型）投影到卡片上，把其剪影分割為區塊，並輸出為影像。
+
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Output:
+  -o, --output FILE     the segment image (PNG)
+  --debug-dir DIR       also write every stage&apos;s image into DIR
+</source>
+        <translation>輸出：
+  -o, --output FILE     區塊影像（PNG）
+  --debug-dir DIR       同時將各階段的影像寫入 DIR
+</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+2"/>
+        <location line="+3"/>
+        <source>error: %1
+</source>
+        <translation>錯誤：%1
+</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>unknown option %1</source>
+        <translation>未知的選項 %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>only one MODEL may be given, &quot;%1&quot; is a second</source>
+        <translation>只能指定一個 MODEL，「%1」是第二個</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>no MODEL given: using the bundled Stanford bunny (%1)
+</source>
+        <translation>未指定 MODEL：使用隨附的史丹佛兔子模型（%1）
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>no output file given (-o segments.png)</source>
+        <translation>未指定輸出檔案（-o segments.png）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>--canny-low (%1) must not exceed --canny-high (%2)</source>
+        <translation>--canny-low（%1）不得大於 --canny-high（%2）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>read %1: %2 vertices, %3 triangles (%4 polygons triangulated, %5 degenerate skipped) in %6 ms
+</source>
+        <translation>已讀取 %1：%2 個頂點，%3 個三角形（三角化 %4 個多邊形，略過 %5 個退化三角形），耗時 %6 ms
+</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>projected to %1 x %2 px (%3 px/mm), silhouette %4 px, in %5 ms
+</source>
+        <translation>已投影為 %1 x %2 px（%3 px/mm），剪影 %4 px，耗時 %5 ms
+</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>error: the model is not visible on the card; check --orient, --rotate and --scale
+</source>
+        <translation>錯誤：模型在卡片上不可見；請檢查 --orient、--rotate 與 --scale
+</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>stage %1: %2 ms
+</source>
+        <translation>階段 %1：%2 ms
+</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>warning: merge %1: %2
+</source>
+        <translation>警告：第 %1 組合併：%2
+</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 pieces, %2 survived erosion, %3 segments
+</source>
+        <translation>%1 個碎片，侵蝕後保留 %2 個，得到 %3 個區塊
+</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>error: could not write %1
+</source>
+        <translation>錯誤：無法寫入 %1
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>wrote %1
+</source>
+        <translation>已寫入 %1
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>wrote the stage images to %1
+</source>
+        <translation>已將各階段的影像寫入 %1
+</translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui::LayoutView</name>
+    <message>
+        <location filename="../ui/views/LayoutView.cpp" line="+54"/>
+        <source>rule 1 (ground and backdrop)</source>
+        <translation>規則 1（地板與背板）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rule 2 (ground or backdrop, and a stable layer)</source>
+        <translation>規則 2（地板或背板，加上一個穩定圖層）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rule 3 (two stable layers)</source>
+        <translation>規則 3（兩個穩定圖層）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>none of the three rules</source>
+        <translation>三條規則皆不符合</translation>
+    </message>
+    <message>
+        <location line="+67"/>
+        <source>Layer %1, %2 mm in front of the backdrop</source>
+        <translation>圖層 %1，位於背板前方 %2 mm</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>horizontal</source>
+        <translation>水平</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>vertical</source>
+        <translation>垂直</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>score %1, width %2 mm, %3</source>
+        <translation>%3連接，分數 %1，寬度 %2 mm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> (reinforcement)</source>
+        <translation>（補強）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+connects layer %1 to %2</source>
+        <translation>
+連接圖層 %1 與%2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the backdrop</source>
+        <translation>背板</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>layer %1</source>
+        <translation>圖層 %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Backdrop</source>
+        <translation>背板</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Ground</source>
+        <translation>地板</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Layer %1 is not rigid: %2</source>
+        <translation>圖層 %1 非剛性：%2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Paper rules: %1</source>
+        <translation>
+論文規則：%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Moving patches: %1</source>
+        <translation>
+可活動的面片：%1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>none listed</source>
+        <translation>未列出</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Cut</source>
+        <translation>切割線</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Mountain fold</source>
+        <translation>山摺</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Valley fold</source>
+        <translation>谷摺</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> at v = %1 mm</source>
+        <translation>（位於 v = %1 mm）</translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui::ModelLightView</name>
+    <message>
+        <location filename="../ui/views/ModelLightView.cpp" line="+485"/>
+        <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
+        <translation>拖曳可旋轉模型。按住 Shift 拖曳，或拖曳太陽圖示，可移動光源。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Model rotation</source>
+        <translation>模型旋轉</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>About X:</source>
+        <translation>繞 X 軸：</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>About Y:</source>
+        <translation>繞 Y 軸：</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>About Z:</source>
+        <translation>繞 Z 軸：</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Light direction</source>
+        <translation>光源方向</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>X:</source>
+        <translation>X：</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Y:</source>
+        <translation>Y：</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Z:</source>
+        <translation>Z：</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Drag moves the light</source>
+        <translation>拖曳時移動光源</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Shading</source>
+        <translation>著色</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>A surface is lit where n·l ≥ k.</source>
+        <translation>當 n·l ≥ k 時，表面受光。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Threshold k:</source>
+        <translation>門檻值 k：</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Drag: rotate the model
+Shift+drag or drag the sun: move the light</source>
+        <translation>拖曳：旋轉模型
+按住 Shift 拖曳或拖曳太陽圖示：移動光源</translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui::SegmentCanvas</name>
+    <message>
+        <location filename="../ui/views/SegmentCanvas.cpp" line="+32"/>
+        <source>Click a segment to select it, shift-click a neighbour to add it, M merges, Esc clears.</source>
+        <translation>按一下區塊即可選取，按住 Shift 按一下相鄰區塊可加入選取，按 M 合併，按 Esc 清除選取。</translation>
+    </message>
+    <message>
+        <location line="+108"/>
+        <source>Select at least two neighbouring segments to merge.</source>
+        <translation>請至少選取兩個相鄰的區塊再合併。</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>No segments yet: generate a card first.</source>
+        <translation>尚無區塊：請先產生卡片。</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Segment %1 does not touch the selection; only neighbours can be merged.</source>
+        <translation>區塊 %1 與所選區塊不相鄰；只能合併相鄰的區塊。</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Segment %1: depth %2, %3 px (%4 mm²)</source>
+        <translation>區塊 %1：深度 %2，%3 px（%4 mm²）</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,281 @@
+#include "views/SegmentCanvas.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QToolTip>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace origamic::ui {
+
+namespace {
+
+constexpr double kMinZoomShare = 0.25;  // relative to the fitted zoom: never lose the picture
+constexpr double kMaxZoom = 64;         // widget pixels per front-view pixel
+
+QColor mix(const QColor& a, const QColor& b, double t)
+{
+    auto lerp = [t](int x, int y) { return static_cast<int>(std::lround(x + (y - x) * t)); };
+    return {lerp(a.red(), b.red()), lerp(a.green(), b.green()), lerp(a.blue(), b.blue())};
+}
+
+} // namespace
+
+SegmentCanvas::SegmentCanvas(QWidget* parent) : QWidget(parent)
+{
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(200, 150);
+    setToolTip(tr("Click a segment to select it, shift-click a neighbour to add it, M merges, Esc clears."));
+}
+
+QColor SegmentCanvas::segmentColour(int label, bool lit)
+{
+    const auto c = labelColour(label);
+    const QColor base(c[0], c[1], c[2]);
+    // The segment colour dominates; the shading shows through as a lighter or darker tone.
+    return lit ? mix(base, QColor(255, 255, 255), 0.25) : mix(base, QColor(40, 40, 40), 0.45);
+}
+
+void SegmentCanvas::setResult(const ShapeResult& result, const CardSpec& card)
+{
+    result_ = result;
+    card_ = card;
+    selected_.clear();
+    neighbours_.clear();
+    hoverLabel_ = -1;
+    hoverText_.clear();
+
+    const LabelMap& seg = result_.segments;
+    picture_ = QImage(seg.width, seg.height, QImage::Format_RGB32);
+    picture_.fill(backgroundColour());
+    const bool haveShading = result_.shading.width == seg.width && result_.shading.height == seg.height;
+    for (int y = 0; y < seg.height; ++y) {
+        auto* row = reinterpret_cast<QRgb*>(picture_.scanLine(y));
+        for (int x = 0; x < seg.width; ++x) {
+            const int l = seg.at(x, y);
+            if (l > 0) row[x] = segmentColour(l, !haveShading || result_.shading.at(x, y)).rgb();
+            // Neighbours by 4-adjacency: only segments that share an edge can merge into one piece.
+            if (x + 1 < seg.width) {
+                const int r = seg.at(x + 1, y);
+                if (l > 0 && r > 0 && l != r) neighbours_.insert(std::minmax(l, r));
+            }
+            if (y + 1 < seg.height) {
+                const int d = seg.at(x, y + 1);
+                if (l > 0 && d > 0 && l != d) neighbours_.insert(std::minmax(l, d));
+            }
+        }
+    }
+    rebuildSelectionOverlay();
+    fit();
+    emit selectionChanged();
+}
+
+void SegmentCanvas::fit()
+{
+    if (picture_.isNull() || picture_.width() == 0 || picture_.height() == 0) return;
+    zoom_ = std::min(double(width()) / picture_.width(), double(height()) / picture_.height());
+    offset_ = QPointF((width() - zoom_ * picture_.width()) / 2, (height() - zoom_ * picture_.height()) / 2);
+    update();
+}
+
+QPointF SegmentCanvas::toPixel(QPointF widgetPos) const
+{
+    return (widgetPos - offset_) / zoom_;
+}
+
+QPoint SegmentCanvas::widgetPointOf(Vec2 cardMm) const
+{
+    // cardToPixel gives the pixel centre as (col, row); the picture's pixel col spans [col, col + 1).
+    const Vec2 px = card_.cardToPixel(cardMm.x, cardMm.y);
+    const QPointF w = offset_ + QPointF(px.x + 0.5, px.y + 0.5) * zoom_;
+    return QPoint(static_cast<int>(std::floor(w.x())), static_cast<int>(std::floor(w.y())));
+}
+
+int SegmentCanvas::labelAt(QPointF widgetPos) const
+{
+    const QPointF p = toPixel(widgetPos);
+    const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
+    return result_.segments.contains(x, y) ? result_.segments.at(x, y) : 0;
+}
+
+QList<int> SegmentCanvas::selectedLabels() const
+{
+    QList<int> out(selected_.begin(), selected_.end());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+bool SegmentCanvas::adjacentToSelection(int label) const
+{
+    return std::any_of(selected_.begin(), selected_.end(),
+                       [&](int s) { return neighbours_.count(std::minmax(s, label)) > 0; });
+}
+
+void SegmentCanvas::rebuildSelectionOverlay()
+{
+    const LabelMap& seg = result_.segments;
+    overlay_ = QImage(seg.width, seg.height, QImage::Format_ARGB32_Premultiplied);
+    overlay_.fill(Qt::transparent);
+    if (selected_.isEmpty()) return;
+    const QRgb border = qRgba(20, 20, 20, 255), tint = qPremultiply(qRgba(255, 255, 255, 110));
+    constexpr int kRimPx = 2;
+    for (int y = 0; y < seg.height; ++y) {
+        auto* row = reinterpret_cast<QRgb*>(overlay_.scanLine(y));
+        for (int x = 0; x < seg.width; ++x) {
+            const int l = seg.at(x, y);
+            if (l <= 0 || !selected_.contains(l)) continue;
+            bool rim = false;
+            for (int d = -kRimPx; !rim && d <= kRimPx; ++d) {
+                auto other = [&](int cx, int cy) { return !seg.contains(cx, cy) || seg.at(cx, cy) != l; };
+                rim = other(x + d, y) || other(x, y + d);
+            }
+            // A dark rim a few pixels wide reads at the fitted zoom; the pale tint marks the inside.
+            row[x] = rim ? border : tint;
+        }
+    }
+}
+
+void SegmentCanvas::mergeSelected()
+{
+    if (selected_.size() < 2) {
+        emit statusMessage(tr("Select at least two neighbouring segments to merge."));
+        return;
+    }
+    MergeGroup group;
+    for (int l : selectedLabels()) {
+        const auto i = static_cast<std::size_t>(l - 1);
+        if (i < result_.segmentInfo.size()) group.push_back(result_.segmentInfo[i].anchorMm);
+    }
+    clearSelection();
+    emit mergeRequested(group);
+}
+
+void SegmentCanvas::clearSelection()
+{
+    if (selected_.isEmpty()) return;
+    selected_.clear();
+    rebuildSelectionOverlay();
+    update();
+    emit selectionChanged();
+}
+
+void SegmentCanvas::paintEvent(QPaintEvent*)
+{
+    QPainter p(this);
+    p.fillRect(rect(), palette().window());
+    if (picture_.isNull()) {
+        p.drawText(rect(), Qt::AlignCenter, tr("No segments yet: generate a card first."));
+        return;
+    }
+    // Nearest-neighbour scaling: segment borders stay crisp and colours exact when zoomed in.
+    p.setRenderHint(QPainter::SmoothPixmapTransform, false);
+    const QRectF target(offset_, QSizeF(picture_.width() * zoom_, picture_.height() * zoom_));
+    p.drawImage(target, picture_);
+    if (!selected_.isEmpty()) p.drawImage(target, overlay_);
+}
+
+void SegmentCanvas::resizeEvent(QResizeEvent*)
+{
+    fit();
+}
+
+void SegmentCanvas::wheelEvent(QWheelEvent* event)
+{
+    if (picture_.isNull()) return;
+    const double fitted = std::min(double(width()) / picture_.width(), double(height()) / picture_.height());
+    const double factor = std::pow(1.0015, event->angleDelta().y());
+    const double z = std::clamp(zoom_ * factor, fitted * kMinZoomShare, kMaxZoom);
+    // Zoom about the cursor: the picture point under it stays put.
+    const QPointF at = event->position(), pixel = toPixel(at);
+    zoom_ = z;
+    offset_ = at - pixel * zoom_;
+    update();
+    event->accept();
+}
+
+void SegmentCanvas::mousePressEvent(QMouseEvent* event)
+{
+    if (event->button() == Qt::MiddleButton || event->button() == Qt::RightButton) {
+        panning_ = true;
+        panStart_ = event->position();
+        return;
+    }
+    if (event->button() != Qt::LeftButton) return;
+    setFocus(Qt::MouseFocusReason);
+    const int l = labelAt(event->position());
+    if (!(event->modifiers() & Qt::ShiftModifier)) {
+        selected_.clear();
+        if (l > 0) selected_.insert(l);
+    } else if (l > 0) {
+        if (selected_.contains(l))
+            selected_.remove(l);  // shift-click again takes a segment back out
+        else if (selected_.isEmpty() || adjacentToSelection(l))
+            selected_.insert(l);
+        else
+            emit statusMessage(tr("Segment %1 does not touch the selection; only neighbours can be merged.").arg(l));
+    }
+    rebuildSelectionOverlay();
+    update();
+    emit selectionChanged();
+}
+
+void SegmentCanvas::mouseMoveEvent(QMouseEvent* event)
+{
+    if (panning_) {
+        offset_ += event->position() - panStart_;
+        panStart_ = event->position();
+        update();
+        return;
+    }
+    updateHover(event->position(), event->globalPosition().toPoint());
+}
+
+void SegmentCanvas::mouseReleaseEvent(QMouseEvent* event)
+{
+    if (event->button() == Qt::MiddleButton || event->button() == Qt::RightButton) panning_ = false;
+}
+
+void SegmentCanvas::updateHover(QPointF widgetPos, QPoint globalPos)
+{
+    const int l = labelAt(widgetPos);
+    if (l == hoverLabel_) return;
+    hoverLabel_ = l;
+    const auto i = static_cast<std::size_t>(l - 1);
+    if (l <= 0 || i >= result_.segmentInfo.size()) {
+        hoverText_.clear();
+        QToolTip::hideText();
+    } else {
+        const Segment& s = result_.segmentInfo[i];
+        const double mm2 = s.pixelCount / (card_.pxPerMm * card_.pxPerMm);
+        hoverText_ = tr("Segment %1: depth %2, %3 px (%4 mm²)")
+                         .arg(l)
+                         .arg(s.meanDepth, 0, 'f', 3)
+                         .arg(s.pixelCount)
+                         .arg(mm2, 0, 'f', 1);
+        QToolTip::showText(globalPos, hoverText_, this);
+    }
+    emit statusMessage(hoverText_);
+}
+
+void SegmentCanvas::keyPressEvent(QKeyEvent* event)
+{
+    switch (event->key()) {
+    case Qt::Key_M: mergeSelected(); break;
+    case Qt::Key_Escape: clearSelection(); break;
+    default: QWidget::keyPressEvent(event); return;
+    }
+    event->accept();
+}
+
+void SegmentCanvas::leaveEvent(QEvent*)
+{
+    hoverLabel_ = -1;
+    hoverText_.clear();
+    emit statusMessage(QString());
+}
+
+} // namespace origamic::ui

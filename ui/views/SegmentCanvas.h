@@ -1,0 +1,88 @@
+#pragma once
+// The segment canvas: the shape stage's segments in their label colours over the bi-level shading.
+// Hover tells a segment's depth and size, click / shift-click select neighbouring segments, and
+// M (or mergeSelected()) asks for them to be merged — by card points, so the merge survives reruns.
+
+#include "common/Card.h"
+#include "common/Geometry.h"
+#include "shape/Shape.h"
+
+#include <QColor>
+#include <QImage>
+#include <QPoint>
+#include <QPointF>
+#include <QSet>
+#include <QString>
+#include <QWidget>
+
+#include <set>
+#include <utility>
+
+namespace origamic::ui {
+
+class SegmentCanvas : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit SegmentCanvas(QWidget* parent = nullptr);
+
+    /// Shows a new shape result; clears the selection and fits the picture into the widget.
+    void setResult(const ShapeResult& result, const CardSpec& card);
+
+    /// The colour a segment pixel is painted with (lit or dark shading), for tests and legends.
+    static QColor segmentColour(int label, bool lit);
+    static QColor backgroundColour() { return {246, 246, 246}; }
+
+    /// Where card point `cardMm` (x, y mm) appears in widget coordinates.
+    QPoint widgetPointOf(Vec2 cardMm) const;
+    /// The segment label under a widget point; 0 for the background or outside the picture.
+    int labelAt(QPointF widgetPos) const;
+
+    QList<int> selectedLabels() const;
+    QString hoverText() const { return hoverText_; }
+    double zoom() const { return zoom_; }
+
+public slots:
+    /// Emits mergeRequested with the anchors of the selected segments (at least two), then clears.
+    void mergeSelected();
+    void clearSelection();
+    /// Fits the whole front view into the widget.
+    void fit();
+
+signals:
+    void mergeRequested(const origamic::MergeGroup& group);
+    void selectionChanged();
+    /// Status-bar text: what the mouse is over, or why a click did nothing.
+    void statusMessage(const QString& text);
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+private:
+    QPointF toPixel(QPointF widgetPos) const;
+    bool adjacentToSelection(int label) const;
+    void rebuildSelectionOverlay();
+    void updateHover(QPointF widgetPos, QPoint globalPos);
+
+    ShapeResult result_;
+    CardSpec card_;
+    QImage picture_;  ///< One image pixel per front-view pixel, segments over shading.
+    QImage overlay_;  ///< Selection outline, same size as picture_.
+    std::set<std::pair<int, int>> neighbours_;  ///< Label pairs (smaller first) that share an edge.
+    QSet<int> selected_;
+    QString hoverText_;
+    int hoverLabel_ = -1;
+    double zoom_ = 1;    ///< Widget pixels per front-view pixel.
+    QPointF offset_;     ///< Widget position of the picture's top-left corner.
+    bool panning_ = false;
+    QPointF panStart_;
+};
+
+} // namespace origamic::ui

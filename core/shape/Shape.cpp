@@ -61,10 +61,35 @@ FloatMap remapDepth(const FloatMap& depth, const Mask& coverage, double alpha, d
     return out;
 }
 
-ShapeResult runShapeStage(const ProjectionMaps& maps, const ShapeParams& params, const std::vector<MergeGroup>& merges)
+namespace {
+
+struct Box {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // half-open
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+};
+
+template <typename T>
+Raster<T> cropRaster(const Raster<T>& full, const Box& b)
 {
-    params.validate();
-    retainLargeAllocations();
+    Raster<T> out(b.width(), b.height());
+    for (int y = 0; y < b.height(); ++y)
+        std::copy_n(full.data() + full.index(b.x0, b.y0 + y), b.width(), out.data() + out.index(0, y));
+    return out;
+}
+
+template <typename T>
+Raster<T> pasteRaster(const Raster<T>& part, const Box& b, int width, int height)
+{
+    Raster<T> out(width, height, T{});
+    for (int y = 0; y < b.height(); ++y)
+        std::copy_n(part.data() + part.index(0, y), b.width(), out.data() + out.index(b.x0, b.y0 + y));
+    return out;
+}
+
+/// The steps on a view whose pixels are all there is.
+ShapeResult runSteps(const ProjectionMaps& maps, const ShapeParams& params, const std::vector<MergeGroup>& merges)
+{
     ShapeResult r;
     Stopwatch watch;
     r.shading = bilevelShading(maps, params.light, params.k);
@@ -87,6 +112,64 @@ ShapeResult runShapeStage(const ProjectionMaps& maps, const ShapeParams& params,
     watch.lap(r.times, "merge");
     r.segmentInfo = describeSegments(r.segments, r.remappedDepth, maps.card);
     watch.lap(r.times, "depths");
+    return r;
+}
+
+} // namespace
+
+ShapeResult runShapeStage(const ProjectionMaps& maps, const ShapeParams& params, const std::vector<MergeGroup>& merges)
+{
+    params.validate();
+    retainLargeAllocations();
+    const int W = maps.coverage.width, H = maps.coverage.height;
+    Box b{W, H, 0, 0};
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            if (maps.coverage.at(x, y)) {
+                b.x0 = std::min(b.x0, x);
+                b.y0 = std::min(b.y0, y);
+                b.x1 = std::max(b.x1, x + 1);
+                b.y1 = std::max(b.y1, y + 1);
+            }
+    // Every step is local and the background stays background, so the silhouette's box plus a
+    // margin wider than the Canny window and the 2 mm merge snap gives the same result for less.
+    const int margin = std::max(8, static_cast<int>(std::ceil(2.5 * maps.card.pxPerMm)));
+    b = {std::max(0, b.x0 - margin), std::max(0, b.y0 - margin), std::min(W, b.x1 + margin), std::min(H, b.y1 + margin)};
+    if (b.width() <= 0 || b.height() <= 0 || (b.width() == W && b.height() == H)) {
+        ShapeResult r = runSteps(maps, params, merges);
+        r.times.push_back({"paste", 0.0});  // nothing to paste back: the box is the whole view
+        return r;
+    }
+
+    ProjectionMaps crop;
+    crop.card = maps.card;
+    // A card whose front view starts at the box: pixelToCard/cardToPixel then agree with the full view.
+    crop.card.widthMm = maps.card.widthMm - 2.0 * b.x0 / maps.card.pxPerMm;
+    crop.card.heightMm = maps.card.heightMm - 2.0 * b.y0 / maps.card.pxPerMm;
+    crop.coverage = cropRaster(maps.coverage, b);
+    crop.distanceMm = cropRaster(maps.distanceMm, b);
+    crop.normals = cropRaster(maps.normals, b);
+    crop.modelIndex = cropRaster(maps.modelIndex, b);
+    crop.nearestMm = maps.nearestMm;
+    crop.farthestMm = maps.farthestMm;
+    ShapeResult r = runSteps(crop, params, merges);
+
+    Stopwatch watch;
+    r.shading = pasteRaster(r.shading, b, W, H);
+    r.depth = pasteRaster(r.depth, b, W, H);
+    r.remappedDepth = pasteRaster(r.remappedDepth, b, W, H);
+    r.shadingEdges = pasteRaster(r.shadingEdges, b, W, H);
+    r.depthEdges = pasteRaster(r.depthEdges, b, W, H);
+    r.pieces = pasteRaster(r.pieces, b, W, H);
+    r.unmergedSegments = pasteRaster(r.unmergedSegments, b, W, H);
+    r.segments = pasteRaster(r.segments, b, W, H);
+    for (Segment& s : r.segmentInfo) {  // bounding boxes back in full-view pixels
+        s.bboxX0 += b.x0;
+        s.bboxX1 += b.x0;
+        s.bboxY0 += b.y0;
+        s.bboxY1 += b.y0;
+    }
+    watch.lap(r.times, "paste");
     return r;
 }
 

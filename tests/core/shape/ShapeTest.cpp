@@ -218,7 +218,7 @@ TEST(Segments, TwoBoxesBecomeTwoSegments)
     for (const StageTime& t : r.times) EXPECT_GE(t.milliseconds, 0.0);
     std::vector<std::string> names;
     for (const StageTime& t : r.times) names.push_back(t.stage);
-    EXPECT_EQ(names, (std::vector<std::string>{"shading", "depth", "edges", "pieces", "segments", "merge", "depths"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"shading", "depth", "edges", "pieces", "segments", "merge", "depths", "paste"}));
 }
 
 // A 40 x 20 silhouette cut by a vertical edge line at column 8: a 3-px sliver (columns 5..7) and

@@ -27,5 +27,6 @@ add_subdirectory(layout)
 add_subdirectory(stability)
 add_subdirectory(output)
 add_subdirectory(pipeline)
+add_subdirectory(project)
 
 vtk_module_autoinit(TARGETS origamic_core MODULES ${VTK_LIBRARIES})

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,24 @@ struct Mesh {
 /// unknown format, truncated or garbage data, out-of-range indices, NaN/Inf coordinates, absurd
 /// declared counts, no triangles left.
 Mesh loadMesh(const std::filesystem::path& path);
+
+/// A model file held in memory, e.g. the copy a project file embeds.
+struct MeshFile {
+    std::string name;   ///< File name with extension ("bunny.obj"): the extension picks the reader; named in errors.
+    std::string bytes;  ///< The whole file.
+    /// Files a glTF names by relative uri (external buffers and images), keyed by that uri, so the
+    /// copy stands alone. Empty for every other format.
+    std::map<std::string, std::string> companions;
+};
+
+/// Reads `path` and, for glTF/GLB, the external files it names by relative uri. Throws InputError
+/// naming the file (missing, unreadable, a companion that cannot be read or escapes the folder).
+MeshFile readMeshFile(const std::filesystem::path& path);
+
+/// loadMesh for a file held in memory: writes it and its companions to a private temporary folder,
+/// reads it there and removes the folder. Errors name `file.name`, not the temporary path;
+/// the mesh's name is the stem of `file.name`.
+Mesh loadMeshFromBytes(const MeshFile& file);
 
 /// The extensions loadMesh understands, lower case with the dot (".obj", ...).
 const std::vector<std::string>& supportedMeshExtensions();

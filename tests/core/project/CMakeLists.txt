@@ -1,0 +1,4 @@
+origamic_add_test(test_project ProjectTest.cpp)
+# The tests damage saved files through nlohmann directly; core keeps it PRIVATE.
+find_package(nlohmann_json 3.10 REQUIRED)
+target_link_libraries(test_project PRIVATE nlohmann_json::nlohmann_json)

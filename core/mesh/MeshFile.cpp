@@ -14,14 +14,17 @@
 #include <random>
 #include <system_error>
 
-namespace origamic {
+namespace origamic
+{
 
-namespace {
+namespace
+{
 
 std::string lowerExtension(const std::filesystem::path& path)
 {
     std::string e = path.extension().string();
-    for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : e)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return e;
 }
 
@@ -31,7 +34,7 @@ std::string_view gltfJson(const std::string& bytes)
     if (bytes.compare(0, 4, "glTF") != 0) return bytes;
     if (bytes.size() < 20) return {};
     std::uint32_t length = 0;
-    std::memcpy(&length, bytes.data() + 12, 4);  // GLB is little-endian, as are the hosts we build for
+    std::memcpy(&length, bytes.data() + 12, 4); // GLB is little-endian, as are the hosts we build for
     if (20 + std::uint64_t{length} > bytes.size()) return {};
     return std::string_view(bytes).substr(20, length);
 }
@@ -60,11 +63,12 @@ void addCompanions(const std::filesystem::path& path, MeshFile& file)
             const std::string uri = entry["uri"].get<std::string>();
             if (uri.rfind("data:", 0) == 0 || file.companions.count(uri)) continue;
             const std::string where = std::string(list) + "[" + std::to_string(i) + "]";
-            const bool needed = std::strcmp(list, "buffers") == 0;  // geometry needs buffers; images are optional
+            const bool needed = std::strcmp(list, "buffers") == 0; // geometry needs buffers; images are optional
             if (!staysInFolder(uri)) {
                 if (!needed) continue;
                 throw InputError(path.string(), where,
-                                 "external buffer '" + uri + "' lies outside the model's folder; it cannot be embedded");
+                                 "external buffer '" + uri +
+                                     "' lies outside the model's folder; it cannot be embedded");
             }
             const auto companion = path.parent_path() / uri;
             std::error_code ec;
@@ -78,14 +82,15 @@ void addCompanions(const std::filesystem::path& path, MeshFile& file)
 }
 
 /// A fresh folder only this process uses; removed with everything in it when the object dies.
-class PrivateFolder {
-public:
+class PrivateFolder
+{
+  public:
     PrivateFolder()
     {
         std::random_device rd;
         const auto base = std::filesystem::temp_directory_path();
         for (int attempt = 0; attempt < 100; ++attempt) {
-            const auto candidate = base / ("origamic-mesh-" + std::to_string(rd()) + std::to_string(rd()));
+            const auto candidate = base / ("origamic-model-copy-" + std::to_string(rd()) + std::to_string(rd()));
             std::error_code ec;
             // create_directory is false when the name exists: another process owns it, draw again.
             if (std::filesystem::create_directory(candidate, ec)) {
@@ -106,7 +111,7 @@ public:
     PrivateFolder& operator=(const PrivateFolder&) = delete;
     const std::filesystem::path& path() const { return path_; }
 
-private:
+  private:
     std::filesystem::path path_;
 };
 
@@ -138,15 +143,17 @@ MeshFile readMeshFile(const std::filesystem::path& path)
 Mesh loadMeshFromBytes(const MeshFile& file)
 {
     const std::filesystem::path name = std::filesystem::path(file.name).filename();
-    if (name.empty() || name == "." || name == "..")
-        throw InputError(file.name, "", "an in-memory model needs a file name with its extension");
+    if (name.empty() || name == "." || name == ".." || name != file.name)
+        throw InputError(file.name, "", "an in-memory model needs a plain file name (no folder) with its extension");
     for (const auto& [uri, bytes] : file.companions)
-        if (!staysInFolder(uri)) throw InputError(file.name, "companion '" + uri + "'", "lies outside the model's folder");
+        if (!staysInFolder(uri))
+            throw InputError(file.name, "companion '" + uri + "'", "lies outside the model's folder");
 
     const PrivateFolder folder;
     const auto modelPath = folder.path() / name;
     writeBytes(modelPath, file.bytes);
-    for (const auto& [uri, bytes] : file.companions) writeBytes(folder.path() / uri, bytes);
+    for (const auto& [uri, bytes] : file.companions)
+        writeBytes(folder.path() / uri, bytes);
     try {
         Mesh mesh = loadMesh(modelPath);
         mesh.name = name.stem().string();

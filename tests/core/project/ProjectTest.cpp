@@ -1,10 +1,10 @@
 // The .oaproj project file: exact round trips, embedded models that outlive their files, a
 // specific error for every kind of bad file, and saves that never damage the previous file.
 
+#include "project/Project.h"
 #include "../mesh/MeshTestUtil.h"
 #include "TestPaths.h"
 #include "common/Error.h"
-#include "project/Project.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -21,10 +21,13 @@
 #include <fstream>
 #include <functional>
 #include <random>
+#include <set>
 #include <sstream>
 
-namespace origamic {
-namespace {
+namespace origamic
+{
+namespace
+{
 
 using test::TempDir;
 using json = nlohmann::ordered_json;
@@ -42,7 +45,8 @@ std::string cubeObj()
         const Vec3 v = test::cubeVertex(i);
         s << "v " << v.x << ' ' << v.y << ' ' << v.z << '\n';
     }
-    for (const auto& q : test::cubeQuads()) s << "f " << q[0] + 1 << ' ' << q[1] + 1 << ' ' << q[2] + 1 << ' ' << q[3] + 1 << '\n';
+    for (const auto& q : test::cubeQuads())
+        s << "f " << q[0] + 1 << ' ' << q[1] + 1 << ' ' << q[2] + 1 << ' ' << q[3] + 1 << '\n';
     return s.str();
 }
 
@@ -83,14 +87,30 @@ void expectSameProject(const Project& a, const Project& b)
     const PipelineParams &p = a.params, &q = b.params;
     // Every double parameter, in declaration order (a name in a failure message is its index here).
     const auto doubles = [](const PipelineParams& x) {
-        return std::vector<double>{x.card.widthMm,     x.card.heightMm,    x.card.pxPerMm,       x.shape.light.x,
-                                   x.shape.light.y,    x.shape.light.z,    x.shape.k,            x.shape.alpha,
-                                   x.shape.beta,       x.shape.cannyHigh,  x.shape.cannyLow,     x.layers.kappaMm,
-                                   x.layout.delta11,   x.layout.delta12,   x.layout.delta21,     x.layout.delta22,
-                                   x.layout.epsilon,   x.layout.minConnectionMm, x.layout.verticalWidthMm, x.layout.nu};
+        return std::vector<double>{x.card.widthMm,
+                                   x.card.heightMm,
+                                   x.card.pxPerMm,
+                                   x.shape.light.x,
+                                   x.shape.light.y,
+                                   x.shape.light.z,
+                                   x.shape.k,
+                                   x.shape.alpha,
+                                   x.shape.beta,
+                                   x.shape.cannyHigh,
+                                   x.shape.cannyLow,
+                                   x.layers.kappaMm,
+                                   x.layout.delta11,
+                                   x.layout.delta12,
+                                   x.layout.delta21,
+                                   x.layout.delta22,
+                                   x.layout.epsilon,
+                                   x.layout.minConnectionMm,
+                                   x.layout.verticalWidthMm,
+                                   x.layout.nu};
     };
     const std::vector<double> pd = doubles(p), qd = doubles(q);
-    for (std::size_t i = 0; i < pd.size(); ++i) expectSameBits(pd[i], qd[i], "parameter " + std::to_string(i));
+    for (std::size_t i = 0; i < pd.size(); ++i)
+        expectSameBits(pd[i], qd[i], "parameter " + std::to_string(i));
     EXPECT_EQ(p.shape.erodePx, q.shape.erodePx);
     EXPECT_EQ(p.layers.mode, q.layers.mode);
     EXPECT_EQ(p.maxRefinements, q.maxRefinements);
@@ -117,7 +137,7 @@ Project awkwardProject(const TempDir& dir)
     Project p;
     Placement first;
     first.orientation = {Axis::NegZ, Axis::PosX};
-    first.rotationDeg = {0.1 + 0.2, -0.0, 5e-324};  // 0.30000000000000004, a negative zero, the smallest subnormal
+    first.rotationDeg = {0.1 + 0.2, -0.0, 5e-324}; // 0.30000000000000004, a negative zero, the smallest subnormal
     first.scale = 1.0 / 3.0;
     first.fitFraction = std::nextafter(1.0, 0.0);
     first.offsetMm = {1.0 / 7.0, -1e-300, 1.7976931348623157e308};
@@ -150,7 +170,8 @@ Project awkwardProject(const TempDir& dir)
     };
     for (int g = 0; g < 4; ++g) {
         MergeGroup group;
-        for (int k = 0; k < 25; ++k) group.push_back({anyFinite(), anyFinite()});
+        for (int k = 0; k < 25; ++k)
+            group.push_back({anyFinite(), anyFinite()});
         q.merges.push_back(group);
     }
     q.merges.push_back({});
@@ -176,7 +197,8 @@ void expectLoadError(const std::filesystem::path& file, const std::string& locat
         EXPECT_EQ(e.location(), location) << e.what();
         const std::string what = e.what();
         EXPECT_NE(what.find(file.string()), std::string::npos) << what;
-        for (const auto& f : fragments) EXPECT_NE(what.find(f), std::string::npos) << "missing '" << f << "' in: " << what;
+        for (const auto& f : fragments)
+            EXPECT_NE(what.find(f), std::string::npos) << "missing '" << f << "' in: " << what;
     }
 }
 
@@ -200,7 +222,8 @@ std::filesystem::path editedProject(const TempDir& dir, const std::string& name,
 std::vector<std::string> folderEntries(const std::filesystem::path& folder)
 {
     std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(folder)) names.push_back(e.path().filename().string());
+    for (const auto& e : std::filesystem::directory_iterator(folder))
+        names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
 }
@@ -251,6 +274,56 @@ TEST(ProjectRoundTrip, DefaultProjectWithoutModels)
     EXPECT_TRUE(sceneOf(loaded).models.empty());
 }
 
+/// The JSON example of docs/project-format.md.
+std::string documentedExample()
+{
+    const std::string doc = readBytes(ORIGAMIC_PROJECT_FORMAT_DOC);
+    const std::size_t start = doc.find("```json\n");
+    const std::size_t end = start == std::string::npos ? start : doc.find("```\n", start + 8);
+    if (end == std::string::npos) return {};
+    return doc.substr(start + 8, end - start - 8);
+}
+
+/// Pointers of every object key, arrays represented by their first element: the file's shape.
+void collectKeys(const json& j, const std::string& at, std::set<std::string>& out)
+{
+    if (j.is_object()) {
+        for (const auto& [k, v] : j.items()) {
+            out.insert(at + "/" + k);
+            if (at != "/ui_state") collectKeys(v, at + "/" + k, out); // the studio's own keys vary
+        }
+    } else if (j.is_array() && !j.empty()) {
+        collectKeys(j[0], at + "/0", out);
+    }
+}
+
+TEST(ProjectRoundTrip, DocumentedExampleLoadsAndHasTheWrittenShape)
+{
+    TempDir dir;
+    const std::string example = documentedExample();
+    ASSERT_FALSE(example.empty()) << "no json example in " << ORIGAMIC_PROJECT_FORMAT_DOC;
+    const auto file = dir.write("example.oaproj", example);
+    const Project p = loadProject(file);
+    ASSERT_EQ(p.models.size(), 1u);
+    EXPECT_EQ(p.models[0].file.name, "triangle.obj");
+    EXPECT_EQ(p.models[0].placement.rotationDeg.y, 15);
+    EXPECT_EQ(p.params.layers.kappaMm, 8);
+    ASSERT_EQ(p.params.merges.size(), 1u);
+    EXPECT_EQ(p.params.merges[0].size(), 2u);
+    ASSERT_EQ(p.params.edits.size(), 1u);
+    EXPECT_EQ(p.params.edits[0].kind, GraphEdit::Kind::MoveToRank);
+    EXPECT_EQ(p.uiState.at("camera"), R"({"azimuth": 30, "elevation": 10})");
+    EXPECT_EQ(sceneOf(p).models.at(0).mesh.triangles.size(), 1u);
+
+    // What saveProject writes has exactly the keys the documentation shows.
+    std::set<std::string> documented, written;
+    collectKeys(json::parse(example), "", documented);
+    const auto again = dir.path() / "again.oaproj";
+    saveProject(p, again);
+    collectKeys(json::parse(readBytes(again)), "", written);
+    EXPECT_EQ(written, documented);
+}
+
 // ---- Embedded models ----
 
 TEST(ProjectModels, MovedModelStillLoadsFromTheEmbeddedCopy)
@@ -273,7 +346,8 @@ TEST(ProjectModels, MovedModelStillLoadsFromTheEmbeddedCopy)
     EXPECT_EQ(mesh.name, "cube");
     EXPECT_EQ(mesh.triangles, original.triangles);
     ASSERT_EQ(mesh.positions.size(), original.positions.size());
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) EXPECT_EQ(mesh.positions[i], original.positions[i]);
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+        EXPECT_EQ(mesh.positions[i], original.positions[i]);
 }
 
 TEST(ProjectModels, ChangedFileOnDiskIsReportedButTheCopyWins)
@@ -307,16 +381,17 @@ TEST(ProjectModels, SampleBunnyGeneratesTheSameSceneAfterARoundTrip)
 TEST(ProjectModels, GltfExternalBufferIsEmbeddedToo)
 {
     TempDir dir;
-    std::string buffer;  // one triangle, three float positions
-    for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) test::put(buffer, v);
+    std::string buffer; // one triangle, three float positions
+    for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
+        test::put(buffer, v);
     dir.write("tri.bin", buffer);
-    const auto gltf = dir.write(
-        "tri.gltf", R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
-                    R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"mode":4}]}],)"
-                    R"("buffers":[{"byteLength":36,"uri":"tri.bin"}],)"
-                    R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36}],)"
-                    R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",)"
-                    R"("min":[0,0,0],"max":[1,1,0]}]})");
+    const auto gltf =
+        dir.write("tri.gltf", R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+                              R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"mode":4}]}],)"
+                              R"("buffers":[{"byteLength":36,"uri":"tri.bin"}],)"
+                              R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36}],)"
+                              R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",)"
+                              R"("min":[0,0,0],"max":[1,1,0]}]})");
     ASSERT_EQ(loadMesh(gltf).triangles.size(), 1u);
     Project p;
     p.models.push_back(projectModelFromFile(gltf));
@@ -336,7 +411,7 @@ TEST(ProjectModels, EmbeddedCopyThatDoesNotLoadNamesTheModel)
     p.models.push_back({"/gone/broken.obj", {"broken.obj", "this is not an obj file\n", {}}, {}});
     const auto file = dir.path() / "broken.oaproj";
     saveProject(p, file);
-    const Project loaded = loadProject(file);  // the file itself is sound; the model is not
+    const Project loaded = loadProject(file); // the file itself is sound; the model is not
     try {
         (void)sceneOf(loaded, file.string());
         ADD_FAILURE() << "expected an InputError";
@@ -346,7 +421,7 @@ TEST(ProjectModels, EmbeddedCopyThatDoesNotLoadNamesTheModel)
         const std::string what = e.what();
         EXPECT_NE(what.find("broken.obj"), std::string::npos) << what;
         EXPECT_NE(what.find("does not load"), std::string::npos) << what;
-        EXPECT_EQ(what.find("origamic-mesh-"), std::string::npos) << "names the temporary copy: " << what;
+        EXPECT_EQ(what.find("origamic-model-copy-"), std::string::npos) << "names the temporary copy: " << what;
     }
 }
 
@@ -361,6 +436,23 @@ TEST(ProjectModels, InMemoryLoaderNamesTheGivenFile)
     }
     EXPECT_THROW((void)loadMeshFromBytes({"../escape.obj", cubeObj(), {}}), InputError);
     EXPECT_THROW((void)loadMeshFromBytes({"a.gltf", "{}", {{"../../x.bin", "1"}}}), InputError);
+}
+
+TEST(ProjectModels, TemporaryCopiesAreRemoved)
+{
+    TempDir dir, temp;
+    const auto model = dir.write("cube.obj", cubeObj());
+    const char* oldTmp = std::getenv("TMPDIR");
+    const std::string savedTmp = oldTmp ? oldTmp : "";
+    setenv("TMPDIR", temp.path().c_str(), 1); // temp_directory_path() honours it, so the copies land here
+    EXPECT_EQ(loadMeshFromBytes(readMeshFile(model)).triangles.size(), 12u);
+    EXPECT_THROW((void)loadMeshFromBytes({"bad.off", "OFF\n3 1 0\n", {}}), InputError);
+    const bool empty = std::filesystem::is_empty(temp.path());
+    if (oldTmp)
+        setenv("TMPDIR", savedTmp.c_str(), 1);
+    else
+        unsetenv("TMPDIR");
+    EXPECT_TRUE(empty) << "a temporary copy was left in " << temp.path();
 }
 
 // ---- Bad files ----
@@ -400,8 +492,7 @@ TEST(ProjectErrors, NewerVersionIsRefusedAndTheFileIsLeftAlone)
     const auto file = editedProject(dir, "future.oaproj", [](json& j) { j["version"] = 3; });
     const std::string before = readBytes(file);
     const auto stamp = std::filesystem::last_write_time(file);
-    expectLoadError(file, "/version",
-                    {"written by a newer Origamic Studio: version 3, this one reads up to 1"});
+    expectLoadError(file, "/version", {"written by a newer Origamic Studio: version 3, this one reads up to 1"});
     EXPECT_EQ(readBytes(file), before);
     EXPECT_EQ(std::filesystem::last_write_time(file), stamp);
     EXPECT_EQ(folderEntries(dir.path()), std::vector<std::string>{"future.oaproj"});
@@ -416,7 +507,7 @@ TEST(ProjectErrors, MissingOrMistypedFieldIsNamedByItsPointer)
     TempDir dir;
     const struct {
         const char* pointer;
-        json value;  // null = remove the field
+        json value; // null = remove the field
         const char* fragment;
     } cases[] = {
         {"/models/0/placement/up", nullptr, "missing"},
@@ -441,8 +532,10 @@ TEST(ProjectErrors, MissingOrMistypedFieldIsNamedByItsPointer)
     for (const auto& c : cases) {
         const auto file = editedProject(dir, "case" + std::to_string(n++) + ".oaproj", [&](json& j) {
             const json::json_pointer ptr(c.pointer);
-            if (c.value.is_null()) j[ptr.parent_pointer()].erase(ptr.back());
-            else j[ptr] = c.value;
+            if (c.value.is_null())
+                j[ptr.parent_pointer()].erase(ptr.back());
+            else
+                j[ptr] = c.value;
         });
         SCOPED_TRACE(c.pointer);
         expectLoadError(file, c.pointer, {c.fragment});
@@ -455,12 +548,12 @@ TEST(ProjectErrors, OutOfRangeParameterNamesTheFieldAndTheRule)
     const struct {
         const char* pointer;
         json value;
-        const char* option;  // validate()'s wording, kept in the message
+        const char* option; // validate()'s wording, kept in the message
     } cases[] = {
         {"/params/card/height_mm", 5, "--card"},
         {"/params/card/px_per_mm", 100, "--px-per-mm"},
         {"/params/shape/k", 1.5, "--k"},
-        {"/params/shape/canny_low", 0.4, "--canny-low"},  // above canny_high 0.25
+        {"/params/shape/canny_low", 0.4, "--canny-low"}, // above canny_high 0.25
         {"/params/shape/light", json::array({0, 0, 0}), "--light"},
         {"/params/layers/kappa_mm", 500, "--kappa"},
         {"/params/layout/delta21", -1, "--delta"},
@@ -610,10 +703,12 @@ TEST(ProjectRecovery, PathsFollowXdgAndSeparateProjects)
     EXPECT_NE(a, b);
     EXPECT_EQ(a, recoveryPathFor("/home/u/cards/./bunny.oaproj"));
     EXPECT_EQ(recoveryPathFor({}), dir.path() / "origamic" / "recovery" / "untitled.oaproj");
-    setenv("XDG_STATE_HOME", "relative/state", 1);  // the spec says to ignore a relative value
+    setenv("XDG_STATE_HOME", "relative/state", 1); // the spec says to ignore a relative value
     EXPECT_TRUE(recoveryPathFor({}).is_absolute());
-    if (oldXdg) setenv("XDG_STATE_HOME", savedXdg.c_str(), 1);
-    else unsetenv("XDG_STATE_HOME");
+    if (oldXdg)
+        setenv("XDG_STATE_HOME", savedXdg.c_str(), 1);
+    else
+        unsetenv("XDG_STATE_HOME");
 }
 
 } // namespace

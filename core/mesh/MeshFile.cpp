@@ -14,11 +14,9 @@
 #include <random>
 #include <system_error>
 
-namespace origamic
-{
+namespace origamic {
 
-namespace
-{
+namespace {
 
 std::string lowerExtension(const std::filesystem::path& path)
 {
@@ -34,7 +32,7 @@ std::string_view gltfJson(const std::string& bytes)
     if (bytes.compare(0, 4, "glTF") != 0) return bytes;
     if (bytes.size() < 20) return {};
     std::uint32_t length = 0;
-    std::memcpy(&length, bytes.data() + 12, 4); // GLB is little-endian, as are the hosts we build for
+    std::memcpy(&length, bytes.data() + 12, 4);  // GLB is little-endian, as are the hosts we build for
     if (20 + std::uint64_t{length} > bytes.size()) return {};
     return std::string_view(bytes).substr(20, length);
 }
@@ -63,7 +61,7 @@ void addCompanions(const std::filesystem::path& path, MeshFile& file)
             const std::string uri = entry["uri"].get<std::string>();
             if (uri.rfind("data:", 0) == 0 || file.companions.count(uri)) continue;
             const std::string where = std::string(list) + "[" + std::to_string(i) + "]";
-            const bool needed = std::strcmp(list, "buffers") == 0; // geometry needs buffers; images are optional
+            const bool needed = std::strcmp(list, "buffers") == 0;  // geometry needs buffers; images are optional
             if (!staysInFolder(uri)) {
                 if (!needed) continue;
                 throw InputError(path.string(), where,

@@ -25,13 +25,11 @@
 #include <random>
 #include <system_error>
 
-namespace origamic
-{
+namespace origamic {
 
-namespace
-{
+namespace {
 
-using json = nlohmann::ordered_json; // keys in document order, as docs/project-format.md lists them
+using json = nlohmann::ordered_json;  // keys in document order, as docs/project-format.md lists them
 
 constexpr const char* formatName = "origamic-project";
 
@@ -171,7 +169,7 @@ constexpr NumberField<LayoutParams> layoutFields[] = {{"delta11", &LayoutParams:
                                                       {"nu", &LayoutParams::nu}};
 
 struct Problem {
-    std::string pointer; ///< JSON pointer of the offending element.
+    std::string pointer;  ///< JSON pointer of the offending element.
     std::string message;
 };
 

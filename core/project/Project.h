@@ -19,21 +19,20 @@
 #include <string>
 #include <vector>
 
-namespace origamic
-{
+namespace origamic {
 
 /// The newest project format this build reads and the one it writes.
 inline constexpr int projectFormatVersion = 1;
 
 struct ProjectModel {
-    std::filesystem::path path; ///< Where the model was opened from; the embedded copy wins (sceneOf).
-    MeshFile file;              ///< The embedded copy: file name (its extension picks the reader), bytes, companions.
+    std::filesystem::path path;  ///< Where the model was opened from; the embedded copy wins (sceneOf).
+    MeshFile file;               ///< The embedded copy: file name (its extension picks the reader), bytes, companions.
     Placement placement;
 };
 
 struct Project {
-    std::vector<ProjectModel> models; ///< In Scene order.
-    PipelineParams params;            ///< Card, stage parameters, merges and graph edits (card-space points).
+    std::vector<ProjectModel> models;  ///< In Scene order.
+    PipelineParams params;             ///< Card, stage parameters, merges and graph edits (card-space points).
     /// The studio's own keys (camera, open tabs...), stored verbatim so the window can add state
     /// without a format change. Values are plain strings; JSON text is fine.
     std::map<std::string, std::string> uiState;

@@ -24,10 +24,8 @@
 #include <set>
 #include <sstream>
 
-namespace origamic
-{
-namespace
-{
+namespace origamic {
+namespace {
 
 using test::TempDir;
 using json = nlohmann::ordered_json;
@@ -137,7 +135,7 @@ Project awkwardProject(const TempDir& dir)
     Project p;
     Placement first;
     first.orientation = {Axis::NegZ, Axis::PosX};
-    first.rotationDeg = {0.1 + 0.2, -0.0, 5e-324}; // 0.30000000000000004, a negative zero, the smallest subnormal
+    first.rotationDeg = {0.1 + 0.2, -0.0, 5e-324};  // 0.30000000000000004, a negative zero, the smallest subnormal
     first.scale = 1.0 / 3.0;
     first.fitFraction = std::nextafter(1.0, 0.0);
     first.offsetMm = {1.0 / 7.0, -1e-300, 1.7976931348623157e308};
@@ -290,7 +288,7 @@ void collectKeys(const json& j, const std::string& at, std::set<std::string>& ou
     if (j.is_object()) {
         for (const auto& [k, v] : j.items()) {
             out.insert(at + "/" + k);
-            if (at != "/ui_state") collectKeys(v, at + "/" + k, out); // the studio's own keys vary
+            if (at != "/ui_state") collectKeys(v, at + "/" + k, out);  // the studio's own keys vary
         }
     } else if (j.is_array() && !j.empty()) {
         collectKeys(j[0], at + "/0", out);
@@ -381,7 +379,7 @@ TEST(ProjectModels, SampleBunnyGeneratesTheSameSceneAfterARoundTrip)
 TEST(ProjectModels, GltfExternalBufferIsEmbeddedToo)
 {
     TempDir dir;
-    std::string buffer; // one triangle, three float positions
+    std::string buffer;  // one triangle, three float positions
     for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
         test::put(buffer, v);
     dir.write("tri.bin", buffer);
@@ -411,7 +409,7 @@ TEST(ProjectModels, EmbeddedCopyThatDoesNotLoadNamesTheModel)
     p.models.push_back({"/gone/broken.obj", {"broken.obj", "this is not an obj file\n", {}}, {}});
     const auto file = dir.path() / "broken.oaproj";
     saveProject(p, file);
-    const Project loaded = loadProject(file); // the file itself is sound; the model is not
+    const Project loaded = loadProject(file);  // the file itself is sound; the model is not
     try {
         (void)sceneOf(loaded, file.string());
         ADD_FAILURE() << "expected an InputError";
@@ -444,7 +442,7 @@ TEST(ProjectModels, TemporaryCopiesAreRemoved)
     const auto model = dir.write("cube.obj", cubeObj());
     const char* oldTmp = std::getenv("TMPDIR");
     const std::string savedTmp = oldTmp ? oldTmp : "";
-    setenv("TMPDIR", temp.path().c_str(), 1); // temp_directory_path() honours it, so the copies land here
+    setenv("TMPDIR", temp.path().c_str(), 1);  // temp_directory_path() honours it, so the copies land here
     EXPECT_EQ(loadMeshFromBytes(readMeshFile(model)).triangles.size(), 12u);
     EXPECT_THROW((void)loadMeshFromBytes({"bad.off", "OFF\n3 1 0\n", {}}), InputError);
     const bool empty = std::filesystem::is_empty(temp.path());
@@ -507,7 +505,7 @@ TEST(ProjectErrors, MissingOrMistypedFieldIsNamedByItsPointer)
     TempDir dir;
     const struct {
         const char* pointer;
-        json value; // null = remove the field
+        json value;  // null = remove the field
         const char* fragment;
     } cases[] = {
         {"/models/0/placement/up", nullptr, "missing"},
@@ -548,12 +546,12 @@ TEST(ProjectErrors, OutOfRangeParameterNamesTheFieldAndTheRule)
     const struct {
         const char* pointer;
         json value;
-        const char* option; // validate()'s wording, kept in the message
+        const char* option;  // validate()'s wording, kept in the message
     } cases[] = {
         {"/params/card/height_mm", 5, "--card"},
         {"/params/card/px_per_mm", 100, "--px-per-mm"},
         {"/params/shape/k", 1.5, "--k"},
-        {"/params/shape/canny_low", 0.4, "--canny-low"}, // above canny_high 0.25
+        {"/params/shape/canny_low", 0.4, "--canny-low"},  // above canny_high 0.25
         {"/params/shape/light", json::array({0, 0, 0}), "--light"},
         {"/params/layers/kappa_mm", 500, "--kappa"},
         {"/params/layout/delta21", -1, "--delta"},
@@ -703,7 +701,7 @@ TEST(ProjectRecovery, PathsFollowXdgAndSeparateProjects)
     EXPECT_NE(a, b);
     EXPECT_EQ(a, recoveryPathFor("/home/u/cards/./bunny.oaproj"));
     EXPECT_EQ(recoveryPathFor({}), dir.path() / "origamic" / "recovery" / "untitled.oaproj");
-    setenv("XDG_STATE_HOME", "relative/state", 1); // the spec says to ignore a relative value
+    setenv("XDG_STATE_HOME", "relative/state", 1);  // the spec says to ignore a relative value
     EXPECT_TRUE(recoveryPathFor({}).is_absolute());
     if (oldXdg)
         setenv("XDG_STATE_HOME", savedXdg.c_str(), 1);

@@ -21,8 +21,7 @@ namespace {
 std::string lowerExtension(const std::filesystem::path& path)
 {
     std::string e = path.extension().string();
-    for (char& c : e)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return e;
 }
 
@@ -65,8 +64,7 @@ void addCompanions(const std::filesystem::path& path, MeshFile& file)
             if (!staysInFolder(uri)) {
                 if (!needed) continue;
                 throw InputError(path.string(), where,
-                                 "external buffer '" + uri +
-                                     "' lies outside the model's folder; it cannot be embedded");
+                                 "external buffer '" + uri + "' lies outside the model's folder; cannot embed it");
             }
             const auto companion = path.parent_path() / uri;
             std::error_code ec;
@@ -80,9 +78,8 @@ void addCompanions(const std::filesystem::path& path, MeshFile& file)
 }
 
 /// A fresh folder only this process uses; removed with everything in it when the object dies.
-class PrivateFolder
-{
-  public:
+class PrivateFolder {
+public:
     PrivateFolder()
     {
         std::random_device rd;
@@ -109,7 +106,7 @@ class PrivateFolder
     PrivateFolder& operator=(const PrivateFolder&) = delete;
     const std::filesystem::path& path() const { return path_; }
 
-  private:
+private:
     std::filesystem::path path_;
 };
 
@@ -150,8 +147,7 @@ Mesh loadMeshFromBytes(const MeshFile& file)
     const PrivateFolder folder;
     const auto modelPath = folder.path() / name;
     writeBytes(modelPath, file.bytes);
-    for (const auto& [uri, bytes] : file.companions)
-        writeBytes(folder.path() / uri, bytes);
+    for (const auto& [uri, bytes] : file.companions) writeBytes(folder.path() / uri, bytes);
     try {
         Mesh mesh = loadMesh(modelPath);
         mesh.name = name.stem().string();

@@ -46,8 +46,7 @@ std::string encodeBase64(const std::string& bytes)
         const std::uint32_t v = static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i])) << 16 |
                                 static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8 |
                                 static_cast<unsigned char>(bytes[i + 2]);
-        for (int s = 18; s >= 0; s -= 6)
-            out += base64Alphabet[(v >> s) & 63];
+        for (int s = 18; s >= 0; s -= 6) out += base64Alphabet[(v >> s) & 63];
     }
     const std::size_t rest = bytes.size() - i;
     if (rest > 0) {
@@ -66,15 +65,13 @@ std::optional<std::string> decodeBase64(const std::string& text, std::string& wh
 {
     std::array<int, 256> value{};
     value.fill(-1);
-    for (int k = 0; k < 64; ++k)
-        value[static_cast<unsigned char>(base64Alphabet[k])] = k;
+    for (int k = 0; k < 64; ++k) value[static_cast<unsigned char>(base64Alphabet[k])] = k;
     if (text.size() % 4 != 0) {
         why = "length " + std::to_string(text.size()) + " is not a multiple of 4 (truncated?)";
         return std::nullopt;
     }
     std::size_t padding = 0;
-    while (padding < 2 && padding < text.size() && text[text.size() - 1 - padding] == '=')
-        ++padding;
+    while (padding < 2 && padding < text.size() && text[text.size() - 1 - padding] == '=') ++padding;
     std::string out;
     out.reserve(text.size() / 4 * 3);
     std::uint32_t v = 0;
@@ -83,10 +80,8 @@ std::optional<std::string> decodeBase64(const std::string& text, std::string& wh
         if (d < 0) {
             const unsigned char c = static_cast<unsigned char>(text[i]);
             char shown[16];
-            if (c >= 0x20 && c < 0x7f)
-                std::snprintf(shown, sizeof shown, "'%c'", c);
-            else
-                std::snprintf(shown, sizeof shown, "byte 0x%02x", c);
+            if (c >= 0x20 && c < 0x7f) std::snprintf(shown, sizeof shown, "'%c'", c);
+            else std::snprintf(shown, sizeof shown, "byte 0x%02x", c);
             why = std::string(shown) + " at offset " + std::to_string(i) + " is not a base64 character";
             return std::nullopt;
         }
@@ -127,20 +122,14 @@ std::string hex64(std::uint64_t v)
 
 // ---- Names of enumerations in the file ----
 
-const char* depthModeName(DepthMode m)
-{
-    return m == DepthMode::Rank ? "rank" : "longest-path";
-}
+const char* depthModeName(DepthMode m) { return m == DepthMode::Rank ? "rank" : "longest-path"; }
 
 const char* editKindName(GraphEdit::Kind k)
 {
     switch (k) {
-    case GraphEdit::Kind::MoveToRank:
-        return "move-to-rank";
-    case GraphEdit::Kind::Delete:
-        return "delete";
-    case GraphEdit::Kind::Merge:
-        return "merge";
+    case GraphEdit::Kind::MoveToRank: return "move-to-rank";
+    case GraphEdit::Kind::Delete: return "delete";
+    case GraphEdit::Kind::Merge: return "merge";
     }
     return "move-to-rank";
 }
@@ -148,7 +137,8 @@ const char* editKindName(GraphEdit::Kind k)
 // ---- Shared checks: what save refuses and load reports ----
 
 /// Field tables shared by writing, reading and finding which parameter validate() objected to.
-template <class P> struct NumberField {
+template <class P>
+struct NumberField {
     const char* key;
     double P::*member;
 };
@@ -185,19 +175,20 @@ std::optional<Problem> paramsProblem(const PipelineParams& p)
         overall = e.what();
     }
     std::vector<std::pair<std::string, std::function<void(PipelineParams&)>>> probes;
+    const auto probe = [&](std::string pointer, std::function<void(PipelineParams&)> apply) {
+        probes.emplace_back(std::move(pointer), std::move(apply));
+    };
     for (const auto& f : cardFields)
-        probes.push_back(
-            {std::string("/params/card/") + f.key, [&](PipelineParams& q) { q.card.*f.member = p.card.*f.member; }});
-    probes.push_back({"/params/shape/light", [&](PipelineParams& q) { q.shape.light = p.shape.light; }});
+        probe(std::string("/params/card/") + f.key, [&](PipelineParams& q) { q.card.*f.member = p.card.*f.member; });
+    probe("/params/shape/light", [&](PipelineParams& q) { q.shape.light = p.shape.light; });
     for (const auto& f : shapeFields)
-        probes.push_back(
-            {std::string("/params/shape/") + f.key, [&](PipelineParams& q) { q.shape.*f.member = p.shape.*f.member; }});
-    probes.push_back({"/params/shape/erode_px", [&](PipelineParams& q) { q.shape.erodePx = p.shape.erodePx; }});
-    probes.push_back({"/params/layers/kappa_mm", [&](PipelineParams& q) { q.layers.kappaMm = p.layers.kappaMm; }});
+        probe(std::string("/params/shape/") + f.key, [&](PipelineParams& q) { q.shape.*f.member = p.shape.*f.member; });
+    probe("/params/shape/erode_px", [&](PipelineParams& q) { q.shape.erodePx = p.shape.erodePx; });
+    probe("/params/layers/kappa_mm", [&](PipelineParams& q) { q.layers.kappaMm = p.layers.kappaMm; });
     for (const auto& f : layoutFields)
-        probes.push_back({std::string("/params/layout/") + f.key,
-                          [&](PipelineParams& q) { q.layout.*f.member = p.layout.*f.member; }});
-    probes.push_back({"/params/max_refinements", [&](PipelineParams& q) { q.maxRefinements = p.maxRefinements; }});
+        probe(std::string("/params/layout/") + f.key,
+              [&](PipelineParams& q) { q.layout.*f.member = p.layout.*f.member; });
+    probe("/params/max_refinements", [&](PipelineParams& q) { q.maxRefinements = p.maxRefinements; });
     for (const auto& [pointer, apply] : probes) {
         PipelineParams q;
         apply(q);
@@ -210,14 +201,8 @@ std::optional<Problem> paramsProblem(const PipelineParams& p)
     return Problem{"/params", overall};
 }
 
-bool finite(const Vec3& v)
-{
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-bool finite(const Vec2& v)
-{
-    return std::isfinite(v.x) && std::isfinite(v.y);
-}
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Vec2& v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 /// The checks modelToCard would make later, made now so a bad placement is refused with its place.
 std::optional<Problem> placementProblem(const Placement& pl, const std::string& at)
@@ -249,14 +234,8 @@ std::optional<Problem> editsProblem(const PipelineParams& p)
 
 // ---- Writing ----
 
-json vec(const Vec3& v)
-{
-    return json::array({v.x, v.y, v.z});
-}
-json vec(const Vec2& v)
-{
-    return json::array({v.x, v.y});
-}
+json vec(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
+json vec(const Vec2& v) { return json::array({v.x, v.y}); }
 
 json embedded(const std::string& bytes)
 {
@@ -293,19 +272,15 @@ json toJson(const Project& project)
 
     const PipelineParams& p = project.params;
     json card = json::object(), shape = json::object(), layout = json::object();
-    for (const auto& f : cardFields)
-        card[f.key] = p.card.*f.member;
+    for (const auto& f : cardFields) card[f.key] = p.card.*f.member;
     shape["light"] = vec(p.shape.light);
-    for (const auto& f : shapeFields)
-        shape[f.key] = p.shape.*f.member;
+    for (const auto& f : shapeFields) shape[f.key] = p.shape.*f.member;
     shape["erode_px"] = p.shape.erodePx;
-    for (const auto& f : layoutFields)
-        layout[f.key] = p.layout.*f.member;
+    for (const auto& f : layoutFields) layout[f.key] = p.layout.*f.member;
     json merges = json::array();
     for (const MergeGroup& g : p.merges) {
         json points = json::array();
-        for (const Vec2& q : g)
-            points.push_back(vec(q));
+        for (const Vec2& q : g) points.push_back(vec(q));
         merges.push_back({{"points_mm", points}});
     }
     json edits = json::array();
@@ -323,8 +298,7 @@ json toJson(const Project& project)
                    {"merges", merges},
                    {"graph_edits", edits}};
     json ui = json::object();
-    for (const auto& [k, v] : project.uiState)
-        ui[k] = v;
+    for (const auto& [k, v] : project.uiState) ui[k] = v;
     j["ui_state"] = ui;
     return j;
 }
@@ -356,8 +330,7 @@ void replaceAtomically(const std::filesystem::path& target, const std::string& t
         saveFailed(target, step, error);
     };
     // Keep the permissions the user gave the old file (a private project stays private).
-    struct stat old {
-    };
+    struct stat old {};
     if (::stat(target.c_str(), &old) == 0 && ::fchmod(fd, old.st_mode & 07777) != 0) fail("copying permissions");
     std::size_t done = 0;
     while (done < text.size()) {
@@ -384,23 +357,15 @@ void replaceAtomically(const std::filesystem::path& target, const std::string& t
 const char* typeName(const json& v)
 {
     switch (v.type()) {
-    case json::value_t::null:
-        return "null";
-    case json::value_t::object:
-        return "an object";
-    case json::value_t::array:
-        return "an array";
-    case json::value_t::string:
-        return "a string";
-    case json::value_t::boolean:
-        return "a boolean";
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
     case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-        return "an integer";
-    case json::value_t::number_float:
-        return "a number";
-    default:
-        return "binary data";
+    case json::value_t::number_unsigned: return "an integer";
+    case json::value_t::number_float: return "a number";
+    default: return "binary data";
     }
 }
 
@@ -408,20 +373,16 @@ std::string escapePointer(const std::string& key)
 {
     std::string out;
     for (char c : key) {
-        if (c == '~')
-            out += "~0";
-        else if (c == '/')
-            out += "~1";
-        else
-            out += c;
+        if (c == '~') out += "~0";
+        else if (c == '/') out += "~1";
+        else out += c;
     }
     return out;
 }
 
 /// Reads fields out of the parsed document; every fault names the file and the JSON pointer.
-class Reader
-{
-  public:
+class Reader {
+public:
     explicit Reader(std::string file) : file_(std::move(file)) {}
 
     [[noreturn]] void fail(const std::string& pointer, const std::string& message) const
@@ -480,17 +441,18 @@ class Reader
     }
     int integer(const json& o, const std::string& at, const char* key) const
     {
-        return static_cast<int>(integer(o, at, key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+        return static_cast<int>(
+            integer(o, at, key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
     }
-    template <std::size_t N> std::array<double, N> numbers(const json& o, const std::string& at, const char* key) const
+    template <std::size_t N>
+    std::array<double, N> numbers(const json& o, const std::string& at, const char* key) const
     {
         const json& v = array(o, at, key);
         const std::string pointer = at + "/" + key;
         if (v.size() != N)
             fail(pointer, "expected " + std::to_string(N) + " numbers, found " + std::to_string(v.size()));
         std::array<double, N> out{};
-        for (std::size_t i = 0; i < N; ++i)
-            out[i] = number(v[i], pointer + "/" + std::to_string(i));
+        for (std::size_t i = 0; i < N; ++i) out[i] = number(v[i], pointer + "/" + std::to_string(i));
         return out;
     }
     Vec3 vec3(const json& o, const std::string& at, const char* key) const
@@ -527,7 +489,7 @@ class Reader
         return *decoded;
     }
 
-  private:
+private:
     std::string file_;
 };
 
@@ -571,28 +533,22 @@ PipelineParams readParams(const Reader& r, const json& top)
     const json& params = r.object(top, "", "params");
     const std::string at = "/params";
     const json& card = r.object(params, at, "card");
-    for (const auto& f : cardFields)
-        p.card.*f.member = r.number(card, at + "/card", f.key);
+    for (const auto& f : cardFields) p.card.*f.member = r.number(card, at + "/card", f.key);
 
     const json& shape = r.object(params, at, "shape");
     p.shape.light = r.vec3(shape, at + "/shape", "light");
-    for (const auto& f : shapeFields)
-        p.shape.*f.member = r.number(shape, at + "/shape", f.key);
+    for (const auto& f : shapeFields) p.shape.*f.member = r.number(shape, at + "/shape", f.key);
     p.shape.erodePx = r.integer(shape, at + "/shape", "erode_px");
 
     const json& layers = r.object(params, at, "layers");
     const std::string mode = r.string(layers, at + "/layers", "depth_mode");
-    if (mode == "rank")
-        p.layers.mode = DepthMode::Rank;
-    else if (mode == "longest-path")
-        p.layers.mode = DepthMode::LongestPath;
-    else
-        r.fail(at + "/layers/depth_mode", "\"" + mode + "\" is not a depth mode (rank or longest-path)");
+    if (mode == "rank") p.layers.mode = DepthMode::Rank;
+    else if (mode == "longest-path") p.layers.mode = DepthMode::LongestPath;
+    else r.fail(at + "/layers/depth_mode", "\"" + mode + "\" is not a depth mode (rank or longest-path)");
     p.layers.kappaMm = r.number(layers, at + "/layers", "kappa_mm");
 
     const json& layout = r.object(params, at, "layout");
-    for (const auto& f : layoutFields)
-        p.layout.*f.member = r.number(layout, at + "/layout", f.key);
+    for (const auto& f : layoutFields) p.layout.*f.member = r.number(layout, at + "/layout", f.key);
     p.maxRefinements = r.integer(params, at, "max_refinements");
 
     const json& merges = r.array(params, at, "merges");
@@ -616,14 +572,10 @@ PipelineParams readParams(const Reader& r, const json& top)
         if (!edits[i].is_object()) r.fail(eAt, std::string("expected an object, found ") + typeName(edits[i]));
         GraphEdit e;
         const std::string kind = r.string(edits[i], eAt, "kind");
-        if (kind == "move-to-rank")
-            e.kind = GraphEdit::Kind::MoveToRank;
-        else if (kind == "delete")
-            e.kind = GraphEdit::Kind::Delete;
-        else if (kind == "merge")
-            e.kind = GraphEdit::Kind::Merge;
-        else
-            r.fail(eAt + "/kind", "\"" + kind + "\" is not an edit (move-to-rank, delete or merge)");
+        if (kind == "move-to-rank") e.kind = GraphEdit::Kind::MoveToRank;
+        else if (kind == "delete") e.kind = GraphEdit::Kind::Delete;
+        else if (kind == "merge") e.kind = GraphEdit::Kind::Merge;
+        else r.fail(eAt + "/kind", "\"" + kind + "\" is not an edit (move-to-rank, delete or merge)");
         e.anchorMm = r.vec2(edits[i], eAt, "anchor_mm");
         e.otherMm = r.vec2(edits[i], eAt, "other_mm");
         e.rank = r.integer(edits[i], eAt, "rank");
@@ -718,8 +670,8 @@ Project loadProject(const std::filesystem::path& path)
     if (format == top.end() || !format->is_string())
         r.fail("/format", "missing: not an Origamic project (expected \"format\": \"origamic-project\")");
     if (*format != formatName)
-        r.fail("/format",
-               "\"" + format->get<std::string>() + "\" is not an Origamic project (expected \"" + formatName + "\")");
+        r.fail("/format", "\"" + format->get<std::string>() + "\" is not an Origamic project (expected \"" +
+                              formatName + "\")");
     const std::int64_t version = r.integer(top, "", "version", std::numeric_limits<std::int64_t>::min(),
                                            std::numeric_limits<std::int64_t>::max());
     if (version > projectFormatVersion)
@@ -767,9 +719,8 @@ ModelFileState modelFileState(const ProjectModel& model)
     if (!std::filesystem::is_regular_file(model.path, ec)) return ModelFileState::Missing;
     try {
         const MeshFile onDisk = readMeshFile(model.path);
-        return onDisk.bytes == model.file.bytes && onDisk.companions == model.file.companions
-                   ? ModelFileState::Unchanged
-                   : ModelFileState::Changed;
+        const bool same = onDisk.bytes == model.file.bytes && onDisk.companions == model.file.companions;
+        return same ? ModelFileState::Unchanged : ModelFileState::Changed;
     } catch (const InputError&) {
         // Readable before, unreadable now (a companion vanished): not the model we embedded.
         return ModelFileState::Changed;
@@ -782,12 +733,9 @@ std::filesystem::path recoveryPathFor(const std::filesystem::path& projectOrEmpt
     const char* xdg = std::getenv("XDG_STATE_HOME");
     const char* home = std::getenv("HOME");
     // The XDG spec says a relative XDG_STATE_HOME is invalid and must be ignored.
-    if (xdg && *xdg && std::filesystem::path(xdg).is_absolute())
-        state = xdg;
-    else if (home && *home)
-        state = std::filesystem::path(home) / ".local" / "state";
-    else
-        state = std::filesystem::temp_directory_path();
+    if (xdg && *xdg && std::filesystem::path(xdg).is_absolute()) state = xdg;
+    else if (home && *home) state = std::filesystem::path(home) / ".local" / "state";
+    else state = std::filesystem::temp_directory_path();
     const std::filesystem::path folder = state / "origamic" / "recovery";
     if (projectOrEmpty.empty()) return folder / "untitled.oaproj";
     std::error_code ec;

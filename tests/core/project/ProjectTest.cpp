@@ -1,10 +1,10 @@
 // The .oaproj project file: exact round trips, embedded models that outlive their files, a
 // specific error for every kind of bad file, and saves that never damage the previous file.
 
-#include "project/Project.h"
 #include "../mesh/MeshTestUtil.h"
 #include "TestPaths.h"
 #include "common/Error.h"
+#include "project/Project.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -85,30 +85,14 @@ void expectSameProject(const Project& a, const Project& b)
     const PipelineParams &p = a.params, &q = b.params;
     // Every double parameter, in declaration order (a name in a failure message is its index here).
     const auto doubles = [](const PipelineParams& x) {
-        return std::vector<double>{x.card.widthMm,
-                                   x.card.heightMm,
-                                   x.card.pxPerMm,
-                                   x.shape.light.x,
-                                   x.shape.light.y,
-                                   x.shape.light.z,
-                                   x.shape.k,
-                                   x.shape.alpha,
-                                   x.shape.beta,
-                                   x.shape.cannyHigh,
-                                   x.shape.cannyLow,
-                                   x.layers.kappaMm,
-                                   x.layout.delta11,
-                                   x.layout.delta12,
-                                   x.layout.delta21,
-                                   x.layout.delta22,
-                                   x.layout.epsilon,
-                                   x.layout.minConnectionMm,
-                                   x.layout.verticalWidthMm,
-                                   x.layout.nu};
+        return std::vector<double>{x.card.widthMm,     x.card.heightMm,    x.card.pxPerMm,       x.shape.light.x,
+                                   x.shape.light.y,    x.shape.light.z,    x.shape.k,            x.shape.alpha,
+                                   x.shape.beta,       x.shape.cannyHigh,  x.shape.cannyLow,     x.layers.kappaMm,
+                                   x.layout.delta11,   x.layout.delta12,   x.layout.delta21,     x.layout.delta22,
+                                   x.layout.epsilon,   x.layout.minConnectionMm, x.layout.verticalWidthMm, x.layout.nu};
     };
     const std::vector<double> pd = doubles(p), qd = doubles(q);
-    for (std::size_t i = 0; i < pd.size(); ++i)
-        expectSameBits(pd[i], qd[i], "parameter " + std::to_string(i));
+    for (std::size_t i = 0; i < pd.size(); ++i) expectSameBits(pd[i], qd[i], "parameter " + std::to_string(i));
     EXPECT_EQ(p.shape.erodePx, q.shape.erodePx);
     EXPECT_EQ(p.layers.mode, q.layers.mode);
     EXPECT_EQ(p.maxRefinements, q.maxRefinements);
@@ -168,8 +152,7 @@ Project awkwardProject(const TempDir& dir)
     };
     for (int g = 0; g < 4; ++g) {
         MergeGroup group;
-        for (int k = 0; k < 25; ++k)
-            group.push_back({anyFinite(), anyFinite()});
+        for (int k = 0; k < 25; ++k) group.push_back({anyFinite(), anyFinite()});
         q.merges.push_back(group);
     }
     q.merges.push_back({});
@@ -220,8 +203,7 @@ std::filesystem::path editedProject(const TempDir& dir, const std::string& name,
 std::vector<std::string> folderEntries(const std::filesystem::path& folder)
 {
     std::vector<std::string> names;
-    for (const auto& e : std::filesystem::directory_iterator(folder))
-        names.push_back(e.path().filename().string());
+    for (const auto& e : std::filesystem::directory_iterator(folder)) names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
     return names;
 }
@@ -344,8 +326,7 @@ TEST(ProjectModels, MovedModelStillLoadsFromTheEmbeddedCopy)
     EXPECT_EQ(mesh.name, "cube");
     EXPECT_EQ(mesh.triangles, original.triangles);
     ASSERT_EQ(mesh.positions.size(), original.positions.size());
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-        EXPECT_EQ(mesh.positions[i], original.positions[i]);
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) EXPECT_EQ(mesh.positions[i], original.positions[i]);
 }
 
 TEST(ProjectModels, ChangedFileOnDiskIsReportedButTheCopyWins)
@@ -380,16 +361,15 @@ TEST(ProjectModels, GltfExternalBufferIsEmbeddedToo)
 {
     TempDir dir;
     std::string buffer;  // one triangle, three float positions
-    for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
-        test::put(buffer, v);
+    for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) test::put(buffer, v);
     dir.write("tri.bin", buffer);
-    const auto gltf =
-        dir.write("tri.gltf", R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
-                              R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"mode":4}]}],)"
-                              R"("buffers":[{"byteLength":36,"uri":"tri.bin"}],)"
-                              R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36}],)"
-                              R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",)"
-                              R"("min":[0,0,0],"max":[1,1,0]}]})");
+    const auto gltf = dir.write(
+        "tri.gltf", R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+                    R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"mode":4}]}],)"
+                    R"("buffers":[{"byteLength":36,"uri":"tri.bin"}],)"
+                    R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":36}],)"
+                    R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3",)"
+                    R"("min":[0,0,0],"max":[1,1,0]}]})");
     ASSERT_EQ(loadMesh(gltf).triangles.size(), 1u);
     Project p;
     p.models.push_back(projectModelFromFile(gltf));
@@ -399,6 +379,16 @@ TEST(ProjectModels, GltfExternalBufferIsEmbeddedToo)
     std::filesystem::remove(dir.path() / "tri.bin");
     const Scene scene = sceneOf(loadProject(dir.path() / "tri.oaproj"));
     EXPECT_EQ(scene.models.at(0).mesh.triangles.size(), 1u);
+
+    // A buffer outside the model's folder could not be recreated beside the copy: refused up front.
+    const std::string outside = R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"../tri.bin"}]})";
+    try {
+        (void)projectModelFromFile(dir.write("outside.gltf", outside));
+        ADD_FAILURE() << "expected an InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.location(), "buffers[0]");
+        EXPECT_NE(std::string(e.what()).find("outside the model's folder"), std::string::npos) << e.what();
+    }
 }
 
 TEST(ProjectModels, EmbeddedCopyThatDoesNotLoadNamesTheModel)
@@ -446,10 +436,8 @@ TEST(ProjectModels, TemporaryCopiesAreRemoved)
     EXPECT_EQ(loadMeshFromBytes(readMeshFile(model)).triangles.size(), 12u);
     EXPECT_THROW((void)loadMeshFromBytes({"bad.off", "OFF\n3 1 0\n", {}}), InputError);
     const bool empty = std::filesystem::is_empty(temp.path());
-    if (oldTmp)
-        setenv("TMPDIR", savedTmp.c_str(), 1);
-    else
-        unsetenv("TMPDIR");
+    if (oldTmp) setenv("TMPDIR", savedTmp.c_str(), 1);
+    else unsetenv("TMPDIR");
     EXPECT_TRUE(empty) << "a temporary copy was left in " << temp.path();
 }
 
@@ -490,7 +478,8 @@ TEST(ProjectErrors, NewerVersionIsRefusedAndTheFileIsLeftAlone)
     const auto file = editedProject(dir, "future.oaproj", [](json& j) { j["version"] = 3; });
     const std::string before = readBytes(file);
     const auto stamp = std::filesystem::last_write_time(file);
-    expectLoadError(file, "/version", {"written by a newer Origamic Studio: version 3, this one reads up to 1"});
+    expectLoadError(file, "/version",
+                    {"written by a newer Origamic Studio: version 3, this one reads up to 1"});
     EXPECT_EQ(readBytes(file), before);
     EXPECT_EQ(std::filesystem::last_write_time(file), stamp);
     EXPECT_EQ(folderEntries(dir.path()), std::vector<std::string>{"future.oaproj"});
@@ -530,10 +519,8 @@ TEST(ProjectErrors, MissingOrMistypedFieldIsNamedByItsPointer)
     for (const auto& c : cases) {
         const auto file = editedProject(dir, "case" + std::to_string(n++) + ".oaproj", [&](json& j) {
             const json::json_pointer ptr(c.pointer);
-            if (c.value.is_null())
-                j[ptr.parent_pointer()].erase(ptr.back());
-            else
-                j[ptr] = c.value;
+            if (c.value.is_null()) j[ptr.parent_pointer()].erase(ptr.back());
+            else j[ptr] = c.value;
         });
         SCOPED_TRACE(c.pointer);
         expectLoadError(file, c.pointer, {c.fragment});
@@ -703,10 +690,8 @@ TEST(ProjectRecovery, PathsFollowXdgAndSeparateProjects)
     EXPECT_EQ(recoveryPathFor({}), dir.path() / "origamic" / "recovery" / "untitled.oaproj");
     setenv("XDG_STATE_HOME", "relative/state", 1);  // the spec says to ignore a relative value
     EXPECT_TRUE(recoveryPathFor({}).is_absolute());
-    if (oldXdg)
-        setenv("XDG_STATE_HOME", savedXdg.c_str(), 1);
-    else
-        unsetenv("XDG_STATE_HOME");
+    if (oldXdg) setenv("XDG_STATE_HOME", savedXdg.c_str(), 1);
+    else unsetenv("XDG_STATE_HOME");
 }
 
 } // namespace

@@ -621,7 +621,10 @@ std::string readText(const std::filesystem::path& path)
 ProjectModel projectModelFromFile(const std::filesystem::path& path, const Placement& placement)
 {
     ProjectModel model;
-    model.path = path;
+    std::error_code ec;
+    // Absolute, so modelFileState does not depend on the folder the studio runs in.
+    model.path = std::filesystem::absolute(path, ec).lexically_normal();
+    if (ec) model.path = path;
     model.file = readMeshFile(path);
     model.placement = placement;
     return model;

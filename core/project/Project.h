@@ -38,7 +38,7 @@ struct Project {
     std::map<std::string, std::string> uiState;
 };
 
-/// Reads a model file (and a glTF's companions) for embedding. Throws InputError.
+/// Reads a model file (and a glTF's companions) for embedding; `path` is stored absolute. Throws InputError.
 ProjectModel projectModelFromFile(const std::filesystem::path& path, const Placement& placement = {});
 
 /// Writes `project` to `path` atomically: a temporary file in the same folder, flushed to disk,

@@ -314,6 +314,7 @@ TEST(ProjectModels, MovedModelStillLoadsFromTheEmbeddedCopy)
     Project p;
     p.models.push_back(projectModelFromFile(model));
     EXPECT_EQ(modelFileState(p.models[0]), ModelFileState::Unchanged);
+    EXPECT_TRUE(p.models[0].path.is_absolute());
     saveProject(p, dir.path() / "cube.oaproj");
 
     std::filesystem::create_directory(dir.path() / "elsewhere");

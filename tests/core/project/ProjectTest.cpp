@@ -656,6 +656,22 @@ TEST(ProjectSave, ReplacesTheOldFileAndKeepsItsPermissions)
     EXPECT_EQ(folderEntries(dir.path()), std::vector<std::string>{"private.oaproj"});
 }
 
+TEST(ProjectSave, ThroughASymbolicLinkReplacesTheFileItNames)
+{
+    TempDir dir;
+    std::filesystem::create_directory(dir.path() / "real");
+    const auto real = dir.path() / "real" / "card.oaproj";
+    saveProject(Project{}, real);
+    const auto link = dir.path() / "link.oaproj";
+    std::filesystem::create_symlink(real, link);
+    Project changed;
+    changed.params.maxRefinements = 9;
+    saveProject(changed, link);
+    EXPECT_TRUE(std::filesystem::is_symlink(link));
+    EXPECT_EQ(loadProject(real).params.maxRefinements, 9);
+    EXPECT_EQ(folderEntries(dir.path() / "real"), std::vector<std::string>{"card.oaproj"});
+}
+
 TEST(ProjectSave, RefusesWhatCouldNotBeReadBack)
 {
     TempDir dir;

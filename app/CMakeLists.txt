@@ -1,4 +1,4 @@
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui LinguistTools)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets LinguistTools)
 set(CMAKE_AUTOMOC ON)
 
 add_executable(origamic cli/main.cpp cli/SegmentCommand.cpp cli/SegmentCommand.h cli/Arguments.cpp cli/Arguments.h
@@ -7,18 +7,26 @@ target_include_directories(origamic PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic PRIVATE origamic_core origamic_options Qt6::Core Qt6::Gui)
 target_compile_definitions(origamic PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}")
 
-# Chinese translations: lrelease turns translations/*.ts into .qm at build time and they are embedded as
-# :/i18n/origamic_zh_CN.qm and :/i18n/origamic_zh_TW.qm. The build never runs lupdate, so the .ts files in the
+add_executable(origamic-studio studio/main.cpp)
+target_link_libraries(origamic-studio PRIVATE origamic_ui origamic_core origamic_options Qt6::Widgets)
+target_compile_definitions(origamic-studio PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}")
+
+# Chinese translations: lrelease turns translations/*.ts into .qm at build time and both programs embed them
+# as :/i18n/origamic_zh_CN.qm and :/i18n/origamic_zh_TW.qm. The build never runs lupdate, so the .ts files in the
 # source tree are only rewritten on request: `cmake --build --preset release --target update_translations`
 # (scans app/ and ui/, as `lupdate app ui -no-obsolete -locations relative` does), then translate the new entries.
-file(GLOB origamic_translatable_sources CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h
-  ${PROJECT_SOURCE_DIR}/ui/views/*.cpp ${PROJECT_SOURCE_DIR}/ui/views/*.h)
+file(GLOB_RECURSE origamic_translatable_sources CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+  ${PROJECT_SOURCE_DIR}/ui/*.cpp ${PROJECT_SOURCE_DIR}/ui/*.h)
 qt_add_translations(origamic
   TS_FILES ../translations/origamic_zh_CN.ts ../translations/origamic_zh_TW.ts
-  RESOURCE_PREFIX /i18n
   SOURCES ${origamic_translatable_sources}
+  QM_FILES_OUTPUT_VARIABLE origamic_qm_files
   LUPDATE_OPTIONS -no-obsolete -locations relative
   LRELEASE_OPTIONS -silent)
+foreach(program origamic origamic-studio)
+  qt_add_resources(${program} "${program}_translations" PREFIX /i18n BASE ${CMAKE_CURRENT_BINARY_DIR}
+                   FILES ${origamic_qm_files})
+endforeach()
 
-install(TARGETS origamic RUNTIME DESTINATION bin)
+install(TARGETS origamic origamic-studio RUNTIME DESTINATION bin)

@@ -10,7 +10,15 @@ add_library(origamic_ui STATIC
   vtk/VtkOpenGLWidget.h vtk/VtkOpenGLWidget.cpp
   views/ModelLightView.h views/ModelLightView.cpp
   views/SegmentCanvas.h views/SegmentCanvas.cpp
-  views/LayoutView.h views/LayoutView.cpp)
+  views/LayoutView.h views/LayoutView.cpp
+  views/ParametersPanel.h views/ParametersPanel.cpp
+  document/Parameters.h document/Parameters.cpp
+  document/StudioDocument.h document/StudioDocument.cpp
+  document/PipelineRunner.h document/PipelineRunner.cpp
+  document/ProjectFile.h document/ProjectFile.cpp
+  commands/DocumentCommands.h commands/DocumentCommands.cpp
+  window/SettingsKeys.h window/Language.h window/Language.cpp
+  window/MainWindow.h window/MainWindow.cpp)
 set_target_properties(origamic_ui PROPERTIES AUTOMOC ON)
 target_include_directories(origamic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_ui

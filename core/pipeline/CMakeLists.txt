@@ -1,1 +1,1 @@
-target_sources(origamic_core PRIVATE Pipeline.h Pipeline.cpp)
+target_sources(origamic_core PRIVATE Pipeline.h Pipeline.cpp Stages.h Stages.cpp)

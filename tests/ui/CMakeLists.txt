@@ -5,7 +5,7 @@ find_program(ORIGAMIC_XVFB_RUN xvfb-run)
 
 add_executable(test_ui ModelLightViewTest.cpp)
 set_target_properties(test_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(test_ui PRIVATE origamic_ui origamic_core origamic_options Qt6::Test Qt6::Widgets)
+target_link_libraries(test_ui PRIVATE origamic_ui origamic_core origamic_options origamic_test_support Qt6::Test Qt6::Widgets)
 target_compile_definitions(test_ui PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}")
 
 if(ORIGAMIC_XVFB_RUN)
@@ -21,10 +21,22 @@ endif()
 # Plain-QWidget views paint without OpenGL, so they run on the offscreen platform, no X server.
 add_executable(test_views ViewsTest.cpp)
 set_target_properties(test_views PROPERTIES AUTOMOC ON)
-target_link_libraries(test_views PRIVATE origamic_ui origamic_core origamic_options Qt6::Test Qt6::Widgets)
+target_link_libraries(test_views PRIVATE origamic_ui origamic_core origamic_options origamic_test_support Qt6::Test Qt6::Widgets)
 target_compile_definitions(test_views PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}"
   ORIGAMIC_DOCS_IMAGES="${CMAKE_SOURCE_DIR}/docs/images")
 add_test(NAME ui.views COMMAND test_views)
 # Screenshots go to the build tree in test runs; point the variable at docs/images to refresh the docs.
 set_tests_properties(ui.views PROPERTIES TIMEOUT 180
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+
+# The whole studio window: VTK view included, so it needs an X server like test_ui.
+add_executable(test_main_window MainWindowTest.cpp)
+set_target_properties(test_main_window PROPERTIES AUTOMOC ON)
+target_link_libraries(test_main_window PRIVATE origamic_ui origamic_core origamic_options origamic_test_support
+  Qt6::Test Qt6::Widgets)
+if(ORIGAMIC_XVFB_RUN)
+  add_test(NAME ui.MainWindow
+           COMMAND ${ORIGAMIC_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_main_window>)
+  set_tests_properties(ui.MainWindow PROPERTIES TIMEOUT 600
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+endif()

@@ -3,6 +3,7 @@
 // in grabbed frames and on the X screen), and mouse drags rotate the model or move the light.
 
 #include "mesh/Mesh.h"
+#include "ImageChecks.h"
 #include "views/ModelLightView.h"
 #include "vtk/VtkOpenGLWidget.h"
 
@@ -22,6 +23,8 @@ using origamic::ui::ModelLightScene;
 using origamic::ui::ModelLightView;
 using origamic::ui::VtkOpenGLWidget;
 
+using namespace origamic::test;
+
 namespace {
 
 struct ShadeStats {
@@ -29,12 +32,6 @@ struct ShadeStats {
     double litMeanX = 0, litMeanY = 0, darkMeanX = 0, darkMeanY = 0;
     double litShare() const { return lit + dark > 0 ? double(lit) / (lit + dark) : 0; }
 };
-
-bool near(QRgb p, const QColor& c, int tol)
-{
-    return std::abs(qRed(p) - c.red()) <= tol && std::abs(qGreen(p) - c.green()) <= tol &&
-           std::abs(qBlue(p) - c.blue()) <= tol;
-}
 
 ShadeStats shadeStats(const QImage& image)
 {
@@ -59,52 +56,11 @@ ShadeStats shadeStats(const QImage& image)
     return s;
 }
 
-int distinctColours(const QImage& image)
-{
-    const QImage img = image.convertToFormat(QImage::Format_RGB32);
-    QSet<QRgb> seen;
-    for (int y = 0; y < img.height(); ++y) {
-        const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x) seen.insert(row[x] & 0xffffff);
-    }
-    return int(seen.size());
-}
-
-int differingPixels(const QImage& a, const QImage& b)
-{
-    const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
-    if (x.size() != y.size()) return x.width() * x.height();
-    int n = 0;
-    for (int r = 0; r < x.height(); ++r) {
-        const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(r));
-        const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(r));
-        for (int c = 0; c < x.width(); ++c) n += (p[c] & 0xffffff) != (q[c] & 0xffffff);
-    }
-    return n;
-}
-
 // What the X server shows for the GL widget: proves Qt composes each new frame, not just the first.
 QImage screenImage(QWidget* w)
 {
     const QPoint topLeft = w->mapTo(w->window(), QPoint(0, 0));
     return w->screen()->grabWindow(w->window()->winId(), topLeft.x(), topLeft.y(), w->width(), w->height()).toImage();
-}
-
-void saveShot(const QImage& img, const QString& name)
-{
-    const QString dir = qEnvironmentVariable("ORIGAMIC_UI_SCREENSHOT_DIR");
-    if (dir.isEmpty()) return;
-    QDir().mkpath(dir);
-    QVERIFY2(img.save(dir + "/" + name), qPrintable("cannot write " + dir + "/" + name));
-}
-
-// Lets queued repaints run so the screen shows the latest frame.
-void settle()
-{
-    for (int i = 0; i < 5; ++i) {
-        QCoreApplication::processEvents();
-        QTest::qWait(30);
-    }
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 // offscreen platform: clicks select neighbouring segments and M asks for a merge by card points,
 // hover explains a segment, and both grabbed pictures carry real content (segment and fold colours).
 
+#include "ImageChecks.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
 #include "views/LayoutView.h"
@@ -24,37 +25,9 @@ using origamic::MergeGroup;
 using origamic::Vec2;
 using origamic::ui::LayoutView;
 using origamic::ui::SegmentCanvas;
+using namespace origamic::test;
 
 namespace {
-
-QImage rgb(const QImage& image)
-{
-    return image.convertToFormat(QImage::Format_RGB32);
-}
-
-int distinctColours(const QImage& image)
-{
-    const QImage img = rgb(image);
-    QSet<QRgb> seen;
-    for (int y = 0; y < img.height(); ++y) {
-        const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x) seen.insert(row[x] & 0xffffff);
-    }
-    return int(seen.size());
-}
-
-int countNear(const QImage& image, const QColor& c, int tol)
-{
-    const QImage img = rgb(image);
-    int n = 0;
-    for (int y = 0; y < img.height(); ++y) {
-        const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x)
-            n += std::abs(qRed(row[x]) - c.red()) <= tol && std::abs(qGreen(row[x]) - c.green()) <= tol &&
-                 std::abs(qBlue(row[x]) - c.blue()) <= tol;
-    }
-    return n;
-}
 
 // Red-ish: red channel clearly dominant; blue-ish: blue channel clearly dominant.
 int countDominant(const QImage& image, int channel)
@@ -70,15 +43,6 @@ int countDominant(const QImage& image, int channel)
         }
     }
     return n;
-}
-
-void saveShot(const QImage& img, const QString& name)
-{
-    // The docs show these pictures; the variable redirects them (e.g. to the build tree).
-    QString dir = qEnvironmentVariable("ORIGAMIC_UI_SCREENSHOT_DIR");
-    if (dir.isEmpty()) dir = QStringLiteral(ORIGAMIC_DOCS_IMAGES);
-    QDir().mkpath(dir);
-    QVERIFY2(img.save(dir + "/" + name), qPrintable("cannot write " + dir + "/" + name));
 }
 
 // A sheet pixel of `patch` whose surroundings (radius r pixels) are all that patch, if any.
@@ -166,7 +130,7 @@ private slots:
         QTest::mouseClick(&canvas, Qt::LeftButton, Qt::ShiftModifier, pb);
         QCOMPARE(canvas.selectedLabels(), (QList<int>{best.first, best.second}));
         const QImage selected = canvas.grab().toImage();
-        saveShot(selected, QStringLiteral("segment-canvas.png"));
+        saveShot(selected, QStringLiteral("segment-canvas.png"), QStringLiteral(ORIGAMIC_DOCS_IMAGES));
 
         QTest::keyClick(&canvas, Qt::Key_M);
         QCOMPARE(emitted, 1);
@@ -225,7 +189,7 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&view));
         view.fitToSheet();
         const QImage img = view.grab().toImage();
-        saveShot(img, QStringLiteral("layout-view.png"));
+        saveShot(img, QStringLiteral("layout-view.png"), QStringLiteral(ORIGAMIC_DOCS_IMAGES));
         QVERIFY2(distinctColours(img) > 20, qPrintable(QString::number(distinctColours(img))));
         bool haveMountain = false, haveValley = false;
         for (const auto& f : card.layout.folds) (f.kind == origamic::FoldKind::Mountain ? haveMountain : haveValley) = true;

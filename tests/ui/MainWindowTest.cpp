@@ -1,0 +1,285 @@
+// The whole studio window under Xvfb, on the bundled bunny: it opens and runs the pipeline, a
+// parameter change reruns it and changes the layout view, a segment merge lowers the segment
+// count and undo restores it, a slider drag is one undo step, save/open round-trips the project
+// exactly, unsaved changes are not lost on close, autosave leaves a recovery copy, export works.
+
+#include "ImageChecks.h"
+#include "document/PipelineRunner.h"
+#include "document/StudioDocument.h"
+#include "views/LayoutView.h"
+#include "views/ModelLightView.h"
+#include "views/ParametersPanel.h"
+#include "views/SegmentCanvas.h"
+#include "window/MainWindow.h"
+#include "window/SettingsKeys.h"
+
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QSettings>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace origamic;
+using namespace origamic::ui;
+using namespace origamic::test;
+
+namespace {
+
+constexpr int runTimeoutMs = 120000;
+
+/// Waits until the runner has finished the newest request and the window shows its result.
+bool waitForRun(MainWindow& w)
+{
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < runTimeoutMs) {
+        QTest::qWait(50);
+        if (!w.runner()->isBusy() && w.shownResult()) return true;
+    }
+    return false;
+}
+
+QByteArray fileBytes(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+} // namespace
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir tmp;
+    StudioDocument* doc = nullptr;
+    PipelineRunner* runner = nullptr;
+    MainWindow* window = nullptr;
+    QStringList prompts;  ///< Titles of every question the window asked.
+    QMessageBox::StandardButton answer = QMessageBox::Cancel;
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);  // settings and recovery files go to a test location
+        QCoreApplication::setOrganizationName(QStringLiteral("OrigamicTest"));
+        QCoreApplication::setApplicationName(QStringLiteral("Origamic Studio Test"));
+        QSettings().clear();
+        QVERIFY(tmp.isValid());
+        doc = new StudioDocument;
+        runner = new PipelineRunner;
+        window = new MainWindow(doc, runner);
+        window->setPrompt([this](const QString& title, const QString&, QMessageBox::StandardButtons) {
+            prompts << title;
+            return answer;
+        });
+        window->resize(1400, 900);
+        window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window));
+        QVERIFY(window->openFile(QStringLiteral(ORIGAMIC_SAMPLE_MODEL)));
+        QVERIFY2(waitForRun(*window), "the first pipeline run did not finish");
+    }
+
+    void opensOnTheBunnyWithARigidCard()
+    {
+        const CardResultPtr r = window->shownResult();
+        QVERIFY(r->rigid());
+        QVERIFY(!r->layout.patches.empty());
+        QVERIFY(window->segmentCount() > 1);
+        QVERIFY2(window->timingText().contains(QLatin1String("ms")), qPrintable(window->timingText()));
+        QVERIFY(!window->isWindowModified());
+        settle();
+        const QImage layout = window->layoutView()->grab().toImage();
+        QVERIFY(distinctColours(layout) > 8);
+        QVERIFY(countNear(layout, LayoutView::mountainColour(), 30) > 20);
+        const QImage canvas = window->segmentCanvas()->grab().toImage();
+        QVERIFY(distinctColours(canvas) > 4);
+        const QImage shot = window->grab().toImage();
+        QVERIFY(countNear(shot, ModelLightView::litColor(), 6) > 500);  // the VTK view drew the bunny
+        saveShot(shot, QStringLiteral("main-window.png"));
+    }
+
+    void parameterChangeRerunsAndUpdatesTheLayoutView()
+    {
+        const CardResultPtr before = window->shownResult();
+        const QImage pictureBefore = window->layoutView()->grab().toImage();
+        auto* kappa = qobject_cast<QDoubleSpinBox*>(window->parametersPanel()->editorOf(QStringLiteral("kappa")));
+        QVERIFY(kappa);
+        kappa->setValue(12);
+        QCOMPARE(doc->params().layers.kappaMm, 12.0);
+        QCOMPARE(doc->undoStack()->count(), 1);
+        QVERIFY(window->isWindowModified());
+        QVERIFY(waitForRun(*window));
+        const CardResultPtr after = window->shownResult();
+        QVERIFY(after != before);
+        // Only the layout stage reran: the shape stage's segments are the same.
+        QCOMPARE(after->shape.segmentInfo.size(), before->shape.segmentInfo.size());
+        settle();
+        QVERIFY(differingPixels(pictureBefore, window->layoutView()->grab().toImage()) > 200);
+        doc->undoStack()->undo();
+        QCOMPARE(doc->params().layers.kappaMm, PipelineParams{}.layers.kappaMm);
+        QCOMPARE(kappa->value(), PipelineParams{}.layers.kappaMm);  // the panel follows undo
+        QVERIFY(waitForRun(*window));
+    }
+
+    void aSliderDragIsOneUndoStep()
+    {
+        auto* spin = window->parametersPanel()->editorOf(QStringLiteral("k"));
+        QVERIFY(spin);
+        QSlider* slider = nullptr;
+        for (QSlider* s : window->parametersPanel()->findChildren<QSlider*>())
+            if (s->toolTip() == spin->toolTip()) slider = s;
+        QVERIFY(slider);
+        const int steps = doc->undoStack()->index();
+        slider->setSliderDown(true);
+        emit slider->sliderPressed();
+        for (int v : {420, 400, 380, 360}) slider->setValue(v);
+        slider->setSliderDown(false);
+        emit slider->sliderReleased();
+        QCOMPARE(doc->undoStack()->index(), steps + 1);
+        QCOMPARE(doc->params().shape.k, 0.36);
+        QVERIFY(waitForRun(*window));
+        doc->undoStack()->undo();
+        QCOMPARE(doc->params().shape.k, PipelineParams{}.shape.k);
+        QVERIFY(waitForRun(*window));
+    }
+
+    void mergeLowersTheSegmentCountAndUndoRestoresIt()
+    {
+        const CardResultPtr r = window->shownResult();
+        const int before = window->segmentCount();
+        QVERIFY(before >= 2);
+        // Two segments that share an edge: the first pair of different labels side by side.
+        const LabelMap& seg = r->shape.segments;
+        int a = 0, b = 0;
+        for (int y = 0; y < seg.height && !b; ++y)
+            for (int x = 0; x + 1 < seg.width && !b; ++x)
+                if (seg.at(x, y) > 0 && seg.at(x + 1, y) > 0 && seg.at(x, y) != seg.at(x + 1, y)) {
+                    a = seg.at(x, y);
+                    b = seg.at(x + 1, y);
+                }
+        QVERIFY(a && b);
+        SegmentCanvas* canvas = window->segmentCanvas();
+        auto anchorOf = [&](int label) {
+            for (const Segment& s : r->shape.segmentInfo) if (s.label == label) return s.anchorMm;
+            return Vec2{};
+        };
+        QTest::mouseClick(canvas, Qt::LeftButton, {}, canvas->widgetPointOf(anchorOf(a)));
+        QTest::mouseClick(canvas, Qt::LeftButton, Qt::ShiftModifier, canvas->widgetPointOf(anchorOf(b)));
+        QCOMPARE(canvas->selectedLabels().size(), 2);
+        canvas->setFocus();
+        QTest::keyClick(canvas, Qt::Key_M);
+        QCOMPARE(doc->params().merges.size(), std::size_t(1));
+        QVERIFY(waitForRun(*window));
+        QVERIFY2(window->segmentCount() < before,
+                 qPrintable(QStringLiteral("%1 segments after merging, %2 before").arg(window->segmentCount()).arg(before)));
+        doc->undoStack()->undo();
+        QVERIFY(doc->params().merges.empty());
+        QVERIFY(waitForRun(*window));
+        QVERIFY(window->shownResult()->shape.mergeNotes.empty());
+        QCOMPARE(window->segmentCount(), before);
+        doc->undoStack()->redo();  // keep the merge for the round trip below
+        QVERIFY(waitForRun(*window));
+    }
+
+    void saveAndOpenRoundTripTheProjectExactly()
+    {
+        auto* epsilon = qobject_cast<QDoubleSpinBox*>(window->parametersPanel()->editorOf(QStringLiteral("epsilon")));
+        epsilon->setValue(0.75);
+        QVERIFY(waitForRun(*window));
+        const QString first = tmp.filePath(QStringLiteral("bunny.oaproj"));
+        QVERIFY(window->saveProjectAs(first));
+        QVERIFY(!window->isWindowModified());
+        QVERIFY(window->windowTitle().startsWith(QLatin1String("bunny.oaproj")));
+
+        StudioDocument doc2;
+        PipelineRunner runner2;
+        MainWindow other(&doc2, &runner2);
+        QVERIFY(other.openFile(first));
+        QCOMPARE(doc2.params().layout.epsilon, 0.75);
+        QCOMPARE(doc2.params().merges.size(), doc->params().merges.size());
+        QCOMPARE(doc2.models().size(), doc->models().size());
+        QCOMPARE(doc2.models()[0].file.bytes, doc->models()[0].file.bytes);
+        QCOMPARE(doc2.models()[0].mesh.triangles.size(), doc->models()[0].mesh.triangles.size());
+        const QString second = tmp.filePath(QStringLiteral("again.oaproj"));
+        QVERIFY(other.saveProjectAs(second));
+        QCOMPARE(fileBytes(second), fileBytes(first));  // nothing lost or changed on the way
+        QVERIFY(waitForRun(other));
+        QCOMPARE(other.segmentCount(), window->segmentCount());
+    }
+
+    void aBrokenProjectIsRefusedAndLeftAlone()
+    {
+        const QString broken = tmp.filePath(QStringLiteral("broken.oaproj"));
+        QFile f(broken);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"format\": \"origamic-project\", \"version\": 1, \"models\": [");
+        f.close();
+        const QByteArray bytes = fileBytes(broken);
+        prompts.clear();
+        answer = QMessageBox::Ok;
+        const std::size_t models = doc->models().size();
+        QVERIFY(!window->openFile(broken));
+        QCOMPARE(prompts.size(), 1);  // the user was told
+        QCOMPARE(fileBytes(broken), bytes);
+        QCOMPARE(doc->models().size(), models);  // the open document is untouched
+    }
+
+    void closingWithUnsavedChangesAsksAndCancelKeepsTheWindow()
+    {
+        auto* kappa = qobject_cast<QDoubleSpinBox*>(window->parametersPanel()->editorOf(QStringLiteral("kappa")));
+        kappa->setValue(8);
+        QVERIFY(window->isWindowModified());
+        prompts.clear();
+        answer = QMessageBox::Cancel;
+        QVERIFY(!window->close());
+        QCOMPARE(prompts.size(), 1);
+        QVERIFY(window->isVisible());
+        QVERIFY(waitForRun(*window));
+    }
+
+    void autosaveLeavesARecoveryCopyThatOnlyACrashOrphans()
+    {
+        const QString copy = window->autosaveNow();
+        QVERIFY(!copy.isEmpty());
+        QVERIFY(QFile::exists(copy));
+        QVERIFY(!MainWindow::orphanedRecoveryFiles().contains(copy));  // this studio still owns it
+        // A copy without a live owner is what a crashed studio leaves behind.
+        const QString orphan = QFileInfo(copy).absolutePath() + QStringLiteral("/autosave-999999999.oaproj");
+        QFile::remove(orphan);
+        QVERIFY(QFile::copy(copy, orphan));
+        QVERIFY(MainWindow::orphanedRecoveryFiles().contains(orphan));
+        StudioDocument doc3;
+        PipelineRunner runner3;
+        MainWindow recovered(&doc3, &runner3);
+        QVERIFY(recovered.openFile(orphan));
+        QCOMPARE(doc3.params().layers.kappaMm, 8.0);  // the unsaved edit survived
+        QFile::remove(orphan);
+    }
+
+    void exportWritesTheCard()
+    {
+        const QString svg = tmp.filePath(QStringLiteral("card.svg"));
+        QVERIFY(window->exportCard(svg));
+        const QByteArray text = fileBytes(svg);
+        QVERIFY(text.contains("class=\"cut\""));
+        QVERIFY(text.contains("class=\"mountain\""));
+        const QString pdf = tmp.filePath(QStringLiteral("card.pdf"));
+        QVERIFY(window->exportCard(pdf));
+        QVERIFY(fileBytes(pdf).startsWith("%PDF"));
+    }
+
+    void cleanupTestCase()
+    {
+        answer = QMessageBox::Discard;
+        window->close();
+        delete window;
+        delete runner;
+        delete doc;
+    }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "MainWindowTest.moc"

@@ -1,0 +1,131 @@
+#include "document/PipelineRunner.h"
+
+#include "common/Error.h"
+
+#include <QMetaObject>
+#include <QPointer>
+
+#include <exception>
+
+namespace origamic::ui {
+
+PipelineRunner::PipelineRunner(QObject* parent) : QObject(parent)
+{
+    worker_ = std::thread([this] { loop(); });
+}
+
+PipelineRunner::~PipelineRunner()
+{
+    {
+        std::lock_guard lock(mutex_);
+        stop_ = true;
+        pending_.reset();
+    }
+    ++requested_;  // a running stage sees itself stale and the loop ends after it
+    wake_.notify_all();
+    worker_.join();
+}
+
+quint64 PipelineRunner::request(PipelineInput input)
+{
+    quint64 generation = 0;
+    {
+        std::lock_guard lock(mutex_);
+        generation = ++requested_;
+        pending_ = std::move(input);
+    }
+    busy_ = true;
+    wake_.notify_all();
+    return generation;
+}
+
+void PipelineRunner::post(std::function<void()> onGuiThread)
+{
+    QMetaObject::invokeMethod(this, std::move(onGuiThread), Qt::QueuedConnection);
+}
+
+void PipelineRunner::loop()
+{
+    for (;;) {
+        PipelineInput input;
+        quint64 generation = 0;
+        {
+            std::unique_lock lock(mutex_);
+            wake_.wait(lock, [this] { return stop_ || pending_.has_value(); });
+            if (stop_) return;
+            input = std::move(*pending_);
+            pending_.reset();
+            generation = requested_.load();
+        }
+        run(input, generation);
+    }
+}
+
+void PipelineRunner::run(const PipelineInput& input, quint64 generation)
+{
+    const Revisions& rev = input.revisions;
+    PipelineStage from = PipelineStage::Layout;
+    if (cacheScene_ != rev.scene) from = PipelineStage::Projection;
+    else if (cacheShape_ != rev.shape) from = PipelineStage::Shape;
+    else if (cacheLayout_ == rev.layout) {
+        finish(generation, false);
+        return;
+    }
+    post([this, generation, from] { emit started(generation, from); });
+
+    auto ready = [this, generation](PipelineStage stage) {
+        auto result = std::make_shared<const CardResult>(cache_);
+        post([this, generation, stage, result] {
+            if (generation == requested_.load()) emit stageReady(generation, stage, result);
+        });
+    };
+    try {
+        if (from == PipelineStage::Projection) {
+            cacheScene_.reset();
+            cacheShape_.reset();
+            cacheLayout_.reset();
+            runProjectionStage(*input.scene, input.params, cache_);
+            cacheScene_ = rev.scene;
+            ready(PipelineStage::Projection);
+            if (stale(generation)) return;
+        }
+        if (from <= PipelineStage::Shape) {
+            cacheShape_.reset();
+            cacheLayout_.reset();
+            input.params.validate();
+            runShapeStageOf(input.params, cache_);
+            cacheShape_ = rev.shape;
+            ready(PipelineStage::Shape);
+            if (stale(generation)) return;
+        }
+        cacheLayout_.reset();
+        input.params.validate();
+        runLayoutStage(input.params, cache_);
+        cacheLayout_ = rev.layout;
+    } catch (const std::exception& e) {
+        const QString message = QString::fromStdString(e.what());
+        post([this, generation, message] {
+            if (generation != requested_.load()) return;
+            busy_ = false;
+            lastFinished_ = generation;
+            emit failed(generation, message);
+        });
+        return;
+    }
+    finish(generation, true);
+}
+
+void PipelineRunner::finish(quint64 generation, bool layoutChanged)
+{
+    auto result = std::make_shared<const CardResult>(cache_);
+    post([this, generation, result, layoutChanged] {
+        if (generation != requested_.load()) return;
+        busy_ = false;
+        lastFinished_ = generation;
+        latest_ = result;
+        if (layoutChanged) emit stageReady(generation, PipelineStage::Layout, result);
+        emit finished(generation, result);
+    });
+}
+
+} // namespace origamic::ui

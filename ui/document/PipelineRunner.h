@@ -1,0 +1,68 @@
+#pragma once
+// Runs the pipeline in a worker thread. Each request starts from the first stage whose inputs
+// changed (by the document's revisions) and keeps earlier stages; a newer request cancels a stale
+// run at the next stage boundary. Results arrive on the GUI thread, stage by stage.
+
+#include "document/StudioDocument.h"
+
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace origamic::ui {
+
+using CardResultPtr = std::shared_ptr<const CardResult>;
+
+class PipelineRunner : public QObject {
+    Q_OBJECT
+public:
+    explicit PipelineRunner(QObject* parent = nullptr);
+    ~PipelineRunner() override;
+
+    /// Queues a run; returns its generation. Only the newest queued request runs.
+    quint64 request(PipelineInput input);
+    bool isBusy() const { return busy_; }
+    quint64 lastFinished() const { return lastFinished_; }
+    /// The newest complete result, null before the first run finishes.
+    CardResultPtr latest() const { return latest_; }
+
+signals:
+    void started(quint64 generation, origamic::PipelineStage from);
+    /// `stage` and all before it are final in `result`; later stages are still empty.
+    void stageReady(quint64 generation, origamic::PipelineStage stage, origamic::ui::CardResultPtr result);
+    void finished(quint64 generation, origamic::ui::CardResultPtr result);
+    /// A parameter or input error stopped the run; `message` says which and why.
+    void failed(quint64 generation, const QString& message);
+
+private:
+    void loop();
+    void run(const PipelineInput& input, quint64 generation);
+    bool stale(quint64 generation) const { return requested_.load() != generation; }
+    void post(std::function<void()> onGuiThread);
+    /// Hands the cache to the GUI thread as the run's result; `layoutChanged` also reports the stage.
+    void finish(quint64 generation, bool layoutChanged);
+
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    std::optional<PipelineInput> pending_;
+    bool stop_ = false;
+    std::atomic<quint64> requested_{0};
+    std::thread worker_;
+
+    // Worker-thread cache: the stages kept between runs and the revisions they were made from.
+    CardResult cache_;
+    std::optional<quint64> cacheScene_, cacheShape_, cacheLayout_;
+
+    // GUI-thread state.
+    bool busy_ = false;
+    quint64 lastFinished_ = 0;
+    CardResultPtr latest_;
+};
+
+} // namespace origamic::ui

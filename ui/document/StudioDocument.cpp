@@ -1,0 +1,129 @@
+#include "document/StudioDocument.h"
+
+#include "common/Error.h"
+
+#include <QUndoStack>
+
+#include <filesystem>
+
+namespace origamic::ui {
+
+ModelEntry loadModelFile(const QString& path)
+{
+    ModelEntry entry;
+    entry.path = path;
+    const std::filesystem::path file(path.toStdString());
+    entry.file = readMeshFile(file);
+    entry.mesh = loadMesh(file);
+    return entry;
+}
+
+StudioDocument::StudioDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this))
+{
+    connect(undo_, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+}
+
+StudioDocument::~StudioDocument() = default;
+
+PipelineInput StudioDocument::input() const
+{
+    if (sceneBuiltAt_ != revisions_.scene || !scene_) {
+        auto scene = std::make_shared<Scene>();
+        for (const ModelEntry& m : models_) scene->models.push_back({m.mesh, m.placement});
+        scene_ = std::move(scene);
+        sceneBuiltAt_ = revisions_.scene;
+    }
+    return {scene_, params_, revisions_};
+}
+
+void StudioDocument::reset(std::vector<ModelEntry> models, const PipelineParams& params, const QString& filePath)
+{
+    models_ = std::move(models);
+    params_ = params;
+    uiState_.clear();
+    undo_->clear();
+    setFilePath(filePath);
+    bump(PipelineStage::Projection);
+    emit modelsChanged();
+    emit changed(PipelineStage::Projection);
+    emit modifiedChanged(false);
+}
+
+void StudioDocument::setFilePath(const QString& path)
+{
+    if (path == filePath_) return;
+    filePath_ = path;
+    emit filePathChanged(path);
+}
+
+bool StudioDocument::isModified() const { return !undo_->isClean(); }
+
+void StudioDocument::markSaved() { undo_->setClean(); }
+
+void StudioDocument::bump(PipelineStage stage)
+{
+    switch (stage) {
+    case PipelineStage::Projection: ++revisions_.scene; [[fallthrough]];
+    case PipelineStage::Shape: ++revisions_.shape; [[fallthrough]];
+    case PipelineStage::Layout: ++revisions_.layout;
+    }
+}
+
+void StudioDocument::addModel(ModelEntry model)
+{
+    models_.push_back(std::move(model));
+    bump(PipelineStage::Projection);
+    emit modelsChanged();
+    emit changed(PipelineStage::Projection);
+}
+
+void StudioDocument::removeLastModel()
+{
+    if (models_.empty()) return;
+    models_.pop_back();
+    bump(PipelineStage::Projection);
+    emit modelsChanged();
+    emit changed(PipelineStage::Projection);
+}
+
+void StudioDocument::setPlacement(int model, const Placement& placement)
+{
+    if (model < 0 || model >= static_cast<int>(models_.size())) return;
+    models_[static_cast<std::size_t>(model)].placement = placement;
+    bump(PipelineStage::Projection);
+    emit changed(PipelineStage::Projection);
+}
+
+void StudioDocument::setParameter(const ParameterInfo& info, double value)
+{
+    info.set(params_, value);
+    bump(info.stage);
+    emit changed(info.stage);
+}
+
+void StudioDocument::setLight(Vec3 light)
+{
+    params_.shape.light = light;
+    bump(PipelineStage::Shape);
+    emit changed(PipelineStage::Shape);
+}
+
+void StudioDocument::setMerges(std::vector<MergeGroup> merges)
+{
+    params_.merges = std::move(merges);
+    editsChanged(PipelineStage::Shape);
+}
+
+void StudioDocument::setEdits(std::vector<GraphEdit> edits)
+{
+    params_.edits = std::move(edits);
+    editsChanged(PipelineStage::Layout);
+}
+
+void StudioDocument::editsChanged(PipelineStage stage)
+{
+    bump(stage);
+    emit changed(stage);
+}
+
+} // namespace origamic::ui

@@ -1,0 +1,101 @@
+#pragma once
+// What the studio edits: the scene's models and placements, every pipeline parameter, the user's
+// segment merges and graph edits. Each change says which pipeline stage it affects first, so the
+// runner reruns only from there; the undo stack holds one command per user edit.
+
+#include "document/Parameters.h"
+
+#include <QObject>
+#include <QString>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+class QUndoStack;
+
+namespace origamic::ui {
+
+struct ModelEntry {
+    QString path;   ///< Where it was loaded from (may no longer exist for a project's model).
+    MeshFile file;  ///< The original file (and a glTF's companions), embedded in projects.
+    Mesh mesh;
+    Placement placement;
+};
+
+/// Reads and parses a model file. Throws InputError naming the file and what is wrong.
+ModelEntry loadModelFile(const QString& path);
+
+/// Which inputs of each stage changed: a stage's result can be kept while its revision is equal.
+struct Revisions {
+    quint64 scene = 0;   ///< Models, placements, card size and resolution.
+    quint64 shape = 0;   ///< Shape parameters, light, merges.
+    quint64 layout = 0;  ///< Layer, layout and refinement parameters, graph edits.
+};
+
+/// An immutable copy of the inputs, handed to the worker thread.
+struct PipelineInput {
+    std::shared_ptr<const Scene> scene;
+    PipelineParams params;
+    Revisions revisions;
+};
+
+class StudioDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit StudioDocument(QObject* parent = nullptr);
+    ~StudioDocument() override;
+
+    QUndoStack* undoStack() const { return undo_; }
+
+    const std::vector<ModelEntry>& models() const { return models_; }
+    const PipelineParams& params() const { return params_; }
+    PipelineInput input() const;
+
+    /// Replaces everything (a new or opened project); clears the undo history.
+    void reset(std::vector<ModelEntry> models, const PipelineParams& params, const QString& filePath);
+
+    QString filePath() const { return filePath_; }
+    void setFilePath(const QString& path);
+    bool isModified() const;
+    /// The undo stack's clean state moves here (after a save).
+    void markSaved();
+
+    /// Window state kept in projects (camera, selection...), free-form text by key.
+    std::map<std::string, std::string>& uiState() { return uiState_; }
+
+    // The edits undo commands make. Each emits changed() with the first stage it affects.
+    void addModel(ModelEntry model);
+    void removeLastModel();
+    void setPlacement(int model, const Placement& placement);
+    void setParameter(const ParameterInfo& info, double value);
+    void setLight(Vec3 light);
+    void setMerges(std::vector<MergeGroup> merges);
+    void setEdits(std::vector<GraphEdit> edits);
+    std::vector<MergeGroup>& merges() { return params_.merges; }
+    std::vector<GraphEdit>& edits() { return params_.edits; }
+    /// After a command changed merges() or edits() in place.
+    void editsChanged(PipelineStage stage);
+
+signals:
+    void changed(origamic::PipelineStage firstAffected);
+    /// A model was added or removed, or the whole document replaced.
+    void modelsChanged();
+    void filePathChanged(const QString& path);
+    void modifiedChanged(bool modified);
+
+private:
+    void bump(PipelineStage stage);
+
+    std::vector<ModelEntry> models_;
+    PipelineParams params_;
+    Revisions revisions_;
+    mutable std::shared_ptr<const Scene> scene_;  ///< Rebuilt when revisions_.scene moves.
+    mutable quint64 sceneBuiltAt_ = ~quint64{0};
+    QString filePath_;
+    std::map<std::string, std::string> uiState_;
+    QUndoStack* undo_;
+};
+
+} // namespace origamic::ui

@@ -1,0 +1,56 @@
+#pragma once
+// The parameters panel: every parameter of both papers with its unit, range, a tooltip that says
+// what it does, and reset-to-default; bounded fractional ones also get a slider. Edits are reported,
+// not applied: the window turns them into undo commands. A slider drag reports one gesture id.
+
+#include "document/Parameters.h"
+
+#include <QWidget>
+
+#include <map>
+
+class QDoubleSpinBox;
+class QComboBox;
+class QSlider;
+class QToolButton;
+
+namespace origamic::ui {
+
+class ParametersPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ParametersPanel(QWidget* parent = nullptr);
+
+    /// Shows these values without reporting edits.
+    void setParams(const PipelineParams& params);
+    /// The editor of a parameter, for tests and for focus (nullptr for an unknown key).
+    QWidget* editorOf(const QString& key) const;
+
+signals:
+    /// The user changed a parameter. `gesture` is non-zero while a slider is being dragged.
+    void parameterEdited(const origamic::ui::ParameterInfo* info, double value, quint64 gesture);
+
+public slots:
+    void resetAll();
+
+private:
+    struct Row {
+        const ParameterInfo* info = nullptr;
+        QDoubleSpinBox* spin = nullptr;
+        QComboBox* combo = nullptr;
+        QSlider* slider = nullptr;
+        QToolButton* reset = nullptr;
+    };
+    void show(Row& row, double value);
+    void edited(const Row& row, double value);
+    static int sliderPosition(const ParameterInfo& info, double value);
+
+    std::map<QString, Row> rows_;
+    PipelineParams shown_;
+    quint64 gesture_ = 0;
+};
+
+/// A new id for one mouse gesture (never 0).
+quint64 nextGestureId();
+
+} // namespace origamic::ui

@@ -1,0 +1,778 @@
+#include "window/MainWindow.h"
+
+#include "commands/DocumentCommands.h"
+#include "document/ProjectFile.h"
+#include "output/CardOutline.h"
+#include "output/Export.h"
+#include "views/LayoutView.h"
+#include "views/ModelLightView.h"
+#include "views/ParametersPanel.h"
+#include "views/SegmentCanvas.h"
+#include "vtk/VtkOpenGLWidget.h"
+#include "window/Language.h"
+#include "window/SettingsKeys.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QCoreApplication>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QKeySequence>
+#include <QLabel>
+#include <QLockFile>
+#include <QMenu>
+#include <QMenuBar>
+#include <QProgressBar>
+#include <QScopedValueRollback>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTimer>
+#include <QUndoStack>
+#include <QUndoView>
+#include <QVBoxLayout>
+
+#include <map>
+
+namespace origamic::ui {
+
+namespace {
+
+QString projectFilter() { return MainWindow::tr("Origamic projects (*.oaproj)"); }
+
+QString modelFilter()
+{
+    QStringList globs;
+    for (const std::string& ext : supportedMeshExtensions()) globs << QStringLiteral("*") + QString::fromStdString(ext);
+    return MainWindow::tr("3D models (%1)").arg(globs.join(QLatin1Char(' ')));
+}
+
+bool isProjectPath(const QString& path) { return path.endsWith(QLatin1String(".oaproj"), Qt::CaseInsensitive); }
+
+} // namespace
+
+MainWindow::MainWindow(StudioDocument* document, PipelineRunner* runner, QWidget* parent)
+    : QMainWindow(parent), doc_(document), runner_(runner)
+{
+    setObjectName(QStringLiteral("OrigamicStudioMainWindow"));
+    setDockNestingEnabled(true);
+    layout_ = new LayoutView(this);
+    layout_->setObjectName(QStringLiteral("layoutView"));
+    setCentralWidget(layout_);
+    buildActions();
+    buildDocks();
+    buildMenus();
+    buildStatusBar();
+    connectDocument();
+    restoreArrangement();
+
+    autosave_ = new QTimer(this);
+    const int seconds = QSettings().value(settings::autosaveSeconds, settings::autosaveDefaultSeconds).toInt();
+    autosave_->setInterval(std::max(5, seconds) * 1000);
+    connect(autosave_, &QTimer::timeout, this, [this] {
+        if (doc_->isModified()) autosaveNow();
+    });
+    if (seconds > 0) autosave_->start();
+
+    syncModelView();
+    params_->setParams(doc_->params());
+    updateTitle();
+    updateRecentMenu();
+    if (runner_->latest()) {
+        // A rebuilt window (language switch) shows the last result at once.
+        const CardResultPtr last = runner_->latest();
+        showStage(runner_->lastFinished(), PipelineStage::Layout, last);
+        shown_ = last;
+    } else {
+        rerun();
+    }
+}
+
+MainWindow::~MainWindow()
+{
+    if (recoveryLock_) {
+        recoveryLock_->unlock();
+        delete recoveryLock_;
+    }
+}
+
+// --- construction -------------------------------------------------------------------------------
+
+void MainWindow::buildActions()
+{
+    QUndoStack* undo = doc_->undoStack();
+    QAction* undoAction = undo->createUndoAction(this, tr("&Undo"));
+    undoAction->setShortcut(QKeySequence::Undo);
+    undoAction->setObjectName(QStringLiteral("actionUndo"));
+    QAction* redoAction = undo->createRedoAction(this, tr("&Redo"));
+    redoAction->setShortcut(QKeySequence::Redo);
+    redoAction->setObjectName(QStringLiteral("actionRedo"));
+    addAction(undoAction);
+    addAction(redoAction);
+}
+
+void MainWindow::buildDocks()
+{
+    auto dock = [this](QWidget* content, const QString& title, const char* name, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(QLatin1String(name));  // saveState() keys the arrangement by these names
+        d->setWidget(content);
+        d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable
+                       | QDockWidget::DockWidgetClosable);
+        addDockWidget(area, d);
+        docks_ << d;
+        return d;
+    };
+
+    // Model & light: a model chooser and its offset above the VTK view (the view has rotation fields).
+    auto* modelPanel = new QWidget(this);
+    auto* modelColumn = new QVBoxLayout(modelPanel);
+    modelColumn->setContentsMargins(2, 2, 2, 2);
+    auto* modelRow = new QHBoxLayout;
+    modelRow->addWidget(new QLabel(tr("Model"), modelPanel));
+    modelChoice_ = new QComboBox(modelPanel);
+    modelChoice_->setToolTip(tr("The model whose placement the view and the fields edit."));
+    modelRow->addWidget(modelChoice_, 1);
+    modelRow->addWidget(new QLabel(tr("Offset"), modelPanel));
+    const char* axes[3] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) {
+        offset_[i] = new QDoubleSpinBox(modelPanel);
+        offset_[i]->setRange(-1000, 1000);
+        offset_[i]->setDecimals(1);
+        offset_[i]->setSingleStep(1);
+        offset_[i]->setSuffix(QStringLiteral(" mm"));
+        offset_[i]->setKeyboardTracking(false);
+        offset_[i]->setPrefix(QLatin1String(axes[i]) + QStringLiteral(" "));
+        offset_[i]->setToolTip(tr("Moves the model after it is centred, stood on the ground and put against the "
+                                  "backdrop: x to the right, y up, z towards the viewer."));
+        offset_[i]->setObjectName(QStringLiteral("offset-%1").arg(QLatin1String(axes[i])));
+        modelRow->addWidget(offset_[i]);
+        connect(offset_[i], &QDoubleSpinBox::valueChanged, this, [this, i](double v) {
+            if (syncing_ || currentModel_ >= static_cast<int>(doc_->models().size())) return;
+            const Placement before = doc_->models()[static_cast<std::size_t>(currentModel_)].placement;
+            Placement after = before;
+            (i == 0 ? after.offsetMm.x : i == 1 ? after.offsetMm.y : after.offsetMm.z) = v;
+            doc_->undoStack()->push(new SetPlacementCommand(doc_, currentModel_, before, after, 0));
+        });
+    }
+    modelColumn->addLayout(modelRow);
+    modelView_ = new ModelLightView(modelPanel);
+    modelView_->setObjectName(QStringLiteral("modelLightView"));
+    modelView_->setMinimumSize(320, 260);
+    modelColumn->addWidget(modelView_, 1);
+    modelView_->vtkWidget()->installEventFilter(this);  // mouse press/release bracket one undo step
+    connect(modelChoice_, &QComboBox::currentIndexChanged, this, [this](int index) {
+        if (syncing_ || index < 0) return;
+        currentModel_ = index;
+        syncModelView();
+    });
+    QDockWidget* modelDock = dock(modelPanel, tr("Model & light"), "dockModelLight", Qt::LeftDockWidgetArea);
+
+    segments_ = new SegmentCanvas(this);
+    segments_->setObjectName(QStringLiteral("segmentCanvas"));
+    segments_->setMinimumSize(280, 200);
+    QDockWidget* segmentDock = dock(segments_, tr("Segments"), "dockSegments", Qt::LeftDockWidgetArea);
+    splitDockWidget(modelDock, segmentDock, Qt::Vertical);
+
+    params_ = new ParametersPanel(this);
+    params_->setObjectName(QStringLiteral("parametersPanel"));
+    params_->setMinimumWidth(300);
+    QDockWidget* paramDock = dock(params_, tr("Parameters"), "dockParameters", Qt::RightDockWidgetArea);
+
+    history_ = new QUndoView(doc_->undoStack(), this);
+    history_->setEmptyLabel(tr("<opened>"));
+    history_->setObjectName(QStringLiteral("historyView"));
+    QDockWidget* historyDock = dock(history_, tr("History"), "dockHistory", Qt::RightDockWidgetArea);
+    tabifyDockWidget(paramDock, historyDock);
+    paramDock->raise();
+}
+
+void MainWindow::buildMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* a = file->addAction(tr("&New Project"), this, [this] { newProject(); });
+    a->setShortcut(QKeySequence::New);
+    a = file->addAction(tr("&Open…"), this, [this] { openDialog(); });
+    a->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    file->addSeparator();
+    saveAction_ = file->addAction(tr("&Save"), this, [this] { save(); });
+    saveAction_->setShortcut(QKeySequence::Save);
+    a = file->addAction(tr("Save &As…"), this, [this] {
+        const QString path = chooseFile_ ? chooseFile_(true, tr("Save project"), projectFilter())
+                                         : QFileDialog::getSaveFileName(this, tr("Save project"), {}, projectFilter());
+        if (!path.isEmpty()) saveProjectAs(path.endsWith(QLatin1String(".oaproj")) ? path : path + QStringLiteral(".oaproj"));
+    });
+    a->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    a = file->addAction(tr("&Import Model…"), this, [this] { importDialog(); });
+    a->setShortcut(QKeySequence(tr("Ctrl+I")));
+    QMenu* exportMenu = file->addMenu(tr("&Export"));
+    const std::pair<const char*, QString> kinds[] = {{"svg", tr("&SVG (cutting plotters, Inkscape)…")},
+                                                     {"pdf", tr("&PDF (print at 1:1)…")},
+                                                     {"dxf", tr("&DXF (cutting machines)…")},
+                                                     {"png", tr("P&NG preview…")}};
+    for (const auto& [ext, label] : kinds) {
+        QAction* e = exportMenu->addAction(label, this, [this, ext = QString::fromLatin1(ext)] { exportDialog(ext); });
+        e->setEnabled(false);
+        exportActions_ << e;
+    }
+    file->addSeparator();
+    a = file->addAction(tr("&Preferences…"), this, [this] { preferences(); });
+    a->setShortcut(QKeySequence::Preferences);
+    a = file->addAction(tr("&Quit"), this, [this] { close(); });
+    a->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    for (QAction* action : actions()) edit->addAction(action);  // undo, redo
+    edit->addSeparator();
+    a = edit->addAction(tr("&Merge Selected Segments"), segments_, &SegmentCanvas::mergeSelected);
+    a->setShortcut(QKeySequence(Qt::Key_M));
+    a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    segments_->addAction(a);
+    edit->addAction(tr("Clear Segment &Selection"), segments_, &SegmentCanvas::clearSelection);
+    edit->addSeparator();
+    edit->addAction(tr("Reset All &Parameters"), params_, &ParametersPanel::resetAll);
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* d : docks_) viewMenu_->addAction(d->toggleViewAction());
+    viewMenu_->addSeparator();
+    a = viewMenu_->addAction(tr("&Fit Layout"), layout_, &LayoutView::fitToSheet);
+    a->setShortcut(QKeySequence(tr("Ctrl+0")));
+    viewMenu_->addAction(tr("Fit &Segments"), segments_, &SegmentCanvas::fit);
+    a = viewMenu_->addAction(tr("Light Drag &Mode"));
+    a->setCheckable(true);
+    a->setToolTip(tr("When on, dragging in the model view moves the light instead of turning the model."));
+    connect(a, &QAction::toggled, modelView_, &ModelLightView::setLightDragMode);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Origamic Studio"), this, [this] { about(); });
+}
+
+void MainWindow::buildStatusBar()
+{
+    cardState_ = new QLabel(this);
+    cardState_->setObjectName(QStringLiteral("cardState"));
+    timing_ = new QLabel(this);
+    timing_->setObjectName(QStringLiteral("stageTimes"));
+    progress_ = new QProgressBar(this);
+    progress_->setRange(0, 0);  // busy: the pipeline does not report fractions of a stage
+    progress_->setMaximumWidth(120);
+    progress_->setTextVisible(false);
+    progress_->setVisible(false);
+    statusBar()->addPermanentWidget(cardState_);
+    statusBar()->addPermanentWidget(timing_);
+    statusBar()->addPermanentWidget(progress_);
+}
+
+void MainWindow::connectDocument()
+{
+    connect(doc_, &StudioDocument::changed, this, [this](PipelineStage stage) {
+        if (stage == PipelineStage::Projection || stage == PipelineStage::Shape) syncModelFields();
+        {
+            const QScopedValueRollback<bool> guard(syncing_, true);
+            params_->setParams(doc_->params());
+        }
+        if (stage == PipelineStage::Projection) syncModelView();
+        rerun();
+    });
+    connect(doc_, &StudioDocument::modelsChanged, this, [this] {
+        currentModel_ = std::clamp(currentModel_, 0, std::max(0, static_cast<int>(doc_->models().size()) - 1));
+        syncModelView();
+    });
+    connect(doc_, &StudioDocument::modifiedChanged, this, [this] { updateTitle(); });
+    connect(doc_, &StudioDocument::filePathChanged, this, [this] { updateTitle(); });
+
+    connect(runner_, &PipelineRunner::started, this, [this] { progress_->setVisible(true); });
+    connect(runner_, &PipelineRunner::stageReady, this,
+            [this](quint64 g, PipelineStage s, const CardResultPtr& r) { showStage(g, s, r); });
+    connect(runner_, &PipelineRunner::finished, this,
+            [this](quint64 g, const CardResultPtr& r) { runFinished(g, r); });
+    connect(runner_, &PipelineRunner::failed, this, [this](quint64, const QString& message) {
+        progress_->setVisible(false);
+        cardState_->setText(tr("Stopped: %1").arg(message));
+        cardState_->setStyleSheet(QStringLiteral("color: #b3261e"));
+        statusBar()->showMessage(message, 10000);
+    });
+
+    connect(params_, &ParametersPanel::parameterEdited, this,
+            [this](const ParameterInfo* info, double value, quint64 gesture) {
+                if (syncing_) return;
+                doc_->undoStack()->push(new SetParameterCommand(doc_, *info, info->get(doc_->params()), value, gesture));
+            });
+    connect(modelView_, &ModelLightView::rotationChanged, this, [this](double x, double y, double z) {
+        if (syncing_ || currentModel_ >= static_cast<int>(doc_->models().size())) return;
+        const Placement before = doc_->models()[static_cast<std::size_t>(currentModel_)].placement;
+        Placement after = before;
+        after.rotationDeg = {x, y, z};
+        doc_->undoStack()->push(new SetPlacementCommand(doc_, currentModel_, before, after, gesture_));
+    });
+    connect(modelView_, &ModelLightView::lightChanged, this, [this](double x, double y, double z) {
+        if (syncing_) return;
+        doc_->undoStack()->push(new SetLightCommand(doc_, doc_->params().shape.light, {x, y, z}, gesture_));
+    });
+    connect(modelView_, &ModelLightView::thresholdChanged, this, [this](double k) {
+        if (syncing_) return;
+        const ParameterInfo* info = findParameter(QStringLiteral("k"));
+        doc_->undoStack()->push(new SetParameterCommand(doc_, *info, doc_->params().shape.k, k, gesture_));
+    });
+    connect(segments_, &SegmentCanvas::mergeRequested, this, [this](const MergeGroup& group) {
+        doc_->undoStack()->push(new MergeSegmentsCommand(doc_, group));
+    });
+    connect(segments_, &SegmentCanvas::statusMessage, this, [this](const QString& text) {
+        statusBar()->showMessage(text, 5000);
+    });
+}
+
+void MainWindow::restoreArrangement()
+{
+    QSettings s;
+    resize(1400, 900);
+    restoreGeometry(s.value(settings::windowGeometry).toByteArray());
+    restoreState(s.value(settings::windowState).toByteArray());
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == modelView_->vtkWidget()) {
+        if (event->type() == QEvent::MouseButtonPress) gesture_ = nextGestureId();
+        if (event->type() == QEvent::MouseButtonRelease) gesture_ = 0;
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+// --- pipeline -----------------------------------------------------------------------------------
+
+void MainWindow::rerun()
+{
+    if (doc_->models().empty()) {
+        cardState_->setText(tr("No model: use File › Import Model"));
+        return;
+    }
+    runner_->request(doc_->input());
+}
+
+void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& result)
+{
+    if (stage == PipelineStage::Shape || (stage == PipelineStage::Layout && !shown_))
+        segments_->setResult(result->shape, result->projection.card);
+    if (stage == PipelineStage::Layout) layout_->setCard(*result);
+    timing_->setText(timingText());
+    shown_ = result;
+    timing_->setText(timingText());
+}
+
+void MainWindow::runFinished(quint64, const CardResultPtr& result)
+{
+    progress_->setVisible(false);
+    shown_ = result;
+    const bool rigid = result->rigid();
+    for (QAction* a : exportActions_) {
+        a->setEnabled(rigid);
+        a->setStatusTip(rigid ? QString() : tr("The card is not rigid yet, so it cannot be exported."));
+    }
+    if (rigid) {
+        cardState_->setText(tr("Rigid card: %n layer(s)", nullptr, static_cast<int>(result->layout.layers.layers.size())));
+        cardState_->setStyleSheet(QStringLiteral("color: #1e7b34"));
+    } else {
+        cardState_->setText(tr("Not rigid: %1").arg(QString::fromStdString(result->failure)));
+        cardState_->setStyleSheet(QStringLiteral("color: #b3261e"));
+    }
+    timing_->setText(timingText());
+}
+
+int MainWindow::segmentCount() const { return shown_ ? static_cast<int>(shown_->shape.segmentInfo.size()) : 0; }
+
+QString MainWindow::timingText() const
+{
+    if (!shown_) return {};
+    // Shape sub-stages add up to one figure; the others are shown as the core names them.
+    std::vector<std::pair<QString, double>> parts;
+    auto add = [&parts](const QString& name, double ms) {
+        for (auto& p : parts)
+            if (p.first == name) {
+                p.second += ms;
+                return;
+            }
+        parts.push_back({name, ms});
+    };
+    for (const StageTime& t : shown_->times) {
+        const QString stage = QString::fromStdString(t.stage);
+        if (stage == QLatin1String("project")) add(tr("projection"), t.milliseconds);
+        else if (stage.startsWith(QLatin1String("shape."))) add(tr("shape"), t.milliseconds);
+        else if (stage == QLatin1String("layers")) add(tr("layers"), t.milliseconds);
+        else add(tr("layout"), t.milliseconds);
+    }
+    QStringList text;
+    for (const auto& [name, ms] : parts) text << tr("%1 %2 ms").arg(name).arg(ms, 0, 'f', 0);
+    return text.join(QStringLiteral(" · "));
+}
+
+// --- model view sync ----------------------------------------------------------------------------
+
+void MainWindow::syncModelView()
+{
+    const QScopedValueRollback<bool> guard(syncing_, true);
+    {
+        const QSignalBlocker b(modelChoice_);
+        modelChoice_->clear();
+        for (std::size_t i = 0; i < doc_->models().size(); ++i)
+            modelChoice_->addItem(QStringLiteral("%1  %2").arg(i + 1).arg(QFileInfo(doc_->models()[i].path).fileName()));
+        modelChoice_->setCurrentIndex(currentModel_);
+    }
+    if (doc_->models().empty()) return;
+    const ModelEntry& m = doc_->models()[static_cast<std::size_t>(currentModel_)];
+    ModelLightScene scene;
+    scene.mesh = m.mesh;
+    scene.card = doc_->params().card;
+    scene.placement = m.placement;
+    modelView_->setScene(scene);
+    syncModelFields();
+}
+
+void MainWindow::syncModelFields()
+{
+    const QScopedValueRollback<bool> guard(syncing_, true);
+    const ShapeParams& shape = doc_->params().shape;
+    modelView_->setLight(shape.light.x, shape.light.y, shape.light.z);
+    modelView_->setThreshold(shape.k);
+    if (doc_->models().empty()) return;
+    const Placement& p = doc_->models()[static_cast<std::size_t>(currentModel_)].placement;
+    modelView_->setRotation(p.rotationDeg.x, p.rotationDeg.y, p.rotationDeg.z);
+    const double o[3] = {p.offsetMm.x, p.offsetMm.y, p.offsetMm.z};
+    for (int i = 0; i < 3; ++i) {
+        const QSignalBlocker b(offset_[i]);
+        offset_[i]->setValue(o[i]);
+    }
+}
+
+// --- files --------------------------------------------------------------------------------------
+
+void MainWindow::updateTitle()
+{
+    const QString name = doc_->filePath().isEmpty() ? tr("Untitled") : QFileInfo(doc_->filePath()).fileName();
+    setWindowTitle(tr("%1[*] — Origamic Studio").arg(name));
+    setWindowModified(doc_->isModified());
+}
+
+void MainWindow::addRecent(const QString& path)
+{
+    QSettings s;
+    QStringList recent = s.value(settings::recentFiles).toStringList();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    recent.removeAll(absolute);
+    recent.prepend(absolute);
+    while (recent.size() > settings::recentFilesMax) recent.removeLast();
+    s.setValue(settings::recentFiles, recent);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    recentMenu_->clear();
+    const QStringList recent = QSettings().value(settings::recentFiles).toStringList();
+    for (const QString& path : recent) {
+        QAction* a = recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            if (maybeSave()) openFile(path);
+        });
+        a->setToolTip(path);
+        a->setStatusTip(path);
+    }
+    if (!recent.isEmpty()) {
+        recentMenu_->addSeparator();
+        recentMenu_->addAction(tr("Clear Recent Files"), this, [this] {
+            QSettings().remove(settings::recentFiles);
+            updateRecentMenu();
+        });
+    }
+    recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+QMessageBox::StandardButton MainWindow::ask(const QString& title, const QString& text,
+                                            QMessageBox::StandardButtons buttons)
+{
+    if (prompt_) return prompt_(title, text, buttons);
+    return QMessageBox::question(this, title, text, buttons);
+}
+
+void MainWindow::report(const QString& title, const QString& text)
+{
+    statusBar()->showMessage(text, 15000);
+    if (prompt_) prompt_(title, text, QMessageBox::Ok);
+    else QMessageBox::warning(this, title, text);
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!doc_->isModified()) return true;
+    const auto answer = ask(tr("Unsaved changes"),
+                            tr("The project has changes that are not saved. Save them first?"),
+                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
+bool MainWindow::save()
+{
+    if (doc_->filePath().isEmpty()) {
+        const QString path = chooseFile_ ? chooseFile_(true, tr("Save project"), projectFilter())
+                                         : QFileDialog::getSaveFileName(this, tr("Save project"), {}, projectFilter());
+        if (path.isEmpty()) return false;
+        return saveProjectAs(path.endsWith(QLatin1String(".oaproj")) ? path : path + QStringLiteral(".oaproj"));
+    }
+    return saveProjectAs(doc_->filePath());
+}
+
+bool MainWindow::saveProjectAs(const QString& path)
+{
+    try {
+        saveDocument(*doc_, path);
+    } catch (const std::exception& e) {
+        report(tr("Could not save"), QString::fromStdString(e.what()));
+        return false;
+    }
+    doc_->setFilePath(path);
+    doc_->markSaved();
+    addRecent(path);
+    statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return true;
+}
+
+bool MainWindow::openFile(const QString& path)
+{
+    try {
+        if (isProjectPath(path)) {
+            loadDocument(*doc_, path);
+        } else {
+            ModelEntry model = loadModelFile(path);
+            std::vector<ModelEntry> models;
+            models.push_back(std::move(model));
+            doc_->reset(std::move(models), doc_->params(), QString());
+        }
+    } catch (const std::exception& e) {
+        report(tr("Could not open"), QString::fromStdString(e.what()));
+        return false;
+    }
+    currentModel_ = 0;
+    shown_.reset();
+    syncModelView();
+    addRecent(path);
+    statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return true;
+}
+
+bool MainWindow::importModel(const QString& path)
+{
+    try {
+        doc_->undoStack()->push(new ImportModelCommand(doc_, loadModelFile(path)));
+    } catch (const std::exception& e) {
+        report(tr("Could not import"), QString::fromStdString(e.what()));
+        return false;
+    }
+    currentModel_ = static_cast<int>(doc_->models().size()) - 1;
+    syncModelView();
+    return true;
+}
+
+void MainWindow::newProject()
+{
+    if (!maybeSave()) return;
+    doc_->reset({}, PipelineParams{}, QString());
+    shown_.reset();
+    rerun();
+}
+
+void MainWindow::openDialog()
+{
+    if (!maybeSave()) return;
+    const QString filter = tr("Projects and models (*.oaproj %1);;%2;;%3")
+                               .arg(modelFilter().section(QLatin1Char('('), 1).chopped(1), projectFilter(), modelFilter());
+    const QString path = chooseFile_ ? chooseFile_(false, tr("Open"), filter)
+                                     : QFileDialog::getOpenFileName(this, tr("Open"),
+                                                                    QSettings().value(settings::lastDirectory).toString(),
+                                                                    filter);
+    if (path.isEmpty()) return;
+    QSettings().setValue(settings::lastDirectory, QFileInfo(path).absolutePath());
+    openFile(path);
+}
+
+void MainWindow::importDialog()
+{
+    const QString path = chooseFile_ ? chooseFile_(false, tr("Import model"), modelFilter())
+                                     : QFileDialog::getOpenFileName(this, tr("Import model"),
+                                                                    QSettings().value(settings::lastDirectory).toString(),
+                                                                    modelFilter());
+    if (path.isEmpty()) return;
+    QSettings().setValue(settings::lastDirectory, QFileInfo(path).absolutePath());
+    importModel(path);
+}
+
+void MainWindow::exportDialog(const QString& extension)
+{
+    const QString filter = tr("%1 files (*.%2)").arg(extension.toUpper(), extension);
+    const QString title = tr("Export %1").arg(extension.toUpper());
+    const QString path = chooseFile_ ? chooseFile_(true, title, filter)
+                                     : QFileDialog::getSaveFileName(this, title, {}, filter);
+    if (path.isEmpty()) return;
+    exportCard(path.endsWith(QLatin1Char('.') + extension, Qt::CaseInsensitive) ? path
+                                                                                 : path + QLatin1Char('.') + extension);
+}
+
+bool MainWindow::exportCard(const QString& path)
+{
+    if (!shown_ || !shown_->rigid()) {
+        report(tr("Could not export"), tr("The card is not rigid yet, so it cannot be exported."));
+        return false;
+    }
+    ExportOptions options;
+    options.paper = QSettings().value(settings::paperSize).toString() == QLatin1String("Letter") ? PaperSize::Letter
+                                                                                                  : PaperSize::A4;
+    options.texts.title = tr("Origamic architecture card").toStdString();
+    options.texts.cut = tr("Cut").toStdString();
+    options.texts.mountain = tr("Mountain fold").toStdString();
+    options.texts.valley = tr("Valley fold").toStdString();
+    options.texts.outline = tr("Sheet border").toStdString();
+    options.texts.scaleBar = tr("50 mm").toStdString();
+    options.texts.instructions = tr("Cut the solid lines, score and fold the dashed lines, open to 90°.").toStdString();
+    const std::filesystem::path file(path.toStdString());
+    const QString ext = QFileInfo(path).suffix().toLower();
+    try {
+        const CardOutline outline = outlineOf(shown_->layout);
+        if (ext == QLatin1String("svg")) writeSvg(shown_->layout, outline, file, options);
+        else if (ext == QLatin1String("pdf")) writePdf(shown_->layout, outline, file, options);
+        else if (ext == QLatin1String("dxf")) writeDxf(outline, file);
+        else if (ext == QLatin1String("png")) writePng(shown_->layout, outline, file, options);
+        else {
+            report(tr("Could not export"), tr("%1: unknown export type; use .svg, .pdf, .dxf or .png").arg(path));
+            return false;
+        }
+    } catch (const std::exception& e) {
+        report(tr("Could not export"), QString::fromStdString(e.what()));
+        return false;
+    }
+    statusBar()->showMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return true;
+}
+
+// --- autosave and recovery ----------------------------------------------------------------------
+
+QString MainWindow::recoveryPath() const
+{
+    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation)
+        + QStringLiteral("/recovery");
+    return dir + QStringLiteral("/autosave-%1.oaproj").arg(QCoreApplication::applicationPid());
+}
+
+QString MainWindow::autosaveNow()
+{
+    const QString path = recoveryPath();
+    QDir().mkpath(QFileInfo(path).absolutePath());
+    if (!recoveryLock_) {
+        // The lock says "a running studio owns this copy"; a crashed studio leaves it stale.
+        recoveryLock_ = new QLockFile(path + QStringLiteral(".lock"));
+        recoveryLock_->tryLock(0);
+    }
+    doc_->uiState()["recovery.originalPath"] = doc_->filePath().toStdString();
+    try {
+        saveDocument(*doc_, path);
+    } catch (const std::exception& e) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 10000);
+        return {};
+    }
+    statusBar()->showMessage(tr("Autosaved"), 2000);
+    return path;
+}
+
+QStringList MainWindow::orphanedRecoveryFiles()
+{
+    const QDir dir(QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + QStringLiteral("/recovery"));
+    QStringList orphans;
+    for (const QFileInfo& f : dir.entryInfoList({QStringLiteral("autosave-*.oaproj")}, QDir::Files, QDir::Time)) {
+        QLockFile lock(f.absoluteFilePath() + QStringLiteral(".lock"));
+        if (lock.tryLock(0)) {  // no live owner
+            lock.unlock();
+            orphans << f.absoluteFilePath();
+        }
+    }
+    return orphans;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    QSettings s;
+    s.setValue(settings::windowGeometry, saveGeometry());
+    s.setValue(settings::windowState, saveState());
+    if (recoveryLock_) {  // a clean exit: the recovery copy is not needed
+        QFile::remove(recoveryPath());
+        recoveryLock_->unlock();
+        delete recoveryLock_;
+        recoveryLock_ = nullptr;
+    }
+    event->accept();
+}
+
+// --- dialogs ------------------------------------------------------------------------------------
+
+void MainWindow::preferences()
+{
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Preferences"));
+    auto* form = new QFormLayout(&dialog);
+    auto* language = new QComboBox(&dialog);
+    language->addItem(tr("System language"), QStringLiteral("system"));
+    for (const QString& code : availableLanguages()) language->addItem(languageName(code), code);
+    const QString stored = QSettings().value(settings::language, QStringLiteral("system")).toString();
+    language->setCurrentIndex(std::max(0, language->findData(stored)));
+    form->addRow(tr("Language"), language);
+    auto* paper = new QComboBox(&dialog);
+    paper->addItem(tr("A4"), QStringLiteral("A4"));
+    paper->addItem(tr("US Letter"), QStringLiteral("Letter"));
+    paper->setCurrentIndex(std::max(0, paper->findData(QSettings().value(settings::paperSize, QStringLiteral("A4")))));
+    form->addRow(tr("PDF paper"), paper);
+    auto* autosave = new QSpinBox(&dialog);
+    autosave->setRange(0, 3600);
+    autosave->setSuffix(tr(" s"));
+    autosave->setSpecialValueText(tr("Off"));
+    autosave->setValue(QSettings().value(settings::autosaveSeconds, settings::autosaveDefaultSeconds).toInt());
+    form->addRow(tr("Autosave every"), autosave);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    form->addRow(buttons);
+    if (dialog.exec() != QDialog::Accepted) return;
+    QSettings s;
+    s.setValue(settings::paperSize, paper->currentData());
+    s.setValue(settings::autosaveSeconds, autosave->value());
+    autosave_->setInterval(std::max(5, autosave->value()) * 1000);
+    if (autosave->value() > 0) autosave_->start();
+    else autosave_->stop();
+    const QString chosen = language->currentData().toString();
+    if (chosen != stored) {
+        s.setValue(settings::language, chosen);
+        emit languageChangeRequested(chosen == QLatin1String("system") ? systemLanguage() : chosen);
+    }
+}
+
+void MainWindow::about()
+{
+    QMessageBox::about(this, tr("About Origamic Studio"),
+                       tr("<b>Origamic Studio %1</b><p>Turns a 3D model into an origamic-architecture pop-up card: "
+                          "one sheet, cut and folded, that stands up as a layered relief when opened at 90°.</p>")
+                           .arg(QCoreApplication::applicationVersion()));
+}
+
+} // namespace origamic::ui

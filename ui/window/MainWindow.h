@@ -1,0 +1,136 @@
+#pragma once
+// Origamic Studio's main window: the layout view in the middle; model & light, segments, parameters
+// and history in docks whose arrangement is remembered. Every edit is an undo command on the
+// document; every change reruns the pipeline in the worker thread from the first stage it affects.
+
+#include "document/PipelineRunner.h"
+#include "document/StudioDocument.h"
+
+#include <QMainWindow>
+#include <QMessageBox>
+
+#include <functional>
+
+class QAction;
+class QDockWidget;
+class QLabel;
+class QLockFile;
+class QMenu;
+class QProgressBar;
+class QTimer;
+class QUndoView;
+class QComboBox;
+class QDoubleSpinBox;
+
+namespace origamic::ui {
+
+class LayoutView;
+class ModelLightView;
+class ParametersPanel;
+class SegmentCanvas;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    MainWindow(StudioDocument* document, PipelineRunner* runner, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Asks the user a question; tests replace it. Returns the button chosen.
+    using Prompt = std::function<QMessageBox::StandardButton(const QString& title, const QString& text,
+                                                             QMessageBox::StandardButtons buttons)>;
+    void setPrompt(Prompt prompt) { prompt_ = std::move(prompt); }
+    /// Chooses a file to open or save; tests replace it. Returns "" for cancel.
+    using FileChooser = std::function<QString(bool save, const QString& title, const QString& filter)>;
+    void setFileChooser(FileChooser chooser) { chooseFile_ = std::move(chooser); }
+
+    StudioDocument* document() const { return doc_; }
+    PipelineRunner* runner() const { return runner_; }
+    ModelLightView* modelLightView() const { return modelView_; }
+    SegmentCanvas* segmentCanvas() const { return segments_; }
+    LayoutView* layoutView() const { return layout_; }
+    ParametersPanel* parametersPanel() const { return params_; }
+    /// The newest result shown (null before the first run).
+    CardResultPtr shownResult() const { return shown_; }
+    /// Number of segments the canvas shows.
+    int segmentCount() const;
+    /// The status bar's timing text ("project 38 ms · shape 55 ms · ...").
+    QString timingText() const;
+
+    // File operations; each reports failures to the user and returns false.
+    bool openFile(const QString& path);  ///< A model (new scene) or a .oaproj project.
+    bool importModel(const QString& path);
+    bool saveProjectAs(const QString& path);
+    bool exportCard(const QString& path);  ///< By extension: .svg, .pdf, .dxf, .png.
+    /// Writes the recovery copy now (autosave does this on a timer). Returns the file written.
+    QString autosaveNow();
+    /// Recovery files left by a studio that did not exit cleanly.
+    static QStringList orphanedRecoveryFiles();
+
+signals:
+    /// The language changed in Preferences; the application rebuilds the window.
+    void languageChangeRequested(const QString& code);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void buildActions();
+    void buildMenus();
+    void buildDocks();
+    void buildStatusBar();
+    void connectDocument();
+    void restoreArrangement();
+
+    void rerun();
+    void showStage(quint64 generation, PipelineStage stage, const CardResultPtr& result);
+    void runFinished(quint64 generation, const CardResultPtr& result);
+    void syncModelView();
+    void syncModelFields();
+    void updateTitle();
+    void updateRecentMenu();
+    void addRecent(const QString& path);
+    bool maybeSave();
+    bool save();
+    void newProject();
+    void openDialog();
+    void importDialog();
+    void exportDialog(const QString& extension);
+    void preferences();
+    void about();
+    QString recoveryPath() const;
+
+    QMessageBox::StandardButton ask(const QString& title, const QString& text, QMessageBox::StandardButtons buttons);
+    void report(const QString& title, const QString& text);  ///< An error the user must see.
+
+    StudioDocument* doc_;
+    PipelineRunner* runner_;
+    Prompt prompt_;
+    FileChooser chooseFile_;
+
+    LayoutView* layout_ = nullptr;
+    ModelLightView* modelView_ = nullptr;
+    SegmentCanvas* segments_ = nullptr;
+    ParametersPanel* params_ = nullptr;
+    QUndoView* history_ = nullptr;
+    QComboBox* modelChoice_ = nullptr;
+    QDoubleSpinBox* offset_[3] = {};
+    QList<QDockWidget*> docks_;
+
+    QMenu* recentMenu_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
+    QAction* saveAction_ = nullptr;
+    QList<QAction*> exportActions_;
+    QProgressBar* progress_ = nullptr;
+    QLabel* timing_ = nullptr;
+    QLabel* cardState_ = nullptr;
+    QTimer* autosave_ = nullptr;
+    QLockFile* recoveryLock_ = nullptr;
+
+    CardResultPtr shown_;
+    quint64 gesture_ = 0;   ///< Non-zero while a mouse drag in the model view lasts.
+    bool syncing_ = false;  ///< Document → widgets: widget signals are echoes, not edits.
+    int currentModel_ = 0;
+};
+
+} // namespace origamic::ui

@@ -1,0 +1,17 @@
+#pragma once
+// Every QSettings key of the studio, named once (organisation "Origamic", application "Origamic Studio").
+
+namespace origamic::ui::settings {
+
+inline constexpr char windowGeometry[] = "window/geometry";      ///< QMainWindow::saveGeometry()
+inline constexpr char windowState[] = "window/state";            ///< QMainWindow::saveState(): docks and toolbars
+inline constexpr char recentFiles[] = "files/recent";            ///< QStringList, newest first
+inline constexpr char lastDirectory[] = "files/lastDirectory";   ///< Where the last file dialog ended
+inline constexpr char autosaveSeconds[] = "autosave/intervalSeconds";  ///< 0 turns autosave off
+inline constexpr char language[] = "ui/language";                ///< "", "en", "zh_CN" or "zh_TW"; "" = system
+inline constexpr char paperSize[] = "export/paper";              ///< "A4" or "Letter"
+
+inline constexpr int recentFilesMax = 10;
+inline constexpr int autosaveDefaultSeconds = 60;
+
+} // namespace origamic::ui::settings

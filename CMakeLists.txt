@@ -34,6 +34,7 @@ set(ORIGAMIC_SAMPLE_MODEL "${CMAKE_SOURCE_DIR}/resources/models/bunny.obj")
 add_subdirectory(core)
 add_subdirectory(ui)
 add_subdirectory(app)
+add_subdirectory(packaging)
 
 if(ORIGAMIC_BUILD_TESTS)
   enable_testing()

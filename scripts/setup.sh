@@ -23,8 +23,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 if [ "$mode" = test ]; then
-  # Real meshes for the tests (shared/DATA.md), a virtual display for GUI tests, CJK fonts.
-  packages+=(libcgal-demo xvfb xauth libglx-mesa0 libgl1-mesa-dri fonts-noto-cjk librsvg2-bin poppler-utils)
+  # Real meshes for the tests (shared/DATA.md), a virtual display for GUI tests, CJK fonts; the package
+  # test validates the desktop entry, the metainfo and the MIME type it installs.
+  packages+=(libcgal-demo xvfb xauth libglx-mesa0 libgl1-mesa-dri fonts-noto-cjk librsvg2-bin poppler-utils
+             desktop-file-utils appstream shared-mime-info)
 fi
 
 missing=()

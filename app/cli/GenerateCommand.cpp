@@ -25,6 +25,20 @@ const char* ruleName(PaperRule rule)
 
 } // namespace
 
+PrintTexts GenerateCommand::printTexts()
+{
+    PrintTexts t;
+    t.title = tr("Origamic architecture card").toStdString();
+    t.cut = tr("Cut").toStdString();
+    t.mountain = tr("Mountain fold").toStdString();
+    t.valley = tr("Valley fold").toStdString();
+    t.outline = tr("Sheet border").toStdString();
+    //: The label of the PDF's 50 mm scale bar.
+    t.scaleBar = tr("50 mm").toStdString();
+    t.instructions = tr("Cut the solid lines, score and fold the dashed lines, open to 90°.").toStdString();
+    return t;
+}
+
 QString GenerateCommand::help()
 {
     return tr("Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]\n"
@@ -55,6 +69,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
     PipelineParams params;
     std::filesystem::path svg, pdf, dxf, png, report;
     ExportOptions exportOptions;
+    exportOptions.texts = printTexts();
     bool haveModel = false;
     while (!args.atEnd()) {
         bool isOption = false;

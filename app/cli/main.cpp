@@ -10,6 +10,7 @@
 #include <QTranslator>
 
 #include <cstdio>
+#include <optional>
 
 namespace {
 
@@ -24,19 +25,25 @@ public:
                   "  segment    project a model and cut its silhouette into segments (thesis section 4.1)\n"
                   "  generate   make a rigid, printable pop-up card (SVG, PDF, DXF, PNG, JSON report)\n\n"
                   "  origamic COMMAND --help    options of a command\n"
-                  "  origamic --version         the version\n");
+                  "  origamic --version         the version\n")
+            + tr("  origamic --language L COMMAND ...   messages and PDF texts in L: en, zh_CN or zh_TW\n");
     }
 };
 
-/// The translation to use: "zh_CN", "zh_TW" or empty for English (the source language).
-/// ORIGAMIC_LANGUAGE=zh_CN|zh_TW|en overrides the system locale; any other value is ignored.
-QString chosenLanguage()
+/// The translation `requested` names: "zh_CN", "zh_TW", or empty for English (the source language);
+/// nullopt when it is none of en, zh_CN, zh_TW.
+std::optional<QString> languageOf(QString requested)
 {
-    const QString forced = qEnvironmentVariable("ORIGAMIC_LANGUAGE").trimmed().replace(QLatin1Char('-'), QLatin1Char('_'));
-    if (forced.compare(QLatin1String("zh_CN"), Qt::CaseInsensitive) == 0) return QStringLiteral("zh_CN");
-    if (forced.compare(QLatin1String("zh_TW"), Qt::CaseInsensitive) == 0) return QStringLiteral("zh_TW");
-    if (forced.compare(QLatin1String("en"), Qt::CaseInsensitive) == 0) return QString();
+    requested = requested.trimmed().replace(QLatin1Char('-'), QLatin1Char('_'));
+    if (requested.compare(QLatin1String("zh_CN"), Qt::CaseInsensitive) == 0) return QStringLiteral("zh_CN");
+    if (requested.compare(QLatin1String("zh_TW"), Qt::CaseInsensitive) == 0) return QStringLiteral("zh_TW");
+    if (requested.compare(QLatin1String("en"), Qt::CaseInsensitive) == 0) return QString();
+    return std::nullopt;
+}
 
+/// The translation the system locale asks for.
+QString systemLanguage()
+{
     const QLocale locale = QLocale::system();
     if (locale.language() != QLocale::Chinese) return QString();
     const auto territory = locale.territory();
@@ -47,15 +54,22 @@ QString chosenLanguage()
 }
 
 /// Installs the embedded origamic translation and, when the system has it, Qt's own qtbase one.
-void installTranslations(QCoreApplication& app)
+/// ORIGAMIC_TRANSLATION_FILE names a .qm to use instead of the embedded one, so that a translator (or
+/// the pseudo-locale test) can try a translation without rebuilding.
+void installTranslations(QCoreApplication& app, const QString& language, QTextStream& err)
 {
-    const QString language = chosenLanguage();
-    if (language.isEmpty()) return;
+    const QString file = qEnvironmentVariable("ORIGAMIC_TRANSLATION_FILE");
     auto* own = new QTranslator(&app);
-    if (own->load(QStringLiteral(":/i18n/origamic_%1.qm").arg(language)))
-        QCoreApplication::installTranslator(own);
+    bool loaded = false;
+    if (!file.isEmpty()) {
+        loaded = own->load(file);
+        if (!loaded) err << Cli::tr("origamic: ORIGAMIC_TRANSLATION_FILE: cannot load \"%1\"\n").arg(file);
+    }
+    if (!loaded && !language.isEmpty()) loaded = own->load(QStringLiteral(":/i18n/origamic_%1.qm").arg(language));
+    if (loaded) QCoreApplication::installTranslator(own);
     auto* qt = new QTranslator(&app);
-    if (qt->load(QStringLiteral("qtbase_%1").arg(language), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+    if (!language.isEmpty()
+        && qt->load(QStringLiteral("qtbase_%1").arg(language), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         QCoreApplication::installTranslator(qt);
 }
 
@@ -66,11 +80,26 @@ int main(int argc, char** argv)
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("origamic"));
     QCoreApplication::setApplicationVersion(QStringLiteral(ORIGAMIC_VERSION));
-    installTranslations(app);
     QTextStream out(stdout), err(stderr);
 
     QStringList args = QCoreApplication::arguments();
     args.removeFirst();
+    // --language L (or --language=L) before the command wins over ORIGAMIC_LANGUAGE, which wins over the
+    // system locale; an ORIGAMIC_LANGUAGE other than en, zh_CN, zh_TW is ignored.
+    std::optional<QString> option;
+    if (!args.isEmpty() && args.front().startsWith(QLatin1String("--language"))) {
+        const QString name = args.takeFirst();
+        if (name.startsWith(QLatin1String("--language="))) option = name.section(QLatin1Char('='), 1);
+        else if (name == QLatin1String("--language")) option = args.isEmpty() ? QString() : args.takeFirst();
+        else args.prepend(name);
+    }
+    const std::optional<QString> chosen = option ? languageOf(*option) : std::nullopt;
+    installTranslations(app, chosen.value_or(languageOf(qEnvironmentVariable("ORIGAMIC_LANGUAGE")).value_or(systemLanguage())),
+                        err);
+    if (option && !chosen) {
+        err << Cli::tr("origamic: --language: expected en, zh_CN or zh_TW, got \"%1\"\n").arg(*option);
+        return 2;
+    }
     if (args.isEmpty()) {
         err << Cli::usage();
         return 2;

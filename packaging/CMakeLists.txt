@@ -19,9 +19,10 @@ foreach(size IN LISTS ORIGAMIC_ICON_SIZES)
           DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps)
 endforeach()
 install(FILES icons/origamic-studio.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+set(ORIGAMIC_DOC_DIR ${CMAKE_INSTALL_DATADIR}/doc/origamic-studio)  # Debian's place: the package's name
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/README.zh-CN.md
-        DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(FILES ${PROJECT_SOURCE_DIR}/resources/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME README.bunny.md)
+        DESTINATION ${ORIGAMIC_DOC_DIR})
+install(FILES ${PROJECT_SOURCE_DIR}/resources/README.md DESTINATION ${ORIGAMIC_DOC_DIR} RENAME README.bunny.md)
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME origamic-studio)

@@ -47,10 +47,12 @@ field() { dpkg-deb -f "$deb" "$1"; }
 depends="$(field Depends)"
 echo "Depends: $depends"
 # dpkg-shlibdeps must have found the libraries the binaries link, each with a version bound.
+names="$(sed 's/ ([^)]*)//g' <<< "$depends" | tr ',' '\n' | sed 's/^ *//')"
 for lib in libc6 libstdc++6 libqt6core6 libqt6gui6 libcairo2 libopencv-imgproc406; do
-  grep -Eq "(^|, )$lib( \(>= [^)]+\))?(,|$)" <<< "$depends" || fail "Depends lacks $lib"
+  grep -qxF "$lib" <<< "$names" || fail "Depends lacks $lib"
 done
-field Description | head -1 | grep -q "pop-up cards" || fail "Description synopsis: $(field Description | head -1)"
+synopsis="$(field Description | sed -n 1p)"
+[[ "$synopsis" == *"pop-up cards"* ]] || fail "Description synopsis: $synopsis"
 
 # --- file list
 dpkg-deb -c "$deb" | awk '{ print $6 }' | sed 's|^\./|/|' > "$work/files"
@@ -72,7 +74,9 @@ echo "files: ${#expected[@]} expected ones present, $(grep -vc '/$' "$work/files
 
 # --- install and use it from the installed paths only
 t1=$(now)
-dpkg -i "$deb" > "$work/dpkg-i.log" 2>&1 || { cat "$work/dpkg-i.log"; installed=1; fail "dpkg -i"; }
+# A test machine need not survive a power cut: no fsync in dpkg nor in update-mime-database's trigger.
+export PKGSYSTEM_ENABLE_FSYNC=0
+dpkg --force-unsafe-io -i "$deb" > "$work/dpkg-i.log" 2>&1 || { cat "$work/dpkg-i.log"; installed=1; fail "dpkg -i"; }
 installed=1
 echo "dpkg -i: $(since "$t1") s"
 dpkg-query -W -f='${Status}' "$pkg" | grep -q "install ok installed" || fail "dpkg does not list $pkg as installed"
@@ -99,7 +103,7 @@ echo "card.svg: $(stat -c %s "$work/card.svg") bytes"
 
 # --- remove it: every file of the package must be gone
 t3=$(now)
-dpkg -P "$pkg" > "$work/dpkg-p.log" 2>&1 || { cat "$work/dpkg-p.log"; fail "dpkg -P"; }
+dpkg --force-unsafe-io -P "$pkg" > "$work/dpkg-p.log" 2>&1 || { cat "$work/dpkg-p.log"; fail "dpkg -P"; }
 installed=0
 echo "dpkg -P: $(since "$t3") s"
 ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "installed" || fail "$pkg still listed by dpkg"

@@ -94,8 +94,8 @@ int main(int argc, char** argv)
         else args.prepend(name);
     }
     const std::optional<QString> chosen = option ? languageOf(*option) : std::nullopt;
-    installTranslations(app, chosen.value_or(languageOf(qEnvironmentVariable("ORIGAMIC_LANGUAGE")).value_or(systemLanguage())),
-                        err);
+    installTranslations(
+        app, chosen.value_or(languageOf(qEnvironmentVariable("ORIGAMIC_LANGUAGE")).value_or(systemLanguage())), err);
     if (option && !chosen) {
         err << Cli::tr("origamic: --language: expected en, zh_CN or zh_TW, got \"%1\"\n").arg(*option);
         return 2;

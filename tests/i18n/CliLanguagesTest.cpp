@@ -25,7 +25,8 @@ namespace {
 std::string cli() { return quoted(cliProgram().string()); }
 std::string underPseudoLocale()
 {
-    return "ORIGAMIC_LANGUAGE=en ORIGAMIC_TRANSLATION_FILE=" + quoted(pseudoTranslationFile().toStdString()) + " " + cli();
+    return "ORIGAMIC_LANGUAGE=en ORIGAMIC_TRANSLATION_FILE=" + quoted(pseudoTranslationFile().toStdString()) + " " +
+           cli();
 }
 
 QString q(const std::string& s) { return QString::fromStdString(s); }
@@ -50,7 +51,8 @@ fs::path freshDir(const std::string& name)
 std::map<QString, QString> translationsOf(const std::string& tsName, const QString& context)
 {
     const QString dirOverride = qEnvironmentVariable("ORIGAMIC_TEST_TS_DIR");
-    QFile file((dirOverride.isEmpty() ? QStringLiteral(ORIGAMIC_TRANSLATIONS_DIR) : dirOverride) + QLatin1Char('/') + q(tsName));
+    QFile file((dirOverride.isEmpty() ? QStringLiteral(ORIGAMIC_TRANSLATIONS_DIR) : dirOverride) + QLatin1Char('/') +
+               q(tsName));
     std::map<QString, QString> found;
     if (!file.open(QIODevice::ReadOnly)) return found;
     QXmlStreamReader xml(&file);
@@ -75,7 +77,11 @@ QString pdfText(const fs::path& pdf)
 }
 
 // The PDF's texts, in the English source of GenerateCommand::printTexts().
-const char* const kPrintSources[] = {"Origamic architecture card", "Cut", "Mountain fold", "Valley fold", "Sheet border",
+const char* const kPrintSources[] = {"Origamic architecture card",
+                                     "Cut",
+                                     "Mountain fold",
+                                     "Valley fold",
+                                     "Sheet border",
                                      "Cut the solid lines, score and fold the dashed lines, open to 90°."};
 
 } // namespace
@@ -87,8 +93,8 @@ TEST(CliPseudoLocale, EveryHelpLineIsTranslated)
         const ProcessResult r = runCommand(underPseudoLocale() + args);
         EXPECT_EQ(r.exitCode, 0) << args << "\n" << r.output;
         EXPECT_NE(r.output.find("\u27e6"), std::string::npos) << "the pseudo translation was not loaded:\n" << r.output;
-        EXPECT_EQ(listUnmarked(r.output), "") << "origamic" << args
-                                              << ": these lines escaped translation (not in tr() or not in the .ts yet)";
+        EXPECT_EQ(listUnmarked(r.output), "")
+            << "origamic" << args << ": these lines escaped translation (not in tr() or not in the .ts yet)";
     }
 }
 
@@ -141,7 +147,8 @@ TEST_P(PdfLegend, IsInTheChosenLanguage)
 
     if (language == "en") {
         for (const char* source : kPrintSources)
-            EXPECT_TRUE(text.contains(withoutSpace(QString::fromUtf8(source)))) << source << "\nin: " << text.toStdString();
+            EXPECT_TRUE(text.contains(withoutSpace(QString::fromUtf8(source))))
+                << source << "\nin: " << text.toStdString();
         return;
     }
     const auto translations = translationsOf("origamic_" + language + ".ts", QStringLiteral("GenerateCommand"));

@@ -25,7 +25,10 @@ using origamic::ui::SegmentCanvas;
 
 namespace {
 
-QByteArray listed(const QStringList& texts) { return ("escaped translation:\n  " + texts.join(QStringLiteral("\n  "))).toUtf8(); }
+QByteArray listed(const QStringList& texts)
+{
+    return ("escaped translation:\n  " + texts.join(QStringLiteral("\n  "))).toUtf8();
+}
 
 } // namespace
 

@@ -136,7 +136,8 @@ struct TextWalk {
         check(at, QStringLiteral("statusTip"), w->statusTip());
         check(at, QStringLiteral("whatsThis"), w->whatsThis());
         if (auto* l = qobject_cast<QLabel*>(w)) {
-            const QString t = Qt::mightBeRichText(l->text()) ? QTextDocumentFragment::fromHtml(l->text()).toPlainText() : l->text();
+            const QString t =
+                Qt::mightBeRichText(l->text()) ? QTextDocumentFragment::fromHtml(l->text()).toPlainText() : l->text();
             check(at, QStringLiteral("text"), t);
         }
         if (auto* b = qobject_cast<QAbstractButton*>(w)) check(at, QStringLiteral("text"), b->text());
@@ -148,7 +149,8 @@ struct TextWalk {
                 check(at, QStringLiteral("tab %1 toolTip").arg(i), t->tabToolTip(i));
             }
         if (auto* e = qobject_cast<QLineEdit*>(w)) check(at, QStringLiteral("placeholderText"), e->placeholderText());
-        if (auto* s = qobject_cast<QAbstractSpinBox*>(w)) check(at, QStringLiteral("specialValueText"), s->specialValueText());
+        if (auto* s = qobject_cast<QAbstractSpinBox*>(w))
+            check(at, QStringLiteral("specialValueText"), s->specialValueText());
         if (auto* s = qobject_cast<QSpinBox*>(w)) {
             check(at, QStringLiteral("prefix"), s->prefix());
             check(at, QStringLiteral("suffix"), s->suffix());
@@ -165,8 +167,10 @@ struct TextWalk {
         if (auto* g = qobject_cast<QGraphicsView*>(w); g && g->scene())
             for (const QGraphicsItem* item : g->scene()->items()) {
                 check(at, QStringLiteral("scene item toolTip"), item->toolTip());
-                if (auto* s = dynamic_cast<const QGraphicsSimpleTextItem*>(item)) check(at, QStringLiteral("scene text"), s->text());
-                if (auto* s = dynamic_cast<const QGraphicsTextItem*>(item)) check(at, QStringLiteral("scene text"), s->toPlainText());
+                if (auto* s = dynamic_cast<const QGraphicsSimpleTextItem*>(item))
+                    check(at, QStringLiteral("scene text"), s->text());
+                if (auto* s = dynamic_cast<const QGraphicsTextItem*>(item))
+                    check(at, QStringLiteral("scene text"), s->toPlainText());
             }
         for (const QAction* a : w->actions()) action(at, a);
     }

@@ -26,7 +26,7 @@ if [ "$mode" = test ]; then
   # Real meshes for the tests (shared/DATA.md), a virtual display for GUI tests, CJK fonts; the package
   # test validates the desktop entry, the metainfo and the MIME type it installs.
   packages+=(libcgal-demo xvfb xauth libglx-mesa0 libgl1-mesa-dri fonts-noto-cjk librsvg2-bin poppler-utils
-             desktop-file-utils appstream shared-mime-info)
+             desktop-file-utils appstream shared-mime-info libglib2.0-bin)
 fi
 
 missing=()

@@ -86,6 +86,16 @@ appstreamcli validate --no-net /usr/share/metainfo/io.github.origamic.studio.met
 # shared-mime-info's dpkg trigger compiled the MIME package into the database.
 [ -f /usr/share/mime/application/x-origamic-project.xml ] || fail "update-mime-database did not register application/x-origamic-project"
 grep -q 'application/x-origamic-project' /usr/share/mime/globs2 || fail "*.oaproj glob missing from the MIME database"
+# desktop-file-utils' trigger: the studio is the application for projects (what a double click opens).
+grep -q '^application/x-origamic-project=.*origamic-studio.desktop' /usr/share/applications/mimeinfo.cache \
+  || fail "update-desktop-database did not associate application/x-origamic-project with origamic-studio.desktop"
+# What a file manager sees: by name (*.oaproj), and by content for a project saved without the extension.
+printf '{\n  "format": "origamic-project",\n  "version": 1\n}\n' > "$work/card.oaproj"
+cp "$work/card.oaproj" "$work/untitled"
+for f in card.oaproj untitled; do
+  type="$(cd "$work" && env -i PATH=/usr/bin:/bin HOME="$work" gio info -a standard::content-type "$f" | sed -n 's/.*content-type: //p')"
+  [ "$type" = application/x-origamic-project ] || fail "gio sees $f as '$type', expected application/x-origamic-project"
+done
 
 run() { (cd "$work" && env -i PATH=/usr/bin:/bin HOME="$work" ORIGAMIC_LANGUAGE=en "$@"); }
 out="$(run /usr/bin/origamic --version)" || fail "installed origamic --version exited $?"

@@ -15,7 +15,7 @@ command -v dpkg >/dev/null || skip "dpkg not found: not a Debian system"
 # Another build tree's ctest may be in this test too: dpkg has one database per machine.
 exec 9> /tmp/origamic-package-test.lock
 flock -w 600 9 || fail "another package test held /tmp/origamic-package-test.lock for 10 minutes"
-if dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "installed"; then
+if dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -Eq "(^| )installed$"; then
   skip "$pkg is already installed on this machine; the test would replace it (dpkg -P $pkg to allow it)"
 fi
 
@@ -116,7 +116,8 @@ t3=$(now)
 dpkg --force-unsafe-io -P "$pkg" > "$work/dpkg-p.log" 2>&1 || { cat "$work/dpkg-p.log"; fail "dpkg -P"; }
 installed=0
 echo "dpkg -P: $(since "$t3") s"
-! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "installed" || fail "$pkg still listed by dpkg"
+status="$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)"
+[ -z "$status" ] || [[ "$status" == *" not-installed" ]] || fail "dpkg still lists $pkg as '$status'"
 while read -r f; do
   [ "$f" = / ] || [ -d "$f" ] || [ ! -e "$f" ] || fail "$f is still there after dpkg -P"
 done < "$work/files"

@@ -149,6 +149,7 @@ TEST_P(PdfLegend, IsInTheChosenLanguage)
         for (const char* source : kPrintSources)
             EXPECT_TRUE(text.contains(withoutSpace(QString::fromUtf8(source))))
                 << source << "\nin: " << text.toStdString();
+        fs::remove_all(dir);
         return;
     }
     const auto translations = translationsOf("origamic_" + language + ".ts", QStringLiteral("GenerateCommand"));

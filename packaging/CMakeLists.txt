@@ -2,10 +2,7 @@
 # (`cmake --build --preset release --target package`, or `cpack` in the build tree).
 include(GNUInstallDirs)
 
-# origamic itself is installed by app/CMakeLists.txt; the studio's window when this tree has it.
-if(TARGET origamic-studio)
-  install(TARGETS origamic-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()
+# Both programs (origamic, origamic-studio) are installed by app/CMakeLists.txt.
 
 # The CLI's sampleModelPath() looks for the bunny at <bindir>/../share/origamic-studio/models.
 install(FILES ${ORIGAMIC_SAMPLE_MODEL} DESTINATION ${CMAKE_INSTALL_DATADIR}/origamic-studio/models)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine to a working Origamic Studio:
 #   scripts/setup.sh          install what is missing, build, run the main job on the bundled bunny
+#                             (the studio when a display is available, else the command-line tool)
 #   scripts/setup.sh --test   the same, then run every test (what CI runs)
 set -euo pipefail
 
@@ -10,7 +11,7 @@ mode="run"
 case "${1:-}" in
   "" | --run) mode="run" ;;
   --test) mode="test" ;;
-  -h | --help) sed -n '2,4p' "$0"; exit 0 ;;
+  -h | --help) sed -n '2,5p' "$0"; exit 0 ;;
   *) echo "setup.sh: unknown argument '$1' (use --test or nothing)" >&2; exit 2 ;;
 esac
 
@@ -21,11 +22,12 @@ packages=(
   libvtk9-dev libopencv-dev libboost-graph-dev libeigen3-dev
   libcairo2-dev libdime-dev nlohmann-json3-dev libpugixml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  fonts-noto-cjk qt6-translations-l10n
 )
 if [ "$mode" = test ]; then
   # Real meshes for the tests (shared/DATA.md), a virtual display for GUI tests, CJK fonts; the package
   # test validates the desktop entry, the metainfo and the MIME type it installs.
-  packages+=(libcgal-demo xvfb xauth libglx-mesa0 libgl1-mesa-dri fonts-noto-cjk librsvg2-bin poppler-utils
+  packages+=(libcgal-demo xvfb xauth libglx-mesa0 libgl1-mesa-dri librsvg2-bin poppler-utils
              desktop-file-utils appstream shared-mime-info libglib2.0-bin)
 fi
 
@@ -48,9 +50,15 @@ cmake --build --preset release -j "$(nproc)"
 out="$here/build/release/sample"
 mkdir -p "$out"
 if [ "$mode" = run ]; then
-  echo "== main job: the command-line tool on the bundled bunny"
+  if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+    echo "== main job: Origamic Studio on the bundled bunny"
+    exec build/release/app/origamic-studio resources/models/bunny.obj
+  fi
+  echo "== main job (no display): the command-line tool on the bundled bunny, writing $out"
   build/release/app/origamic segment resources/models/bunny.obj -o "$out/bunny-segments.png" \
     --debug-dir "$out/bunny-stages"
+  build/release/app/origamic generate resources/models/bunny.obj -o "$out/bunny-card.svg" \
+    --pdf "$out/bunny-card.pdf" --dxf "$out/bunny-card.dxf" --png "$out/bunny-card.png" --report "$out/bunny-card.json"
   exit 0
 fi
 

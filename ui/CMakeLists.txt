@@ -18,7 +18,8 @@ add_library(origamic_ui STATIC
   document/ProjectFile.h document/ProjectFile.cpp
   commands/DocumentCommands.h commands/DocumentCommands.cpp
   window/SettingsKeys.h window/Language.h window/Language.cpp
-  window/MainWindow.h window/MainWindow.cpp)
+  window/MainWindow.h window/MainWindow.cpp
+  window/Studio.h window/Studio.cpp)
 set_target_properties(origamic_ui PROPERTIES AUTOMOC ON)
 target_include_directories(origamic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_ui

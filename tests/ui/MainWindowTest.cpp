@@ -12,10 +12,13 @@
 #include "views/SegmentCanvas.h"
 #include "window/MainWindow.h"
 #include "window/SettingsKeys.h"
+#include "window/Studio.h"
 
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QMenuBar>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -57,7 +60,8 @@ class MainWindowTest : public QObject {
     StudioDocument* doc = nullptr;
     PipelineRunner* runner = nullptr;
     MainWindow* window = nullptr;
-    QStringList prompts;  ///< Titles of every question the window asked.
+    QStringList prompts;      ///< Titles of every question the window asked.
+    QStringList promptTexts;  ///< Their texts.
     QMessageBox::StandardButton answer = QMessageBox::Cancel;
 
 private slots:
@@ -71,8 +75,9 @@ private slots:
         doc = new StudioDocument;
         runner = new PipelineRunner;
         window = new MainWindow(doc, runner);
-        window->setPrompt([this](const QString& title, const QString&, QMessageBox::StandardButtons) {
+        window->setPrompt([this](const QString& title, const QString& text, QMessageBox::StandardButtons) {
             prompts << title;
+            promptTexts << text;
             return answer;
         });
         window->resize(1400, 900);
@@ -254,9 +259,89 @@ private slots:
         StudioDocument doc3;
         PipelineRunner runner3;
         MainWindow recovered(&doc3, &runner3);
-        QVERIFY(recovered.openFile(orphan));
+        QVERIFY(recovered.restoreRecovery(orphan));
         QCOMPARE(doc3.params().layers.kappaMm, 8.0);  // the unsaved edit survived
+        QCOMPARE(doc3.filePath(), doc->filePath());     // under the project it was autosaved from
+        QVERIFY(doc3.isModified());                     // and not saved there yet
+        QVERIFY(recovered.windowTitle().startsWith(QLatin1String("bunny.oaproj")));
         QFile::remove(orphan);
+    }
+
+    void aNewerRequestCancelsTheStaleRun()
+    {
+        PipelineRunner solo;
+        QSignalSpy finished(&solo, &PipelineRunner::finished);
+        PipelineInput first = doc->input();
+        PipelineInput second = first;
+        second.params.layers.kappaMm = 9;
+        second.revisions.layout += 1000;  // a different layout input
+        const quint64 stale = solo.request(first);
+        const quint64 fresh = solo.request(second);
+        QVERIFY(fresh > stale);
+        QTRY_VERIFY_WITH_TIMEOUT(!solo.isBusy(), runTimeoutMs);
+        QTest::qWait(200);  // anything still queued from the stale run would arrive now
+        QCOMPARE(finished.size(), 1);
+        QCOMPARE(finished.first().first().toULongLong(), fresh);
+        QCOMPARE(solo.latest()->layout.layers.layers.empty(), false);
+    }
+
+    void importAddsAModelAndUndoRemovesIt()
+    {
+        const QString cow = QStringLiteral(ORIGAMIC_TEST_MESH_DIR) + QStringLiteral("/cow.off");
+        const std::size_t before = doc->models().size();
+        QVERIFY(window->importModel(cow));
+        QCOMPARE(doc->models().size(), before + 1);
+        QVERIFY(waitForRun(*window));
+        QCOMPARE(window->shownResult()->projection.modelToCard.size(), before + 1);
+        doc->undoStack()->undo();
+        QCOMPARE(doc->models().size(), before);
+        QVERIFY(waitForRun(*window));
+        QCOMPARE(window->shownResult()->projection.modelToCard.size(), before);
+    }
+
+    void aBadModelFileIsReportedByName()
+    {
+        const QString bad = tmp.filePath(QStringLiteral("bad.obj"));
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+        f.close();
+        prompts.clear();
+        answer = QMessageBox::Ok;
+        const std::size_t before = doc->models().size();
+        QVERIFY(!window->importModel(bad));
+        QCOMPARE(prompts.size(), 1);
+        QVERIFY2(promptTexts.last().contains(QLatin1String("bad.obj")) && promptTexts.last().contains(QLatin1String("3")),
+                 qPrintable(promptTexts.last()));
+        QCOMPARE(doc->models().size(), before);
+    }
+
+    void switchingTheLanguageRebuildsTheWindowAndKeepsTheWork()
+    {
+        Studio studio;
+        studio.window()->show();
+        QVERIFY(studio.window()->openFile(QStringLiteral(ORIGAMIC_SAMPLE_MODEL)));
+        QVERIFY(waitForRun(*studio.window()));
+        auto* kappa = qobject_cast<QDoubleSpinBox*>(studio.window()->parametersPanel()->editorOf(QStringLiteral("kappa")));
+        kappa->setValue(7);
+        QVERIFY(waitForRun(*studio.window()));
+        const CardResultPtr shown = studio.window()->shownResult();
+        const QString english = studio.window()->menuBar()->actions().first()->text();
+        QCOMPARE(english, QStringLiteral("&File"));
+        studio.switchLanguage(QStringLiteral("zh_CN"));
+        MainWindow* zh = studio.window();
+        const QString chinese = zh->menuBar()->actions().first()->text();
+        QVERIFY2(chinese != english && chinese.contains(QStringLiteral("(&F)")), qPrintable(chinese));
+        QVERIFY(zh->windowTitle().contains(QStringLiteral("Origamic")));
+        QCOMPARE(studio.document()->params().layers.kappaMm, 7.0);  // the work carries over
+        QCOMPARE(studio.document()->undoStack()->index(), 1);
+        QCOMPARE(zh->shownResult(), shown);  // shown at once, no rerun needed
+        saveShot(zh->grab().toImage(), QStringLiteral("main-window-zh_CN.png"));
+        studio.switchLanguage(QStringLiteral("zh_TW"));
+        saveShot(studio.window()->grab().toImage(), QStringLiteral("main-window-zh_TW.png"));
+        studio.switchLanguage(QString());
+        QCOMPARE(studio.window()->menuBar()->actions().first()->text(), english);
+        studio.document()->undoStack()->setClean();  // nothing to ask about on close
     }
 
     void exportWritesTheCard()

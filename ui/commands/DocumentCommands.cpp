@@ -49,11 +49,17 @@ SetPlacementCommand::SetPlacementCommand(StudioDocument* doc, int model, const P
                                          const Placement& after, quint64 gesture)
     : doc_(doc), model_(model), before_(before), after_(after), gesture_(gesture)
 {
-    setText(QCoreApplication::translate("DocumentCommands", "Place model %1: rotation (%2°, %3°, %4°)")
-                .arg(model + 1)
-                .arg(after.rotationDeg.x, 0, 'f', 1)
-                .arg(after.rotationDeg.y, 0, 'f', 1)
-                .arg(after.rotationDeg.z, 0, 'f', 1));
+    const bool moved = !(after.offsetMm == before.offsetMm);
+    setText(moved ? QCoreApplication::translate("DocumentCommands", "Move model %1 to (%2, %3, %4) mm")
+                        .arg(model + 1)
+                        .arg(after.offsetMm.x, 0, 'f', 1)
+                        .arg(after.offsetMm.y, 0, 'f', 1)
+                        .arg(after.offsetMm.z, 0, 'f', 1)
+                  : QCoreApplication::translate("DocumentCommands", "Turn model %1 to (%2°, %3°, %4°)")
+                        .arg(model + 1)
+                        .arg(after.rotationDeg.x, 0, 'f', 1)
+                        .arg(after.rotationDeg.y, 0, 'f', 1)
+                        .arg(after.rotationDeg.z, 0, 'f', 1));
 }
 
 void SetPlacementCommand::redo() { doc_->setPlacement(model_, after_); }

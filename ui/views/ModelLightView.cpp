@@ -56,6 +56,7 @@ public:
     vtkTypeMacro(CardStyle, vtkInteractorStyle)
 
     std::function<void(int, int, bool)> press;  // display x, y (VTK: y up), shift held
+    std::function<void(int, int)> pressMove;    // right button: move the model
     std::function<void(int, int)> drag;
     std::function<void()> release;
 
@@ -74,7 +75,15 @@ public:
         if (drag) drag(p[0], p[1]);
     }
     void OnMiddleButtonDown() override {}
-    void OnRightButtonDown() override {}
+    void OnRightButtonDown() override
+    {
+        const int* p = Interactor->GetEventPosition();
+        if (pressMove) pressMove(p[0], p[1]);
+    }
+    void OnRightButtonUp() override
+    {
+        if (release) release();
+    }
     void OnMouseWheelForward() override {}
     void OnMouseWheelBackward() override {}
     void OnChar() override {}
@@ -144,7 +153,7 @@ struct ModelLightView::Private {
     Vec3 centre{0, 50, 10};  // card-space centre of the placed model, where the light arrow starts
     double handleLength = 30;
 
-    enum class Drag { None, Rotate, Light } dragging = Drag::None;
+    enum class Drag { None, Rotate, Light, Move } dragging = Drag::None;
     int pressX = 0, pressY = 0;
     Vec3 pressRotation;
 
@@ -152,6 +161,8 @@ struct ModelLightView::Private {
     vtkNew<vtkPolyDataMapper> modelMapper;
     vtkNew<vtkActor> modelActor;
     vtkNew<vtkLookupTable> shadeTable;
+    vtkNew<vtkPolyData> context;  // the scene's other models
+    vtkNew<vtkActor> contextActor;
     vtkNew<vtkPlaneSource> backdrop;
     vtkNew<vtkActor> backdropActor;
     vtkNew<vtkPlaneSource> ground;
@@ -236,6 +247,13 @@ struct ModelLightView::Private {
         r->AddActor(backdropActor);
         r->AddActor(groundActor);
         r->AddActor(modelActor);
+        vtkNew<vtkPolyDataMapper> contextMapper;
+        contextMapper->SetInputData(context);
+        contextMapper->ScalarVisibilityOff();
+        contextActor->SetMapper(contextMapper);
+        setColor(contextActor->GetProperty(), QColor(176, 182, 190));
+        contextActor->PickableOff();
+        r->AddActor(contextActor);
         gl->renderWindow()->SetNumberOfLayers(2);
         handleLayer->SetLayer(1);
         handleLayer->SetActiveCamera(r->GetActiveCamera());
@@ -251,6 +269,11 @@ struct ModelLightView::Private {
         r->AddObserver(vtkCommand::StartEvent, this, &Private::fitCamera);
 
         style->press = [this](int x, int y, bool shift) { onPress(x, y, shift); };
+        style->pressMove = [this](int x, int y) {
+            pressX = x;
+            pressY = y;
+            dragging = Drag::Move;
+        };
         style->drag = [this](int x, int y) { onDrag(x, y); };
         style->release = [this] { dragging = Drag::None; };
         gl->interactor()->SetInteractorStyle(style);
@@ -313,6 +336,26 @@ struct ModelLightView::Private {
     }
 
     // Places the mesh on the card: card-space points and normals, then the shading scalars.
+    void rebuildContext()
+    {
+        vtkNew<vtkPoints> points;
+        vtkNew<vtkCellArray> cells;
+        for (const auto& [mesh, toCard] : scene.context) {
+            const vtkIdType base = points->GetNumberOfPoints();
+            for (const Vec3& p : mesh.positions) {
+                const Vec3 c = toCard.transformPoint(p);
+                points->InsertNextPoint(c.x, c.y, c.z);
+            }
+            for (const auto& t : mesh.triangles) {
+                const vtkIdType ids[3] = {base + t[0], base + t[1], base + t[2]};
+                cells->InsertNextCell(3, ids);
+            }
+        }
+        context->SetPoints(points);
+        context->SetPolys(cells);
+        contextActor->SetVisibility(!scene.context.empty());
+    }
+
     void rebuildModel()
     {
         if (!hasModel) return;
@@ -442,6 +485,13 @@ struct ModelLightView::Private {
                            wrapDegrees(pressRotation.y + (x - pressX) * kDegPerPixel), pressRotation.z);
         } else if (dragging == Drag::Light) {
             lightFromPointer(x, y);
+        } else if (dragging == Drag::Move) {
+            // Orthographic view of the card's front: display pixels map to card mm by one scale.
+            const double mmPerPixel = 1.0 / std::max(1e-9, pixelsPerMm());
+            const double dx = (x - pressX) * mmPerPixel, dy = (y - pressY) * mmPerPixel;  // VTK y is up, as card y
+            pressX = x;
+            pressY = y;
+            if (dx != 0 || dy != 0) emit q->moveDragged(dx, dy);
         }
     }
 
@@ -523,7 +573,7 @@ ModelLightView::ModelLightView(QWidget* parent) : QWidget(parent), d(std::make_u
     shadeForm->addRow(tr("Threshold k:"), d->kSpin);
     connect(d->kSpin, &QDoubleSpinBox::valueChanged, this, &ModelLightView::setThreshold);
 
-    auto* hint = new QLabel(tr("Drag: rotate the model\nShift+drag or drag the sun: move the light"), panel);
+    auto* hint = new QLabel(tr("Drag: rotate the model\nRight-drag: move the model\nShift+drag or drag the sun: move the light"), panel);
     hint->setWordWrap(true);
     hint->setEnabled(false);  // greyed: help text, not a control
 
@@ -557,6 +607,7 @@ void ModelLightView::setScene(const ModelLightScene& scene)
     d->rotationDeg = r;
     d->layoutCard();
     d->rebuildModel();
+    d->rebuildContext();
     d->syncFields();
     d->gl->requestRender();
     if (rotated) emit rotationChanged(r.x, r.y, r.z);

@@ -13,6 +13,8 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace origamic::ui {
 
@@ -28,6 +30,8 @@ struct ModelLightScene {
     /// A fixed row-major model-to-card matrix instead of `placement`; the view's rotation then turns
     /// the model about its own centre on top of it.
     std::optional<Mat4> modelToCard;
+    /// The scene's other models, already placed (mesh, model-to-card), drawn in grey for context.
+    std::vector<std::pair<Mesh, Mat4>> context;
 };
 
 class ModelLightView : public QWidget {
@@ -62,6 +66,8 @@ signals:
     void rotationChanged(double xDeg, double yDeg, double zDeg);
     void lightChanged(double x, double y, double z);
     void thresholdChanged(double k);
+    /// A right-button drag asks to move the model by (dx, dy) card mm since the last report.
+    void moveDragged(double dxMm, double dyMm);
 
 private:
     struct Private;

@@ -317,6 +317,14 @@ void MainWindow::connectDocument()
         after.rotationDeg = {x, y, z};
         doc_->undoStack()->push(new SetPlacementCommand(doc_, currentModel_, before, after, gesture_));
     });
+    connect(modelView_, &ModelLightView::moveDragged, this, [this](double dx, double dy) {
+        if (syncing_ || currentModel_ >= static_cast<int>(doc_->models().size())) return;
+        const Placement before = doc_->models()[static_cast<std::size_t>(currentModel_)].placement;
+        Placement after = before;
+        after.offsetMm.x += dx;
+        after.offsetMm.y += dy;
+        doc_->undoStack()->push(new SetPlacementCommand(doc_, currentModel_, before, after, gesture_));
+    });
     connect(modelView_, &ModelLightView::lightChanged, this, [this](double x, double y, double z) {
         if (syncing_) return;
         doc_->undoStack()->push(new SetLightCommand(doc_, doc_->params().shape.light, {x, y, z}, gesture_));
@@ -436,6 +444,15 @@ void MainWindow::syncModelView()
     scene.mesh = m.mesh;
     scene.card = doc_->params().card;
     scene.placement = m.placement;
+    for (std::size_t i = 0; i < doc_->models().size(); ++i) {
+        if (static_cast<int>(i) == currentModel_) continue;
+        const ModelEntry& other = doc_->models()[i];
+        try {
+            scene.context.emplace_back(other.mesh, modelToCard(other.mesh, other.placement, scene.card));
+        } catch (const std::exception&) {
+            // An invalid placement is reported by the pipeline run; the view just leaves the model out.
+        }
+    }
     modelView_->setScene(scene);
     syncModelFields();
 }
@@ -691,6 +708,23 @@ QString MainWindow::autosaveNow()
     }
     statusBar()->showMessage(tr("Autosaved"), 2000);
     return path;
+}
+
+bool MainWindow::restoreRecovery(const QString& recoveryFile)
+{
+    if (!openFile(recoveryFile)) return false;
+    const auto& state = doc_->uiState();
+    const auto it = state.find("recovery.originalPath");
+    doc_->setFilePath(it == state.end() ? QString() : QString::fromStdString(it->second));
+    doc_->undoStack()->resetClean();  // recovered work is not saved anywhere yet
+    QSettings settingsStore;  // the recovery copy is not a file the user opened
+    QStringList recent = settingsStore.value(settings::recentFiles).toStringList();
+    recent.removeAll(QFileInfo(recoveryFile).absoluteFilePath());
+    settingsStore.setValue(settings::recentFiles, recent);
+    updateRecentMenu();
+    updateTitle();
+    statusBar()->showMessage(tr("Restored unsaved work from %1").arg(QDir::toNativeSeparators(recoveryFile)), 10000);
+    return true;
 }
 
 QStringList MainWindow::orphanedRecoveryFiles()

@@ -63,6 +63,8 @@ public:
     bool exportCard(const QString& path);  ///< By extension: .svg, .pdf, .dxf, .png.
     /// Writes the recovery copy now (autosave does this on a timer). Returns the file written.
     QString autosaveNow();
+    /// Opens a recovery copy as unsaved work under the project path it was autosaved from.
+    bool restoreRecovery(const QString& recoveryFile);
     /// Recovery files left by a studio that did not exit cleanly.
     static QStringList orphanedRecoveryFiles();
 

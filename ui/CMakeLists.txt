@@ -10,7 +10,12 @@ add_library(origamic_ui STATIC
   vtk/VtkOpenGLWidget.h vtk/VtkOpenGLWidget.cpp
   views/ModelLightView.h views/ModelLightView.cpp
   views/SegmentCanvas.h views/SegmentCanvas.cpp
-  views/LayoutView.h views/LayoutView.cpp)
+  views/LayoutView.h views/LayoutView.cpp
+  views/LayerGraphView.h views/LayerGraphView.cpp
+  views/TeachingPanel.h views/TeachingPanel.cpp
+  graph/LayerGraphModel.h graph/LayerGraphModel.cpp
+  graph/LayeredLayout.h graph/LayeredLayout.cpp
+  commands/GraphEditCommand.h commands/GraphEditCommand.cpp)
 set_target_properties(origamic_ui PROPERTIES AUTOMOC ON)
 target_include_directories(origamic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_ui

@@ -28,3 +28,14 @@ add_test(NAME ui.views COMMAND test_views)
 # Screenshots go to the build tree in test runs; point the variable at docs/images to refresh the docs.
 set_tests_properties(ui.views PROPERTIES TIMEOUT 180
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+
+# The layer-graph editor, its undo command and the teaching panel: plain widgets, offscreen.
+add_executable(test_layer_graph LayerGraphTest.cpp)
+set_target_properties(test_layer_graph PROPERTIES AUTOMOC ON)
+target_link_libraries(test_layer_graph PRIVATE origamic_ui origamic_core origamic_options origamic_test_support
+  Qt6::Test Qt6::Widgets)
+target_compile_definitions(test_layer_graph PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}"
+  ORIGAMIC_DOCS_IMAGES="${CMAKE_SOURCE_DIR}/docs/images")
+add_test(NAME ui.layer_graph COMMAND test_layer_graph)
+set_tests_properties(ui.layer_graph PROPERTIES TIMEOUT 300
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")

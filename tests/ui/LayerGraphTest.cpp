@@ -1,0 +1,553 @@
+// The layer-graph editor and the teaching panel on the offscreen platform: the model mirrors the
+// core's LayerGraph (hand-painted layers and the bundled bunny's real card), the layered drawing
+// keeps columns and finds a crossing-free order where one exists, drags / keys / menus ask for
+// exactly the edits the core accepts and refuse the rest with a reason, GraphEditCommand undoes
+// and redoes the document's edit list, and the teaching panel explains rules and steps.
+
+#include "commands/GraphEditCommand.h"
+#include "graph/LayerGraphModel.h"
+#include "graph/LayeredLayout.h"
+#include "mesh/Mesh.h"
+#include "pipeline/Pipeline.h"
+#include "views/LayerGraphView.h"
+#include "views/TeachingPanel.h"
+
+#include "PaintedSegments.h"
+
+#include <QDir>
+#include <QMouseEvent>
+#include <QPushButton>
+#include <QSet>
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoStack>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+using origamic::CardResult;
+using origamic::GraphEdit;
+using origamic::LayerGraph;
+using origamic::LayerSet;
+using origamic::ui::LayerGraphModel;
+using origamic::ui::LayerGraphView;
+using origamic::ui::TeachingPanel;
+
+Q_DECLARE_METATYPE(origamic::GraphEdit)
+
+namespace {
+
+void saveShot(const QImage& img, const QString& name)
+{
+    QString dir = qEnvironmentVariable("ORIGAMIC_UI_SCREENSHOT_DIR");
+    if (dir.isEmpty()) dir = QStringLiteral(ORIGAMIC_DOCS_IMAGES);
+    QDir().mkpath(dir);
+    QVERIFY2(img.save(dir + "/" + name), qPrintable("cannot write " + dir + "/" + name));
+}
+
+int distinctColours(const QImage& image)
+{
+    const QImage img = image.convertToFormat(QImage::Format_RGB32);
+    QSet<QRgb> seen;
+    for (int y = 0; y < img.height(); ++y) {
+        const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+        for (int x = 0; x < img.width(); ++x) seen.insert(row[x] & 0xffffff);
+    }
+    return int(seen.size());
+}
+
+// Four painted layers on a 100 x 100 mm card at 2 px/mm (front view 200 x 100 px):
+//   1 (depth 0.2) on the ground, 2 (0.5) on top of it, 3 (0.6) beside both on the ground,
+//   4 (0.8) on top of 2. Rank mode: ranks 0, 1, 2, 3.
+LayerSet paintedLayers(origamic::ShapeResult* shapeOut = nullptr)
+{
+    origamic::test::SegmentPainter p(origamic::CardSpec{100, 100, 2});
+    p.add(40, 60, 80, 100, 0.2);
+    p.add(40, 30, 80, 60, 0.5);
+    p.add(80, 40, 120, 100, 0.6);
+    p.add(40, 10, 80, 30, 0.8);
+    const origamic::ShapeResult shape = p.result();
+    if (shapeOut) *shapeOut = shape;
+    return origamic::buildLayers(shape, origamic::CardSpec{100, 100, 2}, origamic::LayerParams{});
+}
+
+void sendMouse(QWidget* w, QEvent::Type type, QPoint at, Qt::MouseButton button, Qt::MouseButtons held,
+               Qt::KeyboardModifiers mods = Qt::NoModifier)
+{
+    QMouseEvent ev(type, QPointF(at), QPointF(w->mapToGlobal(at)), button, held, mods);
+    QApplication::sendEvent(w, &ev);
+}
+
+// Presses on a node, drags it horizontally in steps to scene x `toX`, releases.
+void dragNode(LayerGraphView& view, int node, double toX)
+{
+    QWidget* vp = view.viewport();
+    const QPointF from = view.nodeCentre(node) + QPointF(0, 20);
+    const QPoint start = view.mapFromScene(from);
+    sendMouse(vp, QEvent::MouseButtonPress, start, Qt::LeftButton, Qt::LeftButton);
+    for (int i = 1; i <= 8; ++i) {
+        const QPointF at(from.x() + (toX - from.x()) * i / 8.0, from.y());
+        sendMouse(vp, QEvent::MouseMove, view.mapFromScene(at), Qt::NoButton, Qt::LeftButton);
+    }
+    sendMouse(vp, QEvent::MouseButtonRelease, view.mapFromScene(QPointF(toX, from.y())), Qt::LeftButton,
+              Qt::NoButton);
+}
+
+void clickNode(LayerGraphView& view, int node, Qt::KeyboardModifiers mods = Qt::NoModifier)
+{
+    QTest::mouseClick(view.viewport(), Qt::LeftButton, mods, view.mapFromScene(view.nodeCentre(node) + QPointF(0, 20)));
+}
+
+// Crossings counted from drawn positions alone: between neighbouring columns, two segments cross
+// when their ends swap order.
+int crossingsOf(const origamic::ui::LayeredLayout& lay)
+{
+    struct Seg {
+        int column;
+        double a, b;
+    };
+    std::vector<Seg> segs;
+    for (const auto& r : lay.routes) {
+        std::vector<double> ys{lay.position[std::size_t(r.from)]};
+        ys.insert(ys.end(), r.positions.begin(), r.positions.end());
+        ys.push_back(lay.position[std::size_t(r.to)]);
+        const int c0 = lay.column[std::size_t(r.from)];
+        for (std::size_t i = 0; i + 1 < ys.size(); ++i) segs.push_back({c0 + int(i), ys[i], ys[i + 1]});
+    }
+    int n = 0;
+    for (std::size_t i = 0; i < segs.size(); ++i)
+        for (std::size_t j = i + 1; j < segs.size(); ++j)
+            if (segs[i].column == segs[j].column)
+                n += (segs[i].a - segs[j].a) * (segs[i].b - segs[j].b) < 0;
+    return n;
+}
+
+} // namespace
+
+class LayerGraphTest : public QObject {
+    Q_OBJECT
+
+    CardResult bunny;
+
+private slots:
+    void initTestCase()
+    {
+        qRegisterMetaType<origamic::GraphEdit>();
+        origamic::Scene scene;
+        origamic::SceneModel model{origamic::loadMesh(ORIGAMIC_SAMPLE_MODEL), {}};
+        model.placement.orientation.front = origamic::Axis::PosZ;  // the bunny's side view
+        scene.models.push_back(std::move(model));
+        origamic::PipelineParams params;
+        params.maxRefinements = 20;
+        bunny = origamic::generateCard(scene, params);
+        QVERIFY(bunny.initialLayers.layers.size() >= 3);
+    }
+
+    void modelMirrorsTheCoreGraph()
+    {
+        const LayerSet set = paintedLayers();
+        QCOMPARE(int(set.layers.size()), 4);
+        LayerGraphModel model;
+        QSignalSpy reset(&model, &LayerGraphModel::graphReset);
+        model.setLayers(set);
+        QCOMPARE(reset.count(), 1);
+        QCOMPARE(int(model.nodes().size()), 6);
+        QCOMPARE(model.backdrop(), 5);
+        QCOMPARE(model.rankCount(), 4);
+        const LayerGraph core(set);
+        std::vector<std::pair<int, int>> edges;
+        for (const auto& e : model.edges()) {
+            edges.emplace_back(e.from, e.to);
+            QCOMPARE(e.sharedBorderPx, core.sharedBorder(e.from, e.to));
+        }
+        QCOMPARE(edges, core.edges());
+        // The drawing's facts: ground under 1 and 3, 2 on 1, 4 on 2 only, every layer before the backdrop.
+        for (auto e : std::vector<std::pair<int, int>>{{0, 1}, {0, 3}, {1, 2}, {1, 3}, {2, 3}, {2, 4}, {4, 5}})
+            QVERIFY2(std::find(edges.begin(), edges.end(), e) != edges.end(),
+                     qPrintable(QString("%1->%2").arg(e.first).arg(e.second)));
+        QVERIFY(!model.neighbours(1, 4));
+        QVERIFY(!model.neighbours(3, 4));
+        for (const origamic::Layer& l : set.layers) {
+            const auto* n = model.node(l.id);
+            QCOMPARE(n->rank, l.rank);
+            QCOMPARE(model.column(l.id), l.rank + 1);
+            QCOMPARE(n->areaMm2, l.pixelCount / 4.0);
+            QCOMPARE(origamic::layerAt(set, {n->anchorMm.x(), n->anchorMm.y()}), l.id);
+            QVERIFY(!n->thumbnail.isNull());
+            QCOMPARE(n->rigidity, LayerGraphModel::Rigidity::Unknown);
+        }
+        QCOMPARE(model.column(0), 0);
+        QCOMPARE(model.column(5), 5);
+    }
+
+    void modelChecksEditsLikeTheCore()
+    {
+        origamic::ShapeResult shape;
+        const LayerSet set = paintedLayers(&shape);
+        LayerGraphModel model;
+        model.setLayers(set);
+        // Layer 4 (rank 3) hangs from layer 2 (rank 1): rank 2 keeps the order, 1 clashes, 0 inverts.
+        const auto ok = model.moveToRank(4, 2);
+        QVERIFY(ok.accepted);
+        QCOMPARE(ok.edit.kind, GraphEdit::Kind::MoveToRank);
+        QCOMPARE(ok.edit.rank, 2);
+        const LayerSet moved = origamic::buildLayers(shape, set.card, origamic::LayerParams{}, {ok.edit});
+        QCOMPARE(moved.layers[3].rank, 2);  // the core applies it: same layer, new rank, no refusal
+        QVERIFY(std::none_of(moved.notes.begin(), moved.notes.end(),
+                             [](const auto& n) { return n.message.find("refused") != std::string::npos; }));
+
+        const auto clash = model.moveToRank(4, 1);
+        QVERIFY(!clash.accepted);
+        QVERIFY2(clash.reason.contains("share rank 1") && clash.reason.contains("layer 2"), qPrintable(clash.reason));
+        // The core refuses the same edit, for the same reason.
+        GraphEdit e = ok.edit;
+        e.rank = 1;
+        const LayerSet refused = origamic::buildLayers(shape, set.card, origamic::LayerParams{}, {e});
+        QCOMPARE(refused.layers[3].rank, 3);
+        const auto invert = model.moveToRank(4, 0);
+        QVERIFY(!invert.accepted);
+        QVERIFY2(invert.reason.contains("invert"), qPrintable(invert.reason));
+        QVERIFY(model.moveToRank(1, 2).reason.contains("layer 2"));  // 1 must stay in front of 2
+        QVERIFY(model.moveToRank(4, 4).reason.contains("outside 0..3"));
+        QVERIFY(!model.moveToRank(0, 1).accepted);
+        QVERIFY(!model.moveToRank(5, 1).accepted);
+
+        QVERIFY(!model.deleteLayer(0).accepted);
+        QVERIFY(model.deleteLayer(0).reason.contains("ground"));
+        QVERIFY(!model.deleteLayer(5).accepted);
+        QVERIFY(model.deleteLayer(5).reason.contains("backdrop"));
+        const auto del = model.deleteLayer(3);
+        QVERIFY(del.accepted);
+        QCOMPARE(origamic::layerAt(set, del.edit.anchorMm), 3);
+
+        const auto merge = model.mergeLayers(2, 1);
+        QVERIFY(merge.accepted);
+        QCOMPARE(origamic::layerAt(set, merge.edit.anchorMm), 2);
+        QCOMPARE(origamic::layerAt(set, merge.edit.otherMm), 1);
+        const auto far = model.mergeLayers(1, 4);
+        QVERIFY(!far.accepted);
+        QVERIFY2(far.reason.contains("not neighbours"), qPrintable(far.reason));
+        QVERIFY(!model.mergeLayers(0, 1).accepted);
+        QVERIFY(!model.mergeLayers(2, 2).accepted);
+    }
+
+    void layeredLayoutKeepsColumnsAndUntangles()
+    {
+        // A tree whose ids are scrambled so the first order crosses: 0 → {1, 2}, 1 → {4, 6}, 2 → {3, 5},
+        // plus a long edge 0 → 7 through two columns, and 3, 4, 5, 6 → 7 at the end.
+        const std::vector<int> column{0, 1, 1, 2, 2, 2, 2, 3};
+        const std::vector<std::pair<int, int>> edges{{0, 1}, {0, 2}, {1, 4}, {1, 6}, {2, 3}, {2, 5},
+                                                     {0, 7}, {3, 7}, {4, 7}, {5, 7}, {6, 7}};
+        const std::vector<double> heights(column.size(), 10.0);
+        const auto lay = origamic::ui::layoutLayered(column, edges, heights, 2.0, 4.0);
+        QCOMPARE(lay.column, column);
+        QCOMPARE(crossingsOf(lay), 0);
+        QCOMPARE(lay.crossings, 0);
+        QCOMPARE(int(lay.routes[6].positions.size()), 2);
+        // No two nodes of a column overlap.
+        for (std::size_t a = 0; a < column.size(); ++a)
+            for (std::size_t b = a + 1; b < column.size(); ++b)
+                if (column[a] == column[b]) QVERIFY(std::abs(lay.position[a] - lay.position[b]) >= 14.0 - 1e-9);
+
+        // K(3,3)-like pair of columns has crossings whatever the order: reported honestly.
+        const auto k33 = origamic::ui::layoutLayered({0, 0, 0, 1, 1, 1},
+                                                     {{0, 3}, {0, 4}, {0, 5}, {1, 3}, {1, 4}, {1, 5}, {2, 3}, {2, 4}, {2, 5}},
+                                                     std::vector<double>(6, 10.0), 2.0, 4.0);
+        QCOMPARE(k33.crossings, crossingsOf(k33));
+        QVERIFY(k33.crossings > 0);
+    }
+
+    void viewPutsNodesInRankColumns()
+    {
+        const LayerSet set = paintedLayers();
+        LayerGraphView view;
+        view.resize(1400, 640);
+        view.setLayers(set);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        for (const auto& n : view.model()->nodes())
+            QCOMPARE(view.nodeCentre(n.id).x(), LayerGraphView::columnX(view.model()->column(n.id)));
+        QCOMPARE(crossingsOf(view.layeredLayout()), view.layeredLayout().crossings);
+        // Nodes never overlap.
+        for (const auto& a : view.model()->nodes())
+            for (const auto& b : view.model()->nodes())
+                if (a.id < b.id) QVERIFY(!view.nodeRect(a.id).intersects(view.nodeRect(b.id)));
+    }
+
+    void dragAsksForMoveToRank()
+    {
+        const LayerSet set = paintedLayers();
+        LayerGraphView view;
+        view.resize(1400, 640);
+        view.setLayers(set);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QSignalSpy edits(&view, &LayerGraphView::editRequested);
+        QSignalSpy status(&view, &LayerGraphView::statusMessage);
+
+        // Layer 4 from column 4 (rank 3) to column 3 (rank 2): one request, on release, snapped.
+        dragNode(view, 4, LayerGraphView::columnX(3) + 30);
+        QCOMPARE(edits.count(), 1);
+        QCOMPARE(status.count(), 0);
+        const GraphEdit e = edits.at(0).at(0).value<GraphEdit>();
+        QCOMPARE(e.kind, GraphEdit::Kind::MoveToRank);
+        QCOMPARE(e.rank, 2);
+        QCOMPARE(origamic::layerAt(set, e.anchorMm), 4);
+        QCOMPARE(view.nodeCentre(4).x(), LayerGraphView::columnX(3));
+
+        // Layer 2 to rank 3 would put it behind layers 3 and 4 that it holds: refused, snapped back.
+        view.setLayers(set);
+        dragNode(view, 2, LayerGraphView::columnX(4) - 20);
+        QCOMPARE(edits.count(), 1);
+        QCOMPARE(status.count(), 1);
+        QVERIFY2(status.at(0).at(0).toString().contains("invert"), qPrintable(status.at(0).at(0).toString()));
+        QCOMPARE(view.nodeCentre(2).x(), LayerGraphView::columnX(2));
+
+        // Dropped back on its own column: nothing asked, nothing said.
+        dragNode(view, 3, LayerGraphView::columnX(3) + 40);
+        QCOMPARE(edits.count(), 1);
+        QCOMPARE(status.count(), 1);
+    }
+
+    void keysDeleteAndMerge()
+    {
+        const LayerSet set = paintedLayers();
+        LayerGraphView view;
+        view.resize(1400, 640);
+        view.setLayers(set);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QSignalSpy edits(&view, &LayerGraphView::editRequested);
+        QSignalSpy status(&view, &LayerGraphView::statusMessage);
+        QSignalSpy selected(&view, &LayerGraphView::layerSelected);
+
+        // The ground cannot be deleted.
+        clickNode(view, 0);
+        QCOMPARE(view.selectedNodes(), std::vector<int>{0});
+        QTest::keyClick(&view, Qt::Key_Delete);
+        QCOMPARE(edits.count(), 0);
+        QCOMPARE(status.count(), 1);
+        QVERIFY(status.at(0).at(0).toString().contains("ground"));
+
+        // Layer 1, then Ctrl+layer 2, M: layer 2 joins layer 1.
+        clickNode(view, 1);
+        QCOMPARE(selected.last().at(0).toInt(), 1);
+        clickNode(view, 2, Qt::ControlModifier);
+        QCOMPARE(view.selectedNodes(), (std::vector<int>{1, 2}));
+        QTest::keyClick(&view, Qt::Key_M);
+        QCOMPARE(edits.count(), 1);
+        const GraphEdit m = edits.at(0).at(0).value<GraphEdit>();
+        QCOMPARE(m.kind, GraphEdit::Kind::Merge);
+        QCOMPARE(origamic::layerAt(set, m.anchorMm), 2);
+        QCOMPARE(origamic::layerAt(set, m.otherMm), 1);
+
+        // Layers 1 and 4 share no border: refused.
+        clickNode(view, 1);
+        clickNode(view, 4, Qt::ControlModifier);
+        QTest::keyClick(&view, Qt::Key_M);
+        QCOMPARE(edits.count(), 1);
+        QVERIFY(status.last().at(0).toString().contains("not neighbours"));
+
+        // Delete on a layer asks for a Delete edit of that layer.
+        clickNode(view, 3);
+        QTest::keyClick(&view, Qt::Key_Delete);
+        QCOMPARE(edits.count(), 2);
+        const GraphEdit d = edits.at(1).at(0).value<GraphEdit>();
+        QCOMPARE(d.kind, GraphEdit::Kind::Delete);
+        QCOMPARE(origamic::layerAt(set, d.anchorMm), 3);
+
+        // selectLayer syncs without echoing layerSelected.
+        const int before = selected.count();
+        view.selectLayer(4);
+        QCOMPARE(view.selectedNodes(), std::vector<int>{4});
+        QCOMPARE(selected.count(), before);
+    }
+
+    void commandUndoesAndRedoes()
+    {
+        std::vector<GraphEdit> edits;
+        GraphEdit first;
+        first.kind = GraphEdit::Kind::Delete;
+        first.anchorMm = {1, 2};
+        edits.push_back(first);  // an edit made before this one stays put
+        int reruns = 0;
+        GraphEdit move;
+        move.kind = GraphEdit::Kind::MoveToRank;
+        move.anchorMm = {12, 30.5};
+        move.rank = 2;
+        GraphEdit merge;
+        merge.kind = GraphEdit::Kind::Merge;
+        merge.anchorMm = {3, 4};
+        merge.otherMm = {5, 6};
+        QUndoStack stack;
+        stack.push(new origamic::ui::GraphEditCommand(edits, move, [&] { ++reruns; }));
+        QCOMPARE(int(edits.size()), 2);
+        QVERIFY(origamic::ui::GraphEditCommand::sameEdit(edits[1], move));
+        QCOMPARE(reruns, 1);
+        QVERIFY2(stack.text(0).contains("rank 2") && stack.text(0).contains("(12.0, 30.5) mm"), qPrintable(stack.text(0)));
+        stack.push(new origamic::ui::GraphEditCommand(edits, merge, [&] { ++reruns; }));
+        QCOMPARE(int(edits.size()), 3);
+        QVERIFY(stack.text(1).startsWith("Merge"));
+        stack.undo();
+        QCOMPARE(int(edits.size()), 2);
+        QVERIFY(origamic::ui::GraphEditCommand::sameEdit(edits[1], move));
+        QCOMPARE(reruns, 3);
+        stack.undo();
+        QCOMPARE(int(edits.size()), 1);
+        QVERIFY(origamic::ui::GraphEditCommand::sameEdit(edits[0], first));
+        QCOMPARE(reruns, 4);
+        stack.redo();
+        stack.redo();
+        QCOMPARE(int(edits.size()), 3);
+        QVERIFY(origamic::ui::GraphEditCommand::sameEdit(edits[2], merge));
+        QCOMPARE(reruns, 6);
+    }
+
+    void bunnyGraphAndScreenshot()
+    {
+        LayerGraphView view;
+        view.resize(1680, 760);
+        view.setCard(bunny);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        const LayerGraphModel& model = *view.model();
+        const LayerSet& set = bunny.initialLayers;
+        QCOMPARE(model.layerCount(), int(set.layers.size()));
+        const LayerGraph core(set);
+        std::vector<std::pair<int, int>> edges;
+        for (const auto& e : model.edges()) edges.emplace_back(e.from, e.to);
+        QCOMPARE(edges, core.edges());
+        std::map<int, const origamic::LayerStability*> verdict;
+        for (const auto& s : bunny.stability.layers) verdict[s.layer] = &s;
+        for (int id = 1; id <= model.layerCount(); ++id) {
+            const auto* n = model.node(id);
+            QVERIFY(n->cardLayer >= 1);
+            QVERIFY(verdict.count(n->cardLayer));
+            QCOMPARE(n->rigidity == LayerGraphModel::Rigidity::Rigid, verdict[n->cardLayer]->rigid);
+            QCOMPARE(view.nodeCentre(id).x(), LayerGraphView::columnX(n->rank + 1));
+            QVERIFY(view.nodeToolTip(id).contains(QString::fromStdString(verdict[n->cardLayer]->reason)));
+        }
+        view.selectLayer(model.nodeOfCardLayer(bunny.stability.layers.front().layer));
+        const QImage shot = view.grab().toImage();
+        QVERIFY(distinctColours(shot) > 200);
+        saveShot(shot, QStringLiteral("layer-graph.png"));
+    }
+
+    void teachingPanelExplainsRules()
+    {
+        TeachingPanel panel;
+        panel.resize(560, 1020);
+        panel.setCard(bunny);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        const LayerGraphModel& model = *panel.model();
+        int withRule = 0;
+        for (int id = 1; id <= model.layerCount(); ++id) {
+            const auto* n = model.node(id);
+            panel.selectLayer(id);
+            QCOMPARE(panel.selectedLayer(), id);
+            if (n->paperStable) {
+                ++withRule;
+                QVERIFY2(panel.ruleVerdict().startsWith(QString("Stable by rule %1.").arg(int(n->paperRule))),
+                         qPrintable(panel.ruleVerdict()));
+            } else {
+                QVERIFY2(panel.ruleVerdict().startsWith("None of the three rules applies"), qPrintable(panel.ruleVerdict()));
+            }
+            const bool agree = n->paperStable == (n->rigidity == LayerGraphModel::Rigidity::Rigid);
+            QCOMPARE(panel.rigidityVerdict().contains("disagrees"), !agree);
+            QCOMPARE(panel.motionAvailable(), n->rigidity == LayerGraphModel::Rigidity::NotRigid && !n->movingPatches.empty());
+            int holding = 0;
+            for (const auto& c : bunny.layout.connections) holding += c.source == n->cardLayer || c.target == n->cardLayer;
+            QCOMPARE(panel.connectionRows(), holding);
+        }
+        QVERIFY(withRule > 0);
+        // The screenshot shows the layer holding the most connections.
+        int best = 1, most = -1;
+        for (int id = 1; id <= model.layerCount(); ++id) {
+            int k = 0;
+            for (const auto& c : bunny.layout.connections) k += c.source == model.node(id)->cardLayer || c.target == model.node(id)->cardLayer;
+            if (k > most) most = k, best = id;
+        }
+        panel.selectLayer(best);
+        panel.setStep(TeachingPanel::Connections);
+        saveShot(panel.grab().toImage(), QStringLiteral("teaching.png"));
+    }
+
+    void teachingPanelStepsThroughTheStages()
+    {
+        TeachingPanel panel;
+        panel.resize(520, 900);
+        panel.setCard(bunny);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        QSignalSpy changed(&panel, &TeachingPanel::stepChanged);
+        QCOMPARE(panel.currentStep(), 0);
+        QPushButton *next = nullptr, *back = nullptr;
+        for (auto* b : panel.findChildren<QPushButton*>()) {
+            if (b->text() == TeachingPanel::tr("Next ▶")) next = b;
+            if (b->text() == TeachingPanel::tr("◀ Back")) back = b;
+        }
+        QVERIFY(next && back);
+        QVERIFY(!back->isEnabled());
+        QSet<QString> titles, texts;
+        for (int s = 0; s < panel.stepCount(); ++s) {
+            QCOMPARE(panel.currentStep(), s);
+            titles.insert(TeachingPanel::stepTitle(s));
+            texts.insert(TeachingPanel::stepExplanation(s));
+            const QImage img = panel.stepImage(s);
+            QVERIFY(!img.isNull());
+            QVERIFY2(distinctColours(img) >= 3, qPrintable(QString("step %1").arg(s)));
+            QCOMPARE(next->isEnabled(), s + 1 < panel.stepCount());
+            if (next->isEnabled()) QTest::mouseClick(next, Qt::LeftButton);
+            else panel.next();
+        }
+        QCOMPARE(panel.currentStep(), panel.stepCount() - 1);  // stays on the last
+        QCOMPARE(changed.count(), panel.stepCount() - 1);
+        QCOMPARE(titles.size(), panel.stepCount());
+        QCOMPARE(texts.size(), panel.stepCount());
+        QTest::mouseClick(back, Qt::LeftButton);
+        QCOMPARE(panel.currentStep(), panel.stepCount() - 2);
+        // Layers step: one colour per rank at least, as many as the layers' ranks.
+        QVERIFY(distinctColours(panel.stepImage(TeachingPanel::Layers)) > 3);
+    }
+
+    void showMotionNamesTheMovingPatches()
+    {
+        // A card whose layer 4 the rules call stable but the linkage lets move (patches 7 and 9).
+        CardResult card;
+        card.initialLayers = paintedLayers();
+        card.layout.layers = card.initialLayers;
+        for (int id = 1; id <= 4; ++id) {
+            origamic::LayerStability s;
+            s.layer = id;
+            s.rigid = id != 4;
+            s.paperStable = true;
+            s.paperRule = id == 4 ? origamic::PaperRule::GroundOrBackdropAndStable : origamic::PaperRule::GroundAndBackdrop;
+            s.movingPatches = id == 4 ? std::vector<int>{7, 9} : std::vector<int>{};
+            s.reason = id == 4 ? "moves" : "rigid";
+            card.stability.layers.push_back(s);
+        }
+        TeachingPanel panel;
+        panel.setCard(card);
+        panel.selectLayer(4);
+        QVERIFY(panel.ruleVerdict().startsWith("Stable by rule 2."));
+        QVERIFY2(panel.rigidityVerdict().contains("disagrees") && panel.rigidityVerdict().contains("7, 9"),
+                 qPrintable(panel.rigidityVerdict()));
+        QVERIFY(panel.motionAvailable());
+        std::vector<int> asked;
+        connect(&panel, &TeachingPanel::showMotionRequested, this, [&](std::vector<int> ids) { asked = ids; });
+        QPushButton* button = nullptr;
+        for (auto* b : panel.findChildren<QPushButton*>())
+            if (b->text() == TeachingPanel::tr("Show motion")) button = b;
+        QVERIFY(button);
+        QTest::mouseClick(button, Qt::LeftButton);
+        QCOMPARE(asked, (std::vector<int>{7, 9}));
+        panel.selectLayer(1);
+        QVERIFY(!panel.motionAvailable());
+        QVERIFY(panel.rigidityVerdict().contains("agrees") && !panel.rigidityVerdict().contains("disagrees"));
+    }
+};
+
+QTEST_MAIN(LayerGraphTest)
+#include "LayerGraphTest.moc"

@@ -1,0 +1,346 @@
+#include "graph/LayerGraphModel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace origamic::ui {
+
+namespace {
+
+constexpr int kThumbnailPx = 112;
+
+// Per layer, which thumbnail pixels it covers; the silhouette's box is scaled into the square.
+std::vector<QImage> thumbnails(const LayerSet& set)
+{
+    const LabelMap& L = set.labels;
+    const int n = static_cast<int>(set.layers.size());
+    int x0 = L.width, y0 = L.height, x1 = -1, y1 = -1;
+    for (int y = 0; y < L.height; ++y)
+        for (int x = 0; x < L.width; ++x)
+            if (L.at(x, y) > 0) {
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+            }
+    std::vector<QImage> out(static_cast<std::size_t>(n));
+    if (x1 < 0) return out;
+    const int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
+    const double scale = double(kThumbnailPx - 4) / std::max(bw, bh);  // 2 px of air around the shape
+    const int tw = std::max(1, int(std::ceil(bw * scale))) + 4, th = std::max(1, int(std::ceil(bh * scale))) + 4;
+    std::vector<std::vector<std::uint8_t>> cover(static_cast<std::size_t>(n) + 1,
+                                                 std::vector<std::uint8_t>(static_cast<std::size_t>(tw * th), 0));
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            const int l = L.at(x, y);
+            if (l <= 0 || l > n) continue;
+            const int tx = std::min(tw - 1, 2 + int((x - x0) * scale)), ty = std::min(th - 1, 2 + int((y - y0) * scale));
+            const auto t = static_cast<std::size_t>(ty * tw + tx);
+            cover[0][t] = 1;
+            cover[static_cast<std::size_t>(l)][t] = 1;
+        }
+    for (int id = 1; id <= n; ++id) {
+        const Layer& layer = set.layers[static_cast<std::size_t>(id - 1)];
+        QImage img(tw, th, QImage::Format_ARGB32_Premultiplied);
+        img.fill(Qt::transparent);
+        const QRgb mine = LayerGraphModel::depthColour(layer.rank, set.rankCount).rgb();
+        const QRgb rest = qRgb(96, 100, 108);
+        for (int ty = 0; ty < th; ++ty) {
+            auto* row = reinterpret_cast<QRgb*>(img.scanLine(ty));
+            for (int tx = 0; tx < tw; ++tx) {
+                const auto t = static_cast<std::size_t>(ty * tw + tx);
+                if (cover[static_cast<std::size_t>(id)][t]) row[tx] = mine;
+                else if (cover[0][t]) row[tx] = rest;
+            }
+        }
+        out[static_cast<std::size_t>(id - 1)] = img;
+    }
+    return out;
+}
+
+} // namespace
+
+LayerGraphModel::LayerGraphModel(QObject* parent) : QObject(parent) {}
+
+QColor LayerGraphModel::depthColour(int rank, int rankCount)
+{
+    const double t = rankCount > 1 ? std::clamp(double(rank) / (rankCount - 1), 0.0, 1.0) : 0.0;
+    return QColor::fromHsvF(float((28 + 182 * t) / 360.0), float(0.62 - 0.12 * t), float(0.96 - 0.18 * t));
+}
+
+void LayerGraphModel::clear()
+{
+    nodes_.clear();
+    edges_.clear();
+    parents_.clear();
+    children_.clear();
+    rankCount_ = 0;
+    kappaMm_ = 0;
+    emit graphReset();
+}
+
+void LayerGraphModel::setCard(const CardResult& card)
+{
+    build(card.initialLayers, &card.stability, &card.layout.layers);
+}
+
+void LayerGraphModel::setLayers(const LayerSet& set, const StabilityReport* stability)
+{
+    build(set, stability, nullptr);
+}
+
+void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers)
+{
+    nodes_.clear();
+    edges_.clear();
+    rankCount_ = set.rankCount;
+    kappaMm_ = set.kappaMm;
+    const LayerGraph graph(set);
+    const int n = graph.layerCount();
+    const double pxArea = set.card.pxPerMm > 0 ? 1.0 / (set.card.pxPerMm * set.card.pxPerMm) : 0.0;
+    std::map<int, const LayerStability*> verdict;
+    if (stability)
+        for (const LayerStability& s : stability->layers) verdict[s.layer] = &s;
+    const std::vector<QImage> thumbs = thumbnails(set);
+
+    Node groundNode;
+    groundNode.id = ground();
+    groundNode.kind = NodeKind::Ground;
+    groundNode.rank = -1;
+    groundNode.rigidity = Rigidity::Rigid;
+    nodes_.push_back(groundNode);
+    for (const Layer& l : set.layers) {
+        Node node;
+        node.id = l.id;
+        node.rank = l.rank;
+        node.distanceMm = l.distanceMm;
+        node.meanDepth = l.meanDepth;
+        node.areaMm2 = l.pixelCount * pxArea;
+        node.touchesGround = l.touchesGround;
+        node.anchorMm = QPointF(l.anchorMm.x, l.anchorMm.y);
+        node.cardLayer = cardLayers ? layerAt(*cardLayers, l.anchorMm) : l.id;
+        node.thumbnail = thumbs[static_cast<std::size_t>(l.id - 1)];
+        if (const auto it = verdict.find(node.cardLayer); it != verdict.end()) {
+            const LayerStability& s = *it->second;
+            node.rigidity = s.rigid ? Rigidity::Rigid : Rigidity::NotRigid;
+            node.paperRule = s.paperRule;
+            node.paperStable = s.paperStable;
+            node.reason = QString::fromStdString(s.reason);
+            node.movingPatches = s.movingPatches;
+        }
+        nodes_.push_back(std::move(node));
+    }
+    Node backdropNode;
+    backdropNode.id = n + 1;
+    backdropNode.kind = NodeKind::Backdrop;
+    backdropNode.rank = rankCount_;
+    backdropNode.rigidity = Rigidity::Rigid;
+    nodes_.push_back(backdropNode);
+
+    parents_.assign(nodes_.size(), {});
+    children_.assign(nodes_.size(), {});
+    for (const auto& [a, b] : graph.edges()) {
+        edges_.push_back({a, b, graph.sharedBorder(a, b)});
+        children_[static_cast<std::size_t>(a)].push_back(b);
+        parents_[static_cast<std::size_t>(b)].push_back(a);
+    }
+    emit graphReset();
+}
+
+const LayerGraphModel::Node* LayerGraphModel::node(int id) const
+{
+    if (id < 0 || id >= static_cast<int>(nodes_.size())) return nullptr;
+    return &nodes_[static_cast<std::size_t>(id)];
+}
+
+std::vector<int> LayerGraphModel::parents(int node) const
+{
+    if (!this->node(node)) return {};
+    return parents_[static_cast<std::size_t>(node)];
+}
+
+std::vector<int> LayerGraphModel::children(int node) const
+{
+    if (!this->node(node)) return {};
+    return children_[static_cast<std::size_t>(node)];
+}
+
+bool LayerGraphModel::neighbours(int a, int b) const
+{
+    return std::any_of(edges_.begin(), edges_.end(), [&](const Edge& e) {
+        return ((e.from == a && e.to == b) || (e.from == b && e.to == a)) && e.sharedBorderPx > 0;
+    });
+}
+
+int LayerGraphModel::column(int node) const
+{
+    const Node* nd = this->node(node);
+    if (!nd) return -1;
+    return nd->rank + 1;
+}
+
+int LayerGraphModel::nodeOfCardLayer(int cardLayer) const
+{
+    int best = 0;
+    double area = -1;
+    for (const Node& nd : nodes_)
+        if (nd.kind == NodeKind::Layer && nd.cardLayer == cardLayer && nd.areaMm2 > area) {
+            best = nd.id;
+            area = nd.areaMm2;
+        }
+    return best;
+}
+
+QString LayerGraphModel::nodeName(int node) const
+{
+    const Node* nd = this->node(node);
+    if (!nd) return tr("node %1").arg(node);
+    switch (nd->kind) {
+    case NodeKind::Ground: return tr("the ground");
+    case NodeKind::Backdrop: return tr("the backdrop");
+    case NodeKind::Layer: break;
+    }
+    return tr("layer %1").arg(node);
+}
+
+LayerGraphModel::EditCheck LayerGraphModel::moveToRank(int node, int rank) const
+{
+    EditCheck check;
+    const Node* nd = this->node(node);
+    if (!nd) {
+        check.reason = tr("There is no node %1 in the layer graph.").arg(node);
+        return check;
+    }
+    if (nd->kind != NodeKind::Layer) {
+        check.reason = tr("%1 keeps its place: only layers move to another depth.").arg(nodeName(node));
+        return check;
+    }
+    // The core's own range: the ranks 0..rankCount−1 of the quantized set.
+    if (rank < 0 || rank >= rankCount_) {
+        check.reason = tr("Rank %1 is outside 0..%2: %3 cannot go in front of the front rank or behind the "
+                          "deepest one.")
+                           .arg(rank)
+                           .arg(rankCount_ - 1)
+                           .arg(nodeName(node));
+        return check;
+    }
+    if (rank == nd->rank) {
+        check.reason = tr("%1 already stands at rank %2.").arg(nodeName(node)).arg(rank);
+        return check;
+    }
+    for (int p : parents(node)) {
+        if (!isLayer(p)) continue;
+        const int pr = nodes_[static_cast<std::size_t>(p)].rank;
+        // The core refuses a rank shared with a neighbour: both would be one flat sheet with a cut between.
+        if (pr == rank) {
+            check.reason = tr("%1 would share rank %2 with its neighbour %3: two neighbouring layers at one depth "
+                              "would be one flat sheet.")
+                               .arg(nodeName(node))
+                               .arg(rank)
+                               .arg(nodeName(p));
+            return check;
+        }
+        if (pr > rank) {
+            check.reason = tr("%1 must stay behind %2 (rank %3), the shallower neighbour that holds it: rank %4 "
+                              "would invert the graph's order.")
+                               .arg(nodeName(node))
+                               .arg(nodeName(p))
+                               .arg(pr)
+                               .arg(rank);
+            return check;
+        }
+    }
+    for (int c : children(node)) {
+        if (!isLayer(c)) continue;
+        const int cr = nodes_[static_cast<std::size_t>(c)].rank;
+        if (cr == rank) {
+            check.reason = tr("%1 would share rank %2 with its neighbour %3: two neighbouring layers at one depth "
+                              "would be one flat sheet.")
+                               .arg(nodeName(node))
+                               .arg(rank)
+                               .arg(nodeName(c));
+            return check;
+        }
+        if (cr < rank) {
+            check.reason = tr("%1 must stay in front of %2 (rank %3), the deeper neighbour it holds: rank %4 "
+                              "would invert the graph's order.")
+                               .arg(nodeName(node))
+                               .arg(nodeName(c))
+                               .arg(cr)
+                               .arg(rank);
+            return check;
+        }
+    }
+    check.accepted = true;
+    check.edit.kind = GraphEdit::Kind::MoveToRank;
+    check.edit.anchorMm = {nd->anchorMm.x(), nd->anchorMm.y()};
+    check.edit.rank = rank;
+    return check;
+}
+
+LayerGraphModel::EditCheck LayerGraphModel::deleteLayer(int node, bool removeFromCard) const
+{
+    EditCheck check;
+    const Node* nd = this->node(node);
+    if (!nd) {
+        check.reason = tr("There is no node %1 in the layer graph.").arg(node);
+        return check;
+    }
+    if (nd->kind == NodeKind::Ground) {
+        check.reason = tr("The ground cannot be deleted: it is the lower half of the card that every layer "
+                          "stands on.");
+        return check;
+    }
+    if (nd->kind == NodeKind::Backdrop) {
+        check.reason = tr("The backdrop cannot be deleted: it is the upper half of the card that holds the "
+                          "layers from behind.");
+        return check;
+    }
+    if (removeFromCard && layerCount() == 1) {
+        check.reason = tr("%1 is the only layer: removing it would leave an empty card.").arg(nodeName(node));
+        return check;
+    }
+    if (!removeFromCard) {
+        bool hasNeighbour = false;
+        for (int other = 1; other <= layerCount(); ++other) hasNeighbour = hasNeighbour || neighbours(node, other);
+        if (!hasNeighbour) {
+            check.reason = tr("%1 touches no other layer, so there is nothing to join; remove it from the card "
+                              "instead.")
+                               .arg(nodeName(node));
+            return check;
+        }
+    }
+    check.accepted = true;
+    check.edit.kind = GraphEdit::Kind::Delete;
+    check.edit.anchorMm = {nd->anchorMm.x(), nd->anchorMm.y()};
+    check.edit.removeFromCard = removeFromCard;
+    return check;
+}
+
+LayerGraphModel::EditCheck LayerGraphModel::mergeLayers(int a, int b) const
+{
+    EditCheck check;
+    for (int v : {a, b})
+        if (!isLayer(v)) {
+            check.reason = node(v) ? tr("%1 cannot be merged: only layers merge.").arg(nodeName(v))
+                                   : tr("There is no node %1 in the layer graph.").arg(v);
+            return check;
+        }
+    if (a == b) {
+        check.reason = tr("Pick two different layers to merge.");
+        return check;
+    }
+    if (!neighbours(a, b)) {
+        check.reason = tr("%1 and %2 are not neighbours: only layers that share a border can become one.")
+                           .arg(nodeName(a))
+                           .arg(nodeName(b));
+        return check;
+    }
+    const Node& na = nodes_[static_cast<std::size_t>(a)];
+    const Node& nb = nodes_[static_cast<std::size_t>(b)];
+    check.accepted = true;
+    check.edit.kind = GraphEdit::Kind::Merge;
+    check.edit.anchorMm = {na.anchorMm.x(), na.anchorMm.y()};
+    check.edit.otherMm = {nb.anchorMm.x(), nb.anchorMm.y()};
+    return check;
+}
+
+} // namespace origamic::ui

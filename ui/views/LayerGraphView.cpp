@@ -1,0 +1,723 @@
+#include "views/LayerGraphView.h"
+
+#include <QContextMenuEvent>
+#include <QGraphicsItem>
+#include <QGraphicsScene>
+#include <QGraphicsSceneMouseEvent>
+#include <QKeyEvent>
+#include <QMenu>
+#include <QPainter>
+#include <QPainterPathStroker>
+#include <QStyleOptionGraphicsItem>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace origamic::ui {
+
+namespace {
+
+using Kind = LayerGraphModel::NodeKind;
+
+constexpr double kLayerNodeHeight = 100;
+constexpr double kEndNodeHeight = 62;
+constexpr double kHeaderHeight = 24;
+constexpr double kDummyHeight = 12;
+constexpr double kNodeGap = 26;
+constexpr double kCorner = 6;
+
+const QColor kCanvas(33, 35, 39);
+const QColor kGridMinor(40, 43, 48);
+const QColor kGridMajor(48, 52, 58);
+const QColor kBody(52, 56, 62);
+const QColor kBodyEnd(44, 47, 53);
+const QColor kText(222, 226, 232);
+const QColor kTextDim(150, 157, 168);
+const QColor kEdge(132, 140, 152);
+const QColor kHighlight(255, 170, 60);
+const QColor kRigid(63, 185, 80);
+const QColor kNotRigid(240, 82, 73);
+const QColor kAllowed(63, 185, 80, 40);
+const QColor kRefused(240, 82, 73, 40);
+
+double heightOf(Kind kind) { return kind == Kind::Layer ? kLayerNodeHeight : kEndNodeHeight; }
+
+QFont uiFont(double pixelSize, bool bold = false)
+{
+    QFont f;
+    f.setPixelSize(int(std::lround(pixelSize)));
+    f.setBold(bold);
+    return f;
+}
+
+QString ruleText(PaperRule rule)
+{
+    switch (rule) {
+    case PaperRule::GroundAndBackdrop: return LayerGraphView::tr("rule 1: ground and backdrop");
+    case PaperRule::GroundOrBackdropAndStable: return LayerGraphView::tr("rule 2: ground or backdrop + stable layer");
+    case PaperRule::TwoStableLayers: return LayerGraphView::tr("rule 3: two stable layers");
+    case PaperRule::None: break;
+    }
+    return LayerGraphView::tr("no paper rule");
+}
+
+// A tick or a cross in a disc: green when rigid, red when it moves, grey when unknown.
+void paintBadge(QPainter* p, const QPointF& c, double r, LayerGraphModel::Rigidity rigidity)
+{
+    const QColor fill = rigidity == LayerGraphModel::Rigidity::Rigid      ? kRigid
+                        : rigidity == LayerGraphModel::Rigidity::NotRigid ? kNotRigid
+                                                                          : kTextDim;
+    p->setPen(QPen(fill.darker(140), 1));
+    p->setBrush(fill);
+    p->drawEllipse(c, r, r);
+    QPen mark(Qt::white, r * 0.28, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+    p->setPen(mark);
+    p->setBrush(Qt::NoBrush);
+    if (rigidity == LayerGraphModel::Rigidity::Rigid) {
+        QPainterPath tick(c + QPointF(-r * 0.45, 0.02 * r));
+        tick.lineTo(c + QPointF(-r * 0.1, r * 0.38));
+        tick.lineTo(c + QPointF(r * 0.48, -r * 0.35));
+        p->drawPath(tick);
+    } else if (rigidity == LayerGraphModel::Rigidity::NotRigid) {
+        const double k = r * 0.38;
+        p->drawLine(c + QPointF(-k, -k), c + QPointF(k, k));
+        p->drawLine(c + QPointF(-k, k), c + QPointF(k, -k));
+    } else {
+        p->setFont(uiFont(r * 1.3, true));
+        p->drawText(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r), Qt::AlignCenter, QStringLiteral("?"));
+    }
+}
+
+} // namespace
+
+// ---- node ----------------------------------------------------------------------------------------
+
+class LayerGraphNodeItem : public QGraphicsItem {
+public:
+    LayerGraphNodeItem(LayerGraphView* view, const LayerGraphModel::Node& node, int rankCount)
+        : view_(view), node_(node), rankCount_(rankCount), height_(heightOf(node.kind))
+    {
+        setFlag(ItemIsSelectable, true);
+        setAcceptHoverEvents(true);
+        setZValue(2);
+        setCursor(node.kind == Kind::Layer ? Qt::SizeHorCursor : Qt::ArrowCursor);
+    }
+
+    int id() const { return node_.id; }
+    double height() const { return height_; }
+    QRectF boundingRect() const override
+    {
+        return QRectF(-LayerGraphView::kNodeWidth / 2 - 4, -height_ / 2 - 4, LayerGraphView::kNodeWidth + 8,
+                      height_ + 8);
+    }
+    QPainterPath shape() const override
+    {
+        QPainterPath p;
+        p.addRoundedRect(body(), kCorner, kCorner);
+        return p;
+    }
+    QRectF body() const
+    {
+        return QRectF(-LayerGraphView::kNodeWidth / 2, -height_ / 2, LayerGraphView::kNodeWidth, height_);
+    }
+    QPointF inPort() const { return pos() + QPointF(-LayerGraphView::kNodeWidth / 2, 0); }
+    QPointF outPort() const { return pos() + QPointF(LayerGraphView::kNodeWidth / 2, 0); }
+    double homeX = 0;  ///< Centre x of its column, where a refused drag returns it.
+
+    void paint(QPainter* p, const QStyleOptionGraphicsItem* option, QWidget*) override
+    {
+        const QRectF b = body();
+        const bool selected = isSelected();
+        const bool layer = node_.kind == Kind::Layer;
+        const double lod = option->levelOfDetailFromTransform(p->worldTransform());
+        // Soft shadow, body, header stripe in the rank's colour.
+        p->setPen(Qt::NoPen);
+        p->setBrush(QColor(0, 0, 0, 70));
+        p->drawRoundedRect(b.translated(2, 3), kCorner, kCorner);
+        p->setBrush(layer ? kBody : kBodyEnd);
+        p->drawRoundedRect(b, kCorner, kCorner);
+        QColor header = layer ? LayerGraphModel::depthColour(node_.rank, rankCount_)
+                              : (node_.kind == Kind::Ground ? QColor(122, 100, 70) : QColor(70, 92, 122));
+        QPainterPath head;
+        head.addRoundedRect(QRectF(b.left(), b.top(), b.width(), kHeaderHeight + kCorner), kCorner, kCorner);
+        QPainterPath clip;
+        clip.addRect(QRectF(b.left(), b.top(), b.width(), kHeaderHeight));
+        p->setBrush(layer ? header.darker(115) : header);
+        p->drawPath(head.intersected(clip));
+        p->setPen(selected ? QPen(kHighlight, 2.4) : QPen(QColor(18, 19, 22), 1.2));
+        p->setBrush(Qt::NoBrush);
+        p->drawRoundedRect(b, kCorner, kCorner);
+        if (lod < 0.25) return;  // Far out the boxes alone read better than blurred text.
+
+        // Ports where edges enter (left) and leave (right).
+        p->setPen(QPen(QColor(18, 19, 22), 1));
+        p->setBrush(kEdge.lighter(115));
+        if (node_.kind != Kind::Ground) p->drawEllipse(QPointF(b.left(), 0), 4.5, 4.5);
+        if (node_.kind != Kind::Backdrop) p->drawEllipse(QPointF(b.right(), 0), 4.5, 4.5);
+
+        const QRectF title(b.left() + 9, b.top(), b.width() - 40, kHeaderHeight);
+        p->setFont(uiFont(13, true));
+        p->setPen(layer ? QColor(20, 20, 24) : kText);
+        if (layer) p->setPen(header.lightness() > 150 ? QColor(24, 24, 28) : QColor(240, 240, 240));
+        const QString name = layer ? LayerGraphView::tr("Layer %1").arg(node_.id)
+                             : node_.kind == Kind::Ground ? LayerGraphView::tr("Ground")
+                                                          : LayerGraphView::tr("Backdrop");
+        p->drawText(title, Qt::AlignVCenter | Qt::AlignLeft, name);
+        if (layer) {
+            p->setFont(uiFont(11));
+            p->drawText(QRectF(b.right() - 78, b.top(), 48, kHeaderHeight), Qt::AlignVCenter | Qt::AlignRight,
+                        LayerGraphView::tr("r%1").arg(node_.rank));
+            paintBadge(p, QPointF(b.right() - 15, b.top() + kHeaderHeight / 2), 8, node_.rigidity);
+        }
+
+        const double top = b.top() + kHeaderHeight;
+        if (!layer) {
+            p->setFont(uiFont(11.5));
+            p->setPen(kTextDim);
+            const QString line = node_.kind == Kind::Ground
+                                     ? LayerGraphView::tr("holds %n layer(s) from below", "",
+                                                          int(view_->model()->children(node_.id).size()))
+                                     : LayerGraphView::tr("holds %n layer(s) from behind", "",
+                                                          int(view_->model()->parents(node_.id).size()));
+            p->drawText(QRectF(b.left() + 10, top + 4, b.width() - 20, b.height() - kHeaderHeight - 8),
+                        Qt::AlignLeft | Qt::AlignVCenter, line + QLatin1Char('\n') +
+                        (node_.kind == Kind::Ground ? LayerGraphView::tr("horizontal, fixed")
+                                                    : LayerGraphView::tr("vertical, fixed · 0 mm")));
+            return;
+        }
+        // Thumbnail well.
+        const QRectF well(b.left() + 8, top + 7, 62, 62);
+        p->setPen(Qt::NoPen);
+        p->setBrush(QColor(30, 32, 36));
+        p->drawRoundedRect(well, 3, 3);
+        if (!node_.thumbnail.isNull()) {
+            QSizeF s = node_.thumbnail.size();
+            s.scale(well.size() - QSizeF(4, 4), Qt::KeepAspectRatio);
+            const QRectF target(well.center() - QPointF(s.width() / 2, s.height() / 2), s);
+            p->setRenderHint(QPainter::SmoothPixmapTransform, true);
+            p->drawImage(target, node_.thumbnail);
+        }
+        const double tx = well.right() + 10, tw = b.right() - 8 - tx;
+        p->setPen(kText);
+        p->setFont(uiFont(12.5, true));
+        p->drawText(QRectF(tx, top + 6, tw, 18), Qt::AlignLeft | Qt::AlignVCenter,
+                    LayerGraphView::tr("depth %1 mm").arg(node_.distanceMm, 0, 'f', 1));
+        p->setFont(uiFont(11.5));
+        p->setPen(kTextDim);
+        p->drawText(QRectF(tx, top + 25, tw, 16), Qt::AlignLeft | Qt::AlignVCenter,
+                    LayerGraphView::tr("area %1 mm²").arg(node_.areaMm2, 0, 'f', 0));
+        QString verdict;
+        QColor verdictColour = kTextDim;
+        if (node_.rigidity == LayerGraphModel::Rigidity::Rigid) {
+            verdict = node_.paperStable ? ruleText(node_.paperRule) : LayerGraphView::tr("rigid by the linkage");
+            verdictColour = kRigid.lighter(120);
+        } else if (node_.rigidity == LayerGraphModel::Rigidity::NotRigid) {
+            verdict = LayerGraphView::tr("not rigid: moves");
+            verdictColour = kNotRigid.lighter(115);
+        }
+        p->setPen(verdictColour);
+        p->drawText(QRectF(tx, top + 43, tw, 16), Qt::AlignLeft | Qt::AlignVCenter,
+                    p->fontMetrics().elidedText(verdict, Qt::ElideRight, int(tw)));
+        if (node_.cardLayer != node_.id && node_.cardLayer > 0) {
+            p->setPen(kTextDim);
+            p->drawText(QRectF(tx, top + 59, tw, 14), Qt::AlignLeft | Qt::AlignVCenter,
+                        LayerGraphView::tr("→ card layer %1").arg(node_.cardLayer));
+        }
+    }
+
+protected:
+    QVariant itemChange(GraphicsItemChange change, const QVariant& value) override
+    {
+        if (change == ItemSelectedHasChanged) update();
+        return QGraphicsItem::itemChange(change, value);
+    }
+    void mousePressEvent(QGraphicsSceneMouseEvent* event) override
+    {
+        QGraphicsItem::mousePressEvent(event);  // Selection, with Ctrl adding to it.
+        pressX_ = event->scenePos().x();
+        startX_ = pos().x();
+        dragging_ = false;
+        event->accept();
+    }
+    void mouseMoveEvent(QGraphicsSceneMouseEvent* event) override
+    {
+        // Only the grabbed layer moves, and only sideways: a column is a depth, the height means nothing.
+        if (node_.kind != Kind::Layer || !(event->buttons() & Qt::LeftButton)) return;
+        const double dx = event->scenePos().x() - pressX_;
+        if (!dragging_ && std::abs(dx) < 4) return;
+        dragging_ = true;
+        setZValue(5);
+        setPos(startX_ + dx, pos().y());
+        view_->nodeDragged(node_.id, pos().x());
+    }
+    void mouseReleaseEvent(QGraphicsSceneMouseEvent* event) override
+    {
+        QGraphicsItem::mouseReleaseEvent(event);
+        if (!dragging_) return;
+        dragging_ = false;
+        setZValue(2);
+        view_->nodeDropped(node_.id, pos().x());  // One request per drag, on release.
+    }
+
+private:
+    LayerGraphView* view_;
+    LayerGraphModel::Node node_;
+    int rankCount_;
+    double height_;
+    double pressX_ = 0, startX_ = 0;
+    bool dragging_ = false;
+};
+
+// ---- edge ----------------------------------------------------------------------------------------
+
+class LayerGraphEdgeItem : public QGraphicsItem {
+public:
+    LayerGraphEdgeItem(const LayerGraphNodeItem* from, const LayerGraphNodeItem* to, std::vector<QPointF> via)
+        : from_(from), to_(to), via_(std::move(via))
+    {
+        setZValue(1);
+        setAcceptHoverEvents(true);
+        refresh();
+    }
+    int from() const { return from_->id(); }
+    int to() const { return to_->id(); }
+    void setHighlighted(bool on)
+    {
+        highlighted_ = on;
+        setZValue(on ? 1.5 : 1);
+        update();
+    }
+    void refresh()
+    {
+        prepareGeometryChange();
+        const QPointF a = from_->outPort(), b = to_->inPort();
+        // Through every dummy: straight across the column, S-curves between columns.
+        std::vector<QPointF> pts{a};
+        for (const QPointF& v : via_) {
+            pts.emplace_back(v.x() - LayerGraphView::kNodeWidth / 2, v.y());
+            pts.emplace_back(v.x() + LayerGraphView::kNodeWidth / 2, v.y());
+        }
+        pts.push_back(b - QPointF(9, 0));  // Leave room for the arrowhead.
+        path_ = QPainterPath(pts.front());
+        for (std::size_t i = 1; i < pts.size(); ++i) {
+            const QPointF& p = pts[i - 1];
+            const QPointF& q = pts[i];
+            if (i % 2 == 0 && i + 1 < pts.size()) {  // From a dummy's entry to its exit: across the column.
+                path_.lineTo(q);
+                continue;
+            }
+            const double dx = std::max(30.0, std::abs(q.x() - p.x()) * 0.5);
+            path_.cubicTo(p + QPointF(dx, 0), q - QPointF(dx, 0), q);
+        }
+        tip_ = b;
+        QPainterPathStroker stroker;
+        stroker.setWidth(8);
+        hit_ = stroker.createStroke(path_);
+        bounds_ = path_.boundingRect().united(QRectF(b - QPointF(12, 7), QSizeF(14, 14))).adjusted(-4, -4, 4, 4);
+    }
+    QRectF boundingRect() const override { return bounds_; }
+    QPainterPath shape() const override { return hit_; }
+    void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override
+    {
+        QColor c = highlighted_ ? kHighlight : kEdge;
+        if (!highlighted_ && from_->id() == LayerGraphModel::ground()) c = QColor(150, 130, 100);
+        p->setPen(QPen(c, highlighted_ ? 2.4 : 1.6, Qt::SolidLine, Qt::RoundCap));
+        p->setBrush(Qt::NoBrush);
+        p->drawPath(path_);
+        QPainterPath arrow(tip_);
+        arrow.lineTo(tip_ + QPointF(-11, -5.5));
+        arrow.lineTo(tip_ + QPointF(-11, 5.5));
+        arrow.closeSubpath();
+        p->setPen(Qt::NoPen);
+        p->setBrush(c);
+        p->drawPath(arrow);
+    }
+
+private:
+    const LayerGraphNodeItem* from_;
+    const LayerGraphNodeItem* to_;
+    std::vector<QPointF> via_;
+    QPainterPath path_, hit_;
+    QPointF tip_;
+    QRectF bounds_;
+    bool highlighted_ = false;
+};
+
+// ---- view ----------------------------------------------------------------------------------------
+
+LayerGraphView::LayerGraphView(QWidget* parent)
+    : QGraphicsView(parent), model_(new LayerGraphModel(this)), scene_(new QGraphicsScene(this))
+{
+    setScene(scene_);
+    setRenderHint(QPainter::Antialiasing, true);
+    setRenderHint(QPainter::TextAntialiasing, true);
+    setDragMode(QGraphicsView::ScrollHandDrag);
+    setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
+    setResizeAnchor(QGraphicsView::AnchorViewCenter);
+    setViewportUpdateMode(QGraphicsView::FullViewportUpdate);  // The column highlight spans the view.
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setFrameShape(QFrame::NoFrame);
+    setMinimumSize(240, 180);
+    setFocusPolicy(Qt::StrongFocus);
+    connect(model_, &LayerGraphModel::graphReset, this, &LayerGraphView::rebuild);
+    connect(scene_, &QGraphicsScene::selectionChanged, this, &LayerGraphView::onSelectionChanged);
+}
+
+// The scene dies with the view's children and deselects its items on the way: no slot may see that.
+LayerGraphView::~LayerGraphView() { disconnect(scene_, nullptr, this, nullptr); }
+
+void LayerGraphView::setCard(const CardResult& card) { model_->setCard(card); }
+
+void LayerGraphView::setLayers(const LayerSet& set, const StabilityReport* stability)
+{
+    model_->setLayers(set, stability);
+}
+
+double LayerGraphView::columnX(int column) { return column * kColumnPitch; }
+
+int LayerGraphView::columnAt(double sceneX) const
+{
+    const int c = int(std::lround(sceneX / kColumnPitch));
+    return std::clamp(c, 0, std::max(0, model_->columnCount() - 1));
+}
+
+void LayerGraphView::rebuild()
+{
+    syncing_ = true;
+    scene_->clear();
+    nodeItems_.clear();
+    edgeItems_.clear();
+    selection_.clear();
+    syncing_ = false;
+    userZoomed_ = false;
+    const auto& nodes = model_->nodes();
+    std::vector<int> column;
+    std::vector<double> height;
+    for (const auto& n : nodes) {
+        column.push_back(model_->column(n.id));
+        height.push_back(heightOf(n.kind));
+    }
+    std::vector<std::pair<int, int>> edges;
+    for (const auto& e : model_->edges()) edges.emplace_back(e.from, e.to);
+    layout_ = layoutLayered(column, edges, height, kDummyHeight, kNodeGap);
+
+    for (const auto& n : nodes) {
+        auto* item = new LayerGraphNodeItem(this, n, model_->rankCount());
+        const double x = columnX(layout_.column[static_cast<std::size_t>(n.id)]);
+        item->homeX = x;
+        item->setPos(x, layout_.position[static_cast<std::size_t>(n.id)]);
+        item->setToolTip(nodeToolTip(n.id));
+        scene_->addItem(item);
+        nodeItems_.push_back(item);
+    }
+    for (const LayeredLayout::Route& r : layout_.routes) {
+        std::vector<QPointF> via;
+        const int c0 = layout_.column[static_cast<std::size_t>(r.from)];
+        for (std::size_t i = 0; i < r.positions.size(); ++i)
+            via.emplace_back(columnX(c0 + 1 + int(i)), r.positions[i]);
+        auto* edge = new LayerGraphEdgeItem(nodeItems_[static_cast<std::size_t>(r.from)],
+                                            nodeItems_[static_cast<std::size_t>(r.to)], std::move(via));
+        const int border = [&] {
+            for (const auto& e : model_->edges())
+                if (e.from == r.from && e.to == r.to) return e.sharedBorderPx;
+            return 0;
+        }();
+        edge->setToolTip(tr("%1 → %2: shared border %3 px")
+                             .arg(model_->nodeName(r.from), model_->nodeName(r.to))
+                             .arg(border));
+        scene_->addItem(edge);
+        edgeItems_.push_back(edge);
+    }
+    graphRect_ = scene_->itemsBoundingRect();
+    if (graphRect_.isEmpty()) graphRect_ = QRectF(-100, -100, 200, 200);
+    // Room above for the column headings, and a margin that lets nodes be dragged past the ends.
+    const QRectF headed = graphRect_.adjusted(0, -56, 0, 0);
+    graphRect_ = headed;
+    scene_->setSceneRect(headed.adjusted(-kColumnPitch, -kColumnPitch * 0.6, kColumnPitch, kColumnPitch * 0.6));
+    fitToGraph();
+}
+
+QPointF LayerGraphView::nodeCentre(int node) const
+{
+    if (node < 0 || node >= int(nodeItems_.size())) return {};
+    return nodeItems_[static_cast<std::size_t>(node)]->pos();
+}
+
+QRectF LayerGraphView::nodeRect(int node) const
+{
+    if (node < 0 || node >= int(nodeItems_.size())) return {};
+    const auto* item = nodeItems_[static_cast<std::size_t>(node)];
+    return item->body().translated(item->pos());
+}
+
+QString LayerGraphView::nodeToolTip(int node) const
+{
+    const LayerGraphModel::Node* n = model_->node(node);
+    if (!n) return {};
+    if (n->kind == Kind::Ground) return tr("Ground: the card's lower half, lying flat; layers that reach it stand on it.");
+    if (n->kind == Kind::Backdrop) return tr("Backdrop: the card's upper half, standing; every layer is in front of it.");
+    QString tip = tr("Layer %1: %2 mm in front of the backdrop (rank %3 of %4), area %5 mm², mean depth %6")
+                      .arg(n->id)
+                      .arg(n->distanceMm, 0, 'f', 1)
+                      .arg(n->rank)
+                      .arg(model_->rankCount())
+                      .arg(n->areaMm2, 0, 'f', 0)
+                      .arg(n->meanDepth, 0, 'f', 3);
+    if (n->rigidity == LayerGraphModel::Rigidity::Unknown) return tip + tr("\nStability not assessed.");
+    tip += n->rigidity == LayerGraphModel::Rigidity::Rigid ? tr("\nRigid: %1").arg(n->reason)
+                                                          : tr("\nNot rigid: %1").arg(n->reason);
+    tip += n->paperStable ? tr("\nStable by the paper's %1").arg(ruleText(n->paperRule))
+                          : tr("\nNone of the paper's three rules makes it stable");
+    if (n->cardLayer != n->id && n->cardLayer > 0)
+        tip += tr("\nThe refinement made it part of the card's layer %1.").arg(n->cardLayer);
+    return tip;
+}
+
+void LayerGraphView::selectLayer(int layer)
+{
+    syncing_ = true;
+    scene_->clearSelection();
+    selection_.clear();
+    if (layer > 0 && layer < int(nodeItems_.size())) {
+        auto* item = nodeItems_[static_cast<std::size_t>(layer)];
+        item->setSelected(true);
+        selection_.push_back(layer);
+        ensureVisible(item, 40, 40);
+    }
+    syncing_ = false;
+    refreshHighlights();
+}
+
+void LayerGraphView::onSelectionChanged()
+{
+    if (syncing_) return;
+    std::vector<int> now;
+    for (auto* item : nodeItems_)
+        if (item->isSelected()) now.push_back(item->id());
+    // Keep the order of selection: survivors first as they were, newcomers after.
+    std::vector<int> ordered;
+    for (int id : selection_)
+        if (std::find(now.begin(), now.end(), id) != now.end()) ordered.push_back(id);
+    for (int id : now)
+        if (std::find(ordered.begin(), ordered.end(), id) == ordered.end()) ordered.push_back(id);
+    selection_ = ordered;
+    refreshHighlights();
+    if (selection_.empty()) emit layerSelected(0);
+    else if (selection_.size() == 1 && model_->isLayer(selection_.front())) emit layerSelected(selection_.front());
+}
+
+void LayerGraphView::refreshHighlights()
+{
+    for (auto* e : edgeItems_) {
+        const bool on = std::find_if(selection_.begin(), selection_.end(),
+                                     [&](int id) { return id == e->from() || id == e->to(); }) != selection_.end();
+        e->setHighlighted(on);
+    }
+}
+
+void LayerGraphView::updateEdges(int node)
+{
+    for (auto* e : edgeItems_)
+        if (e->from() == node || e->to() == node) e->refresh();
+}
+
+void LayerGraphView::nodeDragged(int node, double sceneX)
+{
+    updateEdges(node);
+    const int c = columnAt(sceneX);
+    const int was = dragColumn_;
+    dragColumn_ = c;
+    dragAllowed_ = c == model_->column(node) || bool(model_->moveToRank(node, c - 1));
+    if (c != was) viewport()->update();
+}
+
+void LayerGraphView::nodeDropped(int node, double sceneX)
+{
+    dragColumn_ = -1;
+    viewport()->update();
+    auto* item = nodeItems_[static_cast<std::size_t>(node)];
+    const int c = columnAt(sceneX);
+    const auto snap = [&](double x) {
+        item->setPos(x, item->pos().y());
+        updateEdges(node);
+    };
+    if (c == model_->column(node)) {
+        snap(item->homeX);
+        return;
+    }
+    const LayerGraphModel::EditCheck check = model_->moveToRank(node, c - 1);
+    if (!check) {
+        snap(item->homeX);
+        emit statusMessage(check.reason);
+        return;
+    }
+    // Snapped to its new column until the rerun redraws the graph.
+    snap(columnX(c));
+    emit editRequested(check.edit);
+}
+
+bool LayerGraphView::requestMove(int node, int rank)
+{
+    const LayerGraphModel::EditCheck check = model_->moveToRank(node, rank);
+    if (!check) {
+        emit statusMessage(check.reason);
+        return false;
+    }
+    emit editRequested(check.edit);
+    return true;
+}
+
+bool LayerGraphView::requestDelete(int node, bool removeFromCard)
+{
+    const LayerGraphModel::EditCheck check = model_->deleteLayer(node, removeFromCard);
+    if (!check) {
+        emit statusMessage(check.reason);
+        return false;
+    }
+    emit editRequested(check.edit);
+    return true;
+}
+
+bool LayerGraphView::requestMerge(int a, int b)
+{
+    const LayerGraphModel::EditCheck check = model_->mergeLayers(a, b);
+    if (!check) {
+        emit statusMessage(check.reason);
+        return false;
+    }
+    emit editRequested(check.edit);
+    return true;
+}
+
+void LayerGraphView::keyPressEvent(QKeyEvent* event)
+{
+    switch (event->key()) {
+    case Qt::Key_Delete:
+    case Qt::Key_Backspace:
+        if (selection_.size() == 1) requestDelete(selection_.front());
+        else emit statusMessage(tr("Select one layer to delete."));
+        event->accept();
+        return;
+    case Qt::Key_M:
+        // The layer selected second joins the one selected first.
+        if (selection_.size() == 2) requestMerge(selection_[1], selection_[0]);
+        else emit statusMessage(tr("Select two neighbouring layers (Ctrl+click) to merge them."));
+        event->accept();
+        return;
+    case Qt::Key_F:
+        fitToGraph();
+        event->accept();
+        return;
+    default: break;
+    }
+    QGraphicsView::keyPressEvent(event);
+}
+
+void LayerGraphView::contextMenuEvent(QContextMenuEvent* event)
+{
+    int node = -1;
+    for (QGraphicsItem* item : items(event->pos()))
+        if (auto* n = dynamic_cast<LayerGraphNodeItem*>(item)) {
+            node = n->id();
+            break;
+        }
+    QMenu menu(this);
+    if (node >= 0 && model_->isLayer(node)) {
+        if (std::find(selection_.begin(), selection_.end(), node) == selection_.end()) selectLayer(node);
+        const auto del = model_->deleteLayer(node);
+        QAction* a = menu.addAction(tr("Delete layer"), this, [this, node] { requestDelete(node); });
+        a->setEnabled(del.accepted);
+        a->setToolTip(del.reason);
+        menu.addAction(tr("Remove layer from card"), this, [this, node] { requestDelete(node, true); });
+        const int other = selection_.size() == 2 ? (selection_[0] == node ? selection_[1] : selection_[0]) : 0;
+        QAction* m = menu.addAction(other ? tr("Merge layers") : tr("Merge layers (select two)"), this,
+                                    [this, node, other] { requestMerge(node, other); });
+        m->setEnabled(other != 0 && model_->mergeLayers(node, other).accepted);
+        QMenu* ranks = menu.addMenu(tr("Move to rank"));
+        for (int r = 0; r < model_->rankCount(); ++r) {
+            const auto check = model_->moveToRank(node, r);
+            QAction* act = ranks->addAction(tr("rank %1 (%2 mm)").arg(r).arg(model_->distanceOfRank(r), 0, 'f', 1),
+                                            this, [this, node, r] { requestMove(node, r); });
+            act->setEnabled(check.accepted);
+        }
+        menu.setToolTipsVisible(true);
+        menu.addSeparator();
+    }
+    menu.addAction(tr("Fit to view"), this, &LayerGraphView::fitToGraph);
+    menu.exec(event->globalPos());
+}
+
+void LayerGraphView::drawBackground(QPainter* painter, const QRectF& rect)
+{
+    painter->fillRect(rect, kCanvas);
+    // A grid, as node editors have, then the depth columns with headings.
+    const auto grid = [&](double step, const QColor& colour) {
+        painter->setPen(QPen(colour, 0));
+        for (double x = std::floor(rect.left() / step) * step; x < rect.right(); x += step)
+            painter->drawLine(QPointF(x, rect.top()), QPointF(x, rect.bottom()));
+        for (double y = std::floor(rect.top() / step) * step; y < rect.bottom(); y += step)
+            painter->drawLine(QPointF(rect.left(), y), QPointF(rect.right(), y));
+    };
+    grid(24, kGridMinor);
+    grid(120, kGridMajor);
+    if (nodeItems_.empty()) return;
+    const double top = graphRect_.top(), bottom = graphRect_.bottom() + 20;
+    for (int c = 0; c < model_->columnCount(); ++c) {
+        const double x = columnX(c);
+        const QRectF band(x - kColumnPitch / 2 + 6, top - 8, kColumnPitch - 12, bottom - top + 8);
+        QColor fill = c % 2 ? QColor(255, 255, 255, 7) : QColor(255, 255, 255, 13);
+        if (c == dragColumn_) fill = dragAllowed_ ? kAllowed : kRefused;
+        painter->setPen(Qt::NoPen);
+        painter->setBrush(fill);
+        painter->drawRoundedRect(band, 8, 8);
+        QString head, sub;
+        if (c == 0) {
+            head = tr("GROUND");
+            sub = tr("horizontal");
+        } else if (c == model_->columnCount() - 1) {
+            head = tr("BACKDROP");
+            sub = tr("0 mm");
+        } else {
+            head = tr("RANK %1").arg(c - 1);
+            sub = tr("%1 mm").arg(model_->distanceOfRank(c - 1), 0, 'f', 1);
+        }
+        painter->setPen(kText);
+        painter->setFont(uiFont(12, true));
+        painter->drawText(QRectF(band.left(), top, band.width(), 20), Qt::AlignCenter, head);
+        painter->setPen(kTextDim);
+        painter->setFont(uiFont(11));
+        painter->drawText(QRectF(band.left(), top + 18, band.width(), 18), Qt::AlignCenter, sub);
+    }
+}
+
+void LayerGraphView::fitToGraph()
+{
+    if (graphRect_.isEmpty()) return;
+    userZoomed_ = false;
+    fitInView(graphRect_.adjusted(-24, -16, 24, 16), Qt::KeepAspectRatio);
+    // Never blow a small graph up past 1:1; text is drawn for that scale.
+    if (transform().m11() > 1.0) {
+        resetTransform();
+        centerOn(graphRect_.center());
+    }
+}
+
+void LayerGraphView::wheelEvent(QWheelEvent* event)
+{
+    const double factor = std::pow(1.0015, event->angleDelta().y());
+    const double current = transform().m11();
+    if ((factor > 1 && current > 4) || (factor < 1 && current < 0.05)) return;
+    userZoomed_ = true;
+    scale(factor, factor);
+    event->accept();
+}
+
+void LayerGraphView::resizeEvent(QResizeEvent* event)
+{
+    QGraphicsView::resizeEvent(event);
+    if (!userZoomed_) fitToGraph();
+}
+
+} // namespace origamic::ui

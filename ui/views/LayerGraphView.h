@@ -1,0 +1,98 @@
+#pragma once
+// The layer-graph node editor: one node per layer (its shape, depth, area and a stability badge),
+// the ground and the backdrop, edges from shallower to deeper neighbours drawn as arrows; columns
+// are depth ranks, laid out as a layered (Sugiyama) drawing with few crossings. Dragging a layer
+// to another column asks for a move to that rank, Delete asks to delete it, M (two neighbours
+// selected) to merge them. Every request is checked by LayerGraphModel first; refused ones snap
+// back with the reason on statusMessage. The view owns no undo stack: the main window wraps each
+// editRequested in a GraphEditCommand and reruns the pipeline.
+
+#include "graph/LayerGraphModel.h"
+#include "graph/LayeredLayout.h"
+
+#include <QGraphicsView>
+#include <QString>
+
+#include <vector>
+
+class QGraphicsScene;
+
+namespace origamic::ui {
+
+class LayerGraphNodeItem;
+class LayerGraphEdgeItem;
+
+class LayerGraphView : public QGraphicsView {
+    Q_OBJECT
+
+public:
+    explicit LayerGraphView(QWidget* parent = nullptr);
+    ~LayerGraphView() override;
+
+    LayerGraphModel* model() const { return model_; }
+    /// Shows the layer graph of `card` (see LayerGraphModel::setCard) and fits it into the view.
+    void setCard(const CardResult& card);
+    void setLayers(const LayerSet& set, const StabilityReport* stability = nullptr);
+
+    /// The drawing: per node its column and centre along it, per edge its route.
+    const LayeredLayout& layeredLayout() const { return layout_; }
+    /// Scene x of a column's centre line, and the column nearest a scene x.
+    static double columnX(int column);
+    int columnAt(double sceneX) const;
+    /// Scene centre of a node as drawn now (a dragged node where it is dragged).
+    QPointF nodeCentre(int node) const;
+    QRectF nodeRect(int node) const;
+    /// Selected graph nodes in the order the user selected them.
+    const std::vector<int>& selectedNodes() const { return selection_; }
+    /// The tooltip of a node (its depth, area and stability), for tests and the teaching panel.
+    QString nodeToolTip(int node) const;
+
+    static constexpr double kNodeWidth = 212;
+    static constexpr double kColumnPitch = 268;
+
+public slots:
+    /// Selects a layer (graph node id) without emitting layerSelected; 0 clears the selection.
+    void selectLayer(int layer);
+    void fitToGraph();
+    /// Checks and, if accepted, emits the edit; else emits statusMessage with the reason.
+    bool requestMove(int node, int rank);
+    bool requestDelete(int node, bool removeFromCard = false);
+    /// Layer `a` joins its neighbour `b`.
+    bool requestMerge(int a, int b);
+
+signals:
+    void editRequested(const origamic::GraphEdit& edit);
+    void statusMessage(const QString& message);
+    /// The user selected one layer (graph node id), or cleared the selection (0).
+    void layerSelected(int layer);
+
+protected:
+    void drawBackground(QPainter* painter, const QRectF& rect) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+
+private:
+    friend class LayerGraphNodeItem;
+    void rebuild();
+    void onSelectionChanged();
+    void nodeDragged(int node, double sceneX);
+    void nodeDropped(int node, double sceneX);
+    void updateEdges(int node);
+    void refreshHighlights();
+
+    LayerGraphModel* model_;
+    QGraphicsScene* scene_;
+    LayeredLayout layout_;
+    std::vector<LayerGraphNodeItem*> nodeItems_;
+    std::vector<LayerGraphEdgeItem*> edgeItems_;
+    std::vector<int> selection_;
+    QRectF graphRect_;
+    bool syncing_ = false;
+    bool userZoomed_ = false;
+    int dragColumn_ = -1;     ///< Column under a dragged node, −1 when nothing is dragged.
+    bool dragAllowed_ = false;
+};
+
+} // namespace origamic::ui

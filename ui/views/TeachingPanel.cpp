@@ -1,0 +1,461 @@
+#include "views/TeachingPanel.h"
+
+#include "output/ExportCommon.h"
+#include "views/LayoutView.h"
+
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPainter>
+#include <QPushButton>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace origamic::ui {
+
+namespace {
+
+const QRgb kOutside = qRgb(236, 238, 241);
+const QRgb kCutAway = qRgb(205, 208, 213);
+
+QRgb fromLabel(int label)
+{
+    const auto c = labelColour(label);
+    return qRgb(c[0], c[1], c[2]);
+}
+
+QImage blank(int w, int h)
+{
+    QImage img(std::max(1, w), std::max(1, h), QImage::Format_RGB32);
+    img.fill(kOutside);
+    return img;
+}
+
+QImage shadingImage(const ShapeResult& s)
+{
+    QImage img = blank(s.segments.width, s.segments.height);
+    if (s.shading.empty() || s.segments.empty()) return img;
+    for (int y = 0; y < s.segments.height; ++y)
+        for (int x = 0; x < s.segments.width; ++x)
+            if (s.segments.at(x, y) > 0) img.setPixel(x, y, s.shading.at(x, y) ? qRgb(250, 226, 170) : qRgb(70, 62, 88));
+    return img;
+}
+
+QImage edgesImage(const ShapeResult& s)
+{
+    QImage img = blank(s.segments.width, s.segments.height);
+    if (s.segments.empty()) return img;
+    for (int y = 0; y < s.segments.height; ++y)
+        for (int x = 0; x < s.segments.width; ++x) {
+            if (s.segments.at(x, y) == 0) continue;
+            const bool sh = !s.shadingEdges.empty() && s.shadingEdges.at(x, y);
+            const bool de = !s.depthEdges.empty() && s.depthEdges.at(x, y);
+            // Shading edges orange, depth edges blue, both dark violet, silhouette light grey.
+            img.setPixel(x, y, sh && de ? qRgb(90, 30, 120) : sh ? qRgb(225, 110, 20) : de ? qRgb(20, 90, 210)
+                                                                                          : qRgb(214, 217, 222));
+        }
+    return img;
+}
+
+QImage labelImage(const LabelMap& labels)
+{
+    QImage img = blank(labels.width, labels.height);
+    for (int y = 0; y < labels.height; ++y)
+        for (int x = 0; x < labels.width; ++x)
+            if (const int l = labels.at(x, y); l > 0) img.setPixel(x, y, fromLabel(l));
+    return img;
+}
+
+QImage layersImage(const LayerSet& set)
+{
+    const LabelMap& L = set.labels;
+    QImage img = blank(L.width, L.height);
+    std::vector<QRgb> colour(set.layers.size() + 1, kOutside);
+    for (const Layer& l : set.layers)
+        colour[static_cast<std::size_t>(l.id)] = LayerGraphModel::depthColour(l.rank, set.rankCount).rgb();
+    for (int y = 0; y < L.height; ++y)
+        for (int x = 0; x < L.width; ++x) {
+            const int l = L.at(x, y);
+            if (l <= 0 || static_cast<std::size_t>(l) >= colour.size()) continue;
+            // Borders between layers darkened, so neighbours of close colour still part.
+            const bool border = (x + 1 < L.width && L.at(x + 1, y) != l) || (y + 1 < L.height && L.at(x, y + 1) != l);
+            img.setPixel(x, y, border ? QColor(colour[static_cast<std::size_t>(l)]).darker(160).rgb()
+                                      : colour[static_cast<std::size_t>(l)]);
+        }
+    return img;
+}
+
+enum class SheetTint { Shades, Scores, Stability };
+
+// The sheet raster with patch fills, patch borders and the folds in their export colours.
+QImage sheetImage(const CardResult& card, SheetTint tint)
+{
+    const SheetLayout& lay = card.layout;
+    const LabelMap& S = lay.sheet;
+    QImage img = blank(S.width, S.height);
+    if (S.empty()) return img;
+    const auto shades = exportdetail::patchShades(lay);
+    double sMin = 0, sMax = 0;
+    for (std::size_t i = 0; i < lay.connections.size(); ++i) {
+        sMin = i ? std::min(sMin, lay.connections[i].score) : lay.connections[i].score;
+        sMax = i ? std::max(sMax, lay.connections[i].score) : lay.connections[i].score;
+    }
+    std::map<int, bool> rigid;
+    for (const LayerStability& s : card.stability.layers) rigid[s.layer] = s.rigid;
+    std::vector<QRgb> fill(lay.patches.size(), qRgb(255, 255, 255));
+    for (const Patch& p : lay.patches) {
+        const auto i = static_cast<std::size_t>(p.id);
+        if (i >= fill.size()) continue;
+        QColor c(Qt::white);
+        if (i < shades.size() && shades[i]) c = QColor::fromRgbF(float(shades[i]->r), float(shades[i]->g), float(shades[i]->b));
+        if (tint == SheetTint::Scores) {
+            if (p.kind == PatchKind::Connection && p.connection >= 0 &&
+                static_cast<std::size_t>(p.connection) < lay.connections.size()) {
+                const double sc = lay.connections[static_cast<std::size_t>(p.connection)].score;
+                c = LayoutView::scoreColour(sMax > sMin ? (sc - sMin) / (sMax - sMin) : 1.0);
+            } else if (p.kind == PatchKind::Layer) {
+                const int g = qGray(c.rgb());
+                c = QColor(g, g, g).lighter(115);
+            }
+        } else if (tint == SheetTint::Stability && p.kind == PatchKind::Layer) {
+            const auto it = rigid.find(p.layer);
+            const bool ok = it != rigid.end() && it->second;
+            c = ok ? QColor(120, 200, 130) : QColor(235, 95, 85);
+        } else if (tint == SheetTint::Stability && p.kind == PatchKind::Connection) {
+            c = QColor(205, 230, 208);
+        }
+        fill[i] = c.rgb();
+    }
+    for (int y = 0; y < S.height; ++y)
+        for (int x = 0; x < S.width; ++x) {
+            const int p = S.at(x, y);
+            if (p < 0) {
+                img.setPixel(x, y, kCutAway);
+                continue;
+            }
+            const bool border = (x + 1 < S.width && S.at(x + 1, y) != p) || (y + 1 < S.height && S.at(x, y + 1) != p);
+            const QRgb f = static_cast<std::size_t>(p) < fill.size() ? fill[static_cast<std::size_t>(p)] : qRgb(255, 255, 255);
+            img.setPixel(x, y, border ? qRgb(40, 40, 44) : f);
+        }
+    QPainter painter(&img);
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    const double ppm = lay.card.pxPerMm;
+    for (const Fold& f : lay.folds) {
+        const double row = (lay.card.heightMm / 2 - f.vMm) * ppm;
+        const double c0 = (f.x0Mm + lay.card.widthMm / 2) * ppm, c1 = (f.x1Mm + lay.card.widthMm / 2) * ppm;
+        QPen pen(f.kind == FoldKind::Mountain ? LayoutView::mountainColour() : LayoutView::valleyColour(), 2.0);
+        pen.setDashPattern(f.kind == FoldKind::Mountain ? QList<qreal>{5, 2, 1, 2} : QList<qreal>{4, 2});
+        painter.setPen(pen);
+        painter.drawLine(QPointF(c0, row), QPointF(c1, row));
+    }
+    return img;
+}
+
+QString ruleSentence(int rule)
+{
+    switch (rule) {
+    case 1: return TeachingPanel::tr("Rule 1: connected with both the ground and the backdrop.");
+    case 2: return TeachingPanel::tr("Rule 2: connected with the ground or the backdrop, and with a stable layer.");
+    case 3: return TeachingPanel::tr("Rule 3: connected with at least two different stable layers.");
+    default: break;
+    }
+    return {};
+}
+
+QString patchList(const std::vector<int>& ids)
+{
+    QStringList out;
+    for (int id : ids) out << QString::number(id);
+    return out.join(QStringLiteral(", "));
+}
+
+} // namespace
+
+TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent), model_(new LayerGraphModel(this))
+{
+    auto* root = new QVBoxLayout(this);
+
+    auto* layerBox = new QGroupBox(tr("Why this layer stands"), this);
+    auto* lb = new QVBoxLayout(layerBox);
+    layerTitle_ = new QLabel(layerBox);
+    layerTitle_->setWordWrap(true);
+    QFont bold = layerTitle_->font();
+    bold.setBold(true);
+    layerTitle_->setFont(bold);
+    lb->addWidget(layerTitle_);
+    for (int r = 0; r < 3; ++r) {
+        rules_[static_cast<std::size_t>(r)] = new QLabel(layerBox);
+        rules_[static_cast<std::size_t>(r)]->setWordWrap(true);
+        rules_[static_cast<std::size_t>(r)]->setTextFormat(Qt::RichText);
+        lb->addWidget(rules_[static_cast<std::size_t>(r)]);
+    }
+    ruleVerdict_ = new QLabel(layerBox);
+    ruleVerdict_->setWordWrap(true);
+    lb->addWidget(ruleVerdict_);
+    connectionTable_ = new QTreeWidget(layerBox);
+    connectionTable_->setRootIsDecorated(false);
+    connectionTable_->setAlternatingRowColors(true);
+    connectionTable_->setHeaderLabels({tr("Connection"), tr("Kind"), tr("Score"), tr("Width"), tr("Joins")});
+    connectionTable_->header()->setStretchLastSection(true);
+    connectionTable_->setMinimumHeight(90);
+    connectionTable_->setMaximumHeight(150);
+    lb->addWidget(connectionTable_);
+    auto* rigidRow = new QHBoxLayout();
+    rigidityVerdict_ = new QLabel(layerBox);
+    rigidityVerdict_->setWordWrap(true);
+    showMotion_ = new QPushButton(tr("Show motion"), layerBox);
+    showMotion_->setToolTip(tr("Animate the patches that still move in the 3D preview"));
+    rigidRow->addWidget(rigidityVerdict_, 1);
+    rigidRow->addWidget(showMotion_, 0, Qt::AlignTop);
+    lb->addLayout(rigidRow);
+    root->addWidget(layerBox);
+
+    auto* stepBox = new QGroupBox(tr("How the card was made"), this);
+    auto* sb = new QVBoxLayout(stepBox);
+    stepTitle_ = new QLabel(stepBox);
+    stepTitle_->setFont(bold);
+    sb->addWidget(stepTitle_);
+    stepImage_ = new QLabel(stepBox);
+    stepImage_->setAlignment(Qt::AlignCenter);
+    stepImage_->setMinimumSize(200, 150);
+    stepImage_->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    stepImage_->setStyleSheet(QStringLiteral("background: #eceef1; border: 1px solid #c8ccd2;"));
+    sb->addWidget(stepImage_, 1);
+    stepText_ = new QLabel(stepBox);
+    stepText_->setWordWrap(true);
+    stepText_->setMinimumHeight(stepText_->fontMetrics().height() * 3);
+    stepText_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    sb->addWidget(stepText_);
+    auto* buttons = new QHBoxLayout();
+    back_ = new QPushButton(tr("◀ Back"), stepBox);
+    next_ = new QPushButton(tr("Next ▶"), stepBox);
+    buttons->addWidget(back_);
+    buttons->addStretch(1);
+    buttons->addWidget(next_);
+    sb->addLayout(buttons);
+    root->addWidget(stepBox, 1);
+
+    connect(back_, &QPushButton::clicked, this, &TeachingPanel::back);
+    connect(next_, &QPushButton::clicked, this, &TeachingPanel::next);
+    connect(showMotion_, &QPushButton::clicked, this, [this] {
+        if (const auto* n = model_->node(layer_); n && model_->isLayer(layer_)) emit showMotionRequested(n->movingPatches);
+    });
+    showLayer();
+    showStep();
+}
+
+void TeachingPanel::setCard(const CardResult& card)
+{
+    model_->setCard(card);
+    connections_ = card.layout.connections;
+    cardLayers_ = card.layout.layers.layers;
+    stableCardLayers_.clear();
+    for (const LayerStability& s : card.stability.layers)
+        if (s.paperStable) stableCardLayers_.push_back(s.layer);
+    images_[Shading] = shadingImage(card.shape);
+    images_[Edges] = edgesImage(card.shape);
+    images_[Pieces] = labelImage(card.shape.pieces);
+    images_[Segments] = labelImage(card.shape.segments);
+    images_[Layers] = layersImage(card.initialLayers);
+    images_[Layout] = sheetImage(card, SheetTint::Shades);
+    images_[Connections] = sheetImage(card, SheetTint::Scores);
+    images_[StableCard] = sheetImage(card, SheetTint::Stability);
+    layer_ = 0;
+    step_ = 0;
+    showLayer();
+    showStep();
+}
+
+void TeachingPanel::setStepImage(int step, const QImage& image)
+{
+    if (step < 0 || step >= StepCount) return;
+    images_[static_cast<std::size_t>(step)] = image;
+    if (step == step_) showStep();
+}
+
+QImage TeachingPanel::stepImage(int step) const
+{
+    if (step < 0 || step >= StepCount) return {};
+    return images_[static_cast<std::size_t>(step)];
+}
+
+QString TeachingPanel::ruleVerdict() const { return ruleVerdict_->text(); }
+QString TeachingPanel::rigidityVerdict() const { return rigidityVerdict_->text(); }
+int TeachingPanel::connectionRows() const { return connectionTable_->topLevelItemCount(); }
+bool TeachingPanel::motionAvailable() const { return showMotion_->isEnabled() && !showMotion_->isHidden(); }
+
+void TeachingPanel::selectLayer(int layer)
+{
+    layer_ = model_->isLayer(layer) ? layer : 0;
+    showLayer();
+}
+
+void TeachingPanel::showLayer()
+{
+    connectionTable_->clear();
+    const LayerGraphModel::Node* n = model_->isLayer(layer_) ? model_->node(layer_) : nullptr;
+    if (!n) {
+        layerTitle_->setText(tr("Select a layer in the graph to see what holds it up."));
+        for (int r = 0; r < 3; ++r) rules_[static_cast<std::size_t>(r)]->setText(QStringLiteral("○ ") + ruleSentence(r + 1));
+        ruleVerdict_->clear();
+        rigidityVerdict_->clear();
+        showMotion_->setHidden(true);
+        return;
+    }
+    layerTitle_->setText(tr("Layer %1 — %2 mm in front of the backdrop, rank %3")
+                             .arg(n->id)
+                             .arg(n->distanceMm, 0, 'f', 1)
+                             .arg(n->rank));
+    const int applied = n->paperStable ? static_cast<int>(n->paperRule) : 0;
+    for (int r = 1; r <= 3; ++r) {
+        QLabel* label = rules_[static_cast<std::size_t>(r - 1)];
+        // The rule that made it stable in bold green; rules are tried in order, so later ones are moot.
+        if (r == applied) label->setText(QStringLiteral("<b style='color:#1f8a3a'>✔ %1</b>").arg(ruleSentence(r).toHtmlEscaped()));
+        else label->setText(QStringLiteral("<span style='color:#6b7280'>○ %1</span>").arg(ruleSentence(r).toHtmlEscaped()));
+    }
+
+    // What the rules see: ground contact, the backdrop and stable layers through connections.
+    const int card = n->cardLayer;
+    bool ground = false, backdrop = false;
+    std::set<int> stableNeighbours;
+    for (const Layer& l : cardLayers_)
+        if (l.id == card) ground = l.touchesGround;
+    for (std::size_t i = 0; i < connections_.size(); ++i) {
+        const Connection& c = connections_[i];
+        if (c.source != card && c.target != card) continue;
+        const int other = c.source == card ? c.target : c.source;
+        if (other == 0) backdrop = true;
+        else if (std::find(stableCardLayers_.begin(), stableCardLayers_.end(), other) != stableCardLayers_.end())
+            stableNeighbours.insert(other);
+        auto* row = new QTreeWidgetItem(connectionTable_);
+        row->setText(0, QString::number(i));
+        row->setText(1, c.kind == ConnectionKind::Horizontal ? tr("horizontal") : tr("vertical"));
+        row->setText(2, QString::number(c.score, 'f', 2));
+        row->setText(3, tr("%1 mm").arg(c.widthMm, 0, 'f', 1));
+        const QString to = other == 0 ? tr("the backdrop") : tr("layer %1").arg(other);
+        row->setText(4, (c.source == card ? tr("to %1") : tr("from %1")).arg(to) +
+                            (c.reinforcement ? tr(" (reinforcement)") : QString()));
+        for (int col = 2; col <= 3; ++col) row->setTextAlignment(col, Qt::AlignRight | Qt::AlignVCenter);
+    }
+    for (int col = 0; col < 4; ++col) connectionTable_->resizeColumnToContents(col);
+
+    if (n->rigidity == LayerGraphModel::Rigidity::Unknown) {
+        ruleVerdict_->setText(tr("The card's stability has not been assessed."));
+        rigidityVerdict_->clear();
+        showMotion_->setHidden(true);
+        return;
+    }
+    if (applied > 0) {
+        ruleVerdict_->setText(tr("Stable by rule %1. %2").arg(applied).arg(n->reason));
+    } else {
+        const QString g = ground ? tr("stands on the ground") : tr("does not reach the ground");
+        const QString b = backdrop ? tr("reaches the backdrop") : tr("has no connection to the backdrop");
+        ruleVerdict_->setText(tr("None of the three rules applies: it %1, %2, and is connected with %n stable "
+                                 "layer(s).",
+                                 "", int(stableNeighbours.size()))
+                                  .arg(g, b));
+    }
+    const bool rigid = n->rigidity == LayerGraphModel::Rigidity::Rigid;
+    QString physical;
+    if (rigid && applied > 0) physical = tr("The physical test agrees: the hinge linkage holds every patch of it.");
+    else if (rigid) physical = tr("The physical test disagrees: the hinge linkage holds it although no rule applies.");
+    else if (applied > 0)
+        physical = tr("The physical test disagrees: rule %1 calls it stable, yet patches %2 can move.")
+                       .arg(applied)
+                       .arg(patchList(n->movingPatches));
+    else physical = tr("The physical test agrees: patches %1 can move.").arg(patchList(n->movingPatches));
+    rigidityVerdict_->setText(physical);
+    showMotion_->setHidden(rigid || n->movingPatches.empty());
+    showMotion_->setEnabled(!n->movingPatches.empty());
+}
+
+QString TeachingPanel::stepTitle(int step)
+{
+    switch (step) {
+    case Shading: return tr("Shading");
+    case Edges: return tr("Edges");
+    case Pieces: return tr("Pieces");
+    case Segments: return tr("Segments");
+    case Layers: return tr("Layers");
+    case Layout: return tr("Layout");
+    case Connections: return tr("Connections");
+    case StableCard: return tr("Stable card");
+    default: break;
+    }
+    return {};
+}
+
+QString TeachingPanel::stepExplanation(int step)
+{
+    switch (step) {
+    case Shading:
+        return tr("Bi-level shading (eq. 4.1) marks a pixel lit when its surface turns towards the light by more "
+                  "than k, so lit and dark regions outline the animal's parts.");
+    case Edges:
+        return tr("Canny runs twice, on the shading (orange) and on the remapped depth of eq. 4.2 (blue), finding "
+                  "both creases of form and steps in depth.");
+    case Pieces:
+        return tr("The edges cut the silhouette into pieces: each colour is one connected region that no edge "
+                  "crosses.");
+    case Segments:
+        return tr("Pieces that vanish under a small erosion are dropped and the rest grow until they fill the "
+                  "silhouette, giving the segments the user may merge.");
+    case Layers:
+        return tr("Each segment becomes a layer at its mean depth (eq. 4.3), quantized into depth ranks: warm "
+                  "layers stand in front, cool ones near the backdrop.");
+    case Layout:
+        return tr("Each layer goes onto the sheet at its distance d in front of the backdrop, so that its folds "
+                  "lie on the lines v = h − d.");
+    case Connections:
+        return tr("Connections scored by eqs. 5.1–5.7 and placed best first join each layer to a deeper one or "
+                  "the backdrop; green scores high, orange low.");
+    case StableCard:
+        return tr("The physical test treats every fold as a hinge: green layers cannot move once the card stands "
+                  "at 90°, red ones still can.");
+    default: break;
+    }
+    return {};
+}
+
+void TeachingPanel::setStep(int step)
+{
+    step = std::clamp(step, 0, StepCount - 1);
+    if (step == step_) return;
+    step_ = step;
+    showStep();
+    emit stepChanged(step_);
+}
+
+void TeachingPanel::next() { setStep(step_ + 1); }
+void TeachingPanel::back() { setStep(step_ - 1); }
+
+void TeachingPanel::showStep()
+{
+    stepTitle_->setText(tr("Step %1 of %2: %3").arg(step_ + 1).arg(StepCount).arg(stepTitle(step_)));
+    stepText_->setText(stepExplanation(step_));
+    const QImage& img = images_[static_cast<std::size_t>(step_)];
+    if (img.isNull()) {
+        stepImage_->setPixmap({});
+        stepImage_->setText(tr("No card yet."));
+    } else {
+        const QSize room = stepImage_->contentsRect().size() - QSize(8, 8);
+        stepImage_->setPixmap(QPixmap::fromImage(img.scaled(room.expandedTo(QSize(16, 16)), Qt::KeepAspectRatio,
+                                                            Qt::SmoothTransformation)));
+    }
+    back_->setEnabled(step_ > 0);
+    next_->setEnabled(step_ + 1 < StepCount);
+}
+
+void TeachingPanel::resizeEvent(QResizeEvent* event)
+{
+    QWidget::resizeEvent(event);
+    showStep();
+}
+
+} // namespace origamic::ui

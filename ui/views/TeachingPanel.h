@@ -1,0 +1,91 @@
+#pragma once
+// The teaching panel: (a) for the selected layer, which of the thesis' three stability rules holds
+// it (or why none does), the connections that carry it, and whether the physical rigidity test
+// agrees — with a button that asks the 3D preview to show the motion when it does not; (b) the
+// pipeline step by step for this card: shading → edges → pieces → segments → layers → layout →
+// connections → stable card, one picture and one sentence per step.
+
+#include "graph/LayerGraphModel.h"
+#include "pipeline/Pipeline.h"
+
+#include <QImage>
+#include <QString>
+#include <QWidget>
+
+#include <array>
+#include <vector>
+
+class QLabel;
+class QPushButton;
+class QTreeWidget;
+
+namespace origamic::ui {
+
+class TeachingPanel : public QWidget {
+    Q_OBJECT
+
+public:
+    enum Step { Shading, Edges, Pieces, Segments, Layers, Layout, Connections, StableCard, StepCount };
+
+    explicit TeachingPanel(QWidget* parent = nullptr);
+
+    /// Takes what it explains from `card` (stage rasters, layers, layout, stability) and shows step 0.
+    void setCard(const CardResult& card);
+    /// Replaces a step's picture, e.g. with a grab of the layout view.
+    void setStepImage(int step, const QImage& image);
+
+    const LayerGraphModel* model() const { return model_; }
+    int selectedLayer() const { return layer_; }
+    /// What the layer part shows now: the rule verdict, the physical test's verdict.
+    QString ruleVerdict() const;
+    QString rigidityVerdict() const;
+    int connectionRows() const;
+    bool motionAvailable() const;
+
+    int stepCount() const { return StepCount; }
+    int currentStep() const { return step_; }
+    static QString stepTitle(int step);
+    static QString stepExplanation(int step);
+    QImage stepImage(int step) const;
+
+public slots:
+    /// Explains a layer (graph node id as in LayerGraphView); 0 clears.
+    void selectLayer(int layer);
+    void setStep(int step);
+    void next();
+    void back();
+
+signals:
+    /// The patches that move with the selected layer, for the 3D preview to animate.
+    void showMotionRequested(std::vector<int> patchIds);
+    void stepChanged(int step);
+
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
+private:
+    void showLayer();
+    void showStep();
+
+    LayerGraphModel* model_;
+    std::vector<Connection> connections_;
+    std::vector<Layer> cardLayers_;
+    std::vector<int> stableCardLayers_;  ///< Card layers stable by the paper's rules.
+    std::array<QImage, StepCount> images_;
+    int layer_ = 0;
+    int step_ = 0;
+
+    QLabel* layerTitle_;
+    std::array<QLabel*, 3> rules_{};
+    QLabel* ruleVerdict_;
+    QTreeWidget* connectionTable_;
+    QLabel* rigidityVerdict_;
+    QPushButton* showMotion_;
+    QLabel* stepTitle_;
+    QLabel* stepImage_;
+    QLabel* stepText_;
+    QPushButton* back_;
+    QPushButton* next_;
+};
+
+} // namespace origamic::ui

@@ -13,6 +13,7 @@
 #include "views/TeachingPanel.h"
 
 #include "PaintedSegments.h"
+#include "TestPaths.h"
 
 #include <QDir>
 #include <QMouseEvent>
@@ -23,6 +24,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -36,7 +38,8 @@ using origamic::ui::TeachingPanel;
 
 Q_DECLARE_METATYPE(origamic::GraphEdit)
 
-namespace {
+namespace
+{
 
 void saveShot(const QImage& img, const QString& name)
 {
@@ -52,7 +55,8 @@ int distinctColours(const QImage& image)
     QSet<QRgb> seen;
     for (int y = 0; y < img.height(); ++y) {
         const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x) seen.insert(row[x] & 0xffffff);
+        for (int x = 0; x < img.width(); ++x)
+            seen.insert(row[x] & 0xffffff);
     }
     return int(seen.size());
 }
@@ -90,8 +94,7 @@ void dragNode(LayerGraphView& view, int node, double toX)
         const QPointF at(from.x() + (toX - from.x()) * i / 8.0, from.y());
         sendMouse(vp, QEvent::MouseMove, view.mapFromScene(at), Qt::NoButton, Qt::LeftButton);
     }
-    sendMouse(vp, QEvent::MouseButtonRelease, view.mapFromScene(QPointF(toX, from.y())), Qt::LeftButton,
-              Qt::NoButton);
+    sendMouse(vp, QEvent::MouseButtonRelease, view.mapFromScene(QPointF(toX, from.y())), Qt::LeftButton, Qt::NoButton);
 }
 
 void clickNode(LayerGraphView& view, int node, Qt::KeyboardModifiers mods = Qt::NoModifier)
@@ -113,35 +116,54 @@ int crossingsOf(const origamic::ui::LayeredLayout& lay)
         ys.insert(ys.end(), r.positions.begin(), r.positions.end());
         ys.push_back(lay.position[std::size_t(r.to)]);
         const int c0 = lay.column[std::size_t(r.from)];
-        for (std::size_t i = 0; i + 1 < ys.size(); ++i) segs.push_back({c0 + int(i), ys[i], ys[i + 1]});
+        for (std::size_t i = 0; i + 1 < ys.size(); ++i)
+            segs.push_back({c0 + int(i), ys[i], ys[i + 1]});
     }
     int n = 0;
     for (std::size_t i = 0; i < segs.size(); ++i)
         for (std::size_t j = i + 1; j < segs.size(); ++j)
-            if (segs[i].column == segs[j].column)
-                n += (segs[i].a - segs[j].a) * (segs[i].b - segs[j].b) < 0;
+            if (segs[i].column == segs[j].column) n += (segs[i].a - segs[j].a) * (segs[i].b - segs[j].b) < 0;
     return n;
 }
 
 } // namespace
 
-class LayerGraphTest : public QObject {
+class LayerGraphTest : public QObject
+{
     Q_OBJECT
 
     CardResult bunny;
+    CardResult elephant;
 
-private slots:
+  private slots:
     void initTestCase()
     {
         qRegisterMetaType<origamic::GraphEdit>();
         origamic::Scene scene;
         origamic::SceneModel model{origamic::loadMesh(ORIGAMIC_SAMPLE_MODEL), {}};
-        model.placement.orientation.front = origamic::Axis::PosZ;  // the bunny's side view
+        model.placement.orientation.front = origamic::Axis::PosZ; // the bunny's side view
         scene.models.push_back(std::move(model));
         origamic::PipelineParams params;
         params.maxRefinements = 20;
         bunny = origamic::generateCard(scene, params);
         QVERIFY(bunny.initialLayers.layers.size() >= 3);
+        // A richer graph for the pictures: the elephant's first layout, before any refinement,
+        // with depths on the longest path (several layers share a rank).
+        const auto elephantPath = origamic::test::cgalMesh("elephant.off");
+        if (!std::filesystem::exists(elephantPath)) {
+            qWarning("%s is missing (Debian package libcgal-demo): the pictures show the bunny", elephantPath.c_str());
+            elephant = bunny;
+            return;
+        }
+        origamic::Scene rich;
+        rich.models.push_back({origamic::loadMesh(elephantPath), {}});
+        origamic::PipelineParams richParams;
+        richParams.maxRefinements = 0;
+        richParams.shape.cannyHigh = 0.1;
+        richParams.shape.cannyLow = 0.04;
+        richParams.layers.mode = origamic::DepthMode::LongestPath;
+        elephant = origamic::generateCard(rich, richParams);
+        QVERIFY(elephant.initialLayers.layers.size() >= 5);
     }
 
     void modelMirrorsTheCoreGraph()
@@ -193,7 +215,7 @@ private slots:
         QCOMPARE(ok.edit.kind, GraphEdit::Kind::MoveToRank);
         QCOMPARE(ok.edit.rank, 2);
         const LayerSet moved = origamic::buildLayers(shape, set.card, origamic::LayerParams{}, {ok.edit});
-        QCOMPARE(moved.layers[3].rank, 2);  // the core applies it: same layer, new rank, no refusal
+        QCOMPARE(moved.layers[3].rank, 2); // the core applies it: same layer, new rank, no refusal
         QVERIFY(std::none_of(moved.notes.begin(), moved.notes.end(),
                              [](const auto& n) { return n.message.find("refused") != std::string::npos; }));
 
@@ -208,7 +230,7 @@ private slots:
         const auto invert = model.moveToRank(4, 0);
         QVERIFY(!invert.accepted);
         QVERIFY2(invert.reason.contains("invert"), qPrintable(invert.reason));
-        QVERIFY(model.moveToRank(1, 2).reason.contains("layer 2"));  // 1 must stay in front of 2
+        QVERIFY(model.moveToRank(1, 2).reason.contains("layer 2")); // 1 must stay in front of 2
         QVERIFY(model.moveToRank(4, 4).reason.contains("outside 0..3"));
         QVERIFY(!model.moveToRank(0, 1).accepted);
         QVERIFY(!model.moveToRank(5, 1).accepted);
@@ -251,9 +273,9 @@ private slots:
                 if (column[a] == column[b]) QVERIFY(std::abs(lay.position[a] - lay.position[b]) >= 14.0 - 1e-9);
 
         // K(3,3)-like pair of columns has crossings whatever the order: reported honestly.
-        const auto k33 = origamic::ui::layoutLayered({0, 0, 0, 1, 1, 1},
-                                                     {{0, 3}, {0, 4}, {0, 5}, {1, 3}, {1, 4}, {1, 5}, {2, 3}, {2, 4}, {2, 5}},
-                                                     std::vector<double>(6, 10.0), 2.0, 4.0);
+        const auto k33 = origamic::ui::layoutLayered(
+            {0, 0, 0, 1, 1, 1}, {{0, 3}, {0, 4}, {0, 5}, {1, 3}, {1, 4}, {1, 5}, {2, 3}, {2, 4}, {2, 5}},
+            std::vector<double>(6, 10.0), 2.0, 4.0);
         QCOMPARE(k33.crossings, crossingsOf(k33));
         QVERIFY(k33.crossings > 0);
     }
@@ -370,7 +392,7 @@ private slots:
         GraphEdit first;
         first.kind = GraphEdit::Kind::Delete;
         first.anchorMm = {1, 2};
-        edits.push_back(first);  // an edit made before this one stays put
+        edits.push_back(first); // an edit made before this one stays put
         int reruns = 0;
         GraphEdit move;
         move.kind = GraphEdit::Kind::MoveToRank;
@@ -385,7 +407,8 @@ private slots:
         QCOMPARE(int(edits.size()), 2);
         QVERIFY(origamic::ui::GraphEditCommand::sameEdit(edits[1], move));
         QCOMPARE(reruns, 1);
-        QVERIFY2(stack.text(0).contains("rank 2") && stack.text(0).contains("(12.0, 30.5) mm"), qPrintable(stack.text(0)));
+        QVERIFY2(stack.text(0).contains("rank 2") && stack.text(0).contains("(12.0, 30.5) mm"),
+                 qPrintable(stack.text(0)));
         stack.push(new origamic::ui::GraphEditCommand(edits, merge, [&] { ++reruns; }));
         QCOMPARE(int(edits.size()), 3);
         QVERIFY(stack.text(1).startsWith("Merge"));
@@ -404,74 +427,99 @@ private slots:
         QCOMPARE(reruns, 6);
     }
 
-    void bunnyGraphAndScreenshot()
+    void realCardsGraphAndScreenshot()
     {
-        LayerGraphView view;
-        view.resize(1680, 760);
-        view.setCard(bunny);
-        view.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&view));
-        const LayerGraphModel& model = *view.model();
-        const LayerSet& set = bunny.initialLayers;
-        QCOMPARE(model.layerCount(), int(set.layers.size()));
-        const LayerGraph core(set);
-        std::vector<std::pair<int, int>> edges;
-        for (const auto& e : model.edges()) edges.emplace_back(e.from, e.to);
-        QCOMPARE(edges, core.edges());
-        std::map<int, const origamic::LayerStability*> verdict;
-        for (const auto& s : bunny.stability.layers) verdict[s.layer] = &s;
-        for (int id = 1; id <= model.layerCount(); ++id) {
-            const auto* n = model.node(id);
-            QVERIFY(n->cardLayer >= 1);
-            QVERIFY(verdict.count(n->cardLayer));
-            QCOMPARE(n->rigidity == LayerGraphModel::Rigidity::Rigid, verdict[n->cardLayer]->rigid);
-            QCOMPARE(view.nodeCentre(id).x(), LayerGraphView::columnX(n->rank + 1));
-            QVERIFY(view.nodeToolTip(id).contains(QString::fromStdString(verdict[n->cardLayer]->reason)));
+        for (const CardResult* card : {&bunny, &elephant}) {
+            LayerGraphView view;
+            view.resize(1320, 800);
+            view.setCard(*card);
+            view.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&view));
+            const LayerGraphModel& model = *view.model();
+            const LayerSet& set = card->initialLayers;
+            QCOMPARE(model.layerCount(), int(set.layers.size()));
+            const LayerGraph core(set);
+            std::vector<std::pair<int, int>> edges;
+            for (const auto& e : model.edges())
+                edges.emplace_back(e.from, e.to);
+            QCOMPARE(edges, core.edges());
+            std::map<int, const origamic::LayerStability*> verdict;
+            for (const auto& s : card->stability.layers)
+                verdict[s.layer] = &s;
+            for (int id = 1; id <= model.layerCount(); ++id) {
+                const auto* n = model.node(id);
+                QVERIFY(n->cardLayer >= 1);
+                QVERIFY(verdict.count(n->cardLayer));
+                QCOMPARE(n->rigidity == LayerGraphModel::Rigidity::Rigid, verdict[n->cardLayer]->rigid);
+                QCOMPARE(view.nodeCentre(id).x(), LayerGraphView::columnX(n->rank + 1));
+                QVERIFY(view.nodeToolTip(id).contains(QString::fromStdString(verdict[n->cardLayer]->reason)));
+            }
+            for (const auto& a : model.nodes())
+                for (const auto& b : model.nodes())
+                    if (a.id < b.id) QVERIFY(!view.nodeRect(a.id).intersects(view.nodeRect(b.id)));
+            QCOMPARE(crossingsOf(view.layeredLayout()), view.layeredLayout().crossings);
+            if (card != &elephant) continue;
+            // The picture: a not-rigid layer selected, its edges lit.
+            int pick = 1;
+            for (int id = 1; id <= model.layerCount(); ++id)
+                if (model.node(id)->rigidity == LayerGraphModel::Rigidity::NotRigid) pick = id;
+            view.selectLayer(pick);
+            const QImage shot = view.grab().toImage();
+            QVERIFY(distinctColours(shot) > 200);
+            saveShot(shot, QStringLiteral("layer-graph.png"));
         }
-        view.selectLayer(model.nodeOfCardLayer(bunny.stability.layers.front().layer));
-        const QImage shot = view.grab().toImage();
-        QVERIFY(distinctColours(shot) > 200);
-        saveShot(shot, QStringLiteral("layer-graph.png"));
     }
 
     void teachingPanelExplainsRules()
     {
-        TeachingPanel panel;
-        panel.resize(560, 1020);
-        panel.setCard(bunny);
-        panel.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&panel));
-        const LayerGraphModel& model = *panel.model();
-        int withRule = 0;
-        for (int id = 1; id <= model.layerCount(); ++id) {
-            const auto* n = model.node(id);
-            panel.selectLayer(id);
-            QCOMPARE(panel.selectedLayer(), id);
-            if (n->paperStable) {
-                ++withRule;
-                QVERIFY2(panel.ruleVerdict().startsWith(QString("Stable by rule %1.").arg(int(n->paperRule))),
-                         qPrintable(panel.ruleVerdict()));
-            } else {
-                QVERIFY2(panel.ruleVerdict().startsWith("None of the three rules applies"), qPrintable(panel.ruleVerdict()));
+        for (const CardResult* card : {&bunny, &elephant}) {
+            TeachingPanel panel;
+            panel.resize(560, 1060);
+            panel.setCard(*card);
+            panel.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&panel));
+            const LayerGraphModel& model = *panel.model();
+            int withRule = 0;
+            const auto holdingOf = [&](int id) {
+                int k = 0;
+                for (const auto& c : card->layout.connections)
+                    k += c.source == model.node(id)->cardLayer || c.target == model.node(id)->cardLayer;
+                return k;
+            };
+            for (int id = 1; id <= model.layerCount(); ++id) {
+                const auto* n = model.node(id);
+                panel.selectLayer(id);
+                QCOMPARE(panel.selectedLayer(), id);
+                if (n->paperStable) {
+                    ++withRule;
+                    QVERIFY2(panel.ruleVerdict().startsWith(QString("Stable by rule %1.").arg(int(n->paperRule))),
+                             qPrintable(panel.ruleVerdict()));
+                } else {
+                    QVERIFY2(panel.ruleVerdict().startsWith("None of the three rules applies"),
+                             qPrintable(panel.ruleVerdict()));
+                }
+                const bool agree = n->paperStable == (n->rigidity == LayerGraphModel::Rigidity::Rigid);
+                QCOMPARE(panel.rigidityVerdict().contains("disagrees"), !agree);
+                QCOMPARE(panel.motionAvailable(),
+                         n->rigidity == LayerGraphModel::Rigidity::NotRigid && !n->movingPatches.empty());
+                QCOMPARE(panel.connectionRows(), holdingOf(id));
             }
-            const bool agree = n->paperStable == (n->rigidity == LayerGraphModel::Rigidity::Rigid);
-            QCOMPARE(panel.rigidityVerdict().contains("disagrees"), !agree);
-            QCOMPARE(panel.motionAvailable(), n->rigidity == LayerGraphModel::Rigidity::NotRigid && !n->movingPatches.empty());
-            int holding = 0;
-            for (const auto& c : bunny.layout.connections) holding += c.source == n->cardLayer || c.target == n->cardLayer;
-            QCOMPARE(panel.connectionRows(), holding);
+            if (card == &bunny) QVERIFY(withRule > 0);
+            if (card != &elephant) continue;
+            // The picture: a layer that moves (so "Show motion" shows), with the most connections.
+            int pick = 1;
+            const auto score = [&](int id) {
+                const auto* n = model.node(id);
+                const bool rigid = n->rigidity == LayerGraphModel::Rigidity::Rigid;
+                return (!rigid && !n->movingPatches.empty() ? 1000 : 0) + 10 * holdingOf(id) +
+                       (n->paperStable != rigid ? 5 : 0);
+            };
+            for (int id = 1; id <= model.layerCount(); ++id)
+                if (score(id) > score(pick)) pick = id;
+            panel.selectLayer(pick);
+            panel.setStep(TeachingPanel::Connections);
+            saveShot(panel.grab().toImage(), QStringLiteral("teaching.png"));
         }
-        QVERIFY(withRule > 0);
-        // The screenshot shows the layer holding the most connections.
-        int best = 1, most = -1;
-        for (int id = 1; id <= model.layerCount(); ++id) {
-            int k = 0;
-            for (const auto& c : bunny.layout.connections) k += c.source == model.node(id)->cardLayer || c.target == model.node(id)->cardLayer;
-            if (k > most) most = k, best = id;
-        }
-        panel.selectLayer(best);
-        panel.setStep(TeachingPanel::Connections);
-        saveShot(panel.grab().toImage(), QStringLiteral("teaching.png"));
     }
 
     void teachingPanelStepsThroughTheStages()
@@ -499,10 +547,12 @@ private slots:
             QVERIFY(!img.isNull());
             QVERIFY2(distinctColours(img) >= 3, qPrintable(QString("step %1").arg(s)));
             QCOMPARE(next->isEnabled(), s + 1 < panel.stepCount());
-            if (next->isEnabled()) QTest::mouseClick(next, Qt::LeftButton);
-            else panel.next();
+            if (next->isEnabled())
+                QTest::mouseClick(next, Qt::LeftButton);
+            else
+                panel.next();
         }
-        QCOMPARE(panel.currentStep(), panel.stepCount() - 1);  // stays on the last
+        QCOMPARE(panel.currentStep(), panel.stepCount() - 1); // stays on the last
         QCOMPARE(changed.count(), panel.stepCount() - 1);
         QCOMPARE(titles.size(), panel.stepCount());
         QCOMPARE(texts.size(), panel.stepCount());
@@ -523,7 +573,8 @@ private slots:
             s.layer = id;
             s.rigid = id != 4;
             s.paperStable = true;
-            s.paperRule = id == 4 ? origamic::PaperRule::GroundOrBackdropAndStable : origamic::PaperRule::GroundAndBackdrop;
+            s.paperRule =
+                id == 4 ? origamic::PaperRule::GroundOrBackdropAndStable : origamic::PaperRule::GroundAndBackdrop;
             s.movingPatches = id == 4 ? std::vector<int>{7, 9} : std::vector<int>{};
             s.reason = id == 4 ? "moves" : "rigid";
             card.stability.layers.push_back(s);

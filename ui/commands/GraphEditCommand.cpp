@@ -5,11 +5,16 @@
 #include <algorithm>
 #include <utility>
 
-namespace origamic::ui {
+namespace origamic::ui
+{
 
-namespace {
+namespace
+{
 
-QString tr(const char* text) { return QCoreApplication::translate("GraphEditCommand", text); }
+QString tr(const char* text)
+{
+    return QCoreApplication::translate("GraphEditCommand", text);
+}
 
 QString at(const Vec2& p)
 {
@@ -59,7 +64,8 @@ void GraphEditCommand::undo()
     if (index_ < edits_.size() && sameEdit(edits_[index_], edit_)) {
         edits_.erase(edits_.begin() + static_cast<std::ptrdiff_t>(index_));
     } else {
-        const auto it = std::find_if(edits_.rbegin(), edits_.rend(), [&](const GraphEdit& e) { return sameEdit(e, edit_); });
+        const auto it =
+            std::find_if(edits_.rbegin(), edits_.rend(), [&](const GraphEdit& e) { return sameEdit(e, edit_); });
         if (it == edits_.rend()) return;
         edits_.erase(std::next(it).base());
     }

@@ -12,10 +12,12 @@
 #include <functional>
 #include <vector>
 
-namespace origamic::ui {
+namespace origamic::ui
+{
 
-class GraphEditCommand : public QUndoCommand {
-public:
+class GraphEditCommand : public QUndoCommand
+{
+  public:
     GraphEditCommand(std::vector<GraphEdit>& edits, const GraphEdit& edit, std::function<void()> rerun,
                      QUndoCommand* parent = nullptr);
 
@@ -27,11 +29,11 @@ public:
     static QString describe(const GraphEdit& edit);
     static bool sameEdit(const GraphEdit& a, const GraphEdit& b);
 
-private:
+  private:
     std::vector<GraphEdit>& edits_;
     GraphEdit edit_;
     std::function<void()> rerun_;
-    std::size_t index_ = 0;  ///< Where redo put it.
+    std::size_t index_ = 0; ///< Where redo put it.
 };
 
 } // namespace origamic::ui

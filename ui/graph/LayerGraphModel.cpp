@@ -2,53 +2,64 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
-namespace origamic::ui {
+namespace origamic::ui
+{
 
-namespace {
+namespace
+{
 
 constexpr int kThumbnailPx = 112;
 
-// Per layer, which thumbnail pixels it covers; the silhouette's box is scaled into the square.
+// Per layer a picture of it in colour among the grey silhouette, framed on the layer itself (at
+// least a third of the silhouette's size) so that a small layer still shows where it sits.
 std::vector<QImage> thumbnails(const LayerSet& set)
 {
     const LabelMap& L = set.labels;
     const int n = static_cast<int>(set.layers.size());
-    int x0 = L.width, y0 = L.height, x1 = -1, y1 = -1;
+    struct Box {
+        int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1, y1 = -1;
+        void add(int x, int y)
+        {
+            x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        }
+    };
+    std::vector<Box> box(static_cast<std::size_t>(n) + 1); // [0] the silhouette
     for (int y = 0; y < L.height; ++y)
         for (int x = 0; x < L.width; ++x)
-            if (L.at(x, y) > 0) {
-                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+            if (const int l = L.at(x, y); l > 0 && l <= n) {
+                box[0].add(x, y);
+                box[static_cast<std::size_t>(l)].add(x, y);
             }
     std::vector<QImage> out(static_cast<std::size_t>(n));
-    if (x1 < 0) return out;
-    const int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
-    const double scale = double(kThumbnailPx - 4) / std::max(bw, bh);  // 2 px of air around the shape
-    const int tw = std::max(1, int(std::ceil(bw * scale))) + 4, th = std::max(1, int(std::ceil(bh * scale))) + 4;
-    std::vector<std::vector<std::uint8_t>> cover(static_cast<std::size_t>(n) + 1,
-                                                 std::vector<std::uint8_t>(static_cast<std::size_t>(tw * th), 0));
-    for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-            const int l = L.at(x, y);
-            if (l <= 0 || l > n) continue;
-            const int tx = std::min(tw - 1, 2 + int((x - x0) * scale)), ty = std::min(th - 1, 2 + int((y - y0) * scale));
-            const auto t = static_cast<std::size_t>(ty * tw + tx);
-            cover[0][t] = 1;
-            cover[static_cast<std::size_t>(l)][t] = 1;
-        }
+    if (box[0].x1 < 0) return out;
+    const double minSide = std::max(box[0].x1 - box[0].x0, box[0].y1 - box[0].y0) / 3.0;
+    const QRgb rest = qRgb(118, 124, 134);
     for (int id = 1; id <= n; ++id) {
-        const Layer& layer = set.layers[static_cast<std::size_t>(id - 1)];
-        QImage img(tw, th, QImage::Format_ARGB32_Premultiplied);
+        const Box& b = box[static_cast<std::size_t>(id)];
+        if (b.x1 < 0) continue;
+        // A square frame around the layer: twice its size, never below minSide.
+        const double cx = (b.x0 + b.x1) / 2.0, cy = (b.y0 + b.y1) / 2.0;
+        const double side = std::max({minSide, 1.6 * (b.x1 - b.x0 + 1), 1.6 * (b.y1 - b.y0 + 1)});
+        const double scale = kThumbnailPx / side;
+        const QRgb mine =
+            LayerGraphModel::depthColour(set.layers[static_cast<std::size_t>(id - 1)].rank, set.rankCount).rgb();
+        QImage img(kThumbnailPx, kThumbnailPx, QImage::Format_ARGB32_Premultiplied);
         img.fill(Qt::transparent);
-        const QRgb mine = LayerGraphModel::depthColour(layer.rank, set.rankCount).rgb();
-        const QRgb rest = qRgb(96, 100, 108);
-        for (int ty = 0; ty < th; ++ty) {
+        for (int ty = 0; ty < kThumbnailPx; ++ty) {
             auto* row = reinterpret_cast<QRgb*>(img.scanLine(ty));
-            for (int tx = 0; tx < tw; ++tx) {
-                const auto t = static_cast<std::size_t>(ty * tw + tx);
-                if (cover[static_cast<std::size_t>(id)][t]) row[tx] = mine;
-                else if (cover[0][t]) row[tx] = rest;
+            const int y = static_cast<int>(std::floor(cy - side / 2 + (ty + 0.5) / scale));
+            if (y < 0 || y >= L.height) continue;
+            for (int tx = 0; tx < kThumbnailPx; ++tx) {
+                const int x = static_cast<int>(std::floor(cx - side / 2 + (tx + 0.5) / scale));
+                if (x < 0 || x >= L.width) continue;
+                const int l = L.at(x, y);
+                if (l == id)
+                    row[tx] = mine;
+                else if (l > 0)
+                    row[tx] = rest;
             }
         }
         out[static_cast<std::size_t>(id - 1)] = img;
@@ -98,7 +109,8 @@ void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stabilit
     const double pxArea = set.card.pxPerMm > 0 ? 1.0 / (set.card.pxPerMm * set.card.pxPerMm) : 0.0;
     std::map<int, const LayerStability*> verdict;
     if (stability)
-        for (const LayerStability& s : stability->layers) verdict[s.layer] = &s;
+        for (const LayerStability& s : stability->layers)
+            verdict[s.layer] = &s;
     const std::vector<QImage> thumbs = thumbnails(set);
 
     Node groundNode;
@@ -194,9 +206,12 @@ QString LayerGraphModel::nodeName(int node) const
     const Node* nd = this->node(node);
     if (!nd) return tr("node %1").arg(node);
     switch (nd->kind) {
-    case NodeKind::Ground: return tr("the ground");
-    case NodeKind::Backdrop: return tr("the backdrop");
-    case NodeKind::Layer: break;
+    case NodeKind::Ground:
+        return tr("the ground");
+    case NodeKind::Backdrop:
+        return tr("the backdrop");
+    case NodeKind::Layer:
+        break;
     }
     return tr("layer %1").arg(node);
 }
@@ -300,7 +315,8 @@ LayerGraphModel::EditCheck LayerGraphModel::deleteLayer(int node, bool removeFro
     }
     if (!removeFromCard) {
         bool hasNeighbour = false;
-        for (int other = 1; other <= layerCount(); ++other) hasNeighbour = hasNeighbour || neighbours(node, other);
+        for (int other = 1; other <= layerCount(); ++other)
+            hasNeighbour = hasNeighbour || neighbours(node, other);
         if (!hasNeighbour) {
             check.reason = tr("%1 touches no other layer, so there is nothing to join; remove it from the card "
                               "instead.")

@@ -27,42 +27,44 @@
 #include <utility>
 #include <vector>
 
-namespace origamic::ui {
+namespace origamic::ui
+{
 
-class LayerGraphModel : public QObject {
+class LayerGraphModel : public QObject
+{
     Q_OBJECT
 
-public:
+  public:
     enum class NodeKind { Ground, Layer, Backdrop };
     enum class Rigidity { Unknown, Rigid, NotRigid };
 
     struct Node {
-        int id = 0;                       ///< Vertex of the layer graph: 0 ground, 1..N layer id, N+1 backdrop.
+        int id = 0; ///< Vertex of the layer graph: 0 ground, 1..N layer id, N+1 backdrop.
         NodeKind kind = NodeKind::Layer;
-        int rank = 0;                     ///< Depth rank (0 = frontmost); ground −1, backdrop rankCount.
-        double distanceMm = 0;            ///< In front of the backdrop (GEOMETRY.md's d); ground: the frontmost's.
-        double meanDepth = 0;             ///< Eq. 4.3 mean remapped depth.
-        double areaMm2 = 0;               ///< Front-view area.
+        int rank = 0;          ///< Depth rank (0 = frontmost); ground −1, backdrop rankCount.
+        double distanceMm = 0; ///< In front of the backdrop (GEOMETRY.md's d); ground: the frontmost's.
+        double meanDepth = 0;  ///< Eq. 4.3 mean remapped depth.
+        double areaMm2 = 0;    ///< Front-view area.
         bool touchesGround = false;
-        QPointF anchorMm;                 ///< A card point inside the layer: what edits address.
-        int cardLayer = 0;                ///< The final card's layer holding it (0 = none / not a layer).
+        QPointF anchorMm;  ///< A card point inside the layer: what edits address.
+        int cardLayer = 0; ///< The final card's layer holding it (0 = none / not a layer).
         Rigidity rigidity = Rigidity::Unknown;
-        PaperRule paperRule = PaperRule::None;  ///< The thesis rule that made its card layer stable.
+        PaperRule paperRule = PaperRule::None; ///< The thesis rule that made its card layer stable.
         bool paperStable = false;
-        QString reason;                   ///< The stability report's sentence for its card layer.
-        std::vector<int> movingPatches;   ///< Sheet patches that move with it (empty when rigid).
-        QImage thumbnail;                 ///< The silhouette in grey with this layer's pixels in colour.
+        QString reason;                 ///< The stability report's sentence for its card layer.
+        std::vector<int> movingPatches; ///< Sheet patches that move with it (empty when rigid).
+        QImage thumbnail;               ///< The silhouette in grey with this layer's pixels in colour.
     };
 
     struct Edge {
-        int from = 0, to = 0;  ///< Shallower → deeper.
+        int from = 0, to = 0; ///< Shallower → deeper.
         int sharedBorderPx = 0;
     };
 
     /// The answer to "may I ask the core for this edit?": the edit when accepted, else why not.
     struct EditCheck {
         bool accepted = false;
-        QString reason;     ///< Translated; empty when accepted.
+        QString reason; ///< Translated; empty when accepted.
         GraphEdit edit;
         explicit operator bool() const { return accepted; }
     };
@@ -79,7 +81,7 @@ public:
     int backdrop() const { return static_cast<int>(nodes_.size()) - 1; }
     int layerCount() const { return std::max(0, static_cast<int>(nodes_.size()) - 2); }
     int rankCount() const { return rankCount_; }
-    double kappaMm() const { return kappaMm_; }  ///< The depth step between neighbouring ranks.
+    double kappaMm() const { return kappaMm_; } ///< The depth step between neighbouring ranks.
     /// Distance in front of the backdrop of a rank (rankCount = the backdrop, 0 mm).
     double distanceOfRank(int rank) const { return kappaMm_ * (rankCount_ - rank); }
     bool isLayer(int node) const { return node >= 1 && node <= layerCount(); }
@@ -108,11 +110,11 @@ public:
     /// Fill of a depth rank: warm at the front (rank 0), cool towards the backdrop.
     static QColor depthColour(int rank, int rankCount);
 
-signals:
+  signals:
     /// The whole graph was rebuilt (new card or cleared).
     void graphReset();
 
-private:
+  private:
     void build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers);
 
     std::vector<Node> nodes_;

@@ -8,19 +8,20 @@
 #include <utility>
 #include <vector>
 
-namespace origamic::ui {
+namespace origamic::ui
+{
 
 struct LayeredLayout {
     /// An edge as drawn: from `from` to `to` through one point per column strictly between.
     struct Route {
         int from = 0, to = 0;
-        std::vector<double> positions;  ///< Position of the dummy vertex in column(from)+1 .. column(to)-1.
+        std::vector<double> positions; ///< Position of the dummy vertex in column(from)+1 .. column(to)-1.
     };
-    std::vector<int> column;        ///< Per node, as given.
-    std::vector<int> order;         ///< Per node: index within its column, top first, dummies counted.
-    std::vector<double> position;   ///< Per node: centre along the column (same unit as the heights).
-    std::vector<Route> routes;      ///< Per edge, in the order given.
-    int crossings = 0;              ///< Edge crossings between neighbouring columns of the final order.
+    std::vector<int> column;      ///< Per node, as given.
+    std::vector<int> order;       ///< Per node: index within its column, top first, dummies counted.
+    std::vector<double> position; ///< Per node: centre along the column (same unit as the heights).
+    std::vector<Route> routes;    ///< Per edge, in the order given.
+    int crossings = 0;            ///< Edge crossings between neighbouring columns of the final order.
 };
 
 /// Lays out nodes 0..column.size()-1. Edges must go from a smaller column to a larger one (others

@@ -14,13 +14,15 @@
 #include <algorithm>
 #include <cmath>
 
-namespace origamic::ui {
+namespace origamic::ui
+{
 
-namespace {
+namespace
+{
 
 using Kind = LayerGraphModel::NodeKind;
 
-constexpr double kLayerNodeHeight = 100;
+constexpr double kLayerNodeHeight = 112;
 constexpr double kEndNodeHeight = 62;
 constexpr double kHeaderHeight = 24;
 constexpr double kDummyHeight = 12;
@@ -41,7 +43,10 @@ const QColor kNotRigid(240, 82, 73);
 const QColor kAllowed(63, 185, 80, 40);
 const QColor kRefused(240, 82, 73, 40);
 
-double heightOf(Kind kind) { return kind == Kind::Layer ? kLayerNodeHeight : kEndNodeHeight; }
+double heightOf(Kind kind)
+{
+    return kind == Kind::Layer ? kLayerNodeHeight : kEndNodeHeight;
+}
 
 QFont uiFont(double pixelSize, bool bold = false)
 {
@@ -54,10 +59,14 @@ QFont uiFont(double pixelSize, bool bold = false)
 QString ruleText(PaperRule rule)
 {
     switch (rule) {
-    case PaperRule::GroundAndBackdrop: return LayerGraphView::tr("rule 1: ground and backdrop");
-    case PaperRule::GroundOrBackdropAndStable: return LayerGraphView::tr("rule 2: ground or backdrop + stable layer");
-    case PaperRule::TwoStableLayers: return LayerGraphView::tr("rule 3: two stable layers");
-    case PaperRule::None: break;
+    case PaperRule::GroundAndBackdrop:
+        return LayerGraphView::tr("rule 1 · ground and backdrop");
+    case PaperRule::GroundOrBackdropAndStable:
+        return LayerGraphView::tr("rule 2 · ground or backdrop + stable");
+    case PaperRule::TwoStableLayers:
+        return LayerGraphView::tr("rule 3 · two stable layers");
+    case PaperRule::None:
+        break;
     }
     return LayerGraphView::tr("no paper rule");
 }
@@ -93,8 +102,9 @@ void paintBadge(QPainter* p, const QPointF& c, double r, LayerGraphModel::Rigidi
 
 // ---- node ----------------------------------------------------------------------------------------
 
-class LayerGraphNodeItem : public QGraphicsItem {
-public:
+class LayerGraphNodeItem : public QGraphicsItem
+{
+  public:
     LayerGraphNodeItem(LayerGraphView* view, const LayerGraphModel::Node& node, int rankCount)
         : view_(view), node_(node), rankCount_(rankCount), height_(heightOf(node.kind))
     {
@@ -123,7 +133,7 @@ public:
     }
     QPointF inPort() const { return pos() + QPointF(-LayerGraphView::kNodeWidth / 2, 0); }
     QPointF outPort() const { return pos() + QPointF(LayerGraphView::kNodeWidth / 2, 0); }
-    double homeX = 0;  ///< Centre x of its column, where a refused drag returns it.
+    double homeX = 0; ///< Centre x of its column, where a refused drag returns it.
 
     void paint(QPainter* p, const QStyleOptionGraphicsItem* option, QWidget*) override
     {
@@ -148,7 +158,7 @@ public:
         p->setPen(selected ? QPen(kHighlight, 2.4) : QPen(QColor(18, 19, 22), 1.2));
         p->setBrush(Qt::NoBrush);
         p->drawRoundedRect(b, kCorner, kCorner);
-        if (lod < 0.25) return;  // Far out the boxes alone read better than blurred text.
+        if (lod < 0.25) return; // Far out the boxes alone read better than blurred text.
 
         // Ports where edges enter (left) and leave (right).
         p->setPen(QPen(QColor(18, 19, 22), 1));
@@ -160,7 +170,7 @@ public:
         p->setFont(uiFont(13, true));
         p->setPen(layer ? QColor(20, 20, 24) : kText);
         if (layer) p->setPen(header.lightness() > 150 ? QColor(24, 24, 28) : QColor(240, 240, 240));
-        const QString name = layer ? LayerGraphView::tr("Layer %1").arg(node_.id)
+        const QString name = layer                        ? LayerGraphView::tr("Layer %1").arg(node_.id)
                              : node_.kind == Kind::Ground ? LayerGraphView::tr("Ground")
                                                           : LayerGraphView::tr("Backdrop");
         p->drawText(title, Qt::AlignVCenter | Qt::AlignLeft, name);
@@ -175,19 +185,21 @@ public:
         if (!layer) {
             p->setFont(uiFont(11.5));
             p->setPen(kTextDim);
-            const QString line = node_.kind == Kind::Ground
-                                     ? LayerGraphView::tr("holds %n layer(s) from below", "",
-                                                          int(view_->model()->children(node_.id).size()))
-                                     : LayerGraphView::tr("holds %n layer(s) from behind", "",
-                                                          int(view_->model()->parents(node_.id).size()));
+            const int held = int(node_.kind == Kind::Ground ? view_->model()->children(node_.id).size()
+                                                            : view_->model()->parents(node_.id).size());
+            const QString layers =
+                held == 1 ? LayerGraphView::tr("1 layer") : LayerGraphView::tr("%1 layers").arg(held);
+            const QString line = node_.kind == Kind::Ground ? LayerGraphView::tr("holds %1 from below").arg(layers)
+                                                            : LayerGraphView::tr("holds %1 from behind").arg(layers);
             p->drawText(QRectF(b.left() + 10, top + 4, b.width() - 20, b.height() - kHeaderHeight - 8),
-                        Qt::AlignLeft | Qt::AlignVCenter, line + QLatin1Char('\n') +
-                        (node_.kind == Kind::Ground ? LayerGraphView::tr("horizontal, fixed")
-                                                    : LayerGraphView::tr("vertical, fixed · 0 mm")));
+                        Qt::AlignLeft | Qt::AlignVCenter,
+                        line + QLatin1Char('\n') +
+                            (node_.kind == Kind::Ground ? LayerGraphView::tr("horizontal, fixed")
+                                                        : LayerGraphView::tr("vertical, fixed · 0 mm")));
             return;
         }
         // Thumbnail well.
-        const QRectF well(b.left() + 8, top + 7, 62, 62);
+        const QRectF well(b.left() + 8, top + 6, 58, 56);
         p->setPen(Qt::NoPen);
         p->setBrush(QColor(30, 32, 36));
         p->drawRoundedRect(well, 3, 3);
@@ -207,26 +219,29 @@ public:
         p->setPen(kTextDim);
         p->drawText(QRectF(tx, top + 25, tw, 16), Qt::AlignLeft | Qt::AlignVCenter,
                     LayerGraphView::tr("area %1 mm²").arg(node_.areaMm2, 0, 'f', 0));
-        QString verdict;
+        QString verdict = LayerGraphView::tr("stability not assessed");
         QColor verdictColour = kTextDim;
         if (node_.rigidity == LayerGraphModel::Rigidity::Rigid) {
             verdict = node_.paperStable ? ruleText(node_.paperRule) : LayerGraphView::tr("rigid by the linkage");
             verdictColour = kRigid.lighter(120);
         } else if (node_.rigidity == LayerGraphModel::Rigidity::NotRigid) {
-            verdict = LayerGraphView::tr("not rigid: moves");
+            verdict = node_.paperStable ? LayerGraphView::tr("moves, though %1").arg(ruleText(node_.paperRule))
+                                        : LayerGraphView::tr("not rigid · no rule holds it");
             verdictColour = kNotRigid.lighter(115);
         }
+        if (node_.cardLayer != node_.id && node_.cardLayer > 0)
+            p->drawText(QRectF(tx, top + 42, tw, 16), Qt::AlignLeft | Qt::AlignVCenter,
+                        LayerGraphView::tr("in card layer %1").arg(node_.cardLayer));
+        // The verdict gets the node's full width: the rule's words are the point of it.
+        const QRectF strip(b.left() + 1, b.bottom() - 24, b.width() - 2, 23);
+        p->setPen(QPen(QColor(30, 32, 36), 1));
+        p->drawLine(strip.topLeft(), strip.topRight());
         p->setPen(verdictColour);
-        p->drawText(QRectF(tx, top + 43, tw, 16), Qt::AlignLeft | Qt::AlignVCenter,
-                    p->fontMetrics().elidedText(verdict, Qt::ElideRight, int(tw)));
-        if (node_.cardLayer != node_.id && node_.cardLayer > 0) {
-            p->setPen(kTextDim);
-            p->drawText(QRectF(tx, top + 59, tw, 14), Qt::AlignLeft | Qt::AlignVCenter,
-                        LayerGraphView::tr("→ card layer %1").arg(node_.cardLayer));
-        }
+        p->drawText(strip.adjusted(9, 0, -8, 0), Qt::AlignLeft | Qt::AlignVCenter,
+                    p->fontMetrics().elidedText(verdict, Qt::ElideRight, int(strip.width() - 17)));
     }
 
-protected:
+  protected:
     QVariant itemChange(GraphicsItemChange change, const QVariant& value) override
     {
         if (change == ItemSelectedHasChanged) update();
@@ -234,7 +249,7 @@ protected:
     }
     void mousePressEvent(QGraphicsSceneMouseEvent* event) override
     {
-        QGraphicsItem::mousePressEvent(event);  // Selection, with Ctrl adding to it.
+        QGraphicsItem::mousePressEvent(event); // Selection, with Ctrl adding to it.
         pressX_ = event->scenePos().x();
         startX_ = pos().x();
         dragging_ = false;
@@ -257,10 +272,10 @@ protected:
         if (!dragging_) return;
         dragging_ = false;
         setZValue(2);
-        view_->nodeDropped(node_.id, pos().x());  // One request per drag, on release.
+        view_->nodeDropped(node_.id, pos().x()); // One request per drag, on release.
     }
 
-private:
+  private:
     LayerGraphView* view_;
     LayerGraphModel::Node node_;
     int rankCount_;
@@ -271,8 +286,9 @@ private:
 
 // ---- edge ----------------------------------------------------------------------------------------
 
-class LayerGraphEdgeItem : public QGraphicsItem {
-public:
+class LayerGraphEdgeItem : public QGraphicsItem
+{
+  public:
     LayerGraphEdgeItem(const LayerGraphNodeItem* from, const LayerGraphNodeItem* to, std::vector<QPointF> via)
         : from_(from), to_(to), via_(std::move(via))
     {
@@ -298,12 +314,12 @@ public:
             pts.emplace_back(v.x() - LayerGraphView::kNodeWidth / 2, v.y());
             pts.emplace_back(v.x() + LayerGraphView::kNodeWidth / 2, v.y());
         }
-        pts.push_back(b - QPointF(9, 0));  // Leave room for the arrowhead.
+        pts.push_back(b - QPointF(9, 0)); // Leave room for the arrowhead.
         path_ = QPainterPath(pts.front());
         for (std::size_t i = 1; i < pts.size(); ++i) {
             const QPointF& p = pts[i - 1];
             const QPointF& q = pts[i];
-            if (i % 2 == 0 && i + 1 < pts.size()) {  // From a dummy's entry to its exit: across the column.
+            if (i % 2 == 0 && i + 1 < pts.size()) { // From a dummy's entry to its exit: across the column.
                 path_.lineTo(q);
                 continue;
             }
@@ -334,7 +350,7 @@ public:
         p->drawPath(arrow);
     }
 
-private:
+  private:
     const LayerGraphNodeItem* from_;
     const LayerGraphNodeItem* to_;
     std::vector<QPointF> via_;
@@ -355,7 +371,7 @@ LayerGraphView::LayerGraphView(QWidget* parent)
     setDragMode(QGraphicsView::ScrollHandDrag);
     setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
     setResizeAnchor(QGraphicsView::AnchorViewCenter);
-    setViewportUpdateMode(QGraphicsView::FullViewportUpdate);  // The column highlight spans the view.
+    setViewportUpdateMode(QGraphicsView::FullViewportUpdate); // The column highlight spans the view.
     setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setFrameShape(QFrame::NoFrame);
@@ -366,16 +382,25 @@ LayerGraphView::LayerGraphView(QWidget* parent)
 }
 
 // The scene dies with the view's children and deselects its items on the way: no slot may see that.
-LayerGraphView::~LayerGraphView() { disconnect(scene_, nullptr, this, nullptr); }
+LayerGraphView::~LayerGraphView()
+{
+    disconnect(scene_, nullptr, this, nullptr);
+}
 
-void LayerGraphView::setCard(const CardResult& card) { model_->setCard(card); }
+void LayerGraphView::setCard(const CardResult& card)
+{
+    model_->setCard(card);
+}
 
 void LayerGraphView::setLayers(const LayerSet& set, const StabilityReport* stability)
 {
     model_->setLayers(set, stability);
 }
 
-double LayerGraphView::columnX(int column) { return column * kColumnPitch; }
+double LayerGraphView::columnX(int column)
+{
+    return column * kColumnPitch;
+}
 
 int LayerGraphView::columnAt(double sceneX) const
 {
@@ -400,7 +425,8 @@ void LayerGraphView::rebuild()
         height.push_back(heightOf(n.kind));
     }
     std::vector<std::pair<int, int>> edges;
-    for (const auto& e : model_->edges()) edges.emplace_back(e.from, e.to);
+    for (const auto& e : model_->edges())
+        edges.emplace_back(e.from, e.to);
     layout_ = layoutLayered(column, edges, height, kDummyHeight, kNodeGap);
 
     for (const auto& n : nodes) {
@@ -424,9 +450,8 @@ void LayerGraphView::rebuild()
                 if (e.from == r.from && e.to == r.to) return e.sharedBorderPx;
             return 0;
         }();
-        edge->setToolTip(tr("%1 → %2: shared border %3 px")
-                             .arg(model_->nodeName(r.from), model_->nodeName(r.to))
-                             .arg(border));
+        edge->setToolTip(
+            tr("%1 → %2: shared border %3 px").arg(model_->nodeName(r.from), model_->nodeName(r.to)).arg(border));
         scene_->addItem(edge);
         edgeItems_.push_back(edge);
     }
@@ -456,8 +481,10 @@ QString LayerGraphView::nodeToolTip(int node) const
 {
     const LayerGraphModel::Node* n = model_->node(node);
     if (!n) return {};
-    if (n->kind == Kind::Ground) return tr("Ground: the card's lower half, lying flat; layers that reach it stand on it.");
-    if (n->kind == Kind::Backdrop) return tr("Backdrop: the card's upper half, standing; every layer is in front of it.");
+    if (n->kind == Kind::Ground)
+        return tr("Ground: the card's lower half, lying flat; layers that reach it stand on it.");
+    if (n->kind == Kind::Backdrop)
+        return tr("Backdrop: the card's upper half, standing; every layer is in front of it.");
     QString tip = tr("Layer %1: %2 mm in front of the backdrop (rank %3 of %4), area %5 mm², mean depth %6")
                       .arg(n->id)
                       .arg(n->distanceMm, 0, 'f', 1)
@@ -467,7 +494,7 @@ QString LayerGraphView::nodeToolTip(int node) const
                       .arg(n->meanDepth, 0, 'f', 3);
     if (n->rigidity == LayerGraphModel::Rigidity::Unknown) return tip + tr("\nStability not assessed.");
     tip += n->rigidity == LayerGraphModel::Rigidity::Rigid ? tr("\nRigid: %1").arg(n->reason)
-                                                          : tr("\nNot rigid: %1").arg(n->reason);
+                                                           : tr("\nNot rigid: %1").arg(n->reason);
     tip += n->paperStable ? tr("\nStable by the paper's %1").arg(ruleText(n->paperRule))
                           : tr("\nNone of the paper's three rules makes it stable");
     if (n->cardLayer != n->id && n->cardLayer > 0)
@@ -504,8 +531,10 @@ void LayerGraphView::onSelectionChanged()
         if (std::find(ordered.begin(), ordered.end(), id) == ordered.end()) ordered.push_back(id);
     selection_ = ordered;
     refreshHighlights();
-    if (selection_.empty()) emit layerSelected(0);
-    else if (selection_.size() == 1 && model_->isLayer(selection_.front())) emit layerSelected(selection_.front());
+    if (selection_.empty())
+        emit layerSelected(0);
+    else if (selection_.size() == 1 && model_->isLayer(selection_.front()))
+        emit layerSelected(selection_.front());
 }
 
 void LayerGraphView::refreshHighlights()
@@ -596,21 +625,26 @@ void LayerGraphView::keyPressEvent(QKeyEvent* event)
     switch (event->key()) {
     case Qt::Key_Delete:
     case Qt::Key_Backspace:
-        if (selection_.size() == 1) requestDelete(selection_.front());
-        else emit statusMessage(tr("Select one layer to delete."));
+        if (selection_.size() == 1)
+            requestDelete(selection_.front());
+        else
+            emit statusMessage(tr("Select one layer to delete."));
         event->accept();
         return;
     case Qt::Key_M:
         // The layer selected second joins the one selected first.
-        if (selection_.size() == 2) requestMerge(selection_[1], selection_[0]);
-        else emit statusMessage(tr("Select two neighbouring layers (Ctrl+click) to merge them."));
+        if (selection_.size() == 2)
+            requestMerge(selection_[1], selection_[0]);
+        else
+            emit statusMessage(tr("Select two neighbouring layers (Ctrl+click) to merge them."));
         event->accept();
         return;
     case Qt::Key_F:
         fitToGraph();
         event->accept();
         return;
-    default: break;
+    default:
+        break;
     }
     QGraphicsView::keyPressEvent(event);
 }
@@ -625,7 +659,10 @@ void LayerGraphView::contextMenuEvent(QContextMenuEvent* event)
         }
     QMenu menu(this);
     if (node >= 0 && model_->isLayer(node)) {
-        if (std::find(selection_.begin(), selection_.end(), node) == selection_.end()) selectLayer(node);
+        if (std::find(selection_.begin(), selection_.end(), node) == selection_.end()) {
+            selectLayer(node);
+            emit layerSelected(node); // A right click selects as a left click does.
+        }
         const auto del = model_->deleteLayer(node);
         QAction* a = menu.addAction(tr("Delete layer"), this, [this, node] { requestDelete(node); });
         a->setEnabled(del.accepted);
@@ -696,7 +733,7 @@ void LayerGraphView::fitToGraph()
 {
     if (graphRect_.isEmpty()) return;
     userZoomed_ = false;
-    fitInView(graphRect_.adjusted(-24, -16, 24, 16), Qt::KeepAspectRatio);
+    fitInView(graphRect_.adjusted(-24, -28, 24, 20), Qt::KeepAspectRatio);
     // Never blow a small graph up past 1:1; text is drawn for that scale.
     if (transform().m11() > 1.0) {
         resetTransform();

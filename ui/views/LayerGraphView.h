@@ -17,15 +17,17 @@
 
 class QGraphicsScene;
 
-namespace origamic::ui {
+namespace origamic::ui
+{
 
 class LayerGraphNodeItem;
 class LayerGraphEdgeItem;
 
-class LayerGraphView : public QGraphicsView {
+class LayerGraphView : public QGraphicsView
+{
     Q_OBJECT
 
-public:
+  public:
     explicit LayerGraphView(QWidget* parent = nullptr);
     ~LayerGraphView() override;
 
@@ -47,10 +49,10 @@ public:
     /// The tooltip of a node (its depth, area and stability), for tests and the teaching panel.
     QString nodeToolTip(int node) const;
 
-    static constexpr double kNodeWidth = 212;
-    static constexpr double kColumnPitch = 268;
+    static constexpr double kNodeWidth = 220;
+    static constexpr double kColumnPitch = 272;
 
-public slots:
+  public slots:
     /// Selects a layer (graph node id) without emitting layerSelected; 0 clears the selection.
     void selectLayer(int layer);
     void fitToGraph();
@@ -60,20 +62,20 @@ public slots:
     /// Layer `a` joins its neighbour `b`.
     bool requestMerge(int a, int b);
 
-signals:
+  signals:
     void editRequested(const origamic::GraphEdit& edit);
     void statusMessage(const QString& message);
     /// The user selected one layer (graph node id), or cleared the selection (0).
     void layerSelected(int layer);
 
-protected:
+  protected:
     void drawBackground(QPainter* painter, const QRectF& rect) override;
     void wheelEvent(QWheelEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void contextMenuEvent(QContextMenuEvent* event) override;
 
-private:
+  private:
     friend class LayerGraphNodeItem;
     void rebuild();
     void onSelectionChanged();
@@ -91,7 +93,7 @@ private:
     QRectF graphRect_;
     bool syncing_ = false;
     bool userZoomed_ = false;
-    int dragColumn_ = -1;     ///< Column under a dragged node, −1 when nothing is dragged.
+    int dragColumn_ = -1; ///< Column under a dragged node, −1 when nothing is dragged.
     bool dragAllowed_ = false;
 };
 

@@ -17,9 +17,11 @@
 #include <map>
 #include <set>
 
-namespace origamic::ui {
+namespace origamic::ui
+{
 
-namespace {
+namespace
+{
 
 const QRgb kOutside = qRgb(236, 238, 241);
 const QRgb kCutAway = qRgb(205, 208, 213);
@@ -43,7 +45,8 @@ QImage shadingImage(const ShapeResult& s)
     if (s.shading.empty() || s.segments.empty()) return img;
     for (int y = 0; y < s.segments.height; ++y)
         for (int x = 0; x < s.segments.width; ++x)
-            if (s.segments.at(x, y) > 0) img.setPixel(x, y, s.shading.at(x, y) ? qRgb(250, 226, 170) : qRgb(70, 62, 88));
+            if (s.segments.at(x, y) > 0)
+                img.setPixel(x, y, s.shading.at(x, y) ? qRgb(250, 226, 170) : qRgb(70, 62, 88));
     return img;
 }
 
@@ -57,8 +60,11 @@ QImage edgesImage(const ShapeResult& s)
             const bool sh = !s.shadingEdges.empty() && s.shadingEdges.at(x, y);
             const bool de = !s.depthEdges.empty() && s.depthEdges.at(x, y);
             // Shading edges orange, depth edges blue, both dark violet, silhouette light grey.
-            img.setPixel(x, y, sh && de ? qRgb(90, 30, 120) : sh ? qRgb(225, 110, 20) : de ? qRgb(20, 90, 210)
-                                                                                          : qRgb(214, 217, 222));
+            img.setPixel(x, y,
+                         sh && de ? qRgb(90, 30, 120)
+                         : sh     ? qRgb(225, 110, 20)
+                         : de     ? qRgb(20, 90, 210)
+                                  : qRgb(214, 217, 222));
         }
     return img;
 }
@@ -85,8 +91,9 @@ QImage layersImage(const LayerSet& set)
             if (l <= 0 || static_cast<std::size_t>(l) >= colour.size()) continue;
             // Borders between layers darkened, so neighbours of close colour still part.
             const bool border = (x + 1 < L.width && L.at(x + 1, y) != l) || (y + 1 < L.height && L.at(x, y + 1) != l);
-            img.setPixel(x, y, border ? QColor(colour[static_cast<std::size_t>(l)]).darker(160).rgb()
-                                      : colour[static_cast<std::size_t>(l)]);
+            img.setPixel(x, y,
+                         border ? QColor(colour[static_cast<std::size_t>(l)]).darker(160).rgb()
+                                : colour[static_cast<std::size_t>(l)]);
         }
     return img;
 }
@@ -107,13 +114,15 @@ QImage sheetImage(const CardResult& card, SheetTint tint)
         sMax = i ? std::max(sMax, lay.connections[i].score) : lay.connections[i].score;
     }
     std::map<int, bool> rigid;
-    for (const LayerStability& s : card.stability.layers) rigid[s.layer] = s.rigid;
+    for (const LayerStability& s : card.stability.layers)
+        rigid[s.layer] = s.rigid;
     std::vector<QRgb> fill(lay.patches.size(), qRgb(255, 255, 255));
     for (const Patch& p : lay.patches) {
         const auto i = static_cast<std::size_t>(p.id);
         if (i >= fill.size()) continue;
         QColor c(Qt::white);
-        if (i < shades.size() && shades[i]) c = QColor::fromRgbF(float(shades[i]->r), float(shades[i]->g), float(shades[i]->b));
+        if (i < shades.size() && shades[i])
+            c = QColor::fromRgbF(float(shades[i]->r), float(shades[i]->g), float(shades[i]->b));
         if (tint == SheetTint::Scores) {
             if (p.kind == PatchKind::Connection && p.connection >= 0 &&
                 static_cast<std::size_t>(p.connection) < lay.connections.size()) {
@@ -140,7 +149,8 @@ QImage sheetImage(const CardResult& card, SheetTint tint)
                 continue;
             }
             const bool border = (x + 1 < S.width && S.at(x + 1, y) != p) || (y + 1 < S.height && S.at(x, y + 1) != p);
-            const QRgb f = static_cast<std::size_t>(p) < fill.size() ? fill[static_cast<std::size_t>(p)] : qRgb(255, 255, 255);
+            const QRgb f =
+                static_cast<std::size_t>(p) < fill.size() ? fill[static_cast<std::size_t>(p)] : qRgb(255, 255, 255);
             img.setPixel(x, y, border ? qRgb(40, 40, 44) : f);
         }
     QPainter painter(&img);
@@ -154,16 +164,30 @@ QImage sheetImage(const CardResult& card, SheetTint tint)
         painter.setPen(pen);
         painter.drawLine(QPointF(c0, row), QPointF(c1, row));
     }
-    return img;
+    painter.end();
+    // Crop to the pop-up and the central fold: the rest of the sheet is plain paper.
+    int x0 = S.width, y0 = S.height / 2, x1 = -1, y1 = S.height / 2;
+    for (int y = 0; y < S.height; ++y)
+        for (int x = 0; x < S.width; ++x)
+            if (S.at(x, y) >= 2 || S.at(x, y) < 0) {
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+            }
+    if (x1 < 0) return img;
+    const int m = std::max(8, S.height / 16);
+    return img.copy(QRect(QPoint(x0 - m, y0 - m), QPoint(x1 + m, y1 + m)).intersected(img.rect()));
 }
 
 QString ruleSentence(int rule)
 {
     switch (rule) {
-    case 1: return TeachingPanel::tr("Rule 1: connected with both the ground and the backdrop.");
-    case 2: return TeachingPanel::tr("Rule 2: connected with the ground or the backdrop, and with a stable layer.");
-    case 3: return TeachingPanel::tr("Rule 3: connected with at least two different stable layers.");
-    default: break;
+    case 1:
+        return TeachingPanel::tr("Rule 1: connected with both the ground and the backdrop.");
+    case 2:
+        return TeachingPanel::tr("Rule 2: connected with the ground or the backdrop, and with a stable layer.");
+    case 3:
+        return TeachingPanel::tr("Rule 3: connected with at least two different stable layers.");
+    default:
+        break;
     }
     return {};
 }
@@ -171,7 +195,8 @@ QString ruleSentence(int rule)
 QString patchList(const std::vector<int>& ids)
 {
     QStringList out;
-    for (int id : ids) out << QString::number(id);
+    for (int id : ids)
+        out << QString::number(id);
     return out.join(QStringLiteral(", "));
 }
 
@@ -203,12 +228,19 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent), model_(new Laye
     connectionTable_->setAlternatingRowColors(true);
     connectionTable_->setHeaderLabels({tr("Connection"), tr("Kind"), tr("Score"), tr("Width"), tr("Joins")});
     connectionTable_->header()->setStretchLastSection(true);
-    connectionTable_->setMinimumHeight(90);
-    connectionTable_->setMaximumHeight(150);
+    connectionTable_->setMinimumHeight(96);
+    connectionTable_->setMaximumHeight(120);
     lb->addWidget(connectionTable_);
+    noConnections_ = new QLabel(tr("No connection touches it: nothing of it is glued to another layer or "
+                                   "the backdrop."),
+                                layerBox);
+    noConnections_->setWordWrap(true);
+    lb->addWidget(noConnections_);
     auto* rigidRow = new QHBoxLayout();
     rigidityVerdict_ = new QLabel(layerBox);
     rigidityVerdict_->setWordWrap(true);
+    rigidityVerdict_->setMinimumHeight(rigidityVerdict_->fontMetrics().lineSpacing() * 2 + 4);
+    rigidityVerdict_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     showMotion_ = new QPushButton(tr("Show motion"), layerBox);
     showMotion_->setToolTip(tr("Animate the patches that still move in the 3D preview"));
     rigidRow->addWidget(rigidityVerdict_, 1);
@@ -244,7 +276,8 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent), model_(new Laye
     connect(back_, &QPushButton::clicked, this, &TeachingPanel::back);
     connect(next_, &QPushButton::clicked, this, &TeachingPanel::next);
     connect(showMotion_, &QPushButton::clicked, this, [this] {
-        if (const auto* n = model_->node(layer_); n && model_->isLayer(layer_)) emit showMotionRequested(n->movingPatches);
+        if (const auto* n = model_->node(layer_); n && model_->isLayer(layer_))
+            emit showMotionRequested(n->movingPatches);
     });
     showLayer();
     showStep();
@@ -285,10 +318,22 @@ QImage TeachingPanel::stepImage(int step) const
     return images_[static_cast<std::size_t>(step)];
 }
 
-QString TeachingPanel::ruleVerdict() const { return ruleVerdict_->text(); }
-QString TeachingPanel::rigidityVerdict() const { return rigidityVerdict_->text(); }
-int TeachingPanel::connectionRows() const { return connectionTable_->topLevelItemCount(); }
-bool TeachingPanel::motionAvailable() const { return showMotion_->isEnabled() && !showMotion_->isHidden(); }
+QString TeachingPanel::ruleVerdict() const
+{
+    return ruleVerdict_->text();
+}
+QString TeachingPanel::rigidityVerdict() const
+{
+    return rigidityVerdict_->text();
+}
+int TeachingPanel::connectionRows() const
+{
+    return connectionTable_->topLevelItemCount();
+}
+bool TeachingPanel::motionAvailable() const
+{
+    return showMotion_->isEnabled() && !showMotion_->isHidden();
+}
 
 void TeachingPanel::selectLayer(int layer)
 {
@@ -302,22 +347,26 @@ void TeachingPanel::showLayer()
     const LayerGraphModel::Node* n = model_->isLayer(layer_) ? model_->node(layer_) : nullptr;
     if (!n) {
         layerTitle_->setText(tr("Select a layer in the graph to see what holds it up."));
-        for (int r = 0; r < 3; ++r) rules_[static_cast<std::size_t>(r)]->setText(QStringLiteral("○ ") + ruleSentence(r + 1));
+        for (int r = 0; r < 3; ++r)
+            rules_[static_cast<std::size_t>(r)]->setText(QStringLiteral("○ ") + ruleSentence(r + 1));
         ruleVerdict_->clear();
         rigidityVerdict_->clear();
         showMotion_->setHidden(true);
+        connectionTable_->setVisible(false);
+        noConnections_->setVisible(false);
         return;
     }
-    layerTitle_->setText(tr("Layer %1 — %2 mm in front of the backdrop, rank %3")
-                             .arg(n->id)
-                             .arg(n->distanceMm, 0, 'f', 1)
-                             .arg(n->rank));
+    layerTitle_->setText(
+        tr("Layer %1 — %2 mm in front of the backdrop, rank %3").arg(n->id).arg(n->distanceMm, 0, 'f', 1).arg(n->rank));
     const int applied = n->paperStable ? static_cast<int>(n->paperRule) : 0;
     for (int r = 1; r <= 3; ++r) {
         QLabel* label = rules_[static_cast<std::size_t>(r - 1)];
         // The rule that made it stable in bold green; rules are tried in order, so later ones are moot.
-        if (r == applied) label->setText(QStringLiteral("<b style='color:#1f8a3a'>✔ %1</b>").arg(ruleSentence(r).toHtmlEscaped()));
-        else label->setText(QStringLiteral("<span style='color:#6b7280'>○ %1</span>").arg(ruleSentence(r).toHtmlEscaped()));
+        if (r == applied)
+            label->setText(QStringLiteral("<b style='color:#1f8a3a'>✔ %1</b>").arg(ruleSentence(r).toHtmlEscaped()));
+        else
+            label->setText(
+                QStringLiteral("<span style='color:#6b7280'>○ %1</span>").arg(ruleSentence(r).toHtmlEscaped()));
     }
 
     // What the rules see: ground contact, the backdrop and stable layers through connections.
@@ -330,7 +379,8 @@ void TeachingPanel::showLayer()
         const Connection& c = connections_[i];
         if (c.source != card && c.target != card) continue;
         const int other = c.source == card ? c.target : c.source;
-        if (other == 0) backdrop = true;
+        if (other == 0)
+            backdrop = true;
         else if (std::find(stableCardLayers_.begin(), stableCardLayers_.end(), other) != stableCardLayers_.end())
             stableNeighbours.insert(other);
         auto* row = new QTreeWidgetItem(connectionTable_);
@@ -341,9 +391,13 @@ void TeachingPanel::showLayer()
         const QString to = other == 0 ? tr("the backdrop") : tr("layer %1").arg(other);
         row->setText(4, (c.source == card ? tr("to %1") : tr("from %1")).arg(to) +
                             (c.reinforcement ? tr(" (reinforcement)") : QString()));
-        for (int col = 2; col <= 3; ++col) row->setTextAlignment(col, Qt::AlignRight | Qt::AlignVCenter);
+        for (int col = 2; col <= 3; ++col)
+            row->setTextAlignment(col, Qt::AlignRight | Qt::AlignVCenter);
     }
-    for (int col = 0; col < 4; ++col) connectionTable_->resizeColumnToContents(col);
+    for (int col = 0; col < 4; ++col)
+        connectionTable_->resizeColumnToContents(col);
+    connectionTable_->setVisible(connectionTable_->topLevelItemCount() > 0);
+    noConnections_->setVisible(connectionTable_->topLevelItemCount() == 0);
 
     if (n->rigidity == LayerGraphModel::Rigidity::Unknown) {
         ruleVerdict_->setText(tr("The card's stability has not been assessed."));
@@ -352,24 +406,29 @@ void TeachingPanel::showLayer()
         return;
     }
     if (applied > 0) {
-        ruleVerdict_->setText(tr("Stable by rule %1. %2").arg(applied).arg(n->reason));
+        ruleVerdict_->setText(tr("Stable by rule %1.").arg(applied) + QLatin1Char(' ') +
+                              tr("The stability report says: %1.").arg(n->reason));
     } else {
         const QString g = ground ? tr("stands on the ground") : tr("does not reach the ground");
         const QString b = backdrop ? tr("reaches the backdrop") : tr("has no connection to the backdrop");
-        ruleVerdict_->setText(tr("None of the three rules applies: it %1, %2, and is connected with %n stable "
-                                 "layer(s).",
-                                 "", int(stableNeighbours.size()))
-                                  .arg(g, b));
+        const int k = int(stableNeighbours.size());
+        const QString held = k == 0   ? tr("is connected with no stable layer")
+                             : k == 1 ? tr("is connected with only one stable layer")
+                                      : tr("is connected with %1 stable layers").arg(k);
+        ruleVerdict_->setText(tr("None of the three rules applies: it %1, %2, and %3.").arg(g, b, held));
     }
     const bool rigid = n->rigidity == LayerGraphModel::Rigidity::Rigid;
     QString physical;
-    if (rigid && applied > 0) physical = tr("The physical test agrees: the hinge linkage holds every patch of it.");
-    else if (rigid) physical = tr("The physical test disagrees: the hinge linkage holds it although no rule applies.");
+    if (rigid && applied > 0)
+        physical = tr("The physical test agrees: the hinge linkage holds every patch of it.");
+    else if (rigid)
+        physical = tr("The physical test disagrees: the hinge linkage holds it although no rule applies.");
     else if (applied > 0)
         physical = tr("The physical test disagrees: rule %1 calls it stable, yet patches %2 can move.")
                        .arg(applied)
                        .arg(patchList(n->movingPatches));
-    else physical = tr("The physical test agrees: patches %1 can move.").arg(patchList(n->movingPatches));
+    else
+        physical = tr("The physical test agrees: patches %1 can move.").arg(patchList(n->movingPatches));
     rigidityVerdict_->setText(physical);
     showMotion_->setHidden(rigid || n->movingPatches.empty());
     showMotion_->setEnabled(!n->movingPatches.empty());
@@ -378,15 +437,24 @@ void TeachingPanel::showLayer()
 QString TeachingPanel::stepTitle(int step)
 {
     switch (step) {
-    case Shading: return tr("Shading");
-    case Edges: return tr("Edges");
-    case Pieces: return tr("Pieces");
-    case Segments: return tr("Segments");
-    case Layers: return tr("Layers");
-    case Layout: return tr("Layout");
-    case Connections: return tr("Connections");
-    case StableCard: return tr("Stable card");
-    default: break;
+    case Shading:
+        return tr("Shading");
+    case Edges:
+        return tr("Edges");
+    case Pieces:
+        return tr("Pieces");
+    case Segments:
+        return tr("Segments");
+    case Layers:
+        return tr("Layers");
+    case Layout:
+        return tr("Layout");
+    case Connections:
+        return tr("Connections");
+    case StableCard:
+        return tr("Stable card");
+    default:
+        break;
     }
     return {};
 }
@@ -418,7 +486,8 @@ QString TeachingPanel::stepExplanation(int step)
     case StableCard:
         return tr("The physical test treats every fold as a hinge: green layers cannot move once the card stands "
                   "at 90°, red ones still can.");
-    default: break;
+    default:
+        break;
     }
     return {};
 }
@@ -432,8 +501,14 @@ void TeachingPanel::setStep(int step)
     emit stepChanged(step_);
 }
 
-void TeachingPanel::next() { setStep(step_ + 1); }
-void TeachingPanel::back() { setStep(step_ - 1); }
+void TeachingPanel::next()
+{
+    setStep(step_ + 1);
+}
+void TeachingPanel::back()
+{
+    setStep(step_ - 1);
+}
 
 void TeachingPanel::showStep()
 {
@@ -445,8 +520,8 @@ void TeachingPanel::showStep()
         stepImage_->setText(tr("No card yet."));
     } else {
         const QSize room = stepImage_->contentsRect().size() - QSize(8, 8);
-        stepImage_->setPixmap(QPixmap::fromImage(img.scaled(room.expandedTo(QSize(16, 16)), Qt::KeepAspectRatio,
-                                                            Qt::SmoothTransformation)));
+        stepImage_->setPixmap(QPixmap::fromImage(
+            img.scaled(room.expandedTo(QSize(16, 16)), Qt::KeepAspectRatio, Qt::SmoothTransformation)));
     }
     back_->setEnabled(step_ > 0);
     next_->setEnabled(step_ + 1 < StepCount);

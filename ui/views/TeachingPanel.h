@@ -19,12 +19,14 @@ class QLabel;
 class QPushButton;
 class QTreeWidget;
 
-namespace origamic::ui {
+namespace origamic::ui
+{
 
-class TeachingPanel : public QWidget {
+class TeachingPanel : public QWidget
+{
     Q_OBJECT
 
-public:
+  public:
     enum Step { Shading, Edges, Pieces, Segments, Layers, Layout, Connections, StableCard, StepCount };
 
     explicit TeachingPanel(QWidget* parent = nullptr);
@@ -48,29 +50,29 @@ public:
     static QString stepExplanation(int step);
     QImage stepImage(int step) const;
 
-public slots:
+  public slots:
     /// Explains a layer (graph node id as in LayerGraphView); 0 clears.
     void selectLayer(int layer);
     void setStep(int step);
     void next();
     void back();
 
-signals:
+  signals:
     /// The patches that move with the selected layer, for the 3D preview to animate.
     void showMotionRequested(std::vector<int> patchIds);
     void stepChanged(int step);
 
-protected:
+  protected:
     void resizeEvent(QResizeEvent* event) override;
 
-private:
+  private:
     void showLayer();
     void showStep();
 
     LayerGraphModel* model_;
     std::vector<Connection> connections_;
     std::vector<Layer> cardLayers_;
-    std::vector<int> stableCardLayers_;  ///< Card layers stable by the paper's rules.
+    std::vector<int> stableCardLayers_; ///< Card layers stable by the paper's rules.
     std::array<QImage, StepCount> images_;
     int layer_ = 0;
     int step_ = 0;
@@ -79,6 +81,7 @@ private:
     std::array<QLabel*, 3> rules_{};
     QLabel* ruleVerdict_;
     QTreeWidget* connectionTable_;
+    QLabel* noConnections_;
     QLabel* rigidityVerdict_;
     QPushButton* showMotion_;
     QLabel* stepTitle_;

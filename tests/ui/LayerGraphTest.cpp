@@ -558,6 +558,34 @@ class LayerGraphTest : public QObject
         QCOMPARE(texts.size(), panel.stepCount());
         QTest::mouseClick(back, Qt::LeftButton);
         QCOMPARE(panel.currentStep(), panel.stepCount() - 2);
+
+        // A selected layer is marked on the front-view and sheet steps: exactly its pixels on the layers step.
+        const int id = panel.model()->layerCount();
+        panel.selectLayer(id);
+        const QImage raw = panel.stepImage(TeachingPanel::Layers);
+        const QImage marked = panel.highlightedStepImage(TeachingPanel::Layers).convertToFormat(QImage::Format_RGB32);
+        const origamic::LabelMap& labels = bunny.initialLayers.labels;
+        QCOMPARE(marked.size(), QSize(labels.width, labels.height));
+        int tinted = 0, inLayer = 0;
+        for (int y = 0; y < labels.height; ++y)
+            for (int x = 0; x < labels.width; ++x) {
+                const bool mine = labels.at(x, y) == id;
+                const bool differs = (marked.pixel(x, y) & 0xffffff) != (raw.pixel(x, y) & 0xffffff);
+                inLayer += mine;
+                tinted += differs;
+                if (differs) QVERIFY(mine);
+            }
+        QVERIFY(inLayer > 0);
+        QCOMPARE(tinted, inLayer);
+        int cardPixels = 0;
+        for (std::size_t p = 0; p < bunny.layout.patches.size(); ++p)
+            if (bunny.layout.patches[p].kind == origamic::PatchKind::Layer &&
+                bunny.layout.patches[p].layer == panel.model()->node(id)->cardLayer)
+                for (int v : bunny.layout.sheet.pixels)
+                    cardPixels += v == int(p);
+        const QImage sheetMarked = panel.highlightedStepImage(TeachingPanel::Layout);
+        QCOMPARE(sheetMarked.size(), panel.stepImage(TeachingPanel::Layout).size());
+        QCOMPARE(sheetMarked != panel.stepImage(TeachingPanel::Layout), cardPixels > 0);
         // Layers step: one colour per rank at least, as many as the layers' ranks.
         QVERIFY(distinctColours(panel.stepImage(TeachingPanel::Layers)) > 3);
     }

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -101,11 +102,12 @@ QImage layersImage(const LayerSet& set)
 enum class SheetTint { Shades, Scores, Stability };
 
 // The sheet raster with patch fills, patch borders and the folds in their export colours.
-QImage sheetImage(const CardResult& card, SheetTint tint)
+QImage sheetImage(const CardResult& card, SheetTint tint, QRect& crop)
 {
     const SheetLayout& lay = card.layout;
     const LabelMap& S = lay.sheet;
     QImage img = blank(S.width, S.height);
+    crop = img.rect();
     if (S.empty()) return img;
     const auto shades = exportdetail::patchShades(lay);
     double sMin = 0, sMax = 0;
@@ -174,7 +176,8 @@ QImage sheetImage(const CardResult& card, SheetTint tint)
             }
     if (x1 < 0) return img;
     const int m = std::max(8, S.height / 16);
-    return img.copy(QRect(QPoint(x0 - m, y0 - m), QPoint(x1 + m, y1 + m)).intersected(img.rect()));
+    crop = QRect(QPoint(x0 - m, y0 - m), QPoint(x1 + m, y1 + m)).intersected(img.rect());
+    return img.copy(crop);
 }
 
 QString ruleSentence(int rule)
@@ -296,9 +299,16 @@ void TeachingPanel::setCard(const CardResult& card)
     images_[Pieces] = labelImage(card.shape.pieces);
     images_[Segments] = labelImage(card.shape.segments);
     images_[Layers] = layersImage(card.initialLayers);
-    images_[Layout] = sheetImage(card, SheetTint::Shades);
-    images_[Connections] = sheetImage(card, SheetTint::Scores);
-    images_[StableCard] = sheetImage(card, SheetTint::Stability);
+    images_[Layout] = sheetImage(card, SheetTint::Shades, sheetCrop_);
+    images_[Connections] = sheetImage(card, SheetTint::Scores, sheetCrop_);
+    images_[StableCard] = sheetImage(card, SheetTint::Stability, sheetCrop_);
+    custom_.fill(false);
+    frontLayers_ = card.initialLayers.labels;
+    sheet_ = card.layout.sheet;
+    patchLayer_.assign(card.layout.patches.size(), 0);
+    for (const Patch& p : card.layout.patches)
+        if (p.kind == PatchKind::Layer && static_cast<std::size_t>(p.id) < patchLayer_.size())
+            patchLayer_[static_cast<std::size_t>(p.id)] = p.layer;
     layer_ = 0;
     step_ = 0;
     showLayer();
@@ -309,6 +319,7 @@ void TeachingPanel::setStepImage(int step, const QImage& image)
 {
     if (step < 0 || step >= StepCount) return;
     images_[static_cast<std::size_t>(step)] = image;
+    custom_[static_cast<std::size_t>(step)] = true; // Its geometry is the caller's: no highlight on it.
     if (step == step_) showStep();
 }
 
@@ -317,6 +328,47 @@ QImage TeachingPanel::stepImage(int step) const
     if (step < 0 || step >= StepCount) return {};
     return images_[static_cast<std::size_t>(step)];
 }
+
+QImage TeachingPanel::highlightedStepImage(int step) const
+{
+    QImage img = stepImage(step);
+    const LayerGraphModel::Node* n = model_->isLayer(layer_) ? model_->node(layer_) : nullptr;
+    if (img.isNull() || !n || custom_[static_cast<std::size_t>(step)]) return img;
+    // Which pixels of the picture are the selected layer: front view (its own id) or sheet (its card layer).
+    std::function<bool(int, int)> inLayer;
+    if (step == Layers && frontLayers_.width == img.width() && frontLayers_.height == img.height()) {
+        inLayer = [&](int x, int y) { return frontLayers_.contains(x, y) && frontLayers_.at(x, y) == layer_; };
+    } else if ((step == Layout || step == Connections || step == StableCard) && sheetCrop_.size() == img.size()) {
+        inLayer = [&](int x, int y) {
+            const int sx = x + sheetCrop_.left(), sy = y + sheetCrop_.top();
+            if (!sheet_.contains(sx, sy)) return false;
+            const int p = sheet_.at(sx, sy);
+            return p >= 0 && static_cast<std::size_t>(p) < patchLayer_.size() &&
+                   patchLayer_[static_cast<std::size_t>(p)] == n->cardLayer;
+        };
+    } else {
+        return img;
+    }
+    img = img.convertToFormat(QImage::Format_RGB32);
+    const QColor mark = highlightColour();
+    for (int y = 0; y < img.height(); ++y) {
+        auto* row = reinterpret_cast<QRgb*>(img.scanLine(y));
+        for (int x = 0; x < img.width(); ++x) {
+            if (!inLayer(x, y)) continue;
+            const bool edge = !inLayer(x - 1, y) || !inLayer(x + 1, y) || !inLayer(x, y - 1) || !inLayer(x, y + 1);
+            // A tint keeps the step's own colours readable; the rim says exactly where the layer ends.
+            row[x] = edge ? mark.rgb()
+                          : qRgb((qRed(row[x]) + 2 * mark.red()) / 3, (qGreen(row[x]) + 2 * mark.green()) / 3,
+                                 (qBlue(row[x]) + 2 * mark.blue()) / 3);
+        }
+    }
+    return img;
+}
+
+QColor TeachingPanel::highlightColour()
+{
+    return {205, 40, 190};
+} // Magenta: no fold, score or depth colour.
 
 QString TeachingPanel::ruleVerdict() const
 {
@@ -339,6 +391,7 @@ void TeachingPanel::selectLayer(int layer)
 {
     layer_ = model_->isLayer(layer) ? layer : 0;
     showLayer();
+    showStep();
 }
 
 void TeachingPanel::showLayer()
@@ -514,7 +567,7 @@ void TeachingPanel::showStep()
 {
     stepTitle_->setText(tr("Step %1 of %2: %3").arg(step_ + 1).arg(StepCount).arg(stepTitle(step_)));
     stepText_->setText(stepExplanation(step_));
-    const QImage& img = images_[static_cast<std::size_t>(step_)];
+    const QImage img = highlightedStepImage(step_);
     if (img.isNull()) {
         stepImage_->setPixmap({});
         stepImage_->setText(tr("No card yet."));

@@ -8,7 +8,9 @@
 #include "graph/LayerGraphModel.h"
 #include "pipeline/Pipeline.h"
 
+#include <QColor>
 #include <QImage>
+#include <QRect>
 #include <QString>
 #include <QWidget>
 
@@ -49,6 +51,9 @@ class TeachingPanel : public QWidget
     static QString stepTitle(int step);
     static QString stepExplanation(int step);
     QImage stepImage(int step) const;
+    /// The step's picture as shown: the selected layer tinted and rimmed where the picture shows it.
+    QImage highlightedStepImage(int step) const;
+    static QColor highlightColour();
 
   public slots:
     /// Explains a layer (graph node id as in LayerGraphView); 0 clears.
@@ -74,6 +79,11 @@ class TeachingPanel : public QWidget
     std::vector<Layer> cardLayers_;
     std::vector<int> stableCardLayers_; ///< Card layers stable by the paper's rules.
     std::array<QImage, StepCount> images_;
+    std::array<bool, StepCount> custom_{}; ///< Given by setStepImage.
+    LabelMap frontLayers_;                 ///< Graph layer ids per front-view pixel.
+    LabelMap sheet_;                       ///< Patch ids of the final sheet.
+    std::vector<int> patchLayer_;          ///< Card layer per patch (0 = not a layer).
+    QRect sheetCrop_;                      ///< Part of the sheet the sheet pictures show.
     int layer_ = 0;
     int step_ = 0;
 

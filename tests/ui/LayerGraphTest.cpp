@@ -15,16 +15,20 @@
 #include "PaintedSegments.h"
 #include "TestPaths.h"
 
+#include <QAction>
 #include <QDir>
+#include <QMenu>
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QSet>
 #include <QSignalSpy>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -384,6 +388,81 @@ class LayerGraphTest : public QObject
         view.selectLayer(4);
         QCOMPARE(view.selectedNodes(), std::vector<int>{4});
         QCOMPARE(selected.count(), before);
+    }
+
+    void contextMenuOffersTheChecks()
+    {
+        const LayerSet set = paintedLayers();
+        LayerGraphView view;
+        view.resize(1400, 640);
+        view.setLayers(set);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QSignalSpy edits(&view, &LayerGraphView::editRequested);
+        // Opens the menu on a node; `pick` runs while it is open and returns the action to trigger
+        // there (the menu and its actions die when it closes). True when an action was triggered.
+        const auto openMenu = [&](int node, std::function<QAction*(QMenu*)> pick) {
+            bool triggered = false;
+            QTimer::singleShot(0, [&] {
+                auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+                if (!menu) return;
+                if (QAction* chosen = pick(menu)) {
+                    chosen->trigger();
+                    triggered = true;
+                }
+                menu->close();
+            });
+            const QPoint at = view.mapFromScene(view.nodeCentre(node) + QPointF(0, 20));
+            QContextMenuEvent ev(QContextMenuEvent::Mouse, at, view.viewport()->mapToGlobal(at));
+            QApplication::sendEvent(view.viewport(), &ev);
+            return triggered;
+        };
+        const auto find = [](QMenu* menu, const QString& text) -> QAction* {
+            for (QAction* a : menu->actions())
+                if (a->text() == text) return a;
+            return nullptr;
+        };
+
+        // Layer 4's ranks: 2 is allowed, 0 (in front of layer 2) and 1 (layer 2's own) are not.
+        std::map<int, bool> enabled;
+        const bool moved = openMenu(4, [&](QMenu* menu) -> QAction* {
+            QAction* sub = find(menu, LayerGraphView::tr("Move to rank"));
+            if (!sub || !sub->menu()) return nullptr;
+            QAction* two = nullptr;
+            for (QAction* a : sub->menu()->actions()) {
+                enabled[int(enabled.size())] = a->isEnabled();
+                if (a->text().startsWith("rank 2")) two = a;
+            }
+            return two;
+        });
+        QVERIFY(moved);
+        QCOMPARE(enabled, (std::map<int, bool>{{0, false}, {1, false}, {2, true}, {3, false}}));
+        QCOMPARE(edits.count(), 1);
+        QCOMPARE(edits.at(0).at(0).value<GraphEdit>().rank, 2);
+        QCOMPARE(view.selectedNodes(), std::vector<int>{4}); // the right click selected it
+
+        // Layers 1 and 2 selected: "Merge layers" on 2 merges 2 into 1.
+        clickNode(view, 1);
+        clickNode(view, 2, Qt::ControlModifier);
+        QVERIFY(openMenu(2, [&](QMenu* menu) { return find(menu, LayerGraphView::tr("Merge layers")); }));
+        QCOMPARE(edits.count(), 2);
+        const GraphEdit m = edits.at(1).at(0).value<GraphEdit>();
+        QCOMPARE(m.kind, GraphEdit::Kind::Merge);
+        QCOMPARE(origamic::layerAt(set, m.anchorMm), 2);
+        QCOMPARE(origamic::layerAt(set, m.otherMm), 1);
+    }
+
+    void emptyCardDrawsGroundAndBackdrop()
+    {
+        LayerGraphView view;
+        view.resize(600, 400);
+        view.setCard(CardResult{});
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QCOMPARE(int(view.model()->nodes().size()), 2);
+        QVERIFY(view.model()->edges().empty());
+        QVERIFY(!view.model()->deleteLayer(1).accepted);
+        QVERIFY(!view.grab().toImage().isNull());
     }
 
     void commandUndoesAndRedoes()

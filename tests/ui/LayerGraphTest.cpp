@@ -101,6 +101,15 @@ void dragNode(LayerGraphView& view, int node, double toX)
     sendMouse(vp, QEvent::MouseButtonRelease, view.mapFromScene(QPointF(toX, from.y())), Qt::LeftButton, Qt::NoButton);
 }
 
+// Shows hand-made layers at a size where every node is easy to hit.
+bool showLayers(LayerGraphView& view, const LayerSet& set)
+{
+    view.resize(1400, 640);
+    view.setLayers(set);
+    view.show();
+    return QTest::qWaitForWindowExposed(&view);
+}
+
 void clickNode(LayerGraphView& view, int node, Qt::KeyboardModifiers mods = Qt::NoModifier)
 {
     QTest::mouseClick(view.viewport(), Qt::LeftButton, mods, view.mapFromScene(view.nodeCentre(node) + QPointF(0, 20)));
@@ -288,10 +297,7 @@ class LayerGraphTest : public QObject
     {
         const LayerSet set = paintedLayers();
         LayerGraphView view;
-        view.resize(1400, 640);
-        view.setLayers(set);
-        view.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QVERIFY(showLayers(view, set));
         for (const auto& n : view.model()->nodes())
             QCOMPARE(view.nodeCentre(n.id).x(), LayerGraphView::columnX(view.model()->column(n.id)));
         QCOMPARE(crossingsOf(view.layeredLayout()), view.layeredLayout().crossings);
@@ -305,10 +311,7 @@ class LayerGraphTest : public QObject
     {
         const LayerSet set = paintedLayers();
         LayerGraphView view;
-        view.resize(1400, 640);
-        view.setLayers(set);
-        view.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QVERIFY(showLayers(view, set));
         QSignalSpy edits(&view, &LayerGraphView::editRequested);
         QSignalSpy status(&view, &LayerGraphView::statusMessage);
 
@@ -340,10 +343,7 @@ class LayerGraphTest : public QObject
     {
         const LayerSet set = paintedLayers();
         LayerGraphView view;
-        view.resize(1400, 640);
-        view.setLayers(set);
-        view.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QVERIFY(showLayers(view, set));
         QSignalSpy edits(&view, &LayerGraphView::editRequested);
         QSignalSpy status(&view, &LayerGraphView::statusMessage);
         QSignalSpy selected(&view, &LayerGraphView::layerSelected);
@@ -394,10 +394,7 @@ class LayerGraphTest : public QObject
     {
         const LayerSet set = paintedLayers();
         LayerGraphView view;
-        view.resize(1400, 640);
-        view.setLayers(set);
-        view.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QVERIFY(showLayers(view, set));
         QSignalSpy edits(&view, &LayerGraphView::editRequested);
         // Opens the menu on a node; `pick` runs while it is open and returns the action to trigger
         // there (the menu and its actions die when it closes). True when an action was triggered.

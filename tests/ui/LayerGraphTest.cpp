@@ -88,7 +88,7 @@ void sendMouse(QWidget* w, QEvent::Type type, QPoint at, Qt::MouseButton button,
 }
 
 // Presses on a node, drags it horizontally in steps to scene x `toX`, releases.
-void dragNode(LayerGraphView& view, int node, double toX)
+void dragNode(LayerGraphView& view, int node, double toX, const std::function<void()>& beforeRelease = {})
 {
     QWidget* vp = view.viewport();
     const QPointF from = view.nodeCentre(node) + QPointF(0, 20);
@@ -98,7 +98,16 @@ void dragNode(LayerGraphView& view, int node, double toX)
         const QPointF at(from.x() + (toX - from.x()) * i / 8.0, from.y());
         sendMouse(vp, QEvent::MouseMove, view.mapFromScene(at), Qt::NoButton, Qt::LeftButton);
     }
+    if (beforeRelease) beforeRelease();
     sendMouse(vp, QEvent::MouseButtonRelease, view.mapFromScene(QPointF(toX, from.y())), Qt::LeftButton, Qt::NoButton);
+}
+
+// Red minus green of the view's pixel at a scene point: how red the column band there is tinted.
+int redness(LayerGraphView& view, const QPointF& scenePoint)
+{
+    const QImage img = view.viewport()->grab().toImage();
+    const QColor c = img.pixelColor(view.mapFromScene(scenePoint));
+    return c.red() - c.green();
 }
 
 // Shows hand-made layers at a size where every node is easy to hit.
@@ -327,7 +336,12 @@ class LayerGraphTest : public QObject
 
         // Layer 2 to rank 3 would put it behind layers 3 and 4 that it holds: refused, snapped back.
         view.setLayers(set);
-        dragNode(view, 2, LayerGraphView::columnX(4) - 20);
+        // While dragged over the refusing column, the column glows red; after the drop it does not.
+        const QPointF band(LayerGraphView::columnX(4) + 122, view.nodeRect(4).top() - 10);
+        int during = 0;
+        dragNode(view, 2, LayerGraphView::columnX(4) - 20, [&] { during = redness(view, band); });
+        const int after = redness(view, band);
+        QVERIFY2(during > after + 15, qPrintable(QString("%1 vs %2").arg(during).arg(after)));
         QCOMPARE(edits.count(), 1);
         QCOMPARE(status.count(), 1);
         QVERIFY2(status.at(0).at(0).toString().contains("invert"), qPrintable(status.at(0).at(0).toString()));

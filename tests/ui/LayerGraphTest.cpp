@@ -42,8 +42,7 @@ using origamic::ui::TeachingPanel;
 
 Q_DECLARE_METATYPE(origamic::GraphEdit)
 
-namespace
-{
+namespace {
 
 void saveShot(const QImage& img, const QString& name)
 {
@@ -59,8 +58,7 @@ int distinctColours(const QImage& image)
     QSet<QRgb> seen;
     for (int y = 0; y < img.height(); ++y) {
         const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x)
-            seen.insert(row[x] & 0xffffff);
+        for (int x = 0; x < img.width(); ++x) seen.insert(row[x] & 0xffffff);
     }
     return int(seen.size());
 }
@@ -138,8 +136,7 @@ int crossingsOf(const origamic::ui::LayeredLayout& lay)
         ys.insert(ys.end(), r.positions.begin(), r.positions.end());
         ys.push_back(lay.position[std::size_t(r.to)]);
         const int c0 = lay.column[std::size_t(r.from)];
-        for (std::size_t i = 0; i + 1 < ys.size(); ++i)
-            segs.push_back({c0 + int(i), ys[i], ys[i + 1]});
+        for (std::size_t i = 0; i + 1 < ys.size(); ++i) segs.push_back({c0 + int(i), ys[i], ys[i + 1]});
     }
     int n = 0;
     for (std::size_t i = 0; i < segs.size(); ++i)
@@ -150,14 +147,13 @@ int crossingsOf(const origamic::ui::LayeredLayout& lay)
 
 } // namespace
 
-class LayerGraphTest : public QObject
-{
+class LayerGraphTest : public QObject {
     Q_OBJECT
 
     CardResult bunny;
     CardResult elephant;
 
-  private slots:
+private slots:
     void initTestCase()
     {
         qRegisterMetaType<origamic::GraphEdit>();
@@ -530,12 +526,10 @@ class LayerGraphTest : public QObject
             QCOMPARE(model.layerCount(), int(set.layers.size()));
             const LayerGraph core(set);
             std::vector<std::pair<int, int>> edges;
-            for (const auto& e : model.edges())
-                edges.emplace_back(e.from, e.to);
+            for (const auto& e : model.edges()) edges.emplace_back(e.from, e.to);
             QCOMPARE(edges, core.edges());
             std::map<int, const origamic::LayerStability*> verdict;
-            for (const auto& s : card->stability.layers)
-                verdict[s.layer] = &s;
+            for (const auto& s : card->stability.layers) verdict[s.layer] = &s;
             for (int id = 1; id <= model.layerCount(); ++id) {
                 const auto* n = model.node(id);
                 QVERIFY(n->cardLayer >= 1);
@@ -671,8 +665,7 @@ class LayerGraphTest : public QObject
         for (std::size_t p = 0; p < bunny.layout.patches.size(); ++p)
             if (bunny.layout.patches[p].kind == origamic::PatchKind::Layer &&
                 bunny.layout.patches[p].layer == panel.model()->node(id)->cardLayer)
-                for (int v : bunny.layout.sheet.pixels)
-                    cardPixels += v == int(p);
+                for (int v : bunny.layout.sheet.pixels) cardPixels += v == int(p);
         const QImage sheetMarked = panel.highlightedStepImage(TeachingPanel::Layout);
         QCOMPARE(sheetMarked.size(), panel.stepImage(TeachingPanel::Layout).size());
         QCOMPARE(sheetMarked != panel.stepImage(TeachingPanel::Layout), cardPixels > 0);

@@ -5,21 +5,13 @@
 #include <algorithm>
 #include <utility>
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
-namespace
-{
+namespace {
 
-QString tr(const char* text)
-{
-    return QCoreApplication::translate("GraphEditCommand", text);
-}
+QString tr(const char* text) { return QCoreApplication::translate("GraphEditCommand", text); }
 
-QString at(const Vec2& p)
-{
-    return tr("(%1, %2) mm").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1);
-}
+QString at(const Vec2& p) { return tr("(%1, %2) mm").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1); }
 
 } // namespace
 
@@ -32,8 +24,7 @@ GraphEditCommand::GraphEditCommand(std::vector<GraphEdit>& edits, const GraphEdi
 QString GraphEditCommand::describe(const GraphEdit& edit)
 {
     switch (edit.kind) {
-    case GraphEdit::Kind::MoveToRank:
-        return tr("Move layer at %1 to rank %2").arg(at(edit.anchorMm)).arg(edit.rank);
+    case GraphEdit::Kind::MoveToRank: return tr("Move layer at %1 to rank %2").arg(at(edit.anchorMm)).arg(edit.rank);
     case GraphEdit::Kind::Delete:
         return edit.removeFromCard ? tr("Remove layer at %1 from the card").arg(at(edit.anchorMm))
                                    : tr("Delete layer at %1 into its neighbour").arg(at(edit.anchorMm));

@@ -12,12 +12,10 @@
 #include <functional>
 #include <vector>
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
-class GraphEditCommand : public QUndoCommand
-{
-  public:
+class GraphEditCommand : public QUndoCommand {
+public:
     GraphEditCommand(std::vector<GraphEdit>& edits, const GraphEdit& edit, std::function<void()> rerun,
                      QUndoCommand* parent = nullptr);
 
@@ -29,7 +27,7 @@ class GraphEditCommand : public QUndoCommand
     static QString describe(const GraphEdit& edit);
     static bool sameEdit(const GraphEdit& a, const GraphEdit& b);
 
-  private:
+private:
     std::vector<GraphEdit>& edits_;
     GraphEdit edit_;
     std::function<void()> rerun_;

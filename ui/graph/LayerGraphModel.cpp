@@ -5,11 +5,9 @@
 #include <limits>
 #include <map>
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
-namespace
-{
+namespace {
 
 constexpr int kThumbnailPx = 112;
 
@@ -109,8 +107,7 @@ void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stabilit
     const double pxArea = set.card.pxPerMm > 0 ? 1.0 / (set.card.pxPerMm * set.card.pxPerMm) : 0.0;
     std::map<int, const LayerStability*> verdict;
     if (stability)
-        for (const LayerStability& s : stability->layers)
-            verdict[s.layer] = &s;
+        for (const LayerStability& s : stability->layers) verdict[s.layer] = &s;
     const std::vector<QImage> thumbs = thumbnails(set);
 
     Node groundNode;
@@ -206,12 +203,9 @@ QString LayerGraphModel::nodeName(int node) const
     const Node* nd = this->node(node);
     if (!nd) return tr("node %1").arg(node);
     switch (nd->kind) {
-    case NodeKind::Ground:
-        return tr("the ground");
-    case NodeKind::Backdrop:
-        return tr("the backdrop");
-    case NodeKind::Layer:
-        break;
+    case NodeKind::Ground: return tr("the ground");
+    case NodeKind::Backdrop: return tr("the backdrop");
+    case NodeKind::Layer: break;
     }
     return tr("layer %1").arg(node);
 }
@@ -315,8 +309,7 @@ LayerGraphModel::EditCheck LayerGraphModel::deleteLayer(int node, bool removeFro
     }
     if (!removeFromCard) {
         bool hasNeighbour = false;
-        for (int other = 1; other <= layerCount(); ++other)
-            hasNeighbour = hasNeighbour || neighbours(node, other);
+        for (int other = 1; other <= layerCount(); ++other) hasNeighbour = hasNeighbour || neighbours(node, other);
         if (!hasNeighbour) {
             check.reason = tr("%1 touches no other layer, so there is nothing to join; remove it from the card "
                               "instead.")

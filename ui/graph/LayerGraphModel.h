@@ -27,14 +27,12 @@
 #include <utility>
 #include <vector>
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
-class LayerGraphModel : public QObject
-{
+class LayerGraphModel : public QObject {
     Q_OBJECT
 
-  public:
+public:
     enum class NodeKind { Ground, Layer, Backdrop };
     enum class Rigidity { Unknown, Rigid, NotRigid };
 
@@ -110,11 +108,11 @@ class LayerGraphModel : public QObject
     /// Fill of a depth rank: warm at the front (rank 0), cool towards the backdrop.
     static QColor depthColour(int rank, int rankCount);
 
-  signals:
+signals:
     /// The whole graph was rebuilt (new card or cleared).
     void graphReset();
 
-  private:
+private:
     void build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers);
 
     std::vector<Node> nodes_;

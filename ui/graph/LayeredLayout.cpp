@@ -4,11 +4,9 @@
 #include <map>
 #include <numeric>
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
-namespace
-{
+namespace {
 
 struct Proper {
     std::vector<int> column; // Per vertex (nodes first, then dummies).
@@ -20,8 +18,7 @@ struct Proper {
     void reindex()
     {
         for (auto& [c, vs] : columns)
-            for (std::size_t i = 0; i < vs.size(); ++i)
-                index[static_cast<std::size_t>(vs[i])] = static_cast<int>(i);
+            for (std::size_t i = 0; i < vs.size(); ++i) index[static_cast<std::size_t>(vs[i])] = static_cast<int>(i);
     }
     int at(int v) const { return index[static_cast<std::size_t>(v)]; }
 
@@ -31,8 +28,7 @@ struct Proper {
         int n = 0;
         for (const auto* side : {&up, &down})
             for (int a : (*side)[static_cast<std::size_t>(u)])
-                for (int b : (*side)[static_cast<std::size_t>(w)])
-                    n += at(a) > at(b);
+                for (int b : (*side)[static_cast<std::size_t>(w)]) n += at(a) > at(b);
         return n;
     }
 
@@ -42,8 +38,7 @@ struct Proper {
         for (const auto& [c, vs] : columns) {
             std::vector<std::pair<int, int>> segs;
             for (int v : vs)
-                for (int d : down[static_cast<std::size_t>(v)])
-                    segs.emplace_back(at(v), at(d));
+                for (int d : down[static_cast<std::size_t>(v)]) segs.emplace_back(at(v), at(d));
             for (std::size_t i = 0; i < segs.size(); ++i)
                 for (std::size_t j = i + 1; j < segs.size(); ++j)
                     n += (segs[i].first - segs[j].first) * (segs[i].second - segs[j].second) < 0;
@@ -60,15 +55,13 @@ struct Proper {
             double key = at(v);
             if (!ns.empty()) {
                 key = 0;
-                for (int n : ns)
-                    key += at(n);
+                for (int n : ns) key += at(n);
                 key /= static_cast<double>(ns.size());
             }
             keyed.emplace_back(key, v);
         }
         std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-        for (std::size_t i = 0; i < vs.size(); ++i)
-            vs[i] = keyed[i].second;
+        for (std::size_t i = 0; i < vs.size(); ++i) vs[i] = keyed[i].second;
     }
 
     // Swaps neighbours in a column while that removes crossings (the "transpose" heuristic).
@@ -96,8 +89,7 @@ std::vector<double> placeColumn(const std::vector<double>& target, const std::ve
 {
     const std::size_t n = target.size();
     std::vector<double> offset(n, 0.0);
-    for (std::size_t i = 1; i < n; ++i)
-        offset[i] = offset[i - 1] + sep[i - 1];
+    for (std::size_t i = 1; i < n; ++i) offset[i] = offset[i - 1] + sep[i - 1];
     struct Block {
         double sum;
         int count;
@@ -117,8 +109,7 @@ std::vector<double> placeColumn(const std::vector<double>& target, const std::ve
     std::vector<double> y;
     std::size_t i = 0;
     for (const Block& b : blocks)
-        for (int k = 0; k < b.count; ++k, ++i)
-            y.push_back(b.sum / b.count + offset[i]);
+        for (int k = 0; k < b.count; ++k, ++i) y.push_back(b.sum / b.count + offset[i]);
     return y;
 }
 
@@ -164,8 +155,7 @@ LayeredLayout layoutLayered(const std::vector<int>& column, const std::vector<st
     }
     const std::size_t total = g.column.size();
     g.index.assign(total, 0);
-    for (std::size_t v = 0; v < total; ++v)
-        g.columns[g.column[v]].push_back(static_cast<int>(v));
+    for (std::size_t v = 0; v < total; ++v) g.columns[g.column[v]].push_back(static_cast<int>(v));
     g.reindex();
 
     // Barycenter sweeps left to right and back, each followed by transpositions; keep the best order.
@@ -206,8 +196,7 @@ LayeredLayout layoutLayered(const std::vector<int>& column, const std::vector<st
             if (i > 0) at += sepOf(vs[i - 1], vs[i]);
             y[static_cast<std::size_t>(vs[i])] = at;
         }
-        for (int v : vs)
-            y[static_cast<std::size_t>(v)] -= at / 2; // Centre each column on 0.
+        for (int v : vs) y[static_cast<std::size_t>(v)] -= at / 2; // Centre each column on 0.
     }
     for (int pass = 0; pass < 16; ++pass) {
         const auto place = [&](const std::vector<int>& vs) {
@@ -226,15 +215,12 @@ LayeredLayout layoutLayered(const std::vector<int>& column, const std::vector<st
                 if (i + 1 < vs.size()) sep.push_back(sepOf(v, vs[i + 1]));
             }
             const std::vector<double> placed = placeColumn(target, sep);
-            for (std::size_t i = 0; i < vs.size(); ++i)
-                y[static_cast<std::size_t>(vs[i])] = placed[i];
+            for (std::size_t i = 0; i < vs.size(); ++i) y[static_cast<std::size_t>(vs[i])] = placed[i];
         };
         if (pass % 2 == 0)
-            for (auto it = g.columns.begin(); it != g.columns.end(); ++it)
-                place(it->second);
+            for (auto it = g.columns.begin(); it != g.columns.end(); ++it) place(it->second);
         else
-            for (auto it = g.columns.rbegin(); it != g.columns.rend(); ++it)
-                place(it->second);
+            for (auto it = g.columns.rbegin(); it != g.columns.rend(); ++it) place(it->second);
     }
 
     out.order.assign(static_cast<std::size_t>(n), 0);
@@ -247,8 +233,7 @@ LayeredLayout layoutLayered(const std::vector<int>& column, const std::vector<st
         LayeredLayout::Route r;
         r.from = edges[e].first;
         r.to = edges[e].second;
-        for (int d : chain[e])
-            r.positions.push_back(y[static_cast<std::size_t>(d)]);
+        for (int d : chain[e]) r.positions.push_back(y[static_cast<std::size_t>(d)]);
         out.routes.push_back(std::move(r));
     }
     return out;

@@ -8,8 +8,7 @@
 #include <utility>
 #include <vector>
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
 struct LayeredLayout {
     /// An edge as drawn: from `from` to `to` through one point per column strictly between.

@@ -14,11 +14,9 @@
 #include <algorithm>
 #include <cmath>
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
-namespace
-{
+namespace {
 
 using Kind = LayerGraphModel::NodeKind;
 
@@ -43,10 +41,7 @@ const QColor kNotRigid(240, 82, 73);
 const QColor kAllowed(63, 185, 80, 40);
 const QColor kRefused(240, 82, 73, 40);
 
-double heightOf(Kind kind)
-{
-    return kind == Kind::Layer ? kLayerNodeHeight : kEndNodeHeight;
-}
+double heightOf(Kind kind) { return kind == Kind::Layer ? kLayerNodeHeight : kEndNodeHeight; }
 
 QFont uiFont(double pixelSize, bool bold = false)
 {
@@ -59,14 +54,10 @@ QFont uiFont(double pixelSize, bool bold = false)
 QString ruleText(PaperRule rule)
 {
     switch (rule) {
-    case PaperRule::GroundAndBackdrop:
-        return LayerGraphView::tr("rule 1 · ground and backdrop");
-    case PaperRule::GroundOrBackdropAndStable:
-        return LayerGraphView::tr("rule 2 · ground or backdrop + stable");
-    case PaperRule::TwoStableLayers:
-        return LayerGraphView::tr("rule 3 · two stable layers");
-    case PaperRule::None:
-        break;
+    case PaperRule::GroundAndBackdrop: return LayerGraphView::tr("rule 1 · ground and backdrop");
+    case PaperRule::GroundOrBackdropAndStable: return LayerGraphView::tr("rule 2 · ground or backdrop + stable");
+    case PaperRule::TwoStableLayers: return LayerGraphView::tr("rule 3 · two stable layers");
+    case PaperRule::None: break;
     }
     return LayerGraphView::tr("no paper rule");
 }
@@ -102,9 +93,8 @@ void paintBadge(QPainter* p, const QPointF& c, double r, LayerGraphModel::Rigidi
 
 // ---- node ----------------------------------------------------------------------------------------
 
-class LayerGraphNodeItem : public QGraphicsItem
-{
-  public:
+class LayerGraphNodeItem : public QGraphicsItem {
+public:
     LayerGraphNodeItem(LayerGraphView* view, const LayerGraphModel::Node& node, int rankCount)
         : view_(view), node_(node), rankCount_(rankCount), height_(heightOf(node.kind))
     {
@@ -241,7 +231,7 @@ class LayerGraphNodeItem : public QGraphicsItem
                     p->fontMetrics().elidedText(verdict, Qt::ElideRight, int(strip.width() - 17)));
     }
 
-  protected:
+protected:
     QVariant itemChange(GraphicsItemChange change, const QVariant& value) override
     {
         if (change == ItemSelectedHasChanged) update();
@@ -275,7 +265,7 @@ class LayerGraphNodeItem : public QGraphicsItem
         view_->nodeDropped(node_.id, pos().x()); // One request per drag, on release.
     }
 
-  private:
+private:
     LayerGraphView* view_;
     LayerGraphModel::Node node_;
     int rankCount_;
@@ -286,9 +276,8 @@ class LayerGraphNodeItem : public QGraphicsItem
 
 // ---- edge ----------------------------------------------------------------------------------------
 
-class LayerGraphEdgeItem : public QGraphicsItem
-{
-  public:
+class LayerGraphEdgeItem : public QGraphicsItem {
+public:
     LayerGraphEdgeItem(const LayerGraphNodeItem* from, const LayerGraphNodeItem* to, std::vector<QPointF> via)
         : from_(from), to_(to), via_(std::move(via))
     {
@@ -350,7 +339,7 @@ class LayerGraphEdgeItem : public QGraphicsItem
         p->drawPath(arrow);
     }
 
-  private:
+private:
     const LayerGraphNodeItem* from_;
     const LayerGraphNodeItem* to_;
     std::vector<QPointF> via_;
@@ -382,25 +371,16 @@ LayerGraphView::LayerGraphView(QWidget* parent)
 }
 
 // The scene dies with the view's children and deselects its items on the way: no slot may see that.
-LayerGraphView::~LayerGraphView()
-{
-    disconnect(scene_, nullptr, this, nullptr);
-}
+LayerGraphView::~LayerGraphView() { disconnect(scene_, nullptr, this, nullptr); }
 
-void LayerGraphView::setCard(const CardResult& card)
-{
-    model_->setCard(card);
-}
+void LayerGraphView::setCard(const CardResult& card) { model_->setCard(card); }
 
 void LayerGraphView::setLayers(const LayerSet& set, const StabilityReport* stability)
 {
     model_->setLayers(set, stability);
 }
 
-double LayerGraphView::columnX(int column)
-{
-    return column * kColumnPitch;
-}
+double LayerGraphView::columnX(int column) { return column * kColumnPitch; }
 
 int LayerGraphView::columnAt(double sceneX) const
 {
@@ -425,8 +405,7 @@ void LayerGraphView::rebuild()
         height.push_back(heightOf(n.kind));
     }
     std::vector<std::pair<int, int>> edges;
-    for (const auto& e : model_->edges())
-        edges.emplace_back(e.from, e.to);
+    for (const auto& e : model_->edges()) edges.emplace_back(e.from, e.to);
     layout_ = layoutLayered(column, edges, height, kDummyHeight, kNodeGap);
 
     for (const auto& n : nodes) {
@@ -441,8 +420,7 @@ void LayerGraphView::rebuild()
     for (const LayeredLayout::Route& r : layout_.routes) {
         std::vector<QPointF> via;
         const int c0 = layout_.column[static_cast<std::size_t>(r.from)];
-        for (std::size_t i = 0; i < r.positions.size(); ++i)
-            via.emplace_back(columnX(c0 + 1 + int(i)), r.positions[i]);
+        for (std::size_t i = 0; i < r.positions.size(); ++i) via.emplace_back(columnX(c0 + 1 + int(i)), r.positions[i]);
         auto* edge = new LayerGraphEdgeItem(nodeItems_[static_cast<std::size_t>(r.from)],
                                             nodeItems_[static_cast<std::size_t>(r.to)], std::move(via));
         const int border = [&] {
@@ -643,8 +621,7 @@ void LayerGraphView::keyPressEvent(QKeyEvent* event)
         fitToGraph();
         event->accept();
         return;
-    default:
-        break;
+    default: break;
     }
     QGraphicsView::keyPressEvent(event);
 }

@@ -17,17 +17,15 @@
 
 class QGraphicsScene;
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
 class LayerGraphNodeItem;
 class LayerGraphEdgeItem;
 
-class LayerGraphView : public QGraphicsView
-{
+class LayerGraphView : public QGraphicsView {
     Q_OBJECT
 
-  public:
+public:
     explicit LayerGraphView(QWidget* parent = nullptr);
     ~LayerGraphView() override;
 
@@ -52,7 +50,7 @@ class LayerGraphView : public QGraphicsView
     static constexpr double kNodeWidth = 220;
     static constexpr double kColumnPitch = 272;
 
-  public slots:
+public slots:
     /// Selects a layer (graph node id) without emitting layerSelected; 0 clears the selection.
     void selectLayer(int layer);
     void fitToGraph();
@@ -62,20 +60,20 @@ class LayerGraphView : public QGraphicsView
     /// Layer `a` joins its neighbour `b`.
     bool requestMerge(int a, int b);
 
-  signals:
+signals:
     void editRequested(const origamic::GraphEdit& edit);
     void statusMessage(const QString& message);
     /// The user selected one layer (graph node id), or cleared the selection (0).
     void layerSelected(int layer);
 
-  protected:
+protected:
     void drawBackground(QPainter* painter, const QRectF& rect) override;
     void wheelEvent(QWheelEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void contextMenuEvent(QContextMenuEvent* event) override;
 
-  private:
+private:
     friend class LayerGraphNodeItem;
     void rebuild();
     void onSelectionChanged();

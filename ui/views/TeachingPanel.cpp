@@ -18,11 +18,9 @@
 #include <map>
 #include <set>
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
-namespace
-{
+namespace {
 
 const QRgb kOutside = qRgb(236, 238, 241);
 const QRgb kCutAway = qRgb(205, 208, 213);
@@ -116,8 +114,7 @@ QImage sheetImage(const CardResult& card, SheetTint tint, QRect& crop)
         sMax = i ? std::max(sMax, lay.connections[i].score) : lay.connections[i].score;
     }
     std::map<int, bool> rigid;
-    for (const LayerStability& s : card.stability.layers)
-        rigid[s.layer] = s.rigid;
+    for (const LayerStability& s : card.stability.layers) rigid[s.layer] = s.rigid;
     std::vector<QRgb> fill(lay.patches.size(), qRgb(255, 255, 255));
     for (const Patch& p : lay.patches) {
         const auto i = static_cast<std::size_t>(p.id);
@@ -183,14 +180,10 @@ QImage sheetImage(const CardResult& card, SheetTint tint, QRect& crop)
 QString ruleSentence(int rule)
 {
     switch (rule) {
-    case 1:
-        return TeachingPanel::tr("Rule 1: connected with both the ground and the backdrop.");
-    case 2:
-        return TeachingPanel::tr("Rule 2: connected with the ground or the backdrop, and with a stable layer.");
-    case 3:
-        return TeachingPanel::tr("Rule 3: connected with at least two different stable layers.");
-    default:
-        break;
+    case 1: return TeachingPanel::tr("Rule 1: connected with both the ground and the backdrop.");
+    case 2: return TeachingPanel::tr("Rule 2: connected with the ground or the backdrop, and with a stable layer.");
+    case 3: return TeachingPanel::tr("Rule 3: connected with at least two different stable layers.");
+    default: break;
     }
     return {};
 }
@@ -198,8 +191,7 @@ QString ruleSentence(int rule)
 QString patchList(const std::vector<int>& ids)
 {
     QStringList out;
-    for (int id : ids)
-        out << QString::number(id);
+    for (int id : ids) out << QString::number(id);
     return out.join(QStringLiteral(", "));
 }
 
@@ -365,27 +357,12 @@ QImage TeachingPanel::highlightedStepImage(int step) const
     return img;
 }
 
-QColor TeachingPanel::highlightColour()
-{
-    return {205, 40, 190};
-} // Magenta: no fold, score or depth colour.
+QColor TeachingPanel::highlightColour() { return {205, 40, 190}; } // Magenta: no fold, score or depth colour.
 
-QString TeachingPanel::ruleVerdict() const
-{
-    return ruleVerdict_->text();
-}
-QString TeachingPanel::rigidityVerdict() const
-{
-    return rigidityVerdict_->text();
-}
-int TeachingPanel::connectionRows() const
-{
-    return connectionTable_->topLevelItemCount();
-}
-bool TeachingPanel::motionAvailable() const
-{
-    return showMotion_->isEnabled() && !showMotion_->isHidden();
-}
+QString TeachingPanel::ruleVerdict() const { return ruleVerdict_->text(); }
+QString TeachingPanel::rigidityVerdict() const { return rigidityVerdict_->text(); }
+int TeachingPanel::connectionRows() const { return connectionTable_->topLevelItemCount(); }
+bool TeachingPanel::motionAvailable() const { return showMotion_->isEnabled() && !showMotion_->isHidden(); }
 
 void TeachingPanel::selectLayer(int layer)
 {
@@ -444,11 +421,9 @@ void TeachingPanel::showLayer()
         const QString to = other == 0 ? tr("the backdrop") : tr("layer %1").arg(other);
         row->setText(4, (c.source == card ? tr("to %1") : tr("from %1")).arg(to) +
                             (c.reinforcement ? tr(" (reinforcement)") : QString()));
-        for (int col = 2; col <= 3; ++col)
-            row->setTextAlignment(col, Qt::AlignRight | Qt::AlignVCenter);
+        for (int col = 2; col <= 3; ++col) row->setTextAlignment(col, Qt::AlignRight | Qt::AlignVCenter);
     }
-    for (int col = 0; col < 4; ++col)
-        connectionTable_->resizeColumnToContents(col);
+    for (int col = 0; col < 4; ++col) connectionTable_->resizeColumnToContents(col);
     connectionTable_->setVisible(connectionTable_->topLevelItemCount() > 0);
     noConnections_->setVisible(connectionTable_->topLevelItemCount() == 0);
 
@@ -490,24 +465,15 @@ void TeachingPanel::showLayer()
 QString TeachingPanel::stepTitle(int step)
 {
     switch (step) {
-    case Shading:
-        return tr("Shading");
-    case Edges:
-        return tr("Edges");
-    case Pieces:
-        return tr("Pieces");
-    case Segments:
-        return tr("Segments");
-    case Layers:
-        return tr("Layers");
-    case Layout:
-        return tr("Layout");
-    case Connections:
-        return tr("Connections");
-    case StableCard:
-        return tr("Stable card");
-    default:
-        break;
+    case Shading: return tr("Shading");
+    case Edges: return tr("Edges");
+    case Pieces: return tr("Pieces");
+    case Segments: return tr("Segments");
+    case Layers: return tr("Layers");
+    case Layout: return tr("Layout");
+    case Connections: return tr("Connections");
+    case StableCard: return tr("Stable card");
+    default: break;
     }
     return {};
 }
@@ -539,8 +505,7 @@ QString TeachingPanel::stepExplanation(int step)
     case StableCard:
         return tr("The physical test treats every fold as a hinge: green layers cannot move once the card stands "
                   "at 90°, red ones still can.");
-    default:
-        break;
+    default: break;
     }
     return {};
 }
@@ -554,14 +519,8 @@ void TeachingPanel::setStep(int step)
     emit stepChanged(step_);
 }
 
-void TeachingPanel::next()
-{
-    setStep(step_ + 1);
-}
-void TeachingPanel::back()
-{
-    setStep(step_ - 1);
-}
+void TeachingPanel::next() { setStep(step_ + 1); }
+void TeachingPanel::back() { setStep(step_ - 1); }
 
 void TeachingPanel::showStep()
 {

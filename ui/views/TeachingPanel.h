@@ -21,14 +21,12 @@ class QLabel;
 class QPushButton;
 class QTreeWidget;
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
-class TeachingPanel : public QWidget
-{
+class TeachingPanel : public QWidget {
     Q_OBJECT
 
-  public:
+public:
     enum Step { Shading, Edges, Pieces, Segments, Layers, Layout, Connections, StableCard, StepCount };
 
     explicit TeachingPanel(QWidget* parent = nullptr);
@@ -55,22 +53,22 @@ class TeachingPanel : public QWidget
     QImage highlightedStepImage(int step) const;
     static QColor highlightColour();
 
-  public slots:
+public slots:
     /// Explains a layer (graph node id as in LayerGraphView); 0 clears.
     void selectLayer(int layer);
     void setStep(int step);
     void next();
     void back();
 
-  signals:
+signals:
     /// The patches that move with the selected layer, for the 3D preview to animate.
     void showMotionRequested(std::vector<int> patchIds);
     void stepChanged(int step);
 
-  protected:
+protected:
     void resizeEvent(QResizeEvent* event) override;
 
-  private:
+private:
     void showLayer();
     void showStep();
 

@@ -293,13 +293,14 @@ public:
         setZValue(on ? 1.5 : 1);
         update();
     }
-    void refresh()
+    /// Redraws after a node moved; `direct` skips the dummies, which belong to the old columns.
+    void refresh(bool direct = false)
     {
         prepareGeometryChange();
         const QPointF a = from_->outPort(), b = to_->inPort();
         // Through every dummy: straight across the column, S-curves between columns.
         std::vector<QPointF> pts{a};
-        for (const QPointF& v : via_) {
+        for (const QPointF& v : direct ? std::vector<QPointF>{} : via_) {
             pts.emplace_back(v.x() - LayerGraphView::kNodeWidth / 2, v.y());
             pts.emplace_back(v.x() + LayerGraphView::kNodeWidth / 2, v.y());
         }
@@ -524,15 +525,15 @@ void LayerGraphView::refreshHighlights()
     }
 }
 
-void LayerGraphView::updateEdges(int node)
+void LayerGraphView::updateEdges(int node, bool direct)
 {
     for (auto* e : edgeItems_)
-        if (e->from() == node || e->to() == node) e->refresh();
+        if (e->from() == node || e->to() == node) e->refresh(direct);
 }
 
 void LayerGraphView::nodeDragged(int node, double sceneX)
 {
-    updateEdges(node);
+    updateEdges(node, true);
     const int c = columnAt(sceneX);
     const int was = dragColumn_;
     dragColumn_ = c;
@@ -546,22 +547,22 @@ void LayerGraphView::nodeDropped(int node, double sceneX)
     viewport()->update();
     auto* item = nodeItems_[static_cast<std::size_t>(node)];
     const int c = columnAt(sceneX);
-    const auto snap = [&](double x) {
+    const auto snap = [&](double x, bool direct) {
         item->setPos(x, item->pos().y());
-        updateEdges(node);
+        updateEdges(node, direct);
     };
     if (c == model_->column(node)) {
-        snap(item->homeX);
+        snap(item->homeX, false);
         return;
     }
     const LayerGraphModel::EditCheck check = model_->moveToRank(node, c - 1);
     if (!check) {
-        snap(item->homeX);
+        snap(item->homeX, false);
         emit statusMessage(check.reason);
         return;
     }
     // Snapped to its new column until the rerun redraws the graph.
-    snap(columnX(c));
+    snap(columnX(c), true);
     emit editRequested(check.edit);
 }
 

@@ -79,7 +79,7 @@ private:
     void onSelectionChanged();
     void nodeDragged(int node, double sceneX);
     void nodeDropped(int node, double sceneX);
-    void updateEdges(int node);
+    void updateEdges(int node, bool direct = false);
     void refreshHighlights();
 
     LayerGraphModel* model_;

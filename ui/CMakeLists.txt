@@ -19,7 +19,12 @@ add_library(origamic_ui STATIC
   commands/DocumentCommands.h commands/DocumentCommands.cpp
   window/SettingsKeys.h window/Language.h window/Language.cpp
   window/MainWindow.h window/MainWindow.cpp
-  window/Studio.h window/Studio.cpp)
+  window/Studio.h window/Studio.cpp
+  views/LayerGraphView.h views/LayerGraphView.cpp
+  views/TeachingPanel.h views/TeachingPanel.cpp
+  graph/LayerGraphModel.h graph/LayerGraphModel.cpp
+  graph/LayeredLayout.h graph/LayeredLayout.cpp
+  commands/GraphEditCommand.h commands/GraphEditCommand.cpp)
 set_target_properties(origamic_ui PROPERTIES AUTOMOC ON)
 target_include_directories(origamic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_ui

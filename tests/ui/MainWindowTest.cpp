@@ -6,10 +6,13 @@
 #include "ImageChecks.h"
 #include "document/PipelineRunner.h"
 #include "document/StudioDocument.h"
+#include "graph/LayerGraphModel.h"
+#include "views/LayerGraphView.h"
 #include "views/LayoutView.h"
 #include "views/ModelLightView.h"
 #include "views/ParametersPanel.h"
 #include "views/SegmentCanvas.h"
+#include "views/TeachingPanel.h"
 #include "window/MainWindow.h"
 #include "window/SettingsKeys.h"
 #include "window/Studio.h"
@@ -187,6 +190,50 @@ private slots:
         QCOMPARE(window->segmentCount(), before);
         doc->undoStack()->redo();  // keep the merge for the round trip below
         QVERIFY(waitForRun(*window));
+    }
+
+    void aGraphEditRerunsAndUndoRestoresTheLayers()
+    {
+        const CardResultPtr r = window->shownResult();
+        const int layers = static_cast<int>(r->initialLayers.layers.size());
+        QVERIFY2(layers >= 2, "the bunny's first layering has one layer only");
+        LayerGraphView* graph = window->layerGraphView();
+        QCOMPARE(graph->model()->layerCount(), layers);
+        // Delete the smallest layer that the editor accepts to delete.
+        int victim = 0;
+        for (const Layer& l : r->initialLayers.layers)
+            if (graph->model()->deleteLayer(l.id) && (!victim || l.pixelCount < r->initialLayers.layers[victim - 1].pixelCount))
+                victim = l.id;
+        QVERIFY(victim);
+        QVERIFY(graph->requestDelete(victim));
+        QCOMPARE(doc->params().edits.size(), std::size_t(1));
+        QVERIFY(waitForRun(*window));
+        QCOMPARE(static_cast<int>(window->shownResult()->initialLayers.layers.size()), layers - 1);
+        QCOMPARE(graph->model()->layerCount(), layers - 1);  // the editor shows the rerun's graph
+        doc->undoStack()->undo();
+        QVERIFY(doc->params().edits.empty());
+        QVERIFY(waitForRun(*window));
+        QCOMPARE(static_cast<int>(window->shownResult()->initialLayers.layers.size()), layers);
+        // Refused edits never reach the document.
+        const std::size_t steps = static_cast<std::size_t>(doc->undoStack()->count());
+        QVERIFY(!graph->requestDelete(LayerGraphModel::ground()));
+        QCOMPARE(static_cast<std::size_t>(doc->undoStack()->count()), steps);
+    }
+
+    void selectingALayerSelectsItInEveryView()
+    {
+        const CardResultPtr r = window->shownResult();
+        const Layer& first = r->initialLayers.layers.front();
+        const int cardLayer = window->layerGraphView()->model()->node(first.id)->cardLayer;
+        emit window->layerGraphView()->layerSelected(first.id);  // as a click in the editor does
+        QCOMPARE(window->layoutView()->selectedLayer(), cardLayer);
+        QCOMPARE(window->segmentCanvas()->selectedLabels().size(), static_cast<int>(first.segments.size()));
+        QCOMPARE(window->teachingPanel()->selectedLayer(), first.id);
+        // And back: a click on the layer in the layout view selects its node.
+        window->layerGraphView()->selectLayer(0);
+        emit window->layoutView()->layerSelected(cardLayer);
+        QCOMPARE(window->layerGraphView()->selectedNodes().size(), std::size_t(1));
+        window->segmentCanvas()->clearSelection();
     }
 
     void saveAndOpenRoundTripTheProjectExactly()

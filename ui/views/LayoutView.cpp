@@ -5,6 +5,8 @@
 
 #include <QBrush>
 #include <QGraphicsItem>
+#include <QGraphicsPathItem>
+#include <QMouseEvent>
 #include <QGraphicsScene>
 #include <QPainterPath>
 #include <QPainterPathStroker>
@@ -144,7 +146,9 @@ void LayoutView::setCard(const CardResult& card)
     for (const LayerStability& s : card.stability.layers) stabilityOf[s.layer] = &s;
 
     const auto shades = ex::patchShades(layout);
-    std::map<int, QPainterPath> layerShapes;
+    std::map<int, QPainterPath>& layerShapes = layerShapes_;
+    layerShapes.clear();
+    selection_ = nullptr;
     for (const Patch& patch : layout.patches) {
         const auto i = static_cast<std::size_t>(patch.id);
         if (i >= shapes.size() || shapes[i].isEmpty()) continue;
@@ -219,6 +223,52 @@ void LayoutView::setCard(const CardResult& card)
 
     scene_->setSceneRect(sheetRect_.adjusted(-W * 0.5, -H * 0.5, W * 0.5, H * 0.5));
     fitToSheet();
+    const int keep = selectedLayer_;
+    selectedLayer_ = 0;
+    selectLayer(keep);  // the same layer id after a rerun, if it still exists
+}
+
+void LayoutView::selectLayer(int layer)
+{
+    if (selection_) {
+        scene_->removeItem(selection_);
+        delete selection_;
+        selection_ = nullptr;
+    }
+    const auto it = layerShapes_.find(layer);
+    selectedLayer_ = it == layerShapes_.end() ? 0 : layer;
+    if (!selectedLayer_) return;
+    QPen pen(selectionColour(), 3.0);
+    pen.setCosmetic(true);
+    QColor fill = selectionColour();
+    fill.setAlphaF(0.22f);
+    selection_ = scene_->addPath(it->second.simplified(), pen, QBrush(fill));
+    selection_->setZValue(6);
+    selection_->setAcceptedMouseButtons(Qt::NoButton);
+}
+
+int LayoutView::layerAt(QPointF scenePos) const
+{
+    for (const auto& [layer, path] : layerShapes_)
+        if (path.contains(scenePos)) return layer;
+    return 0;
+}
+
+void LayoutView::mousePressEvent(QMouseEvent* event)
+{
+    pressPos_ = event->position();
+    QGraphicsView::mousePressEvent(event);
+}
+
+void LayoutView::mouseReleaseEvent(QMouseEvent* event)
+{
+    QGraphicsView::mouseReleaseEvent(event);
+    // A click, not the end of a pan: select the layer under the pointer (or clear on paper).
+    if (event->button() != Qt::LeftButton || (event->position() - pressPos_).manhattanLength() > 4) return;
+    const int layer = layerAt(mapToScene(event->position().toPoint()));
+    if (layer == selectedLayer_) return;
+    selectLayer(layer);
+    emit layerSelected(selectedLayer_);
 }
 
 QString LayoutView::toolTipAt(double xMm, double vMm) const

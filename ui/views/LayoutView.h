@@ -8,9 +8,13 @@
 #include <QColor>
 #include <QGraphicsView>
 #include <QPointF>
+#include <QPainterPath>
 #include <QString>
 
+#include <map>
+
 class QGraphicsScene;
+class QGraphicsPathItem;
 
 namespace origamic::ui {
 
@@ -26,6 +30,11 @@ public:
     static QColor mountainColour();
     static QColor valleyColour();
     static QColor unstableColour();
+    static QColor selectionColour() { return {255, 0, 200}; }
+    /// The selected layer (final layer id), 0 for none.
+    int selectedLayer() const { return selectedLayer_; }
+    /// The layer whose patches cover a scene point, 0 for none.
+    int layerAt(QPointF scenePos) const;
     /// Ramp for connection scores: t = 0 the weakest connection of the card, 1 the strongest.
     static QColor scoreColour(double t);
 
@@ -36,15 +45,27 @@ public:
 
 public slots:
     void fitToSheet();
+    /// Outlines a layer's patches (0 or an unknown id clears); does not emit layerSelected.
+    void selectLayer(int layer);
+
+signals:
+    /// The user clicked a layer (0: clicked off every layer).
+    void layerSelected(int layer);
 
 protected:
     void wheelEvent(QWheelEvent* event) override;
     void resizeEvent(QResizeEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
 
 private:
     QGraphicsScene* scene_;
     QRectF sheetRect_;
     bool userZoomed_ = false;  ///< Once the user zooms, resizing keeps their view.
+    std::map<int, QPainterPath> layerShapes_;  ///< Scene outline of each layer's patches.
+    QGraphicsPathItem* selection_ = nullptr;
+    int selectedLayer_ = 0;
+    QPointF pressPos_;
 };
 
 } // namespace origamic::ui

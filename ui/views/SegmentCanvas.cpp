@@ -154,6 +154,18 @@ void SegmentCanvas::mergeSelected()
     emit mergeRequested(group);
 }
 
+void SegmentCanvas::selectSegments(const QList<int>& labels)
+{
+    QSet<int> wanted;
+    for (int label : labels)
+        if (label > 0 && label <= static_cast<int>(result_.segmentInfo.size())) wanted.insert(label);
+    if (wanted == selected_) return;
+    selected_ = wanted;
+    rebuildSelectionOverlay();
+    update();
+    emit selectionChanged();
+}
+
 void SegmentCanvas::clearSelection()
 {
     if (selected_.isEmpty()) return;

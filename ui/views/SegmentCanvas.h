@@ -46,6 +46,8 @@ public slots:
     /// Emits mergeRequested with the anchors of the selected segments (at least two), then clears.
     void mergeSelected();
     void clearSelection();
+    /// Selects exactly these segment labels (e.g. a layer's segments); emits selectionChanged.
+    void selectSegments(const QList<int>& labels);
     /// Fits the whole front view into the widget.
     void fit();
 

@@ -1,13 +1,17 @@
 #include "window/MainWindow.h"
 
 #include "commands/DocumentCommands.h"
+#include "commands/GraphEditCommand.h"
+#include "graph/LayerGraphModel.h"
 #include "document/ProjectFile.h"
 #include "output/CardOutline.h"
 #include "output/Export.h"
+#include "views/LayerGraphView.h"
 #include "views/LayoutView.h"
 #include "views/ModelLightView.h"
 #include "views/ParametersPanel.h"
 #include "views/SegmentCanvas.h"
+#include "views/TeachingPanel.h"
 #include "vtk/VtkOpenGLWidget.h"
 #include "window/Language.h"
 #include "window/SettingsKeys.h"
@@ -195,6 +199,16 @@ void MainWindow::buildDocks()
     QDockWidget* historyDock = dock(history_, tr("History"), "dockHistory", Qt::RightDockWidgetArea);
     tabifyDockWidget(paramDock, historyDock);
     paramDock->raise();
+
+    graph_ = new LayerGraphView(this);
+    graph_->setObjectName(QStringLiteral("layerGraphView"));
+    graph_->setMinimumHeight(220);
+    QDockWidget* graphDock = dock(graph_, tr("Layer graph"), "dockLayerGraph", Qt::BottomDockWidgetArea);
+    teaching_ = new TeachingPanel(this);
+    teaching_->setObjectName(QStringLiteral("teachingPanel"));
+    QDockWidget* teachingDock = dock(teaching_, tr("Teaching"), "dockTeaching", Qt::BottomDockWidgetArea);
+    tabifyDockWidget(graphDock, teachingDock);
+    graphDock->raise();
 }
 
 void MainWindow::buildMenus()
@@ -337,6 +351,24 @@ void MainWindow::connectDocument()
     connect(segments_, &SegmentCanvas::mergeRequested, this, [this](const MergeGroup& group) {
         doc_->undoStack()->push(new MergeSegmentsCommand(doc_, group));
     });
+    connect(graph_, &LayerGraphView::editRequested, this, [this](const GraphEdit& edit) {
+        doc_->undoStack()->push(new GraphEditCommand(doc_->edits(), edit, [this] { doc_->editsChanged(PipelineStage::Layout); }));
+    });
+    connect(graph_, &LayerGraphView::statusMessage, this, [this](const QString& text) {
+        statusBar()->showMessage(text, 8000);
+    });
+    connect(graph_, &LayerGraphView::layerSelected, this, [this](int node) { selectLayerEverywhere(node, graph_); });
+    connect(layout_, &LayoutView::layerSelected, this, [this](int cardLayer) {
+        selectLayerEverywhere(cardLayer ? graph_->model()->nodeOfCardLayer(cardLayer) : 0, layout_);
+    });
+    connect(segments_, &SegmentCanvas::selectionChanged, this, [this] {
+        if (selecting_ || !shown_) return;
+        const QList<int> labels = segments_->selectedLabels();
+        if (labels.size() != 1) return;  // several segments: a merge in the making, not a layer choice
+        for (const Layer& layer : shown_->initialLayers.layers)
+            if (std::find(layer.segments.begin(), layer.segments.end(), labels.first()) != layer.segments.end())
+                selectLayerEverywhere(layer.id, segments_);
+    });
     connect(segments_, &SegmentCanvas::statusMessage, this, [this](const QString& text) {
         statusBar()->showMessage(text, 5000);
     });
@@ -374,8 +406,11 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
 {
     if (stage == PipelineStage::Shape || (stage == PipelineStage::Layout && !shown_))
         segments_->setResult(result->shape, result->projection.card);
-    if (stage == PipelineStage::Layout) layout_->setCard(*result);
-    timing_->setText(timingText());
+    if (stage == PipelineStage::Layout) {
+        layout_->setCard(*result);
+        graph_->setCard(*result);
+        teaching_->setCard(*result);
+    }
     shown_ = result;
     timing_->setText(timingText());
 }
@@ -424,6 +459,23 @@ QString MainWindow::timingText() const
     QStringList text;
     for (const auto& [name, ms] : parts) text << tr("%1 %2 ms").arg(name).arg(ms, 0, 'f', 0);
     return text.join(QStringLiteral(" · "));
+}
+
+void MainWindow::selectLayerEverywhere(int node, QObject* from)
+{
+    if (selecting_) return;
+    const QScopedValueRollback<bool> guard(selecting_, true);
+    const LayerGraphModel::Node* n = graph_->model()->node(node);
+    if (!n || n->kind != LayerGraphModel::NodeKind::Layer) node = 0;
+    if (from != graph_) graph_->selectLayer(node);
+    if (from != layout_) layout_->selectLayer(node ? n->cardLayer : 0);
+    teaching_->selectLayer(node);
+    if (from != segments_ && shown_) {
+        QList<int> labels;
+        if (node && node <= static_cast<int>(shown_->initialLayers.layers.size()))
+            for (int label : shown_->initialLayers.layers[static_cast<std::size_t>(node - 1)].segments) labels << label;
+        segments_->selectSegments(labels);
+    }
 }
 
 // --- model view sync ----------------------------------------------------------------------------

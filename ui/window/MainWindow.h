@@ -24,7 +24,9 @@ class QDoubleSpinBox;
 
 namespace origamic::ui {
 
+class LayerGraphView;
 class LayoutView;
+class TeachingPanel;
 class ModelLightView;
 class ParametersPanel;
 class SegmentCanvas;
@@ -49,6 +51,8 @@ public:
     SegmentCanvas* segmentCanvas() const { return segments_; }
     LayoutView* layoutView() const { return layout_; }
     ParametersPanel* parametersPanel() const { return params_; }
+    LayerGraphView* layerGraphView() const { return graph_; }
+    TeachingPanel* teachingPanel() const { return teaching_; }
     /// The newest result shown (null before the first run).
     CardResultPtr shownResult() const { return shown_; }
     /// Number of segments the canvas shows.
@@ -101,6 +105,8 @@ private:
     void preferences();
     void about();
     QString recoveryPath() const;
+    /// Selects graph node `node` (initial layer id; 0 clears) in every view but `from`.
+    void selectLayerEverywhere(int node, QObject* from);
 
     QMessageBox::StandardButton ask(const QString& title, const QString& text, QMessageBox::StandardButtons buttons);
     void report(const QString& title, const QString& text);  ///< An error the user must see.
@@ -115,6 +121,9 @@ private:
     SegmentCanvas* segments_ = nullptr;
     ParametersPanel* params_ = nullptr;
     QUndoView* history_ = nullptr;
+    LayerGraphView* graph_ = nullptr;
+    TeachingPanel* teaching_ = nullptr;
+    bool selecting_ = false;  ///< Selection sync in progress: views' echoes are ignored.
     QComboBox* modelChoice_ = nullptr;
     QDoubleSpinBox* offset_[3] = {};
     QList<QDockWidget*> docks_;

@@ -25,6 +25,7 @@ add_subdirectory(shape)
 add_subdirectory(layers)
 add_subdirectory(layout)
 add_subdirectory(stability)
+add_subdirectory(popup)
 add_subdirectory(output)
 add_subdirectory(pipeline)
 

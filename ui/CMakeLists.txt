@@ -10,7 +10,8 @@ add_library(origamic_ui STATIC
   vtk/VtkOpenGLWidget.h vtk/VtkOpenGLWidget.cpp
   views/ModelLightView.h views/ModelLightView.cpp
   views/SegmentCanvas.h views/SegmentCanvas.cpp
-  views/LayoutView.h views/LayoutView.cpp)
+  views/LayoutView.h views/LayoutView.cpp
+  views/PopupPreview.h views/PopupPreview.cpp)
 set_target_properties(origamic_ui PROPERTIES AUTOMOC ON)
 target_include_directories(origamic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_ui

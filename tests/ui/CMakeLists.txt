@@ -28,3 +28,15 @@ add_test(NAME ui.views COMMAND test_views)
 # Screenshots go to the build tree in test runs; point the variable at docs/images to refresh the docs.
 set_tests_properties(ui.views PROPERTIES TIMEOUT 180
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+
+# The 3D pop-up preview: VTK in a QOpenGLWidget, so it needs Xvfb like the model & light view.
+add_executable(test_popup_preview PopupPreviewTest.cpp)
+set_target_properties(test_popup_preview PROPERTIES AUTOMOC ON)
+target_link_libraries(test_popup_preview PRIVATE origamic_ui origamic_core origamic_options origamic_test_support
+                      Qt6::Test Qt6::Widgets)
+if(ORIGAMIC_XVFB_RUN)
+  add_test(NAME ui.PopupPreview
+           COMMAND ${ORIGAMIC_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_popup_preview>)
+  set_tests_properties(ui.PopupPreview PROPERTIES TIMEOUT 300
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+endif()

@@ -1,0 +1,284 @@
+// The 3D pop-up preview on the bundled bunny's card, rendered for real (Xvfb + Mesa): each angle
+// draws paper in the layers' colours, the picture changes as the card opens, the controls and Play
+// drive the angle, a drag orbits, and showMotion wiggles the patches it is given.
+
+#include "HandLayouts.h"
+#include "mesh/Mesh.h"
+#include "pipeline/Pipeline.h"
+#include "views/PopupPreview.h"
+#include "vtk/VtkOpenGLWidget.h"
+
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QImage>
+#include <QPushButton>
+#include <QSet>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTest>
+
+#include <cmath>
+#include <set>
+
+using origamic::CardResult;
+using origamic::PatchKind;
+using origamic::ui::PopupPreview;
+using origamic::ui::VtkOpenGLWidget;
+
+namespace {
+
+// Matte panels: a lit pixel is its base colour times ambient + diffuse·cos, within [0.45, 1].
+bool litShadeOf(QRgb p, const QColor& base)
+{
+    const double r = base.red(), g = base.green(), b = base.blue();
+    const double k = (qRed(p) * r + qGreen(p) * g + qBlue(p) * b) / (r * r + g * g + b * b);
+    if (k < 0.42 || k > 1.02) return false;
+    return std::abs(qRed(p) - k * r) <= 3.5 && std::abs(qGreen(p) - k * g) <= 3.5 && std::abs(qBlue(p) - k * b) <= 3.5;
+}
+
+struct ColourCount {
+    int matching = 0;      // pixels that are a lit shade of some colour in the set
+    int coloursSeen = 0;   // colours of the set with at least 30 such pixels
+};
+
+ColourCount countShades(const QImage& image, const QList<QColor>& colours)
+{
+    const QImage img = image.convertToFormat(QImage::Format_RGB32);
+    std::vector<int> per(colours.size(), 0);
+    ColourCount out;
+    for (int y = 0; y < img.height(); ++y) {
+        const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+        for (int x = 0; x < img.width(); ++x)
+            for (int i = 0; i < colours.size(); ++i)
+                if (litShadeOf(row[x], colours[i])) {
+                    ++per[std::size_t(i)];
+                    ++out.matching;
+                    break;
+                }
+    }
+    for (int n : per) out.coloursSeen += n >= 30 ? 1 : 0;
+    return out;
+}
+
+int distinctColours(const QImage& image)
+{
+    const QImage img = image.convertToFormat(QImage::Format_RGB32);
+    QSet<QRgb> seen;
+    for (int y = 0; y < img.height(); ++y) {
+        const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+        for (int x = 0; x < img.width(); ++x) seen.insert(row[x] & 0xffffff);
+    }
+    return int(seen.size());
+}
+
+int differingPixels(const QImage& a, const QImage& b)
+{
+    const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
+    if (x.size() != y.size()) return x.width() * x.height();
+    int n = 0;
+    for (int r = 0; r < x.height(); ++r) {
+        const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(r));
+        const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(r));
+        for (int c = 0; c < x.width(); ++c) n += (p[c] & 0xffffff) != (q[c] & 0xffffff) ? 1 : 0;
+    }
+    return n;
+}
+
+void saveShot(const QImage& img, const QString& name)
+{
+    const QString dir = qEnvironmentVariable("ORIGAMIC_UI_SCREENSHOT_DIR");
+    if (dir.isEmpty()) return;
+    QDir().mkpath(dir);
+    QVERIFY2(img.save(dir + "/" + name), qPrintable("cannot write " + dir + "/" + name));
+}
+
+void settle()
+{
+    for (int i = 0; i < 5; ++i) {
+        QCoreApplication::processEvents();
+        QTest::qWait(30);
+    }
+}
+
+} // namespace
+
+class PopupPreviewTest : public QObject {
+    Q_OBJECT
+
+    CardResult card;
+    PopupPreview* view = nullptr;
+    VtkOpenGLWidget* gl = nullptr;
+    QList<QColor> layerColours;
+
+private slots:
+    void initTestCase()
+    {
+        origamic::Scene scene;
+        origamic::SceneModel model{origamic::loadMesh(ORIGAMIC_SAMPLE_MODEL), {}};
+        model.placement.orientation.front = origamic::Axis::PosZ;  // the bunny's side view
+        scene.models.push_back(std::move(model));
+        card = origamic::generateCard(scene, origamic::PipelineParams{});
+        QVERIFY2(card.rigid(), card.failure.c_str());
+        view = new PopupPreview;
+        gl = view->vtkWidget();
+        view->setCard(card);
+        view->resize(900, 700);
+        view->show();
+        QVERIFY(QTest::qWaitForWindowExposed(view));
+        settle();
+        QVERIFY2(gl->renderCount() > 0, "VTK never rendered in paintGL");
+        std::set<QRgb> seen;
+        for (const origamic::Patch& p : card.layout.patches)
+            if ((p.kind == PatchKind::Layer || p.kind == PatchKind::Connection)
+                && seen.insert(view->patchColour(p.id).rgb()).second)
+                layerColours << view->patchColour(p.id);
+        // Layers in their depth colours, connections in lighter tints of them (as the layout view).
+        QVERIFY2(layerColours.size() >= 2, "the bunny's card should show a layer and a connection colour at least");
+    }
+
+    void cleanupTestCase() { delete view; }
+
+    void stepsTheOpeningAngle()
+    {
+        QImage shots[4];
+        const double angles[4] = {0, 45, 90, 180};
+        for (int i = 0; i < 4; ++i) {
+            view->setAngle(angles[i]);
+            QCOMPARE(view->angle(), angles[i]);
+            settle();
+            shots[i] = gl->grabScene();
+            QVERIFY(!shots[i].isNull());
+            QVERIFY2(distinctColours(shots[i]) > 40, qPrintable(QString::number(distinctColours(shots[i]))));
+            // Paper covers a good share of the view at every angle.
+            const ColourCount paper = countShades(shots[i], {PopupPreview::paperColour()});
+            QVERIFY2(paper.matching > shots[i].width() * shots[i].height() / 25,
+                     qPrintable(QStringLiteral("%1°: %2 paper pixels").arg(angles[i]).arg(paper.matching)));
+            saveShot(shots[i], QStringLiteral("popup-preview-%1.png").arg(int(angles[i])));
+        }
+        // Closed, the ground hides the layers; opened, they stand in their colours.
+        for (int i = 1; i < 4; ++i) {
+            const ColourCount layers = countShades(shots[i], layerColours);
+            // At 45° the ground hides the thin connections; the layer still shows.
+            QVERIFY2(layers.coloursSeen >= (i == 1 ? 1 : 2) && layers.matching > 1500,
+                     qPrintable(QStringLiteral("%1°: %2 layer pixels, %3 colours")
+                                    .arg(angles[i]).arg(layers.matching).arg(layers.coloursSeen)));
+        }
+        QVERIFY(countShades(shots[0], layerColours).matching < countShades(shots[2], layerColours).matching / 4);
+        for (int i = 0; i < 4; ++i)
+            for (int j = i + 1; j < 4; ++j)
+                QVERIFY2(differingPixels(shots[i], shots[j]) > shots[i].width() * shots[i].height() / 20,
+                         qPrintable(QStringLiteral("%1° and %2° look alike").arg(angles[i]).arg(angles[j])));
+        view->setAngle(90);
+        settle();
+        saveShot(view->grab().toImage(), "popup-preview.png");
+    }
+
+    void controlsDriveTheAngle()
+    {
+        auto* slider = view->findChild<QSlider*>("openingSlider");
+        auto* spin = view->findChild<QDoubleSpinBox*>("openingAngle");
+        QVERIFY(slider && spin);
+        QSignalSpy spy(view, &PopupPreview::angleChanged);
+        slider->setValue(450);
+        QCOMPARE(view->angle(), 45.0);
+        QCOMPARE(spin->value(), 45.0);
+        spin->setValue(120);
+        QCOMPARE(view->angle(), 120.0);
+        QCOMPARE(slider->value(), 1200);
+        QCOMPARE(spy.count(), 2);
+        view->setAngle(500);  // clamped
+        QCOMPARE(view->angle(), 180.0);
+        view->setAngle(std::nan(""));  // ignored
+        QCOMPARE(view->angle(), 180.0);
+        view->setAngle(90);
+    }
+
+    void playOpensAndClosesWithoutBlocking()
+    {
+        view->setAngle(10);
+        auto* play = view->findChild<QPushButton*>("playButton");
+        QVERIFY(play);
+        play->click();
+        QVERIFY(view->playing());
+        const double start = view->angle();
+        QTest::qWait(400);  // the event loop runs: the timer moves the card meanwhile
+        const double later = view->angle();
+        QVERIFY2(std::abs(later - start) > 5, qPrintable(QStringLiteral("%1 → %2").arg(start).arg(later)));
+        play->click();
+        QVERIFY(!view->playing());
+        const double stopped = view->angle();
+        QTest::qWait(150);
+        QCOMPARE(view->angle(), stopped);
+        view->setAngle(90);
+    }
+
+    void dragOrbitsTheCamera()
+    {
+        view->setAngle(90);
+        settle();
+        const QImage before = gl->grabScene();
+        const QPoint p0(gl->width() / 2, gl->height() / 2);
+        QTest::mousePress(gl, Qt::LeftButton, Qt::NoModifier, p0);
+        QTest::mouseMove(gl, p0 + QPoint(40, 0));
+        QTest::mouseMove(gl, p0 + QPoint(80, 10));
+        QTest::mouseRelease(gl, Qt::LeftButton, Qt::NoModifier, p0 + QPoint(80, 10));
+        settle();
+        QCOMPARE(view->angle(), 90.0);
+        QVERIFY(differingPixels(before, gl->grabScene()) > 2000);
+        view->setCard(card);  // back to the default camera
+        settle();
+    }
+
+    void handCardShowsEveryDepth()
+    {
+        // Two layers at two depths (a rigid staircase): both depth colours stand in the picture.
+        CardResult hand;
+        hand.layout = origamic::test::supportedStaircaseCard();
+        hand.stability = origamic::assessStability(hand.layout);
+        view->setCard(hand);
+        view->setAngle(90);
+        settle();
+        QList<QColor> depths;
+        std::set<QRgb> seen;
+        for (const origamic::Patch& p : hand.layout.patches)
+            if (p.kind == PatchKind::Layer && seen.insert(view->patchColour(p.id).rgb()).second) depths << view->patchColour(p.id);
+        QCOMPARE(depths.size(), 2);
+        const QImage shot = gl->grabScene();
+        const ColourCount c = countShades(shot, depths);
+        QVERIFY2(c.coloursSeen == 2, qPrintable(QString::number(c.coloursSeen)));
+        saveShot(shot, "popup-preview-staircase.png");
+        view->setCard(card);
+        settle();
+    }
+
+    void showMotionWigglesThePatches()
+    {
+        int layerPatch = -1;
+        for (const origamic::Patch& p : card.layout.patches)
+            if (p.kind == PatchKind::Layer && (layerPatch < 0 || p.pixelCount > card.layout.patches[std::size_t(layerPatch)].pixelCount))
+                layerPatch = p.id;
+        QVERIFY(layerPatch >= 2);
+        const QColor before = view->patchColour(layerPatch);
+        view->setAngle(30);
+        view->showMotion({layerPatch, 100000});  // an unknown id is ignored
+        QCOMPARE(view->motionPatches(), std::vector<int>{layerPatch});
+        QCOMPARE(view->angle(), 90.0);  // modes move the working pose
+        QCOMPARE(view->patchColour(layerPatch), PopupPreview::motionColour());
+        QTest::qWait(120);
+        settle();
+        const QImage a = gl->grabScene();
+        QTest::qWait(200);
+        const QImage b = gl->grabScene();
+        QVERIFY(countShades(a, {PopupPreview::motionColour()}).matching > 200);
+        QVERIFY2(differingPixels(a, b) > 100, "the highlighted patch does not move");
+        saveShot(a, "popup-preview-motion.png");
+        view->showMotion({});
+        QVERIFY(view->motionPatches().empty());
+        QCOMPARE(view->patchColour(layerPatch), before);
+        settle();
+        QCOMPARE(countShades(gl->grabScene(), {PopupPreview::motionColour()}).matching, 0);
+    }
+};
+
+QTEST_MAIN(PopupPreviewTest)
+#include "PopupPreviewTest.moc"

@@ -1,0 +1,544 @@
+#include "views/PopupPreview.h"
+
+#include "output/ExportCommon.h"
+#include "popup/Popup.h"
+#include "vtk/VtkOpenGLWidget.h"
+
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkInteractorStyle.h>
+#include <vtkMapper.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <set>
+#include <tuple>
+#include <utility>
+
+namespace origamic::ui {
+
+namespace {
+
+namespace ex = exportdetail;
+
+constexpr double kDegPerPixel = 0.4;      // orbit speed of a left drag
+constexpr double kZoomPerNotch = 1.12;    // one wheel notch
+constexpr int kFrameMs = 33;              // animation timer, ~30 frames a second
+constexpr double kPlayDegPerFrame = 2.0;  // 0° → 180° in about three seconds
+constexpr double kWiggleRadPerFrame = 0.28;
+constexpr double kWiggleMm = 4;           // largest displacement of a wiggled patch
+constexpr int kSliderSteps = 10;          // slider ticks per degree
+constexpr double kSheetGapMm = 0.25;      // drawn gap between pressed sheets of the closed card
+
+// Left drag orbits the camera about the card, the wheel zooms; keys are swallowed, since VTK's
+// defaults would quit ('e'), reset or switch to wireframe.
+class OrbitStyle : public vtkInteractorStyle {
+public:
+    static OrbitStyle* New();
+    vtkTypeMacro(OrbitStyle, vtkInteractorStyle)
+
+    std::function<void(int, int)> orbit;  // pixel deltas, VTK display axes (y up)
+    std::function<void(double)> zoom;
+
+    void OnLeftButtonDown() override
+    {
+        pressed = true;
+        const int* p = Interactor->GetEventPosition();
+        lastX = p[0];
+        lastY = p[1];
+    }
+    void OnLeftButtonUp() override { pressed = false; }
+    void OnMouseMove() override
+    {
+        if (!pressed) return;
+        const int* p = Interactor->GetEventPosition();
+        if (orbit) orbit(p[0] - lastX, p[1] - lastY);
+        lastX = p[0];
+        lastY = p[1];
+    }
+    void OnMouseWheelForward() override
+    {
+        if (zoom) zoom(kZoomPerNotch);
+    }
+    void OnMouseWheelBackward() override
+    {
+        if (zoom) zoom(1 / kZoomPerNotch);
+    }
+    void OnMiddleButtonDown() override {}
+    void OnRightButtonDown() override {}
+    void OnChar() override {}
+    void OnKeyPress() override {}
+
+private:
+    bool pressed = false;
+    int lastX = 0, lastY = 0;
+};
+vtkStandardNewMacro(OrbitStyle)
+
+QColor toQColor(const ex::Rgb& c) { return QColor::fromRgbF(float(c.r), float(c.g), float(c.b)); }
+
+void setMatrix(vtkMatrix4x4* out, const Mat4& m)
+{
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) out->SetElement(r, c, m(r, c));
+}
+
+// One patch on screen: its panel, its cut edges and the folds it carries, all in sheet
+// coordinates (x, v, 0); the pose is the actors' user matrix.
+struct PatchActors {
+    vtkSmartPointer<vtkActor> panel, edges, folds;
+    QColor colour;
+};
+
+} // namespace
+
+struct PopupPreview::Private {
+    PopupPreview* q;
+    VtkOpenGLWidget* gl = nullptr;
+    QSlider* slider = nullptr;
+    QDoubleSpinBox* spin = nullptr;
+    QPushButton* play = nullptr;
+    QTimer playTimer, wiggleTimer;
+
+    SheetLayout layout;
+    LinkageResult linkage;
+    bool hasCard = false;
+    double angleDeg = 90;
+    double playDirection = 1;
+    std::vector<PatchActors> actors;
+    CardPose pose;
+
+    std::vector<int> moving;
+    std::vector<Mat4> wiggleRate;  // per moving patch: displacement per unit of the wiggle, as a matrix − I
+    double wigglePhase = 0;
+
+    vtkNew<OrbitStyle> style;
+
+    explicit Private(PopupPreview* owner) : q(owner) {}
+
+    vtkRenderer* renderer() const { return gl->renderer(); }
+
+    void buildScene()
+    {
+        vtkRenderer* r = renderer();
+        r->GradientBackgroundOn();
+        // Neutral greys: no lit shade of the warm paper or of the blue layers is a grey.
+        r->SetBackground(0.34, 0.34, 0.34);   // bottom
+        r->SetBackground2(0.72, 0.72, 0.72);  // top
+        // Lines lie on their panels: push the polygons back so folds and cuts stay visible.
+        vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
+        style->orbit = [this](int dx, int dy) {
+            vtkCamera* cam = renderer()->GetActiveCamera();
+            cam->Azimuth(-dx * kDegPerPixel);
+            cam->Elevation(-dy * kDegPerPixel);
+            cam->OrthogonalizeViewUp();
+            renderer()->ResetCameraClippingRange();
+            gl->requestRender();
+        };
+        style->zoom = [this](double f) {
+            renderer()->GetActiveCamera()->Dolly(f);
+            renderer()->ResetCameraClippingRange();
+            gl->requestRender();
+        };
+        gl->interactor()->SetInteractorStyle(style);
+    }
+
+    // Panels from the sheet raster, pixel rectangles merged per patch (as the layout view draws them).
+    void buildPatches()
+    {
+        for (const PatchActors& a : actors) {
+            renderer()->RemoveActor(a.panel);
+            renderer()->RemoveActor(a.edges);
+            renderer()->RemoveActor(a.folds);
+        }
+        actors.assign(layout.patches.size(), {});
+        const auto n = layout.patches.size();
+        std::vector<vtkSmartPointer<vtkPoints>> points(n);
+        std::vector<vtkSmartPointer<vtkCellArray>> quads(n), cutLines(n), foldLines(n);
+        std::vector<vtkSmartPointer<vtkUnsignedCharArray>> foldColours(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            points[i] = vtkSmartPointer<vtkPoints>::New();
+            quads[i] = vtkSmartPointer<vtkCellArray>::New();
+            cutLines[i] = vtkSmartPointer<vtkCellArray>::New();
+            foldLines[i] = vtkSmartPointer<vtkCellArray>::New();
+            foldColours[i] = vtkSmartPointer<vtkUnsignedCharArray>::New();
+            foldColours[i]->SetNumberOfComponents(3);
+        }
+        auto point = [&](std::size_t patch, double x, double v) { return points[patch]->InsertNextPoint(x, v, 0); };
+        auto line = [&](vtkCellArray* cells, std::size_t patch, double x0, double v0, double x1, double v1) {
+            const vtkIdType ids[2] = {point(patch, x0, v0), point(patch, x1, v1)};
+            cells->InsertNextCell(2, ids);
+        };
+        for (const ex::PixelRect& rect : ex::patchRects(layout.sheet)) {
+            if (rect.patch < 0 || static_cast<std::size_t>(rect.patch) >= n) continue;
+            const auto i = static_cast<std::size_t>(rect.patch);
+            const double x0 = layout.xOfColumnLeft(rect.c0), x1 = layout.xOfColumnLeft(rect.c1);
+            const double v0 = layout.vOfRowTop(rect.r1), v1 = layout.vOfRowTop(rect.r0);
+            const vtkIdType ids[4] = {point(i, x0, v0), point(i, x1, v0), point(i, x1, v1), point(i, x0, v1)};
+            quads[i]->InsertNextCell(4, ids);
+        }
+        addCutEdges(line, cutLines);
+        for (const Fold& f : layout.folds) {
+            const auto i = static_cast<std::size_t>(f.verticalPatch);
+            if (i >= n) continue;
+            line(foldLines[i], i, f.x0Mm, f.vMm, f.x1Mm, f.vMm);
+            const QColor c = toQColor(f.kind == FoldKind::Mountain ? ex::kMountainColour : ex::kValleyColour);
+            foldColours[i]->InsertNextTuple3(c.red(), c.green(), c.blue());
+        }
+
+        const auto shades = ex::patchShades(layout);
+        for (std::size_t i = 0; i < n; ++i) {
+            PatchActors& a = actors[i];
+            a.colour = i < shades.size() && shades[i] ? toQColor(*shades[i]) : paperColour();
+            auto makeActor = [&](vtkCellArray* polys, vtkCellArray* lines) {
+                vtkNew<vtkPolyData> data;
+                data->SetPoints(points[i]);
+                if (polys) data->SetPolys(polys);
+                if (lines) data->SetLines(lines);
+                vtkNew<vtkPolyDataMapper> mapper;
+                mapper->SetInputData(data);
+                auto actor = vtkSmartPointer<vtkActor>::New();
+                actor->SetMapper(mapper);
+                renderer()->AddActor(actor);
+                return std::pair{actor, static_cast<vtkPolyData*>(data)};
+            };
+            a.panel = makeActor(quads[i], nullptr).first;
+            a.panel->GetMapper()->ScalarVisibilityOff();
+            vtkProperty* p = a.panel->GetProperty();
+            // Matte paper: ambient + diffuse ≤ 1 keeps the lit colour a multiple of the base colour.
+            p->SetAmbient(0.45);
+            p->SetDiffuse(0.55);
+            p->SetSpecular(0.0);
+            a.edges = makeActor(nullptr, cutLines[i]).first;
+            a.edges->GetMapper()->ScalarVisibilityOff();
+            a.edges->GetProperty()->SetColor(0.18, 0.18, 0.2);
+            a.edges->GetProperty()->SetLineWidth(1.2f);
+            a.edges->GetProperty()->LightingOff();
+            auto [folds, foldData] = makeActor(nullptr, foldLines[i]);
+            foldData->GetCellData()->SetScalars(foldColours[i]);
+            a.folds = folds;
+            a.folds->GetMapper()->SetScalarModeToUseCellData();
+            a.folds->GetProperty()->SetLineWidth(2.0f);
+            a.folds->GetProperty()->LightingOff();
+            applyColour(i);
+        }
+    }
+
+    // Boundaries of each patch's pixels that are cuts (not folds), merged along rows and columns.
+    template <typename Line>
+    void addCutEdges(Line&& line, std::vector<vtkSmartPointer<vtkCellArray>>& cells)
+    {
+        const LabelMap& s = layout.sheet;
+        std::set<std::tuple<int, int, int>> foldRows;  // (lower id, higher id, boundary row)
+        for (const Fold& f : layout.folds) {
+            const int row = static_cast<int>(std::lround((layout.card.heightMm / 2 - f.vMm) * layout.card.pxPerMm));
+            foldRows.insert({std::min(f.verticalPatch, f.horizontalPatch), std::max(f.verticalPatch, f.horizontalPatch), row});
+        }
+        auto label = [&](int c, int r) { return s.contains(c, r) ? s.at(c, r) : -1; };
+        const auto n = static_cast<int>(cells.size());
+        // Horizontal boundaries: between rows r − 1 and r, drawn on both sides' patches.
+        for (int r = 0; r <= s.height; ++r)
+            for (int side = 0; side < 2; ++side) {
+                int start = -1, owner = -1;
+                for (int c = 0; c <= s.width; ++c) {
+                    const int self = c < s.width ? label(c, side == 0 ? r - 1 : r) : -1;
+                    const int other = c < s.width ? label(c, side == 0 ? r : r - 1) : -1;
+                    const bool cut = self >= 0 && self < n && self != other
+                        && !foldRows.count({std::min(self, other), std::max(self, other), r});
+                    const int id = cut ? self : -1;
+                    if (id != owner) {
+                        if (owner >= 0)
+                            line(cells[static_cast<std::size_t>(owner)], static_cast<std::size_t>(owner),
+                                 layout.xOfColumnLeft(start), layout.vOfRowTop(r), layout.xOfColumnLeft(c),
+                                 layout.vOfRowTop(r));
+                        owner = id;
+                        start = c;
+                    }
+                }
+            }
+        // Vertical boundaries: between columns c − 1 and c; every one is a cut.
+        for (int c = 0; c <= s.width; ++c)
+            for (int side = 0; side < 2; ++side) {
+                int start = -1, owner = -1;
+                for (int r = 0; r <= s.height; ++r) {
+                    const int self = r < s.height ? label(side == 0 ? c - 1 : c, r) : -1;
+                    const int other = r < s.height ? label(side == 0 ? c : c - 1, r) : -1;
+                    const int id = self >= 0 && self < n && self != other ? self : -1;
+                    if (id != owner) {
+                        if (owner >= 0)
+                            line(cells[static_cast<std::size_t>(owner)], static_cast<std::size_t>(owner),
+                                 layout.xOfColumnLeft(c), layout.vOfRowTop(start), layout.xOfColumnLeft(c),
+                                 layout.vOfRowTop(r));
+                        owner = id;
+                        start = r;
+                    }
+                }
+            }
+    }
+
+    bool isMoving(std::size_t patch) const
+    {
+        return std::find(moving.begin(), moving.end(), static_cast<int>(patch)) != moving.end();
+    }
+
+    void applyColour(std::size_t i)
+    {
+        const QColor c = q->patchColour(static_cast<int>(i));
+        actors[i].panel->GetProperty()->SetColor(c.redF(), c.greenF(), c.blueF());
+    }
+
+    void fitCamera()
+    {
+        const double w = layout.card.widthMm, h = layout.card.heightMm / 2;
+        vtkCamera* cam = renderer()->GetActiveCamera();
+        cam->ParallelProjectionOff();
+        cam->SetViewAngle(30);
+        cam->SetFocalPoint(0, h * 0.25, h * 0.3);
+        cam->SetPosition(0.55 * h, h * 0.25 + 0.75 * h, h * 0.3 + 1.6 * h);  // front, right, above
+        cam->SetViewUp(0, 1, 0);
+        // The ground sweeps from the backdrop (0°) to below the fold (180°): frame all of it.
+        double bounds[6] = {-w / 2, w / 2, -0.5 * h, h, 0, h};
+        renderer()->ResetCamera(bounds);
+        cam->Zoom(1.12);
+        renderer()->ResetCameraClippingRange(bounds);
+    }
+
+    void applyPose()
+    {
+        if (!hasCard) return;
+        pose = poseAt(layout, angleDeg);
+        const double wiggle = std::sin(wigglePhase);
+        // Near 0° every patch lies in z = 0: stack them as the paper does (backdrop, pop-ups,
+        // ground on top), a hair apart, so the picture shows the closed card and not depth fighting.
+        const double gap = kSheetGapMm * std::max(0.0, std::cos(angleDeg * std::numbers::pi / 180));
+        for (std::size_t i = 0; i < actors.size(); ++i) {
+            Mat4 m = pose.patches[i].sheetToCard;
+            const PatchKind kind = layout.patches[i].kind;
+            m(2, 3) += kind == PatchKind::Backdrop ? 0.0 : kind == PatchKind::Ground ? 2 * gap : gap;
+            const auto it = std::find(moving.begin(), moving.end(), static_cast<int>(i));
+            if (it != moving.end()) {
+                const Mat4& rate = wiggleRate[static_cast<std::size_t>(it - moving.begin())];
+                Mat4 shift = Mat4::identity();
+                for (std::size_t k = 0; k < 16; ++k) shift.m[k] += wiggle * rate.m[k];
+                m = shift * m;
+            }
+            vtkNew<vtkMatrix4x4> vm;
+            setMatrix(vm, m);
+            for (vtkActor* a : {actors[i].panel.Get(), actors[i].edges.Get(), actors[i].folds.Get()}) a->SetUserMatrix(vm);
+        }
+        gl->requestRender();
+    }
+
+    // First-order motion of patch i in a linkage mode, as a matrix − I acting on card points:
+    // a point (y, z) moves by (dy + dθ·z, dz − dθ·y), scaled so the patch moves kWiggleMm at most.
+    Mat4 wiggleOf(int patch)
+    {
+        Mat4 rate;
+        rate.m.fill(0);
+        const auto i = static_cast<std::size_t>(patch);
+        const std::array<double, 3>* motion = nullptr;
+        for (const auto& mode : linkage.modes)
+            if (i < mode.size() && std::abs(mode[i][0]) + std::abs(mode[i][1]) + std::abs(mode[i][2]) > 1e-9) {
+                motion = &mode[i];
+                break;
+            }
+        const CardPose working = poseAt(layout, 90);
+        double dz = 0, dy = 0, dtheta = 0;
+        if (motion) {
+            dz = (*motion)[0];
+            dy = (*motion)[1];
+            dtheta = (*motion)[2];
+        } else {
+            const Vec3 nrm = working.patches[i].normal();
+            dy = nrm.y;
+            dz = nrm.z;
+        }
+        rate(1, 2) = dtheta;
+        rate(1, 3) = dy;
+        rate(2, 1) = -dtheta;
+        rate(2, 3) = dz;
+        // Largest displacement over the patch's corners, at the working pose.
+        double largest = 0;
+        for (const ex::PixelRect& r : ex::patchRects(layout.sheet)) {
+            if (r.patch != patch) continue;
+            for (int corner = 0; corner < 4; ++corner) {
+                const double x = layout.xOfColumnLeft(corner % 2 ? r.c1 : r.c0);
+                const double v = layout.vOfRowTop(corner / 2 ? r.r1 : r.r0);
+                const Vec3 p = working.patches[i].map(x, v);
+                largest = std::max(largest, std::hypot(dy + dtheta * p.z, dz - dtheta * p.y));
+            }
+        }
+        const double scale = largest > 0 ? kWiggleMm / largest : 0;
+        for (double& e : rate.m) e *= scale;
+        return rate;
+    }
+
+    void syncControls()
+    {
+        const QSignalBlocker b1(slider), b2(spin);
+        slider->setValue(static_cast<int>(std::lround(angleDeg * kSliderSteps)));
+        spin->setValue(angleDeg);
+    }
+};
+
+PopupPreview::PopupPreview(QWidget* parent) : QWidget(parent), d(std::make_unique<Private>(this))
+{
+    d->gl = new VtkOpenGLWidget(this);
+    d->gl->setMinimumSize(320, 240);
+    d->gl->setToolTip(tr("Drag to orbit, scroll to zoom."));
+
+    d->slider = new QSlider(Qt::Horizontal, this);
+    d->slider->setObjectName(QStringLiteral("openingSlider"));
+    d->slider->setRange(0, 180 * kSliderSteps);
+    d->slider->setPageStep(15 * kSliderSteps);
+    d->slider->setToolTip(tr("0\u00b0: closed flat; 90\u00b0: the working pose; 180\u00b0: flat open"));
+    d->spin = new QDoubleSpinBox(this);
+    d->spin->setObjectName(QStringLiteral("openingAngle"));
+    d->spin->setRange(0, 180);
+    d->spin->setDecimals(1);
+    d->spin->setSingleStep(5);
+    d->spin->setSuffix(tr("\u00b0"));
+    d->spin->setKeyboardTracking(false);
+    d->play = new QPushButton(tr("Play"), this);
+    d->play->setObjectName(QStringLiteral("playButton"));
+    d->play->setCheckable(true);
+    d->play->setToolTip(tr("Open and close the card"));
+
+    auto* controls = new QHBoxLayout;
+    controls->addWidget(new QLabel(tr("Opening:"), this));
+    controls->addWidget(d->slider, 1);
+    controls->addWidget(d->spin);
+    controls->addWidget(d->play);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(d->gl, 1);
+    layout->addLayout(controls);
+
+    connect(d->slider, &QSlider::valueChanged, this, [this](int v) { setAngle(double(v) / kSliderSteps); });
+    connect(d->spin, &QDoubleSpinBox::valueChanged, this, &PopupPreview::setAngle);
+    connect(d->play, &QPushButton::toggled, this, &PopupPreview::setPlaying);
+
+    d->playTimer.setInterval(kFrameMs);
+    connect(&d->playTimer, &QTimer::timeout, this, [this] {
+        double next = d->angleDeg + d->playDirection * kPlayDegPerFrame;
+        if (next >= 180 || next <= 0) {
+            next = std::clamp(next, 0.0, 180.0);
+            d->playDirection = -d->playDirection;
+        }
+        setAngle(next);
+    });
+    d->wiggleTimer.setInterval(kFrameMs);
+    connect(&d->wiggleTimer, &QTimer::timeout, this, [this] {
+        d->wigglePhase = std::fmod(d->wigglePhase + kWiggleRadPerFrame, 2 * std::numbers::pi);
+        d->applyPose();
+    });
+
+    d->buildScene();
+    d->syncControls();
+}
+
+PopupPreview::~PopupPreview() = default;
+
+void PopupPreview::setCard(const CardResult& card)
+{
+    d->layout = card.layout;
+    d->linkage = card.stability.linkage;
+    d->hasCard = d->layout.patches.size() >= 2;
+    d->moving.clear();
+    d->wiggleRate.clear();
+    d->wiggleTimer.stop();
+    d->buildPatches();
+    d->fitCamera();
+    d->applyPose();
+}
+
+double PopupPreview::angle() const { return d->angleDeg; }
+bool PopupPreview::playing() const { return d->playTimer.isActive(); }
+std::vector<int> PopupPreview::motionPatches() const { return d->moving; }
+VtkOpenGLWidget* PopupPreview::vtkWidget() const { return d->gl; }
+
+QColor PopupPreview::paperColour() { return {247, 244, 236}; }  // warm white card stock
+QColor PopupPreview::motionColour() { return {226, 58, 40}; }
+
+QColor PopupPreview::patchColour(int patch) const
+{
+    if (patch < 0 || static_cast<std::size_t>(patch) >= d->actors.size()) return paperColour();
+    return d->isMoving(static_cast<std::size_t>(patch)) ? motionColour() : d->actors[static_cast<std::size_t>(patch)].colour;
+}
+
+void PopupPreview::setAngle(double degrees)
+{
+    if (!std::isfinite(degrees)) return;
+    degrees = std::clamp(degrees, 0.0, 180.0);
+    if (degrees == d->angleDeg) return;
+    d->angleDeg = degrees;
+    d->syncControls();
+    d->applyPose();
+    emit angleChanged(degrees);
+}
+
+void PopupPreview::setPlaying(bool on)
+{
+    if (on == playing()) return;
+    if (on) {
+        if (d->angleDeg >= 180) d->playDirection = -1;
+        if (d->angleDeg <= 0) d->playDirection = 1;
+        d->playTimer.start();
+    } else {
+        d->playTimer.stop();
+    }
+    {
+        const QSignalBlocker b(d->play);
+        d->play->setChecked(on);
+        d->play->setText(on ? tr("Pause") : tr("Play"));
+    }
+    emit playingChanged(on);
+}
+
+void PopupPreview::showMotion(const std::vector<int>& patchIds)
+{
+    const std::vector<int> before = d->moving;
+    d->moving.clear();
+    d->wiggleRate.clear();
+    for (int id : patchIds)
+        if (id >= 0 && static_cast<std::size_t>(id) < d->actors.size() && !d->isMoving(static_cast<std::size_t>(id)))
+            d->moving.push_back(id);
+    for (int id : d->moving) d->wiggleRate.push_back(d->wiggleOf(id));
+    for (int id : before) d->applyColour(static_cast<std::size_t>(id));
+    for (int id : d->moving) d->applyColour(static_cast<std::size_t>(id));
+    d->wigglePhase = 0;
+    if (d->moving.empty()) {
+        d->wiggleTimer.stop();
+    } else {
+        setPlaying(false);
+        setAngle(90);  // linkage modes are motions of the working pose
+        d->wiggleTimer.start();
+    }
+    d->applyPose();
+}
+
+} // namespace origamic::ui

@@ -1,0 +1,62 @@
+#pragma once
+// The 3D pop-up preview: the generated card as paper, every patch a thin panel in its layer's
+// colour with its cut-outs open and its folds drawn, posed by core's kinematics (core/popup) at an
+// opening angle from 0° (closed flat) to 180° (flat open). A slider and a spin box set the angle,
+// Play opens and closes the card, a left drag orbits and the wheel zooms. For teaching, the
+// patches a linkage mode moves can be wiggled and highlighted.
+
+#include "pipeline/Pipeline.h"
+
+#include <QColor>
+#include <QWidget>
+
+#include <memory>
+#include <vector>
+
+namespace origamic::ui {
+
+class VtkOpenGLWidget;
+
+class PopupPreview : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit PopupPreview(QWidget* parent = nullptr);
+    ~PopupPreview() override;
+
+    /// Shows `card.layout`; `card.stability` supplies the motions showMotion animates.
+    void setCard(const CardResult& card);
+
+    double angle() const;  ///< Opening angle in degrees, [0, 180].
+    bool playing() const;
+
+    /// Wiggles and highlights these patches (ids of card.layout.patches) at the working pose: each
+    /// follows the first linkage mode that moves it, or its own normal when no mode does. An empty
+    /// list stops the motion. Ids the card does not have are ignored.
+    void showMotion(const std::vector<int>& patchIds);
+    std::vector<int> motionPatches() const;
+
+    VtkOpenGLWidget* vtkWidget() const;
+
+    /// Panel colour of a patch before lighting: its layer's depth colour (as in the layout view),
+    /// the paper colour for the backdrop and the ground, the motion colour while it is wiggled.
+    QColor patchColour(int patch) const;
+    static QColor paperColour();
+    static QColor motionColour();
+
+public slots:
+    /// Clamped to [0, 180]; non-finite values are ignored.
+    void setAngle(double degrees);
+    /// Starts or stops the open-and-close animation (timer driven, never blocks).
+    void setPlaying(bool on);
+
+signals:
+    void angleChanged(double degrees);
+    void playingChanged(bool on);
+
+private:
+    struct Private;
+    std::unique_ptr<Private> d;
+};
+
+} // namespace origamic::ui

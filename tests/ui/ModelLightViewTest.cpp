@@ -2,6 +2,7 @@
 // blank, the bi-level colours follow the light and k, a second frame differs from the first (both
 // in grabbed frames and on the X screen), and mouse drags rotate the model or move the light.
 
+#include "FrameChecks.h"
 #include "mesh/Mesh.h"
 #include "views/ModelLightView.h"
 #include "vtk/VtkOpenGLWidget.h"
@@ -21,6 +22,7 @@
 using origamic::ui::ModelLightScene;
 using origamic::ui::ModelLightView;
 using origamic::ui::VtkOpenGLWidget;
+using namespace origamic::test;
 
 namespace {
 
@@ -59,52 +61,11 @@ ShadeStats shadeStats(const QImage& image)
     return s;
 }
 
-int distinctColours(const QImage& image)
-{
-    const QImage img = image.convertToFormat(QImage::Format_RGB32);
-    QSet<QRgb> seen;
-    for (int y = 0; y < img.height(); ++y) {
-        const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x) seen.insert(row[x] & 0xffffff);
-    }
-    return int(seen.size());
-}
-
-int differingPixels(const QImage& a, const QImage& b)
-{
-    const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
-    if (x.size() != y.size()) return x.width() * x.height();
-    int n = 0;
-    for (int r = 0; r < x.height(); ++r) {
-        const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(r));
-        const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(r));
-        for (int c = 0; c < x.width(); ++c) n += (p[c] & 0xffffff) != (q[c] & 0xffffff);
-    }
-    return n;
-}
-
 // What the X server shows for the GL widget: proves Qt composes each new frame, not just the first.
 QImage screenImage(QWidget* w)
 {
     const QPoint topLeft = w->mapTo(w->window(), QPoint(0, 0));
     return w->screen()->grabWindow(w->window()->winId(), topLeft.x(), topLeft.y(), w->width(), w->height()).toImage();
-}
-
-void saveShot(const QImage& img, const QString& name)
-{
-    const QString dir = qEnvironmentVariable("ORIGAMIC_UI_SCREENSHOT_DIR");
-    if (dir.isEmpty()) return;
-    QDir().mkpath(dir);
-    QVERIFY2(img.save(dir + "/" + name), qPrintable("cannot write " + dir + "/" + name));
-}
-
-// Lets queued repaints run so the screen shows the latest frame.
-void settle()
-{
-    for (int i = 0; i < 5; ++i) {
-        QCoreApplication::processEvents();
-        QTest::qWait(30);
-    }
 }
 
 } // namespace
@@ -145,7 +106,7 @@ private slots:
         QVERIFY2(s.lit + s.dark > img.width() * img.height() / 20, qPrintable(QString::number(s.lit + s.dark)));
         QVERIFY(s.lit > 0);
         QVERIFY(s.dark > 0);
-        saveShot(view->grab().toImage(), "model-light-view.png");
+        saveShotIfAsked(view->grab().toImage(), "model-light-view.png");
     }
 
     void thresholdDrivesLitShare()
@@ -170,8 +131,8 @@ private slots:
         QVERIFY2(differingPixels(firstOnScreen, secondOnScreen) > 1000,
                  qPrintable(QString::number(differingPixels(firstOnScreen, secondOnScreen))));
         QCOMPARE(shadeStats(secondOnScreen).lit, b.lit);
-        saveShot(first, "model-light-view-k0.png");
-        saveShot(second, "model-light-view-k095.png");
+        saveShotIfAsked(first, "model-light-view-k0.png");
+        saveShotIfAsked(second, "model-light-view-k095.png");
     }
 
     void lightDirectionMatchesCardAxes()

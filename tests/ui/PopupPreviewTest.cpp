@@ -2,17 +2,16 @@
 // draws paper in the layers' colours, the picture changes as the card opens, the controls and Play
 // drive the angle, a drag orbits, and showMotion wiggles the patches it is given.
 
+#include "FrameChecks.h"
 #include "HandLayouts.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
 #include "views/PopupPreview.h"
 #include "vtk/VtkOpenGLWidget.h"
 
-#include <QDir>
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QPushButton>
-#include <QSet>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTest>
@@ -24,6 +23,7 @@ using origamic::CardResult;
 using origamic::PatchKind;
 using origamic::ui::PopupPreview;
 using origamic::ui::VtkOpenGLWidget;
+using namespace origamic::test;
 
 namespace {
 
@@ -58,46 +58,6 @@ ColourCount countShades(const QImage& image, const QList<QColor>& colours)
     }
     for (int n : per) out.coloursSeen += n >= 30 ? 1 : 0;
     return out;
-}
-
-int distinctColours(const QImage& image)
-{
-    const QImage img = image.convertToFormat(QImage::Format_RGB32);
-    QSet<QRgb> seen;
-    for (int y = 0; y < img.height(); ++y) {
-        const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x) seen.insert(row[x] & 0xffffff);
-    }
-    return int(seen.size());
-}
-
-int differingPixels(const QImage& a, const QImage& b)
-{
-    const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
-    if (x.size() != y.size()) return x.width() * x.height();
-    int n = 0;
-    for (int r = 0; r < x.height(); ++r) {
-        const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(r));
-        const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(r));
-        for (int c = 0; c < x.width(); ++c) n += (p[c] & 0xffffff) != (q[c] & 0xffffff) ? 1 : 0;
-    }
-    return n;
-}
-
-void saveShot(const QImage& img, const QString& name)
-{
-    const QString dir = qEnvironmentVariable("ORIGAMIC_UI_SCREENSHOT_DIR");
-    if (dir.isEmpty()) return;
-    QDir().mkpath(dir);
-    QVERIFY2(img.save(dir + "/" + name), qPrintable("cannot write " + dir + "/" + name));
-}
-
-void settle()
-{
-    for (int i = 0; i < 5; ++i) {
-        QCoreApplication::processEvents();
-        QTest::qWait(30);
-    }
 }
 
 } // namespace
@@ -153,7 +113,7 @@ private slots:
             const ColourCount paper = countShades(shots[i], {PopupPreview::paperColour()});
             QVERIFY2(paper.matching > shots[i].width() * shots[i].height() / 25,
                      qPrintable(QStringLiteral("%1°: %2 paper pixels").arg(angles[i]).arg(paper.matching)));
-            saveShot(shots[i], QStringLiteral("popup-preview-%1.png").arg(int(angles[i])));
+            saveShotIfAsked(shots[i], QStringLiteral("popup-preview-%1.png").arg(int(angles[i])));
         }
         // Closed, the ground hides the layers; opened, they stand in their colours.
         for (int i = 1; i < 4; ++i) {
@@ -170,7 +130,7 @@ private slots:
                          qPrintable(QStringLiteral("%1° and %2° look alike").arg(angles[i]).arg(angles[j])));
         view->setAngle(90);
         settle();
-        saveShot(view->grab().toImage(), "popup-preview.png");
+        saveShotIfAsked(view->grab().toImage(), "popup-preview.png");
     }
 
     void controlsDriveTheAngle()
@@ -246,7 +206,7 @@ private slots:
         const QImage shot = gl->grabScene();
         const ColourCount c = countShades(shot, depths);
         QVERIFY2(c.coloursSeen == 2, qPrintable(QString::number(c.coloursSeen)));
-        saveShot(shot, "popup-preview-staircase.png");
+        saveShotIfAsked(shot, "popup-preview-staircase.png");
         view->setCard(card);
         settle();
     }
@@ -271,7 +231,7 @@ private slots:
         const QImage b = gl->grabScene();
         QVERIFY(countShades(a, {PopupPreview::motionColour()}).matching > 200);
         QVERIFY2(differingPixels(a, b) > 100, "the highlighted patch does not move");
-        saveShot(a, "popup-preview-motion.png");
+        saveShotIfAsked(a, "popup-preview-motion.png");
         view->showMotion({});
         QVERIFY(view->motionPatches().empty());
         QCOMPARE(view->patchColour(layerPatch), before);

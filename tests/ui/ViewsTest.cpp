@@ -2,6 +2,7 @@
 // offscreen platform: clicks select neighbouring segments and M asks for a merge by card points,
 // hover explains a segment, and both grabbed pictures carry real content (segment and fold colours).
 
+#include "FrameChecks.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
 #include "views/LayoutView.h"
@@ -24,23 +25,13 @@ using origamic::MergeGroup;
 using origamic::Vec2;
 using origamic::ui::LayoutView;
 using origamic::ui::SegmentCanvas;
+using origamic::test::distinctColours;
 
 namespace {
 
 QImage rgb(const QImage& image)
 {
     return image.convertToFormat(QImage::Format_RGB32);
-}
-
-int distinctColours(const QImage& image)
-{
-    const QImage img = rgb(image);
-    QSet<QRgb> seen;
-    for (int y = 0; y < img.height(); ++y) {
-        const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x) seen.insert(row[x] & 0xffffff);
-    }
-    return int(seen.size());
 }
 
 int countNear(const QImage& image, const QColor& c, int tol)

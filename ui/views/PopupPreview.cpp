@@ -53,6 +53,7 @@ constexpr double kPlayDegPerFrame = 2.0;  // 0° → 180° in about three second
 constexpr double kWiggleRadPerFrame = 0.28;
 constexpr double kWiggleMm = 4;           // largest displacement of a wiggled patch
 constexpr int kSliderSteps = 10;          // slider ticks per degree
+constexpr double kSeamMm = 0.01;          // overlap of a patch's rectangles
 constexpr double kSheetGapMm = 0.25;      // drawn gap between pressed sheets of the closed card
 
 // Left drag orbits the camera about the card, the wheel zooms; keys are swallowed, since VTK's
@@ -197,8 +198,10 @@ struct PopupPreview::Private {
         for (const ex::PixelRect& rect : ex::patchRects(layout.sheet)) {
             if (rect.patch < 0 || static_cast<std::size_t>(rect.patch) >= n) continue;
             const auto i = static_cast<std::size_t>(rect.patch);
-            const double x0 = layout.xOfColumnLeft(rect.c0), x1 = layout.xOfColumnLeft(rect.c1);
-            const double v0 = layout.vOfRowTop(rect.r1), v1 = layout.vOfRowTop(rect.r0);
+            // Rectangles overlap by a hair: where they meet in T-junctions rasterisation would
+            // otherwise leave pinholes in the paper.
+            const double x0 = layout.xOfColumnLeft(rect.c0) - kSeamMm, x1 = layout.xOfColumnLeft(rect.c1) + kSeamMm;
+            const double v0 = layout.vOfRowTop(rect.r1) - kSeamMm, v1 = layout.vOfRowTop(rect.r0) + kSeamMm;
             const vtkIdType ids[4] = {point(i, x0, v0), point(i, x1, v0), point(i, x1, v1), point(i, x0, v1)};
             quads[i]->InsertNextCell(4, ids);
         }

@@ -234,9 +234,36 @@ private slots:
         saveShotIfAsked(a, "popup-preview-motion.png");
         view->showMotion({});
         QVERIFY(view->motionPatches().empty());
+        QVERIFY(!view->playing());
         QCOMPARE(view->patchColour(layerPatch), before);
         settle();
         QCOMPARE(countShades(gl->grabScene(), {PopupPreview::motionColour()}).matching, 0);
+    }
+
+    void showMotionFollowsTheLinkageMode()
+    {
+        // A layer held only by connections to the backdrop slides up and down (GEOMETRY.md): its
+        // linkage mode moves it, and the preview shows that motion.
+        CardResult sliding;
+        sliding.layout = origamic::test::slidingCard();
+        sliding.stability = origamic::assessStability(sliding.layout);
+        QVERIFY(!sliding.stability.rigid);
+        const std::vector<int> moving = sliding.stability.linkage.moving;
+        QVERIFY(!moving.empty());
+        view->setCard(sliding);
+        view->showMotion(moving);
+        QCOMPARE(view->motionPatches().size(), moving.size());
+        QTest::qWait(100);
+        settle();
+        const QImage a = gl->grabScene();
+        QTest::qWait(250);
+        const QImage b = gl->grabScene();
+        QVERIFY(countShades(a, {PopupPreview::motionColour()}).matching > 500);
+        QVERIFY2(differingPixels(a, b) > 200, qPrintable(QString::number(differingPixels(a, b))));
+        saveShotIfAsked(a, "popup-preview-sliding.png");
+        view->showMotion({});
+        view->setCard(card);
+        settle();
     }
 };
 

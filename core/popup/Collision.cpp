@@ -10,20 +10,22 @@
 #include <string>
 #include <utility>
 
-namespace origamic {
+namespace origamic
+{
 
-namespace {
+namespace
+{
 
-constexpr double kSideMm = 1e-6;      // how far either side of the crossing line material must reach
-constexpr double kParallel = 1e-12;   // |sin| between two patch planes below this: parallel
-constexpr double kCoplanarMm = 1e-6;  // parallel planes closer than this are one plane
+constexpr double kSideMm = 1e-6;     // how far either side of the crossing line material must reach
+constexpr double kParallel = 1e-12;  // |sin| between two patch planes below this: parallel
+constexpr double kCoplanarMm = 1e-6; // parallel planes closer than this are one plane
 
-using Run = std::pair<int, int>;  // columns [first, second)
+using Run = std::pair<int, int>; // columns [first, second)
 using Runs = std::vector<Run>;
 
 // A patch's sheet pixels as column runs per row.
 struct PatchShape {
-    int rowBegin = 0, rowEnd = 0, colBegin = 0, colEnd = 0;  // bounding box; empty when rowBegin == rowEnd
+    int rowBegin = 0, rowEnd = 0, colBegin = 0, colEnd = 0; // bounding box; empty when rowBegin == rowEnd
     std::vector<Runs> rows;
 };
 
@@ -50,12 +52,13 @@ SheetShapes shapesOf(const SheetLayout& layout)
     out.pxPerMm = layout.card.pxPerMm;
     out.patches.resize(layout.patches.size());
     const LabelMap& sheet = layout.sheet;
-    std::vector<std::vector<std::pair<int, Run>>> runsByPatch(layout.patches.size());  // (row, run)
+    std::vector<std::vector<std::pair<int, Run>>> runsByPatch(layout.patches.size()); // (row, run)
     for (int r = 0; r < sheet.height; ++r)
         for (int c = 0; c < sheet.width;) {
             const int id = sheet.at(c, r);
             int e = c + 1;
-            while (e < sheet.width && sheet.at(e, r) == id) ++e;
+            while (e < sheet.width && sheet.at(e, r) == id)
+                ++e;
             if (id >= 0 && static_cast<std::size_t>(id) < layout.patches.size())
                 runsByPatch[static_cast<std::size_t>(id)].push_back({r, {c, e}});
             c = e;
@@ -156,7 +159,7 @@ std::optional<Collision> crossing(const SheetShapes& shapes, const SheetLayout& 
 }
 
 struct PairList {
-    std::vector<std::pair<int, int>> pairs;  // not joined by a fold, overlapping in x
+    std::vector<std::pair<int, int>> pairs; // not joined by a fold, overlapping in x
 };
 
 PairList candidatePairs(const SheetLayout& layout, const SheetShapes& shapes)
@@ -196,8 +199,8 @@ std::optional<Collision> crossingAt(const SheetLayout& layout, const CardPose& p
 {
     const int n = static_cast<int>(layout.patches.size());
     if (a < 0 || b < 0 || a >= n || b >= n || a == b || pose.patches.size() != layout.patches.size())
-        throw ParameterError("crossingAt", "patches " + std::to_string(a) + " and " + std::to_string(b)
-                             + " are not two patches of this layout and pose");
+        throw ParameterError("crossingAt", "patches " + std::to_string(a) + " and " + std::to_string(b) +
+                                               " are not two patches of this layout and pose");
     const SheetShapes shapes = shapesOf(layout);
     return crossing(shapes, layout, pose, std::min(a, b), std::max(a, b));
 }
@@ -207,16 +210,17 @@ std::optional<Collision> findCollision(const SheetLayout& layout, const Collisio
     if (!(params.stepDeg > 0 && params.stepDeg <= 90))
         throw ParameterError("stepDeg", "collision step " + std::to_string(params.stepDeg) + "° must lie in (0°, 90°]");
     if (!(params.fromDeg >= 0 && params.fromDeg < params.toDeg && params.toDeg <= 180))
-        throw ParameterError("toDeg", "collision range " + std::to_string(params.fromDeg) + "° to "
-                                          + std::to_string(params.toDeg) + "° must satisfy 0° ≤ from < to ≤ 180°");
+        throw ParameterError("toDeg", "collision range " + std::to_string(params.fromDeg) + "° to " +
+                                          std::to_string(params.toDeg) + "° must satisfy 0° ≤ from < to ≤ 180°");
     if (!(params.refineDeg > 0))
-        throw ParameterError("refineDeg", "collision refinement " + std::to_string(params.refineDeg) + "° must be positive");
+        throw ParameterError("refineDeg",
+                             "collision refinement " + std::to_string(params.refineDeg) + "° must be positive");
     const SheetShapes shapes = shapesOf(layout);
     const PairList pairs = candidatePairs(layout, shapes);
     if (pairs.pairs.empty()) return std::nullopt;
     const double span = params.toDeg - params.fromDeg;
     const int samples = static_cast<int>(std::ceil(span / params.stepDeg - 1e-9));
-    double clear = params.fromDeg;  // 0°: the pressed-flat card, the limit the samples start from
+    double clear = params.fromDeg; // 0°: the pressed-flat card, the limit the samples start from
     if (params.fromDeg > 0)
         if (auto hit = firstCrossing(layout, shapes, pairs, params.fromDeg)) return hit;
     for (int k = 1; k <= samples; ++k) {

@@ -23,7 +23,8 @@
 #include <optional>
 #include <vector>
 
-namespace origamic {
+namespace origamic
+{
 
 /// Where one patch is at one opening angle: a rigid transform of the sheet into the card.
 struct PatchPose {
@@ -36,9 +37,9 @@ struct PatchPose {
 
 /// Distance d (vertical patches) or height h (horizontal ones) of every patch, from the folds.
 struct FoldPlacement {
-    std::vector<double> offsetMm;  ///< By patch id: d or h.
-    std::vector<bool> fromFolds;   ///< Reached from the backdrop or the ground through folds.
-    double largestMismatchMm = 0;  ///< Largest |v − (h − d)| over the folds; 0 when they all agree.
+    std::vector<double> offsetMm; ///< By patch id: d or h.
+    std::vector<bool> fromFolds;  ///< Reached from the backdrop or the ground through folds.
+    double largestMismatchMm = 0; ///< Largest |v − (h − d)| over the folds; 0 when they all agree.
 };
 
 /// Propagates d = 0 (backdrop pieces) and h = 0 (ground pieces) through the folds (v = h − d);
@@ -47,10 +48,10 @@ FoldPlacement placeFromFolds(const SheetLayout& layout);
 
 struct CardPose {
     double openingDeg = 90;
-    std::vector<PatchPose> patches;  ///< By patch id.
+    std::vector<PatchPose> patches; ///< By patch id.
     /// Largest distance between the two sides of a fold; ~0 unless the folds' loops cannot close.
     double foldGapMm = 0;
-    bool solvedLinkage = false;      ///< Folds disagreed: poses come from the solved hinge linkage.
+    bool solvedLinkage = false; ///< Folds disagreed: poses come from the solved hinge linkage.
 
     Vec3 pointOf(int patch, double xMm, double vMm) const;
     /// Ends of a fold, (x0, v) and (x1, v), placed with its vertical (0) or horizontal (1) patch.
@@ -62,17 +63,17 @@ CardPose poseAt(const SheetLayout& layout, double openingDeg);
 
 /// Two patches passing through each other (their interiors cross along a line parallel to x).
 struct Collision {
-    int a = 0, b = 0;        ///< Patch ids, a < b.
-    double openingDeg = 0;   ///< First angle found (bisected between the samples).
-    double xMm = 0;          ///< A column where they cross.
-    double vA = 0, vB = 0;   ///< Sheet v of the crossing line in a and in b.
+    int a = 0, b = 0;      ///< Patch ids, a < b.
+    double openingDeg = 0; ///< First angle found (bisected between the samples).
+    double xMm = 0;        ///< A column where they cross.
+    double vA = 0, vB = 0; ///< Sheet v of the crossing line in a and in b.
     /// CardPose::foldGapMm there: above 0 the folds cannot all hold at this angle (the card jams),
     /// and the pose is the hinge linkage's least-squares compromise.
     double foldGapMm = 0;
 };
 
 struct CollisionParams {
-    double stepDeg = 1;      ///< Sampling step over (fromDeg, toDeg].
+    double stepDeg = 1; ///< Sampling step over (fromDeg, toDeg].
     double toDeg = 90;
     double fromDeg = 0;      ///< Also tested itself when above 0.
     double refineDeg = 0.01; ///< Bisection tolerance for the first crossing angle.

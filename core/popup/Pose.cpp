@@ -12,20 +12,25 @@
 #include <numbers>
 #include <string>
 
-namespace origamic {
+namespace origamic
+{
 
-namespace {
+namespace
+{
 
-constexpr double kAgreeMm = 1e-9;         // folds closer than this to v = h − d agree
-constexpr double kClosedMm = 1e-12;       // a solved linkage closes when every hinge is this tight
-constexpr double kContinuationDeg = 5;    // largest angle step while following the linkage from 90°
+constexpr double kAgreeMm = 1e-9;      // folds closer than this to v = h − d agree
+constexpr double kClosedMm = 1e-12;    // a solved linkage closes when every hinge is this tight
+constexpr double kContinuationDeg = 5; // largest angle step while following the linkage from 90°
 constexpr int kNewtonIterations = 60;
 
-double radians(double deg) { return deg * std::numbers::pi / 180.0; }
+double radians(double deg)
+{
+    return deg * std::numbers::pi / 180.0;
+}
 
 // Side view (y, z) of one patch: point(v) = origin + v·along.
 struct Bar {
-    double oy = 0, oz = 0, phi = 0;  // along = (cos φ, sin φ) in (y, z)
+    double oy = 0, oz = 0, phi = 0; // along = (cos φ, sin φ) in (y, z)
 };
 
 PatchPose poseOfBar(const Bar& b)
@@ -48,7 +53,7 @@ PatchPose poseOfBar(const Bar& b)
 std::vector<Bar> closedForm(const SheetLayout& layout, const FoldPlacement& place, double theta)
 {
     const double gy = std::cos(theta), gz = std::sin(theta);
-    const double wy = 1 + gy, wz = gz;  // u_b + u_g
+    const double wy = 1 + gy, wz = gz; // u_b + u_g
     const double groundPhi = std::atan2(-gz, -gy);
     std::vector<Bar> bars(layout.patches.size());
     for (const Patch& p : layout.patches) {
@@ -151,9 +156,9 @@ FoldPlacement placeFromFolds(const SheetLayout& layout)
     for (const Fold& f : layout.folds) {
         const auto a = static_cast<std::size_t>(f.verticalPatch), b = static_cast<std::size_t>(f.horizontalPatch);
         if (a >= n || b >= n)
-            throw ParameterError("fold", "fold at v = " + std::to_string(f.vMm) + " mm names patch "
-                                 + std::to_string(std::max(f.verticalPatch, f.horizontalPatch))
-                                 + ", but the layout has " + std::to_string(n) + " patches");
+            throw ParameterError("fold", "fold at v = " + std::to_string(f.vMm) + " mm names patch " +
+                                             std::to_string(std::max(f.verticalPatch, f.horizontalPatch)) +
+                                             ", but the layout has " + std::to_string(n) + " patches");
         foldsOf[a].push_back(&f);
         foldsOf[b].push_back(&f);
     }
@@ -204,8 +209,8 @@ CardPose poseAt(const SheetLayout& layout, double openingDeg)
     if (!(openingDeg >= 0 && openingDeg <= 180))
         throw ParameterError("openingDeg", "opening angle " + std::to_string(openingDeg) + "° is outside [0°, 180°]");
     if (layout.patches.size() < 2)
-        throw ParameterError("layout", "the layout has " + std::to_string(layout.patches.size())
-                             + " patches; a card needs at least the backdrop and the ground");
+        throw ParameterError("layout", "the layout has " + std::to_string(layout.patches.size()) +
+                                           " patches; a card needs at least the backdrop and the ground");
     const FoldPlacement place = placeFromFolds(layout);
     CardPose pose;
     pose.openingDeg = openingDeg;
@@ -216,13 +221,15 @@ CardPose poseAt(const SheetLayout& layout, double openingDeg)
         bars = closedForm(layout, place, radians(90));
         solveLinkage(layout, radians(90), bars);
         const int steps = static_cast<int>(std::ceil(std::abs(openingDeg - 90) / kContinuationDeg));
-        for (int s = 1; s <= steps; ++s) solveLinkage(layout, radians(90 + (openingDeg - 90) * s / steps), bars);
+        for (int s = 1; s <= steps; ++s)
+            solveLinkage(layout, radians(90 + (openingDeg - 90) * s / steps), bars);
     }
     for (const Fold& f : layout.folds)
         pose.foldGapMm = std::max(pose.foldGapMm, hingeGap(bars[static_cast<std::size_t>(f.verticalPatch)],
                                                            bars[static_cast<std::size_t>(f.horizontalPatch)], f.vMm));
     pose.patches.reserve(bars.size());
-    for (const Bar& b : bars) pose.patches.push_back(poseOfBar(b));
+    for (const Bar& b : bars)
+        pose.patches.push_back(poseOfBar(b));
     return pose;
 }
 

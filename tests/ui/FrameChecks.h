@@ -7,7 +7,8 @@
 #include <QSet>
 #include <QTest>
 
-namespace origamic::test {
+namespace origamic::test
+{
 
 inline int distinctColours(const QImage& image)
 {
@@ -15,7 +16,8 @@ inline int distinctColours(const QImage& image)
     QSet<QRgb> seen;
     for (int y = 0; y < img.height(); ++y) {
         const auto* row = reinterpret_cast<const QRgb*>(img.constScanLine(y));
-        for (int x = 0; x < img.width(); ++x) seen.insert(row[x] & 0xffffff);
+        for (int x = 0; x < img.width(); ++x)
+            seen.insert(row[x] & 0xffffff);
     }
     return int(seen.size());
 }
@@ -28,7 +30,8 @@ inline int differingPixels(const QImage& a, const QImage& b)
     for (int r = 0; r < x.height(); ++r) {
         const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(r));
         const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(r));
-        for (int c = 0; c < x.width(); ++c) n += (p[c] & 0xffffff) != (q[c] & 0xffffff) ? 1 : 0;
+        for (int c = 0; c < x.width(); ++c)
+            n += (p[c] & 0xffffff) != (q[c] & 0xffffff) ? 1 : 0;
     }
     return n;
 }

@@ -2,11 +2,11 @@
 // draws paper in the layers' colours, the picture changes as the card opens, the controls and Play
 // drive the angle, a drag orbits, and showMotion wiggles the patches it is given.
 
+#include "views/PopupPreview.h"
 #include "FrameChecks.h"
 #include "HandLayouts.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
-#include "views/PopupPreview.h"
 #include "vtk/VtkOpenGLWidget.h"
 
 #include <QDoubleSpinBox>
@@ -25,7 +25,8 @@ using origamic::ui::PopupPreview;
 using origamic::ui::VtkOpenGLWidget;
 using namespace origamic::test;
 
-namespace {
+namespace
+{
 
 // Matte panels: a lit pixel is its base colour times ambient + diffuse·cos, within [0.45, 1].
 bool litShadeOf(QRgb p, const QColor& base)
@@ -37,8 +38,8 @@ bool litShadeOf(QRgb p, const QColor& base)
 }
 
 struct ColourCount {
-    int matching = 0;      // pixels that are a lit shade of some colour in the set
-    int coloursSeen = 0;   // colours of the set with at least 30 such pixels
+    int matching = 0;    // pixels that are a lit shade of some colour in the set
+    int coloursSeen = 0; // colours of the set with at least 30 such pixels
 };
 
 ColourCount countShades(const QImage& image, const QList<QColor>& colours)
@@ -56,13 +57,15 @@ ColourCount countShades(const QImage& image, const QList<QColor>& colours)
                     break;
                 }
     }
-    for (int n : per) out.coloursSeen += n >= 30 ? 1 : 0;
+    for (int n : per)
+        out.coloursSeen += n >= 30 ? 1 : 0;
     return out;
 }
 
 } // namespace
 
-class PopupPreviewTest : public QObject {
+class PopupPreviewTest : public QObject
+{
     Q_OBJECT
 
     CardResult card;
@@ -70,12 +73,12 @@ class PopupPreviewTest : public QObject {
     VtkOpenGLWidget* gl = nullptr;
     QList<QColor> layerColours;
 
-private slots:
+  private slots:
     void initTestCase()
     {
         origamic::Scene scene;
         origamic::SceneModel model{origamic::loadMesh(ORIGAMIC_SAMPLE_MODEL), {}};
-        model.placement.orientation.front = origamic::Axis::PosZ;  // the bunny's side view
+        model.placement.orientation.front = origamic::Axis::PosZ; // the bunny's side view
         scene.models.push_back(std::move(model));
         card = origamic::generateCard(scene, origamic::PipelineParams{});
         QVERIFY2(card.rigid(), card.failure.c_str());
@@ -89,8 +92,8 @@ private slots:
         QVERIFY2(gl->renderCount() > 0, "VTK never rendered in paintGL");
         std::set<QRgb> seen;
         for (const origamic::Patch& p : card.layout.patches)
-            if ((p.kind == PatchKind::Layer || p.kind == PatchKind::Connection)
-                && seen.insert(view->patchColour(p.id).rgb()).second)
+            if ((p.kind == PatchKind::Layer || p.kind == PatchKind::Connection) &&
+                seen.insert(view->patchColour(p.id).rgb()).second)
                 layerColours << view->patchColour(p.id);
         // Layers in their depth colours, connections in lighter tints of them (as the layout view).
         QVERIFY2(layerColours.size() >= 2, "the bunny's card should show a layer and a connection colour at least");
@@ -121,7 +124,9 @@ private slots:
             // At 45° the ground hides the thin connections; the layer still shows.
             QVERIFY2(layers.coloursSeen >= (i == 1 ? 1 : 2) && layers.matching > 1500,
                      qPrintable(QStringLiteral("%1°: %2 layer pixels, %3 colours")
-                                    .arg(angles[i]).arg(layers.matching).arg(layers.coloursSeen)));
+                                    .arg(angles[i])
+                                    .arg(layers.matching)
+                                    .arg(layers.coloursSeen)));
         }
         QVERIFY(countShades(shots[0], layerColours).matching < countShades(shots[2], layerColours).matching / 4);
         for (int i = 0; i < 4; ++i)
@@ -146,9 +151,9 @@ private slots:
         QCOMPARE(view->angle(), 120.0);
         QCOMPARE(slider->value(), 1200);
         QCOMPARE(spy.count(), 2);
-        view->setAngle(500);  // clamped
+        view->setAngle(500); // clamped
         QCOMPARE(view->angle(), 180.0);
-        view->setAngle(std::nan(""));  // ignored
+        view->setAngle(std::nan("")); // ignored
         QCOMPARE(view->angle(), 180.0);
         view->setAngle(90);
     }
@@ -161,7 +166,7 @@ private slots:
         play->click();
         QVERIFY(view->playing());
         const double start = view->angle();
-        QTest::qWait(400);  // the event loop runs: the timer moves the card meanwhile
+        QTest::qWait(400); // the event loop runs: the timer moves the card meanwhile
         const double later = view->angle();
         QVERIFY2(std::abs(later - start) > 5, qPrintable(QStringLiteral("%1 → %2").arg(start).arg(later)));
         play->click();
@@ -185,7 +190,7 @@ private slots:
         settle();
         QCOMPARE(view->angle(), 90.0);
         QVERIFY(differingPixels(before, gl->grabScene()) > 2000);
-        view->setCard(card);  // back to the default camera
+        view->setCard(card); // back to the default camera
         settle();
     }
 
@@ -201,7 +206,8 @@ private slots:
         QList<QColor> depths;
         std::set<QRgb> seen;
         for (const origamic::Patch& p : hand.layout.patches)
-            if (p.kind == PatchKind::Layer && seen.insert(view->patchColour(p.id).rgb()).second) depths << view->patchColour(p.id);
+            if (p.kind == PatchKind::Layer && seen.insert(view->patchColour(p.id).rgb()).second)
+                depths << view->patchColour(p.id);
         QCOMPARE(depths.size(), 2);
         const QImage shot = gl->grabScene();
         const ColourCount c = countShades(shot, depths);
@@ -215,14 +221,15 @@ private slots:
     {
         int layerPatch = -1;
         for (const origamic::Patch& p : card.layout.patches)
-            if (p.kind == PatchKind::Layer && (layerPatch < 0 || p.pixelCount > card.layout.patches[std::size_t(layerPatch)].pixelCount))
+            if (p.kind == PatchKind::Layer &&
+                (layerPatch < 0 || p.pixelCount > card.layout.patches[std::size_t(layerPatch)].pixelCount))
                 layerPatch = p.id;
         QVERIFY(layerPatch >= 2);
         const QColor before = view->patchColour(layerPatch);
         view->setAngle(30);
-        view->showMotion({layerPatch, 100000});  // an unknown id is ignored
+        view->showMotion({layerPatch, 100000}); // an unknown id is ignored
         QCOMPARE(view->motionPatches(), std::vector<int>{layerPatch});
-        QCOMPARE(view->angle(), 90.0);  // modes move the working pose
+        QCOMPARE(view->angle(), 90.0); // modes move the working pose
         QCOMPARE(view->patchColour(layerPatch), PopupPreview::motionColour());
         QTest::qWait(120);
         settle();

@@ -40,30 +40,33 @@
 #include <tuple>
 #include <utility>
 
-namespace origamic::ui {
+namespace origamic::ui
+{
 
-namespace {
+namespace
+{
 
 namespace ex = exportdetail;
 
-constexpr double kDegPerPixel = 0.4;      // orbit speed of a left drag
-constexpr double kZoomPerNotch = 1.12;    // one wheel notch
-constexpr int kFrameMs = 33;              // animation timer, ~30 frames a second
-constexpr double kPlayDegPerFrame = 2.0;  // 0° → 180° in about three seconds
+constexpr double kDegPerPixel = 0.4;     // orbit speed of a left drag
+constexpr double kZoomPerNotch = 1.12;   // one wheel notch
+constexpr int kFrameMs = 33;             // animation timer, ~30 frames a second
+constexpr double kPlayDegPerFrame = 2.0; // 0° → 180° in about three seconds
 constexpr double kWiggleRadPerFrame = 0.28;
-constexpr double kWiggleMm = 4;           // largest displacement of a wiggled patch
-constexpr int kSliderSteps = 10;          // slider ticks per degree
-constexpr double kSeamMm = 0.01;          // overlap of a patch's rectangles
-constexpr double kSheetGapMm = 0.25;      // drawn gap between pressed sheets of the closed card
+constexpr double kWiggleMm = 4;      // largest displacement of a wiggled patch
+constexpr int kSliderSteps = 10;     // slider ticks per degree
+constexpr double kSeamMm = 0.01;     // overlap of a patch's rectangles
+constexpr double kSheetGapMm = 0.25; // drawn gap between pressed sheets of the closed card
 
 // Left drag orbits the camera about the card, the wheel zooms; keys are swallowed, since VTK's
 // defaults would quit ('e'), reset or switch to wireframe.
-class OrbitStyle : public vtkInteractorStyle {
-public:
+class OrbitStyle : public vtkInteractorStyle
+{
+  public:
     static OrbitStyle* New();
     vtkTypeMacro(OrbitStyle, vtkInteractorStyle)
 
-    std::function<void(int, int)> orbit;  // pixel deltas, VTK display axes (y up)
+        std::function<void(int, int)> orbit; // pixel deltas, VTK display axes (y up)
     std::function<void(double)> zoom;
 
     void OnLeftButtonDown() override
@@ -95,18 +98,22 @@ public:
     void OnChar() override {}
     void OnKeyPress() override {}
 
-private:
+  private:
     bool pressed = false;
     int lastX = 0, lastY = 0;
 };
 vtkStandardNewMacro(OrbitStyle)
 
-QColor toQColor(const ex::Rgb& c) { return QColor::fromRgbF(float(c.r), float(c.g), float(c.b)); }
+    QColor toQColor(const ex::Rgb& c)
+{
+    return QColor::fromRgbF(float(c.r), float(c.g), float(c.b));
+}
 
 void setMatrix(vtkMatrix4x4* out, const Mat4& m)
 {
     for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) out->SetElement(r, c, m(r, c));
+        for (int c = 0; c < 4; ++c)
+            out->SetElement(r, c, m(r, c));
 }
 
 // One patch on screen: its panel, its cut edges and the folds it carries, all in sheet
@@ -135,7 +142,7 @@ struct PopupPreview::Private {
     CardPose pose;
 
     std::vector<int> moving;
-    std::vector<Mat4> wiggleRate;  // per moving patch: displacement per unit of the wiggle, as a matrix − I
+    std::vector<Mat4> wiggleRate; // per moving patch: displacement per unit of the wiggle, as a matrix − I
     double wigglePhase = 0;
 
     vtkNew<OrbitStyle> style;
@@ -149,8 +156,8 @@ struct PopupPreview::Private {
         vtkRenderer* r = renderer();
         r->GradientBackgroundOn();
         // Neutral greys: no lit shade of the warm paper or of the blue layers is a grey.
-        r->SetBackground(0.34, 0.34, 0.34);   // bottom
-        r->SetBackground2(0.72, 0.72, 0.72);  // top
+        r->SetBackground(0.34, 0.34, 0.34);  // bottom
+        r->SetBackground2(0.72, 0.72, 0.72); // top
         // Lines lie on their panels: push the polygons back so folds and cuts stay visible.
         vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
         style->orbit = [this](int dx, int dy) {
@@ -253,14 +260,14 @@ struct PopupPreview::Private {
     }
 
     // Boundaries of each patch's pixels that are cuts (not folds), merged along rows and columns.
-    template <typename Line>
-    void addCutEdges(Line&& line, std::vector<vtkSmartPointer<vtkCellArray>>& cells)
+    template <typename Line> void addCutEdges(Line&& line, std::vector<vtkSmartPointer<vtkCellArray>>& cells)
     {
         const LabelMap& s = layout.sheet;
-        std::set<std::tuple<int, int, int>> foldRows;  // (lower id, higher id, boundary row)
+        std::set<std::tuple<int, int, int>> foldRows; // (lower id, higher id, boundary row)
         for (const Fold& f : layout.folds) {
             const int row = static_cast<int>(std::lround((layout.card.heightMm / 2 - f.vMm) * layout.card.pxPerMm));
-            foldRows.insert({std::min(f.verticalPatch, f.horizontalPatch), std::max(f.verticalPatch, f.horizontalPatch), row});
+            foldRows.insert(
+                {std::min(f.verticalPatch, f.horizontalPatch), std::max(f.verticalPatch, f.horizontalPatch), row});
         }
         auto label = [&](int c, int r) { return s.contains(c, r) ? s.at(c, r) : -1; };
         const auto n = static_cast<int>(cells.size());
@@ -271,8 +278,8 @@ struct PopupPreview::Private {
                 for (int c = 0; c <= s.width; ++c) {
                     const int self = c < s.width ? label(c, side == 0 ? r - 1 : r) : -1;
                     const int other = c < s.width ? label(c, side == 0 ? r : r - 1) : -1;
-                    const bool cut = self >= 0 && self < n && self != other
-                        && !foldRows.count({std::min(self, other), std::max(self, other), r});
+                    const bool cut = self >= 0 && self < n && self != other &&
+                                     !foldRows.count({std::min(self, other), std::max(self, other), r});
                     const int id = cut ? self : -1;
                     if (id != owner) {
                         if (owner >= 0)
@@ -322,7 +329,7 @@ struct PopupPreview::Private {
         cam->ParallelProjectionOff();
         cam->SetViewAngle(30);
         cam->SetFocalPoint(0, h * 0.25, h * 0.3);
-        cam->SetPosition(0.55 * h, h * 0.25 + 0.75 * h, h * 0.3 + 1.6 * h);  // front, right, above
+        cam->SetPosition(0.55 * h, h * 0.25 + 0.75 * h, h * 0.3 + 1.6 * h); // front, right, above
         cam->SetViewUp(0, 1, 0);
         // The ground sweeps from the backdrop (0°) to below the fold (180°): frame all of it.
         double bounds[6] = {-w / 2, w / 2, -0.5 * h, h, 0, h};
@@ -347,12 +354,14 @@ struct PopupPreview::Private {
             if (it != moving.end()) {
                 const Mat4& rate = wiggleRate[static_cast<std::size_t>(it - moving.begin())];
                 Mat4 shift = Mat4::identity();
-                for (std::size_t k = 0; k < 16; ++k) shift.m[k] += wiggle * rate.m[k];
+                for (std::size_t k = 0; k < 16; ++k)
+                    shift.m[k] += wiggle * rate.m[k];
                 m = shift * m;
             }
             vtkNew<vtkMatrix4x4> vm;
             setMatrix(vm, m);
-            for (vtkActor* a : {actors[i].panel.Get(), actors[i].edges.Get(), actors[i].folds.Get()}) a->SetUserMatrix(vm);
+            for (vtkActor* a : {actors[i].panel.Get(), actors[i].edges.Get(), actors[i].folds.Get()})
+                a->SetUserMatrix(vm);
         }
         gl->requestRender();
     }
@@ -397,7 +406,8 @@ struct PopupPreview::Private {
             }
         }
         const double scale = largest > 0 ? kWiggleMm / largest : 0;
-        for (double& e : rate.m) e *= scale;
+        for (double& e : rate.m)
+            e *= scale;
         return rate;
     }
 
@@ -479,18 +489,37 @@ void PopupPreview::setCard(const CardResult& card)
     d->applyPose();
 }
 
-double PopupPreview::angle() const { return d->angleDeg; }
-bool PopupPreview::playing() const { return d->playTimer.isActive(); }
-std::vector<int> PopupPreview::motionPatches() const { return d->moving; }
-VtkOpenGLWidget* PopupPreview::vtkWidget() const { return d->gl; }
+double PopupPreview::angle() const
+{
+    return d->angleDeg;
+}
+bool PopupPreview::playing() const
+{
+    return d->playTimer.isActive();
+}
+std::vector<int> PopupPreview::motionPatches() const
+{
+    return d->moving;
+}
+VtkOpenGLWidget* PopupPreview::vtkWidget() const
+{
+    return d->gl;
+}
 
-QColor PopupPreview::paperColour() { return {247, 244, 236}; }  // warm white card stock
-QColor PopupPreview::motionColour() { return {226, 58, 40}; }
+QColor PopupPreview::paperColour()
+{
+    return {247, 244, 236};
+} // warm white card stock
+QColor PopupPreview::motionColour()
+{
+    return {226, 58, 40};
+}
 
 QColor PopupPreview::patchColour(int patch) const
 {
     if (patch < 0 || static_cast<std::size_t>(patch) >= d->actors.size()) return paperColour();
-    return d->isMoving(static_cast<std::size_t>(patch)) ? motionColour() : d->actors[static_cast<std::size_t>(patch)].colour;
+    return d->isMoving(static_cast<std::size_t>(patch)) ? motionColour()
+                                                        : d->actors[static_cast<std::size_t>(patch)].colour;
 }
 
 void PopupPreview::setAngle(double degrees)
@@ -530,15 +559,18 @@ void PopupPreview::showMotion(const std::vector<int>& patchIds)
     for (int id : patchIds)
         if (id >= 0 && static_cast<std::size_t>(id) < d->actors.size() && !d->isMoving(static_cast<std::size_t>(id)))
             d->moving.push_back(id);
-    for (int id : d->moving) d->wiggleRate.push_back(d->wiggleOf(id));
-    for (int id : before) d->applyColour(static_cast<std::size_t>(id));
-    for (int id : d->moving) d->applyColour(static_cast<std::size_t>(id));
+    for (int id : d->moving)
+        d->wiggleRate.push_back(d->wiggleOf(id));
+    for (int id : before)
+        d->applyColour(static_cast<std::size_t>(id));
+    for (int id : d->moving)
+        d->applyColour(static_cast<std::size_t>(id));
     d->wigglePhase = 0;
     if (d->moving.empty()) {
         d->wiggleTimer.stop();
     } else {
         setPlaying(false);
-        setAngle(90);  // linkage modes are motions of the working pose
+        setAngle(90); // linkage modes are motions of the working pose
         d->wiggleTimer.start();
     }
     d->applyPose();

@@ -13,21 +13,23 @@
 #include <memory>
 #include <vector>
 
-namespace origamic::ui {
+namespace origamic::ui
+{
 
 class VtkOpenGLWidget;
 
-class PopupPreview : public QWidget {
+class PopupPreview : public QWidget
+{
     Q_OBJECT
 
-public:
+  public:
     explicit PopupPreview(QWidget* parent = nullptr);
     ~PopupPreview() override;
 
     /// Shows `card.layout`; `card.stability` supplies the motions showMotion animates.
     void setCard(const CardResult& card);
 
-    double angle() const;  ///< Opening angle in degrees, [0, 180].
+    double angle() const; ///< Opening angle in degrees, [0, 180].
     bool playing() const;
 
     /// Wiggles and highlights these patches (ids of card.layout.patches) at the working pose: each
@@ -44,17 +46,17 @@ public:
     static QColor paperColour();
     static QColor motionColour();
 
-public slots:
+  public slots:
     /// Clamped to [0, 180]; non-finite values are ignored.
     void setAngle(double degrees);
     /// Starts or stops the open-and-close animation (timer driven, never blocks).
     void setPlaying(bool on);
 
-signals:
+  signals:
     void angleChanged(double degrees);
     void playingChanged(bool on);
 
-private:
+  private:
     struct Private;
     std::unique_ptr<Private> d;
 };

@@ -1,11 +1,11 @@
 // Kinematics of the opening card and the collision check, on hand-built layouts whose poses
 // GEOMETRY.md gives, and on generated cards.
+#include "popup/Popup.h"
 #include "HandLayouts.h"
 #include "TestPaths.h"
 #include "common/Error.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
-#include "popup/Popup.h"
 
 #include <gtest/gtest.h>
 
@@ -17,11 +17,15 @@
 using namespace origamic;
 using namespace origamic::test;
 
-namespace {
+namespace
+{
 
 constexpr double kTight = 1e-9;
 
-double rad(double deg) { return deg * std::numbers::pi / 180; }
+double rad(double deg)
+{
+    return deg * std::numbers::pi / 180;
+}
 
 int patchOf(const SheetLayout& l, PatchKind kind, int layerOrConnection)
 {
@@ -112,7 +116,8 @@ TEST(Pose, FlatOpenCardIsTheSheet)
     const SheetLayout l = supportedStaircaseCard();
     const CardPose pose = poseAt(l, 180);
     for (const Patch& p : l.patches)
-        for (const Vec2& s : samplePoints(l, p.id)) expectNear(pose.pointOf(p.id, s.x, s.y), {s.x, s.y, 0}, kTight, "flat");
+        for (const Vec2& s : samplePoints(l, p.id))
+            expectNear(pose.pointOf(p.id, s.x, s.y), {s.x, s.y, 0}, kTight, "flat");
 }
 
 TEST(Pose, PanelsMeetTheirFoldsAtEveryAngle)
@@ -124,7 +129,8 @@ TEST(Pose, PanelsMeetTheirFoldsAtEveryAngle)
             EXPECT_LT(pose.foldGapMm, kTight) << deg;
             for (const Fold& f : l.folds) {
                 const auto v = pose.foldEnds(f, 0), h = pose.foldEnds(f, 1);
-                for (int e = 0; e < 2; ++e) EXPECT_LT(length(v[e] - h[e]), kTight) << "fold at v = " << f.vMm << ", " << deg << "°";
+                for (int e = 0; e < 2; ++e)
+                    EXPECT_LT(length(v[e] - h[e]), kTight) << "fold at v = " << f.vMm << ", " << deg << "°";
             }
         }
     }
@@ -174,10 +180,12 @@ TEST(Pose, RejectsAnglesOutsideTheRange)
 
 TEST(Collision, HandCardsOpenWithoutCrossing)
 {
-    for (const SheetLayout& l : handLayouts()) EXPECT_FALSE(findCollision(l).has_value());
+    for (const SheetLayout& l : handLayouts())
+        EXPECT_FALSE(findCollision(l).has_value());
 }
 
-namespace {
+namespace
+{
 
 /// A box whose layer's foot was drawn 18 mm too far down the sheet: the ground fold says d = 24,
 /// the connection (h = 16, 6 mm deep) says d = 6. The loop cannot close as a parallelogram; the
@@ -214,12 +222,13 @@ TEST(Pose, DisagreeingFoldsAreSolvedAsALinkage)
     for (double deg : {90.0, 88.0, 87.0}) {
         const CardPose pose = poseAt(l, deg);
         EXPECT_TRUE(pose.solvedLinkage);
-        EXPECT_LT(pose.foldGapMm, 1e-9) << deg;  // the hinges hold, the layer tilts instead
+        EXPECT_LT(pose.foldGapMm, 1e-9) << deg; // the hinges hold, the layer tilts instead
         for (const Fold& f : l.folds) {
             const auto v = pose.foldEnds(f, 0), h = pose.foldEnds(f, 1);
-            for (int e = 0; e < 2; ++e) EXPECT_LT(length(v[e] - h[e]), 1e-9) << deg;
+            for (int e = 0; e < 2; ++e)
+                EXPECT_LT(length(v[e] - h[e]), 1e-9) << deg;
         }
-        EXPECT_GT(std::abs(pose.patches[a].normal().y), 0.1) << deg;  // no longer parallel to the backdrop
+        EXPECT_GT(std::abs(pose.patches[a].normal().y), 0.1) << deg; // no longer parallel to the backdrop
     }
     EXPECT_GT(poseAt(l, jamDeg - 10).foldGapMm, 0.1);
     // Where it cannot close the folds still move with the angle: the gap grows as the card shuts.
@@ -236,7 +245,7 @@ TEST(Collision, DetectsALayerPushedThroughTheBackdrop)
     EXPECT_LE(hit->openingDeg, 90);
     EXPECT_LT(hit->foldGapMm, 1e-9);
     const int a = patchOf(l, PatchKind::Layer, 1);
-    EXPECT_EQ(hit->a, 0);  // the backdrop
+    EXPECT_EQ(hit->a, 0); // the backdrop
     EXPECT_EQ(hit->b, a);
     // Check the crossing independently: the two sheet points meet in the card, both lie inside
     // their patches, and the layer has material on both sides of the backdrop's plane there.
@@ -263,17 +272,23 @@ TEST(Collision, DetectsALayerPushedThroughTheBackdrop)
     EXPECT_LE(anywhere->openingDeg, hit->openingDeg + 0.01);
 }
 
-namespace {
+namespace
+{
 
 struct Model {
     std::string name;
     std::filesystem::path path;
-    Axis front = Axis::PosZ;  ///< So the front view is the animal's side, as the e2e cards.
+    Axis front = Axis::PosZ; ///< So the front view is the animal's side, as the e2e cards.
 };
 
-void PrintTo(const Model& m, std::ostream* os) { *os << m.name; }
+void PrintTo(const Model& m, std::ostream* os)
+{
+    *os << m.name;
+}
 
-class GeneratedCard : public ::testing::TestWithParam<Model> {};
+class GeneratedCard : public ::testing::TestWithParam<Model>
+{
+};
 
 } // namespace
 
@@ -303,7 +318,8 @@ TEST_P(GeneratedCard, RigidCardOpensWithoutCrossingAndKeepsItsFolds)
         EXPECT_NEAR(p.vertical() ? got.z : got.y, p.vertical() ? p.distanceMm : p.heightMm, kTight) << "patch " << p.id;
     }
     const auto hit = findCollision(l);
-    EXPECT_FALSE(hit.has_value()) << "patches " << hit->a << " and " << hit->b << " cross at " << hit->openingDeg << "°";
+    EXPECT_FALSE(hit.has_value()) << "patches " << hit->a << " and " << hit->b << " cross at " << hit->openingDeg
+                                  << "°";
 }
 
 INSTANTIATE_TEST_SUITE_P(E2eCards, GeneratedCard,

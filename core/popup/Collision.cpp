@@ -10,11 +10,9 @@
 #include <string>
 #include <utility>
 
-namespace origamic
-{
+namespace origamic {
 
-namespace
-{
+namespace {
 
 constexpr double kSideMm = 1e-6;     // how far either side of the crossing line material must reach
 constexpr double kParallel = 1e-12;  // |sin| between two patch planes below this: parallel

@@ -23,8 +23,7 @@
 #include <optional>
 #include <vector>
 
-namespace origamic
-{
+namespace origamic {
 
 /// Where one patch is at one opening angle: a rigid transform of the sheet into the card.
 struct PatchPose {

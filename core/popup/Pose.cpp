@@ -12,11 +12,9 @@
 #include <numbers>
 #include <string>
 
-namespace origamic
-{
+namespace origamic {
 
-namespace
-{
+namespace {
 
 constexpr double kAgreeMm = 1e-9;      // folds closer than this to v = h − d agree
 constexpr double kClosedMm = 1e-12;    // a solved linkage closes when every hinge is this tight

@@ -7,8 +7,7 @@
 #include <QSet>
 #include <QTest>
 
-namespace origamic::test
-{
+namespace origamic::test {
 
 inline int distinctColours(const QImage& image)
 {

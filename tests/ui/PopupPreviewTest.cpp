@@ -25,8 +25,7 @@ using origamic::ui::PopupPreview;
 using origamic::ui::VtkOpenGLWidget;
 using namespace origamic::test;
 
-namespace
-{
+namespace {
 
 // Matte panels: a lit pixel is its base colour times ambient + diffuse·cos, within [0.45, 1].
 bool litShadeOf(QRgb p, const QColor& base)
@@ -64,8 +63,7 @@ ColourCount countShades(const QImage& image, const QList<QColor>& colours)
 
 } // namespace
 
-class PopupPreviewTest : public QObject
-{
+class PopupPreviewTest : public QObject {
     Q_OBJECT
 
     CardResult card;

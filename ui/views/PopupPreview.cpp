@@ -40,11 +40,9 @@
 #include <tuple>
 #include <utility>
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
-namespace
-{
+namespace {
 
 namespace ex = exportdetail;
 
@@ -60,8 +58,7 @@ constexpr double kSheetGapMm = 0.25; // drawn gap between pressed sheets of the 
 
 // Left drag orbits the camera about the card, the wheel zooms; keys are swallowed, since VTK's
 // defaults would quit ('e'), reset or switch to wireframe.
-class OrbitStyle : public vtkInteractorStyle
-{
+class OrbitStyle : public vtkInteractorStyle {
   public:
     static OrbitStyle* New();
     vtkTypeMacro(OrbitStyle, vtkInteractorStyle)

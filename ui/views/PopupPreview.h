@@ -13,13 +13,11 @@
 #include <memory>
 #include <vector>
 
-namespace origamic::ui
-{
+namespace origamic::ui {
 
 class VtkOpenGLWidget;
 
-class PopupPreview : public QWidget
-{
+class PopupPreview : public QWidget {
     Q_OBJECT
 
   public:

@@ -17,8 +17,7 @@
 using namespace origamic;
 using namespace origamic::test;
 
-namespace
-{
+namespace {
 
 constexpr double kTight = 1e-9;
 
@@ -184,8 +183,7 @@ TEST(Collision, HandCardsOpenWithoutCrossing)
         EXPECT_FALSE(findCollision(l).has_value());
 }
 
-namespace
-{
+namespace {
 
 /// A box whose layer's foot was drawn 18 mm too far down the sheet: the ground fold says d = 24,
 /// the connection (h = 16, 6 mm deep) says d = 6. The loop cannot close as a parallelogram; the
@@ -272,8 +270,7 @@ TEST(Collision, DetectsALayerPushedThroughTheBackdrop)
     EXPECT_LE(anywhere->openingDeg, hit->openingDeg + 0.01);
 }
 
-namespace
-{
+namespace {
 
 struct Model {
     std::string name;
@@ -286,8 +283,7 @@ void PrintTo(const Model& m, std::ostream* os)
     *os << m.name;
 }
 
-class GeneratedCard : public ::testing::TestWithParam<Model>
-{
+class GeneratedCard : public ::testing::TestWithParam<Model> {
 };
 
 } // namespace

@@ -20,6 +20,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyle.h>
+#include <vtkLight.h>
 #include <vtkMapper.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -155,6 +156,18 @@ struct PopupPreview::Private {
         // Neutral greys: no lit shade of the warm paper or of the blue layers is a grey.
         r->SetBackground(0.34, 0.34, 0.34);  // bottom
         r->SetBackground2(0.72, 0.72, 0.72); // top
+        // A headlight and a light from above the card, half each: panels facing either are lit,
+        // and ambient + diffuse never exceeds the base colour.
+        vtkNew<vtkLight> head, above;
+        head->SetLightTypeToHeadlight();
+        head->SetIntensity(0.5);
+        above->SetLightTypeToSceneLight();
+        above->SetPositional(false);
+        above->SetPosition(0.3, 1.0, 0.6);
+        above->SetFocalPoint(0, 0, 0);
+        above->SetIntensity(0.5);
+        r->AddLight(head);
+        r->AddLight(above);
         // Lines lie on their panels: push the polygons back so folds and cuts stay visible.
         vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
         style->orbit = [this](int dx, int dy) {

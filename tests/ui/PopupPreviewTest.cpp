@@ -71,7 +71,7 @@ class PopupPreviewTest : public QObject {
     VtkOpenGLWidget* gl = nullptr;
     QList<QColor> layerColours;
 
-  private slots:
+private slots:
     void initTestCase()
     {
         origamic::Scene scene;

@@ -60,7 +60,7 @@ constexpr double kSheetGapMm = 0.25; // drawn gap between pressed sheets of the 
 // Left drag orbits the camera about the card, the wheel zooms; keys are swallowed, since VTK's
 // defaults would quit ('e'), reset or switch to wireframe.
 class OrbitStyle : public vtkInteractorStyle {
-  public:
+public:
     static OrbitStyle* New();
     vtkTypeMacro(OrbitStyle, vtkInteractorStyle)
 
@@ -96,7 +96,7 @@ class OrbitStyle : public vtkInteractorStyle {
     void OnChar() override {}
     void OnKeyPress() override {}
 
-  private:
+private:
     bool pressed = false;
     int lastX = 0, lastY = 0;
 };

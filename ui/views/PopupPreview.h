@@ -20,7 +20,7 @@ class VtkOpenGLWidget;
 class PopupPreview : public QWidget {
     Q_OBJECT
 
-  public:
+public:
     explicit PopupPreview(QWidget* parent = nullptr);
     ~PopupPreview() override;
 
@@ -44,17 +44,17 @@ class PopupPreview : public QWidget {
     static QColor paperColour();
     static QColor motionColour();
 
-  public slots:
+public slots:
     /// Clamped to [0, 180]; non-finite values are ignored.
     void setAngle(double degrees);
     /// Starts or stops the open-and-close animation (timer driven, never blocks).
     void setPlaying(bool on);
 
-  signals:
+signals:
     void angleChanged(double degrees);
     void playingChanged(bool on);
 
-  private:
+private:
     struct Private;
     std::unique_ptr<Private> d;
 };

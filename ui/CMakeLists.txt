@@ -24,7 +24,8 @@ add_library(origamic_ui STATIC
   views/TeachingPanel.h views/TeachingPanel.cpp
   graph/LayerGraphModel.h graph/LayerGraphModel.cpp
   graph/LayeredLayout.h graph/LayeredLayout.cpp
-  commands/GraphEditCommand.h commands/GraphEditCommand.cpp)
+  commands/GraphEditCommand.h commands/GraphEditCommand.cpp
+  views/PopupPreview.h views/PopupPreview.cpp)
 set_target_properties(origamic_ui PROPERTIES AUTOMOC ON)
 target_include_directories(origamic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_ui

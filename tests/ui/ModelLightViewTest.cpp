@@ -2,8 +2,8 @@
 // blank, the bi-level colours follow the light and k, a second frame differs from the first (both
 // in grabbed frames and on the X screen), and mouse drags rotate the model or move the light.
 
-#include "mesh/Mesh.h"
 #include "ImageChecks.h"
+#include "mesh/Mesh.h"
 #include "views/ModelLightView.h"
 #include "vtk/VtkOpenGLWidget.h"
 
@@ -22,6 +22,7 @@
 using origamic::ui::ModelLightScene;
 using origamic::ui::ModelLightView;
 using origamic::ui::VtkOpenGLWidget;
+using namespace origamic::test;
 
 using namespace origamic::test;
 

@@ -11,6 +11,7 @@
 #include "views/LayoutView.h"
 #include "views/ModelLightView.h"
 #include "views/ParametersPanel.h"
+#include "views/PopupPreview.h"
 #include "views/SegmentCanvas.h"
 #include "views/TeachingPanel.h"
 #include "window/MainWindow.h"
@@ -234,6 +235,11 @@ private slots:
         emit window->layoutView()->layerSelected(cardLayer);
         QCOMPARE(window->layerGraphView()->selectedNodes().size(), std::size_t(1));
         window->segmentCanvas()->clearSelection();
+        // The teaching panel's "Show motion" plays in the 3D preview.
+        const std::vector<int> patches{2};
+        emit window->teachingPanel()->showMotionRequested(patches);
+        QCOMPARE(window->popupPreview()->motionPatches(), patches);
+        QVERIFY(window->popupPreview()->isVisible());
     }
 
     void saveAndOpenRoundTripTheProjectExactly()

@@ -10,6 +10,7 @@
 #include "views/LayoutView.h"
 #include "views/ModelLightView.h"
 #include "views/ParametersPanel.h"
+#include "views/PopupPreview.h"
 #include "views/SegmentCanvas.h"
 #include "views/TeachingPanel.h"
 #include "vtk/VtkOpenGLWidget.h"
@@ -187,6 +188,11 @@ void MainWindow::buildDocks()
     segments_->setMinimumSize(280, 200);
     QDockWidget* segmentDock = dock(segments_, tr("Segments"), "dockSegments", Qt::LeftDockWidgetArea);
     splitDockWidget(modelDock, segmentDock, Qt::Vertical);
+    preview_ = new PopupPreview(this);
+    preview_->setObjectName(QStringLiteral("popupPreview"));
+    previewDock_ = dock(preview_, tr("3D preview"), "dockPopupPreview", Qt::LeftDockWidgetArea);
+    tabifyDockWidget(segmentDock, previewDock_);
+    segmentDock->raise();
 
     params_ = new ParametersPanel(this);
     params_->setObjectName(QStringLiteral("parametersPanel"));
@@ -369,6 +375,11 @@ void MainWindow::connectDocument()
             if (std::find(layer.segments.begin(), layer.segments.end(), labels.first()) != layer.segments.end())
                 selectLayerEverywhere(layer.id, segments_);
     });
+    connect(teaching_, &TeachingPanel::showMotionRequested, this, [this](const std::vector<int>& patches) {
+        previewDock_->show();
+        previewDock_->raise();
+        preview_->showMotion(patches);
+    });
     connect(segments_, &SegmentCanvas::statusMessage, this, [this](const QString& text) {
         statusBar()->showMessage(text, 5000);
     });
@@ -410,6 +421,7 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
         layout_->setCard(*result);
         graph_->setCard(*result);
         teaching_->setCard(*result);
+        preview_->setCard(*result);
     }
     shown_ = result;
     timing_->setText(timingText());

@@ -29,6 +29,7 @@ class LayoutView;
 class TeachingPanel;
 class ModelLightView;
 class ParametersPanel;
+class PopupPreview;
 class SegmentCanvas;
 
 class MainWindow : public QMainWindow {
@@ -53,6 +54,7 @@ public:
     ParametersPanel* parametersPanel() const { return params_; }
     LayerGraphView* layerGraphView() const { return graph_; }
     TeachingPanel* teachingPanel() const { return teaching_; }
+    PopupPreview* popupPreview() const { return preview_; }
     /// The newest result shown (null before the first run).
     CardResultPtr shownResult() const { return shown_; }
     /// Number of segments the canvas shows.
@@ -123,6 +125,8 @@ private:
     QUndoView* history_ = nullptr;
     LayerGraphView* graph_ = nullptr;
     TeachingPanel* teaching_ = nullptr;
+    PopupPreview* preview_ = nullptr;
+    QDockWidget* previewDock_ = nullptr;
     bool selecting_ = false;  ///< Selection sync in progress: views' echoes are ignored.
     QComboBox* modelChoice_ = nullptr;
     QDoubleSpinBox* offset_[3] = {};

@@ -11,7 +11,10 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QSettings>
+#include <QTimer>
 #include <QUndoStack>
+
+#include <cstdio>
 
 namespace {
 
@@ -53,7 +56,25 @@ int main(int argc, char** argv)
     parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("file"), StudioMain::tr("A model (OBJ, PLY, STL, OFF, glTF) or an .oaproj project."),
                                  QStringLiteral("[MODEL|PROJECT]"));
+    const QCommandLineOption screenshot(
+        QStringLiteral("screenshot"),
+        StudioMain::tr("Open the file, wait until the card is made, save a picture of the window to FILE and quit."),
+        QStringLiteral("FILE"));
+    const QCommandLineOption language(QStringLiteral("language"),
+                                      StudioMain::tr("Use language L for this session: en, zh_CN or zh_TW."),
+                                      QStringLiteral("L"));
+    parser.addOption(screenshot);
+    parser.addOption(language);
     parser.process(app);
+    if (parser.isSet(language)) {
+        const QString code = parser.value(language) == QLatin1String("en") ? QString() : parser.value(language);
+        if (!origamic::ui::applyLanguage(code)) {
+            fprintf(stderr, "%s\n",
+                    qPrintable(StudioMain::tr("origamic-studio: --language: expected en, zh_CN or zh_TW, got \"%1\"")
+                                   .arg(parser.value(language))));
+            return 2;
+        }
+    }
 
     origamic::ui::Studio studio;
     origamic::ui::MainWindow* window = studio.window();
@@ -75,7 +96,23 @@ int main(int argc, char** argv)
     if (!restored) {
         const QStringList files = parser.positionalArguments();
         const QString file = files.isEmpty() ? samplePath() : files.first();
-        if (!window->openFile(file) && !files.isEmpty()) return 1;
+        if (!window->openFile(file) && (!files.isEmpty() || parser.isSet(screenshot))) return 1;
+    }
+    if (parser.isSet(screenshot)) {
+        // For documentation and smoke tests: the window as the user sees it once the card is made.
+        const QString target = parser.value(screenshot);
+        auto save = [&app, &window, target](bool ok) {
+            QTimer::singleShot(300, &app, [&app, &window, target, ok] {
+                const bool saved = window->grab().save(target);
+                if (!saved)
+                    fprintf(stderr, "%s\n", qPrintable(StudioMain::tr("origamic-studio: cannot write %1").arg(target)));
+                window->document()->undoStack()->setClean();  // nothing to ask about
+                window->close();
+                app.exit(saved && ok ? 0 : 1);
+            });
+        };
+        QObject::connect(studio.runner(), &origamic::ui::PipelineRunner::finished, &app, [save] { save(true); });
+        QObject::connect(studio.runner(), &origamic::ui::PipelineRunner::failed, &app, [save] { save(false); });
     }
     return app.exec();
 }

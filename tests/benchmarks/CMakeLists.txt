@@ -1,3 +1,8 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_shape ShapeBenchmark.cpp)
 target_link_libraries(bench_shape PRIVATE origamic_core origamic_test_support benchmark::benchmark)
+
+# The GUI thread's share of a rerun: each view's update from a finished card (offscreen Qt).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
+add_executable(bench_views ViewsBenchmark.cpp)
+target_link_libraries(bench_views PRIVATE origamic_ui origamic_core origamic_test_support Qt6::Widgets benchmark::benchmark)

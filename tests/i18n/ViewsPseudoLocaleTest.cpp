@@ -8,6 +8,8 @@
 #include "views/LayoutView.h"
 #include "views/ModelLightView.h"
 #include "views/SegmentCanvas.h"
+#include "document/PipelineRunner.h"
+#include "window/MainWindow.h"
 
 #include <QSignalSpy>
 #include <QTest>
@@ -107,6 +109,24 @@ private slots:
             const QString text = args.front().toString();
             if (!text.isEmpty() && !isMarked(text)) bad << QStringLiteral("statusMessage: \"%1\"").arg(text);
         }
+        QVERIFY2(bad.isEmpty(), listed(bad).constData());
+    }
+
+    void mainWindow()
+    {
+        // The whole window: menus, docks, parameters, the graph editor, the teaching panel, the preview.
+        origamic::ui::StudioDocument doc;
+        origamic::ui::PipelineRunner runner;
+        origamic::ui::MainWindow window(&doc, &runner);
+        window.setPrompt([](const QString&, const QString&, QMessageBox::StandardButtons) { return QMessageBox::Discard; });
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openFile(QStringLiteral(ORIGAMIC_SAMPLE_MODEL)));
+        QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy() && window.shownResult(), 120000);
+        QTest::qWait(100);
+        // The model's file name is the user's data, not a text of ours.
+        const QStringList bad = unmarkedTexts(&window, {QStringLiteral("1  bunny.obj")});
         QVERIFY2(bad.isEmpty(), listed(bad).constData());
     }
 

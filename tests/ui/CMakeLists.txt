@@ -63,3 +63,12 @@ if(ORIGAMIC_XVFB_RUN)
   set_tests_properties(ui.PopupPreview PROPERTIES TIMEOUT 300
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
 endif()
+
+# The studio program itself: opens the bundled bunny (no argument), makes the card, saves a picture, quits.
+if(ORIGAMIC_XVFB_RUN)
+  add_test(NAME ui.studio_smoke
+           COMMAND ${CMAKE_COMMAND} -DSTUDIO=$<TARGET_FILE:origamic-studio> -DXVFB_RUN=${ORIGAMIC_XVFB_RUN}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshots/studio-smoke.png
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/StudioSmoke.cmake)
+  set_tests_properties(ui.studio_smoke PROPERTIES TIMEOUT 300)
+endif()

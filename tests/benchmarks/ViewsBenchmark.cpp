@@ -1,0 +1,84 @@
+// What one pipeline run costs the studio's GUI thread: each view's update from a finished card of the
+// bundled bunny (the worker thread does the pipeline; these run on the GUI thread and are what could
+// make the window stutter). Offscreen platform; the VTK views are not measured here.
+
+#include "pipeline/Pipeline.h"
+#include "views/LayerGraphView.h"
+#include "views/LayoutView.h"
+#include "views/SegmentCanvas.h"
+#include "views/TeachingPanel.h"
+
+#include <QApplication>
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+
+namespace origamic {
+namespace {
+
+/// The bunny's card with a front view of n × n/2 pixels (card 100 × 200 mm, as bench_shape's).
+const CardResult& card(int n)
+{
+    static std::map<int, std::unique_ptr<CardResult>> cache;
+    auto& slot = cache[n];
+    if (!slot) {
+        Scene scene;
+        scene.models.push_back({loadMesh(ORIGAMIC_SAMPLE_MODEL), {}});
+        PipelineParams params;
+        params.card.widthMm = 100;
+        params.card.heightMm = 200;
+        params.card.pxPerMm = n / 100.0;
+        slot = std::make_unique<CardResult>(generateCard(scene, params));
+    }
+    return *slot;
+}
+
+template <class View, class Update>
+void viewBenchmark(benchmark::State& state, Update update)
+{
+    const CardResult& c = card(static_cast<int>(state.range(0)));
+    View view;
+    view.resize(900, 700);
+    for (auto _ : state) {
+        update(view, c);
+        QCoreApplication::processEvents();
+    }
+    state.SetLabel(std::to_string(c.layout.layers.layers.size()) + " layers");
+}
+
+void BM_LayoutViewSetCard(benchmark::State& state)
+{
+    viewBenchmark<ui::LayoutView>(state, [](ui::LayoutView& v, const CardResult& c) { v.setCard(c); });
+}
+void BM_SegmentCanvasSetResult(benchmark::State& state)
+{
+    viewBenchmark<ui::SegmentCanvas>(state,
+                                     [](ui::SegmentCanvas& v, const CardResult& c) { v.setResult(c.shape, c.layout.card); });
+}
+void BM_LayerGraphViewSetCard(benchmark::State& state)
+{
+    viewBenchmark<ui::LayerGraphView>(state, [](ui::LayerGraphView& v, const CardResult& c) { v.setCard(c); });
+}
+void BM_TeachingPanelSetCard(benchmark::State& state)
+{
+    viewBenchmark<ui::TeachingPanel>(state, [](ui::TeachingPanel& v, const CardResult& c) { v.setCard(c); });
+}
+BENCHMARK(BM_LayoutViewSetCard)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SegmentCanvasSetResult)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LayerGraphViewSetCard)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TeachingPanelSetCard)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
+
+} // namespace
+} // namespace origamic
+
+int main(int argc, char** argv)
+{
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -21,6 +21,9 @@ file(GLOB_RECURSE origamic_translatable_sources CONFIGURE_DEPENDS
 qt_add_translations(origamic
   TS_FILES ../translations/origamic_zh_CN.ts ../translations/origamic_zh_TW.ts
   SOURCES ${origamic_translatable_sources}
+  # ui/ sources include their headers as "views/X.h": without ui/ on the path lupdate loses the namespace
+  # origamic::ui and writes contexts ("LayoutView") that tr() never looks up.
+  INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/ui ${PROJECT_SOURCE_DIR}/core
   QM_FILES_OUTPUT_VARIABLE origamic_qm_files
   LUPDATE_OPTIONS -no-obsolete -locations relative
   LRELEASE_OPTIONS -silent)

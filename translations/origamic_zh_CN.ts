@@ -147,8 +147,15 @@ Commands:
         <source>Place model %1: rotation (%2°, %3°, %4°)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message numerus="yes">
+        <location line="+23"/>
+        <source>Merge %n segments</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+39"/>
+        <location line="+17"/>
         <source>Import %1</source>
         <translation type="unfinished"></translation>
     </message>

@@ -70,8 +70,9 @@ bool SetPlacementCommand::mergeWith(const QUndoCommand* other)
 
 MergeSegmentsCommand::MergeSegmentsCommand(StudioDocument* doc, MergeGroup group) : doc_(doc), group_(std::move(group))
 {
-    setText(QCoreApplication::translate("DocumentCommands", "Merge %n segments", nullptr,
-                                                static_cast<int>(group_.size())));
+    // lupdate (Qt 6.4) missed this message while its count was a static_cast<> wrapped onto the next line.
+    const int count = static_cast<int>(group_.size());
+    setText(QCoreApplication::translate("DocumentCommands", "Merge %n segments", nullptr, count));
 }
 
 void MergeSegmentsCommand::redo()

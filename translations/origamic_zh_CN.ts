@@ -94,19 +94,22 @@ Commands:
         <location line="+7"/>
         <source>  origamic --language L COMMAND ...   messages and PDF texts in L: en, zh_CN or zh_TW
 </source>
-        <translation type="unfinished"></translation>
+        <translation>  origamic --language L COMMAND ...   以 L 语言显示信息与 PDF 文字：en、zh_CN 或 zh_TW
+</translation>
     </message>
     <message>
         <location line="+37"/>
         <source>origamic: ORIGAMIC_TRANSLATION_FILE: cannot load &quot;%1&quot;
 </source>
-        <translation type="unfinished"></translation>
+        <translation>origamic：ORIGAMIC_TRANSLATION_FILE：无法载入“%1”
+</translation>
     </message>
     <message>
         <location line="+34"/>
         <source>origamic: --language: expected en, zh_CN or zh_TW, got &quot;%1&quot;
 </source>
-        <translation type="unfinished"></translation>
+        <translation>origamic：--language：应为 en、zh_CN 或 zh_TW，实际为“%1”
+</translation>
     </message>
     <message>
         <location line="+21"/>
@@ -135,29 +138,29 @@ Commands:
     <message>
         <location filename="../ui/commands/DocumentCommands.cpp" line="+12"/>
         <source>Set %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>将%1设为 %2</translation>
     </message>
     <message>
         <location line="+18"/>
         <source>Move the light to (%1, %2, %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>将光源移至 (%1, %2, %3)</translation>
     </message>
     <message>
         <location line="+22"/>
         <source>Place model %1: rotation (%2°, %3°, %4°)</source>
-        <translation type="unfinished"></translation>
+        <translation>放置模型 %1：旋转 (%2°, %3°, %4°)</translation>
     </message>
     <message numerus="yes">
         <location line="+23"/>
         <source>Merge %n segments</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>合并 %n 个区块</numerusform>
         </translation>
     </message>
     <message>
         <location line="+17"/>
         <source>Import %1</source>
-        <translation type="unfinished"></translation>
+        <translation>导入 %1</translation>
     </message>
 </context>
 <context>
@@ -165,38 +168,38 @@ Commands:
     <message>
         <location filename="../app/cli/GenerateCommand.cpp" line="+31"/>
         <source>Origamic architecture card</source>
-        <translation type="unfinished"></translation>
+        <translation>纸雕立体卡片</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cut</source>
-        <translation type="unfinished">切割线</translation>
+        <translation>切割线</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Mountain fold</source>
-        <translation type="unfinished">山折</translation>
+        <translation>山折线</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Valley fold</source>
-        <translation type="unfinished">谷折</translation>
+        <translation>谷折线</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Sheet border</source>
-        <translation type="unfinished"></translation>
+        <translation>纸张边界</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>50 mm</source>
         <extracomment>The label of the PDF&apos;s 50 mm scale bar.</extracomment>
-        <translation type="unfinished"></translation>
+        <translation>50 mm</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cut the solid lines, score and fold the dashed lines, open to 90°.</source>
-        <translation type="unfinished"></translation>
+        <translation>沿实线切割，沿虚线压痕并折叠，打开到 90°。</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -383,37 +386,37 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <location line="+4"/>
         <location line="+5"/>
         <source>Card</source>
-        <translation type="unfinished"></translation>
+        <translation>卡片</translation>
     </message>
     <message>
         <location line="-9"/>
         <source>Sheet width</source>
-        <translation type="unfinished"></translation>
+        <translation>纸张宽度</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Width of the flat sheet; the backdrop and the ground share it.</source>
-        <translation type="unfinished"></translation>
+        <translation>展平纸张的宽度；背板与地板宽度相同。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Sheet height</source>
-        <translation type="unfinished"></translation>
+        <translation>纸张高度</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Height of the flat sheet, both halves: the upper half becomes the backdrop, the lower the ground.</source>
-        <translation type="unfinished"></translation>
+        <translation>展平纸张的总高度（两半合计）：上半部成为背板，下半部成为地板。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Resolution</source>
-        <translation type="unfinished"></translation>
+        <translation>栅格分辨率</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Raster pixels per millimetre for every stage. Higher is finer and slower.</source>
-        <translation type="unfinished"></translation>
+        <translation>各阶段每毫米的栅格像素数。数值越高越精细，也越慢。</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -423,98 +426,98 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <location line="+4"/>
         <location line="+4"/>
         <source>Shape</source>
-        <translation type="unfinished"></translation>
+        <translation>形状</translation>
     </message>
     <message>
         <location line="-19"/>
         <source>Shading threshold k</source>
-        <translation type="unfinished"></translation>
+        <translation>着色阈值 k</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 4.1: a pixel is lit when n·l ≥ k. Lower k lights more of the model.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 4.1：当 n·l ≥ k 时像素受光。k 越低，模型受光的部分越多。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Depth offset α</source>
-        <translation type="unfinished"></translation>
+        <translation>深度偏移 α</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 4.2: depth is remapped to clamp(β(α − C_d), 0, 1); α shifts the range.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 4.2：深度重映射为 clamp(β(α − C_d), 0, 1)；α 平移其范围。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Depth gain β</source>
-        <translation type="unfinished"></translation>
+        <translation>深度增益 β</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 4.2: β stretches depth differences before edge detection.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 4.2：β 在边缘检测前放大深度差异。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Canny high threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Canny 高阈值</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Edges start where a step exceeds this share of the full range.</source>
-        <translation type="unfinished"></translation>
+        <translation>变化幅度超过全范围的此比例时，开始一条边缘。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Canny low threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Canny 低阈值</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Edges continue while a step exceeds this share; at most the high threshold.</source>
-        <translation type="unfinished"></translation>
+        <translation>变化幅度超过此比例时，边缘继续延伸；不得大于高阈值。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Erosion</source>
-        <translation type="unfinished"></translation>
+        <translation>侵蚀</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Pieces that vanish under an erosion of this radius are dropped, then the rest grow back.</source>
-        <translation type="unfinished"></translation>
+        <translation>以此半径侵蚀后消失的碎片会被舍弃，其余碎片随后恢复原状。</translation>
     </message>
     <message>
         <location line="+3"/>
         <location line="+7"/>
         <source>Layers</source>
-        <translation type="unfinished"></translation>
+        <translation>图层</translation>
     </message>
     <message>
         <location line="-7"/>
         <source>Depth quantization</source>
-        <translation type="unfinished"></translation>
+        <translation>深度量化</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rank: D&apos; = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4).</source>
-        <translation type="unfinished"></translation>
+        <translation>排序：D&apos; = D_L0 + κ·i（学位论文的式 4.4）。最长路径：沿图层图计算 D = D_G + kΔd（论文的式 4）。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Rank|Longest path</source>
-        <translation type="unfinished"></translation>
+        <translation>排序|最长路径</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Depth step κ / Δd</source>
-        <translation type="unfinished"></translation>
+        <translation>深度间距 κ / Δd</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Distance between neighbouring depth ranks; shrunk when the ground is too short.</source>
-        <translation type="unfinished"></translation>
+        <translation>相邻深度等级之间的距离；地板太短时会自动缩小。</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -526,102 +529,102 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <location line="+5"/>
         <location line="+5"/>
         <source>Connections</source>
-        <translation type="unfinished"></translation>
+        <translation>连接</translation>
     </message>
     <message>
         <location line="-28"/>
         <source>δ11</source>
-        <translation type="unfinished"></translation>
+        <translation>δ11</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.1: S_H = (1/|slope| + δ11)·δ12; keeps flat contours from scoring infinitely.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.1：S_H = (1/|slope| + δ11)·δ12；避免平坦轮廓线的分数变为无穷大。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>δ12</source>
-        <translation type="unfinished"></translation>
+        <translation>δ12</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.1: weight of the horizontal score S_H.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.1：水平分数 S_H 的权重。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>δ21</source>
-        <translation type="unfinished"></translation>
+        <translation>δ21</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.2: S_V = (|slope| + δ21)·δ22; lets vertical contours score.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.2：S_V = (|slope| + δ21)·δ22；使垂直轮廓线也能得分。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>δ22</source>
-        <translation type="unfinished"></translation>
+        <translation>δ22</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.2: weight of the vertical score S_V.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.2：垂直分数 S_V 的权重。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Erosion limit ε</source>
-        <translation type="unfinished"></translation>
+        <translation>侵蚀上限 ε</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.5: a horizontal connection may eat at most ε pixels of its source layer per base pixel.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.5：每个底边像素，水平连接最多可侵蚀其来源图层 ε 个像素。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Minimum connection width</source>
-        <translation type="unfinished"></translation>
+        <translation>连接的最小宽度</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>§5.4: narrower connections tear; they are not placed.</source>
-        <translation type="unfinished"></translation>
+        <translation>§5.4：更窄的连接会撕裂，因此不予放置。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Vertical connection width W_C</source>
-        <translation type="unfinished"></translation>
+        <translation>垂直连接宽度 W_C</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>§5.3, eq. 5.6: width of a vertical connection&apos;s connecting part.</source>
-        <translation type="unfinished"></translation>
+        <translation>§5.3，式 5.6：垂直连接中连接部分的宽度。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Score weight ν</source>
-        <translation type="unfinished"></translation>
+        <translation>分数权重 ν</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.7: weighs horizontal against vertical connection scores.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.7：水平连接分数相对于垂直连接分数的权重。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Stability</source>
-        <translation type="unfinished"></translation>
+        <translation>稳定性</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Refinement rounds</source>
-        <translation type="unfinished"></translation>
+        <translation>细化轮数</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>How many reinforce-or-merge rounds may run before the studio reports that the card cannot be made rigid.</source>
-        <translation type="unfinished"></translation>
+        <translation>在报告卡片无法成为刚性之前，最多可执行几轮“加固或合并”。</translation>
     </message>
 </context>
 <context>
@@ -795,22 +798,22 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location filename="../app/studio/main.cpp" line="+53"/>
         <source>Turns a 3D model into an origamic-architecture pop-up card.</source>
-        <translation type="unfinished"></translation>
+        <translation>将 3D 模型制作成纸雕立体卡片。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>A model (OBJ, PLY, STL, OFF, glTF) or an .oaproj project.</source>
-        <translation type="unfinished"></translation>
+        <translation>模型（OBJ、PLY、STL、OFF、glTF）或 .oaproj 项目。</translation>
     </message>
     <message>
         <location line="+36"/>
         <source>Recover unsaved work</source>
-        <translation type="unfinished"></translation>
+        <translation>恢复未保存的工作</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Origamic Studio did not close properly last time. Restore the work it saved automatically?</source>
-        <translation type="unfinished"></translation>
+        <translation>Origamic Studio 上次未正常关闭。要恢复自动保存的工作吗？</translation>
     </message>
 </context>
 <context>
@@ -937,97 +940,97 @@ Moving patches: %1</source>
     <message>
         <location filename="../ui/window/MainWindow.cpp" line="+51"/>
         <source>Origamic projects (*.oaproj)</source>
-        <translation type="unfinished"></translation>
+        <translation>Origamic 项目 (*.oaproj)</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>3D models (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>3D 模型 (%1)</translation>
     </message>
     <message>
         <location line="+57"/>
         <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>撤销(&amp;U)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>重做(&amp;R)</translation>
     </message>
     <message>
         <location line="+25"/>
         <source>Model</source>
-        <translation type="unfinished"></translation>
+        <translation>模型</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>The model whose placement the view and the fields edit.</source>
-        <translation type="unfinished"></translation>
+        <translation>视图与各栏位所编辑其位置的模型。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Offset</source>
-        <translation type="unfinished"></translation>
+        <translation>偏移</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Moves the model after it is centred, stood on the ground and put against the backdrop: x to the right, y up, z towards the viewer.</source>
-        <translation type="unfinished"></translation>
+        <translation>在模型居中、立于地板并靠上背板之后再移动它：x 向右，y 向上，z 朝向观看者。</translation>
     </message>
     <message>
         <location line="+23"/>
         <source>Model &amp; light</source>
-        <translation type="unfinished"></translation>
+        <translation>模型与光源</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Segments</source>
-        <translation type="unfinished"></translation>
+        <translation>区块</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>参数</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&lt;opened&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;已打开&gt;</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>History</source>
-        <translation type="unfinished"></translation>
+        <translation>历史</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>文件(&amp;F)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;New Project</source>
-        <translation type="unfinished"></translation>
+        <translation>新建项目(&amp;N)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;Open…</source>
-        <translation type="unfinished"></translation>
+        <translation>打开(&amp;O)…</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Open &amp;Recent</source>
-        <translation type="unfinished"></translation>
+        <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
+        <translation>保存(&amp;S)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Save &amp;As…</source>
-        <translation type="unfinished"></translation>
+        <translation>另存为(&amp;A)…</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1035,359 +1038,359 @@ Moving patches: %1</source>
         <location line="+315"/>
         <location line="+1"/>
         <source>Save project</source>
-        <translation type="unfinished"></translation>
+        <translation>保存项目</translation>
     </message>
     <message>
         <location line="-311"/>
         <source>&amp;Import Model…</source>
-        <translation type="unfinished"></translation>
+        <translation>导入模型(&amp;I)…</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Ctrl+I</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+I</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;Export</source>
-        <translation type="unfinished"></translation>
+        <translation>导出(&amp;E)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;SVG (cutting plotters, Inkscape)…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;SVG（切割绘图机、Inkscape）…</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;PDF (print at 1:1)…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;PDF（按 1:1 打印）…</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;DXF (cutting machines)…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;DXF（切割机）…</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>P&amp;NG preview…</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;NG 预览…</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>&amp;Preferences…</source>
-        <translation type="unfinished"></translation>
+        <translation>首选项(&amp;P)…</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>退出(&amp;Q)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
+        <translation>编辑(&amp;E)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Merge Selected Segments</source>
-        <translation type="unfinished"></translation>
+        <translation>合并所选区块(&amp;M)</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Clear Segment &amp;Selection</source>
-        <translation type="unfinished"></translation>
+        <translation>清除区块选择(&amp;S)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Reset All &amp;Parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>重置所有参数(&amp;P)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>视图(&amp;V)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Fit Layout</source>
-        <translation type="unfinished"></translation>
+        <translation>展开图适应窗口(&amp;F)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Ctrl+0</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+0</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Fit &amp;Segments</source>
-        <translation type="unfinished"></translation>
+        <translation>区块适应窗口(&amp;S)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Light Drag &amp;Mode</source>
-        <translation type="unfinished"></translation>
+        <translation>拖动光源模式(&amp;M)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>When on, dragging in the model view moves the light instead of turning the model.</source>
-        <translation type="unfinished"></translation>
+        <translation>开启时，在模型视图中拖动会移动光源，而不是旋转模型。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>帮助(&amp;H)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;About Origamic Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>关于 Origamic Studio(&amp;A)</translation>
     </message>
     <message>
         <location line="+44"/>
         <source>Stopped: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已停止：%1</translation>
     </message>
     <message>
         <location line="+56"/>
         <source>No model: use File › Import Model</source>
-        <translation type="unfinished"></translation>
+        <translation>没有模型：请使用 文件 › 导入模型</translation>
     </message>
     <message>
         <location line="+23"/>
         <location line="+252"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
-        <translation type="unfinished"></translation>
+        <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
         <location line="-249"/>
         <source>Rigid card: %n layer(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>刚性卡片：%n 个图层</numerusform>
         </translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Not rigid: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>非刚性：%1</translation>
     </message>
     <message>
         <location line="+23"/>
         <source>projection</source>
-        <translation type="unfinished"></translation>
+        <translation>投影</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>shape</source>
-        <translation type="unfinished"></translation>
+        <translation>形状</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>layers</source>
-        <translation type="unfinished"></translation>
+        <translation>图层</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>layout</source>
-        <translation type="unfinished"></translation>
+        <translation>展开图</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>%1 %2 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2 ms</translation>
     </message>
     <message>
         <location line="+46"/>
         <source>Untitled</source>
-        <translation type="unfinished"></translation>
+        <translation>未命名</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>%1[*] — Origamic Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[*] — Origamic Studio</translation>
     </message>
     <message>
         <location line="+29"/>
         <source>Clear Recent Files</source>
-        <translation type="unfinished"></translation>
+        <translation>清除最近的文件</translation>
     </message>
     <message>
         <location line="+25"/>
         <source>Unsaved changes</source>
-        <translation type="unfinished"></translation>
+        <translation>未保存的更改</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The project has changes that are not saved. Save them first?</source>
-        <translation type="unfinished"></translation>
+        <translation>项目有尚未保存的更改。要先保存吗？</translation>
     </message>
     <message>
         <location line="+22"/>
         <source>Could not save</source>
-        <translation type="unfinished"></translation>
+        <translation>无法保存</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已保存 %1</translation>
     </message>
     <message>
         <location line="+16"/>
         <source>Could not open</source>
-        <translation type="unfinished"></translation>
+        <translation>无法打开</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Opened %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已打开 %1</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Could not import</source>
-        <translation type="unfinished"></translation>
+        <translation>无法导入</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>Projects and models (*.oaproj %1);;%2;;%3</source>
-        <translation type="unfinished"></translation>
+        <translation>项目与模型 (*.oaproj %1);;%2;;%3</translation>
     </message>
     <message>
         <location line="+2"/>
         <location line="+1"/>
         <source>Open</source>
-        <translation type="unfinished"></translation>
+        <translation>打开</translation>
     </message>
     <message>
         <location line="+10"/>
         <location line="+1"/>
         <source>Import model</source>
-        <translation type="unfinished"></translation>
+        <translation>导入模型</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>%1 files (*.%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 文件 (*.%2)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Export %1</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 %1</translation>
     </message>
     <message>
         <location line="+11"/>
         <location line="+22"/>
         <location line="+4"/>
         <source>Could not export</source>
-        <translation type="unfinished"></translation>
+        <translation>无法导出</translation>
     </message>
     <message>
         <location line="-20"/>
         <source>Origamic architecture card</source>
-        <translation type="unfinished"></translation>
+        <translation>纸雕立体卡片</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cut</source>
-        <translation type="unfinished">切割线</translation>
+        <translation>切割线</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Mountain fold</source>
-        <translation type="unfinished">山折</translation>
+        <translation>山折线</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Valley fold</source>
-        <translation type="unfinished">谷折</translation>
+        <translation>谷折线</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Sheet border</source>
-        <translation type="unfinished"></translation>
+        <translation>纸张边界</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>50 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>50 mm</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cut the solid lines, score and fold the dashed lines, open to 90°.</source>
-        <translation type="unfinished"></translation>
+        <translation>沿实线切割，沿虚线压痕并折叠，打开到 90°。</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>%1: unknown export type; use .svg, .pdf, .dxf or .png</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未知的导出类型；请使用 .svg、.pdf、.dxf 或 .png</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Exported %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已导出 %1</translation>
     </message>
     <message>
         <location line="+26"/>
         <source>Autosave failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>自动保存失败：%1</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Autosaved</source>
-        <translation type="unfinished"></translation>
+        <translation>已自动保存</translation>
     </message>
     <message>
         <location line="+41"/>
         <source>Preferences</source>
-        <translation type="unfinished"></translation>
+        <translation>首选项</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>System language</source>
-        <translation type="unfinished"></translation>
+        <translation>系统语言</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Language</source>
-        <translation type="unfinished"></translation>
+        <translation>语言</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>A4</source>
-        <translation type="unfinished"></translation>
+        <translation>A4</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>US Letter</source>
-        <translation type="unfinished"></translation>
+        <translation>US Letter</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>PDF paper</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF 纸张</translation>
     </message>
     <message>
         <location line="+3"/>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> 秒</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Off</source>
-        <translation type="unfinished"></translation>
+        <translation>关闭</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Autosave every</source>
-        <translation type="unfinished"></translation>
+        <translation>自动保存间隔</translation>
     </message>
     <message>
         <location line="+21"/>
         <source>About Origamic Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>关于 Origamic Studio</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&lt;b&gt;Origamic Studio %1&lt;/b&gt;&lt;p&gt;Turns a 3D model into an origamic-architecture pop-up card: one sheet, cut and folded, that stands up as a layered relief when opened at 90°.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Origamic Studio %1&lt;/b&gt;&lt;p&gt;将 3D 模型制作成纸雕立体卡片：一张纸经切割与折叠，打开到 90° 时立起成为分层的浮雕。&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -1475,17 +1478,17 @@ Shift+drag or drag the sun: move the light</source>
     <message>
         <location filename="../ui/views/ParametersPanel.cpp" line="+87"/>
         <source>Reset to the default, %1</source>
-        <translation type="unfinished"></translation>
+        <translation>重置为默认值 %1</translation>
     </message>
     <message>
         <location line="+28"/>
         <source>Reset all to defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>全部重置为默认值</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Set every parameter above back to its default value (one undo step each).</source>
-        <translation type="unfinished"></translation>
+        <translation>将上方所有参数恢复为默认值（每个参数一个撤销步骤）。</translation>
     </message>
 </context>
 <context>

@@ -94,19 +94,22 @@ Commands:
         <location line="+7"/>
         <source>  origamic --language L COMMAND ...   messages and PDF texts in L: en, zh_CN or zh_TW
 </source>
-        <translation type="unfinished"></translation>
+        <translation>  origamic --language L COMMAND ...   以 L 語言顯示訊息與 PDF 文字：en、zh_CN 或 zh_TW
+</translation>
     </message>
     <message>
         <location line="+37"/>
         <source>origamic: ORIGAMIC_TRANSLATION_FILE: cannot load &quot;%1&quot;
 </source>
-        <translation type="unfinished"></translation>
+        <translation>origamic：ORIGAMIC_TRANSLATION_FILE：無法載入「%1」
+</translation>
     </message>
     <message>
         <location line="+34"/>
         <source>origamic: --language: expected en, zh_CN or zh_TW, got &quot;%1&quot;
 </source>
-        <translation type="unfinished"></translation>
+        <translation>origamic：--language：應為 en、zh_CN 或 zh_TW，實際為「%1」
+</translation>
     </message>
     <message>
         <location line="+21"/>
@@ -135,29 +138,29 @@ Commands:
     <message>
         <location filename="../ui/commands/DocumentCommands.cpp" line="+12"/>
         <source>Set %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>將%1設為 %2</translation>
     </message>
     <message>
         <location line="+18"/>
         <source>Move the light to (%1, %2, %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>將光源移至 (%1, %2, %3)</translation>
     </message>
     <message>
         <location line="+22"/>
         <source>Place model %1: rotation (%2°, %3°, %4°)</source>
-        <translation type="unfinished"></translation>
+        <translation>放置模型 %1：旋轉 (%2°, %3°, %4°)</translation>
     </message>
     <message numerus="yes">
         <location line="+23"/>
         <source>Merge %n segments</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>合併 %n 個區塊</numerusform>
         </translation>
     </message>
     <message>
         <location line="+17"/>
         <source>Import %1</source>
-        <translation type="unfinished"></translation>
+        <translation>匯入 %1</translation>
     </message>
 </context>
 <context>
@@ -165,38 +168,38 @@ Commands:
     <message>
         <location filename="../app/cli/GenerateCommand.cpp" line="+31"/>
         <source>Origamic architecture card</source>
-        <translation type="unfinished"></translation>
+        <translation>紙雕立體卡片</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cut</source>
-        <translation type="unfinished">切割線</translation>
+        <translation>切割線</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Mountain fold</source>
-        <translation type="unfinished">山摺</translation>
+        <translation>山摺線</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Valley fold</source>
-        <translation type="unfinished">谷摺</translation>
+        <translation>谷摺線</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Sheet border</source>
-        <translation type="unfinished"></translation>
+        <translation>紙張邊界</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>50 mm</source>
         <extracomment>The label of the PDF&apos;s 50 mm scale bar.</extracomment>
-        <translation type="unfinished"></translation>
+        <translation>50 mm</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cut the solid lines, score and fold the dashed lines, open to 90°.</source>
-        <translation type="unfinished"></translation>
+        <translation>沿實線切割，沿虛線壓痕並摺疊，打開到 90°。</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -383,37 +386,37 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <location line="+4"/>
         <location line="+5"/>
         <source>Card</source>
-        <translation type="unfinished"></translation>
+        <translation>卡片</translation>
     </message>
     <message>
         <location line="-9"/>
         <source>Sheet width</source>
-        <translation type="unfinished"></translation>
+        <translation>紙張寬度</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Width of the flat sheet; the backdrop and the ground share it.</source>
-        <translation type="unfinished"></translation>
+        <translation>攤平紙張的寬度；背板與地板寬度相同。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Sheet height</source>
-        <translation type="unfinished"></translation>
+        <translation>紙張高度</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Height of the flat sheet, both halves: the upper half becomes the backdrop, the lower the ground.</source>
-        <translation type="unfinished"></translation>
+        <translation>攤平紙張的總高度（兩半合計）：上半部成為背板，下半部成為地板。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Resolution</source>
-        <translation type="unfinished"></translation>
+        <translation>點陣解析度</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Raster pixels per millimetre for every stage. Higher is finer and slower.</source>
-        <translation type="unfinished"></translation>
+        <translation>各階段每公釐的點陣像素數。數值越高越精細，也越慢。</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -423,98 +426,98 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <location line="+4"/>
         <location line="+4"/>
         <source>Shape</source>
-        <translation type="unfinished"></translation>
+        <translation>形狀</translation>
     </message>
     <message>
         <location line="-19"/>
         <source>Shading threshold k</source>
-        <translation type="unfinished"></translation>
+        <translation>著色門檻值 k</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 4.1: a pixel is lit when n·l ≥ k. Lower k lights more of the model.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 4.1：當 n·l ≥ k 時像素受光。k 越低，模型受光的部分越多。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Depth offset α</source>
-        <translation type="unfinished"></translation>
+        <translation>深度偏移 α</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 4.2: depth is remapped to clamp(β(α − C_d), 0, 1); α shifts the range.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 4.2：深度重新映射為 clamp(β(α − C_d), 0, 1)；α 平移其範圍。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Depth gain β</source>
-        <translation type="unfinished"></translation>
+        <translation>深度增益 β</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 4.2: β stretches depth differences before edge detection.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 4.2：β 在邊緣偵測前放大深度差異。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Canny high threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Canny 高門檻值</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Edges start where a step exceeds this share of the full range.</source>
-        <translation type="unfinished"></translation>
+        <translation>變化幅度超過全範圍的此比例時，開始一條邊緣。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Canny low threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Canny 低門檻值</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Edges continue while a step exceeds this share; at most the high threshold.</source>
-        <translation type="unfinished"></translation>
+        <translation>變化幅度超過此比例時，邊緣繼續延伸；不得大於高門檻值。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Erosion</source>
-        <translation type="unfinished"></translation>
+        <translation>侵蝕</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Pieces that vanish under an erosion of this radius are dropped, then the rest grow back.</source>
-        <translation type="unfinished"></translation>
+        <translation>以此半徑侵蝕後消失的碎片會被捨棄，其餘碎片隨後恢復原狀。</translation>
     </message>
     <message>
         <location line="+3"/>
         <location line="+7"/>
         <source>Layers</source>
-        <translation type="unfinished"></translation>
+        <translation>圖層</translation>
     </message>
     <message>
         <location line="-7"/>
         <source>Depth quantization</source>
-        <translation type="unfinished"></translation>
+        <translation>深度量化</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rank: D&apos; = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4).</source>
-        <translation type="unfinished"></translation>
+        <translation>排序：D&apos; = D_L0 + κ·i（學位論文的式 4.4）。最長路徑：沿圖層圖計算 D = D_G + kΔd（論文的式 4）。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Rank|Longest path</source>
-        <translation type="unfinished"></translation>
+        <translation>排序|最長路徑</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Depth step κ / Δd</source>
-        <translation type="unfinished"></translation>
+        <translation>深度間距 κ / Δd</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Distance between neighbouring depth ranks; shrunk when the ground is too short.</source>
-        <translation type="unfinished"></translation>
+        <translation>相鄰深度等級之間的距離；地板太短時會自動縮小。</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -526,102 +529,102 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <location line="+5"/>
         <location line="+5"/>
         <source>Connections</source>
-        <translation type="unfinished"></translation>
+        <translation>連接</translation>
     </message>
     <message>
         <location line="-28"/>
         <source>δ11</source>
-        <translation type="unfinished"></translation>
+        <translation>δ11</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.1: S_H = (1/|slope| + δ11)·δ12; keeps flat contours from scoring infinitely.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.1：S_H = (1/|slope| + δ11)·δ12；避免平坦輪廓線的分數變為無限大。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>δ12</source>
-        <translation type="unfinished"></translation>
+        <translation>δ12</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.1: weight of the horizontal score S_H.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.1：水平分數 S_H 的權重。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>δ21</source>
-        <translation type="unfinished"></translation>
+        <translation>δ21</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.2: S_V = (|slope| + δ21)·δ22; lets vertical contours score.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.2：S_V = (|slope| + δ21)·δ22；使垂直輪廓線也能得分。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>δ22</source>
-        <translation type="unfinished"></translation>
+        <translation>δ22</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.2: weight of the vertical score S_V.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.2：垂直分數 S_V 的權重。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Erosion limit ε</source>
-        <translation type="unfinished"></translation>
+        <translation>侵蝕上限 ε</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.5: a horizontal connection may eat at most ε pixels of its source layer per base pixel.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.5：每個底邊像素，水平連接最多可侵蝕其來源圖層 ε 個像素。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Minimum connection width</source>
-        <translation type="unfinished"></translation>
+        <translation>連接的最小寬度</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>§5.4: narrower connections tear; they are not placed.</source>
-        <translation type="unfinished"></translation>
+        <translation>§5.4：更窄的連接會撕裂，因此不予放置。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Vertical connection width W_C</source>
-        <translation type="unfinished"></translation>
+        <translation>垂直連接寬度 W_C</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>§5.3, eq. 5.6: width of a vertical connection&apos;s connecting part.</source>
-        <translation type="unfinished"></translation>
+        <translation>§5.3，式 5.6：垂直連接中連接部分的寬度。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Score weight ν</source>
-        <translation type="unfinished"></translation>
+        <translation>分數權重 ν</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Eq. 5.7: weighs horizontal against vertical connection scores.</source>
-        <translation type="unfinished"></translation>
+        <translation>式 5.7：水平連接分數相對於垂直連接分數的權重。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Stability</source>
-        <translation type="unfinished"></translation>
+        <translation>穩定性</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Refinement rounds</source>
-        <translation type="unfinished"></translation>
+        <translation>細化輪數</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>How many reinforce-or-merge rounds may run before the studio reports that the card cannot be made rigid.</source>
-        <translation type="unfinished"></translation>
+        <translation>在回報卡片無法成為剛性之前，最多可執行幾輪「補強或合併」。</translation>
     </message>
 </context>
 <context>
@@ -795,22 +798,22 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location filename="../app/studio/main.cpp" line="+53"/>
         <source>Turns a 3D model into an origamic-architecture pop-up card.</source>
-        <translation type="unfinished"></translation>
+        <translation>將 3D 模型製作成紙雕立體卡片。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>A model (OBJ, PLY, STL, OFF, glTF) or an .oaproj project.</source>
-        <translation type="unfinished"></translation>
+        <translation>模型（OBJ、PLY、STL、OFF、glTF）或 .oaproj 專案。</translation>
     </message>
     <message>
         <location line="+36"/>
         <source>Recover unsaved work</source>
-        <translation type="unfinished"></translation>
+        <translation>復原未儲存的工作</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Origamic Studio did not close properly last time. Restore the work it saved automatically?</source>
-        <translation type="unfinished"></translation>
+        <translation>Origamic Studio 上次未正常關閉。要還原自動儲存的工作嗎？</translation>
     </message>
 </context>
 <context>
@@ -937,97 +940,97 @@ Moving patches: %1</source>
     <message>
         <location filename="../ui/window/MainWindow.cpp" line="+51"/>
         <source>Origamic projects (*.oaproj)</source>
-        <translation type="unfinished"></translation>
+        <translation>Origamic 專案 (*.oaproj)</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>3D models (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>3D 模型 (%1)</translation>
     </message>
     <message>
         <location line="+57"/>
         <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>復原(&amp;U)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>重做(&amp;R)</translation>
     </message>
     <message>
         <location line="+25"/>
         <source>Model</source>
-        <translation type="unfinished"></translation>
+        <translation>模型</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>The model whose placement the view and the fields edit.</source>
-        <translation type="unfinished"></translation>
+        <translation>檢視與各欄位所編輯其位置的模型。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Offset</source>
-        <translation type="unfinished"></translation>
+        <translation>偏移</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Moves the model after it is centred, stood on the ground and put against the backdrop: x to the right, y up, z towards the viewer.</source>
-        <translation type="unfinished"></translation>
+        <translation>在模型置中、立於地板並靠上背板之後再移動它：x 向右，y 向上，z 朝向觀看者。</translation>
     </message>
     <message>
         <location line="+23"/>
         <source>Model &amp; light</source>
-        <translation type="unfinished"></translation>
+        <translation>模型與光源</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Segments</source>
-        <translation type="unfinished"></translation>
+        <translation>區塊</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>參數</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&lt;opened&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;已開啟&gt;</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>History</source>
-        <translation type="unfinished"></translation>
+        <translation>歷程</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>檔案(&amp;F)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;New Project</source>
-        <translation type="unfinished"></translation>
+        <translation>新增專案(&amp;N)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;Open…</source>
-        <translation type="unfinished"></translation>
+        <translation>開啟(&amp;O)…</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Open &amp;Recent</source>
-        <translation type="unfinished"></translation>
+        <translation>最近開啟(&amp;R)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
+        <translation>儲存(&amp;S)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Save &amp;As…</source>
-        <translation type="unfinished"></translation>
+        <translation>另存新檔(&amp;A)…</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1035,359 +1038,359 @@ Moving patches: %1</source>
         <location line="+315"/>
         <location line="+1"/>
         <source>Save project</source>
-        <translation type="unfinished"></translation>
+        <translation>儲存專案</translation>
     </message>
     <message>
         <location line="-311"/>
         <source>&amp;Import Model…</source>
-        <translation type="unfinished"></translation>
+        <translation>匯入模型(&amp;I)…</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Ctrl+I</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+I</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;Export</source>
-        <translation type="unfinished"></translation>
+        <translation>匯出(&amp;E)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;SVG (cutting plotters, Inkscape)…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;SVG（切割繪圖機、Inkscape）…</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;PDF (print at 1:1)…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;PDF（以 1:1 列印）…</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;DXF (cutting machines)…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;DXF（切割機）…</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>P&amp;NG preview…</source>
-        <translation type="unfinished"></translation>
+        <translation>P&amp;NG 預覽…</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>&amp;Preferences…</source>
-        <translation type="unfinished"></translation>
+        <translation>偏好設定(&amp;P)…</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>結束(&amp;Q)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
+        <translation>編輯(&amp;E)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Merge Selected Segments</source>
-        <translation type="unfinished"></translation>
+        <translation>合併所選區塊(&amp;M)</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Clear Segment &amp;Selection</source>
-        <translation type="unfinished"></translation>
+        <translation>清除區塊選取(&amp;S)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Reset All &amp;Parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>重設所有參數(&amp;P)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>&amp;View</source>
-        <translation type="unfinished"></translation>
+        <translation>檢視(&amp;V)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Fit Layout</source>
-        <translation type="unfinished"></translation>
+        <translation>展開圖符合視窗(&amp;F)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Ctrl+0</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+0</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Fit &amp;Segments</source>
-        <translation type="unfinished"></translation>
+        <translation>區塊符合視窗(&amp;S)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Light Drag &amp;Mode</source>
-        <translation type="unfinished"></translation>
+        <translation>拖曳光源模式(&amp;M)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>When on, dragging in the model view moves the light instead of turning the model.</source>
-        <translation type="unfinished"></translation>
+        <translation>開啟時，在模型檢視中拖曳會移動光源，而不是旋轉模型。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>&amp;Help</source>
-        <translation type="unfinished"></translation>
+        <translation>說明(&amp;H)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&amp;About Origamic Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>關於 Origamic Studio(&amp;A)</translation>
     </message>
     <message>
         <location line="+44"/>
         <source>Stopped: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已停止：%1</translation>
     </message>
     <message>
         <location line="+56"/>
         <source>No model: use File › Import Model</source>
-        <translation type="unfinished"></translation>
+        <translation>沒有模型：請使用 檔案 › 匯入模型</translation>
     </message>
     <message>
         <location line="+23"/>
         <location line="+252"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
-        <translation type="unfinished"></translation>
+        <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
     <message numerus="yes">
         <location line="-249"/>
         <source>Rigid card: %n layer(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>剛性卡片：%n 個圖層</numerusform>
         </translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Not rigid: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>非剛性：%1</translation>
     </message>
     <message>
         <location line="+23"/>
         <source>projection</source>
-        <translation type="unfinished"></translation>
+        <translation>投影</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>shape</source>
-        <translation type="unfinished"></translation>
+        <translation>形狀</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>layers</source>
-        <translation type="unfinished"></translation>
+        <translation>圖層</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>layout</source>
-        <translation type="unfinished"></translation>
+        <translation>展開圖</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>%1 %2 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2 ms</translation>
     </message>
     <message>
         <location line="+46"/>
         <source>Untitled</source>
-        <translation type="unfinished"></translation>
+        <translation>未命名</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>%1[*] — Origamic Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[*] — Origamic Studio</translation>
     </message>
     <message>
         <location line="+29"/>
         <source>Clear Recent Files</source>
-        <translation type="unfinished"></translation>
+        <translation>清除最近的檔案</translation>
     </message>
     <message>
         <location line="+25"/>
         <source>Unsaved changes</source>
-        <translation type="unfinished"></translation>
+        <translation>未儲存的變更</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The project has changes that are not saved. Save them first?</source>
-        <translation type="unfinished"></translation>
+        <translation>專案有尚未儲存的變更。要先儲存嗎？</translation>
     </message>
     <message>
         <location line="+22"/>
         <source>Could not save</source>
-        <translation type="unfinished"></translation>
+        <translation>無法儲存</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已儲存 %1</translation>
     </message>
     <message>
         <location line="+16"/>
         <source>Could not open</source>
-        <translation type="unfinished"></translation>
+        <translation>無法開啟</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Opened %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已開啟 %1</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Could not import</source>
-        <translation type="unfinished"></translation>
+        <translation>無法匯入</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>Projects and models (*.oaproj %1);;%2;;%3</source>
-        <translation type="unfinished"></translation>
+        <translation>專案與模型 (*.oaproj %1);;%2;;%3</translation>
     </message>
     <message>
         <location line="+2"/>
         <location line="+1"/>
         <source>Open</source>
-        <translation type="unfinished"></translation>
+        <translation>開啟</translation>
     </message>
     <message>
         <location line="+10"/>
         <location line="+1"/>
         <source>Import model</source>
-        <translation type="unfinished"></translation>
+        <translation>匯入模型</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>%1 files (*.%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 檔案 (*.%2)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Export %1</source>
-        <translation type="unfinished"></translation>
+        <translation>匯出 %1</translation>
     </message>
     <message>
         <location line="+11"/>
         <location line="+22"/>
         <location line="+4"/>
         <source>Could not export</source>
-        <translation type="unfinished"></translation>
+        <translation>無法匯出</translation>
     </message>
     <message>
         <location line="-20"/>
         <source>Origamic architecture card</source>
-        <translation type="unfinished"></translation>
+        <translation>紙雕立體卡片</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cut</source>
-        <translation type="unfinished">切割線</translation>
+        <translation>切割線</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Mountain fold</source>
-        <translation type="unfinished">山摺</translation>
+        <translation>山摺線</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Valley fold</source>
-        <translation type="unfinished">谷摺</translation>
+        <translation>谷摺線</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Sheet border</source>
-        <translation type="unfinished"></translation>
+        <translation>紙張邊界</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>50 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>50 mm</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cut the solid lines, score and fold the dashed lines, open to 90°.</source>
-        <translation type="unfinished"></translation>
+        <translation>沿實線切割，沿虛線壓痕並摺疊，打開到 90°。</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>%1: unknown export type; use .svg, .pdf, .dxf or .png</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未知的匯出類型；請使用 .svg、.pdf、.dxf 或 .png</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Exported %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已匯出 %1</translation>
     </message>
     <message>
         <location line="+26"/>
         <source>Autosave failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>自動儲存失敗：%1</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Autosaved</source>
-        <translation type="unfinished"></translation>
+        <translation>已自動儲存</translation>
     </message>
     <message>
         <location line="+41"/>
         <source>Preferences</source>
-        <translation type="unfinished"></translation>
+        <translation>偏好設定</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>System language</source>
-        <translation type="unfinished"></translation>
+        <translation>系統語言</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Language</source>
-        <translation type="unfinished"></translation>
+        <translation>語言</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>A4</source>
-        <translation type="unfinished"></translation>
+        <translation>A4</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>US Letter</source>
-        <translation type="unfinished"></translation>
+        <translation>US Letter</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>PDF paper</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF 紙張</translation>
     </message>
     <message>
         <location line="+3"/>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> 秒</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Off</source>
-        <translation type="unfinished"></translation>
+        <translation>關閉</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Autosave every</source>
-        <translation type="unfinished"></translation>
+        <translation>自動儲存間隔</translation>
     </message>
     <message>
         <location line="+21"/>
         <source>About Origamic Studio</source>
-        <translation type="unfinished"></translation>
+        <translation>關於 Origamic Studio</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>&lt;b&gt;Origamic Studio %1&lt;/b&gt;&lt;p&gt;Turns a 3D model into an origamic-architecture pop-up card: one sheet, cut and folded, that stands up as a layered relief when opened at 90°.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Origamic Studio %1&lt;/b&gt;&lt;p&gt;將 3D 模型製作成紙雕立體卡片：一張紙經切割與摺疊，打開到 90° 時立起成為分層的浮雕。&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -1475,17 +1478,17 @@ Shift+drag or drag the sun: move the light</source>
     <message>
         <location filename="../ui/views/ParametersPanel.cpp" line="+87"/>
         <source>Reset to the default, %1</source>
-        <translation type="unfinished"></translation>
+        <translation>重設為預設值 %1</translation>
     </message>
     <message>
         <location line="+28"/>
         <source>Reset all to defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>全部重設為預設值</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Set every parameter above back to its default value (one undo step each).</source>
-        <translation type="unfinished"></translation>
+        <translation>將上方所有參數還原為預設值（每個參數一個復原步驟）。</translation>
     </message>
 </context>
 <context>

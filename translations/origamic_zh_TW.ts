@@ -808,7 +808,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location line="+36"/>
         <source>Recover unsaved work</source>
-        <translation>復原未儲存的工作</translation>
+        <translation>還原未儲存的工作</translation>
     </message>
     <message>
         <location line="+1"/>

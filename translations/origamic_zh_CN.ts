@@ -146,9 +146,14 @@ Commands:
         <translation>将光源移至 (%1, %2, %3)</translation>
     </message>
     <message>
-        <location line="+22"/>
-        <source>Place model %1: rotation (%2°, %3°, %4°)</source>
-        <translation>放置模型 %1：旋转 (%2°, %3°, %4°)</translation>
+        <location line="+23"/>
+        <source>Move model %1 to (%2, %3, %4) mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Turn model %1 to (%2°, %3°, %4°)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
         <location line="+23"/>
@@ -794,32 +799,423 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     </message>
 </context>
 <context>
-    <name>Studio</name>
+    <name>StudioMain</name>
     <message>
-        <location filename="../app/studio/main.cpp" line="+53"/>
+        <location filename="../app/studio/main.cpp" line="+54"/>
         <source>Turns a 3D model into an origamic-architecture pop-up card.</source>
-        <translation>将 3D 模型制作成纸雕立体卡片。</translation>
+        <translation type="unfinished">将 3D 模型制作成纸雕立体卡片。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>A model (OBJ, PLY, STL, OFF, glTF) or an .oaproj project.</source>
-        <translation>模型（OBJ、PLY、STL、OFF、glTF）或 .oaproj 项目。</translation>
+        <translation type="unfinished">模型（OBJ、PLY、STL、OFF、glTF）或 .oaproj 项目。</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+4"/>
+        <source>Open the file, wait until the card is made, save a picture of the window to FILE and quit.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Use language L for this session: en, zh_CN or zh_TW.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>origamic-studio: --language: expected en, zh_CN or zh_TW, got &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>Recover unsaved work</source>
-        <translation>恢复未保存的工作</translation>
+        <translation type="unfinished">恢复未保存的工作</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Origamic Studio did not close properly last time. Restore the work it saved automatically?</source>
-        <translation>Origamic Studio 上次未正常关闭。要恢复自动保存的工作吗？</translation>
+        <translation type="unfinished">Origamic Studio 上次未正常关闭。要恢复自动保存的工作吗？</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>origamic-studio: cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui</name>
+    <message>
+        <location filename="../ui/commands/GraphEditCommand.cpp" line="+14"/>
+        <source>(%1, %2) mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui::GraphEditCommand</name>
+    <message>
+        <location line="+13"/>
+        <source>Move layer at %1 to rank %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Remove layer at %1 from the card</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Delete layer at %1 into its neighbour</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Merge layer at %1 into layer at %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Edit the layer graph</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui::LayerGraphModel</name>
+    <message>
+        <location filename="../ui/graph/LayerGraphModel.cpp" line="+204"/>
+        <source>node %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the ground</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the backdrop</source>
+        <translation type="unfinished">背板</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>layer %1</source>
+        <translation type="unfinished">图层 %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+75"/>
+        <location line="+40"/>
+        <source>There is no node %1 in the layer graph.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-111"/>
+        <source>%1 keeps its place: only layers move to another depth.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Rank %1 is outside 0..%2: %3 cannot go in front of the front rank or behind the deepest one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 already stands at rank %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+21"/>
+        <source>%1 would share rank %2 with its neighbour %3: two neighbouring layers at one depth would be one flat sheet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>%1 must stay behind %2 (rank %3), the shallower neighbour that holds it: rank %4 would invert the graph&apos;s order.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>%1 must stay in front of %2 (rank %3), the deeper neighbour it holds: rank %4 would invert the graph&apos;s order.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>The ground cannot be deleted: it is the lower half of the card that every layer stands on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The backdrop cannot be deleted: it is the upper half of the card that holds the layers from behind.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 is the only layer: removing it would leave an empty card.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 touches no other layer, so there is nothing to join; remove it from the card instead.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>%1 cannot be merged: only layers merge.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Pick two different layers to merge.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 and %2 are not neighbours: only layers that share a border can become one.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui::LayerGraphView</name>
+    <message>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+57"/>
+        <source>rule 1 · ground and backdrop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rule 2 · ground or backdrop + stable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>rule 3 · two stable layers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>no paper rule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+101"/>
+        <source>Layer %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ground</source>
+        <translation type="unfinished">地板</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Backdrop</source>
+        <translation type="unfinished">背板</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>r%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>1 layer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 layers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>holds %1 from below</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>holds %1 from behind</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>horizontal, fixed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>vertical, fixed · 0 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>depth %1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>area %1 mm²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stability not assessed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>rigid by the linkage</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>moves, though %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not rigid · no rule holds it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>in card layer %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+209"/>
+        <source>%1 → %2: shared border %3 px</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Ground: the card&apos;s lower half, lying flat; layers that reach it stand on it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Backdrop: the card&apos;s upper half, standing; every layer is in front of it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Layer %1: %2 mm in front of the backdrop (rank %3 of %4), area %5 mm², mean depth %6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>
+Stability not assessed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Rigid: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Not rigid: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Stable by the paper&apos;s %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+None of the paper&apos;s three rules makes it stable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>
+The refinement made it part of the card&apos;s layer %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+130"/>
+        <source>Select one layer to delete.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Select two neighbouring layers (Ctrl+click) to merge them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Delete layer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Remove layer from card</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Merge layers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Merge layers (select two)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Move to rank</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>rank %1 (%2 mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Fit to view</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>GROUND</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>horizontal</source>
+        <translation type="unfinished">水平</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>BACKDROP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>0 mm</source>
+        <translation type="unfinished">50 mm {0 ?}</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RANK %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 mm</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>origamic::ui::LayoutView</name>
     <message>
-        <location filename="../ui/views/LayoutView.cpp" line="+80"/>
+        <location filename="../ui/views/LayoutView.cpp" line="+82"/>
         <source>rule 1 (ground and backdrop)</source>
         <translation>规则 1（地板与背板）</translation>
     </message>
@@ -839,7 +1235,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>三条规则均不满足</translation>
     </message>
     <message>
-        <location line="+70"/>
+        <location line="+72"/>
         <source>Layer %1, %2 mm in front of the backdrop</source>
         <translation>图层 %1，位于背板前方 %2 mm</translation>
     </message>
@@ -938,7 +1334,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/MainWindow.cpp" line="+51"/>
+        <location filename="../ui/window/MainWindow.cpp" line="+56"/>
         <source>Origamic projects (*.oaproj)</source>
         <translation>Origamic 项目 (*.oaproj)</translation>
     </message>
@@ -988,7 +1384,12 @@ Moving patches: %1</source>
         <translation>区块</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
+        <source>3D preview</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Parameters</source>
         <translation>参数</translation>
     </message>
@@ -1001,6 +1402,16 @@ Moving patches: %1</source>
         <location line="+2"/>
         <source>History</source>
         <translation>历史</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Layer graph</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Teaching</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1035,13 +1446,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+315"/>
+        <location line="+376"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-311"/>
+        <location line="-372"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -1151,18 +1562,18 @@ Moving patches: %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+87"/>
         <source>No model: use File › Import Model</source>
         <translation>没有模型：请使用 文件 › 导入模型</translation>
     </message>
     <message>
-        <location line="+23"/>
-        <location line="+252"/>
+        <location line="+27"/>
+        <location line="+278"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-249"/>
+        <location line="-275"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>刚性卡片：%n 个图层</numerusform>
@@ -1199,7 +1610,7 @@ Moving patches: %1</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+72"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -1338,6 +1749,11 @@ Moving patches: %1</source>
         <translation>已自动保存</translation>
     </message>
     <message>
+        <location line="+17"/>
+        <source>Restored unsaved work from %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <location line="+41"/>
         <source>Preferences</source>
         <translation>首选项</translation>
@@ -1396,7 +1812,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::ModelLightView</name>
     <message>
-        <location filename="../ui/views/ModelLightView.cpp" line="+485"/>
+        <location filename="../ui/views/ModelLightView.cpp" line="+535"/>
         <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
         <translation>拖动可旋转模型。按住 Shift 拖动，或拖动太阳图标，可移动光源。</translation>
     </message>
@@ -1468,9 +1884,9 @@ Moving patches: %1</source>
     <message>
         <location line="+3"/>
         <source>Drag: rotate the model
+Right-drag: move the model
 Shift+drag or drag the sun: move the light</source>
-        <translation>拖动：旋转模型
-按住 Shift 拖动或拖动太阳图标：移动光源</translation>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1492,6 +1908,45 @@ Shift+drag or drag the sun: move the light</source>
     </message>
 </context>
 <context>
+    <name>origamic::ui::PopupPreview</name>
+    <message>
+        <location filename="../ui/views/PopupPreview.cpp" line="+436"/>
+        <source>Drag to orbit, scroll to zoom.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>0°: closed flat; 90°: the working pose; 180°: flat open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>°</source>
+        <translation type="unfinished">°</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+109"/>
+        <source>Play</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="-106"/>
+        <source>Open and close the card</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Opening:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+103"/>
+        <source>Pause</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>origamic::ui::SegmentCanvas</name>
     <message>
         <location filename="../ui/views/SegmentCanvas.cpp" line="+32"/>
@@ -1504,7 +1959,7 @@ Shift+drag or drag the sun: move the light</source>
         <translation>请至少选择两个相邻的区块再合并。</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+38"/>
         <source>No segments yet: generate a card first.</source>
         <translation>尚无区块：请先生成卡片。</translation>
     </message>
@@ -1517,6 +1972,299 @@ Shift+drag or drag the sun: move the light</source>
         <location line="+35"/>
         <source>Segment %1: depth %2, %3 px (%4 mm²)</source>
         <translation>区块 %1：深度 %2，%3 px（%4 mm²）</translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui::TeachingPanel</name>
+    <message>
+        <location filename="../ui/views/TeachingPanel.cpp" line="+183"/>
+        <source>Rule 1: connected with both the ground and the backdrop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rule 2: connected with the ground or the backdrop, and with a stable layer.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rule 3: connected with at least two different stable layers.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Why this layer stands</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Connection</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Kind</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Score</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Width</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Joins</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>No connection touches it: nothing of it is glued to another layer or the backdrop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Show motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Animate the patches that still move in the 3D preview</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>How the card was made</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>◀ Back</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Next ▶</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+115"/>
+        <source>Select a layer in the graph to see what holds it up.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Layer %1 — %2 mm in front of the backdrop, rank %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>horizontal</source>
+        <translation type="unfinished">水平</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>vertical</source>
+        <translation type="unfinished">垂直</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the backdrop</source>
+        <translation type="unfinished">背板</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>layer %1</source>
+        <translation type="unfinished">图层 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>from %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> (reinforcement)</source>
+        <translation type="unfinished">（加固）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The card&apos;s stability has not been assessed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Stable by rule %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The stability report says: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stands on the ground</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>does not reach the ground</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>reaches the backdrop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>has no connection to the backdrop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>is connected with no stable layer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is connected with only one stable layer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>is connected with %1 stable layers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>None of the three rules applies: it %1, %2, and %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The physical test agrees: the hinge linkage holds every patch of it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The physical test disagrees: the hinge linkage holds it although no rule applies.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The physical test disagrees: rule %1 calls it stable, yet patches %2 can move.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The physical test agrees: patches %1 can move.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Shading</source>
+        <translation type="unfinished">着色</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edges</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pieces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Segments</source>
+        <translation type="unfinished">区块</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Layers</source>
+        <translation type="unfinished">图层</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Layout</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connections</source>
+        <translation type="unfinished">连接</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stable card</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Bi-level shading (eq. 4.1) marks a pixel lit when its surface turns towards the light by more than k, so lit and dark regions outline the animal&apos;s parts.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Canny runs twice, on the shading (orange) and on the remapped depth of eq. 4.2 (blue), finding both creases of form and steps in depth.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The edges cut the silhouette into pieces: each colour is one connected region that no edge crosses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Pieces that vanish under a small erosion are dropped and the rest grow until they fill the silhouette, giving the segments the user may merge.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Each segment becomes a layer at its mean depth (eq. 4.3), quantized into depth ranks: warm layers stand in front, cool ones near the backdrop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Each layer goes onto the sheet at its distance d in front of the backdrop, so that its folds lie on the lines v = h − d.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Connections scored by eqs. 5.1–5.7 and placed best first join each layer to a deeper one or the backdrop; green scores high, orange low.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The physical test treats every fold as a hinge: green layers cannot move once the card stands at 90°, red ones still can.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Step %1 of %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>No card yet.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

@@ -148,12 +148,12 @@ Commands:
     <message>
         <location line="+23"/>
         <source>Move model %1 to (%2, %3, %4) mm</source>
-        <translation type="unfinished"></translation>
+        <translation>将模型 %1 移至 (%2, %3, %4) mm</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Turn model %1 to (%2°, %3°, %4°)</source>
-        <translation type="unfinished"></translation>
+        <translation>将模型 %1 旋转至 (%2°, %3°, %4°)</translation>
     </message>
     <message numerus="yes">
         <location line="+23"/>
@@ -803,42 +803,42 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location filename="../app/studio/main.cpp" line="+54"/>
         <source>Turns a 3D model into an origamic-architecture pop-up card.</source>
-        <translation type="unfinished">将 3D 模型制作成纸雕立体卡片。</translation>
+        <translation>将 3D 模型制作成纸雕立体卡片。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>A model (OBJ, PLY, STL, OFF, glTF) or an .oaproj project.</source>
-        <translation type="unfinished">模型（OBJ、PLY、STL、OFF、glTF）或 .oaproj 项目。</translation>
+        <translation>模型文件（OBJ、PLY、STL、OFF、glTF）或 .oaproj 项目。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Open the file, wait until the card is made, save a picture of the window to FILE and quit.</source>
-        <translation type="unfinished"></translation>
+        <translation>打开文件，等待卡片生成完毕，将窗口截图保存到 FILE，然后退出。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Use language L for this session: en, zh_CN or zh_TW.</source>
-        <translation type="unfinished"></translation>
+        <translation>本次运行使用 L 语言：en、zh_CN 或 zh_TW。</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>origamic-studio: --language: expected en, zh_CN or zh_TW, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>origamic-studio：--language：应为 en、zh_CN 或 zh_TW，实际为“%1”</translation>
     </message>
     <message>
         <location line="+16"/>
         <source>Recover unsaved work</source>
-        <translation type="unfinished">恢复未保存的工作</translation>
+        <translation>恢复未保存的工作</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Origamic Studio did not close properly last time. Restore the work it saved automatically?</source>
-        <translation type="unfinished">Origamic Studio 上次未正常关闭。要恢复自动保存的工作吗？</translation>
+        <translation>Origamic Studio 上次未正常关闭。要恢复自动保存的工作吗？</translation>
     </message>
     <message>
         <location line="+18"/>
         <source>origamic-studio: cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>origamic-studio：无法写入 %1</translation>
     </message>
 </context>
 <context>
@@ -846,7 +846,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location filename="../ui/commands/GraphEditCommand.cpp" line="+14"/>
         <source>(%1, %2) mm</source>
-        <translation type="unfinished"></translation>
+        <translation>(%1, %2) mm</translation>
     </message>
 </context>
 <context>
@@ -854,27 +854,27 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location line="+13"/>
         <source>Move layer at %1 to rank %2</source>
-        <translation type="unfinished"></translation>
+        <translation>将位于 %1 的图层移至等级 %2</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Remove layer at %1 from the card</source>
-        <translation type="unfinished"></translation>
+        <translation>从卡片中移除位于 %1 的图层</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Delete layer at %1 into its neighbour</source>
-        <translation type="unfinished"></translation>
+        <translation>删除位于 %1 的图层（并入相邻图层）</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Merge layer at %1 into layer at %2</source>
-        <translation type="unfinished"></translation>
+        <translation>将位于 %1 的图层合并到位于 %2 的图层</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Edit the layer graph</source>
-        <translation type="unfinished"></translation>
+        <translation>编辑图层图</translation>
     </message>
 </context>
 <context>
@@ -882,95 +882,95 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location filename="../ui/graph/LayerGraphModel.cpp" line="+204"/>
         <source>node %1</source>
-        <translation type="unfinished"></translation>
+        <translation>节点 %1</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>the ground</source>
-        <translation type="unfinished"></translation>
+        <translation>地板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>the backdrop</source>
-        <translation type="unfinished">背板</translation>
+        <translation>背板</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>layer %1</source>
-        <translation type="unfinished">图层 %1</translation>
+        <translation>图层 %1</translation>
     </message>
     <message>
         <location line="+8"/>
         <location line="+75"/>
         <location line="+40"/>
         <source>There is no node %1 in the layer graph.</source>
-        <translation type="unfinished"></translation>
+        <translation>图层图中没有节点 %1。</translation>
     </message>
     <message>
         <location line="-111"/>
         <source>%1 keeps its place: only layers move to another depth.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1的位置固定不变：只有图层可以移到其他深度。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Rank %1 is outside 0..%2: %3 cannot go in front of the front rank or behind the deepest one.</source>
-        <translation type="unfinished"></translation>
+        <translation>等级 %1 超出 0..%2 的范围：%3不能移到最前面的等级之前，也不能移到最深的等级之后。</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>%1 already stands at rank %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1已位于等级 %2。</translation>
     </message>
     <message>
         <location line="+8"/>
         <location line="+21"/>
         <source>%1 would share rank %2 with its neighbour %3: two neighbouring layers at one depth would be one flat sheet.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1将与相邻的%3同处等级 %2：同一深度上的两个相邻图层会连成一整片平面。</translation>
     </message>
     <message>
         <location line="-13"/>
         <source>%1 must stay behind %2 (rank %3), the shallower neighbour that holds it: rank %4 would invert the graph&apos;s order.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1必须留在支撑它的较浅相邻图层%2（等级 %3）之后：移到等级 %4 会颠倒图层图的顺序。</translation>
     </message>
     <message>
         <location line="+21"/>
         <source>%1 must stay in front of %2 (rank %3), the deeper neighbour it holds: rank %4 would invert the graph&apos;s order.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1必须留在由它支撑的较深相邻图层%2（等级 %3）之前：移到等级 %4 会颠倒图层图的顺序。</translation>
     </message>
     <message>
         <location line="+25"/>
         <source>The ground cannot be deleted: it is the lower half of the card that every layer stands on.</source>
-        <translation type="unfinished"></translation>
+        <translation>地板不能删除：它是卡片的下半部，所有图层都立于其上。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>The backdrop cannot be deleted: it is the upper half of the card that holds the layers from behind.</source>
-        <translation type="unfinished"></translation>
+        <translation>背板不能删除：它是卡片的上半部，从后方支撑着各个图层。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>%1 is the only layer: removing it would leave an empty card.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1是唯一的图层：移除它会留下一张空白卡片。</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>%1 touches no other layer, so there is nothing to join; remove it from the card instead.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1没有接触任何其他图层，因此无处可并入；请改为将它从卡片中移除。</translation>
     </message>
     <message>
         <location line="+18"/>
         <source>%1 cannot be merged: only layers merge.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1不能合并：只有图层可以合并。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Pick two different layers to merge.</source>
-        <translation type="unfinished"></translation>
+        <translation>请选择两个不同的图层进行合并。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>%1 and %2 are not neighbours: only layers that share a border can become one.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1与%2不相邻：只有具有共同边界的图层才能合为一体。</translation>
     </message>
 </context>
 <context>
@@ -978,238 +978,244 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location filename="../ui/views/LayerGraphView.cpp" line="+57"/>
         <source>rule 1 · ground and backdrop</source>
-        <translation type="unfinished"></translation>
+        <translation>规则 1 · 地板与背板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>rule 2 · ground or backdrop + stable</source>
-        <translation type="unfinished"></translation>
+        <translation>规则 2 · 地板或背板 + 稳定图层</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>rule 3 · two stable layers</source>
-        <translation type="unfinished"></translation>
+        <translation>规则 3 · 两个稳定图层</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>no paper rule</source>
-        <translation type="unfinished"></translation>
+        <translation>无适用的论文规则</translation>
     </message>
     <message>
         <location line="+101"/>
         <source>Layer %1</source>
-        <translation type="unfinished"></translation>
+        <translation>图层 %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Ground</source>
-        <translation type="unfinished">地板</translation>
+        <translation>地板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Backdrop</source>
-        <translation type="unfinished">背板</translation>
+        <translation>背板</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>r%1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1级</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>1 layer</source>
-        <translation type="unfinished"></translation>
+        <translation>1 个图层</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>%1 layers</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 个图层</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>holds %1 from below</source>
-        <translation type="unfinished"></translation>
+        <translation>从下方支撑 %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>holds %1 from behind</source>
-        <translation type="unfinished"></translation>
+        <translation>从后方支撑 %1</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>horizontal, fixed</source>
-        <translation type="unfinished"></translation>
+        <translation>水平，固定</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>vertical, fixed · 0 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>垂直，固定 · 0 mm</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>depth %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>深度 %1 mm</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>area %1 mm²</source>
-        <translation type="unfinished"></translation>
+        <translation>面积 %1 mm²</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>stability not assessed</source>
-        <translation type="unfinished"></translation>
+        <translation>尚未评估稳定性</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>rigid by the linkage</source>
-        <translation type="unfinished"></translation>
+        <translation>铰链机构判定为刚性</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>moves, though %1</source>
-        <translation type="unfinished"></translation>
+        <translation>可活动，尽管符合%1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>not rigid · no rule holds it</source>
-        <translation type="unfinished"></translation>
+        <translation>非刚性 · 不符合任何规则</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>in card layer %1</source>
-        <translation type="unfinished"></translation>
+        <translation>属于卡片图层 %1</translation>
     </message>
     <message>
         <location line="+209"/>
         <source>%1 → %2: shared border %3 px</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 → %2：共同边界 %3 px</translation>
     </message>
     <message>
         <location line="+31"/>
         <source>Ground: the card&apos;s lower half, lying flat; layers that reach it stand on it.</source>
-        <translation type="unfinished"></translation>
+        <translation>地板：卡片的下半部，平放；接触到它的图层立于其上。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Backdrop: the card&apos;s upper half, standing; every layer is in front of it.</source>
-        <translation type="unfinished"></translation>
+        <translation>背板：卡片的上半部，直立；所有图层都在它的前方。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Layer %1: %2 mm in front of the backdrop (rank %3 of %4), area %5 mm², mean depth %6</source>
-        <translation type="unfinished"></translation>
+        <translation>图层 %1：位于背板前方 %2 mm（等级 %3，共 %4 级），面积 %5 mm²，平均深度 %6</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>
 Stability not assessed.</source>
-        <translation type="unfinished"></translation>
+        <translation>
+尚未评估稳定性。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>
 Rigid: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>
+刚性：%1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>
 Not rigid: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>
+非刚性：%1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>
 Stable by the paper&apos;s %1</source>
-        <translation type="unfinished"></translation>
+        <translation>
+按论文规则判定为稳定：%1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>
 None of the paper&apos;s three rules makes it stable</source>
-        <translation type="unfinished"></translation>
+        <translation>
+论文的三条规则都无法使它稳定</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>
 The refinement made it part of the card&apos;s layer %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>
+细化后，它成为卡片图层 %1 的一部分。</translation>
     </message>
     <message>
         <location line="+130"/>
         <source>Select one layer to delete.</source>
-        <translation type="unfinished"></translation>
+        <translation>请选择一个要删除的图层。</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>Select two neighbouring layers (Ctrl+click) to merge them.</source>
-        <translation type="unfinished"></translation>
+        <translation>请选择两个相邻的图层（Ctrl+单击）以合并。</translation>
     </message>
     <message>
         <location line="+27"/>
         <source>Delete layer</source>
-        <translation type="unfinished"></translation>
+        <translation>删除图层</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Remove layer from card</source>
-        <translation type="unfinished"></translation>
+        <translation>从卡片中移除图层</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Merge layers</source>
-        <translation type="unfinished"></translation>
+        <translation>合并图层</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Merge layers (select two)</source>
-        <translation type="unfinished"></translation>
+        <translation>合并图层（请选择两个）</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Move to rank</source>
-        <translation type="unfinished"></translation>
+        <translation>移至等级</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>rank %1 (%2 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>等级 %1（%2 mm）</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Fit to view</source>
-        <translation type="unfinished"></translation>
+        <translation>适应窗口</translation>
     </message>
     <message>
         <location line="+29"/>
         <source>GROUND</source>
-        <translation type="unfinished"></translation>
+        <translation>地板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>horizontal</source>
-        <translation type="unfinished">水平</translation>
+        <translation>水平</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>BACKDROP</source>
-        <translation type="unfinished"></translation>
+        <translation>背板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>0 mm</source>
-        <translation type="unfinished">50 mm {0 ?}</translation>
+        <translation>0 mm</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>RANK %1</source>
-        <translation type="unfinished"></translation>
+        <translation>等级 %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>%1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 mm</translation>
     </message>
 </context>
 <context>
@@ -1386,7 +1392,7 @@ Moving patches: %1</source>
     <message>
         <location line="+4"/>
         <source>3D preview</source>
-        <translation type="unfinished"></translation>
+        <translation>3D 预览</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1406,12 +1412,12 @@ Moving patches: %1</source>
     <message>
         <location line="+7"/>
         <source>Layer graph</source>
-        <translation type="unfinished"></translation>
+        <translation>图层图</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Teaching</source>
-        <translation type="unfinished"></translation>
+        <translation>教学</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1751,7 +1757,7 @@ Moving patches: %1</source>
     <message>
         <location line="+17"/>
         <source>Restored unsaved work from %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已从 %1 恢复未保存的工作</translation>
     </message>
     <message>
         <location line="+41"/>
@@ -1886,7 +1892,9 @@ Moving patches: %1</source>
         <source>Drag: rotate the model
 Right-drag: move the model
 Shift+drag or drag the sun: move the light</source>
-        <translation type="unfinished"></translation>
+        <translation>拖动：旋转模型
+右键拖动：移动模型
+Shift+拖动或拖动太阳图标：移动光源</translation>
     </message>
 </context>
 <context>
@@ -1912,38 +1920,38 @@ Shift+drag or drag the sun: move the light</source>
     <message>
         <location filename="../ui/views/PopupPreview.cpp" line="+436"/>
         <source>Drag to orbit, scroll to zoom.</source>
-        <translation type="unfinished"></translation>
+        <translation>拖动可环绕旋转视角，滚动滚轮可缩放。</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>0°: closed flat; 90°: the working pose; 180°: flat open</source>
-        <translation type="unfinished"></translation>
+        <translation>0°：完全合上；90°：正常展示的角度；180°：完全摊平</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>°</source>
-        <translation type="unfinished">°</translation>
+        <translation>°</translation>
     </message>
     <message>
         <location line="+2"/>
         <location line="+109"/>
         <source>Play</source>
-        <translation type="unfinished"></translation>
+        <translation>播放</translation>
     </message>
     <message>
         <location line="-106"/>
         <source>Open and close the card</source>
-        <translation type="unfinished"></translation>
+        <translation>反复打开与合上卡片</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Opening:</source>
-        <translation type="unfinished"></translation>
+        <translation>打开角度：</translation>
     </message>
     <message>
         <location line="+103"/>
         <source>Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>暂停</translation>
     </message>
 </context>
 <context>
@@ -1979,292 +1987,292 @@ Shift+drag or drag the sun: move the light</source>
     <message>
         <location filename="../ui/views/TeachingPanel.cpp" line="+183"/>
         <source>Rule 1: connected with both the ground and the backdrop.</source>
-        <translation type="unfinished"></translation>
+        <translation>规则 1：同时与地板和背板相连。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rule 2: connected with the ground or the backdrop, and with a stable layer.</source>
-        <translation type="unfinished"></translation>
+        <translation>规则 2：与地板或背板相连，并且与一个稳定图层相连。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rule 3: connected with at least two different stable layers.</source>
-        <translation type="unfinished"></translation>
+        <translation>规则 3：至少与两个不同的稳定图层相连。</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>Why this layer stands</source>
-        <translation type="unfinished"></translation>
+        <translation>这个图层为什么能立起来</translation>
     </message>
     <message>
         <location line="+20"/>
         <source>Connection</source>
-        <translation type="unfinished"></translation>
+        <translation>连接</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Kind</source>
-        <translation type="unfinished"></translation>
+        <translation>类型</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Score</source>
-        <translation type="unfinished"></translation>
+        <translation>分数</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Width</source>
-        <translation type="unfinished"></translation>
+        <translation>宽度</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Joins</source>
-        <translation type="unfinished"></translation>
+        <translation>连接对象</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>No connection touches it: nothing of it is glued to another layer or the backdrop.</source>
-        <translation type="unfinished"></translation>
+        <translation>没有任何连接触及它：它的任何部分都没有与其他图层或背板相连。</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Show motion</source>
-        <translation type="unfinished"></translation>
+        <translation>显示运动</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Animate the patches that still move in the 3D preview</source>
-        <translation type="unfinished"></translation>
+        <translation>在 3D 预览中以动画显示仍可活动的面片</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>How the card was made</source>
-        <translation type="unfinished"></translation>
+        <translation>卡片是怎样做成的</translation>
     </message>
     <message>
         <location line="+17"/>
         <source>◀ Back</source>
-        <translation type="unfinished"></translation>
+        <translation>◀ 上一步</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Next ▶</source>
-        <translation type="unfinished"></translation>
+        <translation>下一步 ▶</translation>
     </message>
     <message>
         <location line="+115"/>
         <source>Select a layer in the graph to see what holds it up.</source>
-        <translation type="unfinished"></translation>
+        <translation>在图层图中选择一个图层，即可查看是什么支撑着它。</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>Layer %1 — %2 mm in front of the backdrop, rank %3</source>
-        <translation type="unfinished"></translation>
+        <translation>图层 %1 — 位于背板前方 %2 mm，等级 %3</translation>
     </message>
     <message>
         <location line="+28"/>
         <source>horizontal</source>
-        <translation type="unfinished">水平</translation>
+        <translation>水平</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>vertical</source>
-        <translation type="unfinished">垂直</translation>
+        <translation>垂直</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>%1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 mm</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>the backdrop</source>
-        <translation type="unfinished">背板</translation>
+        <translation>背板</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>layer %1</source>
-        <translation type="unfinished">图层 %1</translation>
+        <translation>图层 %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>连至%1</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>from %1</source>
-        <translation type="unfinished"></translation>
+        <translation>来自%1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source> (reinforcement)</source>
-        <translation type="unfinished">（加固）</translation>
+        <translation>（加固）</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>The card&apos;s stability has not been assessed.</source>
-        <translation type="unfinished"></translation>
+        <translation>尚未评估卡片的稳定性。</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Stable by rule %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>按规则 %1 判定为稳定。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The stability report says: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>稳定性报告：%1。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>stands on the ground</source>
-        <translation type="unfinished"></translation>
+        <translation>立于地板上</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>does not reach the ground</source>
-        <translation type="unfinished"></translation>
+        <translation>没有接触到地板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>reaches the backdrop</source>
-        <translation type="unfinished"></translation>
+        <translation>接触到背板</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>has no connection to the backdrop</source>
-        <translation type="unfinished"></translation>
+        <translation>与背板没有连接</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>is connected with no stable layer</source>
-        <translation type="unfinished"></translation>
+        <translation>没有与任何稳定图层相连</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>is connected with only one stable layer</source>
-        <translation type="unfinished"></translation>
+        <translation>只与一个稳定图层相连</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>is connected with %1 stable layers</source>
-        <translation type="unfinished"></translation>
+        <translation>与 %1 个稳定图层相连</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>None of the three rules applies: it %1, %2, and %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>三条规则均不适用：它%1，%2，并且%3。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>The physical test agrees: the hinge linkage holds every patch of it.</source>
-        <translation type="unfinished"></translation>
+        <translation>物理检验的结论一致：铰链机构固定住了它的每一个面片。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>The physical test disagrees: the hinge linkage holds it although no rule applies.</source>
-        <translation type="unfinished"></translation>
+        <translation>物理检验的结论不同：虽然没有规则适用，铰链机构仍然固定住了它。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>The physical test disagrees: rule %1 calls it stable, yet patches %2 can move.</source>
-        <translation type="unfinished"></translation>
+        <translation>物理检验的结论不同：规则 %1 判定它稳定，但面片 %2 仍可活动。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>The physical test agrees: patches %1 can move.</source>
-        <translation type="unfinished"></translation>
+        <translation>物理检验的结论一致：面片 %1 可以活动。</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Shading</source>
-        <translation type="unfinished">着色</translation>
+        <translation>着色</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Edges</source>
-        <translation type="unfinished"></translation>
+        <translation>边缘</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Pieces</source>
-        <translation type="unfinished"></translation>
+        <translation>碎片</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Segments</source>
-        <translation type="unfinished">区块</translation>
+        <translation>区块</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Layers</source>
-        <translation type="unfinished">图层</translation>
+        <translation>图层</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Layout</source>
-        <translation type="unfinished"></translation>
+        <translation>展开图</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Connections</source>
-        <translation type="unfinished">连接</translation>
+        <translation>连接</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Stable card</source>
-        <translation type="unfinished"></translation>
+        <translation>稳定的卡片</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Bi-level shading (eq. 4.1) marks a pixel lit when its surface turns towards the light by more than k, so lit and dark regions outline the animal&apos;s parts.</source>
-        <translation type="unfinished"></translation>
+        <translation>双阶着色（式 4.1）：表面朝向光源的程度超过 k 的像素标为亮，其余标为暗，亮区与暗区就此勾勒出动物身体的各个部位。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Canny runs twice, on the shading (orange) and on the remapped depth of eq. 4.2 (blue), finding both creases of form and steps in depth.</source>
-        <translation type="unfinished"></translation>
+        <translation>Canny 边缘检测执行两次：一次在着色图上（橙色），一次在按式 4.2 重映射的深度上（蓝色），既找出形体的转折，也找出深度的落差。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>The edges cut the silhouette into pieces: each colour is one connected region that no edge crosses.</source>
-        <translation type="unfinished"></translation>
+        <translation>边缘把剪影分割成碎片：每种颜色是一块连通区域，中间没有任何边缘穿过。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Pieces that vanish under a small erosion are dropped and the rest grow until they fill the silhouette, giving the segments the user may merge.</source>
-        <translation type="unfinished"></translation>
+        <translation>稍加侵蚀就消失的碎片会被舍弃，其余碎片向外扩张直到填满剪影，得到的就是用户可以再合并的区块。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Each segment becomes a layer at its mean depth (eq. 4.3), quantized into depth ranks: warm layers stand in front, cool ones near the backdrop.</source>
-        <translation type="unfinished"></translation>
+        <translation>每个区块按其平均深度（式 4.3）成为一个图层，再量化到若干深度等级：暖色的图层在前方，冷色的图层靠近背板。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Each layer goes onto the sheet at its distance d in front of the backdrop, so that its folds lie on the lines v = h − d.</source>
-        <translation type="unfinished"></translation>
+        <translation>每个图层根据它在背板前方的距离 d 摆到纸张上，让它的折线正好落在直线 v = h − d 上。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Connections scored by eqs. 5.1–5.7 and placed best first join each layer to a deeper one or the backdrop; green scores high, orange low.</source>
-        <translation type="unfinished"></translation>
+        <translation>连接按式 5.1–5.7 评分，从分数最高的开始放置，把每个图层连到更深的图层或背板上；绿色表示分数高，橙色表示分数低。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>The physical test treats every fold as a hinge: green layers cannot move once the card stands at 90°, red ones still can.</source>
-        <translation type="unfinished"></translation>
+        <translation>物理检验把每条折线都看作铰链：卡片打开到 90° 后，绿色图层固定不动，红色图层仍可活动。</translation>
     </message>
     <message>
         <location line="+21"/>
         <source>Step %1 of %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步（共 %2 步）：%3</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>No card yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>尚无卡片。</translation>
     </message>
 </context>
 </TS>

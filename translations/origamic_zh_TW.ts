@@ -148,12 +148,12 @@ Commands:
     <message>
         <location line="+23"/>
         <source>Move model %1 to (%2, %3, %4) mm</source>
-        <translation type="unfinished"></translation>
+        <translation>將模型 %1 移至 (%2, %3, %4) mm</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Turn model %1 to (%2°, %3°, %4°)</source>
-        <translation type="unfinished"></translation>
+        <translation>將模型 %1 旋轉至 (%2°, %3°, %4°)</translation>
     </message>
     <message numerus="yes">
         <location line="+23"/>
@@ -803,42 +803,42 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location filename="../app/studio/main.cpp" line="+54"/>
         <source>Turns a 3D model into an origamic-architecture pop-up card.</source>
-        <translation type="unfinished">將 3D 模型製作成紙雕立體卡片。</translation>
+        <translation>將 3D 模型製作成紙雕立體卡片。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>A model (OBJ, PLY, STL, OFF, glTF) or an .oaproj project.</source>
-        <translation type="unfinished">模型（OBJ、PLY、STL、OFF、glTF）或 .oaproj 專案。</translation>
+        <translation>模型檔案（OBJ、PLY、STL、OFF、glTF）或 .oaproj 專案。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Open the file, wait until the card is made, save a picture of the window to FILE and quit.</source>
-        <translation type="unfinished"></translation>
+        <translation>開啟檔案，等待卡片產生完成，將視窗截圖儲存至 FILE，然後結束。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Use language L for this session: en, zh_CN or zh_TW.</source>
-        <translation type="unfinished"></translation>
+        <translation>本次執行使用 L 語言：en、zh_CN 或 zh_TW。</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>origamic-studio: --language: expected en, zh_CN or zh_TW, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>origamic-studio：--language：應為 en、zh_CN 或 zh_TW，實際為「%1」</translation>
     </message>
     <message>
         <location line="+16"/>
         <source>Recover unsaved work</source>
-        <translation type="unfinished">還原未儲存的工作</translation>
+        <translation>還原未儲存的工作</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Origamic Studio did not close properly last time. Restore the work it saved automatically?</source>
-        <translation type="unfinished">Origamic Studio 上次未正常關閉。要還原自動儲存的工作嗎？</translation>
+        <translation>Origamic Studio 上次未正常關閉。要還原自動儲存的工作嗎？</translation>
     </message>
     <message>
         <location line="+18"/>
         <source>origamic-studio: cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>origamic-studio：無法寫入 %1</translation>
     </message>
 </context>
 <context>
@@ -846,7 +846,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location filename="../ui/commands/GraphEditCommand.cpp" line="+14"/>
         <source>(%1, %2) mm</source>
-        <translation type="unfinished"></translation>
+        <translation>(%1, %2) mm</translation>
     </message>
 </context>
 <context>
@@ -854,27 +854,27 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location line="+13"/>
         <source>Move layer at %1 to rank %2</source>
-        <translation type="unfinished"></translation>
+        <translation>將位於 %1 的圖層移至等級 %2</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Remove layer at %1 from the card</source>
-        <translation type="unfinished"></translation>
+        <translation>從卡片中移除位於 %1 的圖層</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Delete layer at %1 into its neighbour</source>
-        <translation type="unfinished"></translation>
+        <translation>刪除位於 %1 的圖層（併入相鄰圖層）</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Merge layer at %1 into layer at %2</source>
-        <translation type="unfinished"></translation>
+        <translation>將位於 %1 的圖層合併到位於 %2 的圖層</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Edit the layer graph</source>
-        <translation type="unfinished"></translation>
+        <translation>編輯圖層圖</translation>
     </message>
 </context>
 <context>
@@ -882,95 +882,95 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location filename="../ui/graph/LayerGraphModel.cpp" line="+204"/>
         <source>node %1</source>
-        <translation type="unfinished"></translation>
+        <translation>節點 %1</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>the ground</source>
-        <translation type="unfinished"></translation>
+        <translation>地板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>the backdrop</source>
-        <translation type="unfinished">背板</translation>
+        <translation>背板</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>layer %1</source>
-        <translation type="unfinished">圖層 %1</translation>
+        <translation>圖層 %1</translation>
     </message>
     <message>
         <location line="+8"/>
         <location line="+75"/>
         <location line="+40"/>
         <source>There is no node %1 in the layer graph.</source>
-        <translation type="unfinished"></translation>
+        <translation>圖層圖中沒有節點 %1。</translation>
     </message>
     <message>
         <location line="-111"/>
         <source>%1 keeps its place: only layers move to another depth.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1的位置固定不變：只有圖層可以移到其他深度。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Rank %1 is outside 0..%2: %3 cannot go in front of the front rank or behind the deepest one.</source>
-        <translation type="unfinished"></translation>
+        <translation>等級 %1 超出 0..%2 的範圍：%3不能移到最前面的等級之前，也不能移到最深的等級之後。</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>%1 already stands at rank %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1已位於等級 %2。</translation>
     </message>
     <message>
         <location line="+8"/>
         <location line="+21"/>
         <source>%1 would share rank %2 with its neighbour %3: two neighbouring layers at one depth would be one flat sheet.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1將與相鄰的%3同處等級 %2：同一深度上的兩個相鄰圖層會連成一整片平面。</translation>
     </message>
     <message>
         <location line="-13"/>
         <source>%1 must stay behind %2 (rank %3), the shallower neighbour that holds it: rank %4 would invert the graph&apos;s order.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1必須留在支撐它的較淺相鄰圖層%2（等級 %3）之後：移到等級 %4 會顛倒圖層圖的順序。</translation>
     </message>
     <message>
         <location line="+21"/>
         <source>%1 must stay in front of %2 (rank %3), the deeper neighbour it holds: rank %4 would invert the graph&apos;s order.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1必須留在由它支撐的較深相鄰圖層%2（等級 %3）之前：移到等級 %4 會顛倒圖層圖的順序。</translation>
     </message>
     <message>
         <location line="+25"/>
         <source>The ground cannot be deleted: it is the lower half of the card that every layer stands on.</source>
-        <translation type="unfinished"></translation>
+        <translation>地板無法刪除：它是卡片的下半部，所有圖層都立於其上。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>The backdrop cannot be deleted: it is the upper half of the card that holds the layers from behind.</source>
-        <translation type="unfinished"></translation>
+        <translation>背板無法刪除：它是卡片的上半部，從後方支撐著各個圖層。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>%1 is the only layer: removing it would leave an empty card.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1是唯一的圖層：移除它會留下一張空白卡片。</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>%1 touches no other layer, so there is nothing to join; remove it from the card instead.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1沒有接觸任何其他圖層，因此無處可併入；請改為將它從卡片中移除。</translation>
     </message>
     <message>
         <location line="+18"/>
         <source>%1 cannot be merged: only layers merge.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1無法合併：只有圖層可以合併。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Pick two different layers to merge.</source>
-        <translation type="unfinished"></translation>
+        <translation>請選取兩個不同的圖層進行合併。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>%1 and %2 are not neighbours: only layers that share a border can become one.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1與%2不相鄰：只有具有共用邊界的圖層才能合而為一。</translation>
     </message>
 </context>
 <context>
@@ -978,238 +978,244 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location filename="../ui/views/LayerGraphView.cpp" line="+57"/>
         <source>rule 1 · ground and backdrop</source>
-        <translation type="unfinished"></translation>
+        <translation>規則 1 · 地板與背板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>rule 2 · ground or backdrop + stable</source>
-        <translation type="unfinished"></translation>
+        <translation>規則 2 · 地板或背板 + 穩定圖層</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>rule 3 · two stable layers</source>
-        <translation type="unfinished"></translation>
+        <translation>規則 3 · 兩個穩定圖層</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>no paper rule</source>
-        <translation type="unfinished"></translation>
+        <translation>無適用的論文規則</translation>
     </message>
     <message>
         <location line="+101"/>
         <source>Layer %1</source>
-        <translation type="unfinished"></translation>
+        <translation>圖層 %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Ground</source>
-        <translation type="unfinished">地板</translation>
+        <translation>地板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Backdrop</source>
-        <translation type="unfinished">背板</translation>
+        <translation>背板</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>r%1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1級</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>1 layer</source>
-        <translation type="unfinished"></translation>
+        <translation>1 個圖層</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>%1 layers</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 個圖層</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>holds %1 from below</source>
-        <translation type="unfinished"></translation>
+        <translation>從下方支撐 %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>holds %1 from behind</source>
-        <translation type="unfinished"></translation>
+        <translation>從後方支撐 %1</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>horizontal, fixed</source>
-        <translation type="unfinished"></translation>
+        <translation>水平，固定</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>vertical, fixed · 0 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>垂直，固定 · 0 mm</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>depth %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>深度 %1 mm</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>area %1 mm²</source>
-        <translation type="unfinished"></translation>
+        <translation>面積 %1 mm²</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>stability not assessed</source>
-        <translation type="unfinished"></translation>
+        <translation>尚未評估穩定性</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>rigid by the linkage</source>
-        <translation type="unfinished"></translation>
+        <translation>鉸鏈機構判定為剛性</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>moves, though %1</source>
-        <translation type="unfinished"></translation>
+        <translation>可活動，儘管符合%1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>not rigid · no rule holds it</source>
-        <translation type="unfinished"></translation>
+        <translation>非剛性 · 不符合任何規則</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>in card layer %1</source>
-        <translation type="unfinished"></translation>
+        <translation>屬於卡片圖層 %1</translation>
     </message>
     <message>
         <location line="+209"/>
         <source>%1 → %2: shared border %3 px</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 → %2：共用邊界 %3 px</translation>
     </message>
     <message>
         <location line="+31"/>
         <source>Ground: the card&apos;s lower half, lying flat; layers that reach it stand on it.</source>
-        <translation type="unfinished"></translation>
+        <translation>地板：卡片的下半部，平放；接觸到它的圖層立於其上。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Backdrop: the card&apos;s upper half, standing; every layer is in front of it.</source>
-        <translation type="unfinished"></translation>
+        <translation>背板：卡片的上半部，直立；所有圖層都在它的前方。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Layer %1: %2 mm in front of the backdrop (rank %3 of %4), area %5 mm², mean depth %6</source>
-        <translation type="unfinished"></translation>
+        <translation>圖層 %1：位於背板前方 %2 mm（等級 %3，共 %4 級），面積 %5 mm²，平均深度 %6</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>
 Stability not assessed.</source>
-        <translation type="unfinished"></translation>
+        <translation>
+尚未評估穩定性。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>
 Rigid: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>
+剛性：%1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>
 Not rigid: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>
+非剛性：%1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>
 Stable by the paper&apos;s %1</source>
-        <translation type="unfinished"></translation>
+        <translation>
+依論文規則判定為穩定：%1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>
 None of the paper&apos;s three rules makes it stable</source>
-        <translation type="unfinished"></translation>
+        <translation>
+論文的三條規則都無法使它穩定</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>
 The refinement made it part of the card&apos;s layer %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>
+細化後，它成為卡片圖層 %1 的一部分。</translation>
     </message>
     <message>
         <location line="+130"/>
         <source>Select one layer to delete.</source>
-        <translation type="unfinished"></translation>
+        <translation>請選取一個要刪除的圖層。</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>Select two neighbouring layers (Ctrl+click) to merge them.</source>
-        <translation type="unfinished"></translation>
+        <translation>請選取兩個相鄰的圖層（Ctrl+按一下）以合併。</translation>
     </message>
     <message>
         <location line="+27"/>
         <source>Delete layer</source>
-        <translation type="unfinished"></translation>
+        <translation>刪除圖層</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Remove layer from card</source>
-        <translation type="unfinished"></translation>
+        <translation>從卡片中移除圖層</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Merge layers</source>
-        <translation type="unfinished"></translation>
+        <translation>合併圖層</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Merge layers (select two)</source>
-        <translation type="unfinished"></translation>
+        <translation>合併圖層（請選取兩個）</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Move to rank</source>
-        <translation type="unfinished"></translation>
+        <translation>移至等級</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>rank %1 (%2 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>等級 %1（%2 mm）</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Fit to view</source>
-        <translation type="unfinished"></translation>
+        <translation>符合視窗</translation>
     </message>
     <message>
         <location line="+29"/>
         <source>GROUND</source>
-        <translation type="unfinished"></translation>
+        <translation>地板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>horizontal</source>
-        <translation type="unfinished">水平</translation>
+        <translation>水平</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>BACKDROP</source>
-        <translation type="unfinished"></translation>
+        <translation>背板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>0 mm</source>
-        <translation type="unfinished">50 mm {0 ?}</translation>
+        <translation>0 mm</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>RANK %1</source>
-        <translation type="unfinished"></translation>
+        <translation>等級 %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>%1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 mm</translation>
     </message>
 </context>
 <context>
@@ -1386,7 +1392,7 @@ Moving patches: %1</source>
     <message>
         <location line="+4"/>
         <source>3D preview</source>
-        <translation type="unfinished"></translation>
+        <translation>3D 預覽</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1406,12 +1412,12 @@ Moving patches: %1</source>
     <message>
         <location line="+7"/>
         <source>Layer graph</source>
-        <translation type="unfinished"></translation>
+        <translation>圖層圖</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Teaching</source>
-        <translation type="unfinished"></translation>
+        <translation>教學</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1751,7 +1757,7 @@ Moving patches: %1</source>
     <message>
         <location line="+17"/>
         <source>Restored unsaved work from %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已從 %1 還原未儲存的工作</translation>
     </message>
     <message>
         <location line="+41"/>
@@ -1886,7 +1892,9 @@ Moving patches: %1</source>
         <source>Drag: rotate the model
 Right-drag: move the model
 Shift+drag or drag the sun: move the light</source>
-        <translation type="unfinished"></translation>
+        <translation>拖曳：旋轉模型
+按右鍵拖曳：移動模型
+Shift+拖曳或拖曳太陽圖示：移動光源</translation>
     </message>
 </context>
 <context>
@@ -1912,38 +1920,38 @@ Shift+drag or drag the sun: move the light</source>
     <message>
         <location filename="../ui/views/PopupPreview.cpp" line="+436"/>
         <source>Drag to orbit, scroll to zoom.</source>
-        <translation type="unfinished"></translation>
+        <translation>拖曳可環繞旋轉視角，捲動滾輪可縮放。</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>0°: closed flat; 90°: the working pose; 180°: flat open</source>
-        <translation type="unfinished"></translation>
+        <translation>0°：完全闔上；90°：正常展示的角度；180°：完全攤平</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>°</source>
-        <translation type="unfinished">°</translation>
+        <translation>°</translation>
     </message>
     <message>
         <location line="+2"/>
         <location line="+109"/>
         <source>Play</source>
-        <translation type="unfinished"></translation>
+        <translation>播放</translation>
     </message>
     <message>
         <location line="-106"/>
         <source>Open and close the card</source>
-        <translation type="unfinished"></translation>
+        <translation>反覆打開與闔上卡片</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Opening:</source>
-        <translation type="unfinished"></translation>
+        <translation>打開角度：</translation>
     </message>
     <message>
         <location line="+103"/>
         <source>Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>暫停</translation>
     </message>
 </context>
 <context>
@@ -1979,292 +1987,292 @@ Shift+drag or drag the sun: move the light</source>
     <message>
         <location filename="../ui/views/TeachingPanel.cpp" line="+183"/>
         <source>Rule 1: connected with both the ground and the backdrop.</source>
-        <translation type="unfinished"></translation>
+        <translation>規則 1：同時與地板和背板相連。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rule 2: connected with the ground or the backdrop, and with a stable layer.</source>
-        <translation type="unfinished"></translation>
+        <translation>規則 2：與地板或背板相連，並且與一個穩定圖層相連。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rule 3: connected with at least two different stable layers.</source>
-        <translation type="unfinished"></translation>
+        <translation>規則 3：至少與兩個不同的穩定圖層相連。</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>Why this layer stands</source>
-        <translation type="unfinished"></translation>
+        <translation>這個圖層為什麼能立起來</translation>
     </message>
     <message>
         <location line="+20"/>
         <source>Connection</source>
-        <translation type="unfinished"></translation>
+        <translation>連接</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Kind</source>
-        <translation type="unfinished"></translation>
+        <translation>類型</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Score</source>
-        <translation type="unfinished"></translation>
+        <translation>分數</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Width</source>
-        <translation type="unfinished"></translation>
+        <translation>寬度</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Joins</source>
-        <translation type="unfinished"></translation>
+        <translation>連接對象</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>No connection touches it: nothing of it is glued to another layer or the backdrop.</source>
-        <translation type="unfinished"></translation>
+        <translation>沒有任何連接觸及它：它的任何部分都沒有與其他圖層或背板相連。</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Show motion</source>
-        <translation type="unfinished"></translation>
+        <translation>顯示運動</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Animate the patches that still move in the 3D preview</source>
-        <translation type="unfinished"></translation>
+        <translation>在 3D 預覽中以動畫顯示仍可活動的面片</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>How the card was made</source>
-        <translation type="unfinished"></translation>
+        <translation>卡片是怎麼做成的</translation>
     </message>
     <message>
         <location line="+17"/>
         <source>◀ Back</source>
-        <translation type="unfinished"></translation>
+        <translation>◀ 上一步</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Next ▶</source>
-        <translation type="unfinished"></translation>
+        <translation>下一步 ▶</translation>
     </message>
     <message>
         <location line="+115"/>
         <source>Select a layer in the graph to see what holds it up.</source>
-        <translation type="unfinished"></translation>
+        <translation>在圖層圖中選取一個圖層，即可查看是什麼支撐著它。</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>Layer %1 — %2 mm in front of the backdrop, rank %3</source>
-        <translation type="unfinished"></translation>
+        <translation>圖層 %1 — 位於背板前方 %2 mm，等級 %3</translation>
     </message>
     <message>
         <location line="+28"/>
         <source>horizontal</source>
-        <translation type="unfinished">水平</translation>
+        <translation>水平</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>vertical</source>
-        <translation type="unfinished">垂直</translation>
+        <translation>垂直</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>%1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 mm</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>the backdrop</source>
-        <translation type="unfinished">背板</translation>
+        <translation>背板</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>layer %1</source>
-        <translation type="unfinished">圖層 %1</translation>
+        <translation>圖層 %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>連至%1</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>from %1</source>
-        <translation type="unfinished"></translation>
+        <translation>來自%1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source> (reinforcement)</source>
-        <translation type="unfinished">（補強）</translation>
+        <translation>（補強）</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>The card&apos;s stability has not been assessed.</source>
-        <translation type="unfinished"></translation>
+        <translation>尚未評估卡片的穩定性。</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Stable by rule %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>依規則 %1 判定為穩定。</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The stability report says: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>穩定性報告：%1。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>stands on the ground</source>
-        <translation type="unfinished"></translation>
+        <translation>立於地板上</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>does not reach the ground</source>
-        <translation type="unfinished"></translation>
+        <translation>沒有接觸到地板</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>reaches the backdrop</source>
-        <translation type="unfinished"></translation>
+        <translation>接觸到背板</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>has no connection to the backdrop</source>
-        <translation type="unfinished"></translation>
+        <translation>與背板沒有連接</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>is connected with no stable layer</source>
-        <translation type="unfinished"></translation>
+        <translation>沒有與任何穩定圖層相連</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>is connected with only one stable layer</source>
-        <translation type="unfinished"></translation>
+        <translation>只與一個穩定圖層相連</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>is connected with %1 stable layers</source>
-        <translation type="unfinished"></translation>
+        <translation>與 %1 個穩定圖層相連</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>None of the three rules applies: it %1, %2, and %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>三條規則皆不適用：它%1，%2，並且%3。</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>The physical test agrees: the hinge linkage holds every patch of it.</source>
-        <translation type="unfinished"></translation>
+        <translation>物理檢驗的結論一致：鉸鏈機構固定住了它的每一個面片。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>The physical test disagrees: the hinge linkage holds it although no rule applies.</source>
-        <translation type="unfinished"></translation>
+        <translation>物理檢驗的結論不同：雖然沒有規則適用，鉸鏈機構仍然固定住了它。</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>The physical test disagrees: rule %1 calls it stable, yet patches %2 can move.</source>
-        <translation type="unfinished"></translation>
+        <translation>物理檢驗的結論不同：規則 %1 判定它穩定，但面片 %2 仍可活動。</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>The physical test agrees: patches %1 can move.</source>
-        <translation type="unfinished"></translation>
+        <translation>物理檢驗的結論一致：面片 %1 可以活動。</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Shading</source>
-        <translation type="unfinished">著色</translation>
+        <translation>著色</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Edges</source>
-        <translation type="unfinished"></translation>
+        <translation>邊緣</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Pieces</source>
-        <translation type="unfinished"></translation>
+        <translation>碎片</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Segments</source>
-        <translation type="unfinished">區塊</translation>
+        <translation>區塊</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Layers</source>
-        <translation type="unfinished">圖層</translation>
+        <translation>圖層</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Layout</source>
-        <translation type="unfinished"></translation>
+        <translation>展開圖</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Connections</source>
-        <translation type="unfinished">連接</translation>
+        <translation>連接</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Stable card</source>
-        <translation type="unfinished"></translation>
+        <translation>穩定的卡片</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Bi-level shading (eq. 4.1) marks a pixel lit when its surface turns towards the light by more than k, so lit and dark regions outline the animal&apos;s parts.</source>
-        <translation type="unfinished"></translation>
+        <translation>雙階著色（式 4.1）：表面朝向光源的程度超過 k 的像素標為亮，其餘標為暗，亮區與暗區就此勾勒出動物身體的各個部位。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Canny runs twice, on the shading (orange) and on the remapped depth of eq. 4.2 (blue), finding both creases of form and steps in depth.</source>
-        <translation type="unfinished"></translation>
+        <translation>Canny 邊緣偵測執行兩次：一次在著色圖上（橘色），一次在依式 4.2 重新映射的深度上（藍色），既找出形體的轉折，也找出深度的落差。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>The edges cut the silhouette into pieces: each colour is one connected region that no edge crosses.</source>
-        <translation type="unfinished"></translation>
+        <translation>邊緣把剪影分割成碎片：每種顏色是一塊連通區域，中間沒有任何邊緣穿過。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Pieces that vanish under a small erosion are dropped and the rest grow until they fill the silhouette, giving the segments the user may merge.</source>
-        <translation type="unfinished"></translation>
+        <translation>稍加侵蝕就消失的碎片會被捨棄，其餘碎片向外擴張直到填滿剪影，得到的就是使用者可以再合併的區塊。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Each segment becomes a layer at its mean depth (eq. 4.3), quantized into depth ranks: warm layers stand in front, cool ones near the backdrop.</source>
-        <translation type="unfinished"></translation>
+        <translation>每個區塊依其平均深度（式 4.3）成為一個圖層，再量化到若干深度等級：暖色的圖層在前方，冷色的圖層靠近背板。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Each layer goes onto the sheet at its distance d in front of the backdrop, so that its folds lie on the lines v = h − d.</source>
-        <translation type="unfinished"></translation>
+        <translation>每個圖層依照它在背板前方的距離 d 擺到紙張上，讓它的摺線正好落在直線 v = h − d 上。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Connections scored by eqs. 5.1–5.7 and placed best first join each layer to a deeper one or the backdrop; green scores high, orange low.</source>
-        <translation type="unfinished"></translation>
+        <translation>連接依式 5.1–5.7 評分，從分數最高的開始放置，把每個圖層連到更深的圖層或背板上；綠色表示分數高，橘色表示分數低。</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>The physical test treats every fold as a hinge: green layers cannot move once the card stands at 90°, red ones still can.</source>
-        <translation type="unfinished"></translation>
+        <translation>物理檢驗把每條摺線都看作鉸鏈：卡片打開到 90° 後，綠色圖層固定不動，紅色圖層仍可活動。</translation>
     </message>
     <message>
         <location line="+21"/>
         <source>Step %1 of %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步（共 %2 步）：%3</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>No card yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>尚無卡片。</translation>
     </message>
 </context>
 </TS>

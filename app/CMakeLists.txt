@@ -27,6 +27,7 @@ qt_add_translations(origamic
   QM_FILES_OUTPUT_VARIABLE origamic_qm_files
   LUPDATE_OPTIONS -no-obsolete -locations relative
   LRELEASE_OPTIONS -silent)
+set_target_properties(origamic PROPERTIES ORIGAMIC_QM_FILES "${origamic_qm_files}")  # for tests that switch language
 foreach(program origamic origamic-studio)
   qt_add_resources(${program} "${program}_translations" PREFIX /i18n BASE ${CMAKE_CURRENT_BINARY_DIR}
                    FILES ${origamic_qm_files})

@@ -387,7 +387,17 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 <context>
     <name>Parameters</name>
     <message>
-        <location filename="../ui/document/Parameters.cpp" line="+15"/>
+        <location filename="../ui/document/Parameters.cpp" line="+10"/>
+        <source>Rank</source>
+        <translation>排序</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Longest path</source>
+        <translation>最长路径</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <location line="+4"/>
         <location line="+5"/>
         <source>Card</source>
@@ -510,12 +520,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <translation>排序：D&apos; = D_L0 + κ·i（学位论文的式 4.4）。最长路径：沿图层图计算 D = D_G + kΔd（论文的式 4）。</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>Rank|Longest path</source>
-        <translation>排序|最长路径</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+6"/>
         <source>Depth step κ / Δd</source>
         <translation>深度间距 κ / Δd</translation>
     </message>

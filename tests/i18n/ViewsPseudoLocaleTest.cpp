@@ -12,6 +12,7 @@
 #include "window/MainWindow.h"
 
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QTest>
 
 #include <memory>
@@ -115,6 +116,7 @@ private slots:
     void mainWindow()
     {
         // The whole window: menus, docks, parameters, the graph editor, the teaching panel, the preview.
+        QStandardPaths::setTestModeEnabled(true);  // recent files and recovery copies out of the user's way
         origamic::ui::StudioDocument doc;
         origamic::ui::PipelineRunner runner;
         origamic::ui::MainWindow window(&doc, &runner);
@@ -125,8 +127,10 @@ private slots:
         QVERIFY(window.openFile(QStringLiteral(ORIGAMIC_SAMPLE_MODEL)));
         QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy() && window.shownResult(), 120000);
         QTest::qWait(100);
-        // The model's file name is the user's data, not a text of ours.
-        const QStringList bad = unmarkedTexts(&window, {QStringLiteral("1  bunny.obj")});
+        // The model's file name and path are the user's data, the axis names symbols, not texts of ours.
+        const QStringList bad = unmarkedTexts(&window, {QStringLiteral("1  bunny.obj"), QStringLiteral("bunny.obj"),
+                                                        QStringLiteral(ORIGAMIC_SAMPLE_MODEL), QStringLiteral("y "),
+                                                        QStringLiteral("z ")});
         QVERIFY2(bad.isEmpty(), listed(bad).constData());
     }
 

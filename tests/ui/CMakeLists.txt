@@ -72,3 +72,8 @@ if(ORIGAMIC_XVFB_RUN)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/StudioSmoke.cmake)
   set_tests_properties(ui.studio_smoke PROPERTIES TIMEOUT 300)
 endif()
+
+# The language switch needs the translations the programs embed (built by app/'s lrelease step).
+get_target_property(origamic_qm_files origamic ORIGAMIC_QM_FILES)
+qt_add_resources(test_main_window "test_main_window_translations" PREFIX /i18n BASE ${PROJECT_BINARY_DIR}/app
+                 FILES ${origamic_qm_files})

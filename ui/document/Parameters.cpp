@@ -6,6 +6,10 @@ namespace origamic::ui {
 
 namespace {
 
+// Each choice is its own message, so a translation (or the pseudo locale) cannot merge or split them.
+const char* const depthModeChoices[] = {QT_TRANSLATE_NOOP("Parameters", "Rank"),
+                                        QT_TRANSLATE_NOOP("Parameters", "Longest path"), nullptr};
+
 // Ranges follow the core's validate() functions, narrowed where a wider value makes no sense on paper.
 std::vector<ParameterInfo> makeTable()
 {
@@ -55,7 +59,7 @@ std::vector<ParameterInfo> makeTable()
          0, 1, 1, 0, S::Layout,
          [](const P& p) { return p.layers.mode == DepthMode::Rank ? 0.0 : 1.0; },
          [](P& p, double v) { p.layers.mode = v < 0.5 ? DepthMode::Rank : DepthMode::LongestPath; },
-         QT_TRANSLATE_NOOP("Parameters", "Rank|Longest path")},
+         depthModeChoices},
         {"kappa", QT_TRANSLATE_NOOP("Parameters", "Layers"), QT_TRANSLATE_NOOP("Parameters", "Depth step κ / Δd"), "mm",
          QT_TRANSLATE_NOOP("Parameters", "Distance between neighbouring depth ranks; shrunk when the ground is too short."),
          0.5, 100, 0.5, 1, S::Layout, [](const P& p) { return p.layers.kappaMm; },
@@ -121,8 +125,9 @@ QString translatedGroup(const ParameterInfo& info) { return QCoreApplication::tr
 
 QStringList translatedChoices(const ParameterInfo& info)
 {
-    if (!info.choices) return {};
-    return QCoreApplication::translate("Parameters", info.choices).split(QLatin1Char('|'));
+    QStringList choices;
+    for (const char* const* c = info.choices; c && *c; ++c) choices << QCoreApplication::translate("Parameters", *c);
+    return choices;
 }
 
 } // namespace origamic::ui

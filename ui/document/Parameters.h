@@ -23,7 +23,7 @@ struct ParameterInfo {
     PipelineStage stage;  ///< The first stage a change reruns.
     double (*get)(const PipelineParams&);
     void (*set)(PipelineParams&, double);
-    const char* choices = nullptr;  ///< "a|b": a combo box whose index is the value.
+    const char* const* choices = nullptr;  ///< Null-terminated source texts: a combo box whose index is the value.
 };
 
 /// The table, in panel order.

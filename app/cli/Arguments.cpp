@@ -88,17 +88,21 @@ void Arguments::parseCardSize(const QString& option, const QString& text, CardSp
     card.heightMm = parseNumber(option, parts[1], 20, 2000);
 }
 
+Vec2 Arguments::parsePoint(const QString& option, const QString& text)
+{
+    const QStringList xy = text.split(QLatin1Char(','));
+    if (xy.size() != 2)
+        throw UsageError(tr("%1: a point is X,Y in card millimetres, got \"%2\"").arg(option, text));
+    return {parseNumber(option, xy[0], -1e4, 1e4), parseNumber(option, xy[1], -1e4, 1e4)};
+}
+
 std::vector<MergeGroup> Arguments::parseMerges(const QString& option, const QString& text)
 {
     std::vector<MergeGroup> groups;
     for (const QString& groupText : text.split(QLatin1Char(';'), Qt::SkipEmptyParts)) {
         MergeGroup group;
-        for (const QString& pointText : groupText.split(QLatin1Char('+'), Qt::SkipEmptyParts)) {
-            const QStringList xy = pointText.split(QLatin1Char(','));
-            if (xy.size() != 2)
-                throw UsageError(tr("%1: a point is X,Y in card millimetres, got \"%2\"").arg(option, pointText));
-            group.push_back({parseNumber(option, xy[0], -1e4, 1e4), parseNumber(option, xy[1], -1e4, 1e4)});
-        }
+        for (const QString& pointText : groupText.split(QLatin1Char('+'), Qt::SkipEmptyParts))
+            group.push_back(parsePoint(option, pointText));
         if (group.size() < 2)
             throw UsageError(tr("%1: a merge joins at least two points, \"%2\" has one").arg(option, groupText));
         groups.push_back(std::move(group));

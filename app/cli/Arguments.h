@@ -44,6 +44,8 @@ public:
     static Orientation parseOrientation(const QString& option, const QString& text);
     /// "WxH" in millimetres.
     static void parseCardSize(const QString& option, const QString& text, CardSpec& card);
+    /// "X,Y": one card point in mm.
+    static Vec2 parsePoint(const QString& option, const QString& text);
     /// "X,Y+X,Y[+...]" card points in mm; several groups separated by ';'.
     static std::vector<MergeGroup> parseMerges(const QString& option, const QString& text);
 

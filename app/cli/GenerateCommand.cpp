@@ -5,6 +5,8 @@
 #include "output/Export.h"
 #include "pipeline/Pipeline.h"
 
+#include <utility>
+
 namespace origamic::cli {
 
 namespace {
@@ -23,6 +25,37 @@ const char* ruleName(PaperRule rule)
     return "-";
 }
 
+/// "A:B" split at its one colon; UsageError naming `option` and `form` otherwise.
+std::pair<QString, QString> splitPair(const QString& option, const QString& text, const QString& form)
+{
+    const QStringList parts = text.split(QLatin1Char(':'));
+    if (parts.size() != 2)
+        throw UsageError(GenerateCommand::tr("%1: expected %2, got \"%3\"").arg(option, form, text));
+    return {parts[0], parts[1]};
+}
+
+/// A graph edit of the layers (core GraphEdit), addressed by card points in mm.
+GraphEdit parseEdit(const QString& option, const QString& text)
+{
+    GraphEdit e;
+    if (option == QLatin1String("--move-layer")) {
+        const auto [point, rank] = splitPair(option, text, QStringLiteral("X,Y:RANK"));
+        e.kind = GraphEdit::Kind::MoveToRank;
+        e.anchorMm = Arguments::parsePoint(option, point);
+        e.rank = Arguments::parseInteger(option, rank, 0, 1000);
+    } else if (option == QLatin1String("--merge-layers")) {
+        const auto [a, b] = splitPair(option, text, QStringLiteral("X1,Y1:X2,Y2"));
+        e.kind = GraphEdit::Kind::Merge;
+        e.anchorMm = Arguments::parsePoint(option, a);
+        e.otherMm = Arguments::parsePoint(option, b);
+    } else {
+        e.kind = GraphEdit::Kind::Delete;
+        e.anchorMm = Arguments::parsePoint(option, text);
+        e.removeFromCard = option == QLatin1String("--remove-layer");
+    }
+    return e;
+}
+
 } // namespace
 
 QString GenerateCommand::help()
@@ -37,6 +70,13 @@ QString GenerateCommand::help()
              "  --min-connection MM   narrowest connection width in mm (default 3)\n"
              "  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)\n"
              "  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)\n"
+             "Layer edits (card points in mm: x right of the centre line, y above the ground;\n"
+             "repeatable, applied in the order given, before the refinement):\n"
+             "  --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)\n"
+             "  --delete-layer X,Y          delete the layer under X,Y; its pixels join the neighbour\n"
+             "                              sharing the longest border\n"
+             "  --remove-layer X,Y          delete the layer under X,Y and cut its pixels off the card\n"
+             "  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2\n"
              "Output:\n"
              "  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)\n"
              "  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend\n"
@@ -85,6 +125,9 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
         else if (t == QLatin1String("--vertical-width"))
             params.layout.verticalWidthMm = Arguments::parseNumber(t, args.value(t), 0.5, 200);
         else if (t == QLatin1String("--nu")) params.layout.nu = Arguments::parseNumber(t, args.value(t), 1e-6, 1e6);
+        else if (t == QLatin1String("--move-layer") || t == QLatin1String("--delete-layer")
+                 || t == QLatin1String("--remove-layer") || t == QLatin1String("--merge-layers"))
+            params.edits.push_back(parseEdit(t, args.value(t)));
         else if (isOption || t.startsWith(QLatin1Char('-'))) {
             if (!parseShapeOption(args, t, o)) throw UsageError(tr("unknown option %1").arg(t));
         } else if (!haveModel) {
@@ -164,6 +207,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
                                   {"light", std::to_string(params.shape.light.x) + "," + std::to_string(params.shape.light.y)
                                                 + "," + std::to_string(params.shape.light.z)}};
         context.silhouetteIoU = card.silhouetteIoU;
+        context.initialLayers = card.initialLayers.layers;
 
         if (!card.rigid()) {
             err << tr("error: could not make a rigid card: %1\n").arg(q(card.failure));

@@ -134,42 +134,71 @@ std::vector<char> simulateColumn(const Context& ctx, const std::vector<int>& col
     return kept;
 }
 
-int countPieces(const LabelMap& f, int label)
+void grow(std::array<int, 4>& box, int x, int y)
 {
-    // Bounding box first, so the flood fill touches only the layer's neighbourhood.
-    int x0 = f.width, x1 = -1, y0 = f.height, y1 = -1;
-    for (int y = 0; y < f.height; ++y)
-        for (int x = 0; x < f.width; ++x)
-            if (f.at(x, y) == label) {
-                x0 = std::min(x0, x);
-                x1 = std::max(x1, x);
-                y0 = std::min(y0, y);
-                y1 = std::max(y1, y);
+    box = {std::min(box[0], x), std::min(box[1], y), std::max(box[2], x), std::max(box[3], y)};
+}
+
+/// The box of layer `id` (see Context::boxes), computed for every layer in one scan on first use.
+const std::array<int, 4>& boxOf(const Context& ctx, int id)
+{
+    const LabelMap& f = ctx.layout->front;
+    if (ctx.boxes.empty()) {
+        ctx.boxes.assign(ctx.dpx.size(), {f.width, f.height, -1, -1});
+        for (int y = 0; y < f.height; ++y)
+            for (int x = 0; x < f.width; ++x) {
+                const int l = f.at(x, y);
+                if (l > 0 && static_cast<std::size_t>(l) < ctx.boxes.size()) grow(ctx.boxes[static_cast<std::size_t>(l)], x, y);
             }
-    if (x1 < 0) return 0;
-    const int w = x1 - x0 + 1, h = y1 - y0 + 1;
-    std::vector<char> seen(static_cast<std::size_t>(w) * h, 0);
-    std::vector<std::pair<int, int>> stack;
-    int pieces = 0;
-    for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-            if (f.at(x, y) != label || seen[static_cast<std::size_t>(y - y0) * w + (x - x0)]) continue;
-            ++pieces;
-            seen[static_cast<std::size_t>(y - y0) * w + (x - x0)] = 1;
-            stack.assign(1, {x, y});
-            while (!stack.empty()) {
-                auto [px, py] = stack.back();
-                stack.pop_back();
-                const int nx[4] = {px + 1, px - 1, px, px}, ny[4] = {py, py, py + 1, py - 1};
-                for (int k = 0; k < 4; ++k) {
-                    if (nx[k] < x0 || nx[k] > x1 || ny[k] < y0 || ny[k] > y1 || f.at(nx[k], ny[k]) != label) continue;
-                    char& s = seen[static_cast<std::size_t>(ny[k] - y0) * w + (nx[k] - x0)];
-                    if (s) continue;
-                    s = 1;
-                    stack.push_back({nx[k], ny[k]});
-                }
-            }
+    }
+    return ctx.boxes[static_cast<std::size_t>(id)];
+}
+
+/// 4-connected pieces of `label` inside box (x0, y0, x1, y1), which holds all its pixels: runs of
+/// the label row by row, joined with the overlapping runs of the row above (union-find).
+int countPieces(const LabelMap& f, int label, const std::array<int, 4>& box)
+{
+    const int x0 = std::max(0, box[0]), y0 = std::max(0, box[1]);
+    const int x1 = std::min(f.width - 1, box[2]), y1 = std::min(f.height - 1, box[3]);
+    if (x1 < x0 || y1 < y0) return 0;
+    thread_local std::vector<std::array<int, 3>> runs;  // c0, c1 (exclusive), parent
+    runs.clear();
+    auto root = [](int i) {
+        while (runs[static_cast<std::size_t>(i)][2] != i) {
+            auto& r = runs[static_cast<std::size_t>(i)];
+            r[2] = runs[static_cast<std::size_t>(r[2])][2];
+            i = r[2];
         }
+        return i;
+    };
+    int pieces = 0;
+    std::size_t above = 0, aboveEnd = 0;
+    for (int y = y0; y <= y1; ++y) {
+        const std::size_t rowStart = runs.size();
+        const std::int32_t* row = f.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(f.width);
+        std::size_t k = above;
+        for (int x = x0; x <= x1;) {
+            if (row[x] != label) {
+                ++x;
+                continue;
+            }
+            int e = x + 1;
+            while (e <= x1 && row[e] == label) ++e;
+            const int self = static_cast<int>(runs.size());
+            runs.push_back({x, e, self});
+            ++pieces;
+            while (k < aboveEnd && runs[k][1] <= x) ++k;
+            for (std::size_t j = k; j < aboveEnd && runs[j][0] < e; ++j) {
+                const int a = root(static_cast<int>(j)), b = root(self);
+                if (a == b) continue;
+                runs[static_cast<std::size_t>(std::max(a, b))][2] = std::min(a, b);
+                --pieces;
+            }
+            x = e;
+        }
+        above = rowStart;
+        aboveEnd = runs.size();
+    }
     return pieces;
 }
 
@@ -246,12 +275,15 @@ bool breaksALayer(const Context& ctx, const std::vector<PixelEdit>& edits, int* 
     if (losing.empty()) return false;
     LabelMap& f = ctx.layout->front;
     std::vector<int> before;
-    for (int id : losing) before.push_back(countPieces(f, id));
+    for (int id : losing) before.push_back(countPieces(f, id, boxOf(ctx, id)));
     for (const PixelEdit& e : edits) f.at(e.x, e.y) = e.label;
     int hit = 0;
     std::size_t i = 0;
     for (int id : losing) {
-        if (hit == 0 && countPieces(f, id) > before[i]) hit = id;
+        std::array<int, 4> box = boxOf(ctx, id);
+        for (const PixelEdit& e : edits)
+            if (e.label == id) grow(box, e.x, e.y);
+        if (hit == 0 && countPieces(f, id, box) > before[i]) hit = id;
         ++i;
     }
     for (auto it = edits.rbegin(); it != edits.rend(); ++it) f.at(it->x, it->y) = it->previous;
@@ -261,6 +293,9 @@ bool breaksALayer(const Context& ctx, const std::vector<PixelEdit>& edits, int* 
 
 void commit(Context& ctx, const Candidate& cand)
 {
+    if (!ctx.boxes.empty())
+        for (const PixelEdit& e : cand.edits)
+            if (e.label > 0) grow(ctx.boxes[static_cast<std::size_t>(e.label)], e.x, e.y);
     for (const PixelEdit& e : cand.edits) ctx.layout->front.at(e.x, e.y) = e.label;
     if (cand.extendIndex >= 0) {
         Connection& con = ctx.layout->connections[static_cast<std::size_t>(cand.extendIndex)];
@@ -543,9 +578,24 @@ std::vector<double> sheetWidthsMm(const SheetLayout& layout)
     const std::size_t n = layout.connections.size();
     std::vector<int> narrowest(n, INT_MAX), run(n, 0);
     std::vector<char> present(n, 0);
-    for (int c = 0; c <= layout.sheet.width; ++c) {
+    // Connection cells lie only in their own columns, between the rows just below h and h − d of
+    // their source (rebuildSheet), so only that box is read; the column after it ends every run.
+    const double p = layout.card.pxPerMm, half = layout.card.widthMm / 2;
+    const int frontRows = layout.front.height;
+    int cMin = layout.sheet.width, cMax = 0, rMin = layout.sheet.height, rMax = -1;
+    for (const Connection& con : layout.connections) {
+        const int hPx = static_cast<int>(std::lround(con.heightMm * p));
+        const int dSrc = con.source >= 1 && static_cast<std::size_t>(con.source) <= layout.layers.layers.size()
+            ? static_cast<int>(std::lround(layout.layers.layers[static_cast<std::size_t>(con.source - 1)].distanceMm * p))
+            : layout.sheet.height;
+        cMin = std::min(cMin, std::max(0, static_cast<int>(std::lround((con.x0Mm + half) * p))));
+        cMax = std::max(cMax, std::min(layout.sheet.width, static_cast<int>(std::lround((con.x1Mm + half) * p))));
+        rMin = std::min(rMin, std::max(0, frontRows - hPx));
+        rMax = std::max(rMax, std::min(layout.sheet.height - 1, frontRows - hPx - 1 + dSrc));
+    }
+    for (int c = cMin; c <= cMax; ++c) {
         std::fill(present.begin(), present.end(), 0);
-        for (int r = 0; c < layout.sheet.width && r < layout.sheet.height; ++r) {
+        for (int r = rMin; c < cMax && r <= rMax; ++r) {
             const int id = layout.sheet.at(c, r);
             if (id < 0) continue;
             const Patch& p = layout.patches[static_cast<std::size_t>(id)];

@@ -127,6 +127,37 @@ std::map<int, int> topsOf(const LabelMap& f, int source, Pred above)
     return tops;
 }
 
+/// Adds a reinforcing horizontal strip from `source` on the widest window of `tops` that takes one
+/// (§5.2), first within ε and then, when none does, at any erosion: a strip that eats into its
+/// source is better than a card that falls. The new connection's index, or −1. `firstWhy` is why
+/// the attempt within ε failed (empty when it passed); `lastWhy`, if given, why the last failed.
+template <typename TargetOf>
+int addStrip(SheetLayout& layout, const LayoutParams& params, int source, const std::map<int, int>& tops,
+             TargetOf targetOf, std::string& firstWhy, std::string* lastWhy = nullptr)
+{
+    LayoutParams relaxed = params;
+    relaxed.epsilon = std::numeric_limits<double>::max();
+    firstWhy.clear();
+    std::string why;
+    for (const LayoutParams* attempt : std::array<const LayoutParams*, 2>{&params, &relaxed}) {
+        Context ctx = makeContext(layout, *attempt);
+        for (const Window& w : windowsOf(tops, ctx.bandPx)) {
+            if (w.width() < ctx.minPx) break;
+            why.clear();
+            Candidate cand = horizontalCandidate(ctx, source, targetOf(w), w.c0, w.c1, w.minRow, w.maxRow, why);
+            if (!why.empty()) continue;
+            cand.con.reinforcement = true;
+            if (place(ctx, cand, true, why)) {
+                if (lastWhy) lastWhy->clear();
+                return static_cast<int>(layout.connections.size()) - 1;
+            }
+        }
+        if (attempt == &params) firstWhy = why;
+    }
+    if (lastWhy) *lastWhy = why;
+    return -1;
+}
+
 void finish(SheetLayout& layout)
 {
     rebuild(layout);
@@ -275,36 +306,18 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params)
     // (a) No connection back to a deeper patch: add one on its widest free top stretch. When no
     // stretch passes ε (eq. 5.5), physics wins: the least eroding one is better than a falling card.
     if (!toDeeper) {
-        LayoutParams relaxed = params;
-        relaxed.epsilon = std::numeric_limits<double>::max();
+        const auto tops = topsOf(layout.front, layer, [&](int above) { return ctx.distance(above) < dL; });
         std::string firstWhy;
-        for (const LayoutParams* attempt : std::array<const LayoutParams*, 2>{&params, &relaxed}) {
-            Context actx = makeContext(layout, *attempt);
-            const LabelMap& f = layout.front;
-            const auto tops = topsOf(f, layer, [&](int above) { return actx.distance(above) < dL; });
-            for (const Window& w : windowsOf(tops, actx.bandPx)) {
-                if (w.width() < actx.minPx) break;
-                std::map<int, int> votes;
-                for (int c = w.c0; c < w.c1; ++c) ++votes[f.at(c, tops.at(c) - 1)];
-                const int target = std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) {
-                                       return a.second < b.second;
-                                   })->first;
-                why.clear();
-                Candidate cand = horizontalCandidate(actx, layer, target, w.c0, w.c1, w.minRow, w.maxRow, why);
-                if (!why.empty()) continue;
-                cand.con.reinforcement = true;
-                if (place(actx, cand, true, why)) {
-                    changed = true;
-                    break;
-                }
-            }
-            if (changed) break;
-            if (firstWhy.empty()) firstWhy = why;
-        }
+        const int added = addStrip(layout, params, layer, tops, [&](const Window& w) {
+            std::map<int, int> votes;
+            for (int c = w.c0; c < w.c1; ++c) ++votes[layout.front.at(c, tops.at(c) - 1)];
+            return std::max_element(votes.begin(), votes.end(), [](auto& a, auto& b) { return a.second < b.second; })->first;
+        }, firstWhy);
+        changed = added >= 0 || changed;
         ctx = makeContext(layout, params);
-        if (!changed && !firstWhy.empty())
+        if (added < 0 && !firstWhy.empty())
             layout.notes.push_back(layerName(layer) + ": no connection to a deeper patch could be added, " + firstWhy);
-        else if (changed && !firstWhy.empty())
+        else if (added >= 0 && !firstWhy.empty())
             layout.notes.push_back(layerName(layer) + ": reinforced with a connection beyond ε, " + firstWhy);
         why.clear();
     }
@@ -337,18 +350,12 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params)
                     count = n;
                 }
             if (front > 0) {
+                // The strip is what holds the layer up: beyond ε (eq. 5.5) if it must, as in (a).
                 const auto tops = topsOf(f, front, [&](int above) { return above == layer; });
-                for (const Window& w : windowsOf(tops, ctx.bandPx)) {
-                    if (w.width() < ctx.minPx) break;
-                    Candidate cand = horizontalCandidate(ctx, front, layer, w.c0, w.c1, w.minRow, w.maxRow, why);
-                    if (!why.empty()) continue;
-                    cand.con.reinforcement = true;
-                    if (place(ctx, cand, true, why)) {
-                        best = static_cast<int>(layout.connections.size()) - 1;
-                        changed = true;
-                        break;
-                    }
-                }
+                std::string firstWhy;
+                best = addStrip(layout, params, front, tops, [&](const Window&) { return layer; }, firstWhy, &why);
+                changed = best >= 0 || changed;
+                ctx = makeContext(layout, params);
             } else
                 why = "no front layer below it";
         }

@@ -4,6 +4,7 @@
 
 #include "layout/Layout.h"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -62,6 +63,9 @@ struct Context {
     std::vector<int> order;  ///< Claim order by layer id (front first, then id), as rebuildSheet.
     int bandPx = 1;          ///< 2κ/3 in pixels (§5.2 sub-segment height).
     int minPx = 1;           ///< minConnectionMm in pixels.
+    /// Per layer id, a box (x0, y0, x1, y1 inclusive) holding all its front pixels, filled on first
+    /// use and grown by commit(): a superset, so flood fills need not scan the whole front view.
+    mutable std::vector<std::array<int, 4>> boxes;
     int distance(int id) const { return id <= 0 ? 0 : dpx[static_cast<std::size_t>(id)]; }
     int toPx(double mm) const;
     double toMm(int px) const { return px / pxPerMm; }

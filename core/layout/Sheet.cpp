@@ -2,31 +2,49 @@
 #include "layout/Layout.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
-#include <queue>
 #include <stdexcept>
 
 namespace origamic {
 
 namespace {
 
-constexpr int kUnclaimed = -2;
-
 int toPx(double mm, double pxPerMm) { return static_cast<int>(std::lround(mm * pxPerMm)); }
 
-/// Owner of a sheet pixel before patches are split into connected pieces.
-struct Owner {
-    enum Kind : std::int8_t { None, Backdrop, Ground, Layer, Connection } kind = None;
-    int index = 0;  // layer id or connection index
-    bool operator==(const Owner&) const = default;
-};
+/// Owner of a sheet pixel before patches are split into connected pieces, packed in one int:
+/// the kind in the top bits, the layer id or connection index below.
+enum OwnerKind : std::uint32_t { Backdrop = 1, Ground = 2, LayerOwner = 3, ConnectionOwner = 4 };
+constexpr int kKindShift = 27;
+constexpr std::uint32_t kIndexMask = (1u << kKindShift) - 1;
+constexpr std::uint32_t owner(OwnerKind kind, int index) { return (static_cast<std::uint32_t>(kind) << kKindShift) | static_cast<std::uint32_t>(index); }
+constexpr OwnerKind kindOf(std::uint32_t o) { return static_cast<OwnerKind>(o >> kKindShift); }
+constexpr int indexOf(std::uint32_t o) { return static_cast<int>(o & kIndexMask); }
+constexpr bool claimed(std::uint32_t o) { return kindOf(o) == LayerOwner || kindOf(o) == ConnectionOwner; }
 
 /// Distance in whole pixels of a layer id (0 = backdrop).
 int layerDistancePx(const SheetLayout& layout, int layer)
 {
     if (layer <= 0) return 0;
     return toPx(layout.layers.layers.at(static_cast<std::size_t>(layer - 1)).distanceMm, layout.card.pxPerMm);
+}
+
+/// A run of equal owners in one sheet row, a node of the union-find that splits owners into pieces.
+struct OwnerRun {
+    int row = 0, c0 = 0, c1 = 0;
+    std::uint32_t owner = 0;
+    int parent = 0;
+};
+
+int findRoot(std::vector<OwnerRun>& runs, int i)
+{
+    while (runs[static_cast<std::size_t>(i)].parent != i) {
+        OwnerRun& r = runs[static_cast<std::size_t>(i)];
+        r.parent = runs[static_cast<std::size_t>(r.parent)].parent;
+        i = r.parent;
+    }
+    return i;
 }
 
 } // namespace
@@ -39,29 +57,78 @@ void rebuildSheet(SheetLayout& layout)
     const int rows = layout.sheetRows();
     const int centre = frontRows;  // sheet row index of the first row below the central fold (v < 0)
     const double p = card.pxPerMm;
+    const auto at = [cols](int c, int r) { return static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(c); };
 
-    Raster<Owner> owner(cols, rows);
-    for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < cols; ++c) owner.at(c, r) = {r < centre ? Owner::Backdrop : Owner::Ground, 0};
+    const auto layerCount = layout.layers.layers.size();
+    std::vector<int> dpx(layerCount + 1, 0);
+    for (const Layer& l : layout.layers.layers) dpx[static_cast<std::size_t>(l.id)] = layerDistancePx(layout, l.id);
+
+    // Only a box of the sheet holds anything but backdrop and ground: the layers' cells
+    // (v = y − d) and the connections' cells. Outside it every row is plain backdrop (v > 0) or
+    // ground, so only the box gets a raster of owners; outside rows enter the pieces as whole runs.
+    int bx0 = cols, bx1 = -1, by0 = rows, by1 = -1;
+    const auto include = [&](int c0, int c1, int r0, int r1) {
+        r0 = std::max(r0, 0);
+        r1 = std::min(r1, rows - 1);
+        if (c1 < c0 || r1 < r0) return;
+        bx0 = std::min(bx0, c0);
+        bx1 = std::max(bx1, c1);
+        by0 = std::min(by0, r0);
+        by1 = std::max(by1, r1);
+    };
+    {
+        std::vector<std::array<int, 4>> boxes(layerCount + 1, {cols, frontRows, -1, -1});
+        for (int rf = 0; rf < frontRows; ++rf) {
+            const std::int32_t* frontRow = layout.front.data() + static_cast<std::size_t>(rf) * static_cast<std::size_t>(cols);
+            for (int c = 0; c < cols; ++c) {
+                const int id = frontRow[c];
+                if (id <= 0 || static_cast<std::size_t>(id) > layerCount) continue;
+                std::array<int, 4>& bb = boxes[static_cast<std::size_t>(id)];
+                bb = {std::min(bb[0], c), std::min(bb[1], rf), std::max(bb[2], c), std::max(bb[3], rf)};
+            }
+        }
+        for (std::size_t id = 1; id <= layerCount; ++id)
+            include(boxes[id][0], boxes[id][2], boxes[id][1] + dpx[id], boxes[id][3] + dpx[id]);
+    }
+    for (const Connection& con : layout.connections) {
+        const int rowAbove = frontRows - toPx(con.heightMm, p) - 1;
+        if (rowAbove < 0 || rowAbove + 1 >= frontRows) continue;
+        include(std::max(0, toPx(con.x0Mm + card.widthMm / 2, p)), std::min(cols, toPx(con.x1Mm + card.widthMm / 2, p)) - 1,
+                rowAbove + 1, rowAbove + layerDistancePx(layout, con.source));
+    }
+    const bool anyBox = bx1 >= bx0;
+    const int bw = anyBox ? bx1 - bx0 + 1 : 0, bh = anyBox ? by1 - by0 + 1 : 0;
+    const auto plain = [centre](int r) { return owner(r < centre ? Backdrop : Ground, 0); };
+    // Rebuilt after every change of the refinement at about the same size: the scratch raster is kept.
+    thread_local std::vector<std::uint32_t> owners;
+    owners.resize(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh));
+    for (int r = by0; r <= by1; ++r)
+        std::fill_n(owners.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(r - by0) * static_cast<std::size_t>(bw)), bw, plain(r));
+    const auto ownerAt = [&](int c, int r) -> std::uint32_t& {
+        return owners[static_cast<std::size_t>(r - by0) * static_cast<std::size_t>(bw) + static_cast<std::size_t>(c - bx0)];
+    };
 
     // Front layers claim the sheet first (GEOMETRY.md): a deeper layer loses what they already hold.
+    // One pass over the front view: a cell goes to the layer earliest in the claim order.
     std::vector<int> order;
     for (const Layer& l : layout.layers.layers) order.push_back(l.id);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
         return layout.layers.layers[static_cast<std::size_t>(a - 1)].distanceMm
             > layout.layers.layers[static_cast<std::size_t>(b - 1)].distanceMm;
     });
-    Raster<std::uint8_t> claimed(cols, rows, 0);
-    for (int id : order) {
-        const int dpx = layerDistancePx(layout, id);
-        for (int rf = 0; rf < frontRows; ++rf)
-            for (int c = 0; c < cols; ++c) {
-                if (layout.front.at(c, rf) != id) continue;
-                const int rs = rf + dpx;  // v = y − d
-                if (rs >= rows || claimed.at(c, rs)) continue;
-                owner.at(c, rs) = {Owner::Layer, id};
-                claimed.at(c, rs) = 1;
-            }
+    std::vector<int> priority(layerCount + 1, 0);
+    for (std::size_t i = 0; i < order.size(); ++i) priority[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
+    for (int rf = 0; rf < frontRows; ++rf) {
+        const std::int32_t* frontRow = layout.front.data() + static_cast<std::size_t>(rf) * static_cast<std::size_t>(cols);
+        for (int c = 0; c < cols; ++c) {
+            const int id = frontRow[c];
+            if (id <= 0 || static_cast<std::size_t>(id) > layerCount) continue;
+            const int rs = rf + dpx[static_cast<std::size_t>(id)];  // v = y − d
+            if (rs >= rows) continue;
+            std::uint32_t& o = ownerAt(c, rs);
+            if (kindOf(o) == LayerOwner && priority[static_cast<std::size_t>(indexOf(o))] < priority[static_cast<std::size_t>(id)]) continue;
+            o = owner(LayerOwner, id);
+        }
     }
 
     // Connections: per column from the source's top (v = h − d_source) to the far end visible
@@ -84,12 +151,9 @@ void rebuildSheet(SheetLayout& layout)
             const int top = rowAbove + 1 + dFar;  // sheet row of the first pixel below v = h − d_far
             const int bottom = rowAbove + dSrc;   // sheet row of the last pixel above v = h − d_source
             bool free = true;
-            for (int r = top; r <= bottom && free; ++r) free = r >= 0 && r < rows && !claimed.at(c, r);
+            for (int r = top; r <= bottom && free; ++r) free = r >= 0 && r < rows && !claimed(ownerAt(c, r));
             if (!free) continue;
-            for (int r = top; r <= bottom; ++r) {
-                owner.at(c, r) = {Owner::Connection, static_cast<int>(ci)};
-                claimed.at(c, r) = 1;
-            }
+            for (int r = top; r <= bottom; ++r) ownerAt(c, r) = owner(ConnectionOwner, static_cast<int>(ci));
             ++kept;
         }
         if (kept < c1 - c0)
@@ -97,64 +161,95 @@ void rebuildSheet(SheetLayout& layout)
                                    + " of its columns had no room on the sheet");
     }
 
-    // Patches: connected pieces of each owner. Ground and backdrop pieces touching the sheet's
-    // border are the held halves (patches 1 and 0); other pieces of them are loose.
-    layout.sheet = LabelMap(cols, rows, -1);
+    // Patches: 4-connected pieces of each owner, found on runs of equal owners row by row (a
+    // union-find over runs), numbered in the raster order of their first pixel. Ground and
+    // backdrop pieces touching the sheet's border are the held halves (patches 0 and 1); other
+    // pieces of them are loose.
+    thread_local std::vector<OwnerRun> runs;
+    runs.clear();
+    std::size_t previousRow = 0;  // first run of the row above
+    const auto addRun = [&](int r, int c0, int c1, std::uint32_t o, std::size_t rowStart) {
+        if (runs.size() > rowStart && runs.back().owner == o && runs.back().c1 == c0) runs.back().c1 = c1;
+        else runs.push_back({r, c0, c1, o, static_cast<int>(runs.size())});
+    };
+    for (int r = 0; r < rows; ++r) {
+        const std::size_t rowStart = runs.size();
+        if (!anyBox || r < by0 || r > by1) {
+            addRun(r, 0, cols, plain(r), rowStart);
+        } else {
+            if (bx0 > 0) addRun(r, 0, bx0, plain(r), rowStart);
+            const std::uint32_t* row = &ownerAt(bx0, r);
+            for (int c = 0; c < bw;) {
+                int e = c + 1;
+                while (e < bw && row[e] == row[c]) ++e;
+                addRun(r, bx0 + c, bx0 + e, row[c], rowStart);
+                c = e;
+            }
+            if (bx1 + 1 < cols) addRun(r, bx1 + 1, cols, plain(r), rowStart);
+        }
+        // Runs of the row above overlapping a run with the same owner are the same piece.
+        std::size_t above = previousRow;
+        for (std::size_t self = rowStart; self < runs.size(); ++self) {
+            const int c0 = runs[self].c0, c1 = runs[self].c1;
+            while (above < rowStart && runs[above].c1 <= c0) ++above;
+            for (std::size_t k = above; k < rowStart && runs[k].c0 < c1; ++k) {
+                if (runs[k].owner != runs[self].owner) continue;
+                const int a = findRoot(runs, static_cast<int>(k)), b = findRoot(runs, static_cast<int>(self));
+                if (a != b) runs[static_cast<std::size_t>(std::max(a, b))].parent = std::min(a, b);
+            }
+        }
+        previousRow = rowStart;
+    }
+    // A root is its piece's first run in raster order, so ascending roots are the discovery order.
+    std::vector<int> idOfRoot(runs.size(), -1);
+    std::vector<char> touchesBorder(runs.size(), 0);
+    std::vector<int> pixelsOfRoot(runs.size(), 0);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const auto root = static_cast<std::size_t>(findRoot(runs, static_cast<int>(i)));
+        const OwnerRun& run = runs[i];
+        pixelsOfRoot[root] += run.c1 - run.c0;
+        if ((kindOf(run.owner) == Backdrop && run.row == 0) || (kindOf(run.owner) == Ground && run.row == rows - 1))
+            touchesBorder[root] = 1;
+    }
     layout.patches.clear();
     layout.patches.push_back({0, PatchKind::Backdrop, 0, -1, 0, 0, 0});
     layout.patches.push_back({1, PatchKind::Ground, 0, -1, 0, 0, 0});
-    std::vector<int> queueX, queueY;
-    for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < cols; ++c) {
-            if (layout.sheet.at(c, r) != -1) continue;
-            const Owner o = owner.at(c, r);
-            // Flood the piece first, then decide its patch id.
-            std::vector<std::pair<int, int>> piece;
-            bool touchesBorder = false;
-            std::queue<std::pair<int, int>> q;
-            q.push({c, r});
-            layout.sheet.at(c, r) = kUnclaimed;
-            while (!q.empty()) {
-                auto [x, y] = q.front();
-                q.pop();
-                piece.push_back({x, y});
-                if ((o.kind == Owner::Backdrop && y == 0) || (o.kind == Owner::Ground && y == rows - 1))
-                    touchesBorder = true;
-                const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
-                for (int k = 0; k < 4; ++k) {
-                    if (!layout.sheet.contains(nx[k], ny[k]) || layout.sheet.at(nx[k], ny[k]) != -1) continue;
-                    if (!(owner.at(nx[k], ny[k]) == o)) continue;
-                    layout.sheet.at(nx[k], ny[k]) = kUnclaimed;
-                    q.push({nx[k], ny[k]});
-                }
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        if (static_cast<std::size_t>(runs[i].parent) != i) continue;
+        const std::uint32_t o = runs[i].owner;
+        int id = 0;
+        if (kindOf(o) == Backdrop && touchesBorder[i]) id = 0;
+        else if (kindOf(o) == Ground && touchesBorder[i]) id = 1;
+        else {
+            Patch patch;
+            patch.id = static_cast<int>(layout.patches.size());
+            switch (kindOf(o)) {
+            case Backdrop: patch.kind = PatchKind::Backdrop; break;
+            case Ground: patch.kind = PatchKind::Ground; break;
+            case LayerOwner:
+                patch.kind = PatchKind::Layer;
+                patch.layer = indexOf(o);
+                patch.distanceMm = layerDistancePx(layout, indexOf(o)) / p;
+                break;
+            case ConnectionOwner:
+                patch.kind = PatchKind::Connection;
+                patch.connection = indexOf(o);
+                patch.heightMm = toPx(layout.connections[static_cast<std::size_t>(indexOf(o))].heightMm, p) / p;
+                break;
             }
-            int id = 0;
-            if (o.kind == Owner::Backdrop && touchesBorder) id = 0;
-            else if (o.kind == Owner::Ground && touchesBorder) id = 1;
-            else {
-                Patch patch;
-                patch.id = static_cast<int>(layout.patches.size());
-                switch (o.kind) {
-                case Owner::Backdrop: patch.kind = PatchKind::Backdrop; break;
-                case Owner::Ground: patch.kind = PatchKind::Ground; break;
-                case Owner::Layer:
-                    patch.kind = PatchKind::Layer;
-                    patch.layer = o.index;
-                    patch.distanceMm = layerDistancePx(layout, o.index) / p;
-                    break;
-                case Owner::Connection:
-                    patch.kind = PatchKind::Connection;
-                    patch.connection = o.index;
-                    patch.heightMm = toPx(layout.connections[static_cast<std::size_t>(o.index)].heightMm, p) / p;
-                    break;
-                case Owner::None: break;
-                }
-                layout.patches.push_back(patch);
-                id = patch.id;
-            }
-            for (auto [x, y] : piece) layout.sheet.at(x, y) = id;
-            layout.patches[static_cast<std::size_t>(id)].pixelCount += static_cast<int>(piece.size());
+            layout.patches.push_back(patch);
+            id = patch.id;
         }
+        idOfRoot[i] = id;
+        layout.patches[static_cast<std::size_t>(id)].pixelCount += pixelsOfRoot[i];
+    }
+    if (layout.sheet.width != cols || layout.sheet.height != rows) layout.sheet = LabelMap(cols, rows, -1);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const OwnerRun& run = runs[i];
+        const int id = idOfRoot[static_cast<std::size_t>(findRoot(runs, static_cast<int>(i)))];
+        std::fill(layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c0, run.row)),
+                  layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c1, run.row)), id);
+    }
 
     // Folds: a horizontal pixel boundary between a vertical and a horizontal patch exactly at v = h − d.
     layout.folds.clear();
@@ -162,7 +257,15 @@ void rebuildSheet(SheetLayout& layout)
         int above = -1, below = -1, start = 0;
     };
     std::vector<Fold> central, others;
-    for (int r = 0; r + 1 < rows; ++r) {
+    // Two rows outside the box are each one patch across, the same one unless they meet at the
+    // central fold: only the rows next to the box and the central fold can hold folds.
+    std::vector<int> foldRows;
+    for (int r = anyBox ? std::max(0, by0 - 1) : 0; anyBox && r <= std::min(rows - 2, by1); ++r) foldRows.push_back(r);
+    if (centre - 1 >= 0 && centre - 1 <= rows - 2 && !std::binary_search(foldRows.begin(), foldRows.end(), centre - 1)) {
+        foldRows.push_back(centre - 1);
+        std::sort(foldRows.begin(), foldRows.end());
+    }
+    for (int r : foldRows) {
         const int boundaryPx = centre - (r + 1);  // v of the boundary in pixels
         Run run;
         auto flush = [&](int end) {
@@ -227,8 +330,9 @@ void rebuildSheet(SheetLayout& layout)
         kept.push_back(pt);
         kept.back().id = static_cast<int>(kept.size()) - 1;
     }
-    for (int& v : layout.sheet.pixels)
-        if (v >= 0) v = remap[static_cast<std::size_t>(v)];
+    if (kept.size() != layout.patches.size())
+        for (int& v : layout.sheet.pixels)
+            if (v >= 0) v = remap[static_cast<std::size_t>(v)];
     std::vector<Fold> keptFolds;
     for (Fold f : layout.folds) {
         f.verticalPatch = remap[static_cast<std::size_t>(f.verticalPatch)];

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace origamic {
 
@@ -52,6 +53,8 @@ struct ReportContext {
     std::map<std::string, std::string> textParameters;
     StageTimes times;
     double silhouetteIoU = 0;  ///< Front view of the pop-up against the model's silhouette.
+    /// The layers before the rigidity refinement merged any (after the user's edits); empty = not written.
+    std::vector<Layer> initialLayers;
 };
 
 void writeReport(const SheetLayout& layout, const StabilityReport& stability, const ReportContext& context,

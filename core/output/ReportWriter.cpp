@@ -52,7 +52,8 @@ void writeReport(const SheetLayout& layout, const StabilityReport& stability, co
                   {"distance", l.distanceMm},
                   {"mean_depth", l.meanDepth},
                   {"area_mm2", l.pixelCount * pxArea},
-                  {"touches_ground", l.touchesGround}};
+                  {"touches_ground", l.touchesGround},
+                  {"anchor", {{"x", l.anchorMm.x}, {"y", l.anchorMm.y}}}};
         const auto it = byLayer.find(l.id);
         const LayerStability* s = it == byLayer.end() ? nullptr : it->second;
         e["paper_rule"] = s ? static_cast<int>(s->paperRule) : 0;
@@ -61,6 +62,16 @@ void writeReport(const SheetLayout& layout, const StabilityReport& stability, co
         e["moving_patches"] = s ? s->movingPatches : std::vector<int>{};
         e["reason"] = s ? s->reason : std::string("not assessed");
         j["layers"].push_back(e);
+    }
+
+    if (!context.initialLayers.empty()) {
+        j["initial_layers"] = json::array();
+        for (const Layer& l : context.initialLayers)
+            j["initial_layers"].push_back({{"id", l.id},
+                                           {"depth_rank", l.rank},
+                                           {"distance", l.distanceMm},
+                                           {"area_mm2", l.pixelCount * pxArea},
+                                           {"anchor", {{"x", l.anchorMm.x}, {"y", l.anchorMm.y}}}});
     }
 
     j["connections"] = json::array();

@@ -67,6 +67,15 @@ int nearestNeighbourInDepth(const LayerSet& set, int layer)
     return best;
 }
 
+/// True (and `result` marked) when the caller's hook asks to abandon the run.
+bool stopIfCancelled(const PipelineParams& params, CardResult& result)
+{
+    if (!params.cancelled || !params.cancelled()) return false;
+    result.cancelled = true;
+    result.failure = "cancelled";
+    return true;
+}
+
 std::string describeLayer(const LayerSet& set, int layer)
 {
     const Vec2 a = set.layers[static_cast<std::size_t>(layer - 1)].anchorMm;
@@ -83,6 +92,7 @@ void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult&
     result.stability = assessStability(result.layout);
     result.initialStability = result.stability;
     for (int round = 0; round < params.maxRefinements && !result.stability.rigid; ++round) {
+        if (stopIfCancelled(params, result)) return;
         // Physics first: a connection that makes a layer rigid keeps the layer's shape.
         bool changed = false;
         for (const LayerStability& s : result.stability.layers) {
@@ -151,10 +161,13 @@ CardResult generateCard(const Scene& scene, const PipelineParams& params)
     params.validate();
     CardResult result;
     Stopwatch clock;
+    if (stopIfCancelled(params, result)) return result;
     result.projection = project(scene, params.card);
     clock.lap(result.times, "project");
+    if (stopIfCancelled(params, result)) return result;
     result.shape = runShapeStage(result.projection, params.shape, params.merges);
     for (const StageTime& t : result.shape.times) result.times.push_back({"shape." + t.stage, t.milliseconds});
+    if (stopIfCancelled(params, result)) return result;
     clock = Stopwatch();
     result.initialLayers = buildLayers(result.shape, params.card, params.layers, params.edits);
     clock.lap(result.times, "layers");
@@ -162,8 +175,10 @@ CardResult generateCard(const Scene& scene, const PipelineParams& params)
         result.failure = "the model is not visible on the card; check its orientation, rotation and scale";
         return result;
     }
+    if (stopIfCancelled(params, result)) return result;
     refineUntilRigid(result.initialLayers, params, result);
     clock.lap(result.times, "layout+refinement");
+    if (result.cancelled) return result;
     result.silhouetteIoU = silhouetteIoU(result.layout, result.projection.coverage);
     return result;
 }

@@ -10,6 +10,7 @@
 #include "shape/Shape.h"
 #include "stability/Stability.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct PipelineParams {
     std::vector<MergeGroup> merges;
     std::vector<GraphEdit> edits;
     int maxRefinements = 60;  ///< Reinforce-or-merge rounds before giving up.
+    /// Optional: asked between stages and at each refinement round; true abandons the run (a
+    /// worker thread whose parameters went stale). Must be cheap and thread-safe.
+    std::function<bool()> cancelled;
     void validate() const;    ///< Throws ParameterError naming the first bad parameter.
 };
 
@@ -37,11 +41,13 @@ struct CardResult {
     std::string failure;               ///< Empty when rigid; else why the card could not be made rigid.
     double silhouetteIoU = 0;          ///< Pop-up front view against the model's silhouette.
     StageTimes times;
+    bool cancelled = false;            ///< PipelineParams::cancelled said stop; `failure` is "cancelled".
     bool rigid() const { return failure.empty() && stability.rigid; }
 };
 
 /// Runs every stage. Never throws for a card that cannot be made rigid: `failure` says why.
-/// Throws ParameterError for bad parameters.
+/// Throws ParameterError for bad parameters. A cancelled run returns early with `cancelled` set,
+/// `failure == "cancelled"` and only the stages finished so far filled in.
 CardResult generateCard(const Scene& scene, const PipelineParams& params);
 
 /// The refinement alone: lays out `layers`, then reinforces or merges unstable layers (§5.4

@@ -36,7 +36,7 @@ for name, path, orient in models:
     checker = subprocess.run([str(build / "tests" / "checker" / "check_card_svg"), str(svg)],
                              capture_output=True, text=True) if svg.exists() else None
     if not report.exists():
-        rows.append(f"| {name} | – | – | – | failed (exit {run.returncode}) | – | – | – |")
+        rows.append(f"| {name} | – | – | – | – | – | failed (exit {run.returncode}) | – | – | – |")
         continue
     r = json.loads(report.read_text())
     layers = r["layers"]
@@ -46,7 +46,9 @@ for name, path, orient in models:
     total = sum(times.values())
     verdict = "rigid" if r["stability"]["rigid"] else "not rigid"
     check = {0: "valid, rigid", 1: "invalid", 3: "valid, not rigid"}.get(checker.returncode, "unreadable") if checker else "–"
-    rows.append(f"| {name} | {len(layers)} | {hor} / {len(cons) - hor} | {r['silhouette_iou']:.3f} | {verdict} "
+    initial = len(r.get("initial_layers", []))
+    strips = run.stdout.count("on the ground with a strip of its own")
+    rows.append(f"| {name} | {initial} | {len(layers)} | {strips} | {hor} / {len(cons) - hor} | {r['silhouette_iou']:.3f} | {verdict} "
                 f"| {check} | {total:.0f} | exit {run.returncode} |")
     stage_list = ", ".join(f"{k} {v:.1f}" for k, v in times.items())
     sections.append(f"### {name}\n\n![{name} layout](images/results/{name}.png)\n\n"
@@ -59,14 +61,16 @@ doc = ["# Results on real meshes", "",
        "(`tests/checker`), which reads only the SVG. IoU compares the pop-up's front view with the",
        "model's silhouette (target ≥ 0.85).", "",
        f"Machine: {cpu}, {platform.machine()}, 2 cores.", "",
-       "**Reading these results.** Every card is rigid by the physical test and the checker agrees,",
-       "and the IoU is high — but mostly because the refinement merges the animals down to one or two",
-       "layers before the linkage is rigid: a single layer standing on the ground with connections to",
-       "the backdrop is always rigid and always covers the silhouette. Keeping more layers rigid",
-       "(connection strips that reach the backdrop beside a floating layer, §5.2 segments that the",
-       "erosion score abandons today) is the main open work; the layer counts below say how far we are.", "",
-       "| model | layers | connections (horizontal / vertical) | IoU | stability | checker | total ms | CLI |",
-       "|---|---|---|---|---|---|---|---|", *rows, "", *sections]
+       "**Reading these results.** Every card is rigid by the physical test and the checker agrees.",
+       "*Layers at first* are the layers after the thesis' §4.2.2 merges of layers that no ground and no",
+       "shallower neighbour hold; *layers* are those left in the card. Before the refinement merges an",
+       "unstable layer it now tries to stand it on the ground with a strip of its own (a support at the",
+       "layer's distance, at least `--min-connection` wide, down through empty front view), kept only",
+       "when the linkage then holds more layers (*strips*); it merges the smallest unstable layer first.",
+       "Layers that float above another layer with no empty column below them (the bunny's ears, the",
+       "dino's head) still cannot be held and are merged, so those two stay at one layer.", "",
+       "| model | layers at first | layers | strips | connections (horizontal / vertical) | IoU | stability | checker | total ms | CLI |",
+       "|---|---|---|---|---|---|---|---|---|---|", *rows, "", *sections]
 (root / "docs" / "results.md").write_text("\n".join(doc) + "\n")
 print("\n".join(rows))
 sys.exit(0)

@@ -43,8 +43,10 @@ void note(LayerSet& set, std::string message) { set.notes.push_back({std::move(m
 Layer& layer(LayerSet& set, int id) { return set.layers[static_cast<std::size_t>(id - 1)]; }
 
 // Drops layers left without pixels, relabels the rest 1..N in their old order, and recomputes
-// pixel count, ground contact and anchor from the label map (meanDepth and segments are kept).
-void normalize(LayerSet& set)
+// pixel count and ground contact from the label map (meanDepth and segments are kept). Anchors are
+// found again for every layer, or only for `changed` (an id before relabelling) when no other
+// layer's pixels changed: a layer's anchor depends on its own pixels alone.
+void normalize(LayerSet& set, int changed = 0)
 {
     LabelMap& L = set.labels;
     const int n = static_cast<int>(set.layers.size());
@@ -67,28 +69,50 @@ void normalize(LayerSet& set)
     for (std::int32_t& l : L.pixels) l = newId[static_cast<std::size_t>(l)];
     set.layers = std::move(kept);
     if (set.layers.empty()) return;
+    const int only = changed > 0 && changed <= n ? newId[static_cast<std::size_t>(changed)] : 0;
 
     // Interior = a pixel whose four neighbours all carry its label; the distance to the nearest
     // non-interior pixel peaks at the layer's most interior point, which edits later look up.
-    cv::Mat interior(L.height, L.width, CV_8U, cv::Scalar(0));
-    for (int y = 0; y < L.height; ++y)
-        for (int x = 0; x < L.width; ++x) {
+    // The nearest non-interior pixel of a layer's pixel is on the layer's own rim, so the distances
+    // over its box (with a margin for the chamfer's knight steps) are those over the whole view.
+    int x0 = 0, y0 = 0, x1 = L.width - 1, y1 = L.height - 1;
+    for (int x = 0; x < L.width; ++x)
+        if (L.at(x, L.height - 1) > 0) layer(set, L.at(x, L.height - 1)).touchesGround = true;  // Last row stands on y = 0.
+    if (only > 0) {
+        x0 = L.width, y0 = L.height, x1 = -1, y1 = -1;
+        for (int y = 0; y < L.height; ++y)
+            for (int x = 0; x < L.width; ++x)
+                if (L.at(x, y) == only) {
+                    x0 = std::min(x0, x);
+                    x1 = std::max(x1, x);
+                    y0 = std::min(y0, y);
+                    y1 = std::max(y1, y);
+                }
+        constexpr int kMargin = 2;
+        x0 = std::max(0, x0 - kMargin);
+        y0 = std::max(0, y0 - kMargin);
+        x1 = std::min(L.width - 1, x1 + kMargin);
+        y1 = std::min(L.height - 1, y1 + kMargin);
+    }
+    const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+    cv::Mat interior(h, w, CV_8U, cv::Scalar(0));
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
             const std::int32_t l = L.at(x, y);
-            if (l == 0) continue;
-            if (y == L.height - 1) layer(set, l).touchesGround = true;  // Last row stands on y = 0.
+            if (l == 0 || (only > 0 && l != only)) continue;
             const bool inside = x > 0 && y > 0 && x + 1 < L.width && y + 1 < L.height && L.at(x - 1, y) == l &&
                                 L.at(x + 1, y) == l && L.at(x, y - 1) == l && L.at(x, y + 1) == l;
-            interior.at<std::uint8_t>(y, x) = inside ? 1 : 0;
+            interior.at<std::uint8_t>(y - y0, x - x0) = inside ? 1 : 0;
         }
     cv::Mat dist;
     cv::distanceTransform(interior, dist, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
     std::vector<float> best(set.layers.size(), -1.0f);
-    for (int y = 0; y < L.height; ++y) {
-        const float* d = dist.ptr<float>(y);
-        for (int x = 0; x < L.width; ++x) {
+    for (int y = y0; y <= y1; ++y) {
+        const float* d = dist.ptr<float>(y - y0);
+        for (int x = x0; x <= x1; ++x) {
             const std::int32_t l = L.at(x, y);
-            if (l == 0 || d[x] <= best[static_cast<std::size_t>(l - 1)]) continue;
-            best[static_cast<std::size_t>(l - 1)] = d[x];
+            if (l == 0 || (only > 0 && l != only) || d[x - x0] <= best[static_cast<std::size_t>(l - 1)]) continue;
+            best[static_cast<std::size_t>(l - 1)] = d[x - x0];
             layer(set, l).anchorMm = set.card.pixelToCard(x, y);
         }
     }
@@ -107,7 +131,7 @@ void absorb(LayerSet& set, int from, int into)
     t.segments.erase(std::unique(t.segments.begin(), t.segments.end()), t.segments.end());
     for (std::int32_t& l : set.labels.pixels)
         if (l == from) l = into;
-    normalize(set);
+    normalize(set, into);
 }
 
 // Layer neighbours of `a` (ground and backdrop excluded).

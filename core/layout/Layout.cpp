@@ -373,4 +373,45 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params)
     return changed;
 }
 
+bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params)
+{
+    params.validate();
+    if (layer < 1 || static_cast<std::size_t>(layer) > layout.layers.layers.size()) return false;
+    LabelMap& f = layout.front;
+    const Context ctx = makeContext(layout, params);
+    // Per column: the rows a strip needs, from below the layer's lowest pixel to the ground, when
+    // all of them are empty (anything else there would lose pixels or be hidden by the strip).
+    std::vector<int> need(static_cast<std::size_t>(f.width), -1);
+    for (int x = 0; x < f.width; ++x) {
+        int bottom = -1;
+        for (int y = f.height - 1; y >= 0 && bottom < 0; --y)
+            if (f.at(x, y) == layer) bottom = y;
+        if (bottom < 0 || bottom == f.height - 1) continue;
+        bool empty = true;
+        for (int y = bottom + 1; y < f.height && empty; ++y) empty = f.at(x, y) == 0;
+        if (empty) need[static_cast<std::size_t>(x)] = f.height - 1 - bottom;
+    }
+    // The window of minConnection columns whose tallest column is shortest: the least paper added.
+    const int w = ctx.minPx;
+    int best = -1, bestHeight = std::numeric_limits<int>::max();
+    for (int x0 = 0; x0 + w <= f.width; ++x0) {
+        int tallest = 0;
+        for (int x = x0; x < x0 + w && tallest >= 0; ++x)
+            tallest = need[static_cast<std::size_t>(x)] < 0 ? -1 : std::max(tallest, need[static_cast<std::size_t>(x)]);
+        if (tallest > 0 && tallest < bestHeight) {
+            bestHeight = tallest;
+            best = x0;
+        }
+    }
+    if (best < 0) {
+        layout.notes.push_back(layerName(layer) + ": no empty column " + std::to_string(params.minConnectionMm)
+                               + " mm wide below it down to the ground for a supporting strip");
+        return false;
+    }
+    for (int x = best; x < best + w; ++x)
+        for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y) f.at(x, y) = layer;
+    finish(layout);
+    return true;
+}
+
 } // namespace origamic

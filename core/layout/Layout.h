@@ -25,6 +25,12 @@ SheetLayout layoutCard(const LayerSet& layers, const LayoutParams& params);
 /// from a rigid front layer that also reaches the backdrop); true when it changed the layout.
 bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params);
 
+/// Stands floating layer `layer` on the ground: a strip of the layer (at its own distance), at
+/// least --min-connection wide, from its bottom straight down to the ground through empty front
+/// view, where the strip is shortest. A layer on the ground with a connection back to the backdrop
+/// is rigid (GEOMETRY.md). True when it changed the layout (rigidity is checked apart).
+bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params);
+
 /// Rebuilds sheet, patches and folds from layout.front and layout.connections.
 void rebuildSheet(SheetLayout& layout);
 

@@ -30,20 +30,29 @@ int connectionCount(const SheetLayout& layout, int layer)
     return n;
 }
 
-/// §5.4: first a layer with no connection, then one with a single connection, then any other.
+/// §5.4: first a layer with no connection, then one with a single connection, then any other;
+/// within a priority the smallest layer, so the big layers of the relief are kept longest.
 int pickUnstableLayer(const SheetLayout& layout, const StabilityReport& report)
 {
-    int best = 0, bestPriority = std::numeric_limits<int>::max();
+    int best = 0, bestPriority = std::numeric_limits<int>::max(), bestPixels = 0;
     for (const LayerStability& s : report.layers) {
         if (s.rigid) continue;
         const int n = connectionCount(layout, s.layer);
         const int priority = n == 0 ? 0 : n == 1 ? 1 : 2;
-        if (priority < bestPriority) {
+        const int pixels = layout.layers.layers[static_cast<std::size_t>(s.layer - 1)].pixelCount;
+        if (priority < bestPriority || (priority == bestPriority && pixels < bestPixels)) {
             bestPriority = priority;
+            bestPixels = pixels;
             best = s.layer;
         }
     }
     return best;
+}
+
+int rigidLayerCount(const StabilityReport& report)
+{
+    return static_cast<int>(std::count_if(report.layers.begin(), report.layers.end(),
+                                          [](const LayerStability& s) { return s.rigid; }));
 }
 
 /// The neighbour nearest in depth (§5.4, §4.2.2), 0 when the layer has none.
@@ -106,6 +115,22 @@ void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult&
             result.stability = assessStability(result.layout);
             if (result.stability.rigid) break;
         }
+        // A floating layer that still moves may stand on the ground by a strip of its own; kept only
+        // when the linkage then holds more layers than before (GEOMETRY.md decides, not the picture).
+        for (std::size_t i = 0; i < result.stability.layers.size(); ++i) {
+            const LayerStability s = result.stability.layers[i];  // the report is replaced below
+            if (s.rigid) continue;
+            SheetLayout before = result.layout;
+            if (!addGroundStrip(result.layout, s.layer, params.layout)) continue;
+            StabilityReport after = assessStability(result.layout);
+            if (rigidLayerCount(after) > rigidLayerCount(result.stability)) {
+                result.stability = std::move(after);
+                result.refinementLog.push_back("stood " + describeLayer(result.layout.layers, s.layer)
+                                               + " on the ground with a strip of its own");
+            } else
+                result.layout = std::move(before);
+        }
+        if (result.stability.rigid) break;
         const int unstable = pickUnstableLayer(result.layout, result.stability);
         if (unstable == 0) break;
         const int into = nearestNeighbourInDepth(result.layout.layers, unstable);

@@ -3,10 +3,13 @@
 #include "TestPaths.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <vector>
 
 using namespace origamic::test;
 namespace fs = std::filesystem;
@@ -55,6 +58,55 @@ bool isPng(const fs::path& p)
     return f.gcount() == 8 && std::string(sig + 1, 3) == "PNG";
 }
 
+struct UsageCase {
+    std::string args, expected;
+};
+
+/// `command` followed by each case's arguments exits 2 with a message containing `expected`.
+void expectUsageErrors(const std::string& command, const std::vector<UsageCase>& cases)
+{
+    for (const UsageCase& c : cases) {
+        auto r = runCommand(command + " " + c.args);
+        EXPECT_EQ(r.exitCode, 2) << c.args << "\n" << r.output;
+        EXPECT_TRUE(contains(r.output, c.expected)) << c.args << "\n" << r.output;
+    }
+}
+
+/// `origamic generate` on the bunny at a coarse raster (quick) with extra arguments; its JSON report.
+struct Generated {
+    ProcessResult run;
+    nlohmann::json report;
+};
+
+Generated generateBunny(const std::string& name, const std::string& extra)
+{
+    const fs::path dir = freshDir("edit-" + name);
+    const fs::path report = dir / "card.json";
+    Generated g;
+    g.run = runCommand(cli() + " generate --px-per-mm 2 -o " + quoted((dir / "card.svg").string()) + " --report "
+                       + quoted(report.string()) + " " + extra);
+    std::ifstream in(report);
+    if (in) g.report = nlohmann::json::parse(in);
+    return g;
+}
+
+std::string point(const nlohmann::json& layer)
+{
+    return std::to_string(layer.at("anchor").at("x").get<double>()) + ","
+        + std::to_string(layer.at("anchor").at("y").get<double>());
+}
+
+/// The initial layer whose anchor lies within 0.5 mm of `anchor`, or null.
+const nlohmann::json* layerNear(const nlohmann::json& report, const nlohmann::json& anchor)
+{
+    for (const auto& l : report.at("initial_layers"))
+        if (std::hypot(l.at("anchor").at("x").get<double>() - anchor.at("x").get<double>(),
+                       l.at("anchor").at("y").get<double>() - anchor.at("y").get<double>())
+            < 0.5)
+            return &l;
+    return nullptr;
+}
+
 } // namespace
 
 TEST(Cli, VersionAndHelpExitZero)
@@ -80,9 +132,7 @@ TEST(Cli, NoCommandOrUnknownCommandIsUsageError)
 TEST(Cli, BadArgumentsNameTheOption)
 {
     const std::string model = quoted(sampleModel().string());
-    struct Case {
-        std::string args, expected;
-    } cases[] = {
+    expectUsageErrors(cli() + " segment " + model + " -o /tmp/never-written.png", {
         {"--k 1.5", "--k: 1.5 is outside [0, 1]"},
         {"--k banana", "--k: \"banana\" is not a number"},
         {"--orient +y,+y", "must be perpendicular"},
@@ -95,12 +145,7 @@ TEST(Cli, BadArgumentsNameTheOption)
         {"--erode -1", "--erode: -1 is outside"},
         {"--frobnicate 3", "unknown option --frobnicate"},
         {"--k", "--k needs a value"},
-    };
-    for (const auto& c : cases) {
-        auto r = runCommand(cli() + " segment " + model + " -o /tmp/never-written.png " + c.args);
-        EXPECT_EQ(r.exitCode, 2) << c.args << "\n" << r.output;
-        EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.args << "\n" << r.output;
-    }
+    });
 }
 
 TEST(Cli, MissingModelFileIsNamed)
@@ -209,4 +254,105 @@ TEST(CliTranslations, EveryMessageIsTranslated)
         EXPECT_EQ(countOf(text, "<translation></translation>"), 0u) << ts << " has empty translations";
         EXPECT_EQ(countOf(text, "<translation>"), messages) << ts;
     }
+}
+
+TEST(CliLayerEdits, HelpListsThem)
+{
+    auto h = runCommand(cli() + " generate --help");
+    EXPECT_EQ(h.exitCode, 0);
+    for (const char* option : {"--move-layer X,Y:RANK", "--delete-layer X,Y", "--remove-layer X,Y", "--merge-layers X1,Y1:X2,Y2"})
+        EXPECT_TRUE(contains(h.output, option)) << option << "\n" << h.output;
+}
+
+TEST(CliLayerEdits, BadValuesNameTheOption)
+{
+    expectUsageErrors(cli() + " generate -o " + quoted((freshDir("edit-bad") / "card.svg").string()), {
+        {"--move-layer 1,2", "--move-layer: expected X,Y:RANK"},
+        {"--move-layer 1,2:x", "--move-layer: \"x\" is not a whole number"},
+        {"--move-layer 1,2:-1", "--move-layer: -1 is outside"},
+        {"--move-layer 1:3", "--move-layer: a point is X,Y"},
+        {"--delete-layer abc", "--delete-layer: a point is X,Y"},
+        {"--remove-layer 1,y", "--remove-layer: \"y\" is not a number"},
+        {"--merge-layers 1,2", "--merge-layers: expected X1,Y1:X2,Y2"},
+        {"--merge-layers 1,2:3", "--merge-layers: a point is X,Y"},
+        {"--delete-layer", "--delete-layer needs a value"},
+    });
+}
+
+TEST(CliLayerEdits, DeleteAndRemoveLeaveOneLayerFewer)
+{
+    const Generated plain = generateBunny("plain", "");
+    ASSERT_EQ(plain.run.exitCode, 0) << plain.run.output;
+    const auto& initial = plain.report.at("initial_layers");
+    ASSERT_GE(initial.size(), 2u) << plain.run.output;
+    // The smallest layer: deleting it is the edit a user makes to drop a fragment.
+    const nlohmann::json* smallest = &initial[0];
+    for (const auto& l : initial)
+        if (l.at("area_mm2").get<double>() < smallest->at("area_mm2").get<double>()) smallest = &l;
+
+    const Generated deleted = generateBunny("delete", "--delete-layer " + point(*smallest));
+    ASSERT_FALSE(deleted.report.is_null()) << deleted.run.output;
+    EXPECT_FALSE(contains(deleted.run.output, "refused")) << deleted.run.output;
+    EXPECT_EQ(deleted.report.at("initial_layers").size(), initial.size() - 1) << deleted.run.output;
+    EXPECT_EQ(layerNear(deleted.report, smallest->at("anchor")), nullptr) << "its pixels joined a neighbour";
+
+    const Generated removed = generateBunny("remove", "--remove-layer " + point(*smallest));
+    ASSERT_FALSE(removed.report.is_null()) << removed.run.output;
+    EXPECT_EQ(removed.report.at("initial_layers").size(), initial.size() - 1) << removed.run.output;
+    auto area = [](const nlohmann::json& layers) {
+        double a = 0;
+        for (const auto& l : layers) a += l.at("area_mm2").get<double>();
+        return a;
+    };
+    // Deleting keeps the silhouette's area; removing cuts the layer's area off the card.
+    EXPECT_NEAR(area(deleted.report.at("initial_layers")), area(initial), 1e-6);
+    EXPECT_NEAR(area(removed.report.at("initial_layers")), area(initial) - smallest->at("area_mm2").get<double>(), 1e-6);
+}
+
+TEST(CliLayerEdits, MergeJoinsTwoNeighbours)
+{
+    const Generated plain = generateBunny("merge-plain", "");
+    ASSERT_EQ(plain.run.exitCode, 0) << plain.run.output;
+    const auto& initial = plain.report.at("initial_layers");
+    ASSERT_GE(initial.size(), 2u) << plain.run.output;
+    // Layer 1 and the first other layer it borders (a merge of non-neighbours is refused with a note).
+    bool merged = false;
+    for (std::size_t j = 1; j < initial.size() && !merged; ++j) {
+        const Generated g = generateBunny("merge-" + std::to_string(j),
+                                          "--merge-layers " + point(initial[0]) + ":" + point(initial[j]));
+        ASSERT_FALSE(g.report.is_null()) << g.run.output;
+        if (contains(g.run.output, "refused: the layers at")) {
+            EXPECT_EQ(g.report.at("initial_layers").size(), initial.size()) << "a refused merge changes nothing";
+            continue;
+        }
+        merged = true;
+        EXPECT_EQ(g.report.at("initial_layers").size(), initial.size() - 1) << g.run.output;
+    }
+    EXPECT_TRUE(merged) << "layer 1 borders no other layer";
+}
+
+TEST(CliLayerEdits, MoveChangesTheRank)
+{
+    const Generated plain = generateBunny("move-plain", "");
+    ASSERT_EQ(plain.run.exitCode, 0) << plain.run.output;
+    const auto& initial = plain.report.at("initial_layers");
+    ASSERT_GE(initial.size(), 2u) << plain.run.output;
+    const nlohmann::json& layer = initial[0];
+    const int rank = layer.at("depth_rank").get<int>();
+    bool moved = false;
+    // Ranks a neighbour already holds are refused with a note; the first free one must take.
+    for (int to = 0; to < static_cast<int>(initial.size()) && !moved; ++to) {
+        if (to == rank) continue;
+        const Generated g = generateBunny("move-" + std::to_string(to), "--move-layer " + point(layer) + ":" + std::to_string(to));
+        ASSERT_FALSE(g.report.is_null()) << g.run.output;
+        const nlohmann::json* after = layerNear(g.report, layer.at("anchor"));
+        ASSERT_NE(after, nullptr) << g.run.output;
+        if (contains(g.run.output, "refused")) {
+            EXPECT_EQ(after->at("depth_rank").get<int>(), rank) << g.run.output;
+            continue;
+        }
+        moved = true;
+        EXPECT_EQ(after->at("depth_rank").get<int>(), to) << g.run.output;
+    }
+    EXPECT_TRUE(moved) << "no free rank for layer 1";
 }

@@ -18,15 +18,18 @@ struct Model {
     std::string name;
     fs::path path;
     std::string orient;  ///< UP,FRONT so the front view is the animal's side (shared/DATA.md).
+    /// Layers the refinement keeps rigid at least: layers it stands on the ground with strips of
+    /// their own instead of merging them away (docs/results.md).
+    std::size_t minLayers = 1;
 };
 
 std::vector<Model> models()
 {
-    return {{"bunny", sampleModel(), "+y,+z"},
-            {"cow", cgalMesh("cow.off"), "+y,+z"},
-            {"elephant", cgalMesh("elephant.off"), "+y,+z"},
-            {"dino", cgalMesh("dino.off"), "+y,+x"},
-            {"pig", cgalMesh("pig.off"), "+y,+z"}};
+    return {{"bunny", sampleModel(), "+y,+z", 1},
+            {"cow", cgalMesh("cow.off"), "+y,+z", 2},
+            {"elephant", cgalMesh("elephant.off"), "+y,+z", 3},
+            {"dino", cgalMesh("dino.off"), "+y,+x", 1},
+            {"pig", cgalMesh("pig.off"), "+y,+z", 3}};
 }
 
 /// Names the model in test output instead of dumping its bytes.
@@ -59,8 +62,9 @@ TEST_P(Generate, WritesARigidCardThatTheCheckerAccepts)
     const auto json = nlohmann::json::parse(in);
     EXPECT_EQ(json.at("format"), "origamic-card-report");
     EXPECT_TRUE(json.at("stability").at("rigid").get<bool>());
-    EXPECT_GE(json.at("layers").size(), 1u);
-    EXPECT_GT(json.at("silhouette_iou").get<double>(), 0.5);
+    EXPECT_GE(json.at("layers").size(), m.minLayers);
+    for (const auto& layer : json.at("layers")) EXPECT_TRUE(layer.at("rigid").get<bool>()) << layer.at("reason");
+    EXPECT_GE(json.at("silhouette_iou").get<double>(), 0.85) << "the issue's target";
     for (const fs::path& p : {dir / "card.pdf", dir / "card.dxf", dir / "card.png"}) EXPECT_GT(fs::file_size(p), 100u) << p;
 }
 

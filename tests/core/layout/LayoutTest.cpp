@@ -4,11 +4,13 @@
 #include "layout/LayoutDetail.h"
 
 #include "common/Error.h"
+#include "stability/Stability.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 using namespace origamic;
 using namespace origamic::test;
@@ -350,4 +352,46 @@ TEST(Layout, DeterministicOnAFullSizeCard)
     const double sheetMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
     RecordProperty("layoutCardMs", std::to_string(ms));
     std::printf("layoutCard on 10 layers: %.1f ms, of which one rebuildSheet takes %.1f ms\n", ms, sheetMs);
+}
+
+TEST(GroundStrip, SlidingLayerStandsOnTheGroundAndIsRigid)
+{
+    SheetLayout l = test::slidingCard();
+    ASSERT_FALSE(assessStability(l).rigid);
+    const LabelMap before = l.front;
+    const LayoutParams params;
+    ASSERT_TRUE(addGroundStrip(l, 1, params));
+    // The strip: only empty front pixels became layer 1, minConnection wide, from the layer to y = 0.
+    int added = 0, x0 = l.front.width, x1 = -1;
+    for (int y = 0; y < l.front.height; ++y)
+        for (int x = 0; x < l.front.width; ++x) {
+            if (l.front.at(x, y) == before.at(x, y)) continue;
+            EXPECT_EQ(before.at(x, y), 0);
+            EXPECT_EQ(l.front.at(x, y), 1);
+            ++added;
+            x0 = std::min(x0, x);
+            x1 = std::max(x1, x);
+        }
+    const int widthPx = static_cast<int>(std::ceil(params.minConnectionMm * l.card.pxPerMm - 1e-9));
+    EXPECT_EQ(x1 - x0 + 1, widthPx);
+    EXPECT_EQ(added, widthPx * static_cast<int>(std::lround(10 * l.card.pxPerMm)));  // the layer starts 10 mm up
+    EXPECT_EQ(l.front.at(x0, l.front.height - 1), 1) << "it reaches the ground row";
+    bool groundFold = false;
+    for (const Fold& f : l.folds)
+        groundFold = groundFold || (l.patches[static_cast<std::size_t>(f.horizontalPatch)].kind == PatchKind::Ground
+                                    && l.patches[static_cast<std::size_t>(f.verticalPatch)].layer == 1);
+    EXPECT_TRUE(groundFold);
+    const StabilityReport after = assessStability(l);
+    EXPECT_TRUE(after.rigid) << after.layers.front().reason;
+}
+
+TEST(GroundStrip, NoEmptyColumnBelowMeansNoStrip)
+{
+    // The staircase's upper layer rests on the lower one everywhere: nothing empty to stand a strip in.
+    SheetLayout l = test::staircaseCard();
+    const LabelMap before = l.front;
+    EXPECT_FALSE(addGroundStrip(l, 2, LayoutParams{}));
+    EXPECT_EQ(l.front, before);
+    EXPECT_TRUE(std::any_of(l.notes.begin(), l.notes.end(),
+                            [](const std::string& n) { return n.find("supporting strip") != std::string::npos; }));
 }

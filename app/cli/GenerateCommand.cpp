@@ -70,13 +70,6 @@ QString GenerateCommand::help()
              "  --min-connection MM   narrowest connection width in mm (default 3)\n"
              "  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)\n"
              "  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)\n"
-             "Layer edits (card points in mm: x right of the centre line, y above the ground;\n"
-             "repeatable, applied in the order given, before the refinement):\n"
-             "  --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)\n"
-             "  --delete-layer X,Y          delete the layer under X,Y; its pixels join the neighbour\n"
-             "                              sharing the longest border\n"
-             "  --remove-layer X,Y          delete the layer under X,Y and cut its pixels off the card\n"
-             "  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2\n"
              "Output:\n"
              "  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)\n"
              "  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend\n"
@@ -85,7 +78,14 @@ QString GenerateCommand::help()
              "  --png FILE            a preview picture\n"
              "  --report FILE         a JSON report of layers, connections, stability and timings\n"
              "Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,\n"
-             "3 no rigid card could be made (nothing but the report is written).\n");
+             "3 no rigid card could be made (nothing but the report is written).\n")
+        + tr("Layer edits (card points in mm: x right of the centre line, y above the ground;\n"
+             "repeatable, applied in the order given, before the refinement):\n"
+             "  --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)\n"
+             "  --delete-layer X,Y          delete the layer under X,Y; its pixels join the neighbour\n"
+             "                              sharing the longest border\n"
+             "  --remove-layer X,Y          delete the layer under X,Y and cut its pixels off the card\n"
+             "  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2\n");
 }
 
 int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream& err)

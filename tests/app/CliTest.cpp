@@ -337,22 +337,26 @@ TEST(CliLayerEdits, MoveChangesTheRank)
     ASSERT_EQ(plain.run.exitCode, 0) << plain.run.output;
     const auto& initial = plain.report.at("initial_layers");
     ASSERT_GE(initial.size(), 2u) << plain.run.output;
-    const nlohmann::json& layer = initial[0];
-    const int rank = layer.at("depth_rank").get<int>();
     bool moved = false;
-    // Ranks a neighbour already holds are refused with a note; the first free one must take.
-    for (int to = 0; to < static_cast<int>(initial.size()) && !moved; ++to) {
-        if (to == rank) continue;
-        const Generated g = generateBunny("move-" + std::to_string(to), "--move-layer " + point(layer) + ":" + std::to_string(to));
-        ASSERT_FALSE(g.report.is_null()) << g.run.output;
-        const nlohmann::json* after = layerNear(g.report, layer.at("anchor"));
-        ASSERT_NE(after, nullptr) << g.run.output;
-        if (contains(g.run.output, "refused")) {
-            EXPECT_EQ(after->at("depth_rank").get<int>(), rank) << g.run.output;
-            continue;
+    // Ranks a neighbour already holds are refused with a note and change nothing; the small
+    // layers (the last ids here) border few others, so one of their moves must take.
+    for (std::size_t i = initial.size(); i-- > 0 && !moved;) {
+        const nlohmann::json& layer = initial[i];
+        const int rank = layer.at("depth_rank").get<int>();
+        for (int to = 0; to < static_cast<int>(initial.size()) && !moved; ++to) {
+            if (to == rank) continue;
+            const Generated g = generateBunny("move-" + std::to_string(i) + "-" + std::to_string(to),
+                                              "--move-layer " + point(layer) + ":" + std::to_string(to));
+            ASSERT_FALSE(g.report.is_null()) << g.run.output;
+            const nlohmann::json* after = layerNear(g.report, layer.at("anchor"));
+            ASSERT_NE(after, nullptr) << g.run.output;
+            if (contains(g.run.output, "refused")) {
+                EXPECT_EQ(after->at("depth_rank").get<int>(), rank) << g.run.output;
+                continue;
+            }
+            moved = true;
+            EXPECT_EQ(after->at("depth_rank").get<int>(), to) << g.run.output;
         }
-        moved = true;
-        EXPECT_EQ(after->at("depth_rank").get<int>(), to) << g.run.output;
     }
-    EXPECT_TRUE(moved) << "no free rank for layer 1";
+    EXPECT_TRUE(moved) << "every move was refused";
 }

@@ -373,15 +373,23 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params)
     return changed;
 }
 
-bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params)
+namespace {
+
+/// A strip is --min-connection wide (§5.4 rule 1), in whole pixels.
+int stripWidthPx(const SheetLayout& layout, const LayoutParams& params)
 {
-    params.validate();
-    if (layer < 1 || static_cast<std::size_t>(layer) > layout.layers.layers.size()) return false;
-    LabelMap& f = layout.front;
-    const Context ctx = makeContext(layout, params);
+    return std::max(1, static_cast<int>(std::ceil(params.minConnectionMm * layout.card.pxPerMm - 1e-9)));
+}
+
+/// Where addGroundStrip puts its strip: the first column, or −1; `need` gets the rows per column.
+int groundStripColumn(const SheetLayout& layout, int layer, const LayoutParams& params, std::vector<int>& need)
+{
+    if (layer < 1 || static_cast<std::size_t>(layer) > layout.layers.layers.size()) return -1;
+    const LabelMap& f = layout.front;
+    const int w = stripWidthPx(layout, params);
     // Per column: the rows a strip needs, from below the layer's lowest pixel to the ground, when
     // all of them are empty (anything else there would lose pixels or be hidden by the strip).
-    std::vector<int> need(static_cast<std::size_t>(f.width), -1);
+    need.assign(static_cast<std::size_t>(f.width), -1);
     for (int x = 0; x < f.width; ++x) {
         int bottom = -1;
         for (int y = f.height - 1; y >= 0 && bottom < 0; --y)
@@ -392,7 +400,6 @@ bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params)
         if (empty) need[static_cast<std::size_t>(x)] = f.height - 1 - bottom;
     }
     // The window of minConnection columns whose tallest column is shortest: the least paper added.
-    const int w = ctx.minPx;
     int best = -1, bestHeight = std::numeric_limits<int>::max();
     for (int x0 = 0; x0 + w <= f.width; ++x0) {
         int tallest = 0;
@@ -403,11 +410,29 @@ bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params)
             best = x0;
         }
     }
+    return best;
+}
+
+} // namespace
+
+bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& params)
+{
+    std::vector<int> need;
+    return groundStripColumn(layout, layer, params, need) >= 0;
+}
+
+bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params)
+{
+    params.validate();
+    std::vector<int> need;
+    const int best = groundStripColumn(layout, layer, params, need);
     if (best < 0) {
         layout.notes.push_back(layerName(layer) + ": no empty column " + std::to_string(params.minConnectionMm)
                                + " mm wide below it down to the ground for a supporting strip");
         return false;
     }
+    LabelMap& f = layout.front;
+    const int w = stripWidthPx(layout, params);
     for (int x = best; x < best + w; ++x)
         for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y) f.at(x, y) = layer;
     finish(layout);

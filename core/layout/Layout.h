@@ -30,6 +30,8 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params);
 /// view, where the strip is shortest. A layer on the ground with a connection back to the backdrop
 /// is rigid (GEOMETRY.md). True when it changed the layout (rigidity is checked apart).
 bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params);
+/// True when addGroundStrip would find room for the strip (it changes nothing).
+bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& params);
 
 /// Rebuilds sheet, patches and folds from layout.front and layout.connections.
 void rebuildSheet(SheetLayout& layout);

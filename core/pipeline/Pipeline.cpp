@@ -120,6 +120,10 @@ void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult&
         for (std::size_t i = 0; i < result.stability.layers.size(); ++i) {
             const LayerStability s = result.stability.layers[i];  // the report is replaced below
             if (s.rigid) continue;
+            if (!groundStripFits(result.layout, s.layer, params.layout)) {
+                addGroundStrip(result.layout, s.layer, params.layout);  // only notes why not
+                continue;
+            }
             SheetLayout before = result.layout;
             if (!addGroundStrip(result.layout, s.layer, params.layout)) continue;
             StabilityReport after = assessStability(result.layout);

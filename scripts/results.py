@@ -5,6 +5,7 @@ Run after a release build (scripts/setup.sh); the meshes come from Debian's libc
 by the test configure step into build/release/test-meshes.
 """
 import json
+import os
 import pathlib
 import platform
 import subprocess
@@ -60,15 +61,18 @@ doc = ["# Results on real meshes", "",
        "with every other parameter at its default. *Checker* is the independent SVG checker",
        "(`tests/checker`), which reads only the SVG. IoU compares the pop-up's front view with the",
        "model's silhouette (target ≥ 0.85).", "",
-       f"Machine: {cpu}, {platform.machine()}, 2 cores.", "",
+       f"Machine: {cpu}, {platform.machine()}, 2 cores; load average {os.getloadavg()[0]:.1f} when this ran",
+       "(the times below are wall times of one run each and grow with the load).", "",
        "**Reading these results.** Every card is rigid by the physical test and the checker agrees.",
        "*Layers at first* are the layers after the thesis' §4.2.2 merges of layers that no ground and no",
        "shallower neighbour hold; *layers* are those left in the card. Before the refinement merges an",
        "unstable layer it now tries to stand it on the ground with a strip of its own (a support at the",
        "layer's distance, at least `--min-connection` wide, down through empty front view), kept only",
-       "when the linkage then holds more layers (*strips*); it merges the smallest unstable layer first.",
-       "Layers that float above another layer with no empty column below them (the bunny's ears, the",
-       "dino's head) still cannot be held and are merged, so those two stay at one layer.", "",
+       "when the linkage then holds more layers (*strips* counts these during the refinement; a later",
+       "merge lays the card out again, so one layer may get its strip more than once). It merges the",
+       "smallest unstable layer first.",
+       "Layers that rest on another layer with no empty column below them (the bunny's ears, three of",
+       "the dino's four layers) still cannot be held and are merged, so those two stay at one layer.", "",
        "| model | layers at first | layers | strips | connections (horizontal / vertical) | IoU | stability | checker | total ms | CLI |",
        "|---|---|---|---|---|---|---|---|---|---|", *rows, "", *sections]
 (root / "docs" / "results.md").write_text("\n".join(doc) + "\n")

@@ -287,9 +287,12 @@ TEST(Report, HasEveryDocumentedKey)
     ASSERT_EQ(j["model_to_card"].size(), 16u);
     EXPECT_EQ(j["model_to_card"][3], 12.5);
     ASSERT_EQ(j["layers"].size(), 1u);
-    for (const char* key : {"id", "depth_rank", "distance", "mean_depth", "area_mm2", "touches_ground", "paper_rule",
-                            "paper_stable", "rigid", "moving_patches", "reason"})
+    for (const char* key : {"id", "depth_rank", "distance", "mean_depth", "area_mm2", "touches_ground", "anchor",
+                            "paper_rule", "paper_stable", "rigid", "moving_patches", "reason"})
         EXPECT_TRUE(j["layers"][0].contains(key)) << key;
+    EXPECT_DOUBLE_EQ(j["layers"][0]["anchor"]["x"].get<double>(), l.layers.layers[0].anchorMm.x);
+    EXPECT_DOUBLE_EQ(j["layers"][0]["anchor"]["y"].get<double>(), l.layers.layers[0].anchorMm.y);
+    EXPECT_FALSE(j.contains("initial_layers")) << "written only when the context has them";
     EXPECT_EQ(j["layers"][0]["paper_rule"], 1);
     EXPECT_DOUBLE_EQ(j["layers"][0]["area_mm2"].get<double>(), 40.0 * 30.0);
     ASSERT_EQ(j["connections"].size(), 1u);
@@ -325,4 +328,26 @@ TEST(Report, CarriesTheLinkageVerdict)
     EXPECT_FALSE(j["stability"]["rigid"].get<bool>());
     EXPECT_EQ(j["stability"]["degrees_of_freedom"], 2);
     EXPECT_EQ(j["layers"].size(), 2u);
+}
+
+TEST(Report, ListsTheLayersBeforeTheRefinement)
+{
+    // The staircase's two layers as the refinement started from them, after a merge left one.
+    const SheetLayout l = boxCard();
+    ReportContext ctx;
+    Layer a = staircaseCard().layers.layers[0], b = staircaseCard().layers.layers[1];
+    a.anchorMm = {-3, 7};
+    b.anchorMm = {4, 22};
+    ctx.initialLayers = {a, b};
+    const fs::path path = outDir() / "initial.json";
+    writeReport(l, assessStability(l), ctx, path);
+    const nlohmann::json j = nlohmann::json::parse(slurp(path));
+    ASSERT_EQ(j["initial_layers"].size(), 2u);
+    EXPECT_EQ(j["layers"].size(), 1u);
+    EXPECT_EQ(j["initial_layers"][1]["id"], b.id);
+    EXPECT_EQ(j["initial_layers"][1]["depth_rank"], b.rank);
+    EXPECT_DOUBLE_EQ(j["initial_layers"][1]["distance"].get<double>(), b.distanceMm);
+    EXPECT_DOUBLE_EQ(j["initial_layers"][1]["anchor"]["x"].get<double>(), 4);
+    EXPECT_DOUBLE_EQ(j["initial_layers"][1]["anchor"]["y"].get<double>(), 22);
+    EXPECT_DOUBLE_EQ(j["initial_layers"][0]["area_mm2"].get<double>(), a.pixelCount / 4.0);  // 2 px/mm
 }

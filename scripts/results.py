@@ -5,6 +5,7 @@ Run after a release build (scripts/setup.sh); the meshes come from Debian's libc
 by the test configure step into build/release/test-meshes.
 """
 import json
+import os
 import pathlib
 import platform
 import subprocess
@@ -36,7 +37,7 @@ for name, path, orient in models:
     checker = subprocess.run([str(build / "tests" / "checker" / "check_card_svg"), str(svg)],
                              capture_output=True, text=True) if svg.exists() else None
     if not report.exists():
-        rows.append(f"| {name} | – | – | – | failed (exit {run.returncode}) | – | – | – |")
+        rows.append(f"| {name} | – | – | – | – | – | failed (exit {run.returncode}) | – | – | – |")
         continue
     r = json.loads(report.read_text())
     layers = r["layers"]
@@ -46,7 +47,9 @@ for name, path, orient in models:
     total = sum(times.values())
     verdict = "rigid" if r["stability"]["rigid"] else "not rigid"
     check = {0: "valid, rigid", 1: "invalid", 3: "valid, not rigid"}.get(checker.returncode, "unreadable") if checker else "–"
-    rows.append(f"| {name} | {len(layers)} | {hor} / {len(cons) - hor} | {r['silhouette_iou']:.3f} | {verdict} "
+    initial = len(r.get("initial_layers", []))
+    strips = run.stdout.count("on the ground with a strip of its own")
+    rows.append(f"| {name} | {initial} | {len(layers)} | {strips} | {hor} / {len(cons) - hor} | {r['silhouette_iou']:.3f} | {verdict} "
                 f"| {check} | {total:.0f} | exit {run.returncode} |")
     stage_list = ", ".join(f"{k} {v:.1f}" for k, v in times.items())
     sections.append(f"### {name}\n\n![{name} layout](images/results/{name}.png)\n\n"
@@ -58,15 +61,20 @@ doc = ["# Results on real meshes", "",
        "with every other parameter at its default. *Checker* is the independent SVG checker",
        "(`tests/checker`), which reads only the SVG. IoU compares the pop-up's front view with the",
        "model's silhouette (target ≥ 0.85).", "",
-       f"Machine: {cpu}, {platform.machine()}, 2 cores.", "",
-       "**Reading these results.** Every card is rigid by the physical test and the checker agrees,",
-       "and the IoU is high — but mostly because the refinement merges the animals down to one or two",
-       "layers before the linkage is rigid: a single layer standing on the ground with connections to",
-       "the backdrop is always rigid and always covers the silhouette. Keeping more layers rigid",
-       "(connection strips that reach the backdrop beside a floating layer, §5.2 segments that the",
-       "erosion score abandons today) is the main open work; the layer counts below say how far we are.", "",
-       "| model | layers | connections (horizontal / vertical) | IoU | stability | checker | total ms | CLI |",
-       "|---|---|---|---|---|---|---|---|", *rows, "", *sections]
+       f"Machine: {cpu}, {platform.machine()}, 2 cores; load average {os.getloadavg()[0]:.1f} when this ran",
+       "(the times below are wall times of one run each and grow with the load).", "",
+       "**Reading these results.** Every card is rigid by the physical test and the checker agrees.",
+       "*Layers at first* are the layers after the thesis' §4.2.2 merges of layers that no ground and no",
+       "shallower neighbour hold; *layers* are those left in the card. Before the refinement merges an",
+       "unstable layer it now tries to stand it on the ground with a strip of its own (a support at the",
+       "layer's distance, at least `--min-connection` wide, down through empty front view), kept only",
+       "when the linkage then holds more layers (*strips* counts these during the refinement; a later",
+       "merge lays the card out again, so one layer may get its strip more than once). It merges the",
+       "smallest unstable layer first.",
+       "Layers that rest on another layer with no empty column below them (the bunny's ears, three of",
+       "the dino's four layers) still cannot be held and are merged, so those two stay at one layer.", "",
+       "| model | layers at first | layers | strips | connections (horizontal / vertical) | IoU | stability | checker | total ms | CLI |",
+       "|---|---|---|---|---|---|---|---|---|---|", *rows, "", *sections]
 (root / "docs" / "results.md").write_text("\n".join(doc) + "\n")
 print("\n".join(rows))
 sys.exit(0)

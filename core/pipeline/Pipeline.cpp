@@ -30,20 +30,29 @@ int connectionCount(const SheetLayout& layout, int layer)
     return n;
 }
 
-/// §5.4: first a layer with no connection, then one with a single connection, then any other.
+/// §5.4: first a layer with no connection, then one with a single connection, then any other;
+/// within a priority the smallest layer, so the big layers of the relief are kept longest.
 int pickUnstableLayer(const SheetLayout& layout, const StabilityReport& report)
 {
-    int best = 0, bestPriority = std::numeric_limits<int>::max();
+    int best = 0, bestPriority = std::numeric_limits<int>::max(), bestPixels = 0;
     for (const LayerStability& s : report.layers) {
         if (s.rigid) continue;
         const int n = connectionCount(layout, s.layer);
         const int priority = n == 0 ? 0 : n == 1 ? 1 : 2;
-        if (priority < bestPriority) {
+        const int pixels = layout.layers.layers[static_cast<std::size_t>(s.layer - 1)].pixelCount;
+        if (priority < bestPriority || (priority == bestPriority && pixels < bestPixels)) {
             bestPriority = priority;
+            bestPixels = pixels;
             best = s.layer;
         }
     }
     return best;
+}
+
+int rigidLayerCount(const StabilityReport& report)
+{
+    return static_cast<int>(std::count_if(report.layers.begin(), report.layers.end(),
+                                          [](const LayerStability& s) { return s.rigid; }));
 }
 
 /// The neighbour nearest in depth (§5.4, §4.2.2), 0 when the layer has none.
@@ -67,6 +76,15 @@ int nearestNeighbourInDepth(const LayerSet& set, int layer)
     return best;
 }
 
+/// True (and `result` marked) when the caller's hook asks to abandon the run.
+bool stopIfCancelled(const PipelineParams& params, CardResult& result)
+{
+    if (!params.cancelled || !params.cancelled()) return false;
+    result.cancelled = true;
+    result.failure = "cancelled";
+    return true;
+}
+
 std::string describeLayer(const LayerSet& set, int layer)
 {
     const Vec2 a = set.layers[static_cast<std::size_t>(layer - 1)].anchorMm;
@@ -83,6 +101,7 @@ void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult&
     result.stability = assessStability(result.layout);
     result.initialStability = result.stability;
     for (int round = 0; round < params.maxRefinements && !result.stability.rigid; ++round) {
+        if (stopIfCancelled(params, result)) return;
         // Physics first: a connection that makes a layer rigid keeps the layer's shape.
         bool changed = false;
         for (const LayerStability& s : result.stability.layers) {
@@ -96,6 +115,26 @@ void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult&
             result.stability = assessStability(result.layout);
             if (result.stability.rigid) break;
         }
+        // A floating layer that still moves may stand on the ground by a strip of its own; kept only
+        // when the linkage then holds more layers than before (GEOMETRY.md decides, not the picture).
+        for (std::size_t i = 0; i < result.stability.layers.size(); ++i) {
+            const LayerStability s = result.stability.layers[i];  // the report is replaced below
+            if (s.rigid) continue;
+            if (!groundStripFits(result.layout, s.layer, params.layout)) {
+                addGroundStrip(result.layout, s.layer, params.layout);  // only notes why not
+                continue;
+            }
+            SheetLayout before = result.layout;
+            if (!addGroundStrip(result.layout, s.layer, params.layout)) continue;
+            StabilityReport after = assessStability(result.layout);
+            if (rigidLayerCount(after) > rigidLayerCount(result.stability)) {
+                result.stability = std::move(after);
+                result.refinementLog.push_back("stood " + describeLayer(result.layout.layers, s.layer)
+                                               + " on the ground with a strip of its own");
+            } else
+                result.layout = std::move(before);
+        }
+        if (result.stability.rigid) break;
         const int unstable = pickUnstableLayer(result.layout, result.stability);
         if (unstable == 0) break;
         const int into = nearestNeighbourInDepth(result.layout.layers, unstable);
@@ -151,10 +190,13 @@ CardResult generateCard(const Scene& scene, const PipelineParams& params)
     params.validate();
     CardResult result;
     Stopwatch clock;
+    if (stopIfCancelled(params, result)) return result;
     result.projection = project(scene, params.card);
     clock.lap(result.times, "project");
+    if (stopIfCancelled(params, result)) return result;
     result.shape = runShapeStage(result.projection, params.shape, params.merges);
     for (const StageTime& t : result.shape.times) result.times.push_back({"shape." + t.stage, t.milliseconds});
+    if (stopIfCancelled(params, result)) return result;
     clock = Stopwatch();
     result.initialLayers = buildLayers(result.shape, params.card, params.layers, params.edits);
     clock.lap(result.times, "layers");
@@ -162,8 +204,10 @@ CardResult generateCard(const Scene& scene, const PipelineParams& params)
         result.failure = "the model is not visible on the card; check its orientation, rotation and scale";
         return result;
     }
+    if (stopIfCancelled(params, result)) return result;
     refineUntilRigid(result.initialLayers, params, result);
     clock.lap(result.times, "layout+refinement");
+    if (result.cancelled) return result;
     result.silhouetteIoU = silhouetteIoU(result.layout, result.projection.coverage);
     return result;
 }

@@ -55,12 +55,12 @@
         <translation>%1：应为以毫米为单位的 WIDTHxHEIGHT（如 150x200），实际收到“%2”</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+9"/>
         <source>%1: a point is X,Y in card millimetres, got &quot;%2&quot;</source>
         <translation>%1：点的格式为 X,Y（卡片坐标，单位毫米），实际收到“%2”</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+12"/>
         <source>%1: a merge joins at least two points, &quot;%2&quot; has one</source>
         <translation>%1：每次合并至少需要两个点，“%2”只有一个</translation>
     </message>
@@ -171,7 +171,12 @@ Commands:
 <context>
     <name>GenerateCommand</name>
     <message>
-        <location filename="../app/cli/GenerateCommand.cpp" line="+31"/>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+33"/>
+        <source>%1: expected %2, got &quot;%3&quot;</source>
+        <translation>%1：应为 %2，实际为“%3”</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>Origamic architecture card</source>
         <translation>纸雕立体卡片</translation>
     </message>
@@ -255,7 +260,25 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 </translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+16"/>
+        <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
+repeatable, applied in the order given, before the refinement):
+  --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
+  --delete-layer X,Y          delete the layer under X,Y; its pixels join the neighbour
+                              sharing the longest border
+  --remove-layer X,Y          delete the layer under X,Y and cut its pixels off the card
+  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2
+</source>
+        <translation>图层编辑（卡片上的点，单位 mm：x 为中线右侧距离，y 为地板以上高度；
+可重复，按给出的顺序在细化之前应用）：
+  --move-layer X,Y:RANK       把 X,Y 处的图层移到深度等级 RANK（0 = 最前）
+  --delete-layer X,Y          删除 X,Y 处的图层；其像素并入共同边界最长的相邻图层
+  --remove-layer X,Y          删除 X,Y 处的图层，并把其像素从卡片上剪去
+  --merge-layers X1,Y1:X2,Y2  把 X1,Y1 处的图层合并到 X2,Y2 处的图层
+</translation>
+    </message>
+    <message>
+        <location line="+34"/>
         <source>--paper: expected a4 or letter, got &quot;%1&quot;</source>
         <translation>--paper：应为 a4 或 letter，实际收到“%1”</translation>
     </message>
@@ -265,7 +288,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <translation>--depth-mode：应为 rank 或 longest-path，实际收到“%1”</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>unknown option %1</source>
         <translation>未知选项 %1</translation>
     </message>
@@ -358,7 +381,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 </translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>error: could not make a rigid card: %1
 </source>
         <translation>错误：无法制作刚性卡片：%1

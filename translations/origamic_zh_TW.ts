@@ -55,12 +55,12 @@
         <translation>%1：應為以公釐為單位的 WIDTHxHEIGHT（例如 150x200），實際收到「%2」</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+9"/>
         <source>%1: a point is X,Y in card millimetres, got &quot;%2&quot;</source>
         <translation>%1：點的格式為 X,Y（卡片座標，單位公釐），實際收到「%2」</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+12"/>
         <source>%1: a merge joins at least two points, &quot;%2&quot; has one</source>
         <translation>%1：每次合併至少需要兩個點，「%2」只有一個</translation>
     </message>
@@ -171,7 +171,12 @@ Commands:
 <context>
     <name>GenerateCommand</name>
     <message>
-        <location filename="../app/cli/GenerateCommand.cpp" line="+31"/>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+33"/>
+        <source>%1: expected %2, got &quot;%3&quot;</source>
+        <translation>%1：應為 %2，實際為「%3」</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>Origamic architecture card</source>
         <translation>紙雕立體卡片</translation>
     </message>
@@ -255,7 +260,25 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 </translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+16"/>
+        <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
+repeatable, applied in the order given, before the refinement):
+  --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
+  --delete-layer X,Y          delete the layer under X,Y; its pixels join the neighbour
+                              sharing the longest border
+  --remove-layer X,Y          delete the layer under X,Y and cut its pixels off the card
+  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2
+</source>
+        <translation>圖層編輯（卡片上的點，單位 mm：x 為中線右側距離，y 為地板以上高度；
+可重複，依給出的順序在細化之前套用）：
+  --move-layer X,Y:RANK       把 X,Y 處的圖層移到深度等級 RANK（0 = 最前）
+  --delete-layer X,Y          刪除 X,Y 處的圖層；其像素併入共用邊界最長的相鄰圖層
+  --remove-layer X,Y          刪除 X,Y 處的圖層，並把其像素從卡片上剪去
+  --merge-layers X1,Y1:X2,Y2  把 X1,Y1 處的圖層合併到 X2,Y2 處的圖層
+</translation>
+    </message>
+    <message>
+        <location line="+34"/>
         <source>--paper: expected a4 or letter, got &quot;%1&quot;</source>
         <translation>--paper：應為 a4 或 letter，實際收到「%1」</translation>
     </message>
@@ -265,7 +288,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <translation>--depth-mode：應為 rank 或 longest-path，實際收到「%1」</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>unknown option %1</source>
         <translation>未知的選項 %1</translation>
     </message>
@@ -358,7 +381,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 </translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+30"/>
         <source>error: could not make a rigid card: %1
 </source>
         <translation>錯誤：無法製作剛性卡片：%1

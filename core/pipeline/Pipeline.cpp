@@ -1,4 +1,5 @@
 #include "pipeline/Pipeline.h"
+#include "pipeline/Stages.h"
 
 #include "common/Error.h"
 
@@ -74,15 +75,6 @@ int nearestNeighbourInDepth(const LayerSet& set, int layer)
         }
     }
     return best;
-}
-
-/// True (and `result` marked) when the caller's hook asks to abandon the run.
-bool stopIfCancelled(const PipelineParams& params, CardResult& result)
-{
-    if (!params.cancelled || !params.cancelled()) return false;
-    result.cancelled = true;
-    result.failure = "cancelled";
-    return true;
 }
 
 std::string describeLayer(const LayerSet& set, int layer)
@@ -189,27 +181,21 @@ CardResult generateCard(const Scene& scene, const PipelineParams& params)
 {
     params.validate();
     CardResult result;
-    Stopwatch clock;
     if (stopIfCancelled(params, result)) return result;
-    result.projection = project(scene, params.card);
-    clock.lap(result.times, "project");
+    runProjectionStage(scene, params, result);
     if (stopIfCancelled(params, result)) return result;
-    result.shape = runShapeStage(result.projection, params.shape, params.merges);
-    for (const StageTime& t : result.shape.times) result.times.push_back({"shape." + t.stage, t.milliseconds});
+    runShapeStageOf(params, result);
     if (stopIfCancelled(params, result)) return result;
-    clock = Stopwatch();
-    result.initialLayers = buildLayers(result.shape, params.card, params.layers, params.edits);
-    clock.lap(result.times, "layers");
-    if (result.initialLayers.layers.empty()) {
-        result.failure = "the model is not visible on the card; check its orientation, rotation and scale";
-        return result;
-    }
-    if (stopIfCancelled(params, result)) return result;
-    refineUntilRigid(result.initialLayers, params, result);
-    clock.lap(result.times, "layout+refinement");
-    if (result.cancelled) return result;
-    result.silhouetteIoU = silhouetteIoU(result.layout, result.projection.coverage);
+    runLayoutStage(params, result);
     return result;
+}
+
+bool stopIfCancelled(const PipelineParams& params, CardResult& result)
+{
+    if (!params.cancelled || !params.cancelled()) return false;
+    result.cancelled = true;
+    result.failure = "cancelled";
+    return true;
 }
 
 } // namespace origamic

@@ -30,6 +30,7 @@ void clearLayout(CardResult& result)
     result.initialStability = {};
     result.refinementLog.clear();
     result.failure.clear();
+    result.cancelled = false;
     result.silhouetteIoU = 0;
 }
 
@@ -65,8 +66,10 @@ void runLayoutStage(const PipelineParams& params, CardResult& result)
         result.failure = "the model is not visible on the card; check its orientation, rotation and scale";
         return;
     }
+    if (stopIfCancelled(params, result)) return;
     refineUntilRigid(result.initialLayers, params, result);
     clock.lap(result.times, "layout+refinement");
+    if (result.cancelled) return;
     result.silhouetteIoU = silhouetteIoU(result.layout, result.projection.coverage);
 }
 

@@ -100,7 +100,10 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
         }
         cacheLayout_.reset();
         input.params.validate();
-        runLayoutStage(input.params, cache_);
+        PipelineParams params = input.params;
+        params.cancelled = [this, generation] { return stale(generation); };  // a newer edit stops the refinement
+        runLayoutStage(params, cache_);
+        if (cache_.cancelled) return;
         cacheLayout_ = rev.layout;
     } catch (const std::exception& e) {
         const QString message = QString::fromStdString(e.what());

@@ -21,6 +21,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QMenuBar>
+#include <QProcess>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -390,6 +391,19 @@ private slots:
         QCOMPARE(studio.document()->undoStack()->index(), 1);
         QCOMPARE(zh->shownResult(), shown);  // shown at once, no rerun needed
         saveShot(zh->grab().toImage(), QStringLiteral("main-window-zh_CN.png"));
+        // The studio's PDF speaks the window's language.
+        const QString pdftotext = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
+        if (!pdftotext.isEmpty() && zh->shownResult()->rigid()) {
+            const QString pdf = tmp.filePath(QStringLiteral("card-zh_CN.pdf"));
+            QVERIFY(zh->exportCard(pdf));
+            QProcess text;
+            text.start(pdftotext, {pdf, QStringLiteral("-")});
+            QVERIFY(text.waitForFinished(30000));
+            const QString words = QString::fromUtf8(text.readAllStandardOutput());
+            QVERIFY2(words.contains(QCoreApplication::translate("origamic::ui::MainWindow", "Mountain fold"))
+                         && words.contains(QStringLiteral("山")),
+                     qPrintable(words.left(400)));
+        }
         studio.switchLanguage(QStringLiteral("zh_TW"));
         saveShot(studio.window()->grab().toImage(), QStringLiteral("main-window-zh_TW.png"));
         studio.switchLanguage(QString());

@@ -173,7 +173,7 @@ void MainWindow::buildDocks()
     modelColumn->addLayout(modelRow);
     modelView_ = new ModelLightView(modelPanel);
     modelView_->setObjectName(QStringLiteral("modelLightView"));
-    modelView_->setMinimumSize(320, 260);
+    modelView_->setMinimumSize(320, 220);
     modelColumn->addWidget(modelView_, 1);
     modelView_->vtkWidget()->installEventFilter(this);  // mouse press/release bracket one undo step
     connect(modelChoice_, &QComboBox::currentIndexChanged, this, [this](int index) {
@@ -185,7 +185,7 @@ void MainWindow::buildDocks()
 
     segments_ = new SegmentCanvas(this);
     segments_->setObjectName(QStringLiteral("segmentCanvas"));
-    segments_->setMinimumSize(280, 200);
+    segments_->setMinimumSize(280, 160);
     QDockWidget* segmentDock = dock(segments_, tr("Segments"), "dockSegments", Qt::LeftDockWidgetArea);
     splitDockWidget(modelDock, segmentDock, Qt::Vertical);
     preview_ = new PopupPreview(this);
@@ -208,13 +208,18 @@ void MainWindow::buildDocks()
 
     graph_ = new LayerGraphView(this);
     graph_->setObjectName(QStringLiteral("layerGraphView"));
-    graph_->setMinimumHeight(220);
+    graph_->setMinimumHeight(150);
     QDockWidget* graphDock = dock(graph_, tr("Layer graph"), "dockLayerGraph", Qt::BottomDockWidgetArea);
     teaching_ = new TeachingPanel(this);
     teaching_->setObjectName(QStringLiteral("teachingPanel"));
     QDockWidget* teachingDock = dock(teaching_, tr("Teaching"), "dockTeaching", Qt::BottomDockWidgetArea);
     tabifyDockWidget(graphDock, teachingDock);
     graphDock->raise();
+    // The side docks run the full height; the graph sits under the layout only, so the model view keeps room.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    resizeDocks({graphDock}, {260}, Qt::Vertical);
+    resizeDocks({modelDock, paramDock}, {520, 340}, Qt::Horizontal);
 }
 
 void MainWindow::buildMenus()

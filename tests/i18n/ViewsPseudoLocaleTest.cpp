@@ -11,6 +11,7 @@
 #include "document/PipelineRunner.h"
 #include "window/MainWindow.h"
 
+#include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTest>
@@ -117,6 +118,7 @@ private slots:
     {
         // The whole window: menus, docks, parameters, the graph editor, the teaching panel, the preview.
         QStandardPaths::setTestModeEnabled(true);  // recent files and recovery copies out of the user's way
+        QSettings().clear();                        // and none left by an earlier run
         origamic::ui::StudioDocument doc;
         origamic::ui::PipelineRunner runner;
         origamic::ui::MainWindow window(&doc, &runner);

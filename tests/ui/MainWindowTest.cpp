@@ -18,6 +18,7 @@
 #include "window/SettingsKeys.h"
 #include "window/Studio.h"
 
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QMenuBar>
@@ -224,6 +225,11 @@ private slots:
 
     void selectingALayerSelectsItInEveryView()
     {
+        // The teaching panel is a tab behind the graph: shown, it catches up with the card it skipped.
+        auto* teachingDock = window->findChild<QDockWidget*>(QStringLiteral("dockTeaching"));
+        QVERIFY(teachingDock);
+        teachingDock->raise();
+        QTRY_VERIFY(window->teachingPanel()->isVisible());
         const CardResultPtr r = window->shownResult();
         const Layer& first = r->initialLayers.layers.front();
         const int cardLayer = window->layerGraphView()->model()->node(first.id)->cardLayer;

@@ -215,6 +215,25 @@ void MainWindow::buildDocks()
     QDockWidget* teachingDock = dock(teaching_, tr("Teaching"), "dockTeaching", Qt::BottomDockWidgetArea);
     tabifyDockWidget(graphDock, teachingDock);
     graphDock->raise();
+    // The teaching panel and the 3D preview are the costliest views to refresh (bench_views): a hidden
+    // one only notes that it is stale and catches up when it is shown.
+    const std::pair<QDockWidget*, int> lazy[] = {{teachingDock, 0}, {previewDock_, 1}};
+    for (const auto& [d, which] : lazy) {
+        connect(d, &QDockWidget::visibilityChanged, this, [this, which](bool visible) {
+            if (!visible || !shown_ || shown_->layout.patches.empty()) return;
+            if (which == 0 && teachingStale_) {
+                teaching_->setCard(*shown_);
+                const std::vector<int>& nodes = graph_->selectedNodes();
+                teaching_->selectLayer(nodes.size() == 1 ? nodes.front() : 0);
+                teachingStale_ = false;
+            }
+            if (which == 1 && previewStale_) {
+                preview_->setCard(*shown_);
+                previewStale_ = false;
+            }
+        });
+    }
+    teachingDock_ = teachingDock;
     // The side docks run the full height; the graph sits under the layout only, so the model view keeps room.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
@@ -383,6 +402,10 @@ void MainWindow::connectDocument()
     connect(teaching_, &TeachingPanel::showMotionRequested, this, [this](const std::vector<int>& patches) {
         previewDock_->show();
         previewDock_->raise();
+        if (previewStale_ && shown_) {
+            preview_->setCard(*shown_);
+            previewStale_ = false;
+        }
         preview_->showMotion(patches);
     });
     connect(segments_, &SegmentCanvas::statusMessage, this, [this](const QString& text) {
@@ -425,8 +448,15 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
     if (stage == PipelineStage::Layout) {
         layout_->setCard(*result);
         graph_->setCard(*result);
-        teaching_->setCard(*result);
-        preview_->setCard(*result);
+        teachingStale_ = previewStale_ = true;
+        if (teaching_->isVisible()) {
+            teaching_->setCard(*result);
+            teachingStale_ = false;
+        }
+        if (preview_->isVisible()) {
+            preview_->setCard(*result);
+            previewStale_ = false;
+        }
     }
     shown_ = result;
     timing_->setText(timingText());

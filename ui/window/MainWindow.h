@@ -127,6 +127,9 @@ private:
     TeachingPanel* teaching_ = nullptr;
     PopupPreview* preview_ = nullptr;
     QDockWidget* previewDock_ = nullptr;
+    QDockWidget* teachingDock_ = nullptr;
+    bool teachingStale_ = false;  ///< Hidden views skip reruns and catch up when shown.
+    bool previewStale_ = false;
     bool selecting_ = false;  ///< Selection sync in progress: views' echoes are ignored.
     QComboBox* modelChoice_ = nullptr;
     QDoubleSpinBox* offset_[3] = {};

@@ -1448,7 +1448,7 @@ Moving patches: %1</source>
         <translation>教学</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+31"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1480,13 +1480,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+376"/>
+        <location line="+387"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-372"/>
+        <location line="-383"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -1596,18 +1596,18 @@ Moving patches: %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+91"/>
         <source>No model: use File › Import Model</source>
         <translation>没有模型：请使用 文件 › 导入模型</translation>
     </message>
     <message>
-        <location line="+27"/>
-        <location line="+278"/>
+        <location line="+34"/>
+        <location line="+288"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-275"/>
+        <location line="-285"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>刚性卡片：%n 个图层</numerusform>
@@ -1679,7 +1679,7 @@ Moving patches: %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+20"/>
         <source>Could not open</source>
         <translation>无法打开</translation>
     </message>
@@ -1721,14 +1721,20 @@ Moving patches: %1</source>
         <translation>导出 %1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
+        <location line="+4"/>
         <location line="+22"/>
         <location line="+4"/>
         <source>Could not export</source>
         <translation>无法导出</translation>
     </message>
     <message>
-        <location line="-20"/>
+        <location line="-30"/>
+        <source>The card is still being made; export it once the status bar says it is ready.</source>
+        <translation>卡片仍在生成中；请等状态栏显示完成后再导出。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Origamic architecture card</source>
         <translation>纸雕立体卡片</translation>
     </message>

@@ -1448,7 +1448,7 @@ Moving patches: %1</source>
         <translation>教學</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+31"/>
         <source>&amp;File</source>
         <translation>檔案(&amp;F)</translation>
     </message>
@@ -1480,13 +1480,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+376"/>
+        <location line="+387"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-372"/>
+        <location line="-383"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -1596,18 +1596,18 @@ Moving patches: %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+91"/>
         <source>No model: use File › Import Model</source>
         <translation>沒有模型：請使用 檔案 › 匯入模型</translation>
     </message>
     <message>
-        <location line="+27"/>
-        <location line="+278"/>
+        <location line="+34"/>
+        <location line="+288"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-275"/>
+        <location line="-285"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>剛性卡片：%n 個圖層</numerusform>
@@ -1679,7 +1679,7 @@ Moving patches: %1</source>
         <translation>已儲存 %1</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+20"/>
         <source>Could not open</source>
         <translation>無法開啟</translation>
     </message>
@@ -1721,14 +1721,20 @@ Moving patches: %1</source>
         <translation>匯出 %1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
+        <location line="+4"/>
         <location line="+22"/>
         <location line="+4"/>
         <source>Could not export</source>
         <translation>無法匯出</translation>
     </message>
     <message>
-        <location line="-20"/>
+        <location line="-30"/>
+        <source>The card is still being made; export it once the status bar says it is ready.</source>
+        <translation>卡片仍在產生中；請等狀態列顯示完成後再匯出。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Origamic architecture card</source>
         <translation>紙雕立體卡片</translation>
     </message>

@@ -673,7 +673,11 @@ bool MainWindow::openFile(const QString& path)
             ModelEntry model = loadModelFile(path);
             std::vector<ModelEntry> models;
             models.push_back(std::move(model));
-            doc_->reset(std::move(models), doc_->params(), QString());
+            // Parameters carry over to the new model; merges and graph edits are points on the old one.
+            PipelineParams params = doc_->params();
+            params.merges.clear();
+            params.edits.clear();
+            doc_->reset(std::move(models), params, QString());
         }
     } catch (const std::exception& e) {
         report(tr("Could not open"), QString::fromStdString(e.what()));
@@ -746,7 +750,13 @@ void MainWindow::exportDialog(const QString& extension)
 
 bool MainWindow::exportCard(const QString& path)
 {
-    if (!shown_ || !shown_->rigid()) {
+    // The newest finished card: a rerun in progress may have shown only its first stages so far.
+    const CardResultPtr card = runner_->latest();
+    if (runner_->isBusy()) {
+        report(tr("Could not export"), tr("The card is still being made; export it once the status bar says it is ready."));
+        return false;
+    }
+    if (!card || !card->rigid()) {
         report(tr("Could not export"), tr("The card is not rigid yet, so it cannot be exported."));
         return false;
     }
@@ -763,11 +773,11 @@ bool MainWindow::exportCard(const QString& path)
     const std::filesystem::path file(path.toStdString());
     const QString ext = QFileInfo(path).suffix().toLower();
     try {
-        const CardOutline outline = outlineOf(shown_->layout);
-        if (ext == QLatin1String("svg")) writeSvg(shown_->layout, outline, file, options);
-        else if (ext == QLatin1String("pdf")) writePdf(shown_->layout, outline, file, options);
+        const CardOutline outline = outlineOf(card->layout);
+        if (ext == QLatin1String("svg")) writeSvg(card->layout, outline, file, options);
+        else if (ext == QLatin1String("pdf")) writePdf(card->layout, outline, file, options);
         else if (ext == QLatin1String("dxf")) writeDxf(outline, file);
-        else if (ext == QLatin1String("png")) writePng(shown_->layout, outline, file, options);
+        else if (ext == QLatin1String("png")) writePng(card->layout, outline, file, options);
         else {
             report(tr("Could not export"), tr("%1: unknown export type; use .svg, .pdf, .dxf or .png").arg(path));
             return false;

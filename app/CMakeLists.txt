@@ -4,12 +4,10 @@ set(CMAKE_AUTOMOC ON)
 add_executable(origamic cli/main.cpp cli/SegmentCommand.cpp cli/SegmentCommand.h cli/Arguments.cpp cli/Arguments.h
   cli/GenerateCommand.cpp cli/GenerateCommand.h)
 target_include_directories(origamic PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(origamic PRIVATE origamic_core origamic_options Qt6::Core Qt6::Gui)
-target_compile_definitions(origamic PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}")
+target_link_libraries(origamic PRIVATE origamic_core origamic_locale origamic_options Qt6::Core Qt6::Gui)
 
 add_executable(origamic-studio studio/main.cpp)
 target_link_libraries(origamic-studio PRIVATE origamic_ui origamic_core origamic_options Qt6::Widgets)
-target_compile_definitions(origamic-studio PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}")
 
 # Chinese translations: lrelease turns translations/*.ts into .qm at build time and both programs embed them
 # as :/i18n/origamic_zh_CN.qm and :/i18n/origamic_zh_TW.qm. The build never runs lupdate, so the .ts files in the

@@ -55,6 +55,26 @@ for name, path, orient in models:
     sections.append(f"### {name}\n\n![{name} layout](images/results/{name}.png)\n\n"
                     f"Times (ms): {stage_list}.\n")
 
+# The light decides the bi-level shading (eq. 4.1), so it decides the pieces and the layers: the same
+# five models under a few lights, everything else at its default.
+lights = ["-0.45,0.75,0.5", "-0.6,0.3,0.75", "-0.8,0.2,0.6", "-0.8,0.5,0.3", "0.8,0.2,0.6"]
+light_rows = []
+for light in lights:
+    cells = []
+    for name, path, orient in models:
+        report = work / f"{name}-light.json"
+        report.unlink(missing_ok=True)
+        run = subprocess.run([str(cli), "generate", str(path), "--orient", orient, f"--light={light}",
+                              "-o", str(work / f"{name}-light.svg"), "--report", str(report)],
+                             capture_output=True, text=True)
+        if not report.exists():
+            cells.append(f"failed (exit {run.returncode})")
+            continue
+        r = json.loads(report.read_text())
+        rigid = "rigid" if r["stability"]["rigid"] and run.returncode == 0 else f"not rigid (exit {run.returncode})"
+        cells.append(f"{len(r['layers'])} ({rigid}, IoU {r['silhouette_iou']:.2f})")
+    light_rows.append(f"| `{light}`{' (default)' if light == lights[0] else ''} | " + " | ".join(cells) + " |")
+
 cpu = subprocess.run(["sh", "-c", "lscpu | sed -n 's/^Model name: *//p'"], capture_output=True, text=True).stdout.strip()
 doc = ["# Results on real meshes", "",
        "Produced by `scripts/results.py` from a release build: `origamic generate MODEL --orient UP,FRONT`",
@@ -74,7 +94,14 @@ doc = ["# Results on real meshes", "",
        "Layers that rest on another layer with no empty column below them (the bunny's ears, three of",
        "the dino's four layers) still cannot be held and are merged, so those two stay at one layer.", "",
        "| model | layers at first | layers | strips | connections (horizontal / vertical) | IoU | stability | checker | total ms | CLI |",
-       "|---|---|---|---|---|---|---|---|---|---|", *rows, "", *sections]
+       "|---|---|---|---|---|---|---|---|---|---|", *rows, "",
+       "## The light decides the layers", "",
+       "Layers in the card with `--light X,Y,Z` (the direction towards the light in card space) and every",
+       "other parameter at its default. Every card below was written by the CLI (exit 0) unless it says",
+       "otherwise. No one light suits every model: the studio's light handle is the first thing to try",
+       "when a card comes out flat.", "",
+       "| light | " + " | ".join(name for name, _, _ in models) + " |",
+       "|---|" + "---|" * len(models), *light_rows, "", *sections]
 (root / "docs" / "results.md").write_text("\n".join(doc) + "\n")
 print("\n".join(rows))
 sys.exit(0)

@@ -68,7 +68,7 @@
 <context>
     <name>Cli</name>
     <message>
-        <location filename="../app/cli/main.cpp" line="+22"/>
+        <location filename="../app/cli/main.cpp" line="+20"/>
         <source>Usage: origamic COMMAND [options]
 Turns a 3D model into an origamic-architecture pop-up card.
 
@@ -98,14 +98,14 @@ Commands:
 </translation>
     </message>
     <message>
-        <location line="+37"/>
-        <source>origamic: ORIGAMIC_TRANSLATION_FILE: cannot load &quot;%1&quot;
+        <location line="+27"/>
+        <source>origamic: %1
 </source>
-        <translation>origamic：ORIGAMIC_TRANSLATION_FILE：無法載入「%1」
+        <translation>origamic：%1
 </translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+2"/>
         <source>origamic: --language: expected en, zh_CN or zh_TW, got &quot;%1&quot;
 </source>
         <translation>origamic：--language：應為 en、zh_CN 或 zh_TW，實際為「%1」
@@ -171,48 +171,12 @@ Commands:
 <context>
     <name>GenerateCommand</name>
     <message>
-        <location filename="../app/cli/GenerateCommand.cpp" line="+33"/>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+35"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：應為 %2，實際為「%3」</translation>
     </message>
     <message>
-        <location line="+31"/>
-        <source>Origamic architecture card</source>
-        <translation>紙雕立體卡片</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Cut</source>
-        <translation>切割線</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Mountain fold</source>
-        <translation>山摺線</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Valley fold</source>
-        <translation>谷摺線</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sheet border</source>
-        <translation>紙張邊界</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>50 mm</source>
-        <extracomment>The label of the PDF&apos;s 50 mm scale bar.</extracomment>
-        <translation>50 mm</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Cut the solid lines, score and fold the dashed lines, open to 90°.</source>
-        <translation>沿實線切割，沿虛線壓痕並摺疊，打開到 90°。</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+30"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -351,9 +315,9 @@ repeatable, applied in the order given, before the refinement):
     </message>
     <message>
         <location line="+2"/>
-        <source>%1 segments, %2 layers at first, %3 layers and %4 connections in the card
+        <source>segments: %1, layers at first: %2, layers in the card: %3, connections: %4
 </source>
-        <translation>%1 個區塊，初始 %2 個圖層，卡片最終有 %3 個圖層與 %4 個連接
+        <translation>區塊：%1，初始圖層：%2，卡片中的圖層：%3，連接：%4
 </translation>
     </message>
     <message>
@@ -405,6 +369,14 @@ repeatable, applied in the order given, before the refinement):
 </source>
         <translation>卡片為剛性
 </translation>
+    </message>
+</context>
+<context>
+    <name>Language</name>
+    <message>
+        <location filename="../ui/locale/Language.cpp" line="+64"/>
+        <source>ORIGAMIC_TRANSLATION_FILE: cannot load &quot;%1&quot;</source>
+        <translation>ORIGAMIC_TRANSLATION_FILE：無法載入「%1」</translation>
     </message>
 </context>
 <context>
@@ -661,9 +633,48 @@ repeatable, applied in the order given, before the refinement):
     </message>
 </context>
 <context>
+    <name>PrintedCard</name>
+    <message>
+        <location filename="../ui/locale/PrintTexts.cpp" line="+16"/>
+        <source>Origamic architecture card</source>
+        <translation>紙雕立體卡片</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cut</source>
+        <translation>切割線</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mountain fold</source>
+        <translation>山摺線</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Valley fold</source>
+        <translation>谷摺線</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sheet border</source>
+        <translation>紙張邊界</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>50 mm</source>
+        <extracomment>The label of the PDF&apos;s 50 mm scale bar.</extracomment>
+        <translation>50 mm</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cut the solid lines, score and fold the dashed lines, open to 90°.</source>
+        <translation>沿實線切割，沿虛線壓痕並摺疊，打開到 90°。</translation>
+    </message>
+</context>
+<context>
     <name>SegmentCommand</name>
     <message>
-        <location filename="../app/cli/SegmentCommand.cpp" line="+27"/>
+        <location filename="../app/cli/SegmentCommand.cpp" line="+28"/>
         <source>--light: the direction must not be zero</source>
         <translation>--light：方向不能為零向量</translation>
     </message>
@@ -736,7 +747,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
 </translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+39"/>
         <source>unknown option %1</source>
         <translation>未知的選項 %1</translation>
     </message>
@@ -799,9 +810,9 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     </message>
     <message>
         <location line="+1"/>
-        <source>%1 pieces, %2 survived erosion, %3 segments
+        <source>pieces: %1, survived erosion: %2, segments: %3
 </source>
-        <translation>%1 個碎片，侵蝕後保留 %2 個，得到 %3 個區塊
+        <translation>碎片：%1，侵蝕後保留：%2，區塊：%3
 </translation>
     </message>
     <message>
@@ -829,7 +840,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
 <context>
     <name>StudioMain</name>
     <message>
-        <location filename="../app/studio/main.cpp" line="+54"/>
+        <location filename="../app/studio/main.cpp" line="+45"/>
         <source>Turns a 3D model into an origamic-architecture pop-up card.</source>
         <translation>將 3D 模型製作成紙雕立體卡片。</translation>
     </message>
@@ -1368,7 +1379,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/MainWindow.cpp" line="+56"/>
+        <location filename="../ui/window/MainWindow.cpp" line="+57"/>
         <source>Origamic projects (*.oaproj)</source>
         <translation>Origamic 專案 (*.oaproj)</translation>
     </message>
@@ -1723,53 +1734,18 @@ Moving patches: %1</source>
     <message>
         <location line="+13"/>
         <location line="+4"/>
-        <location line="+22"/>
+        <location line="+16"/>
         <location line="+4"/>
         <source>Could not export</source>
         <translation>無法匯出</translation>
     </message>
     <message>
-        <location line="-30"/>
+        <location line="-24"/>
         <source>The card is still being made; export it once the status bar says it is ready.</source>
         <translation>卡片仍在產生中；請等狀態列顯示完成後再匯出。</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>Origamic architecture card</source>
-        <translation>紙雕立體卡片</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Cut</source>
-        <translation>切割線</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Mountain fold</source>
-        <translation>山摺線</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Valley fold</source>
-        <translation>谷摺線</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Sheet border</source>
-        <translation>紙張邊界</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>50 mm</source>
-        <translation>50 mm</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Cut the solid lines, score and fold the dashed lines, open to 90°.</source>
-        <translation>沿實線切割，沿虛線壓痕並摺疊，打開到 90°。</translation>
-    </message>
-    <message>
-        <location line="+10"/>
+        <location line="+20"/>
         <source>%1: unknown export type; use .svg, .pdf, .dxf or .png</source>
         <translation>%1：未知的匯出類型；請使用 .svg、.pdf、.dxf 或 .png</translation>
     </message>

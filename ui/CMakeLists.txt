@@ -6,6 +6,16 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMath CommonTransforms
              FiltersCore FiltersSources RenderingCore RenderingOpenGL2 RenderingUI)
 
+# origamic_locale: what both programs share and the command line may link (QtCore only): the language,
+# the printed card's words, the bundled sample's place.
+add_library(origamic_locale STATIC
+  locale/Language.h locale/Language.cpp
+  locale/PrintTexts.h locale/PrintTexts.cpp
+  locale/BundledSample.h locale/BundledSample.cpp)
+target_include_directories(origamic_locale PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(origamic_locale PUBLIC origamic_core origamic_options Qt6::Core)
+target_compile_definitions(origamic_locale PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}")
+
 add_library(origamic_ui STATIC
   vtk/VtkOpenGLWidget.h vtk/VtkOpenGLWidget.cpp
   views/ModelLightView.h views/ModelLightView.cpp
@@ -17,7 +27,7 @@ add_library(origamic_ui STATIC
   document/PipelineRunner.h document/PipelineRunner.cpp
   document/ProjectFile.h document/ProjectFile.cpp
   commands/DocumentCommands.h commands/DocumentCommands.cpp
-  window/SettingsKeys.h window/Language.h window/Language.cpp
+  window/SettingsKeys.h
   window/MainWindow.h window/MainWindow.cpp
   window/Studio.h window/Studio.cpp
   views/LayerGraphView.h views/LayerGraphView.cpp
@@ -29,6 +39,6 @@ add_library(origamic_ui STATIC
 set_target_properties(origamic_ui PROPERTIES AUTOMOC ON)
 target_include_directories(origamic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_ui
-  PUBLIC origamic_core origamic_options Qt6::Widgets Qt6::OpenGLWidgets
+  PUBLIC origamic_core origamic_locale origamic_options Qt6::Widgets Qt6::OpenGLWidgets
   PRIVATE Qt6::OpenGL ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS origamic_ui MODULES ${VTK_LIBRARIES})

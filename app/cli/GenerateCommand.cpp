@@ -1,6 +1,8 @@
 #include "cli/GenerateCommand.h"
 
 #include "common/Error.h"
+#include "locale/BundledSample.h"
+#include "locale/PrintTexts.h"
 #include "mesh/Mesh.h"
 #include "output/Export.h"
 #include "pipeline/Pipeline.h"
@@ -58,20 +60,6 @@ GraphEdit parseEdit(const QString& option, const QString& text)
 
 } // namespace
 
-PrintTexts GenerateCommand::printTexts()
-{
-    PrintTexts t;
-    t.title = tr("Origamic architecture card").toStdString();
-    t.cut = tr("Cut").toStdString();
-    t.mountain = tr("Mountain fold").toStdString();
-    t.valley = tr("Valley fold").toStdString();
-    t.outline = tr("Sheet border").toStdString();
-    //: The label of the PDF's 50 mm scale bar.
-    t.scaleBar = tr("50 mm").toStdString();
-    t.instructions = tr("Cut the solid lines, score and fold the dashed lines, open to 90°.").toStdString();
-    return t;
-}
-
 QString GenerateCommand::help()
 {
     return tr("Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]\n"
@@ -109,7 +97,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
     PipelineParams params;
     std::filesystem::path svg, pdf, dxf, png, report;
     ExportOptions exportOptions;
-    exportOptions.texts = printTexts();
+    exportOptions.texts = origamic::ui::printTexts();
     bool haveModel = false;
     while (!args.atEnd()) {
         bool isOption = false;
@@ -155,7 +143,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
     if (o.shape.cannyLow > o.shape.cannyHigh)
         throw UsageError(tr("--canny-low (%1) must not exceed --canny-high (%2)").arg(o.shape.cannyLow).arg(o.shape.cannyHigh));
     if (!haveModel) {
-        o.model = sampleModelPath();
+        o.model = origamic::ui::bundledSamplePath().toStdString();
         out << tr("no MODEL given: using the bundled Stanford bunny (%1)\n").arg(q(o.model));
     }
     params.card = o.card;
@@ -184,7 +172,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
         for (const StageTime& t : card.times)
             out << tr("stage %1: %2 ms\n").arg(q(t.stage)).arg(t.milliseconds, 0, 'f', 1);
 
-        out << tr("%1 segments, %2 layers at first, %3 layers and %4 connections in the card\n")
+        out << tr("segments: %1, layers at first: %2, layers in the card: %3, connections: %4\n")
                    .arg(card.shape.segmentInfo.size())
                    .arg(card.initialLayers.layers.size())
                    .arg(card.layout.layers.layers.size())

@@ -3,18 +3,12 @@
 
 #include "cli/SegmentCommand.h"
 
-namespace origamic {
-struct PrintTexts;
-}
-
 namespace origamic::cli {
 
 class GenerateCommand {
     Q_DECLARE_TR_FUNCTIONS(GenerateCommand)
 public:
     static QString help();
-    /// The PDF's title, legend and instructions in the installed translation (the studio prints them too).
-    static PrintTexts printTexts();
     /// 0 with a rigid card written, 3 when no rigid card could be made, 1 on bad input files.
     static int run(const QStringList& args, QTextStream& out, QTextStream& err);
 };

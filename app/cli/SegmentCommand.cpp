@@ -2,6 +2,7 @@
 
 #include "common/Error.h"
 #include "common/Stopwatch.h"
+#include "locale/BundledSample.h"
 #include "mesh/Mesh.h"
 #include "projection/Projection.h"
 
@@ -95,17 +96,6 @@ int runReportingErrors(QTextStream& err, const std::function<int()>& body)
     return 1;
 }
 
-std::filesystem::path sampleModelPath()
-{
-    // Installed layout first (bin/../share/origamic-studio), then the source tree the binary was built from.
-    const std::filesystem::path installed =
-        std::filesystem::path(QCoreApplication::applicationDirPath().toStdString()) / ".." / "share" / "origamic-studio"
-        / "models" / "bunny.obj";
-    std::error_code ec;
-    if (std::filesystem::exists(installed, ec)) return installed.lexically_normal();
-    return ORIGAMIC_SAMPLE_MODEL;
-}
-
 bool writeLabelImage(const LabelMap& labels, const std::filesystem::path& path)
 {
     QImage image(labels.width, labels.height, QImage::Format_RGB888);
@@ -148,7 +138,7 @@ int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
             throw UsageError(tr("only one MODEL may be given, \"%1\" is a second").arg(token));
     }
     if (!haveModel) {
-        o.model = sampleModelPath();
+        o.model = origamic::ui::bundledSamplePath().toStdString();
         out << tr("no MODEL given: using the bundled Stanford bunny (%1)\n").arg(QString::fromStdString(o.model.string()));
     }
     if (output.empty())
@@ -190,7 +180,7 @@ int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
             out << tr("stage %1: %2 ms\n").arg(QString::fromStdString(t.stage), ms(t.milliseconds));
         for (const MergeNote& note : result.mergeNotes)
             err << tr("warning: merge %1: %2\n").arg(note.group + 1).arg(QString::fromStdString(note.message));
-        out << tr("%1 pieces, %2 survived erosion, %3 segments\n")
+        out << tr("pieces: %1, survived erosion: %2, segments: %3\n")
                    .arg(result.pieceCount)
                    .arg(result.survivingPieceCount)
                    .arg(result.segmentInfo.size());

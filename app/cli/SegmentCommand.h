@@ -36,9 +36,6 @@ public:
 /// (exit 1) is reported on `err` as one line instead of escaping.
 int runReportingErrors(QTextStream& err, const std::function<int()>& body);
 
-/// The bundled Stanford bunny: the default model everywhere.
-std::filesystem::path sampleModelPath();
-
 /// Writes a label map as a colour PNG (labelColour per label); false on failure.
 bool writeLabelImage(const LabelMap& labels, const std::filesystem::path& path);
 

@@ -2,12 +2,10 @@
 #include "cli/Arguments.h"
 #include "cli/GenerateCommand.h"
 #include "cli/SegmentCommand.h"
+#include "locale/Language.h"
 
 #include <QCoreApplication>
-#include <QLibraryInfo>
-#include <QLocale>
 #include <QTextStream>
-#include <QTranslator>
 
 #include <cstdio>
 #include <optional>
@@ -30,49 +28,6 @@ public:
     }
 };
 
-/// The translation `requested` names: "zh_CN", "zh_TW", or empty for English (the source language);
-/// nullopt when it is none of en, zh_CN, zh_TW.
-std::optional<QString> languageOf(QString requested)
-{
-    requested = requested.trimmed().replace(QLatin1Char('-'), QLatin1Char('_'));
-    if (requested.compare(QLatin1String("zh_CN"), Qt::CaseInsensitive) == 0) return QStringLiteral("zh_CN");
-    if (requested.compare(QLatin1String("zh_TW"), Qt::CaseInsensitive) == 0) return QStringLiteral("zh_TW");
-    if (requested.compare(QLatin1String("en"), Qt::CaseInsensitive) == 0) return QString();
-    return std::nullopt;
-}
-
-/// The translation the system locale asks for.
-QString systemLanguage()
-{
-    const QLocale locale = QLocale::system();
-    if (locale.language() != QLocale::Chinese) return QString();
-    const auto territory = locale.territory();
-    if (locale.script() == QLocale::TraditionalChineseScript || territory == QLocale::Taiwan
-        || territory == QLocale::HongKong || territory == QLocale::Macao)
-        return QStringLiteral("zh_TW");
-    return QStringLiteral("zh_CN");
-}
-
-/// Installs the embedded origamic translation and, when the system has it, Qt's own qtbase one.
-/// ORIGAMIC_TRANSLATION_FILE names a .qm to use instead of the embedded one, so that a translator (or
-/// the pseudo-locale test) can try a translation without rebuilding.
-void installTranslations(QCoreApplication& app, const QString& language, QTextStream& err)
-{
-    const QString file = qEnvironmentVariable("ORIGAMIC_TRANSLATION_FILE");
-    auto* own = new QTranslator(&app);
-    bool loaded = false;
-    if (!file.isEmpty()) {
-        loaded = own->load(file);
-        if (!loaded) err << Cli::tr("origamic: ORIGAMIC_TRANSLATION_FILE: cannot load \"%1\"\n").arg(file);
-    }
-    if (!loaded && !language.isEmpty()) loaded = own->load(QStringLiteral(":/i18n/origamic_%1.qm").arg(language));
-    if (loaded) QCoreApplication::installTranslator(own);
-    auto* qt = new QTranslator(&app);
-    if (!language.isEmpty()
-        && qt->load(QStringLiteral("qtbase_%1").arg(language), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-        QCoreApplication::installTranslator(qt);
-}
-
 } // namespace
 
 int main(int argc, char** argv)
@@ -93,9 +48,10 @@ int main(int argc, char** argv)
         else if (name == QLatin1String("--language")) option = args.isEmpty() ? QString() : args.takeFirst();
         else args.prepend(name);
     }
-    const std::optional<QString> chosen = option ? languageOf(*option) : std::nullopt;
-    installTranslations(
-        app, chosen.value_or(languageOf(qEnvironmentVariable("ORIGAMIC_LANGUAGE")).value_or(systemLanguage())), err);
+    const std::optional<QString> chosen = option ? origamic::ui::languageOf(*option) : std::nullopt;
+    QString problem;
+    origamic::ui::applyLanguage(chosen.value_or(origamic::ui::systemLanguage()), &problem);
+    if (!problem.isEmpty()) err << Cli::tr("origamic: %1\n").arg(problem);
     if (option && !chosen) {
         err << Cli::tr("origamic: --language: expected en, zh_CN or zh_TW, got \"%1\"\n").arg(*option);
         return 2;

@@ -1,35 +1,26 @@
 // origamic-studio [MODEL|PROJECT]: the desktop studio. With no argument it opens the bundled bunny.
-#include "window/Language.h"
+#include "locale/BundledSample.h"
+#include "locale/Language.h"
 #include "window/MainWindow.h"
 #include "window/SettingsKeys.h"
 #include "window/Studio.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QDir>
 #include <QFile>
-#include <QFileInfo>
 #include <QMessageBox>
 #include <QSettings>
 #include <QTimer>
 #include <QUndoStack>
 
 #include <cstdio>
+#include <optional>
 
 namespace {
 
 struct StudioMain {
     Q_DECLARE_TR_FUNCTIONS(StudioMain)
 };
-
-/// The bundled sample: next to an installed binary first, then in the source tree of a build.
-QString samplePath()
-{
-    const QString installed = QCoreApplication::applicationDirPath()
-        + QStringLiteral("/../share/origamic-studio/models/bunny.obj");
-    if (QFileInfo::exists(installed)) return QDir::cleanPath(installed);
-    return QStringLiteral(ORIGAMIC_SAMPLE_MODEL);
-}
 
 QString languageFromSettings()
 {
@@ -67,8 +58,8 @@ int main(int argc, char** argv)
     parser.addOption(language);
     parser.process(app);
     if (parser.isSet(language)) {
-        const QString code = parser.value(language) == QLatin1String("en") ? QString() : parser.value(language);
-        if (!origamic::ui::applyLanguage(code)) {
+        const std::optional<QString> code = origamic::ui::languageOf(parser.value(language));
+        if (!code || !origamic::ui::applyLanguage(*code)) {
             fprintf(stderr, "%s\n",
                     qPrintable(StudioMain::tr("origamic-studio: --language: expected en, zh_CN or zh_TW, got \"%1\"")
                                    .arg(parser.value(language))));
@@ -95,7 +86,7 @@ int main(int argc, char** argv)
     }
     if (!restored) {
         const QStringList files = parser.positionalArguments();
-        const QString file = files.isEmpty() ? samplePath() : files.first();
+        const QString file = files.isEmpty() ? origamic::ui::bundledSamplePath() : files.first();
         if (!window->openFile(file) && (!files.isEmpty() || parser.isSet(screenshot))) return 1;
     }
     if (parser.isSet(screenshot)) {

@@ -61,20 +61,37 @@ LayerGraph::LayerGraph(const LayerSet& set, Order order) : impl_(std::make_uniqu
         return label == 0 ? backdropV : static_cast<int>(label);
     };
     std::vector<int> groundPx(static_cast<std::size_t>(g.n) + 1, 0);
-    for (int y = 0; y < L.height; ++y)
-        for (int x = 0; x < L.width; ++x) {
-            const int a = vertexOf(L.at(x, y));
-            if (x + 1 < L.width) {
-                const int b = vertexOf(L.at(x + 1, y));
-                if (a != b) ++g.border[key(a, b)];
+    // Borders are counted by runs of one label into a dense table, then moved into the map (a map
+    // lookup per border pixel cost more than the scan); a huge layer count uses the map directly.
+    const std::size_t nv = static_cast<std::size_t>(g.n) + 2;
+    const bool dense = nv <= 1024;
+    std::vector<int> table(dense ? nv * nv : 0, 0);
+    const auto count = [&](int a, int b) {
+        if (dense) ++table[static_cast<std::size_t>(std::min(a, b)) * nv + static_cast<std::size_t>(std::max(a, b))];
+        else ++g.border[key(a, b)];
+    };
+    for (int y = 0; y < L.height; ++y) {
+        const std::int32_t* row = L.data() + L.index(0, y);
+        const std::int32_t* below = y + 1 < L.height ? row + L.width : nullptr;
+        for (int x = 0; x < L.width;) {  // by runs of one label: one border to the right per run
+            const std::int32_t l = row[x];
+            int e = x + 1;
+            while (e < L.width && row[e] == l) ++e;
+            const int a = vertexOf(l);
+            if (e < L.width) count(a, vertexOf(row[e]));
+            if (below == nullptr) {
+                if (a != backdropV) groundPx[static_cast<std::size_t>(a)] += e - x;  // Last row stands on y = 0.
+            } else {
+                for (int i = x; i < e; ++i)
+                    if (below[i] != l) count(a, vertexOf(below[i]));
             }
-            if (y + 1 < L.height) {
-                const int b = vertexOf(L.at(x, y + 1));
-                if (a != b) ++g.border[key(a, b)];
-            } else if (a != backdropV) {
-                ++groundPx[static_cast<std::size_t>(a)];  // Last row stands on y = 0.
-            }
+            x = e;
         }
+    }
+    if (dense)
+        for (std::size_t a = 0; a < nv; ++a)
+            for (std::size_t b = a + 1; b < nv; ++b)
+                if (const int len = table[a * nv + b]; len > 0) g.border[key(static_cast<int>(a), static_cast<int>(b))] = len;
 
     for (int a = 1; a <= g.n; ++a)
         if (groundPx[static_cast<std::size_t>(a)] > 0) {

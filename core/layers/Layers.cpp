@@ -42,80 +42,125 @@ void note(LayerSet& set, std::string message) { set.notes.push_back({std::move(m
 
 Layer& layer(LayerSet& set, int id) { return set.layers[static_cast<std::size_t>(id - 1)]; }
 
+struct Box {
+    int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1, y1 = -1;
+    void grow(int x, int y)
+    {
+        x0 = std::min(x0, x);
+        x1 = std::max(x1, x);
+        y0 = std::min(y0, y);
+        y1 = std::max(y1, y);
+    }
+    void grow(const Box& b)
+    {
+        if (b.x1 < 0) return;
+        grow(b.x0, b.y0);
+        grow(b.x1, b.y1);
+    }
+};
+
+// Anchors of `ids` (an empty list: every layer): each layer's most interior point. Interior = a
+// pixel whose four neighbours all carry its label; the distance to the nearest non-interior pixel
+// peaks at the most interior point, which edits later look up. The nearest non-interior pixel of a
+// layer's pixel is on the layer's own rim, so distances over a box holding the layer (with a margin
+// for the chamfer's knight steps) are those over the whole view.
+void findAnchors(LayerSet& set, const std::vector<Box>& boxes, const std::vector<int>& ids)
+{
+    const LabelMap& L = set.labels;
+    Box box;
+    if (ids.empty())
+        for (std::size_t id = 1; id < boxes.size(); ++id) box.grow(boxes[id]);
+    for (int id : ids) box.grow(boxes[static_cast<std::size_t>(id)]);
+    if (box.x1 < 0) return;
+    constexpr int kMargin = 2;
+    const int x0 = std::max(0, box.x0 - kMargin), y0 = std::max(0, box.y0 - kMargin);
+    const int x1 = std::min(L.width - 1, box.x1 + kMargin), y1 = std::min(L.height - 1, box.y1 + kMargin);
+    std::vector<char> wanted(set.layers.size() + 1, ids.empty() ? 1 : 0);
+    wanted[0] = 0;
+    for (int id : ids) wanted[static_cast<std::size_t>(id)] = 1;
+    cv::Mat interior(y1 - y0 + 1, x1 - x0 + 1, CV_8U, cv::Scalar(0));
+    for (int y = std::max(1, y0); y <= std::min(L.height - 2, y1); ++y) {
+        const std::int32_t* row = L.data() + L.index(0, y);
+        const std::int32_t* up = row - L.width;
+        const std::int32_t* down = row + L.width;
+        std::uint8_t* out = interior.ptr<std::uint8_t>(y - y0) - x0;
+        for (int x = std::max(1, x0); x <= std::min(L.width - 2, x1); ++x) {
+            const std::int32_t l = row[x];
+            out[x] = wanted[static_cast<std::size_t>(l)] && row[x - 1] == l && row[x + 1] == l && up[x] == l &&
+                     down[x] == l;
+        }
+    }
+    cv::Mat dist;
+    cv::distanceTransform(interior, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    std::vector<float> best(set.layers.size() + 1, -1.0f);
+    for (int y = y0; y <= y1; ++y) {
+        const float* d = dist.ptr<float>(y - y0) - x0;
+        const std::int32_t* row = L.data() + L.index(0, y);
+        for (int x = x0; x <= x1; ++x) {
+            const auto l = static_cast<std::size_t>(row[x]);
+            if (!wanted[l] || d[x] <= best[l]) continue;
+            best[l] = d[x];
+            set.layers[l - 1].anchorMm = set.card.pixelToCard(x, y);
+        }
+    }
+}
+
 // Drops layers left without pixels, relabels the rest 1..N in their old order, and recomputes
-// pixel count and ground contact from the label map (meanDepth and segments are kept). Anchors are
-// found again for every layer, or only for `changed` (an id before relabelling) when no other
-// layer's pixels changed: a layer's anchor depends on its own pixels alone.
-void normalize(LayerSet& set, int changed = 0)
+// pixel count, ground contact and anchors from the label map (meanDepth and segments are kept).
+// With `from` > 0, the pixels of `from` first join `into` in the same pass, and only the anchor of
+// `into` is found again: a layer's anchor depends on its own pixels alone.
+void normalize(LayerSet& set, int from = 0, int into = 0)
 {
     LabelMap& L = set.labels;
     const int n = static_cast<int>(set.layers.size());
     std::vector<int> count(static_cast<std::size_t>(n) + 1, 0);
-    for (std::int32_t l : L.pixels) {
-        if (l < 0 || l > n) throw std::logic_error("layer map holds a label without a layer");
-        ++count[static_cast<std::size_t>(l)];
+    std::vector<Box> boxes(static_cast<std::size_t>(n) + 1);
+    // One pass by runs of one label: the merge, the pixel counts and each label's box.
+    for (int y = 0; y < L.height; ++y) {
+        std::int32_t* row = L.data() + L.index(0, y);
+        for (int x = 0; x < L.width;) {
+            std::int32_t l = row[x];
+            int e = x + 1;
+            while (e < L.width && row[e] == l) ++e;
+            if (l < 0 || l > n) throw std::logic_error("layer map holds a label without a layer");
+            if (l != 0) {
+                if (l == from) std::fill(row + x, row + e, l = into);
+                count[static_cast<std::size_t>(l)] += e - x;
+                boxes[static_cast<std::size_t>(l)].grow(x, y);
+                boxes[static_cast<std::size_t>(l)].grow(e - 1, y);
+            }
+            x = e;
+        }
     }
     std::vector<std::int32_t> newId(static_cast<std::size_t>(n) + 1, 0);
     std::vector<Layer> kept;
+    std::vector<Box> keptBoxes(1);
+    bool renumbered = false;
     for (int id = 1; id <= n; ++id) {
-        if (count[static_cast<std::size_t>(id)] == 0) continue;
+        if (count[static_cast<std::size_t>(id)] == 0) {
+            renumbered = true;
+            continue;
+        }
         Layer l = set.layers[static_cast<std::size_t>(id - 1)];
         l.id = static_cast<int>(kept.size()) + 1;
         l.pixelCount = count[static_cast<std::size_t>(id)];
         l.touchesGround = false;
         newId[static_cast<std::size_t>(id)] = l.id;
         kept.push_back(std::move(l));
+        keptBoxes.push_back(boxes[static_cast<std::size_t>(id)]);
     }
-    for (std::int32_t& l : L.pixels) l = newId[static_cast<std::size_t>(l)];
+    if (renumbered)
+        for (std::int32_t& l : L.pixels) l = newId[static_cast<std::size_t>(l)];
     set.layers = std::move(kept);
     if (set.layers.empty()) return;
-    const int only = changed > 0 && changed <= n ? newId[static_cast<std::size_t>(changed)] : 0;
-
-    // Interior = a pixel whose four neighbours all carry its label; the distance to the nearest
-    // non-interior pixel peaks at the layer's most interior point, which edits later look up.
-    // The nearest non-interior pixel of a layer's pixel is on the layer's own rim, so the distances
-    // over its box (with a margin for the chamfer's knight steps) are those over the whole view.
-    int x0 = 0, y0 = 0, x1 = L.width - 1, y1 = L.height - 1;
     for (int x = 0; x < L.width; ++x)
         if (L.at(x, L.height - 1) > 0) layer(set, L.at(x, L.height - 1)).touchesGround = true;  // Last row stands on y = 0.
-    if (only > 0) {
-        x0 = L.width, y0 = L.height, x1 = -1, y1 = -1;
-        for (int y = 0; y < L.height; ++y)
-            for (int x = 0; x < L.width; ++x)
-                if (L.at(x, y) == only) {
-                    x0 = std::min(x0, x);
-                    x1 = std::max(x1, x);
-                    y0 = std::min(y0, y);
-                    y1 = std::max(y1, y);
-                }
-        constexpr int kMargin = 2;
-        x0 = std::max(0, x0 - kMargin);
-        y0 = std::max(0, y0 - kMargin);
-        x1 = std::min(L.width - 1, x1 + kMargin);
-        y1 = std::min(L.height - 1, y1 + kMargin);
-    }
-    const int w = x1 - x0 + 1, h = y1 - y0 + 1;
-    cv::Mat interior(h, w, CV_8U, cv::Scalar(0));
-    for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-            const std::int32_t l = L.at(x, y);
-            if (l == 0 || (only > 0 && l != only)) continue;
-            const bool inside = x > 0 && y > 0 && x + 1 < L.width && y + 1 < L.height && L.at(x - 1, y) == l &&
-                                L.at(x + 1, y) == l && L.at(x, y - 1) == l && L.at(x, y + 1) == l;
-            interior.at<std::uint8_t>(y - y0, x - x0) = inside ? 1 : 0;
-        }
-    cv::Mat dist;
-    cv::distanceTransform(interior, dist, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
-    std::vector<float> best(set.layers.size(), -1.0f);
-    for (int y = y0; y <= y1; ++y) {
-        const float* d = dist.ptr<float>(y - y0);
-        for (int x = x0; x <= x1; ++x) {
-            const std::int32_t l = L.at(x, y);
-            if (l == 0 || (only > 0 && l != only) || d[x - x0] <= best[static_cast<std::size_t>(l - 1)]) continue;
-            best[static_cast<std::size_t>(l - 1)] = d[x - x0];
-            layer(set, l).anchorMm = set.card.pixelToCard(x, y);
-        }
-    }
+    std::vector<int> changed;
+    if (from > 0 && into > 0 && into <= n && newId[static_cast<std::size_t>(into)] > 0)
+        changed.push_back(newId[static_cast<std::size_t>(into)]);
+    else if (from > 0)
+        return;  // nothing of `into` is left, so no anchor moved
+    findAnchors(set, keptBoxes, changed);
 }
 
 // Pixels of `from` join `into`: pixel-weighted mean depth (eq. 4.3 over the union), both segment
@@ -129,9 +174,7 @@ void absorb(LayerSet& set, int from, int into)
     t.segments.insert(t.segments.end(), f.segments.begin(), f.segments.end());
     std::sort(t.segments.begin(), t.segments.end());
     t.segments.erase(std::unique(t.segments.begin(), t.segments.end()), t.segments.end());
-    for (std::int32_t& l : set.labels.pixels)
-        if (l == from) l = into;
-    normalize(set, into);
+    normalize(set, from, into);
 }
 
 // Layer neighbours of `a` (ground and backdrop excluded).
@@ -419,7 +462,7 @@ LayerSet buildLayers(const ShapeResult& shape, const CardSpec& card, const Layer
             quantizeDepths(set, params);  // Fresh ranks before the next override is checked.
         }
     }
-    normalize(set);
+    // Every edit that moves pixels normalized the map itself, so ids and anchors are current.
     quantizeDepths(set, params);
     return set;
 }

@@ -145,11 +145,19 @@ const std::array<int, 4>& boxOf(const Context& ctx, int id)
     const LabelMap& f = ctx.layout->front;
     if (ctx.boxes.empty()) {
         ctx.boxes.assign(ctx.dpx.size(), {f.width, f.height, -1, -1});
-        for (int y = 0; y < f.height; ++y)
-            for (int x = 0; x < f.width; ++x) {
-                const int l = f.at(x, y);
-                if (l > 0 && static_cast<std::size_t>(l) < ctx.boxes.size()) grow(ctx.boxes[static_cast<std::size_t>(l)], x, y);
+        for (int y = 0; y < f.height; ++y) {
+            const std::int32_t* row = f.data() + f.index(0, y);
+            for (int x = 0; x < f.width;) {  // by runs of one label: a run's ends are all a box needs
+                const int l = row[x];
+                int e = x + 1;
+                while (e < f.width && row[e] == l) ++e;
+                if (l > 0 && static_cast<std::size_t>(l) < ctx.boxes.size()) {
+                    grow(ctx.boxes[static_cast<std::size_t>(l)], x, y);
+                    grow(ctx.boxes[static_cast<std::size_t>(l)], e - 1, y);
+                }
+                x = e;
             }
+        }
     }
     return ctx.boxes[static_cast<std::size_t>(id)];
 }
@@ -316,13 +324,22 @@ Candidate horizontalCandidate(const Context& ctx, int source, int target, int c0
     const double eps = ctx.params->epsilon;
     double lastDelta = -1;
     // h starts at the bottom of B and moves up while Δ > ε, until B' no longer meets B (§5.2).
+    std::vector<PixelEdit> scratch;
+    std::vector<signed char> straight;  // per column at this h: −1 not tried yet, else straightenColumn's answer
+    std::vector<int> eatenIn;           // per column: source pixels it gives the far end
     for (int hPx = rows - maxRow; hPx <= rows - minRow; ++hPx) {
-        std::vector<PixelEdit> scratch;
+        straight.assign(static_cast<std::size_t>(ctx.width), -1);
+        eatenIn.assign(static_cast<std::size_t>(ctx.width), 0);
         int eaten = 0, far = 0;
         auto ok = [&](int c) {
-            scratch.clear();
-            int e = 0, fe = 0;
-            return straightenColumn(ctx, c, source, hPx, ctx.bandPx, false, scratch, e, fe);
+            signed char& known = straight[static_cast<std::size_t>(c)];
+            if (known < 0) {
+                scratch.clear();
+                int fe = 0;
+                known = straightenColumn(ctx, c, source, hPx, ctx.bandPx, false, scratch,
+                                         eatenIn[static_cast<std::size_t>(c)], fe) ? 1 : 0;
+            }
+            return known == 1;
         };
         // Widest run of the sub-segment's columns that can be straightened: the connecting base.
         int a = -1, b = -1;
@@ -343,11 +360,13 @@ Candidate horizontalCandidate(const Context& ctx, int source, int target, int c0
         // The connection's top may be wider than the base: extend along the source's top (§5.2).
         while (a > 0 && ok(a - 1)) --a;
         while (b < ctx.width && ok(b)) ++b;
-        Candidate cand;
-        for (int c = a; c < b; ++c) straightenColumn(ctx, c, source, hPx, ctx.bandPx, false, cand.edits, eaten, far);
+        for (int c = a; c < b; ++c) eaten += eatenIn[static_cast<std::size_t>(c)];
         const double delta = static_cast<double>(eaten) / (b - a);  // eq. 5.5
         lastDelta = delta;
         if (delta > eps) continue;
+        Candidate cand;
+        int again = 0;
+        for (int c = a; c < b; ++c) straightenColumn(ctx, c, source, hPx, ctx.bandPx, false, cand.edits, again, far);
         cand.hPx = hPx;
         cand.c0 = a;
         cand.c1 = b;

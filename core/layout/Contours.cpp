@@ -49,8 +49,19 @@ double fitSlope(const LabelMap& f, const Mask& contour, int x, int y)
 std::vector<ContourSample> scoreContours(const LabelMap& front, const LayoutParams& params)
 {
     Mask contour(front.width, front.height, 0);
-    for (int y = 0; y < front.height; ++y)
-        for (int x = 0; x < front.width; ++x) contour.at(x, y) = isContourPixel(front, x, y) ? 1 : 0;
+    for (int y = 0; y < front.height; ++y) {
+        const std::int32_t* row = front.data() + front.index(0, y);
+        const bool inner = y > 0 && y + 1 < front.height;
+        for (int x = 0; x < front.width; ++x) {
+            const std::int32_t id = row[x];
+            if (id <= 0) continue;
+            // Away from the border a pixel whose four neighbours carry its label is inside.
+            if (inner && x > 0 && x + 1 < front.width && row[x - 1] == id && row[x + 1] == id
+                && row[x - front.width] == id && row[x + front.width] == id)
+                continue;
+            contour.at(x, y) = isContourPixel(front, x, y) ? 1 : 0;
+        }
+    }
 
     std::vector<ContourSample> out;
     for (int y = 0; y < front.height; ++y)

@@ -390,14 +390,18 @@ int groundStripColumn(const SheetLayout& layout, int layer, const LayoutParams& 
     // Per column: the rows a strip needs, from below the layer's lowest pixel to the ground, when
     // all of them are empty (anything else there would lose pixels or be hidden by the strip).
     need.assign(static_cast<std::size_t>(f.width), -1);
-    for (int x = 0; x < f.width; ++x) {
-        int bottom = -1;
-        for (int y = f.height - 1; y >= 0 && bottom < 0; --y)
-            if (f.at(x, y) == layer) bottom = y;
-        if (bottom < 0 || bottom == f.height - 1) continue;
-        bool empty = true;
-        for (int y = bottom + 1; y < f.height && empty; ++y) empty = f.at(x, y) == 0;
-        if (empty) need[static_cast<std::size_t>(x)] = f.height - 1 - bottom;
+    // Row by row from the ground up (a column walk would miss the cache on every pixel): a column
+    // is settled at its lowest layer pixel, or blocked by anything else below it.
+    std::vector<char> settled(static_cast<std::size_t>(f.width), 0);
+    int open = f.width;
+    for (int y = f.height - 1; y >= 0 && open > 0; --y) {
+        const std::int32_t* row = f.data() + f.index(0, y);
+        for (int x = 0; x < f.width; ++x) {
+            if (settled[static_cast<std::size_t>(x)] || row[x] == 0) continue;
+            settled[static_cast<std::size_t>(x)] = 1;
+            --open;
+            if (row[x] == layer && y != f.height - 1) need[static_cast<std::size_t>(x)] = f.height - 1 - y;
+        }
     }
     // The window of minConnection columns whose tallest column is shortest: the least paper added.
     int best = -1, bestHeight = std::numeric_limits<int>::max();

@@ -80,11 +80,15 @@ void rebuildSheet(SheetLayout& layout)
         std::vector<std::array<int, 4>> boxes(layerCount + 1, {cols, frontRows, -1, -1});
         for (int rf = 0; rf < frontRows; ++rf) {
             const std::int32_t* frontRow = layout.front.data() + static_cast<std::size_t>(rf) * static_cast<std::size_t>(cols);
-            for (int c = 0; c < cols; ++c) {
+            for (int c = 0; c < cols;) {  // by runs of one label: a run's ends are all a box needs
                 const int id = frontRow[c];
-                if (id <= 0 || static_cast<std::size_t>(id) > layerCount) continue;
-                std::array<int, 4>& bb = boxes[static_cast<std::size_t>(id)];
-                bb = {std::min(bb[0], c), std::min(bb[1], rf), std::max(bb[2], c), std::max(bb[3], rf)};
+                int e = c + 1;
+                while (e < cols && frontRow[e] == id) ++e;
+                if (id > 0 && static_cast<std::size_t>(id) <= layerCount) {
+                    std::array<int, 4>& bb = boxes[static_cast<std::size_t>(id)];
+                    bb = {std::min(bb[0], c), std::min(bb[1], rf), std::max(bb[2], e - 1), std::max(bb[3], rf)};
+                }
+                c = e;
             }
         }
         for (std::size_t id = 1; id <= layerCount; ++id)
@@ -282,7 +286,11 @@ void rebuildSheet(SheetLayout& layout)
             (f.verticalPatch == 0 && f.horizontalPatch == 1 ? central : others).push_back(f);
             run = Run{};
         };
-        for (int c = 0; c < cols; ++c) {
+        // Left and right of the box both rows hold one plain patch each: the same one, or (only at
+        // the central fold) backdrop above ground, which folds all across.
+        const bool across = r == centre - 1;
+        const int cs = across ? 0 : std::max(0, bx0 - 1), ce = across ? cols : std::min(cols, bx1 + 2);
+        for (int c = cs; c < ce; ++c) {
             const int ia = layout.sheet.at(c, r), ib = layout.sheet.at(c, r + 1);
             bool fold = false;
             if (ia >= 0 && ib >= 0 && ia != ib) {
@@ -300,23 +308,20 @@ void rebuildSheet(SheetLayout& layout)
             } else if (!fold)
                 flush(c);
         }
-        flush(cols);
+        flush(ce);
     }
     layout.folds = central;
     layout.folds.insert(layout.folds.end(), others.begin(), others.end());
 
     // Loose pieces of ground or backdrop that no pop-up patch folds into would fall out or flap
-    // on the central fold alone: they are cut away, with their folds.
+    // on the central fold alone: they are cut away, with their folds. A fold between two plain
+    // pieces holds neither up (a loose backdrop and ground pair fall out together).
     std::vector<int> popupFolds(layout.patches.size(), 0);
     for (const Fold& f : layout.folds) {
-        const bool toHeld = f.verticalPatch <= 1 || f.horizontalPatch <= 1;
-        const bool bothHeldOrLoose = [&] {
-            const Patch& a = layout.patches[static_cast<std::size_t>(f.verticalPatch)];
-            const Patch& b = layout.patches[static_cast<std::size_t>(f.horizontalPatch)];
-            const auto plain = [](const Patch& q) { return q.kind == PatchKind::Backdrop || q.kind == PatchKind::Ground; };
-            return plain(a) && plain(b);
-        }();
-        if (toHeld && bothHeldOrLoose) continue;
+        const Patch& a = layout.patches[static_cast<std::size_t>(f.verticalPatch)];
+        const Patch& b = layout.patches[static_cast<std::size_t>(f.horizontalPatch)];
+        const auto plain = [](const Patch& q) { return q.kind == PatchKind::Backdrop || q.kind == PatchKind::Ground; };
+        if (plain(a) && plain(b)) continue;
         ++popupFolds[static_cast<std::size_t>(f.verticalPatch)];
         ++popupFolds[static_cast<std::size_t>(f.horizontalPatch)];
     }
@@ -330,9 +335,11 @@ void rebuildSheet(SheetLayout& layout)
         kept.push_back(pt);
         kept.back().id = static_cast<int>(kept.size()) - 1;
     }
-    if (kept.size() != layout.patches.size())
-        for (int& v : layout.sheet.pixels)
-            if (v >= 0) v = remap[static_cast<std::size_t>(v)];
+    // Rows outside the box hold only the held patches 0 and 1, which keep their ids.
+    if (kept.size() != layout.patches.size() && anyBox)
+        for (auto v = layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(0, by0));
+             v != layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(0, by1 + 1)); ++v)
+            if (*v >= 0) *v = remap[static_cast<std::size_t>(*v)];
     std::vector<Fold> keptFolds;
     for (Fold f : layout.folds) {
         f.verticalPatch = remap[static_cast<std::size_t>(f.verticalPatch)];

@@ -128,7 +128,22 @@ void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult&
         }
         if (result.stability.rigid) break;
         const int unstable = pickUnstableLayer(result.layout, result.stability);
-        if (unstable == 0) break;
+        if (unstable == 0) {
+            // The refinement merges layers that move; here every layer is rigid and a piece between them moves.
+            std::string ids;
+            for (int id : result.stability.linkage.moving) {
+                const Patch& patch = result.layout.patches[static_cast<std::size_t>(id)];
+                ids += (ids.empty() ? "" : ", ") + std::to_string(id) + " ("
+                    + (patch.kind == PatchKind::Connection ? "connection " + std::to_string(patch.connection)
+                       : patch.kind == PatchKind::Layer    ? "layer " + std::to_string(patch.layer)
+                       : patch.kind == PatchKind::Ground   ? std::string("a loose piece of ground")
+                                                           : std::string("a loose piece of backdrop"))
+                    + ")";
+            }
+            result.failure = "every layer is rigid, but sheet patch" + std::string(result.stability.linkage.moving.size() == 1 ? " " : "es ")
+                + ids + " can still move, and the refinement only merges layers that move";
+            return;
+        }
         const int into = nearestNeighbourInDepth(result.layout.layers, unstable);
         if (into == 0) {
             result.failure = describeLayer(result.layout.layers, unstable)
@@ -160,15 +175,18 @@ double silhouetteIoU(const SheetLayout& layout, const Mask& silhouette)
     if (silhouette.empty()) return 0;
     Mask popup(silhouette.width, silhouette.height, 0);
     const double p = layout.card.pxPerMm;
-    for (int r = 0; r < layout.sheet.height; ++r)
+    // Per patch: how many rows a layer patch's sheet cell lies below its front view pixel, or −1.
+    std::vector<int> shift(layout.patches.size(), -1);
+    for (std::size_t i = 0; i < layout.patches.size(); ++i)
+        if (layout.patches[i].kind == PatchKind::Layer) shift[i] = static_cast<int>(std::lround(layout.patches[i].distanceMm * p));
+    for (int r = 0; r < layout.sheet.height; ++r) {
+        const int* row = layout.sheet.data() + layout.sheet.index(0, r);
         for (int c = 0; c < layout.sheet.width; ++c) {
-            const int id = layout.sheet.at(c, r);
-            if (id < 0) continue;
-            const Patch& patch = layout.patches[static_cast<std::size_t>(id)];
-            if (patch.kind != PatchKind::Layer) continue;
-            const int rf = r - static_cast<int>(std::lround(patch.distanceMm * p));  // back from v = y − d
+            if (row[c] < 0 || shift[static_cast<std::size_t>(row[c])] < 0) continue;
+            const int rf = r - shift[static_cast<std::size_t>(row[c])];  // back from v = y − d
             if (popup.contains(c, rf)) popup.at(c, rf) = 1;
         }
+    }
     std::size_t both = 0, either = 0;
     for (std::size_t i = 0; i < popup.pixels.size(); ++i) {
         both += (popup.pixels[i] && silhouette.pixels[i]) ? 1 : 0;

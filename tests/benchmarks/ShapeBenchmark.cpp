@@ -164,12 +164,17 @@ void BM_Pipeline(benchmark::State& state, const std::string& which)
     params.card = squareView(static_cast<int>(state.range(0)));
     std::size_t layers = 0;
     bool rigid = false;
+    std::map<std::string, double> stageMs;  // summed over iterations; reported as a mean per run
     for (auto _ : state) {
         const CardResult r = generateCard(scene(which), params);
         layers = r.layout.layers.layers.size();
         rigid = r.rigid();
+        for (const StageTime& t : r.times) stageMs[t.stage] += t.milliseconds;
         benchmark::DoNotOptimize(layers);
     }
+    // Where the time goes, per stage, so a regression points at its stage (milliseconds per run).
+    for (const auto& [stage, ms] : stageMs)
+        state.counters[stage] = benchmark::Counter(ms / static_cast<double>(state.iterations()));
     state.SetLabel(which + ": " + std::to_string(layers) + " layers, " + (rigid ? "rigid" : "not rigid"));
 }
 BENCHMARK_CAPTURE(BM_Pipeline, bunny, std::string("bunny"))->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);

@@ -24,6 +24,9 @@ target_link_libraries(origamic_pseudo_locale INTERFACE origamic_test_support Qt6
 target_compile_definitions(origamic_pseudo_locale INTERFACE ORIGAMIC_PSEUDO_QM="${pseudo_qm}")
 add_dependencies(origamic_pseudo_locale origamic_pseudo_translation)
 
+origamic_add_test(test_language LanguageTest.cpp)
+target_link_libraries(test_language PRIVATE origamic_locale)
+
 origamic_add_test(test_cli_languages CliLanguagesTest.cpp)
 target_link_libraries(test_cli_languages PRIVATE origamic_pseudo_locale)
 add_dependencies(test_cli_languages origamic origamic_pseudo_translation)

@@ -76,7 +76,7 @@ QString pdfText(const fs::path& pdf)
     return r.exitCode == 0 ? q(r.output) : QString();
 }
 
-// The PDF's texts, in the English source of GenerateCommand::printTexts().
+// The PDF's texts, in the English source of ui::printTexts().
 const char* const kPrintSources[] = {"Origamic architecture card",
                                      "Cut",
                                      "Mountain fold",
@@ -152,8 +152,8 @@ TEST_P(PdfLegend, IsInTheChosenLanguage)
         fs::remove_all(dir);
         return;
     }
-    const auto translations = translationsOf("origamic_" + language + ".ts", QStringLiteral("GenerateCommand"));
-    ASSERT_FALSE(translations.empty()) << "no GenerateCommand messages in origamic_" << language << ".ts";
+    const auto translations = translationsOf("origamic_" + language + ".ts", QStringLiteral("PrintedCard"));
+    ASSERT_FALSE(translations.empty()) << "no PrintedCard messages in origamic_" << language << ".ts";
     for (const char* source : kPrintSources) {
         const auto it = translations.find(QString::fromUtf8(source));
         if (it == translations.end() || it->second.isEmpty()) {

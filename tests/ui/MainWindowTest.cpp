@@ -406,7 +406,7 @@ private slots:
             text.start(pdftotext, {pdf, QStringLiteral("-")});
             QVERIFY(text.waitForFinished(30000));
             const QString words = QString::fromUtf8(text.readAllStandardOutput());
-            QVERIFY2(words.contains(QCoreApplication::translate("origamic::ui::MainWindow", "Mountain fold"))
+            QVERIFY2(words.contains(QCoreApplication::translate("PrintedCard", "Mountain fold"))
                          && words.contains(QStringLiteral("山")),
                      qPrintable(words.left(400)));
         }

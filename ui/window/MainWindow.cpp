@@ -14,7 +14,8 @@
 #include "views/SegmentCanvas.h"
 #include "views/TeachingPanel.h"
 #include "vtk/VtkOpenGLWidget.h"
-#include "window/Language.h"
+#include "locale/Language.h"
+#include "locale/PrintTexts.h"
 #include "window/SettingsKeys.h"
 
 #include <QAction>
@@ -763,13 +764,7 @@ bool MainWindow::exportCard(const QString& path)
     ExportOptions options;
     options.paper = QSettings().value(settings::paperSize).toString() == QLatin1String("Letter") ? PaperSize::Letter
                                                                                                   : PaperSize::A4;
-    options.texts.title = tr("Origamic architecture card").toStdString();
-    options.texts.cut = tr("Cut").toStdString();
-    options.texts.mountain = tr("Mountain fold").toStdString();
-    options.texts.valley = tr("Valley fold").toStdString();
-    options.texts.outline = tr("Sheet border").toStdString();
-    options.texts.scaleBar = tr("50 mm").toStdString();
-    options.texts.instructions = tr("Cut the solid lines, score and fold the dashed lines, open to 90°.").toStdString();
+    options.texts = printTexts();
     const std::filesystem::path file(path.toStdString());
     const QString ext = QFileInfo(path).suffix().toLower();
     try {

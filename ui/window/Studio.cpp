@@ -1,6 +1,6 @@
 #include "window/Studio.h"
 
-#include "window/Language.h"
+#include "locale/Language.h"
 #include "window/MainWindow.h"
 
 namespace origamic::ui {

@@ -138,3 +138,33 @@ TEST(Sheet, ConnectionColumnsThatHitALayerAreDropped)
     EXPECT_EQ(pieces, 2);            // x ∈ [−20, −10] and [10, 20], apart
     EXPECT_EQ(pixels, 2 * 20 * 20);
 }
+
+TEST(Sheet, LooseBackdropAndGroundPairIsCutAway)
+{
+    LayoutBuilder b(smallCard());
+    const int arch = b.layer(10, -20, -5, 0, 30);  // an arch: two legs and a top, sheet v ∈ [−10, 20]
+    b.paint(arch, 5, 20, 0, 30);
+    b.paint(arch, -5, 5, 15, 30);                  // the top alone: v ∈ [5, 20]
+    b.layer(20, -5, 5, 0, 10);                     // in front under the arch: v ∈ [−20, −10]
+    const SheetLayout l = b.build();
+    // Between them, x ∈ (−5, 5), v ∈ (−10, 5) is a piece of backdrop over a piece of ground hinged
+    // only to each other at v = 0: it would fall out of the card, so it is cut away.
+    const int column = 100;  // x = 0 at 2 px/mm on a 100 mm card
+    for (double v : {2.5, -5.0}) {
+        const int row = static_cast<int>(std::lround((50 - v) * 2));
+        EXPECT_EQ(l.sheet.at(column, row), -1) << "v = " << v;
+    }
+    for (const Fold& f : l.folds) {
+        const auto plain = [&](int id) {
+            const PatchKind k = l.patches[static_cast<std::size_t>(id)].kind;
+            return k == PatchKind::Backdrop || k == PatchKind::Ground;
+        };
+        if (plain(f.verticalPatch) && plain(f.horizontalPatch)) {
+            EXPECT_EQ(f.verticalPatch, 0);
+            EXPECT_EQ(f.horizontalPatch, 1);
+        }
+    }
+    // The held halves keep the rest of their area, beside the arch.
+    EXPECT_EQ(l.sheet.at(10, 50), 0);
+    EXPECT_EQ(l.sheet.at(10, 150), 1);
+}

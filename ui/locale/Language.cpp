@@ -1,4 +1,4 @@
-#include "window/Language.h"
+#include "locale/Language.h"
 
 #include <QCoreApplication>
 #include <QLibraryInfo>
@@ -11,14 +11,24 @@ namespace {
 QTranslator* ownTranslator = nullptr;
 QTranslator* qtTranslator = nullptr;
 QString applied;
+
+struct Language {
+    Q_DECLARE_TR_FUNCTIONS(Language)
+};
 } // namespace
+
+std::optional<QString> languageOf(QString requested)
+{
+    requested = requested.trimmed().replace(QLatin1Char('-'), QLatin1Char('_'));
+    if (requested.compare(QLatin1String("en"), Qt::CaseInsensitive) == 0) return QString();
+    for (const QString& code : availableLanguages())
+        if (!code.isEmpty() && requested.compare(code, Qt::CaseInsensitive) == 0) return code;
+    return std::nullopt;
+}
 
 QString systemLanguage()
 {
-    const QString forced = qEnvironmentVariable("ORIGAMIC_LANGUAGE").trimmed().replace(QLatin1Char('-'), QLatin1Char('_'));
-    for (const QString& code : availableLanguages())
-        if (!code.isEmpty() && forced.compare(code, Qt::CaseInsensitive) == 0) return code;
-    if (forced.compare(QLatin1String("en"), Qt::CaseInsensitive) == 0) return {};
+    if (const std::optional<QString> forced = languageOf(qEnvironmentVariable("ORIGAMIC_LANGUAGE"))) return *forced;
     const QLocale locale = QLocale::system();
     if (locale.language() != QLocale::Chinese) return {};
     const auto t = locale.territory();
@@ -36,7 +46,7 @@ QString languageName(const QString& code)
     return QStringLiteral("English");
 }
 
-bool applyLanguage(const QString& code)
+bool applyLanguage(const QString& code, QString* problem)
 {
     if (!availableLanguages().contains(code)) return false;
     for (QTranslator** t : {&ownTranslator, &qtTranslator}) {
@@ -47,10 +57,15 @@ bool applyLanguage(const QString& code)
         }
     }
     applied = code;
-    if (code.isEmpty()) return true;
     ownTranslator = new QTranslator;
-    if (ownTranslator->load(QStringLiteral(":/i18n/origamic_%1.qm").arg(code)))
-        QCoreApplication::installTranslator(ownTranslator);
+    bool loaded = false;
+    if (const QString file = qEnvironmentVariable("ORIGAMIC_TRANSLATION_FILE"); !file.isEmpty()) {
+        loaded = ownTranslator->load(file);
+        if (!loaded && problem) *problem = Language::tr("ORIGAMIC_TRANSLATION_FILE: cannot load \"%1\"").arg(file);
+    }
+    if (!loaded && !code.isEmpty()) loaded = ownTranslator->load(QStringLiteral(":/i18n/origamic_%1.qm").arg(code));
+    if (loaded) QCoreApplication::installTranslator(ownTranslator);
+    if (code.isEmpty()) return true;
     qtTranslator = new QTranslator;
     if (qtTranslator->load(QStringLiteral("qtbase_%1").arg(code), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         QCoreApplication::installTranslator(qtTranslator);

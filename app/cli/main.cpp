@@ -2,6 +2,7 @@
 #include "cli/Arguments.h"
 #include "cli/GenerateCommand.h"
 #include "cli/SegmentCommand.h"
+#include "common/Memory.h"
 #include "locale/Language.h"
 
 #include <QCoreApplication>
@@ -32,6 +33,7 @@ public:
 
 int main(int argc, char** argv)
 {
+    origamic::retainLargeAllocations();  // before any thread starts: one heap for all (common/Memory.h)
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("origamic"));
     QCoreApplication::setApplicationVersion(QStringLiteral(ORIGAMIC_VERSION));

@@ -1,4 +1,5 @@
 // origamic-studio [MODEL|PROJECT]: the desktop studio. With no argument it opens the bundled bunny.
+#include "common/Memory.h"
 #include "locale/BundledSample.h"
 #include "locale/Language.h"
 #include "window/MainWindow.h"
@@ -34,6 +35,7 @@ QString languageFromSettings()
 
 int main(int argc, char** argv)
 {
+    origamic::retainLargeAllocations();  // before any thread starts: one heap for all (common/Memory.h)
     QApplication app(argc, argv);
     QCoreApplication::setOrganizationName(QStringLiteral("Origamic"));
     QCoreApplication::setApplicationName(QStringLiteral("Origamic Studio"));

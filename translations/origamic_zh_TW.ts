@@ -68,7 +68,7 @@
 <context>
     <name>Cli</name>
     <message>
-        <location filename="../app/cli/main.cpp" line="+20"/>
+        <location filename="../app/cli/main.cpp" line="+21"/>
         <source>Usage: origamic COMMAND [options]
 Turns a 3D model into an origamic-architecture pop-up card.
 
@@ -98,7 +98,7 @@ Commands:
 </translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>origamic: %1
 </source>
         <translation>origamic：%1
@@ -840,7 +840,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
 <context>
     <name>StudioMain</name>
     <message>
-        <location filename="../app/studio/main.cpp" line="+45"/>
+        <location filename="../app/studio/main.cpp" line="+47"/>
         <source>Turns a 3D model into an origamic-architecture pop-up card.</source>
         <translation>將 3D 模型製作成紙雕立體卡片。</translation>
     </message>
@@ -1260,7 +1260,7 @@ The refinement made it part of the card&apos;s layer %1.</source>
 <context>
     <name>origamic::ui::LayoutView</name>
     <message>
-        <location filename="../ui/views/LayoutView.cpp" line="+82"/>
+        <location filename="../ui/views/LayoutView.cpp" line="+83"/>
         <source>rule 1 (ground and backdrop)</source>
         <translation>規則 1（地板與背板）</translation>
     </message>
@@ -1356,7 +1356,7 @@ Moving patches: %1</source>
         <translation>未列出</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Cut</source>
         <translation>切割線</translation>
     </message>
@@ -1491,13 +1491,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+387"/>
+        <location line="+389"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-383"/>
+        <location line="-385"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -1613,16 +1613,19 @@ Moving patches: %1</source>
     </message>
     <message>
         <location line="+34"/>
-        <location line="+288"/>
+        <location line="+290"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
-    <message numerus="yes">
-        <location line="-285"/>
-        <source>Rigid card: %n layer(s)</source>
-        <translation>
-            <numerusform>剛性卡片：%n 個圖層</numerusform>
-        </translation>
+    <message>
+        <location line="-286"/>
+        <source>Rigid card: 1 layer</source>
+        <translation>剛性卡片：1 個圖層</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Rigid card: %1 layers</source>
+        <translation>剛性卡片：%1 個圖層</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1643,6 +1646,11 @@ Moving patches: %1</source>
         <location line="+1"/>
         <source>layers</source>
         <translation>圖層</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>cut curves</source>
+        <translation>切割曲線</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -11,10 +11,13 @@
 #include "stability/Stability.h"
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace origamic {
+
+struct CardOutline;
 
 struct PipelineParams {
     CardSpec card;
@@ -42,6 +45,9 @@ struct CardResult {
     double silhouetteIoU = 0;          ///< Pop-up front view against the model's silhouette.
     StageTimes times;
     bool cancelled = false;            ///< PipelineParams::cancelled said stop; `failure` is "cancelled".
+    /// The cut curves and folds of `layout` (output/CardOutline.h) when a caller fitted them: the
+    /// studio's worker thread does, so the window only draws them; generateCard leaves it empty.
+    std::shared_ptr<const CardOutline> outline;
     bool rigid() const { return failure.empty() && stability.rigid; }
 };
 

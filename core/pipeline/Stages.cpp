@@ -11,7 +11,7 @@ void dropTimesFrom(StageTimes& times, PipelineStage stage)
 {
     auto later = [stage](const StageTime& t) {
         const bool shape = t.stage.rfind("shape.", 0) == 0;
-        const bool layout = t.stage == "layers" || t.stage == "layout+refinement";
+        const bool layout = t.stage == "layers" || t.stage == "layout+refinement" || t.stage == "outline";
         switch (stage) {
         case PipelineStage::Projection: return true;
         case PipelineStage::Shape: return shape || layout;
@@ -32,6 +32,7 @@ void clearLayout(CardResult& result)
     result.failure.clear();
     result.cancelled = false;
     result.silhouetteIoU = 0;
+    result.outline.reset();
 }
 
 } // namespace

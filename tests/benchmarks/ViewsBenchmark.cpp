@@ -2,6 +2,7 @@
 // bundled bunny (the worker thread does the pipeline; these run on the GUI thread and are what could
 // make the window stutter). Offscreen platform; the VTK views are not measured here.
 
+#include "output/CardOutline.h"
 #include "pipeline/Pipeline.h"
 #include "views/LayerGraphView.h"
 #include "views/LayoutView.h"
@@ -31,6 +32,7 @@ const CardResult& card(int n)
         params.card.heightMm = 200;
         params.card.pxPerMm = n / 100.0;
         slot = std::make_unique<CardResult>(generateCard(scene, params));
+        slot->outline = std::make_shared<const CardOutline>(outlineOf(slot->layout));  // as the studio's worker does
     }
     return *slot;
 }
@@ -46,6 +48,13 @@ void viewBenchmark(benchmark::State& state, Update update)
         QCoreApplication::processEvents();
     }
     state.SetLabel(std::to_string(c.layout.layers.layers.size()) + " layers");
+}
+
+/// The worker thread's share of drawing a card: fitting its cut curves (output/CardOutline.h).
+void BM_OutlineOfInTheWorker(benchmark::State& state)
+{
+    const CardResult& c = card(static_cast<int>(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(outlineOf(c.layout));
 }
 
 void BM_LayoutViewSetCard(benchmark::State& state)
@@ -65,6 +74,7 @@ void BM_TeachingPanelSetCard(benchmark::State& state)
 {
     viewBenchmark<ui::TeachingPanel>(state, [](ui::TeachingPanel& v, const CardResult& c) { v.setCard(c); });
 }
+BENCHMARK(BM_OutlineOfInTheWorker)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LayoutViewSetCard)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SegmentCanvasSetResult)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LayerGraphViewSetCard)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);

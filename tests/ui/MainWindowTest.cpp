@@ -7,6 +7,7 @@
 #include "document/PipelineRunner.h"
 #include "document/StudioDocument.h"
 #include "graph/LayerGraphModel.h"
+#include "output/CardOutline.h"
 #include "views/LayerGraphView.h"
 #include "views/LayoutView.h"
 #include "views/ModelLightView.h"
@@ -343,6 +344,12 @@ private slots:
         QCOMPARE(finished.size(), 1);
         QCOMPARE(finished.first().first().toULongLong(), fresh);
         QCOMPARE(solo.latest()->layout.layers.layers.empty(), false);
+        // The worker fitted the card's outline, so the window only draws it: the same curves a fresh fit gives.
+        QVERIFY(solo.latest()->outline != nullptr);
+        const CardOutline refit = outlineOf(solo.latest()->layout);
+        QCOMPARE(solo.latest()->outline->cuts.size(), refit.cuts.size());
+        QCOMPARE(solo.latest()->outline->folds.size(), refit.folds.size());
+        QVERIFY(!refit.cuts.empty());
     }
 
     void importAddsAModelAndUndoRemovesIt()

@@ -1,6 +1,8 @@
 #include "document/PipelineRunner.h"
 
 #include "common/Error.h"
+#include "common/Stopwatch.h"
+#include "output/CardOutline.h"
 
 #include <QMetaObject>
 #include <QPointer>
@@ -104,6 +106,12 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
         params.cancelled = [this, generation] { return stale(generation); };  // a newer edit stops the refinement
         runLayoutStage(params, cache_);
         if (cache_.cancelled) return;
+        // Fitting the cut curves is the largest part of drawing a card: done here, not on the GUI thread.
+        if (!cache_.layout.sheet.empty()) {
+            Stopwatch clock;
+            cache_.outline = std::make_shared<const CardOutline>(outlineOf(cache_.layout));
+            clock.lap(cache_.times, "outline");
+        }
         cacheLayout_ = rev.layout;
     } catch (const std::exception& e) {
         const QString message = QString::fromStdString(e.what());

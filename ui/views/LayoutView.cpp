@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 
 namespace origamic::ui {
 
@@ -199,7 +200,8 @@ void LayoutView::setCard(const CardResult& card)
         item->setToolTip(tip);
     }
 
-    const CardOutline outline = outlineOf(layout);
+    const std::shared_ptr<const CardOutline> fitted = card.outline ? card.outline : std::make_shared<const CardOutline>(outlineOf(layout));
+    const CardOutline& outline = *fitted;
     QPainterPath cuts;
     for (const CutPath& c : outline.cuts) {
         if (c.segments.empty()) continue;

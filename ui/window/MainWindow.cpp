@@ -473,7 +473,8 @@ void MainWindow::runFinished(quint64, const CardResultPtr& result)
         a->setStatusTip(rigid ? QString() : tr("The card is not rigid yet, so it cannot be exported."));
     }
     if (rigid) {
-        cardState_->setText(tr("Rigid card: %n layer(s)", nullptr, static_cast<int>(result->layout.layers.layers.size())));
+        const int layers = static_cast<int>(result->layout.layers.layers.size());
+        cardState_->setText(layers == 1 ? tr("Rigid card: 1 layer") : tr("Rigid card: %1 layers").arg(layers));
         cardState_->setStyleSheet(QStringLiteral("color: #1e7b34"));
     } else {
         cardState_->setText(tr("Not rigid: %1").arg(QString::fromStdString(result->failure)));
@@ -502,6 +503,7 @@ QString MainWindow::timingText() const
         if (stage == QLatin1String("project")) add(tr("projection"), t.milliseconds);
         else if (stage.startsWith(QLatin1String("shape."))) add(tr("shape"), t.milliseconds);
         else if (stage == QLatin1String("layers")) add(tr("layers"), t.milliseconds);
+        else if (stage == QLatin1String("outline")) add(tr("cut curves"), t.milliseconds);
         else add(tr("layout"), t.milliseconds);
     }
     QStringList text;
@@ -768,7 +770,7 @@ bool MainWindow::exportCard(const QString& path)
     const std::filesystem::path file(path.toStdString());
     const QString ext = QFileInfo(path).suffix().toLower();
     try {
-        const CardOutline outline = outlineOf(card->layout);
+        const CardOutline outline = card->outline ? *card->outline : outlineOf(card->layout);
         if (ext == QLatin1String("svg")) writeSvg(card->layout, outline, file, options);
         else if (ext == QLatin1String("pdf")) writePdf(card->layout, outline, file, options);
         else if (ext == QLatin1String("dxf")) writeDxf(outline, file);

@@ -1,6 +1,8 @@
 #pragma once
-// Internal to core/output: what the writers share (colours, shading rectangles, number format).
-// Not part of the public contract; no third-party library appears here.
+// How a card is drawn, shared by the writers and the studio's views (layout view, 3D preview,
+// teaching panel) so the window shows a card exactly as it prints: line colours and dashes, patch
+// shades and rectangles, label places. The number format and file errors are the writers' alone.
+// No third-party library appears here.
 
 #include "output/CardOutline.h"
 

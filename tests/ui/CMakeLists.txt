@@ -3,66 +3,42 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets)
 find_program(ORIGAMIC_XVFB_RUN xvfb-run)
 
-add_executable(test_ui ModelLightViewTest.cpp)
-set_target_properties(test_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(test_ui PRIVATE origamic_ui origamic_core origamic_options origamic_test_support Qt6::Test Qt6::Widgets)
-target_compile_definitions(test_ui PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}")
-
-if(ORIGAMIC_XVFB_RUN)
-  add_test(NAME ui.ModelLightView
-           COMMAND ${ORIGAMIC_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_ui>)
-  # Screenshots go to the build tree; point the variable at docs/images to refresh the docs.
-  set_tests_properties(ui.ModelLightView PROPERTIES TIMEOUT 180
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
-else()
+# origamic_add_gui_test(TARGET NAME SOURCE (XVFB SCREEN | OFFSCREEN) TIMEOUT [DOCS_IMAGES]): a Qt Test
+# program on the studio's libraries, registered as NAME. XVFB runs it under its own Xvfb with that screen
+# (QOpenGLWidget cannot run offscreen); OFFSCREEN needs no X server. Screenshots go to the build tree;
+# point ORIGAMIC_UI_SCREENSHOT_DIR at docs/images to refresh the docs.
+function(origamic_add_gui_test target name source platform)
+  cmake_parse_arguments(arg "DOCS_IMAGES" "SCREEN;TIMEOUT" "" ${ARGN})
+  add_executable(${target} ${source})
+  set_target_properties(${target} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${target} PRIVATE origamic_ui origamic_core origamic_options origamic_test_support
+    Qt6::Test Qt6::Widgets)
+  if(arg_DOCS_IMAGES)
+    target_compile_definitions(${target} PRIVATE ORIGAMIC_DOCS_IMAGES="${CMAKE_SOURCE_DIR}/docs/images")
+  endif()
+  set(shots "ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
+  if(platform STREQUAL "OFFSCREEN")
+    add_test(NAME ${name} COMMAND ${target})
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${arg_TIMEOUT} ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${shots}")
+  elseif(ORIGAMIC_XVFB_RUN)
+    add_test(NAME ${name} COMMAND ${ORIGAMIC_XVFB_RUN} -a -s "-screen 0 ${arg_SCREEN}" $<TARGET_FILE:${target}>)
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${arg_TIMEOUT} ENVIRONMENT "QT_QPA_PLATFORM=xcb;${shots}")
+  endif()
+endfunction()
+if(NOT ORIGAMIC_XVFB_RUN)
   message(WARNING "xvfb-run not found (Debian packages xvfb, xauth): the GUI tests are not registered.")
 endif()
 
+# The model & light view (VTK in a QOpenGLWidget).
+origamic_add_gui_test(test_ui ui.ModelLightView ModelLightViewTest.cpp XVFB SCREEN 1280x1024x24 TIMEOUT 180)
 # Plain-QWidget views paint without OpenGL, so they run on the offscreen platform, no X server.
-add_executable(test_views ViewsTest.cpp)
-set_target_properties(test_views PROPERTIES AUTOMOC ON)
-target_link_libraries(test_views PRIVATE origamic_ui origamic_core origamic_options origamic_test_support Qt6::Test Qt6::Widgets)
-target_compile_definitions(test_views PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}"
-  ORIGAMIC_DOCS_IMAGES="${CMAKE_SOURCE_DIR}/docs/images")
-add_test(NAME ui.views COMMAND test_views)
-# Screenshots go to the build tree in test runs; point the variable at docs/images to refresh the docs.
-set_tests_properties(ui.views PROPERTIES TIMEOUT 180
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
-
-# The whole studio window: VTK view included, so it needs an X server like test_ui.
-add_executable(test_main_window MainWindowTest.cpp)
-set_target_properties(test_main_window PROPERTIES AUTOMOC ON)
-target_link_libraries(test_main_window PRIVATE origamic_ui origamic_core origamic_options origamic_test_support
-  Qt6::Test Qt6::Widgets)
-if(ORIGAMIC_XVFB_RUN)
-  add_test(NAME ui.MainWindow
-           COMMAND ${ORIGAMIC_XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_main_window>)
-  set_tests_properties(ui.MainWindow PROPERTIES TIMEOUT 600
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
-endif()
-
-# The layer-graph editor, its undo command and the teaching panel: plain widgets, offscreen.
-add_executable(test_layer_graph LayerGraphTest.cpp)
-set_target_properties(test_layer_graph PROPERTIES AUTOMOC ON)
-target_link_libraries(test_layer_graph PRIVATE origamic_ui origamic_core origamic_options origamic_test_support
-  Qt6::Test Qt6::Widgets)
-target_compile_definitions(test_layer_graph PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}"
-  ORIGAMIC_DOCS_IMAGES="${CMAKE_SOURCE_DIR}/docs/images")
-add_test(NAME ui.layer_graph COMMAND test_layer_graph)
-set_tests_properties(ui.layer_graph PROPERTIES TIMEOUT 300
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
-
-# The 3D pop-up preview: VTK in a QOpenGLWidget, so it needs Xvfb like the model & light view.
-add_executable(test_popup_preview PopupPreviewTest.cpp)
-set_target_properties(test_popup_preview PROPERTIES AUTOMOC ON)
-target_link_libraries(test_popup_preview PRIVATE origamic_ui origamic_core origamic_options origamic_test_support
-                      Qt6::Test Qt6::Widgets)
-if(ORIGAMIC_XVFB_RUN)
-  add_test(NAME ui.PopupPreview
-           COMMAND ${ORIGAMIC_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_popup_preview>)
-  set_tests_properties(ui.PopupPreview PROPERTIES TIMEOUT 300
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;ORIGAMIC_UI_SCREENSHOT_DIR=${CMAKE_CURRENT_BINARY_DIR}/screenshots")
-endif()
+origamic_add_gui_test(test_views ui.views ViewsTest.cpp OFFSCREEN TIMEOUT 180 DOCS_IMAGES)
+# The whole studio window: VTK view included.
+origamic_add_gui_test(test_main_window ui.MainWindow MainWindowTest.cpp XVFB SCREEN 1600x1000x24 TIMEOUT 600)
+# The layer-graph editor, its undo command and the teaching panel: plain widgets.
+origamic_add_gui_test(test_layer_graph ui.layer_graph LayerGraphTest.cpp OFFSCREEN TIMEOUT 300 DOCS_IMAGES)
+# The 3D pop-up preview: VTK in a QOpenGLWidget.
+origamic_add_gui_test(test_popup_preview ui.PopupPreview PopupPreviewTest.cpp XVFB SCREEN 1280x1024x24 TIMEOUT 300)
 
 # The studio program itself: opens the bundled bunny (no argument), makes the card, saves a picture, quits.
 if(ORIGAMIC_XVFB_RUN)

@@ -36,16 +36,16 @@ for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ "${#missing[@]}" -gt 0 ]; then
-  echo "== installing ${#missing[@]} Debian packages: ${missing[*]}"
   sudo_cmd=()
   if [ "$(id -u)" -ne 0 ]; then
     if ! command -v sudo >/dev/null; then
-      echo "setup.sh: these Debian packages are missing and installing them needs root, but sudo is not" >&2
+      echo "setup.sh: ${#missing[@]} Debian packages are missing (${missing[*]}); installing them needs root, but sudo is not" >&2
       echo "installed: run this script as root once, or install sudo (apt-get install sudo, as root)." >&2
       exit 1
     fi
     sudo_cmd=(sudo)
   fi
+  echo "== installing ${#missing[@]} Debian packages: ${missing[*]}"
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq "${missing[@]}" >/dev/null
 fi

@@ -1491,13 +1491,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+389"/>
+        <location line="+399"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-385"/>
+        <location line="-395"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -1607,7 +1607,7 @@ Moving patches: %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+101"/>
         <source>No model: use File › Import Model</source>
         <translation>没有模型：请使用 文件 › 导入模型</translation>
     </message>
@@ -1836,7 +1836,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::ModelLightView</name>
     <message>
-        <location filename="../ui/views/ModelLightView.cpp" line="+535"/>
+        <location filename="../ui/views/ModelLightView.cpp" line="+568"/>
         <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
         <translation>拖动可旋转模型。按住 Shift 拖动，或拖动太阳图标，可移动光源。</translation>
     </message>
@@ -1909,9 +1909,11 @@ Moving patches: %1</source>
         <location line="+3"/>
         <source>Drag: rotate the model
 Right-drag: move the model
+Wheel: move it nearer or farther (Shift: finer)
 Shift+drag or drag the sun: move the light</source>
         <translation>拖动：旋转模型
 右键拖动：移动模型
+滚轮：把模型移近或移远（按住 Shift：更精细）
 Shift+拖动或拖动太阳图标：移动光源</translation>
     </message>
 </context>

@@ -1491,13 +1491,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+389"/>
+        <location line="+399"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-385"/>
+        <location line="-395"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -1607,7 +1607,7 @@ Moving patches: %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+91"/>
+        <location line="+101"/>
         <source>No model: use File › Import Model</source>
         <translation>沒有模型：請使用 檔案 › 匯入模型</translation>
     </message>
@@ -1836,7 +1836,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::ModelLightView</name>
     <message>
-        <location filename="../ui/views/ModelLightView.cpp" line="+535"/>
+        <location filename="../ui/views/ModelLightView.cpp" line="+568"/>
         <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
         <translation>拖曳可旋轉模型。按住 Shift 拖曳，或拖曳太陽圖示，可移動光源。</translation>
     </message>
@@ -1909,9 +1909,11 @@ Moving patches: %1</source>
         <location line="+3"/>
         <source>Drag: rotate the model
 Right-drag: move the model
+Wheel: move it nearer or farther (Shift: finer)
 Shift+drag or drag the sun: move the light</source>
         <translation>拖曳：旋轉模型
 按右鍵拖曳：移動模型
+滾輪：把模型移近或移遠（按住 Shift：更精細）
 Shift+拖曳或拖曳太陽圖示：移動光源</translation>
     </message>
 </context>

@@ -13,7 +13,7 @@ namespace origamic {
 
 namespace {
 
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)  // AddressSanitizer's allocator keeps its own heap
 // Asks for transparent huge pages on the first part of the heap the images come from: a fresh 2 MiB
 // page faults once instead of 512 times, which on this kind of virtual machine made a process's first
 // card about a third slower than its reruns. Blocks below the mmap threshold come from the heap, one
@@ -42,7 +42,9 @@ void retainLargeAllocations()
         mallopt(M_ARENA_MAX, 1);  // worker threads share the main heap, and so its retained blocks
         mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);  // glibc's largest: images up to 32 MiB come from the heap
         mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);  // and stay there between runs
+#if !defined(__SANITIZE_ADDRESS__)
         adviseHugePages();
+#endif
         return true;
     }();
     (void)done;

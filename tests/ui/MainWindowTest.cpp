@@ -158,6 +158,19 @@ private slots:
         QVERIFY(waitForRun(*window));
     }
 
+    void wheelNotchesMoveTheModelInDepthAsOneUndoStep()
+    {
+        const int steps = doc->undoStack()->index();
+        const double z0 = doc->models()[0].placement.offsetMm.z;
+        for (int i = 0; i < 3; ++i) emit window->modelLightView()->depthMoved(1.0);  // a quick burst of notches
+        QCOMPARE(doc->models()[0].placement.offsetMm.z, z0 + 3.0);
+        QCOMPARE(doc->undoStack()->index(), steps + 1);
+        QVERIFY(waitForRun(*window));
+        doc->undoStack()->undo();
+        QCOMPARE(doc->models()[0].placement.offsetMm.z, z0);
+        QVERIFY(waitForRun(*window));
+    }
+
     void mergeLowersTheSegmentCountAndUndoRestoresIt()
     {
         const CardResultPtr r = window->shownResult();

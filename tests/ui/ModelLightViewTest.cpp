@@ -13,6 +13,7 @@
 #include <QGuiApplication>
 #include <QImage>
 #include <QScreen>
+#include <QWheelEvent>
 #include <QSet>
 #include <QSignalSpy>
 #include <QTest>
@@ -202,6 +203,47 @@ private slots:
         QVERIFY(view->light().x < -0.7);
         view->setLight(0, 0, 0);  // ignored
         QVERIFY(view->light().x < -0.7);
+    }
+
+    void wheelMovesTheModelAlongDepth()
+    {
+        QSignalSpy spy(view, &ModelLightView::depthMoved);
+        const QPointF at(gl->width() / 2.0, gl->height() / 2.0);
+        QWheelEvent forward(at, gl->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                            Qt::NoScrollPhase, false);
+        QCoreApplication::sendEvent(gl, &forward);
+        QWheelEvent backFine(at, gl->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::ShiftModifier,
+                             Qt::NoScrollPhase, false);
+        QCoreApplication::sendEvent(gl, &backFine);
+        QCOMPARE(spy.count(), 2);
+        QCOMPARE(spy.at(0).at(0).toDouble(), 1.0);   // a notch towards the viewer: 1 mm
+        QCOMPARE(spy.at(1).at(0).toDouble(), -0.1);  // shift: a tenth, away
+    }
+
+    void otherModelsAreShadedByTheSameLight()
+    {
+        view->setLight(-0.45, 0.75, 0.5);
+        view->setThreshold(0.5);
+        settle();
+        const ShadeStats alone = shadeStats(gl->grabScene());
+        // A second bunny at 40 % size beside the first, standing on the ground (scaled about y = 0).
+        ModelLightScene scene;
+        scene.mesh = bunny;
+        origamic::Mat4 shrink;
+        shrink(0, 0) = shrink(1, 1) = shrink(2, 2) = 0.4;
+        shrink(0, 3) = 55;
+        scene.context.push_back({bunny, shrink * origamic::modelToCard(bunny, scene.placement, scene.card)});
+        view->setScene(scene);
+        settle();
+        const ShadeStats both = shadeStats(gl->grabScene());
+        // The second bunny shows both shading colours, not a flat grey.
+        QVERIFY2(both.lit > alone.lit + alone.lit / 20, qPrintable(QStringLiteral("%1 vs %2").arg(both.lit).arg(alone.lit)));
+        QVERIFY2(both.dark > alone.dark + alone.dark / 20, qPrintable(QStringLiteral("%1 vs %2").arg(both.dark).arg(alone.dark)));
+        saveShot(view->grab().toImage(), "model-light-view-two-models.png");
+        ModelLightScene back;
+        back.mesh = bunny;
+        view->setScene(back);
+        settle();
     }
 };
 

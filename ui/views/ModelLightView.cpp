@@ -47,6 +47,8 @@ namespace {
 constexpr double kDegPerPixel = 0.4;      // model rotation speed of a left drag
 constexpr double kViewMargin = 0.02;      // keeps the backdrop outline inside the viewport
 constexpr double kSunPickRadiusPx = 14;   // a press this close to the sun drags the light
+constexpr double kDepthStepMm = 1.0;      // a wheel notch moves the model this far along z
+constexpr double kFineDepthStepMm = 0.1;  // with shift
 
 // Forwards the left button and motion to the view; everything else is swallowed, since the default
 // keys would reset or spin the camera away from the card's front view ('r', 'e' quits, ...).
@@ -59,6 +61,7 @@ public:
     std::function<void(int, int)> pressMove;    // right button: move the model
     std::function<void(int, int)> drag;
     std::function<void()> release;
+    std::function<void(int, bool)> wheel;     // +1 a notch forward (towards the viewer), −1 back; shift held
 
     void OnLeftButtonDown() override
     {
@@ -84,8 +87,14 @@ public:
     {
         if (release) release();
     }
-    void OnMouseWheelForward() override {}
-    void OnMouseWheelBackward() override {}
+    void OnMouseWheelForward() override
+    {
+        if (wheel) wheel(1, Interactor->GetShiftKey() != 0);
+    }
+    void OnMouseWheelBackward() override
+    {
+        if (wheel) wheel(-1, Interactor->GetShiftKey() != 0);
+    }
     void OnChar() override {}
     void OnKeyPress() override {}
 };
@@ -249,9 +258,16 @@ struct ModelLightView::Private {
         r->AddActor(modelActor);
         vtkNew<vtkPolyDataMapper> contextMapper;
         contextMapper->SetInputData(context);
-        contextMapper->ScalarVisibilityOff();
+        contextMapper->SetLookupTable(shadeTable);
+        contextMapper->UseLookupTableScalarRangeOn();
+        contextMapper->SetScalarModeToUsePointData();
+        contextMapper->SetColorModeToMapScalars();
+        contextMapper->ScalarVisibilityOn();
+        contextMapper->InterpolateScalarsBeforeMappingOn();
         contextActor->SetMapper(contextMapper);
-        setColor(contextActor->GetProperty(), QColor(176, 182, 190));
+        contextActor->GetProperty()->SetAmbient(1.0);
+        contextActor->GetProperty()->SetDiffuse(0.0);
+        contextActor->GetProperty()->SetSpecular(0.0);
         contextActor->PickableOff();
         r->AddActor(contextActor);
         gl->renderWindow()->SetNumberOfLayers(2);
@@ -276,6 +292,8 @@ struct ModelLightView::Private {
         };
         style->drag = [this](int x, int y) { onDrag(x, y); };
         style->release = [this] { dragging = Drag::None; };
+        // Depth is invisible in the front view, so the wheel moves the model along z: 1 mm a notch, 0.1 with shift.
+        style->wheel = [this](int notches, bool fine) { emit q->depthMoved(notches * (fine ? kFineDepthStepMm : kDepthStepMm)); };
         gl->interactor()->SetInteractorStyle(style);
     }
 
@@ -335,16 +353,23 @@ struct ModelLightView::Private {
         return translation(mid) * rotationMatrix() * translation(-mid) * base;
     }
 
-    // Places the mesh on the card: card-space points and normals, then the shading scalars.
+    // The scene's other models on the card, with card-space normals: they are shaded like the edited
+    // one, because the pipeline shades the whole scene with the one light.
     void rebuildContext()
     {
         vtkNew<vtkPoints> points;
         vtkNew<vtkCellArray> cells;
+        vtkNew<vtkFloatArray> normals;
+        normals->SetNumberOfComponents(3);
+        normals->SetName("Normals");
         for (const auto& [mesh, toCard] : scene.context) {
             const vtkIdType base = points->GetNumberOfPoints();
-            for (const Vec3& p : mesh.positions) {
-                const Vec3 c = toCard.transformPoint(p);
+            for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+                const Vec3 c = toCard.transformPoint(mesh.positions[i]);
                 points->InsertNextPoint(c.x, c.y, c.z);
+                const Vec3 n = i < mesh.normals.size() ? normalized(toCard.transformVector(mesh.normals[i])) : Vec3{};
+                const float nf[3] = {float(n.x), float(n.y), float(n.z)};
+                normals->InsertNextTypedTuple(nf);
             }
             for (const auto& t : mesh.triangles) {
                 const vtkIdType ids[3] = {base + t[0], base + t[1], base + t[2]};
@@ -353,7 +378,9 @@ struct ModelLightView::Private {
         }
         context->SetPoints(points);
         context->SetPolys(cells);
+        context->GetPointData()->SetNormals(normals);
         contextActor->SetVisibility(!scene.context.empty());
+        updateShading();
     }
 
     void rebuildModel()
@@ -401,10 +428,10 @@ struct ModelLightView::Private {
         updateHandle();
     }
 
-    void updateShading()
+    // n.l per point (eq. 4.1's left side) as the scalars the two-entry table colours.
+    void shade(vtkPolyData* poly) const
     {
-        if (!hasModel) return;
-        auto* normals = vtkFloatArray::SafeDownCast(model->GetPointData()->GetNormals());
+        auto* normals = vtkFloatArray::SafeDownCast(poly->GetPointData()->GetNormals());
         if (!normals) return;
         vtkNew<vtkFloatArray> ndotl;
         ndotl->SetName("NdotL");
@@ -414,8 +441,14 @@ struct ModelLightView::Private {
             normals->GetTypedTuple(i, n);
             ndotl->SetValue(i, static_cast<float>(n[0] * lightDir.x + n[1] * lightDir.y + n[2] * lightDir.z));
         }
-        model->GetPointData()->SetScalars(ndotl);
-        model->Modified();
+        poly->GetPointData()->SetScalars(ndotl);
+        poly->Modified();
+    }
+
+    void updateShading()
+    {
+        if (hasModel) shade(model);
+        shade(context);
     }
 
     void updateThreshold()
@@ -573,7 +606,7 @@ ModelLightView::ModelLightView(QWidget* parent) : QWidget(parent), d(std::make_u
     shadeForm->addRow(tr("Threshold k:"), d->kSpin);
     connect(d->kSpin, &QDoubleSpinBox::valueChanged, this, &ModelLightView::setThreshold);
 
-    auto* hint = new QLabel(tr("Drag: rotate the model\nRight-drag: move the model\nShift+drag or drag the sun: move the light"), panel);
+    auto* hint = new QLabel(tr("Drag: rotate the model\nRight-drag: move the model\nWheel: move it nearer or farther (Shift: finer)\nShift+drag or drag the sun: move the light"), panel);
     hint->setWordWrap(true);
     hint->setEnabled(false);  // greyed: help text, not a control
 

@@ -30,7 +30,7 @@ struct ModelLightScene {
     /// A fixed row-major model-to-card matrix instead of `placement`; the view's rotation then turns
     /// the model about its own centre on top of it.
     std::optional<Mat4> modelToCard;
-    /// The scene's other models, already placed (mesh, model-to-card), drawn in grey for context.
+    /// The scene's other models, already placed (mesh, model-to-card), shaded by the same light and k.
     std::vector<std::pair<Mesh, Mat4>> context;
 };
 
@@ -68,6 +68,8 @@ signals:
     void thresholdChanged(double k);
     /// A right-button drag asks to move the model by (dx, dy) card mm since the last report.
     void moveDragged(double dxMm, double dyMm);
+    /// The wheel asks to move the model along z (towards the viewer when positive) by dz card mm.
+    void depthMoved(double dzMm);
 
 private:
     struct Private;

@@ -370,6 +370,16 @@ void MainWindow::connectDocument()
         after.offsetMm.y += dy;
         doc_->undoStack()->push(new SetPlacementCommand(doc_, currentModel_, before, after, gesture_));
     });
+    connect(modelView_, &ModelLightView::depthMoved, this, [this](double dz) {
+        if (syncing_ || currentModel_ >= static_cast<int>(doc_->models().size())) return;
+        const Placement before = doc_->models()[static_cast<std::size_t>(currentModel_)].placement;
+        Placement after = before;
+        after.offsetMm.z += dz;
+        // Notches less than a second apart are one undo step, like one drag.
+        if (wheelGesture_ == 0 || wheelClock_.elapsed() > 1000) wheelGesture_ = nextGestureId();
+        wheelClock_.restart();
+        doc_->undoStack()->push(new SetPlacementCommand(doc_, currentModel_, before, after, wheelGesture_));
+    });
     connect(modelView_, &ModelLightView::lightChanged, this, [this](double x, double y, double z) {
         if (syncing_) return;
         doc_->undoStack()->push(new SetLightCommand(doc_, doc_->params().shape.light, {x, y, z}, gesture_));

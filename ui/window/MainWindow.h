@@ -6,6 +6,7 @@
 #include "document/PipelineRunner.h"
 #include "document/StudioDocument.h"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QMessageBox>
 
@@ -147,6 +148,8 @@ private:
 
     CardResultPtr shown_;
     quint64 gesture_ = 0;   ///< Non-zero while a mouse drag in the model view lasts.
+    quint64 wheelGesture_ = 0;  ///< The wheel's current burst in the model view.
+    QElapsedTimer wheelClock_;  ///< Since the last wheel notch.
     bool syncing_ = false;  ///< Document → widgets: widget signals are echoes, not edits.
     int currentModel_ = 0;
 };

@@ -22,6 +22,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QMenuBar>
 #include <QProcess>
 #include <QSettings>
@@ -416,6 +417,20 @@ private slots:
         QCOMPARE(studio.document()->params().layers.kappaMm, 7.0);  // the work carries over
         QCOMPARE(studio.document()->undoStack()->index(), 1);
         QCOMPARE(zh->shownResult(), shown);  // shown at once, no rerun needed
+        // With its verdict in the new language, and export still allowed for a rigid card.
+        const auto* verdict = zh->findChild<QLabel*>(QStringLiteral("cardState"));
+        QVERIFY(verdict);
+        QVERIFY2(!verdict->text().isEmpty(), "the rebuilt window shows no verdict");
+        if (shown->rigid()) {
+            QVERIFY2(verdict->text().contains(QStringLiteral("刚性")), qPrintable(verdict->text()));
+            int exports = 0;
+            for (QAction* a : zh->findChildren<QAction*>())
+                if (a->objectName().startsWith(QLatin1String("export-"))) {
+                    ++exports;
+                    QVERIFY2(a->isEnabled(), qPrintable(a->objectName()));
+                }
+            QCOMPARE(exports, 4);
+        }
         saveShot(zh->grab().toImage(), QStringLiteral("main-window-zh_CN.png"));
         // The studio's PDF speaks the window's language.
         const QString pdftotext = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));

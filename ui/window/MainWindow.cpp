@@ -98,7 +98,7 @@ MainWindow::MainWindow(StudioDocument* document, PipelineRunner* runner, QWidget
         // A rebuilt window (language switch) shows the last result at once.
         const CardResultPtr last = runner_->latest();
         showStage(runner_->lastFinished(), PipelineStage::Layout, last);
-        shown_ = last;
+        runFinished(runner_->lastFinished(), last);  // the verdict, the export actions and the times too
     } else {
         rerun();
     }
@@ -269,6 +269,7 @@ void MainWindow::buildMenus()
                                                      {"png", tr("P&NG preview…")}};
     for (const auto& [ext, label] : kinds) {
         QAction* e = exportMenu->addAction(label, this, [this, ext = QString::fromLatin1(ext)] { exportDialog(ext); });
+        e->setObjectName(QStringLiteral("export-") + QString::fromLatin1(ext));
         e->setEnabled(false);
         exportActions_ << e;
     }

@@ -4,8 +4,8 @@
 #include "layers/Layers.h"
 
 #include "common/Error.h"
+#include "common/InteriorDistance.h"
 
-#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -59,11 +59,9 @@ struct Box {
     }
 };
 
-// Anchors of `ids` (an empty list: every layer): each layer's most interior point. Interior = a
-// pixel whose four neighbours all carry its label; the distance to the nearest non-interior pixel
-// peaks at the most interior point, which edits later look up. The nearest non-interior pixel of a
-// layer's pixel is on the layer's own rim, so distances over a box holding the layer (with a margin
-// for the chamfer's knight steps) are those over the whole view.
+// Anchors of `ids` (an empty list: every layer): each layer's most interior point, where the distance
+// to the nearest pixel without all four neighbours in the layer peaks; edits later look it up. A
+// margin of two pixels around the layers' box keeps their rims inside it.
 void findAnchors(LayerSet& set, const std::vector<Box>& boxes, const std::vector<int>& ids)
 {
     const LabelMap& L = set.labels;
@@ -72,31 +70,17 @@ void findAnchors(LayerSet& set, const std::vector<Box>& boxes, const std::vector
         for (std::size_t id = 1; id < boxes.size(); ++id) box.grow(boxes[id]);
     for (int id : ids) box.grow(boxes[static_cast<std::size_t>(id)]);
     if (box.x1 < 0) return;
-    constexpr int kMargin = 2;
-    const int x0 = std::max(0, box.x0 - kMargin), y0 = std::max(0, box.y0 - kMargin);
-    const int x1 = std::min(L.width - 1, box.x1 + kMargin), y1 = std::min(L.height - 1, box.y1 + kMargin);
     std::vector<char> wanted(set.layers.size() + 1, ids.empty() ? 1 : 0);
     wanted[0] = 0;
     for (int id : ids) wanted[static_cast<std::size_t>(id)] = 1;
-    cv::Mat interior(y1 - y0 + 1, x1 - x0 + 1, CV_8U, cv::Scalar(0));
-    for (int y = std::max(1, y0); y <= std::min(L.height - 2, y1); ++y) {
-        const std::int32_t* row = L.data() + L.index(0, y);
-        const std::int32_t* up = row - L.width;
-        const std::int32_t* down = row + L.width;
-        std::uint8_t* out = interior.ptr<std::uint8_t>(y - y0) - x0;
-        for (int x = std::max(1, x0); x <= std::min(L.width - 2, x1); ++x) {
-            const std::int32_t l = row[x];
-            out[x] = wanted[static_cast<std::size_t>(l)] && row[x - 1] == l && row[x + 1] == l && up[x] == l &&
-                     down[x] == l;
-        }
-    }
-    cv::Mat dist;
-    cv::distanceTransform(interior, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+    constexpr int kMargin = 2;
+    const InteriorDistance dist = interiorDistance(L, box.x0 - kMargin, box.y0 - kMargin, box.x1 + kMargin,
+                                                   box.y1 + kMargin, Neighbourhood::Four, wanted);
     std::vector<float> best(set.layers.size() + 1, -1.0f);
-    for (int y = y0; y <= y1; ++y) {
-        const float* d = dist.ptr<float>(y - y0) - x0;
+    for (int y = dist.y0; y < dist.y0 + dist.dist.height; ++y) {
+        const float* d = dist.dist.data() + dist.dist.index(0, y - dist.y0) - dist.x0;
         const std::int32_t* row = L.data() + L.index(0, y);
-        for (int x = x0; x <= x1; ++x) {
+        for (int x = dist.x0; x < dist.x0 + dist.dist.width; ++x) {
             const auto l = static_cast<std::size_t>(row[x]);
             if (!wanted[l] || d[x] <= best[l]) continue;
             best[l] = d[x];

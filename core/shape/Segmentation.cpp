@@ -2,6 +2,8 @@
 // survivors over the silhouette, user merges, and per-segment depth (eq. 4.3).
 
 #include "shape/Shape.h"
+
+#include "common/InteriorDistance.h"
 #include "shape/ShapeDetail.h"
 
 #include <opencv2/imgproc.hpp>
@@ -43,19 +45,12 @@ cv::Mat wrap(const Mask& m) { return cv::Mat(m.height, m.width, CV_8U, const_cas
 
 // Distance of each labelled pixel to its label's outline (pixels with another label, or the image
 // edge, among their 8 neighbours), over the bounding box of the labels only.
-struct InteriorDistance {
-    int x0 = 0, y0 = 0;
-    cv::Mat dist;  ///< CV_32F, bounding-box sized; empty when there are no labels.
-};
-
-InteriorDistance interiorDistance(const LabelMap& labels)
+InteriorDistance labelInteriorDistance(const LabelMap& labels)
 {
-    InteriorDistance out;
-    const int W = labels.width, H = labels.height;
-    int minX = W, minY = H, maxX = -1, maxY = -1;
-    for (int y = 0; y < H; ++y) {
+    int minX = labels.width, minY = labels.height, maxX = -1, maxY = -1;
+    for (int y = 0; y < labels.height; ++y) {
         const std::int32_t* row = labels.data() + labels.index(0, y);
-        for (int x = 0; x < W; ++x)
+        for (int x = 0; x < labels.width; ++x)
             if (row[x]) {
                 minX = std::min(minX, x);
                 maxX = std::max(maxX, x);
@@ -63,25 +58,7 @@ InteriorDistance interiorDistance(const LabelMap& labels)
                 maxY = std::max(maxY, y);
             }
     }
-    if (maxX < 0) return out;
-    out.x0 = minX;
-    out.y0 = minY;
-    cv::Mat interior(maxY - minY + 1, maxX - minX + 1, CV_8U, cv::Scalar(0));
-    for (int y = std::max(1, minY); y <= std::min(H - 2, maxY); ++y) {
-        const std::int32_t* up = labels.data() + labels.index(0, y - 1);
-        const std::int32_t* mid = labels.data() + labels.index(0, y);
-        const std::int32_t* down = labels.data() + labels.index(0, y + 1);
-        std::uint8_t* dst = interior.ptr<std::uint8_t>(y - minY);
-        for (int x = std::max(1, minX); x <= std::min(W - 2, maxX); ++x) {
-            const std::int32_t l = mid[x];
-            if (l == 0) continue;
-            dst[x - minX] = up[x - 1] == l && up[x] == l && up[x + 1] == l && mid[x - 1] == l && mid[x + 1] == l &&
-                     down[x - 1] == l && down[x] == l && down[x + 1] == l;
-        }
-    }
-    // Exact Euclidean distances, so "at least r from the outline" means a disc of radius r fits.
-    cv::distanceTransform(interior, out.dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-    return out;
+    return interiorDistance(labels, minX, minY, maxX, maxY, Neighbourhood::Eight);
 }
 
 } // namespace
@@ -117,11 +94,11 @@ int erodeAndGrow(const LabelMap& pieces, const Mask& coverage, int radiusPx, Lab
     std::vector<char> survives(static_cast<std::size_t>(pieceCount) + 1, radiusPx <= 0 ? 1 : 0);
     survives[0] = 0;
     if (radiusPx > 0) {
-        const InteriorDistance dist = interiorDistance(pieces);
-        for (int y = 0; y < dist.dist.rows; ++y) {
-            const float* d = dist.dist.ptr<float>(y);
+        const InteriorDistance dist = labelInteriorDistance(pieces);
+        for (int y = 0; y < dist.dist.height; ++y) {
+            const float* d = dist.dist.data() + dist.dist.index(0, y);
             const std::int32_t* l = pieces.data() + pieces.index(dist.x0, dist.y0 + y);
-            for (int x = 0; x < dist.dist.cols; ++x)
+            for (int x = 0; x < dist.dist.width; ++x)
                 if (l[x] > 0 && d[x] >= float(radiusPx) - 1e-3f) survives[static_cast<std::size_t>(l[x])] = 1;
         }
     }
@@ -356,10 +333,10 @@ std::vector<Segment> describeSegments(const LabelMap& segments, const FloatMap& 
         info[i].bboxX1 = -1;
         info[i].bboxY1 = -1;
     }
-    const InteriorDistance dist = interiorDistance(segments);
-    for (int y = dist.y0; y < dist.y0 + dist.dist.rows; ++y) {
-        const float* d = dist.dist.ptr<float>(y - dist.y0);
-        for (int x = dist.x0; x < dist.x0 + dist.dist.cols; ++x) {
+    const InteriorDistance dist = labelInteriorDistance(segments);
+    for (int y = dist.y0; y < dist.y0 + dist.dist.height; ++y) {
+        const float* d = dist.dist.data() + dist.dist.index(0, y - dist.y0);
+        for (int x = dist.x0; x < dist.x0 + dist.dist.width; ++x) {
             const std::size_t idx = segments.index(x, y);
             const std::int32_t l = segments.pixels[idx];
             if (l <= 0) continue;

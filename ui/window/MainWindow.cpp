@@ -357,29 +357,19 @@ void MainWindow::connectDocument()
                 doc_->undoStack()->push(new SetParameterCommand(doc_, *info, info->get(doc_->params()), value, gesture));
             });
     connect(modelView_, &ModelLightView::rotationChanged, this, [this](double x, double y, double z) {
-        if (syncing_ || currentModel_ >= static_cast<int>(doc_->models().size())) return;
-        const Placement before = doc_->models()[static_cast<std::size_t>(currentModel_)].placement;
-        Placement after = before;
-        after.rotationDeg = {x, y, z};
-        doc_->undoStack()->push(new SetPlacementCommand(doc_, currentModel_, before, after, gesture_));
+        editPlacement([&](Placement& p) { p.rotationDeg = {x, y, z}; }, gesture_);
     });
     connect(modelView_, &ModelLightView::moveDragged, this, [this](double dx, double dy) {
-        if (syncing_ || currentModel_ >= static_cast<int>(doc_->models().size())) return;
-        const Placement before = doc_->models()[static_cast<std::size_t>(currentModel_)].placement;
-        Placement after = before;
-        after.offsetMm.x += dx;
-        after.offsetMm.y += dy;
-        doc_->undoStack()->push(new SetPlacementCommand(doc_, currentModel_, before, after, gesture_));
+        editPlacement([&](Placement& p) {
+            p.offsetMm.x += dx;
+            p.offsetMm.y += dy;
+        }, gesture_);
     });
     connect(modelView_, &ModelLightView::depthMoved, this, [this](double dz) {
-        if (syncing_ || currentModel_ >= static_cast<int>(doc_->models().size())) return;
-        const Placement before = doc_->models()[static_cast<std::size_t>(currentModel_)].placement;
-        Placement after = before;
-        after.offsetMm.z += dz;
         // Notches less than a second apart are one undo step, like one drag.
         if (wheelGesture_ == 0 || wheelClock_.elapsed() > 1000) wheelGesture_ = nextGestureId();
         wheelClock_.restart();
-        doc_->undoStack()->push(new SetPlacementCommand(doc_, currentModel_, before, after, wheelGesture_));
+        editPlacement([&](Placement& p) { p.offsetMm.z += dz; }, wheelGesture_);
     });
     connect(modelView_, &ModelLightView::lightChanged, this, [this](double x, double y, double z) {
         if (syncing_) return;
@@ -443,6 +433,15 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event)
 }
 
 // --- pipeline -----------------------------------------------------------------------------------
+
+void MainWindow::editPlacement(const std::function<void(Placement&)>& change, quint64 gesture)
+{
+    if (syncing_ || currentModel_ >= static_cast<int>(doc_->models().size())) return;
+    const Placement before = doc_->models()[static_cast<std::size_t>(currentModel_)].placement;
+    Placement after = before;
+    change(after);
+    doc_->undoStack()->push(new SetPlacementCommand(doc_, currentModel_, before, after, gesture));
+}
 
 void MainWindow::rerun()
 {

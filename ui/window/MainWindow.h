@@ -95,6 +95,8 @@ private:
     void showStage(quint64 generation, PipelineStage stage, const CardResultPtr& result);
     void runFinished(quint64 generation, const CardResultPtr& result);
     void syncModelView();
+    /// One undo step (merged by `gesture`) that changes the edited model's placement.
+    void editPlacement(const std::function<void(Placement&)>& change, quint64 gesture);
     void syncModelFields();
     void updateTitle();
     void updateRecentMenu();

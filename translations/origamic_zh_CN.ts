@@ -171,12 +171,52 @@ Commands:
 <context>
     <name>GenerateCommand</name>
     <message>
-        <location filename="../app/cli/GenerateCommand.cpp" line="+35"/>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+36"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：应为 %2，实际为“%3”</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
+        <source>stands on the ground</source>
+        <translation>立于地板上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stands on the ground by a strip of its own</source>
+        <translation>以自身的支撑条立于地板上</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stands on the ground by a support strip hiding %1 mm² of a deeper layer</source>
+        <translation>以支撑条立于地板上，遮住较深图层 %1 mm²</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>stands on the shelf of layer %1</source>
+        <translation>立于图层 %1 的台阶上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stands on the shelf of layer %1, which has no shoulder</source>
+        <translation>立于图层 %1 的台阶上，该台阶没有延伸到背板的肩部</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>held by its connections to rigid patches</source>
+        <translation>由连接到刚性面片的连接固定</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing holds it</source>
+        <translation>没有任何结构支撑它</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>, re-ranked from %1 to %2 (depth error %3 mm)</source>
+        <translation>，深度等级由 %1 调整为 %2（深度误差 %3 mm）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -195,6 +235,12 @@ Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
   --min-connection MM   narrowest connection width in mm (default 3)
   --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)
   --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)
+Refinement (repairs before merges):
+  --max-layers N        at most N layers in the card, for a simpler card (default 0: no limit)
+  --min-layer-area MM2  layers smaller than this join a neighbour before layout (default 5)
+  --rerank-steps S      re-ranking may reorder layers whose measured depths differ by at most
+                        S depth steps (default 1)
+  --max-refinements N   repair-or-merge rounds before giving up (default 60)
 Output:
   -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)
   --pdf FILE            a 1:1 printable PDF with a scale bar and a legend
@@ -212,6 +258,12 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
   --min-connection MM   连接的最小宽度，单位 mm（默认 3）
   --vertical-width MM   垂直连接的宽度 W_C，式 5.6（默认 4）
   --nu V                水平连接分数的权重，式 5.7（默认 1）
+细化（先修补，后合并）：
+  --max-layers N        卡片中最多 N 个图层，用于较简单的卡片（默认 0：不限）
+  --min-layer-area MM2  小于此面积的图层在生成展开图前并入相邻图层（默认 5）
+  --rerank-steps S      深度等级调整只可交换实测深度之差不超过 S 个深度间距的图层
+                        （默认 1）
+  --max-refinements N   放弃之前的修补或合并轮数（默认 60）
 输出：
   -o, --output FILE     SVG 格式的展开图（单位 mm；含切割线、山折线、谷折线与轮廓线图层）
   --pdf FILE            1:1 可打印的 PDF，附比例尺与图例
@@ -224,7 +276,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 </translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+22"/>
         <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
 repeatable, applied in the order given, before the refinement):
   --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
@@ -252,7 +304,7 @@ repeatable, applied in the order given, before the refinement):
         <translation>--depth-mode：应为 rank 或 longest-path，实际收到“%1”</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+19"/>
         <source>unknown option %1</source>
         <translation>未知选项 %1</translation>
     </message>
@@ -321,14 +373,26 @@ repeatable, applied in the order given, before the refinement):
 </translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>layer %1: %2, paper rule %3: %4
+        <location line="+7"/>
+        <source>layer %1: %2, %3, paper rule %4: %5
 </source>
-        <translation>图层 %1：%2，论文规则 %3：%4
+        <translation>图层 %1：%2，%3，论文规则 %4：%5
 </translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>not assessed</source>
+        <translation>未评估</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>silhouette IoU %1, depth agreement %2
+</source>
+        <translation>剪影 IoU %1，深度一致度 %2
+</translation>
+    </message>
+    <message>
+        <location line="-5"/>
         <source>rigid</source>
         <translation>刚性</translation>
     </message>
@@ -338,14 +402,7 @@ repeatable, applied in the order given, before the refinement):
         <translation>可活动</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>silhouette IoU %1
-</source>
-        <translation>剪影 IoU %1
-</translation>
-    </message>
-    <message>
-        <location line="+30"/>
+        <location line="+42"/>
         <source>error: could not make a rigid card: %1
 </source>
         <translation>错误：无法制作刚性卡片：%1
@@ -618,18 +675,51 @@ repeatable, applied in the order given, before the refinement):
     </message>
     <message>
         <location line="+2"/>
+        <location line="+5"/>
+        <location line="+5"/>
+        <location line="+5"/>
         <source>Stability</source>
         <translation>稳定性</translation>
     </message>
     <message>
+        <location line="-14"/>
+        <source>Minimum layer area</source>
+        <translation>最小图层面积</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>Layers smaller than this are unprintable slivers: the neighbour sharing the longest border takes them in before layout.</source>
+        <translation>小于此面积的图层是无法打印的碎片：在生成展开图之前，并入共同边界最长的相邻图层。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Re-ranking reach (steps of κ)</source>
+        <translation>深度等级调整范围（κ 的倍数）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A layer may be moved behind the layer it rests on, to stand on its shelf, only when their measured depths differ by at most this many depth steps.</source>
+        <translation>只有当两者实测深度之差不超过此数目的深度间距时，图层才可以移到其所依托图层的后方，立于其台阶上。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Most layers</source>
+        <translation>最多图层数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>At most this many layers in the card, for a simpler first card; 0 means no limit.</source>
+        <translation>卡片中最多的图层数，用于制作较简单的第一张卡片；0 表示不限。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Refinement rounds</source>
         <translation>细化轮数</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>How many reinforce-or-merge rounds may run before the studio reports that the card cannot be made rigid.</source>
-        <translation>在报告卡片无法成为刚性之前，最多可执行几轮“加固或合并”。</translation>
+        <source>How many repair-or-merge rounds may run before the studio reports that the card cannot be made rigid.</source>
+        <translation>在工作室报告无法使卡片成为刚性之前，最多可执行的修补或合并轮数。</translation>
     </message>
 </context>
 <context>
@@ -1532,7 +1622,7 @@ Moving patches: %1</source>
         <translation>P&amp;NG 预览…</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>&amp;Preferences…</source>
         <translation>首选项(&amp;P)…</translation>
     </message>
@@ -1607,7 +1697,7 @@ Moving patches: %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+100"/>
         <source>No model: use File › Import Model</source>
         <translation>没有模型：请使用 文件 › 导入模型</translation>
     </message>

@@ -171,12 +171,52 @@ Commands:
 <context>
     <name>GenerateCommand</name>
     <message>
-        <location filename="../app/cli/GenerateCommand.cpp" line="+35"/>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+36"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：應為 %2，實際為「%3」</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
+        <source>stands on the ground</source>
+        <translation>立於地板上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stands on the ground by a strip of its own</source>
+        <translation>以自身的支撐條立於地板上</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stands on the ground by a support strip hiding %1 mm² of a deeper layer</source>
+        <translation>以支撐條立於地板上，遮住較深圖層 %1 mm²</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>stands on the shelf of layer %1</source>
+        <translation>立於圖層 %1 的台階上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stands on the shelf of layer %1, which has no shoulder</source>
+        <translation>立於圖層 %1 的台階上，該台階沒有延伸到背板的肩部</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>held by its connections to rigid patches</source>
+        <translation>由連接到剛性面片的連接固定</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing holds it</source>
+        <translation>沒有任何結構支撐它</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>, re-ranked from %1 to %2 (depth error %3 mm)</source>
+        <translation>，深度等級由 %1 調整為 %2（深度誤差 %3 mm）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -195,6 +235,12 @@ Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
   --min-connection MM   narrowest connection width in mm (default 3)
   --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)
   --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)
+Refinement (repairs before merges):
+  --max-layers N        at most N layers in the card, for a simpler card (default 0: no limit)
+  --min-layer-area MM2  layers smaller than this join a neighbour before layout (default 5)
+  --rerank-steps S      re-ranking may reorder layers whose measured depths differ by at most
+                        S depth steps (default 1)
+  --max-refinements N   repair-or-merge rounds before giving up (default 60)
 Output:
   -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)
   --pdf FILE            a 1:1 printable PDF with a scale bar and a legend
@@ -212,6 +258,12 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
   --min-connection MM   連接的最小寬度，單位 mm（預設 3）
   --vertical-width MM   垂直連接的寬度 W_C，式 5.6（預設 4）
   --nu V                水平連接分數的權重，式 5.7（預設 1）
+細化（先修補，後合併）：
+  --max-layers N        卡片中最多 N 個圖層，用於較簡單的卡片（預設 0：不限）
+  --min-layer-area MM2  小於此面積的圖層在產生展開圖前併入相鄰圖層（預設 5）
+  --rerank-steps S      深度等級調整只可交換實測深度之差不超過 S 個深度間距的圖層
+                        （預設 1）
+  --max-refinements N   放棄之前的修補或合併輪數（預設 60）
 輸出：
   -o, --output FILE     SVG 格式的展開圖（單位 mm；含切割線、山摺線、谷摺線與輪廓線圖層）
   --pdf FILE            1:1 可列印的 PDF，附比例尺與圖例
@@ -224,7 +276,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 </translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+22"/>
         <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
 repeatable, applied in the order given, before the refinement):
   --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
@@ -252,7 +304,7 @@ repeatable, applied in the order given, before the refinement):
         <translation>--depth-mode：應為 rank 或 longest-path，實際收到「%1」</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+19"/>
         <source>unknown option %1</source>
         <translation>未知的選項 %1</translation>
     </message>
@@ -321,14 +373,26 @@ repeatable, applied in the order given, before the refinement):
 </translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>layer %1: %2, paper rule %3: %4
+        <location line="+7"/>
+        <source>layer %1: %2, %3, paper rule %4: %5
 </source>
-        <translation>圖層 %1：%2，論文規則 %3：%4
+        <translation>圖層 %1：%2，%3，論文規則 %4：%5
 </translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>not assessed</source>
+        <translation>未評估</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>silhouette IoU %1, depth agreement %2
+</source>
+        <translation>剪影 IoU %1，深度一致度 %2
+</translation>
+    </message>
+    <message>
+        <location line="-5"/>
         <source>rigid</source>
         <translation>剛性</translation>
     </message>
@@ -338,14 +402,7 @@ repeatable, applied in the order given, before the refinement):
         <translation>可活動</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>silhouette IoU %1
-</source>
-        <translation>剪影 IoU %1
-</translation>
-    </message>
-    <message>
-        <location line="+30"/>
+        <location line="+42"/>
         <source>error: could not make a rigid card: %1
 </source>
         <translation>錯誤：無法製作剛性卡片：%1
@@ -618,18 +675,51 @@ repeatable, applied in the order given, before the refinement):
     </message>
     <message>
         <location line="+2"/>
+        <location line="+5"/>
+        <location line="+5"/>
+        <location line="+5"/>
         <source>Stability</source>
         <translation>穩定性</translation>
     </message>
     <message>
+        <location line="-14"/>
+        <source>Minimum layer area</source>
+        <translation>最小圖層面積</translation>
+    </message>
+    <message>
         <location line="+1"/>
+        <source>Layers smaller than this are unprintable slivers: the neighbour sharing the longest border takes them in before layout.</source>
+        <translation>小於此面積的圖層是無法列印的碎片：在產生展開圖之前，併入共同邊界最長的相鄰圖層。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Re-ranking reach (steps of κ)</source>
+        <translation>深度等級調整範圍（κ 的倍數）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A layer may be moved behind the layer it rests on, to stand on its shelf, only when their measured depths differ by at most this many depth steps.</source>
+        <translation>只有當兩者實測深度之差不超過此數目的深度間距時，圖層才可以移到其所依託圖層的後方，立於其台階上。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Most layers</source>
+        <translation>最多圖層數</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>At most this many layers in the card, for a simpler first card; 0 means no limit.</source>
+        <translation>卡片中最多的圖層數，用於製作較簡單的第一張卡片；0 表示不限。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Refinement rounds</source>
         <translation>細化輪數</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>How many reinforce-or-merge rounds may run before the studio reports that the card cannot be made rigid.</source>
-        <translation>在回報卡片無法成為剛性之前，最多可執行幾輪「補強或合併」。</translation>
+        <source>How many repair-or-merge rounds may run before the studio reports that the card cannot be made rigid.</source>
+        <translation>在工作室回報無法使卡片成為剛性之前，最多可執行的修補或合併輪數。</translation>
     </message>
 </context>
 <context>
@@ -1532,7 +1622,7 @@ Moving patches: %1</source>
         <translation>P&amp;NG 預覽…</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>&amp;Preferences…</source>
         <translation>偏好設定(&amp;P)…</translation>
     </message>
@@ -1607,7 +1697,7 @@ Moving patches: %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+100"/>
         <source>No model: use File › Import Model</source>
         <translation>沒有模型：請使用 檔案 › 匯入模型</translation>
     </message>

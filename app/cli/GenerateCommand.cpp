@@ -7,6 +7,7 @@
 #include "output/Export.h"
 #include "pipeline/Pipeline.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace origamic::cli {
@@ -58,6 +59,28 @@ GraphEdit parseEdit(const QString& option, const QString& text)
     return e;
 }
 
+/// What holds a layer, in the user's language (core LayerHold::describe is the report's English).
+QString holdText(const LayerHold& h)
+{
+    QString s;
+    switch (h.kind) {
+    case HoldKind::Ground: s = GenerateCommand::tr("stands on the ground"); break;
+    case HoldKind::GroundStrip: s = GenerateCommand::tr("stands on the ground by a strip of its own"); break;
+    case HoldKind::SupportStrip:
+        s = GenerateCommand::tr("stands on the ground by a support strip hiding %1 mm² of a deeper layer").arg(h.hiddenMm2, 0, 'f', 1);
+        break;
+    case HoldKind::Shelf:
+        s = h.shoulder ? GenerateCommand::tr("stands on the shelf of layer %1").arg(h.onLayer)
+                       : GenerateCommand::tr("stands on the shelf of layer %1, which has no shoulder").arg(h.onLayer);
+        break;
+    case HoldKind::Connections: s = GenerateCommand::tr("held by its connections to rigid patches"); break;
+    case HoldKind::Unheld: s = GenerateCommand::tr("nothing holds it"); break;
+    }
+    if (h.rank != h.measuredRank)
+        s += GenerateCommand::tr(", re-ranked from %1 to %2 (depth error %3 mm)").arg(h.measuredRank).arg(h.rank).arg(h.depthErrorMm, 0, 'f', 1);
+    return s;
+}
+
 } // namespace
 
 QString GenerateCommand::help()
@@ -72,6 +95,12 @@ QString GenerateCommand::help()
              "  --min-connection MM   narrowest connection width in mm (default 3)\n"
              "  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)\n"
              "  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)\n"
+             "Refinement (repairs before merges):\n"
+             "  --max-layers N        at most N layers in the card, for a simpler card (default 0: no limit)\n"
+             "  --min-layer-area MM2  layers smaller than this join a neighbour before layout (default 5)\n"
+             "  --rerank-steps S      re-ranking may reorder layers whose measured depths differ by at most\n"
+             "                        S depth steps (default 1)\n"
+             "  --max-refinements N   repair-or-merge rounds before giving up (default 60)\n"
              "Output:\n"
              "  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)\n"
              "  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend\n"
@@ -128,6 +157,13 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
         else if (t == QLatin1String("--vertical-width"))
             params.layout.verticalWidthMm = Arguments::parseNumber(t, args.value(t), 0.5, 200);
         else if (t == QLatin1String("--nu")) params.layout.nu = Arguments::parseNumber(t, args.value(t), 1e-6, 1e6);
+        else if (t == QLatin1String("--max-layers")) params.refinement.maxLayers = Arguments::parseInteger(t, args.value(t), 0, 1000);
+        else if (t == QLatin1String("--min-layer-area"))
+            params.refinement.minLayerAreaMm2 = Arguments::parseNumber(t, args.value(t), 0, 10000);
+        else if (t == QLatin1String("--rerank-steps"))
+            params.refinement.reRankSteps = Arguments::parseNumber(t, args.value(t), 0, 100);
+        else if (t == QLatin1String("--max-refinements"))
+            params.maxRefinements = Arguments::parseInteger(t, args.value(t), 0, 10000);
         else if (t == QLatin1String("--move-layer") || t == QLatin1String("--delete-layer")
                  || t == QLatin1String("--remove-layer") || t == QLatin1String("--merge-layers"))
             params.edits.push_back(parseEdit(t, args.value(t)));
@@ -177,13 +213,16 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
                    .arg(card.initialLayers.layers.size())
                    .arg(card.layout.layers.layers.size())
                    .arg(card.layout.connections.size());
-        for (const LayerStability& s : card.stability.layers)
-            out << tr("layer %1: %2, paper rule %3: %4\n")
+        for (const LayerStability& s : card.stability.layers) {
+            const auto h = std::find_if(card.holds.begin(), card.holds.end(), [&](const LayerHold& x) { return x.layer == s.layer; });
+            out << tr("layer %1: %2, %3, paper rule %4: %5\n")
                        .arg(s.layer)
                        .arg(s.rigid ? tr("rigid") : tr("moves"))
+                       .arg(h == card.holds.end() ? tr("not assessed") : holdText(*h))
                        .arg(QLatin1String(ruleName(s.paperRule)))
                        .arg(q(s.reason));
-        out << tr("silhouette IoU %1\n").arg(card.silhouetteIoU, 0, 'f', 3);
+        }
+        out << tr("silhouette IoU %1, depth agreement %2\n").arg(card.silhouetteIoU, 0, 'f', 3).arg(card.depthAgreement, 0, 'f', 2);
 
         ReportContext context;
         context.modelPath = o.model.string();
@@ -199,6 +238,10 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
                               {"min-connection", params.layout.minConnectionMm},
                               {"vertical-width", params.layout.verticalWidthMm},
                               {"nu", params.layout.nu},
+                              {"max-layers", params.refinement.maxLayers},
+                              {"min-layer-area", params.refinement.minLayerAreaMm2},
+                              {"rerank-steps", params.refinement.reRankSteps},
+                              {"max-refinements", params.maxRefinements},
                               {"delta11", params.layout.delta11},
                               {"delta12", params.layout.delta12},
                               {"delta21", params.layout.delta21},
@@ -211,6 +254,9 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
                                                 + "," + std::to_string(params.shape.light.z)}};
         context.silhouetteIoU = card.silhouetteIoU;
         context.initialLayers = card.initialLayers.layers;
+        context.depthAgreement = card.depthAgreement;
+        context.holds = card.holds;
+        context.refinementLog = card.refinementLog;
 
         if (!card.rigid()) {
             err << tr("error: could not make a rigid card: %1\n").arg(q(card.failure));

@@ -154,7 +154,10 @@ void absorb(LayerSet& set, int from, int into)
     Layer& f = layer(set, from);
     Layer& t = layer(set, into);
     const double total = static_cast<double>(f.pixelCount) + t.pixelCount;
-    if (total > 0) t.meanDepth = (f.meanDepth * f.pixelCount + t.meanDepth * t.pixelCount) / total;
+    if (total > 0) {
+        t.meanDepth = (f.meanDepth * f.pixelCount + t.meanDepth * t.pixelCount) / total;
+        t.measuredMm = (f.measuredMm * f.pixelCount + t.measuredMm * t.pixelCount) / total;
+    }
     t.segments.insert(t.segments.end(), f.segments.begin(), f.segments.end());
     std::sort(t.segments.begin(), t.segments.end());
     t.segments.erase(std::unique(t.segments.begin(), t.segments.end()), t.segments.end());
@@ -209,6 +212,19 @@ void refine(LayerSet& set)
         if (g.parents(a).empty())
             note(set, "layer at " + at(layer(set, a).anchorMm) +
                           " floats: it touches neither the ground nor another layer, so nothing can hold it up");
+}
+
+// Layers that §4.2.2 would merge are kept for the refinement, which repairs before it merges; the
+// notes name them so a learner sees where the thesis' rule and the repairs part.
+void noteOrphans(LayerSet& set)
+{
+    const LayerGraph g(set, LayerGraph::Order::MeanDepth);
+    for (int a = 1; a <= g.layerCount(); ++a)
+        if (g.parents(a).empty())
+            note(set, "layer at " + at(layer(set, a).anchorMm)
+                          + (neighbours(g, a).empty() ? " floats: it touches neither the ground nor another layer"
+                                                      : " touches no ground and no shallower neighbour holds it: thesis §4.2.2 "
+                                                        "would merge it; the refinement tries to hold it first"));
 }
 
 // Neighbour of `a` sharing its rank, or 0.
@@ -358,6 +374,12 @@ void quantizeDepths(LayerSet& set, const LayerParams& params)
     for (const Layer& l : set.layers)
         if (l.rankOverride >= 0) rank[static_cast<std::size_t>(l.id)] = std::min(l.rankOverride, count - 1);
 
+    setDepthRanks(set, rank, count, params);
+}
+
+void setDepthRanks(LayerSet& set, const std::vector<int>& rank, int count, const LayerParams& params)
+{
+    set.mode = params.mode;
     // Distances are whole pixels so every raster stage downstream sees exact steps: the step itself
     // is rounded (at least one pixel), which keeps steps equal and distinct ranks distinct.
     const double ppm = set.card.pxPerMm;
@@ -385,6 +407,28 @@ void quantizeDepths(LayerSet& set, const LayerParams& params)
         l.rank = rank[static_cast<std::size_t>(l.id)];
         l.distanceMm = static_cast<double>(stepPx * (count - l.rank)) / ppm;
     }
+}
+
+std::vector<std::pair<int, int>> layerNeighbours(const LayerSet& set, int id)
+{
+    const LayerGraph g(set, LayerGraph::Order::MeanDepth);
+    std::vector<std::pair<int, int>> out;
+    for (int b : neighbours(g, id)) out.emplace_back(b, g.sharedBorder(id, b));
+    return out;
+}
+
+void mergeOrphans(LayerSet& set, const LayerParams& params)
+{
+    refine(set);
+    quantizeDepths(set, params);
+}
+
+void removeLayer(LayerSet& set, int id, const LayerParams& params)
+{
+    for (std::int32_t& l : set.labels.pixels)
+        if (l == id) l = 0;
+    normalize(set);
+    quantizeDepths(set, params);
 }
 
 void mergeLayers(LayerSet& set, int from, int into, const LayerParams& params)
@@ -430,8 +474,21 @@ LayerSet buildLayers(const ShapeResult& shape, const CardSpec& card, const Layer
         l.segments = {label};
         set.layers.push_back(std::move(l));
     }
+    // Measured distance of each layer: the model's surface in front of the backdrop, from C_d.
+    std::vector<double> sum(set.layers.size() + 1, 0.0);
+    std::vector<long> count(set.layers.size() + 1, 0);
+    if (shape.depth.width == set.labels.width && shape.depth.height == set.labels.height)
+        for (std::size_t i = 0; i < set.labels.pixels.size(); ++i) {
+            const auto l = static_cast<std::size_t>(set.labels.pixels[i]);
+            if (l == 0) continue;
+            sum[l] += shape.farthestMm + shape.depth.pixels[i] * (double(shape.nearestMm) - shape.farthestMm);
+            ++count[l];
+        }
+    for (Layer& l : set.layers)
+        if (count[static_cast<std::size_t>(l.id)] > 0) l.measuredMm = sum[static_cast<std::size_t>(l.id)] / count[static_cast<std::size_t>(l.id)];
     normalize(set);
-    refine(set);
+    if (params.orphans == OrphanRule::Merge) refine(set);
+    else noteOrphans(set);
     quantizeDepths(set, params);
 
     for (std::size_t i = 0; i < edits.size(); ++i) applyEdit(set, edits[i], i, params);

@@ -20,9 +20,16 @@ enum class DepthMode {
     LongestPath,  ///< Paper eq. 4: D = D_G + k·Δd, k = the layer's place on the longest path from the ground.
 };
 
+/// What buildLayers does with a layer that touches no ground and has no shallower neighbour.
+enum class OrphanRule {
+    Keep,   ///< Keep it: the refinement (core/refinement) repairs it before it merges anything.
+    Merge,  ///< Thesis §4.2.2: merge it into its neighbour nearest in depth (shown to learners).
+};
+
 struct LayerParams {
     DepthMode mode = DepthMode::Rank;
     double kappaMm = 6;  ///< κ (rank form) or Δd (longest-path form): the step between depth ranks, mm.
+    OrphanRule orphans = OrphanRule::Keep;
     void validate() const;  ///< Throws ParameterError ("--kappa").
 };
 
@@ -30,6 +37,7 @@ struct Layer {
     int id = 0;                 ///< 1..N: value in LayerSet::labels and vertex in LayerGraph.
     int pixelCount = 0;
     double meanDepth = 0;       ///< Eq. 4.3 mean C'_d (shallower = smaller).
+    double measuredMm = 0;      ///< Mean distance of the model's surface in front of the backdrop over its pixels, mm.
     int rank = 0;               ///< Quantized depth step: 0 = frontmost; distance = κ·(rankCount − rank).
     double distanceMm = 0;      ///< d = D_backdrop − D': mm in front of the backdrop (GEOMETRY.md).
     bool touchesGround = false; ///< Its silhouette reaches y = 0 (first pixel row above the ground).
@@ -111,6 +119,20 @@ void mergeLayers(LayerSet& set, int from, int into, const LayerParams& params);
 
 /// Recomputes ranks and distances of `set` after its labels changed.
 void quantizeDepths(LayerSet& set, const LayerParams& params);
+
+/// Gives every layer the rank `rank[id]` (0 = frontmost) out of `rankCount` and its distance
+/// κ·(rankCount − rank), shrinking κ as quantizeDepths does when the ranks overrun the ground.
+void setDepthRanks(LayerSet& set, const std::vector<int>& rank, int rankCount, const LayerParams& params);
+
+/// Layers whose pixels touch layer `id` (4-adjacent), with the shared border length in pixels.
+std::vector<std::pair<int, int>> layerNeighbours(const LayerSet& set, int id);
+
+/// Thesis §4.2.2 on its own: merges every layer with no ground contact and no shallower neighbour
+/// into its neighbour nearest in depth, until none is left (notes say which), then requantizes.
+void mergeOrphans(LayerSet& set, const LayerParams& params);
+
+/// Removes layer `id`'s pixels from the card (they become background) and renumbers the rest.
+void removeLayer(LayerSet& set, int id, const LayerParams& params);
 
 /// The layer id under card point `pointMm`, snapping to the nearest labelled pixel within
 /// `snapMm`; 0 when the point hits nothing.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <map>
@@ -381,40 +382,91 @@ int stripWidthPx(const SheetLayout& layout, const LayoutParams& params)
     return std::max(1, static_cast<int>(std::ceil(params.minConnectionMm * layout.card.pxPerMm - 1e-9)));
 }
 
-/// Where addGroundStrip puts its strip: the first column, or −1; `need` gets the rows per column.
-int groundStripColumn(const SheetLayout& layout, int layer, const LayoutParams& params, std::vector<int>& need)
+/// Per column, the rows a strip from `layer`'s lowest pixel down to the ground needs (−1: none can
+/// pass there) and the pixels of deeper layers it would hide (0 through empty front view). A layer
+/// in front of the strip or the strip's own layer lower down blocks the column.
+void stripColumns(const SheetLayout& layout, int layer, bool mayHide, std::vector<int>& need, std::vector<int>& hidden)
 {
-    if (layer < 1 || static_cast<std::size_t>(layer) > layout.layers.layers.size()) return -1;
     const LabelMap& f = layout.front;
-    const int w = stripWidthPx(layout, params);
-    // Per column: the rows a strip needs, from below the layer's lowest pixel to the ground, when
-    // all of them are empty (anything else there would lose pixels or be hidden by the strip).
+    const auto& layers = layout.layers.layers;
+    const double dL = layers[static_cast<std::size_t>(layer - 1)].distanceMm;
     need.assign(static_cast<std::size_t>(f.width), -1);
+    hidden.assign(static_cast<std::size_t>(f.width), 0);
     // Row by row from the ground up (a column walk would miss the cache on every pixel): a column
-    // is settled at its lowest layer pixel, or blocked by anything else below it.
+    // is settled at its lowest pixel of the layer, or blocked by what may not lie under a strip.
     std::vector<char> settled(static_cast<std::size_t>(f.width), 0);
+    std::vector<int> behind(static_cast<std::size_t>(f.width), 0);
     int open = f.width;
     for (int y = f.height - 1; y >= 0 && open > 0; --y) {
         const std::int32_t* row = f.data() + f.index(0, y);
         for (int x = 0; x < f.width; ++x) {
-            if (settled[static_cast<std::size_t>(x)] || row[x] == 0) continue;
-            settled[static_cast<std::size_t>(x)] = 1;
+            const auto ux = static_cast<std::size_t>(x);
+            if (settled[ux] || row[x] == 0) continue;
+            if (row[x] != layer && mayHide && layers[static_cast<std::size_t>(row[x] - 1)].distanceMm < dL) {
+                ++behind[ux];  // a deeper layer: the strip passes in front of it
+                continue;
+            }
+            settled[ux] = 1;
             --open;
-            if (row[x] == layer && y != f.height - 1) need[static_cast<std::size_t>(x)] = f.height - 1 - y;
+            if (row[x] == layer && y != f.height - 1) {
+                need[ux] = f.height - 1 - y;
+                hidden[ux] = behind[ux];
+            }
         }
     }
-    // The window of minConnection columns whose tallest column is shortest: the least paper added.
-    int best = -1, bestHeight = std::numeric_limits<int>::max();
+}
+
+/// Where a strip goes: the first of minConnection columns, or −1. Through empty front view the
+/// shortest window wins (the least paper added); in front of deeper layers the one hiding least,
+/// and only where the strip leaves every layer it crosses in one piece.
+int stripColumn(const SheetLayout& layout, int layer, const LayoutParams& params, bool mayHide,
+                std::vector<int>& need, int* hiddenPx = nullptr, int splitIndex = -1)
+{
+    if (layer < 1 || static_cast<std::size_t>(layer) > layout.layers.layers.size()) return -1;
+    const LabelMap& f = layout.front;
+    const int w = stripWidthPx(layout, params);
+    std::vector<int> hidden;
+    stripColumns(layout, layer, mayHide, need, hidden);
+    struct Option {
+        long cost;
+        int x0;
+    };
+    std::vector<Option> options;
     for (int x0 = 0; x0 + w <= f.width; ++x0) {
-        int tallest = 0;
-        for (int x = x0; x < x0 + w && tallest >= 0; ++x)
+        int tallest = 0, covered = 0;
+        for (int x = x0; x < x0 + w && tallest >= 0; ++x) {
             tallest = need[static_cast<std::size_t>(x)] < 0 ? -1 : std::max(tallest, need[static_cast<std::size_t>(x)]);
-        if (tallest > 0 && tallest < bestHeight) {
-            bestHeight = tallest;
-            best = x0;
+            covered += hidden[static_cast<std::size_t>(x)];
         }
+        if (tallest <= 0 || (!mayHide && covered > 0)) continue;
+        options.push_back({static_cast<long>(covered) * f.height + tallest, x0});
     }
-    return best;
+    std::stable_sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.cost < b.cost; });
+    // Rule 2 (§5.4) for strips: a strip that leaves every layer it crosses in one piece comes first;
+    // with `splitIndex` ≥ 0 the caller takes the splitIndex-th strip that splits one (the linkage
+    // then judges whether every piece is still held).
+    int splits = 0, tests = 0;
+    for (std::size_t i = 0; i < options.size() && tests < 24; ++i) {
+        const int x0 = options[i].x0;
+        int covered = 0;
+        for (int x = x0; x < x0 + w; ++x) covered += hidden[static_cast<std::size_t>(x)];
+        bool breaks = false;
+        if (covered > 0) {
+            // breaksALayer paints the edits and restores every pixel before it returns.
+            Context ctx = makeContext(const_cast<SheetLayout&>(layout), params);
+            std::vector<PixelEdit> edits;
+            for (int x = x0; x < x0 + w; ++x)
+                for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y)
+                    if (f.at(x, y) != layer) edits.push_back({x, y, layer, f.at(x, y)});
+            breaks = breaksALayer(ctx, edits);
+            ++tests;
+        }
+        if (breaks != (splitIndex >= 0)) continue;
+        if (breaks && splits++ < splitIndex) continue;
+        if (hiddenPx) *hiddenPx = covered;
+        return x0;
+    }
+    return -1;
 }
 
 } // namespace
@@ -422,14 +474,14 @@ int groundStripColumn(const SheetLayout& layout, int layer, const LayoutParams& 
 bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& params)
 {
     std::vector<int> need;
-    return groundStripColumn(layout, layer, params, need) >= 0;
+    return stripColumn(layout, layer, params, false, need) >= 0;
 }
 
 bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params)
 {
     params.validate();
     std::vector<int> need;
-    const int best = groundStripColumn(layout, layer, params, need);
+    const int best = stripColumn(layout, layer, params, false, need);
     if (best < 0) {
         layout.notes.push_back(layerName(layer) + ": no empty column " + std::to_string(params.minConnectionMm)
                                + " mm wide below it down to the ground for a supporting strip");
@@ -441,6 +493,27 @@ bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params)
         for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y) f.at(x, y) = layer;
     finish(layout);
     return true;
+}
+
+int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex)
+{
+    params.validate();
+    std::vector<int> need;
+    int hidden = 0;
+    const int best = stripColumn(layout, layer, params, true, need, &hidden, splitIndex);
+    if (best < 0) {
+        char width[32];
+        std::snprintf(width, sizeof width, "%.1f", params.minConnectionMm);
+        why = std::string("no column ") + width + " mm wide runs from it to the ground without passing behind a layer in front of it or splitting one";
+        return -1;
+    }
+    LabelMap& f = layout.front;
+    const int w = stripWidthPx(layout, params);
+    for (int x = best; x < best + w; ++x)
+        for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y) f.at(x, y) = layer;
+    finish(layout);
+    why.clear();
+    return hidden;
 }
 
 } // namespace origamic

@@ -33,6 +33,14 @@ bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params);
 /// True when addGroundStrip would find room for the strip (it changes nothing).
 bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& params);
 
+/// A support strip (GEOMETRY.md): like addGroundStrip, but the strip may pass in front of deeper
+/// layers, hiding a column of them; it takes the column that hides least and leaves every layer it
+/// crosses in one piece. With `splitIndex` ≥ 0 it takes instead the splitIndex-th least hiding
+/// column that does split a layer (the linkage must then find every piece held). Returns the
+/// front-view pixels hidden (0: through empty view), or −1 with `why` when no column qualifies
+/// (nothing changed).
+int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex = -1);
+
 /// Rebuilds sheet, patches and folds from layout.front and layout.connections.
 void rebuildSheet(SheetLayout& layout);
 

@@ -5,6 +5,7 @@
 #include "common/Geometry.h"
 #include "common/Stopwatch.h"
 #include "layout/SheetLayout.h"
+#include "refinement/Refinement.h"
 #include "output/CardOutline.h"
 #include "stability/Stability.h"
 
@@ -55,6 +56,9 @@ struct ReportContext {
     double silhouetteIoU = 0;  ///< Front view of the pop-up against the model's silhouette.
     /// The layers before the rigidity refinement merged any (after the user's edits); empty = not written.
     std::vector<Layer> initialLayers;
+    double depthAgreement = 0;      ///< Spearman correlation of model depth and card distance (pipeline/Pipeline.h).
+    std::vector<LayerHold> holds;   ///< What holds each layer; empty = not written.
+    std::vector<std::string> refinementLog;  ///< The refinement's repairs, re-ranks and merges.
 };
 
 void writeReport(const SheetLayout& layout, const StabilityReport& stability, const ReportContext& context,

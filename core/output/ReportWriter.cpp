@@ -2,6 +2,7 @@
 #include "output/Export.h"
 #include "output/ExportCommon.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
@@ -61,6 +62,23 @@ void writeReport(const SheetLayout& layout, const StabilityReport& stability, co
         e["rigid"] = s ? s->rigid : false;
         e["moving_patches"] = s ? s->movingPatches : std::vector<int>{};
         e["reason"] = s ? s->reason : std::string("not assessed");
+        const auto h = std::find_if(context.holds.begin(), context.holds.end(), [&](const LayerHold& x) { return x.layer == l.id; });
+        if (h != context.holds.end()) {
+            json held = {{"kind", holdKindName(h->kind)},
+                         {"rigid", h->rigid},
+                         {"measured_rank", h->measuredRank},
+                         {"rank", h->rank},
+                         {"depth_error_mm", h->depthErrorMm},
+                         {"measured_distance", l.measuredMm},
+                         {"description", h->describe()},
+                         {"repairs", h->repairs}};
+            if (h->kind == HoldKind::Shelf) {
+                held["on_layer"] = h->onLayer;
+                held["shoulder"] = h->shoulder;
+            }
+            if (h->kind == HoldKind::SupportStrip) held["hidden_mm2"] = h->hiddenMm2;
+            e["held_by"] = held;
+        }
         j["layers"].push_back(e);
     }
 
@@ -130,6 +148,8 @@ void writeReport(const SheetLayout& layout, const StabilityReport& stability, co
     if (!times.contains("total")) times["total"] = total;
     j["times_ms"] = times;
     j["silhouette_iou"] = context.silhouetteIoU;
+    j["depth_agreement"] = context.depthAgreement;
+    j["refinement"] = context.refinementLog;
     json notes = json::array();
     for (const std::string& n : layout.notes) notes.push_back(n);
     for (const LayerNote& n : layout.layers.notes) notes.push_back(n.message);

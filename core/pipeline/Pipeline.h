@@ -7,6 +7,7 @@
 #include "layout/Layout.h"
 #include "mesh/Placement.h"
 #include "projection/Projection.h"
+#include "refinement/Refinement.h"
 #include "shape/Shape.h"
 #include "stability/Stability.h"
 
@@ -26,7 +27,8 @@ struct PipelineParams {
     LayoutParams layout;
     std::vector<MergeGroup> merges;
     std::vector<GraphEdit> edits;
-    int maxRefinements = 60;  ///< Reinforce-or-merge rounds before giving up.
+    RefinementParams refinement;  ///< Slivers, re-ranking, --max-layers.
+    int maxRefinements = 60;  ///< Repair-or-merge rounds before giving up.
     /// Optional: asked between stages and at each refinement round; true abandons the run (a
     /// worker thread whose parameters went stale). Must be cheap and thread-safe.
     std::function<bool()> cancelled;
@@ -40,9 +42,11 @@ struct CardResult {
     SheetLayout layout;                ///< The final layout.
     StabilityReport stability;         ///< Of the final layout.
     StabilityReport initialStability;  ///< Of the first layout, before refinement (for teaching).
-    std::vector<std::string> refinementLog;  ///< One line per reinforcement or merge.
+    std::vector<std::string> refinementLog;  ///< One line per repair, re-rank or merge.
+    std::vector<LayerHold> holds;      ///< What holds each layer of `layout` (refinement/Refinement.h).
     std::string failure;               ///< Empty when rigid; else why the card could not be made rigid.
     double silhouetteIoU = 0;          ///< Pop-up front view against the model's silhouette.
+    double depthAgreement = 0;         ///< Spearman correlation of model depth and card distance over the front view.
     StageTimes times;
     bool cancelled = false;            ///< PipelineParams::cancelled said stop; `failure` is "cancelled".
     /// The cut curves and folds of `layout` (output/CardOutline.h) when a caller fitted them: the
@@ -56,11 +60,13 @@ struct CardResult {
 /// `failure == "cancelled"` and only the stages finished so far filled in.
 CardResult generateCard(const Scene& scene, const PipelineParams& params);
 
-/// The refinement alone: lays out `layers`, then reinforces or merges unstable layers (§5.4
-/// priorities) until the linkage is rigid. Fills layout, stability, log and failure of `result`.
+/// The refinement alone (refinement/Refinement.h): repairs, then merges, until the linkage is
+/// rigid. Fills layout, stability, log, holds and failure of `result`.
 void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult& result);
 
-/// Intersection over union of the pop-up's front view (layer patches at 90°) and the silhouette.
-double silhouetteIoU(const SheetLayout& layout, const Mask& silhouette);
+/// Spearman rank correlation, over the front-view pixels both the model and a layer cover, of the
+/// model's distance in front of the backdrop and the card's (ties ranked by their mean); 0 when
+/// either side is constant.
+double depthAgreement(const SheetLayout& layout, const ProjectionMaps& projection);
 
 } // namespace origamic

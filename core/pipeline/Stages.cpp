@@ -32,6 +32,8 @@ void clearLayout(CardResult& result)
     result.failure.clear();
     result.cancelled = false;
     result.silhouetteIoU = 0;
+    result.depthAgreement = 0;
+    result.holds.clear();
     result.outline.reset();
 }
 
@@ -72,6 +74,7 @@ void runLayoutStage(const PipelineParams& params, CardResult& result)
     clock.lap(result.times, "layout+refinement");
     if (result.cancelled) return;
     result.silhouetteIoU = silhouetteIoU(result.layout, result.projection.coverage);
+    result.depthAgreement = depthAgreement(result.layout, result.projection);
 }
 
 } // namespace origamic

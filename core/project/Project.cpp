@@ -189,6 +189,9 @@ std::optional<Problem> paramsProblem(const PipelineParams& p)
         probe(std::string("/params/layout/") + f.key,
               [&](PipelineParams& q) { q.layout.*f.member = p.layout.*f.member; });
     probe("/params/max_refinements", [&](PipelineParams& q) { q.maxRefinements = p.maxRefinements; });
+    probe("/params/refinement/min_layer_area_mm2", [&](PipelineParams& q) { q.refinement.minLayerAreaMm2 = p.refinement.minLayerAreaMm2; });
+    probe("/params/refinement/rerank_steps", [&](PipelineParams& q) { q.refinement.reRankSteps = p.refinement.reRankSteps; });
+    probe("/params/refinement/max_layers", [&](PipelineParams& q) { q.refinement.maxLayers = p.refinement.maxLayers; });
     for (const auto& [pointer, apply] : probes) {
         PipelineParams q;
         apply(q);
@@ -295,6 +298,10 @@ json toJson(const Project& project)
                    {"layers", {{"depth_mode", depthModeName(p.layers.mode)}, {"kappa_mm", p.layers.kappaMm}}},
                    {"layout", layout},
                    {"max_refinements", p.maxRefinements},
+                   {"refinement",
+                    {{"min_layer_area_mm2", p.refinement.minLayerAreaMm2},
+                     {"rerank_steps", p.refinement.reRankSteps},
+                     {"max_layers", p.refinement.maxLayers}}},
                    {"merges", merges},
                    {"graph_edits", edits}};
     json ui = json::object();
@@ -550,6 +557,12 @@ PipelineParams readParams(const Reader& r, const json& top)
     const json& layout = r.object(params, at, "layout");
     for (const auto& f : layoutFields) p.layout.*f.member = r.number(layout, at + "/layout", f.key);
     p.maxRefinements = r.integer(params, at, "max_refinements");
+    if (params.contains("refinement")) {  // projects saved before the repairs keep the defaults
+        const json& refinement = r.object(params, at, "refinement");
+        p.refinement.minLayerAreaMm2 = r.number(refinement, at + "/refinement", "min_layer_area_mm2");
+        p.refinement.reRankSteps = r.number(refinement, at + "/refinement", "rerank_steps");
+        p.refinement.maxLayers = r.integer(refinement, at + "/refinement", "max_layers");
+    }
 
     const json& merges = r.array(params, at, "merges");
     for (std::size_t g = 0; g < merges.size(); ++g) {

@@ -95,6 +95,8 @@ ShapeResult runSteps(const ProjectionMaps& maps, const ShapeParams& params, cons
     r.shading = bilevelShading(maps, params.light, params.k);
     watch.lap(r.times, "shading");
     r.depth = depthMap(maps);
+    r.nearestMm = maps.nearestMm;
+    r.farthestMm = maps.farthestMm;
     r.remappedDepth = remapDepth(r.depth, maps.coverage, params.alpha, params.beta);
     watch.lap(r.times, "depth");
     // Both edge maps share one nearest-silhouette fill of the background.

@@ -46,6 +46,8 @@ struct MergeNote {
 struct ShapeResult {
     Mask shading;              ///< C_s, eq. 4.1 (1 lit, 0 dark) inside the silhouette.
     FloatMap depth;            ///< C_d: 1 at the nearest visible point, 0 at the farthest.
+    float nearestMm = 0;       ///< Distance in front of the backdrop where C_d = 1 (ProjectionMaps::nearestMm).
+    float farthestMm = 0;      ///< Where C_d = 0.
     FloatMap remappedDepth;    ///< C'_d, eq. 4.2.
     Mask shadingEdges;         ///< Canny on C_s.
     Mask depthEdges;           ///< Canny on C'_d.

@@ -18,18 +18,18 @@ struct Model {
     std::string name;
     fs::path path;
     std::string orient;  ///< UP,FRONT so the front view is the animal's side (shared/DATA.md).
-    /// Layers the refinement keeps rigid at least: layers it stands on the ground with strips of
-    /// their own instead of merging them away (docs/results.md).
+    /// Layers of at least 1 % of the card's front view that the refinement keeps rigid at least, so
+    /// the count cannot slip back (docs/results.md; the target is 4).
     std::size_t minLayers = 1;
 };
 
 std::vector<Model> models()
 {
-    return {{"bunny", sampleModel(), "+y,+z", 1},
-            {"cow", cgalMesh("cow.off"), "+y,+z", 2},
-            {"elephant", cgalMesh("elephant.off"), "+y,+z", 3},
-            {"dino", cgalMesh("dino.off"), "+y,+x", 1},
-            {"pig", cgalMesh("pig.off"), "+y,+z", 3}};
+    return {{"bunny", sampleModel(), "+y,+z", 3},
+            {"cow", cgalMesh("cow.off"), "+y,+z", 1},
+            {"elephant", cgalMesh("elephant.off"), "+y,+z", 2},
+            {"dino", cgalMesh("dino.off"), "+y,+x", 2},
+            {"pig", cgalMesh("pig.off"), "+y,+z", 4}};
 }
 
 /// Names the model in test output instead of dumping its bytes.
@@ -62,8 +62,20 @@ TEST_P(Generate, WritesARigidCardThatTheCheckerAccepts)
     const auto json = nlohmann::json::parse(in);
     EXPECT_EQ(json.at("format"), "origamic-card-report");
     EXPECT_TRUE(json.at("stability").at("rigid").get<bool>());
-    EXPECT_GE(json.at("layers").size(), m.minLayers);
-    for (const auto& layer : json.at("layers")) EXPECT_TRUE(layer.at("rigid").get<bool>()) << layer.at("reason");
+    double area = 0;
+    for (const auto& layer : json.at("layers")) area += layer.at("area_mm2").get<double>();
+    std::size_t large = 0;
+    for (const auto& layer : json.at("layers")) {
+        EXPECT_TRUE(layer.at("rigid").get<bool>()) << layer.at("reason");
+        large += layer.at("area_mm2").get<double>() >= 0.01 * area ? 1 : 0;
+        // Every layer says what holds it, and the CLI prints the same per layer.
+        ASSERT_TRUE(layer.contains("held_by")) << layer.dump();
+        EXPECT_NE(layer.at("held_by").at("kind").get<std::string>(), "nothing") << layer.dump();
+        EXPECT_NE(r.output.find("layer " + std::to_string(layer.at("id").get<int>()) + ": rigid, "), std::string::npos) << r.output;
+    }
+    EXPECT_GE(large, m.minLayers) << "layers of at least 1 % of the front view";
+    const double agreement = json.at("depth_agreement").get<double>();
+    EXPECT_TRUE(agreement >= -1 && agreement <= 1) << agreement;
     EXPECT_GE(json.at("silhouette_iou").get<double>(), 0.85) << "the issue's target";
     for (const fs::path& p : {dir / "card.pdf", dir / "card.dxf", dir / "card.png"}) EXPECT_GT(fs::file_size(p), 100u) << p;
 }

@@ -36,6 +36,20 @@ bool litShadeOf(QRgb p, const QColor& base)
     return std::abs(qRed(p) - k * r) <= 3.5 && std::abs(qGreen(p) - k * g) <= 3.5 && std::abs(qBlue(p) - k * b) <= 3.5;
 }
 
+/// True when some lit shade of the paper, or a grey of the background gradient, is also a lit
+/// shade of `c`: such a tint cannot be told from them in a picture, so counting it would count them.
+bool paperLike(const QColor& c)
+{
+    const QColor paper = PopupPreview::paperColour();
+    for (double k = 0.45; k <= 1.0; k += 0.01) {
+        const QRgb shade = qRgb(int(paper.red() * k + 0.5), int(paper.green() * k + 0.5), int(paper.blue() * k + 0.5));
+        if (litShadeOf(shade, c)) return true;
+    }
+    for (int g = 40; g <= 255; ++g)
+        if (litShadeOf(qRgb(g, g, g), c)) return true;
+    return false;
+}
+
 struct ColourCount {
     int matching = 0;    // pixels that are a lit shade of some colour in the set
     int coloursSeen = 0; // colours of the set with at least 30 such pixels
@@ -91,7 +105,9 @@ private slots:
         std::set<QRgb> seen;
         for (const origamic::Patch& p : card.layout.patches)
             if ((p.kind == PatchKind::Layer || p.kind == PatchKind::Connection) &&
-                seen.insert(view->patchColour(p.id).rgb()).second)
+                seen.insert(view->patchColour(p.id).rgb()).second
+                // A tint the paper itself is a lit shade of would count the paper as that layer.
+                && !paperLike(view->patchColour(p.id)))
                 layerColours << view->patchColour(p.id);
         // Layers in their depth colours, connections in lighter tints of them (as the layout view).
         QVERIFY2(layerColours.size() >= 2, "the bunny's card should show a layer and a connection colour at least");
@@ -126,7 +142,8 @@ private slots:
                                     .arg(layers.matching)
                                     .arg(layers.coloursSeen)));
         }
-        QVERIFY(countShades(shots[0], layerColours).matching < countShades(shots[2], layerColours).matching / 4);
+        const int closed = countShades(shots[0], layerColours).matching, open = countShades(shots[2], layerColours).matching;
+        QVERIFY2(closed < open / 4, qPrintable(QStringLiteral("layer pixels closed %1, open %2").arg(closed).arg(open)));
         for (int i = 0; i < 4; ++i)
             for (int j = i + 1; j < 4; ++j)
                 QVERIFY2(differingPixels(shots[i], shots[j]) > shots[i].width() * shots[i].height() / 20,

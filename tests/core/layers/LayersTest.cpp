@@ -32,6 +32,14 @@ LayerParams rankParams(double kappa = 6)
     return p;
 }
 
+/// The thesis' §4.2.2 rule as a learner sees it: orphans merge before any layout.
+LayerParams paperParams(double kappa = 6)
+{
+    LayerParams p = rankParams(kappa);
+    p.orphans = OrphanRule::Merge;
+    return p;
+}
+
 bool hasNote(const LayerSet& set, const std::string& part)
 {
     return std::any_of(set.notes.begin(), set.notes.end(),
@@ -142,7 +150,7 @@ TEST(Refinement, ParentlessLayerJoinsNearestDepthNeighbour)
     p.add(0, 10, 20, 20, 0.5);   // A
     p.add(20, 10, 40, 20, 0.9);  // C
     p.add(10, 4, 30, 10, 0.3);   // B
-    const LayerSet set = buildLayers(p.result(), smallCard(), rankParams());
+    const LayerSet set = buildLayers(p.result(), smallCard(), paperParams());
     ASSERT_EQ(set.layers.size(), 2u) << allNotes(set);
     const Layer& a = set.layers[0];
     EXPECT_EQ(a.segments, (std::vector<int>{1, 3}));
@@ -153,6 +161,21 @@ TEST(Refinement, ParentlessLayerJoinsNearestDepthNeighbour)
     for (int c = 0; c < 40; ++c) EXPECT_EQ(set.labels.at(c, 5) == 1, c >= 10 && c < 30) << c;
 }
 
+TEST(Refinement, OrphansAreKeptForTheRepairsByDefault)
+{
+    // The same pile as below without the paper's rule: every layer stays, and a note names the top
+    // one, which §4.2.2 would merge first, for the refinement (core/refinement) to hold or merge.
+    SegmentPainter p(smallCard());
+    p.add(0, 14, 40, 20, 0.6);
+    p.add(0, 8, 40, 14, 0.4);
+    p.add(0, 2, 40, 8, 0.2);
+    const LayerSet set = buildLayers(p.result(), smallCard(), rankParams());
+    EXPECT_EQ(set.layers.size(), 3u);
+    int named = 0;
+    for (const LayerNote& n : set.notes) named += n.message.find("§4.2.2 would merge it") != std::string::npos ? 1 : 0;
+    EXPECT_EQ(named, 1) << allNotes(set);
+}
+
 TEST(Refinement, CascadingOrphansAllMerge)
 {
     // Floating pair above the ground layer's top: the whole pile ends in one or two supported layers.
@@ -160,7 +183,7 @@ TEST(Refinement, CascadingOrphansAllMerge)
     p.add(0, 14, 40, 20, 0.6);  // ground layer, deepest
     p.add(0, 8, 40, 14, 0.4);   // shallower than its only support below: orphan
     p.add(0, 2, 40, 8, 0.2);    // shallower still: orphan
-    const LayerSet set = buildLayers(p.result(), smallCard(), rankParams());
+    const LayerSet set = buildLayers(p.result(), smallCard(), paperParams());
     const LayerGraph g(set);
     for (int a = 1; a <= g.layerCount(); ++a) EXPECT_FALSE(g.parents(a).empty()) << "layer " << a;
     EXPECT_EQ(set.layers.size(), 1u);
@@ -171,7 +194,7 @@ TEST(Refinement, FloatingIslandIsKeptWithANote)
     SegmentPainter p(smallCard());
     p.add(0, 14, 40, 20, 0.5);
     p.add(15, 3, 25, 8, 0.4);  // Touches nothing.
-    const LayerSet set = buildLayers(p.result(), smallCard(), rankParams());
+    const LayerSet set = buildLayers(p.result(), smallCard(), paperParams());
     ASSERT_EQ(set.layers.size(), 2u);
     EXPECT_TRUE(hasNote(set, "floats")) << allNotes(set);
     const LayerGraph g(set);
@@ -185,7 +208,7 @@ TEST(Layers, AnchorIsTheMostInteriorPixel)
 {
     SegmentPainter p(smallCard());
     p.add(0, 9, 11, 20, 0.5);  // 11 x 11: unique centre pixel (5, 14).
-    const LayerSet set = buildLayers(p.result(), smallCard(), rankParams());
+    const LayerSet set = buildLayers(p.result(), smallCard(), paperParams());
     const Vec2 expect = smallCard().pixelToCard(5, 14);
     EXPECT_DOUBLE_EQ(set.layers[0].anchorMm.x, expect.x);
     EXPECT_DOUBLE_EQ(set.layers[0].anchorMm.y, expect.y);
@@ -202,7 +225,7 @@ TEST(Refinement, GridOfRandomDepthsEndsWithEveryLayerSupported)
             seed = seed * 1103515245u + 12345u;
             p.add(c * 50, r * 50, c * 50 + 50, r * 50 + 50, static_cast<double>((seed >> 8) % 1000) / 1000.0);
         }
-    const LayerSet set = buildLayers(p.result(), card, rankParams(1));
+    const LayerSet set = buildLayers(p.result(), card, paperParams(1));
     ASSERT_FALSE(set.layers.empty());
     const LayerGraph g(set, LayerGraph::Order::MeanDepth);
     for (int a = 1; a <= g.layerCount(); ++a) {

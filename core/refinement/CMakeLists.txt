@@ -1,0 +1,1 @@
+target_sources(origamic_core PRIVATE Refinement.h Refinement.cpp)

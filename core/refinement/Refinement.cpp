@@ -1,0 +1,673 @@
+// Repair before merge (GEOMETRY.md): slivers, re-ranking for support, the repairs of the layout,
+// and the merge that comes last.
+#include "refinement/Refinement.h"
+
+#include "common/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <set>
+
+namespace origamic {
+
+void RefinementParams::validate() const
+{
+    if (!std::isfinite(minLayerAreaMm2) || minLayerAreaMm2 < 0 || minLayerAreaMm2 > 10000)
+        throw ParameterError("--min-layer-area", "must be 0..10000 mm²");
+    if (!std::isfinite(reRankSteps) || reRankSteps < 0 || reRankSteps > 100)
+        throw ParameterError("--rerank-steps", "must be 0..100 depth steps");
+    if (maxLayers < 0) throw ParameterError("--max-layers", "must not be negative (0 = no limit)");
+    if (maxRounds < 0) throw ParameterError("--max-refinements", "must not be negative");
+}
+
+namespace {
+
+std::string fmt(double v)
+{
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+    return buf;
+}
+
+std::string describeLayer(const LayerSet& set, int id)
+{
+    const Vec2 a = set.layers[static_cast<std::size_t>(id - 1)].anchorMm;
+    return "layer " + std::to_string(id) + " (at " + fmt(a.x) + ", " + fmt(a.y) + " mm)";
+}
+
+double areaMm2(const LayerSet& set, int id)
+{
+    return set.layers[static_cast<std::size_t>(id - 1)].pixelCount / (set.card.pxPerMm * set.card.pxPerMm);
+}
+
+/// Per layer id, the layer under most of its bottom edge (0: none, or it touches the ground) and
+/// the number of pixels it rests on there.
+std::vector<std::pair<int, int>> restingOn(const LayerSet& set)
+{
+    const LabelMap& L = set.labels;
+    const std::size_t n = set.layers.size();
+    std::vector<std::map<int, int>> under(n + 1);
+    for (int y = 0; y + 1 < L.height; ++y) {
+        const std::int32_t* row = L.data() + L.index(0, y);
+        const std::int32_t* below = L.data() + L.index(0, y + 1);
+        for (int x = 0; x < L.width; ++x)
+            if (row[x] > 0 && below[x] > 0 && below[x] != row[x]) ++under[static_cast<std::size_t>(row[x])][below[x]];
+    }
+    std::vector<std::pair<int, int>> out(n + 1, {0, 0});
+    for (const Layer& l : set.layers) {
+        if (l.touchesGround) continue;
+        for (const auto& [s, count] : under[static_cast<std::size_t>(l.id)])
+            if (count > out[static_cast<std::size_t>(l.id)].second) out[static_cast<std::size_t>(l.id)] = {s, count};
+    }
+    return out;
+}
+
+/// Eq. 4.4's order: by mean depth, ties by id.
+std::vector<int> measuredOrder(const LayerSet& set)
+{
+    std::vector<int> ids(set.layers.size());
+    std::iota(ids.begin(), ids.end(), 1);
+    std::stable_sort(ids.begin(), ids.end(), [&](int a, int b) {
+        return set.layers[static_cast<std::size_t>(a - 1)].meanDepth < set.layers[static_cast<std::size_t>(b - 1)].meanDepth;
+    });
+    return ids;
+}
+
+bool reaches(const std::vector<std::vector<int>>& out, int from, int to)
+{
+    std::vector<char> seen(out.size(), 0);
+    std::vector<int> stack{from};
+    while (!stack.empty()) {
+        const int v = stack.back();
+        stack.pop_back();
+        if (v == to) return true;
+        if (seen[static_cast<std::size_t>(v)]) continue;
+        seen[static_cast<std::size_t>(v)] = 1;
+        for (int w : out[static_cast<std::size_t>(v)]) stack.push_back(w);
+    }
+    return false;
+}
+
+int rigidCount(const StabilityReport& report)
+{
+    return static_cast<int>(std::count_if(report.layers.begin(), report.layers.end(), [](const LayerStability& s) { return s.rigid; }));
+}
+
+int connectionCount(const SheetLayout& layout, int layer)
+{
+    int n = 0;
+    for (const Connection& c : layout.connections) n += (c.source == layer || c.target == layer) ? 1 : 0;
+    return n;
+}
+
+/// §5.4: first a layer with no connection, then one with a single connection, then any other;
+/// within a priority the smallest layer, so the big layers of the relief are kept longest.
+int pickUnstableLayer(const SheetLayout& layout, const StabilityReport& report)
+{
+    int best = 0, bestPriority = std::numeric_limits<int>::max(), bestPixels = 0;
+    for (const LayerStability& s : report.layers) {
+        if (s.rigid) continue;
+        const int n = connectionCount(layout, s.layer);
+        const int priority = n == 0 ? 0 : n == 1 ? 1 : 2;
+        const int pixels = layout.layers.layers[static_cast<std::size_t>(s.layer - 1)].pixelCount;
+        if (priority < bestPriority || (priority == bestPriority && pixels < bestPixels)) {
+            bestPriority = priority;
+            bestPixels = pixels;
+            best = s.layer;
+        }
+    }
+    return best;
+}
+
+/// The layer `layer` joins when nothing holds it: the one it rests on, so the pile still stands
+/// where it stood; else the neighbour nearest in depth (§5.4, §4.2.2). 0 when it has no neighbour.
+int mergeTarget(const LayerSet& set, int layer)
+{
+    const auto around = layerNeighbours(set, layer);
+    if (around.empty()) return 0;
+    const int under = restingOn(set)[static_cast<std::size_t>(layer)].first;
+    for (const auto& [b, border] : around)
+        if (b == under) return b;
+    const double depth = set.layers[static_cast<std::size_t>(layer - 1)].meanDepth;
+    int best = 0, bestBorder = 0;
+    double bestGap = std::numeric_limits<double>::max();
+    for (const auto& [b, border] : around) {
+        const double gap = std::abs(set.layers[static_cast<std::size_t>(b - 1)].meanDepth - depth);
+        if (gap < bestGap || (gap == bestGap && border > bestBorder)) {
+            bestGap = gap;
+            bestBorder = border;
+            best = b;
+        }
+    }
+    return best;
+}
+
+/// Per-layer record of the refinement, indexed like the current layer set (id − 1).
+struct Record {
+    std::vector<std::string> repairs;
+    int measuredRank = 0;
+    HoldKind strip = HoldKind::Unheld;  // GroundStrip or SupportStrip when this round gave it one
+    double hiddenMm2 = 0;
+    bool lifted = false;     // re-ranked to stand behind the layer it rests on
+    bool liftTried = false;  // a lift was tried (and kept or undone)
+};
+
+void mergeRecords(std::vector<Record>& records, int from, int into, const std::string& line)
+{
+    records[static_cast<std::size_t>(into - 1)].repairs.push_back(line);
+    records.erase(records.begin() + (from - 1));
+}
+
+/// Notes of the layout that name `layer` ("layer N: …"): why a repair for it failed.
+std::vector<std::string> notesOf(const SheetLayout& layout, int layer)
+{
+    const std::string key = "layer " + std::to_string(layer) + ": ";
+    std::vector<std::string> out;
+    for (const std::string& n : layout.notes)
+        if (n.rfind(key, 0) == 0 && std::find(out.begin(), out.end(), n.substr(key.size())) == out.end())
+            out.push_back(n.substr(key.size()));
+    return out;
+}
+
+/// The repairs of one layout, cheapest for the picture first: connections and shelves (they keep
+/// the layer's shape), then strips to the ground through empty view, then support strips in front
+/// of deeper layers, first those that split no layer. A strip is kept only when the linkage then
+/// holds more layers than before (GEOMETRY.md decides, not the picture).
+void repairLayout(RefinementResult& result, std::vector<Record>& records, const LayoutParams& params)
+{
+    SheetLayout& layout = result.layout;
+    bool changed = false;
+    for (const LayerStability& s : result.stability.layers)
+        if (!s.rigid && reinforceLayer(layout, s.layer, params)) changed = true;
+    if (changed) result.stability = assessStability(layout);
+    enum class Strip { Empty, Hiding, Splitting };
+    for (Strip kind : {Strip::Empty, Strip::Hiding, Strip::Splitting}) {
+        for (std::size_t i = 0; i < result.stability.layers.size() && !result.stability.rigid; ++i) {
+            const LayerStability s = result.stability.layers[i];  // the report is replaced below
+            if (s.rigid) continue;
+            const std::string name = "layer " + std::to_string(s.layer) + ": ";
+            for (int attempt = 0; attempt < 1; ++attempt) {
+                SheetLayout before = layout;
+                std::string why;
+                const int hidden = kind == Strip::Empty ? (addGroundStrip(layout, s.layer, params) ? 0 : -1)
+                                                        : addSupportStrip(layout, s.layer, params, why, kind == Strip::Splitting ? attempt : -1);
+                if (hidden < 0) {
+                    if (kind == Strip::Hiding) layout.notes.push_back(name + "support strip: " + why);
+                    break;
+                }
+                StabilityReport after = assessStability(layout);
+                if (rigidCount(after) > rigidCount(result.stability)) {
+                    result.stability = std::move(after);
+                    Record& r = records[static_cast<std::size_t>(s.layer - 1)];
+                    r.strip = hidden > 0 ? HoldKind::SupportStrip : HoldKind::GroundStrip;
+                    r.hiddenMm2 = hidden / (layout.card.pxPerMm * layout.card.pxPerMm);
+                    break;
+                }
+                layout = std::move(before);
+                layout.notes.push_back(name + (kind == Strip::Empty ? "ground strip" : "support strip")
+                                       + (kind == Strip::Splitting ? " (one that splits a layer)" : "")
+                                       + ": the linkage held no more layers with it");
+            }
+        }
+    }
+}
+
+} // namespace
+
+void absorbSlivers(LayerSet& set, const LayerParams& layerParams, const RefinementParams& params,
+                   std::vector<std::string>& log)
+{
+    for (;;) {
+        int smallest = 0;
+        for (const Layer& l : set.layers)
+            if (areaMm2(set, l.id) < params.minLayerAreaMm2
+                && (smallest == 0 || l.pixelCount < set.layers[static_cast<std::size_t>(smallest - 1)].pixelCount))
+                smallest = l.id;
+        if (smallest == 0 || set.layers.size() <= 1) return;
+        const auto around = layerNeighbours(set, smallest);
+        const std::string what = describeLayer(set, smallest) + ", " + fmt(areaMm2(set, smallest)) + " mm²";
+        if (around.empty()) {
+            log.push_back("cut away " + what + ": smaller than --min-layer-area and touching no other layer");
+            removeLayer(set, smallest, layerParams);
+            continue;
+        }
+        const auto into = std::max_element(around.begin(), around.end(), [](const auto& a, const auto& b) {
+            return a.second < b.second || (a.second == b.second && a.first > b.first);
+        })->first;
+        log.push_back("absorbed " + what + " into " + describeLayer(set, into) + ": smaller than --min-layer-area");
+        mergeLayers(set, smallest, into, layerParams);
+    }
+}
+
+int restingLayer(const LayerSet& set, int id)
+{
+    if (id < 1 || static_cast<std::size_t>(id) > set.layers.size()) return 0;
+    return restingOn(set)[static_cast<std::size_t>(id)].first;
+}
+
+bool mayLift(const LayerSet& set, int id, const LayerParams& layerParams, const RefinementParams& params)
+{
+    const int under = restingLayer(set, id);
+    if (under == 0) return false;
+    const Layer& l = set.layers[static_cast<std::size_t>(id - 1)];
+    const Layer& s = set.layers[static_cast<std::size_t>(under - 1)];
+    return l.measuredMm - s.measuredMm <= params.reRankSteps * layerParams.kappaMm + 1e-9;
+}
+
+std::vector<int> rankForSupport(LayerSet& set, const LayerParams& layerParams, const RefinementParams& params,
+                                const std::vector<char>& lift, std::vector<int>* measuredRank)
+{
+    const int n = static_cast<int>(set.layers.size());
+    quantizeDepths(set, layerParams);  // eq. 4.4 / paper eq. 4, and the user's moves
+    std::vector<int> rank(static_cast<std::size_t>(n) + 1, 0);
+    for (const Layer& l : set.layers) rank[static_cast<std::size_t>(l.id)] = l.rank;
+    if (measuredRank) *measuredRank = rank;
+    // A user's move to another rank is a decision the refinement does not overrule.
+    const bool userRanks = std::any_of(set.layers.begin(), set.layers.end(), [](const Layer& l) { return l.rankOverride >= 0; });
+    if (n < 2 || userRanks) return rank;
+
+    const std::vector<int> order = measuredOrder(set);
+    std::vector<int> place(static_cast<std::size_t>(n) + 1, 0);
+    for (int i = 0; i < n; ++i) place[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])] = i;
+    // Constraints "under is in front of over" from each layer's rest; those already true first,
+    // then the reorders the measured depths allow, each kept unless it closes a cycle.
+    struct Edge {
+        int under, over, contact;
+        bool holds;
+    };
+    std::vector<Edge> edges;
+    const auto rests = restingOn(set);
+    const double slackMm = params.reRankSteps * layerParams.kappaMm;
+    for (const Layer& l : set.layers) {
+        const auto [under, contact] = rests[static_cast<std::size_t>(l.id)];
+        if (under == 0 || static_cast<std::size_t>(l.id) >= lift.size() || !lift[static_cast<std::size_t>(l.id)]) continue;
+        const bool holds = place[static_cast<std::size_t>(under)] < place[static_cast<std::size_t>(l.id)];
+        const double gap = l.measuredMm - set.layers[static_cast<std::size_t>(under - 1)].measuredMm;
+        if (holds || gap <= slackMm + 1e-9) edges.push_back({under, l.id, contact, holds});
+    }
+    std::stable_sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) {
+        return a.holds != b.holds ? a.holds : a.contact > b.contact;
+    });
+    std::vector<std::vector<int>> out(static_cast<std::size_t>(n) + 1);
+    std::vector<int> indegree(static_cast<std::size_t>(n) + 1, 0);
+    for (const Edge& e : edges) {
+        if (reaches(out, e.over, e.under)) continue;
+        out[static_cast<std::size_t>(e.under)].push_back(e.over);
+        ++indegree[static_cast<std::size_t>(e.over)];
+    }
+    // Kahn's order, always taking the free layer earliest in the measured order: the fewest moves.
+    std::set<std::pair<int, int>> free;
+    for (int id = 1; id <= n; ++id)
+        if (indegree[static_cast<std::size_t>(id)] == 0) free.insert({place[static_cast<std::size_t>(id)], id});
+    std::vector<int> sequence;
+    while (!free.empty()) {
+        const int id = free.begin()->second;
+        free.erase(free.begin());
+        sequence.push_back(id);
+        for (int w : out[static_cast<std::size_t>(id)])
+            if (--indegree[static_cast<std::size_t>(w)] == 0) free.insert({place[static_cast<std::size_t>(w)], w});
+    }
+    int count = set.rankCount;
+    if (layerParams.mode == DepthMode::Rank) {
+        for (int i = 0; i < n; ++i) rank[static_cast<std::size_t>(sequence[static_cast<std::size_t>(i)])] = i;
+        count = n;
+    } else {
+        // Longest path (paper eq. 4): push a layer one step behind what it rests on, never forward.
+        for (int id : sequence)
+            for (int w : out[static_cast<std::size_t>(id)])
+                rank[static_cast<std::size_t>(w)] = std::max(rank[static_cast<std::size_t>(w)], rank[static_cast<std::size_t>(id)] + 1);
+        for (int id = 1; id <= n; ++id) count = std::max(count, rank[static_cast<std::size_t>(id)] + 1);
+    }
+    setDepthRanks(set, rank, count, layerParams);
+    return rank;
+}
+
+namespace {
+
+/// How a run of the loop starts: which layers stand behind what they rest on from the start.
+enum class Start {
+    Measured,   ///< The measured order; a layer is lifted only when it is about to be merged.
+    Lifted,     ///< Every layer that may be lifted stands behind what it rests on.
+    PaperMerge, ///< Thesis §4.2.2 first: layers no ground and no shallower neighbour holds are merged.
+};
+
+const char* startName(Start s)
+{
+    switch (s) {
+    case Start::Measured: return "the measured depth order";
+    case Start::Lifted: return "every layer behind what it rests on";
+    case Start::PaperMerge: return "the thesis' §4.2.2 merges";
+    }
+    return "";
+}
+
+/// How good a finished card is for its users: rigid first, then layers of at least 1 % of the
+/// card's front view, distinct distances among them, the least hidden area, the least depth error.
+struct Score {
+    bool rigid = false;  // rigid, and its front view still the model's (IoU ≥ 0.85)
+    int layers = 0, distances = 0;
+    double hiddenMm2 = 0, depthError = 0;
+    bool operator<(const Score& o) const
+    {
+        if (rigid != o.rigid) return !rigid;
+        if (layers != o.layers) return layers < o.layers;
+        if (distances != o.distances) return distances < o.distances;
+        // The repairs' order of cost to the picture: a strip hiding a layer costs more than a re-rank.
+        if (hiddenMm2 != o.hiddenMm2) return hiddenMm2 > o.hiddenMm2;
+        return depthError > o.depthError;
+    }
+};
+
+constexpr double kFaithfulIoU = 0.85;  // below it the card no longer reads as the model
+
+Score scoreOf(const RefinementResult& r, const Mask& silhouette)
+{
+    Score s;
+    s.rigid = r.failure.empty() && r.stability.rigid && silhouetteIoU(r.layout, silhouette) >= kFaithfulIoU;
+    long total = 0;
+    for (const Layer& l : r.layout.layers.layers) total += l.pixelCount;
+    std::set<double> distances;
+    for (const Layer& l : r.layout.layers.layers)
+        if (total > 0 && l.pixelCount * 100 >= total) {
+            ++s.layers;
+            distances.insert(l.distanceMm);
+        }
+    s.distances = static_cast<int>(distances.size());
+    for (const LayerHold& h : r.holds) {
+        s.hiddenMm2 += h.hiddenMm2;
+        s.depthError += h.depthErrorMm;
+    }
+    return s;
+}
+
+RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
+                         const RefinementParams& params, const std::function<bool()>& cancelled, Start start)
+{
+    RefinementResult result;
+    if (start == Start::PaperMerge) {
+        const std::size_t before = layers.notes.size();
+        mergeOrphans(layers, layerParams);
+        for (std::size_t i = before; i < layers.notes.size(); ++i) result.log.push_back(layers.notes[i].message);
+    }
+    std::vector<Record> records(layers.layers.size());
+    for (const Layer& l : layers.layers) {
+        Record& r = records[static_cast<std::size_t>(l.id - 1)];
+        r.lifted = start == Start::Lifted && mayLift(layers, l.id, layerParams, params);
+        r.liftTried = r.lifted || start == Start::PaperMerge;
+    }
+    // The best card of the rounds since the last merge: a lift that held fewer layers is undone.
+    struct Best {
+        int rigid = -1;
+        RefinementResult result;
+        std::vector<Record> records;
+    };
+    Best best;
+    for (int round = 0;; ++round) {
+        // Re-ranking: the layers lifted so far stand behind what they rest on.
+        std::vector<char> lift(layers.layers.size() + 1, 0);
+        for (const Layer& l : layers.layers) lift[static_cast<std::size_t>(l.id)] = records[static_cast<std::size_t>(l.id - 1)].lifted;
+        std::vector<int> measured;
+        rankForSupport(layers, layerParams, params, lift, &measured);
+        for (const Layer& l : layers.layers) {
+            Record& r = records[static_cast<std::size_t>(l.id - 1)];
+            r.measuredRank = measured[static_cast<std::size_t>(l.id)];
+            r.strip = HoldKind::Unheld;
+            r.hiddenMm2 = 0;
+        }
+        result.layout = layoutCard(layers, layoutParams);
+        result.stability = assessStability(result.layout);
+        if (round == 0) result.initialStability = result.stability;
+        if (!result.stability.rigid && cancelled && cancelled()) {  // a stale run stops before its repairs
+            result.cancelled = true;
+            result.failure = "cancelled";
+            return result;
+        }
+        repairLayout(result, records, layoutParams);
+        if (result.stability.rigid) break;
+
+        // A lift that held no more layers than the card before it is undone, and not tried again.
+        const int rigid = rigidCount(result.stability);
+        if (best.rigid >= 0 && rigid <= best.rigid) {
+            std::vector<Record> kept = best.records;
+            for (std::size_t i = 0; i < kept.size(); ++i) kept[i].liftTried = kept[i].liftTried || records[i].liftTried;
+            const StabilityReport initial = result.initialStability;
+            result = best.result;
+            result.initialStability = initial;
+            records = std::move(kept);
+        } else {
+            best.rigid = rigid;
+            best.result = result;
+            best.records = records;
+        }
+
+        if (round >= params.maxRounds) {
+            std::string why;
+            for (const LayerStability& s : result.stability.layers)
+                if (!s.rigid) {
+                    why = describeLayer(result.layout.layers, s.layer) + ": " + s.reason;
+                    break;
+                }
+            result.failure = "the card is still not rigid after " + std::to_string(params.maxRounds)
+                + " refinement rounds; " + (why.empty() ? "a connection or loose piece moves" : why);
+            break;
+        }
+        const SheetLayout& layout = result.layout;
+        const int unstable = pickUnstableLayer(layout, result.stability);
+        if (unstable == 0) {
+            // Every layer is rigid and a piece between them moves: merging layers cannot help.
+            std::string ids;
+            for (int id : result.stability.linkage.moving) {
+                const Patch& patch = layout.patches[static_cast<std::size_t>(id)];
+                ids += (ids.empty() ? "" : ", ") + std::to_string(id) + " ("
+                    + (patch.kind == PatchKind::Connection ? "connection " + std::to_string(patch.connection)
+                       : patch.kind == PatchKind::Layer    ? "layer " + std::to_string(patch.layer)
+                       : patch.kind == PatchKind::Ground   ? std::string("a loose piece of ground")
+                                                           : std::string("a loose piece of backdrop"))
+                    + ")";
+            }
+            result.failure = "every layer is rigid, but sheet patch"
+                + std::string(result.stability.linkage.moving.size() == 1 ? " " : "es ") + ids
+                + " can still move, and the refinement only merges layers that move";
+            break;
+        }
+        // Re-ranking before merging: stand the layer behind what it rests on, on that layer's shelf.
+        Record& u = records[static_cast<std::size_t>(unstable - 1)];
+        if (!u.lifted && !u.liftTried && mayLift(layers, unstable, layerParams, params)) {
+            u.lifted = true;
+            u.liftTried = true;
+            continue;
+        }
+        if (!u.lifted && !u.liftTried && restingLayer(layers, unstable) != 0)
+            u.repairs.push_back("re-ranking: its measured depth lies more than --rerank-steps behind the layer it rests on");
+        u.liftTried = true;
+        const int into = mergeTarget(layers, unstable);
+        if (into == 0) {
+            result.failure = describeLayer(layers, unstable) + " is not rigid and has no neighbouring layer to merge into: "
+                + result.stability.layers[static_cast<std::size_t>(unstable - 1)].reason;
+            break;
+        }
+        std::string line = "merged " + describeLayer(layers, unstable) + " into " + describeLayer(layers, into);
+        const std::vector<std::string> tried = notesOf(layout, unstable);
+        if (!tried.empty()) line += " (" + tried.back() + ")";
+        result.log.push_back(line);
+        mergeRecords(records, unstable, into, "took in " + describeLayer(layers, unstable) + ", which nothing else held");
+        mergeLayers(layers, unstable, into, layerParams);
+        best = Best{};
+    }
+
+    result.holds = holdsOf(result.layout, result.stability);
+    for (LayerHold& h : result.holds) {
+        const Record& r = records[static_cast<std::size_t>(h.layer - 1)];
+        if (h.kind == HoldKind::Ground && r.strip != HoldKind::Unheld) {
+            h.kind = r.strip;
+            h.hiddenMm2 = r.hiddenMm2;
+        }
+        h.measuredRank = r.measuredRank;
+        h.depthErrorMm = std::abs(h.rank - h.measuredRank) * result.layout.layers.kappaMm;
+        h.repairs = r.repairs;
+        if (!h.rigid)
+            for (const std::string& n : notesOf(result.layout, h.layer)) h.repairs.push_back(n);
+        if (h.rank != h.measuredRank)
+            result.log.push_back("re-ranked " + describeLayer(result.layout.layers, h.layer) + " from rank "
+                                 + std::to_string(h.measuredRank) + " to " + std::to_string(h.rank) + " ("
+                                 + fmt(h.depthErrorMm) + " mm from its measured place) so it stands behind what it rests on");
+        if (h.kind == HoldKind::GroundStrip || h.kind == HoldKind::SupportStrip)
+            result.log.push_back("stood " + describeLayer(result.layout.layers, h.layer) + " on the ground with a "
+                                 + holdKindName(h.kind)
+                                 + (h.kind == HoldKind::SupportStrip ? " hiding " + fmt(h.hiddenMm2) + " mm² of a deeper layer" : std::string()));
+    }
+    return result;
+}
+
+} // namespace
+
+RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
+                        const RefinementParams& params, const std::function<bool()>& cancelled)
+{
+    params.validate();
+    std::vector<std::string> log;
+    absorbSlivers(layers, layerParams, params, log);
+    // A simpler card on request: the smallest layer joins what it rests on until few enough are left.
+    while (params.maxLayers > 0 && static_cast<int>(layers.layers.size()) > params.maxLayers) {
+        int smallest = 1;
+        for (const Layer& l : layers.layers)
+            if (l.pixelCount < layers.layers[static_cast<std::size_t>(smallest - 1)].pixelCount) smallest = l.id;
+        const int into = mergeTarget(layers, smallest);
+        if (into == 0) {
+            log.push_back("cut away " + describeLayer(layers, smallest) + " for --max-layers: it touches no other layer");
+            removeLayer(layers, smallest, layerParams);
+            continue;
+        }
+        log.push_back("merged " + describeLayer(layers, smallest) + " into " + describeLayer(layers, into)
+                      + " for --max-layers " + std::to_string(params.maxLayers));
+        mergeLayers(layers, smallest, into, layerParams);
+    }
+    // Three starts of the same loop; the card its users would choose wins (scoreOf).
+    Mask silhouette(layers.labels.width, layers.labels.height, 0);
+    for (std::size_t i = 0; i < silhouette.pixels.size(); ++i) silhouette.pixels[i] = layers.labels.pixels[i] > 0 ? 1 : 0;
+    RefinementResult best;
+    Score bestScore;
+    bool have = false;
+    for (Start start : {Start::Lifted, Start::Measured, Start::PaperMerge}) {
+        RefinementResult r = runLoop(layers, layerParams, layoutParams, params, cancelled, start);
+        if (r.cancelled) return r;
+        const Score score = scoreOf(r, silhouette);
+        if (!have || bestScore < score) {
+            r.log.insert(r.log.begin(), std::string("started from ") + startName(start));
+            best = std::move(r);
+            bestScore = score;
+            have = true;
+        }
+        // Every layer kept, rigid, in the measured order: no other start can do better.
+        if (bestScore.rigid && best.layout.layers.layers.size() == layers.layers.size() && bestScore.depthError == 0
+            && bestScore.hiddenMm2 == 0)
+            break;
+    }
+    best.log.insert(best.log.begin(), log.begin(), log.end());
+    return best;
+}
+
+double silhouetteIoU(const SheetLayout& layout, const Mask& silhouette)
+{
+    if (silhouette.empty()) return 0;
+    Mask popup(silhouette.width, silhouette.height, 0);
+    const double p = layout.card.pxPerMm;
+    // Per patch: how many rows a layer patch's sheet cell lies below its front view pixel, or −1.
+    std::vector<int> shift(layout.patches.size(), -1);
+    for (std::size_t i = 0; i < layout.patches.size(); ++i)
+        if (layout.patches[i].kind == PatchKind::Layer) shift[i] = static_cast<int>(std::lround(layout.patches[i].distanceMm * p));
+    for (int r = 0; r < layout.sheet.height; ++r) {
+        const int* row = layout.sheet.data() + layout.sheet.index(0, r);
+        for (int c = 0; c < layout.sheet.width; ++c) {
+            if (row[c] < 0 || shift[static_cast<std::size_t>(row[c])] < 0) continue;
+            const int rf = r - shift[static_cast<std::size_t>(row[c])];  // back from v = y − d
+            if (popup.contains(c, rf)) popup.at(c, rf) = 1;
+        }
+    }
+    std::size_t both = 0, either = 0;
+    for (std::size_t i = 0; i < popup.pixels.size(); ++i) {
+        both += (popup.pixels[i] && silhouette.pixels[i]) ? 1 : 0;
+        either += (popup.pixels[i] || silhouette.pixels[i]) ? 1 : 0;
+    }
+    return either ? static_cast<double>(both) / static_cast<double>(either) : 0;
+}
+
+std::vector<LayerHold> holdsOf(const SheetLayout& layout, const StabilityReport& stability)
+{
+    std::vector<LayerHold> holds;
+    const auto patchOf = [&](int id) -> const Patch& { return layout.patches[static_cast<std::size_t>(id)]; };
+    for (const Layer& l : layout.layers.layers) {
+        LayerHold h;
+        h.layer = l.id;
+        h.rank = l.rank;
+        h.measuredRank = l.rank;
+        const auto s = std::find_if(stability.layers.begin(), stability.layers.end(),
+                                    [&](const LayerStability& x) { return x.layer == l.id; });
+        h.rigid = s != stability.layers.end() && s->rigid;
+        bool ground = false;
+        int shelfConnection = -1;
+        for (const Fold& f : layout.folds) {
+            const Patch& v = patchOf(f.verticalPatch);
+            const Patch& hp = patchOf(f.horizontalPatch);
+            if (v.kind != PatchKind::Layer || v.layer != l.id) continue;
+            if (hp.kind == PatchKind::Ground) ground = true;
+            if (hp.kind == PatchKind::Connection) {
+                const Connection& c = layout.connections[static_cast<std::size_t>(hp.connection)];
+                if (c.source != l.id && shelfConnection < 0) shelfConnection = hp.id;
+            }
+        }
+        if (ground) h.kind = HoldKind::Ground;
+        else if (shelfConnection >= 0) {
+            h.kind = HoldKind::Shelf;
+            h.onLayer = layout.connections[static_cast<std::size_t>(patchOf(shelfConnection).connection)].source;
+            for (const Fold& f : layout.folds) {
+                if (f.horizontalPatch != shelfConnection) continue;
+                const Patch& v = patchOf(f.verticalPatch);
+                if (v.kind == PatchKind::Backdrop || (v.kind == PatchKind::Layer && v.layer != l.id && v.layer != h.onLayer))
+                    h.shoulder = true;
+            }
+        } else if (h.rigid)
+            h.kind = HoldKind::Connections;
+        if (!h.rigid && h.kind != HoldKind::Unheld && s != stability.layers.end()) h.repairs.push_back(s->reason);
+        holds.push_back(std::move(h));
+    }
+    return holds;
+}
+
+const char* holdKindName(HoldKind kind)
+{
+    switch (kind) {
+    case HoldKind::Ground: return "ground";
+    case HoldKind::GroundStrip: return "ground strip";
+    case HoldKind::SupportStrip: return "support strip";
+    case HoldKind::Shelf: return "shelf";
+    case HoldKind::Connections: return "connections";
+    case HoldKind::Unheld: return "nothing";
+    }
+    return "nothing";
+}
+
+std::string LayerHold::describe() const
+{
+    std::string s;
+    switch (kind) {
+    case HoldKind::Ground: s = "stands on the ground"; break;
+    case HoldKind::GroundStrip: s = "stands on the ground by a strip of its own"; break;
+    case HoldKind::SupportStrip: s = "stands on the ground by a support strip hiding " + fmt(hiddenMm2) + " mm² of a deeper layer"; break;
+    case HoldKind::Shelf:
+        s = "stands on layer " + std::to_string(onLayer) + "'s shelf" + (shoulder ? " (with a shoulder)" : " (no shoulder)");
+        break;
+    case HoldKind::Connections: s = "held by its connections to rigid patches"; break;
+    case HoldKind::Unheld: s = "nothing holds it"; break;
+    }
+    s += rigid ? "; rigid" : "; not rigid";
+    if (rank != measuredRank)
+        s += "; re-ranked from " + std::to_string(measuredRank) + " to " + std::to_string(rank) + " (depth error " + fmt(depthErrorMm) + " mm)";
+    return s;
+}
+
+} // namespace origamic

@@ -1,0 +1,87 @@
+#pragma once
+// Repair before merge: the loop between layers and layout (thesis §4.2.2 and §5.4, GEOMETRY.md
+// "What holds a layer that does not reach the ground"). Slivers join a neighbour; layers are
+// re-ranked to stand behind the layer they rest on; unstable layers get shelves with shoulders,
+// connections and support strips; a layer is merged only when no repair holds it.
+
+#include "layers/Layers.h"
+#include "layout/Layout.h"
+#include "stability/Stability.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace origamic {
+
+struct RefinementParams {
+    double minLayerAreaMm2 = 5;   ///< Smaller layers are unprintable slivers: a neighbour absorbs them before layout.
+    double reRankSteps = 1;       ///< Re-ranking may reorder two layers whose measured distances differ by at most this many κ.
+    int maxLayers = 0;            ///< At most this many layers in the card (a teacher's first card); 0 = no limit.
+    int maxRounds = 60;           ///< Repair-or-merge rounds before giving up.
+    void validate() const;        ///< Throws ParameterError naming the option.
+};
+
+/// What holds a layer in the finished card, read from its folds.
+enum class HoldKind {
+    Ground,        ///< It stands on the ground where the model does.
+    GroundStrip,   ///< A strip of its own down to the ground through empty front view.
+    SupportStrip,  ///< A strip down to the ground in front of a deeper layer, hiding part of it.
+    Shelf,         ///< It stands on the top connection of a lower, shallower layer (a step on a step).
+    Connections,   ///< Only connections to rigid patches hold it (it is rigid by the linkage).
+    Unheld,        ///< Nothing holds it: the card is not rigid.
+};
+
+struct LayerHold {
+    int layer = 0;                ///< Layer id in the final layout.
+    HoldKind kind = HoldKind::Unheld;
+    int onLayer = 0;              ///< Shelf: the layer whose connection it stands on.
+    bool shoulder = false;        ///< Shelf: that connection also folds into the backdrop or another layer beside it.
+    double hiddenMm2 = 0;         ///< SupportStrip: front-view area of deeper layers the strip hides.
+    int measuredRank = 0;         ///< Its rank by measured depth (eq. 4.4 order) before any re-ranking.
+    int rank = 0;                 ///< Its rank in the card.
+    double depthErrorMm = 0;      ///< |rank − measuredRank| · κ: what a re-rank cost the relief.
+    bool rigid = false;
+    std::vector<std::string> repairs;  ///< What was done for it and why other repairs failed, in order.
+    std::string describe() const;      ///< "stands on layer 2's shelf, re-ranked 1 → 3 (12.0 mm)…"
+};
+
+struct RefinementResult {
+    SheetLayout layout;                ///< The final layout.
+    StabilityReport stability;         ///< Of the final layout.
+    StabilityReport initialStability;  ///< Of the first layout, before any repair (for teaching).
+    std::vector<std::string> log;      ///< One line per repair, re-rank or merge.
+    std::vector<LayerHold> holds;      ///< One per layer of the final layout, ascending ids.
+    std::string failure;               ///< Empty when rigid; else why the card could not be made rigid.
+    bool cancelled = false;
+};
+
+/// Absorbs layers smaller than minLayerAreaMm2 into the neighbour with the longest shared border
+/// (an island sliver leaves the card). Each absorption is noted in `log`.
+void absorbSlivers(LayerSet& set, const LayerParams& layerParams, const RefinementParams& params,
+                   std::vector<std::string>& log);
+
+/// The rank order nearest the measured one (eq. 4.4 / paper eq. 4) in which every layer with
+/// `lift[id]` stands behind the layer it rests on, so that layer's shelf can hold it; a lift is
+/// dropped where the measured distances differ by more than reRankSteps·κ. Applies the ranks and
+/// returns them per layer id ([0] unused); `measuredRank` gets the ranks before any lift.
+std::vector<int> rankForSupport(LayerSet& set, const LayerParams& layerParams, const RefinementParams& params,
+                                const std::vector<char>& lift, std::vector<int>* measuredRank = nullptr);
+
+/// The layer under most of `id`'s bottom edge and whether rankForSupport may lift `id` behind it.
+int restingLayer(const LayerSet& set, int id);
+bool mayLift(const LayerSet& set, int id, const LayerParams& layerParams, const RefinementParams& params);
+
+/// The whole loop. `cancelled` (may be empty) is asked every round; true abandons the run.
+RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
+                        const RefinementParams& params, const std::function<bool()>& cancelled = {});
+
+/// What holds each layer of `layout`, read from its folds and the linkage.
+std::vector<LayerHold> holdsOf(const SheetLayout& layout, const StabilityReport& stability);
+
+const char* holdKindName(HoldKind kind);
+
+/// Intersection over union of the pop-up's front view (layer patches at 90°) and the silhouette.
+double silhouetteIoU(const SheetLayout& layout, const Mask& silhouette);  ///< "ground", "ground strip", "support strip", "shelf", …
+
+} // namespace origamic

@@ -1,0 +1,202 @@
+// Repair before merge on hand-painted layers whose answers are known (GEOMETRY.md, "What holds a
+// layer that does not reach the ground").
+#include "HandLayouts.h"
+#include "PaintedSegments.h"
+
+#include "common/Error.h"
+#include "pipeline/Pipeline.h"
+#include "refinement/Refinement.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace origamic;
+using namespace origamic::test;
+
+namespace {
+
+// smallCard(): 100 x 100 mm at 2 px/mm, a front view of 200 x 100 px whose last row is the ground.
+
+/// A wide layer A on the ground (rows 60..99, columns 20..179) and a narrower B resting on its
+/// top (rows 30..59, columns 70..129). B's mean depth is the smaller: measured, B is in front.
+LayerSet pile(double aMeasuredMm, double bMeasuredMm)
+{
+    SegmentPainter p(smallCard());
+    p.add(20, 60, 180, 100, 0.5);  // A
+    p.add(70, 30, 130, 60, 0.4);   // B
+    LayerSet set = buildLayers(p.result(), smallCard(), LayerParams{});
+    set.layers[0].measuredMm = aMeasuredMm;
+    set.layers[1].measuredMm = bMeasuredMm;
+    return set;
+}
+
+const LayerHold& holdOf(const RefinementResult& r, int layer)
+{
+    const auto it = std::find_if(r.holds.begin(), r.holds.end(), [&](const LayerHold& h) { return h.layer == layer; });
+    EXPECT_NE(it, r.holds.end()) << "no hold for layer " << layer;
+    return *it;
+}
+
+std::string allLines(const RefinementResult& r)
+{
+    std::string s;
+    for (const std::string& line : r.log) s += line + "\n";
+    for (const std::string& n : r.layout.notes) s += "note: " + n + "\n";
+    return s;
+}
+
+} // namespace
+
+TEST(Refinement, ALayerWithinOneStepStandsBehindWhatItRestsOnAndOnItsShelf)
+{
+    // B is measured 4 mm in front of A, less than κ = 6: re-ranked behind A, it stands on A's
+    // top connection, which runs on to the backdrop beside B (the shoulder).
+    const LayerSet set = pile(30, 34);
+    ASSERT_EQ(set.layers.size(), 2u);
+    ASSERT_LT(set.layers[1].rank, set.layers[0].rank) << "measured, B is in front";
+    const RefinementResult r = refine(set, LayerParams{}, LayoutParams{}, RefinementParams{});
+    ASSERT_TRUE(r.failure.empty()) << r.failure << "\n" << allLines(r);
+    ASSERT_TRUE(r.stability.rigid) << allLines(r);
+    ASSERT_EQ(r.layout.layers.layers.size(), 2u) << "nothing merged\n" << allLines(r);
+    const LayerHold& a = holdOf(r, 1);
+    const LayerHold& b = holdOf(r, 2);
+    EXPECT_EQ(a.kind, HoldKind::Ground);
+    EXPECT_EQ(b.kind, HoldKind::Shelf) << b.describe();
+    EXPECT_EQ(b.onLayer, 1);
+    EXPECT_TRUE(b.shoulder) << b.describe();
+    EXPECT_GT(r.layout.layers.layers[1].rank, r.layout.layers.layers[0].rank) << "B now behind A";
+    EXPECT_DOUBLE_EQ(b.depthErrorMm, 6) << "one step from its measured rank";
+    EXPECT_NE(b.describe().find("re-ranked from 0 to 1"), std::string::npos) << b.describe();
+}
+
+TEST(Refinement, ALayerBeyondTheReachIsNotReRankedAndStandsOnASupportStrip)
+{
+    // Measured 10 mm in front of A (more than one step): B keeps its place in front and needs the
+    // ground; a strip down through A hides a column of A, and each piece of A is still held.
+    const LayerSet set = pile(30, 40);
+    const RefinementResult r = refine(set, LayerParams{}, LayoutParams{}, RefinementParams{});
+    ASSERT_TRUE(r.stability.rigid) << r.failure << "\n" << allLines(r);
+    ASSERT_EQ(r.layout.layers.layers.size(), 2u) << allLines(r);
+    EXPECT_LT(r.layout.layers.layers[1].rank, r.layout.layers.layers[0].rank) << "B stays in front";
+    const LayerHold& b = holdOf(r, 2);
+    EXPECT_EQ(b.kind, HoldKind::SupportStrip) << b.describe();
+    EXPECT_GT(b.hiddenMm2, 0);
+    EXPECT_DOUBLE_EQ(b.depthErrorMm, 0);
+    EXPECT_TRUE(holdOf(r, 1).rigid);
+}
+
+TEST(Refinement, AWiderReachLetsTheSamePileStandOnAShelf)
+{
+    RefinementParams wide;
+    wide.reRankSteps = 2;  // 12 mm: the 10 mm of the previous case is within it
+    const RefinementResult r = refine(pile(30, 40), LayerParams{}, LayoutParams{}, wide);
+    ASSERT_TRUE(r.stability.rigid) << allLines(r);
+    EXPECT_EQ(holdOf(r, 2).kind, HoldKind::Shelf) << holdOf(r, 2).describe();
+}
+
+TEST(Refinement, MayLiftOnlyWithinTheReach)
+{
+    const LayerSet near = pile(30, 34), far = pile(30, 40);
+    EXPECT_EQ(restingLayer(near, 2), 1);
+    EXPECT_EQ(restingLayer(near, 1), 0) << "A stands on the ground";
+    EXPECT_TRUE(mayLift(near, 2, LayerParams{}, RefinementParams{}));
+    EXPECT_FALSE(mayLift(far, 2, LayerParams{}, RefinementParams{}));
+}
+
+TEST(Refinement, RankingWithoutLiftsIsTheMeasuredOrder)
+{
+    LayerSet set = pile(30, 34);
+    std::vector<int> measured;
+    const std::vector<int> rank = rankForSupport(set, LayerParams{}, RefinementParams{}, {}, &measured);
+    EXPECT_EQ(rank, measured);
+    const std::vector<int> lifted = rankForSupport(set, LayerParams{}, RefinementParams{}, {0, 0, 1});
+    EXPECT_GT(lifted[2], lifted[1]);
+    EXPECT_EQ(set.layers[1].rank, lifted[2]) << "the ranks are applied";
+    EXPECT_LT(set.layers[1].distanceMm, set.layers[0].distanceMm);
+}
+
+TEST(Refinement, SliversJoinTheNeighbourWithTheLongestBorder)
+{
+    SegmentPainter p(smallCard());
+    p.add(20, 60, 100, 100, 0.5);
+    p.add(100, 60, 180, 100, 0.6);
+    p.add(98, 56, 102, 60, 0.1);  // 4 x 4 px = 4 mm², over both; more border with the first
+    p.paint(3, 98, 56, 103, 58);
+    LayerSet set = buildLayers(p.result(), smallCard(), LayerParams{});
+    ASSERT_EQ(set.layers.size(), 3u);
+    std::vector<std::string> log;
+    absorbSlivers(set, LayerParams{}, RefinementParams{}, log);
+    ASSERT_EQ(set.layers.size(), 2u);
+    ASSERT_EQ(log.size(), 1u);
+    EXPECT_NE(log[0].find("absorbed"), std::string::npos) << log[0];
+    int total = 0;
+    for (const Layer& l : set.layers) total += l.pixelCount;
+    EXPECT_EQ(total, 80 * 40 + 80 * 40 + 4 * 4 + 2) << "absorbed, not cut away";
+
+    RefinementParams none;
+    none.minLayerAreaMm2 = 0;
+    LayerSet kept = buildLayers(p.result(), smallCard(), LayerParams{});
+    log.clear();
+    absorbSlivers(kept, LayerParams{}, none, log);
+    EXPECT_EQ(kept.layers.size(), 3u);
+    EXPECT_TRUE(log.empty());
+}
+
+TEST(Refinement, MaxLayersMakesASimplerCard)
+{
+    RefinementParams one;
+    one.maxLayers = 1;
+    const RefinementResult r = refine(pile(30, 34), LayerParams{}, LayoutParams{}, one);
+    ASSERT_TRUE(r.stability.rigid) << allLines(r);
+    EXPECT_EQ(r.layout.layers.layers.size(), 1u);
+    EXPECT_NE(allLines(r).find("for --max-layers 1"), std::string::npos) << allLines(r);
+}
+
+TEST(Refinement, BadParametersNameTheirOption)
+{
+    RefinementParams p;
+    p.minLayerAreaMm2 = -1;
+    EXPECT_THROW(p.validate(), ParameterError);
+    p = {};
+    p.maxLayers = -2;
+    try {
+        p.validate();
+        FAIL() << "no error";
+    } catch (const ParameterError& e) {
+        EXPECT_NE(std::string(e.what()).find("--max-layers"), std::string::npos) << e.what();
+    }
+}
+
+TEST(DepthAgreement, FollowsTheModelsOrderAndItsReverse)
+{
+    // Two layers side by side; the model's surface is nearer over the left one, then the reverse.
+    LayoutBuilder b(smallCard());
+    const int left = b.layer(20, -40, 0, 0, 30);
+    b.layer(10, 0, 40, 0, 30);
+    const SheetLayout layout = b.build();
+    ProjectionMaps maps;
+    maps.card = smallCard();
+    maps.coverage = Mask(layout.front.width, layout.front.height, 0);
+    maps.distanceMm = FloatMap(layout.front.width, layout.front.height, 0.0f);
+    for (int y = 0; y < layout.front.height; ++y)
+        for (int x = 0; x < layout.front.width; ++x) {
+            const int id = layout.front.at(x, y);
+            if (id == 0) continue;
+            maps.coverage.at(x, y) = 1;
+            maps.distanceMm.at(x, y) = id == left ? 40.0f : 20.0f;
+        }
+    EXPECT_NEAR(depthAgreement(layout, maps), 1.0, 1e-9);
+    for (int y = 0; y < layout.front.height; ++y)
+        for (int x = 0; x < layout.front.width; ++x)
+            if (maps.coverage.at(x, y)) maps.distanceMm.at(x, y) = 60.0f - maps.distanceMm.at(x, y);
+    EXPECT_NEAR(depthAgreement(layout, maps), -1.0, 1e-9);
+    // Relief inside each layer, which a flat layer cannot follow: two tied groups against distinct
+    // ranks correlate by √3/2 at most (equal halves of uniform ranks).
+    for (int y = 0; y < layout.front.height; ++y)
+        for (int x = 0; x < layout.front.width; ++x)
+            if (maps.coverage.at(x, y)) maps.distanceMm.at(x, y) = (layout.front.at(x, y) == left ? 40.0f : 20.0f) + 0.01f * static_cast<float>(x);
+    EXPECT_NEAR(depthAgreement(layout, maps), std::sqrt(3.0) / 2, 0.01);
+    EXPECT_EQ(depthAgreement(SheetLayout{}, maps), 0.0);
+}

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -446,14 +447,15 @@ int stripColumn(const SheetLayout& layout, int layer, const LayoutParams& params
     // with `splitIndex` ≥ 0 the caller takes the splitIndex-th strip that splits one (the linkage
     // then judges whether every piece is still held).
     int splits = 0, tests = 0;
+    // breaksALayer paints the edits and restores every pixel before it returns; one context keeps
+    // the layers' boxes it finds.
+    Context ctx = makeContext(const_cast<SheetLayout&>(layout), params);
     for (std::size_t i = 0; i < options.size() && tests < 24; ++i) {
         const int x0 = options[i].x0;
         int covered = 0;
         for (int x = x0; x < x0 + w; ++x) covered += hidden[static_cast<std::size_t>(x)];
         bool breaks = false;
         if (covered > 0) {
-            // breaksALayer paints the edits and restores every pixel before it returns.
-            Context ctx = makeContext(const_cast<SheetLayout&>(layout), params);
             std::vector<PixelEdit> edits;
             for (int x = x0; x < x0 + w; ++x)
                 for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y)
@@ -477,7 +479,7 @@ bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& p
     return stripColumn(layout, layer, params, false, need) >= 0;
 }
 
-bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params)
+bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params, const std::function<void()>& beforeChange)
 {
     params.validate();
     std::vector<int> need;
@@ -487,6 +489,7 @@ bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params)
                                + " mm wide below it down to the ground for a supporting strip");
         return false;
     }
+    if (beforeChange) beforeChange();
     LabelMap& f = layout.front;
     const int w = stripWidthPx(layout, params);
     for (int x = best; x < best + w; ++x)
@@ -495,7 +498,8 @@ bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params)
     return true;
 }
 
-int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex)
+int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex,
+                    const std::function<void()>& beforeChange)
 {
     params.validate();
     std::vector<int> need;
@@ -507,6 +511,7 @@ int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, 
         why = std::string("no column ") + width + " mm wide runs from it to the ground without passing behind a layer in front of it or splitting one";
         return -1;
     }
+    if (beforeChange) beforeChange();
     LabelMap& f = layout.front;
     const int w = stripWidthPx(layout, params);
     for (int x = best; x < best + w; ++x)

@@ -5,6 +5,8 @@
 
 #include "layout/SheetLayout.h"
 
+#include <functional>
+
 namespace origamic {
 
 struct LayoutParams {
@@ -29,7 +31,8 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params);
 /// least --min-connection wide, from its bottom straight down to the ground through empty front
 /// view, where the strip is shortest. A layer on the ground with a connection back to the backdrop
 /// is rigid (GEOMETRY.md). True when it changed the layout (rigidity is checked apart).
-bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params);
+bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params,
+                    const std::function<void()>& beforeChange = {});
 /// True when addGroundStrip would find room for the strip (it changes nothing).
 bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& params);
 
@@ -39,7 +42,9 @@ bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& p
 /// column that does split a layer (the linkage must then find every piece held). Returns the
 /// front-view pixels hidden (0: through empty view), or −1 with `why` when no column qualifies
 /// (nothing changed).
-int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex = -1);
+/// `beforeChange`, when given, is called just before the layout changes (for a caller's undo).
+int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex = -1,
+                    const std::function<void()>& beforeChange = {});
 
 /// Rebuilds sheet, patches and folds from layout.front and layout.connections.
 void rebuildSheet(SheetLayout& layout);

@@ -173,6 +173,28 @@ std::vector<std::string> notesOf(const SheetLayout& layout, int layer)
     return out;
 }
 
+/// What a strip changes of a layout (its layer set stays), to undo a strip the linkage refused
+/// without copying the layers' label map each time.
+struct Snapshot {
+    LabelMap front, sheet;
+    std::vector<Patch> patches;
+    std::vector<Fold> folds;
+    std::vector<Connection> connections;
+    std::vector<std::string> notes;
+};
+
+Snapshot snapshotOf(const SheetLayout& l) { return {l.front, l.sheet, l.patches, l.folds, l.connections, l.notes}; }
+
+void restore(SheetLayout& l, const Snapshot& s)
+{
+    l.front = s.front;
+    l.sheet = s.sheet;
+    l.patches = s.patches;
+    l.folds = s.folds;
+    l.connections = s.connections;
+    l.notes = s.notes;
+}
+
 /// The repairs of one layout, cheapest for the picture first: connections and shelves (they keep
 /// the layer's shape), then strips to the ground through empty view, then support strips in front
 /// of deeper layers, first those that split no layer. A strip is kept only when the linkage then
@@ -191,10 +213,12 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
             if (s.rigid) continue;
             const std::string name = "layer " + std::to_string(s.layer) + ": ";
             for (int attempt = 0; attempt < 1; ++attempt) {
-                SheetLayout before = layout;
+                Snapshot before;  // taken only when a strip is about to be painted
+                const auto keep = [&] { before = snapshotOf(layout); };
                 std::string why;
-                const int hidden = kind == Strip::Empty ? (addGroundStrip(layout, s.layer, params) ? 0 : -1)
-                                                        : addSupportStrip(layout, s.layer, params, why, kind == Strip::Splitting ? attempt : -1);
+                const int hidden = kind == Strip::Empty
+                                       ? (addGroundStrip(layout, s.layer, params, keep) ? 0 : -1)
+                                       : addSupportStrip(layout, s.layer, params, why, kind == Strip::Splitting ? attempt : -1, keep);
                 if (hidden < 0) {
                     if (kind == Strip::Hiding) layout.notes.push_back(name + "support strip: " + why);
                     break;
@@ -207,7 +231,7 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
                     r.hiddenMm2 = hidden / (layout.card.pxPerMm * layout.card.pxPerMm);
                     break;
                 }
-                layout = std::move(before);
+                restore(layout, before);
                 layout.notes.push_back(name + (kind == Strip::Empty ? "ground strip" : "support strip")
                                        + (kind == Strip::Splitting ? " (one that splits a layer)" : "")
                                        + ": the linkage held no more layers with it");
@@ -384,8 +408,17 @@ Score scoreOf(const RefinementResult& r, const Mask& silhouette)
     return s;
 }
 
+int largeLayerCount(const LayerSet& set)
+{
+    long total = 0;
+    for (const Layer& l : set.layers) total += l.pixelCount;
+    return static_cast<int>(std::count_if(set.layers.begin(), set.layers.end(),
+                                          [&](const Layer& l) { return total > 0 && l.pixelCount * 100 >= total; }));
+}
+
 RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
-                         const RefinementParams& params, const std::function<bool()>& cancelled, Start start)
+                         const RefinementParams& params, const std::function<bool()>& cancelled, Start start,
+                         int toBeat)
 {
     RefinementResult result;
     if (start == Start::PaperMerge) {
@@ -424,6 +457,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         if (!result.stability.rigid && cancelled && cancelled()) {  // a stale run stops before its repairs
             result.cancelled = true;
             result.failure = "cancelled";
+            result.log.clear();  // the caller drops a cancelled card; its first layout is all it keeps
             return result;
         }
         repairLayout(result, records, layoutParams);
@@ -475,10 +509,16 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
             break;
         }
         // Re-ranking before merging: stand the layer behind what it rests on, on that layer's shelf.
+        // Every unstable layer that may be lifted is lifted in one round (one layout, not one per
+        // layer); if the card then holds no more layers, the whole lift is undone above.
         Record& u = records[static_cast<std::size_t>(unstable - 1)];
         if (!u.lifted && !u.liftTried && mayLift(layers, unstable, layerParams, params)) {
-            u.lifted = true;
-            u.liftTried = true;
+            for (const LayerStability& s : result.stability.layers) {
+                Record& r = records[static_cast<std::size_t>(s.layer - 1)];
+                if (s.rigid || r.lifted || r.liftTried || !mayLift(layers, s.layer, layerParams, params)) continue;
+                r.lifted = true;
+                r.liftTried = true;
+            }
             continue;
         }
         if (!u.lifted && !u.liftTried && restingLayer(layers, unstable) != 0)
@@ -497,6 +537,11 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         mergeRecords(records, unstable, into, "took in " + describeLayer(layers, unstable) + ", which nothing else held");
         mergeLayers(layers, unstable, into, layerParams);
         best = Best{};
+        // Merges only lose layers: once fewer are left than another start kept, this one cannot win.
+        if (largeLayerCount(layers) < toBeat) {
+            result.failure = "abandoned: fewer layers left than another start kept";
+            return result;
+        }
     }
 
     result.holds = holdsOf(result.layout, result.stability);
@@ -552,8 +597,9 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
     RefinementResult best;
     Score bestScore;
     bool have = false;
-    for (Start start : {Start::Lifted, Start::Measured, Start::PaperMerge}) {
-        RefinementResult r = runLoop(layers, layerParams, layoutParams, params, cancelled, start);
+    // The thesis' merges first: the quickest start sets the count the others must beat.
+    for (Start start : {Start::PaperMerge, Start::Lifted, Start::Measured}) {
+        RefinementResult r = runLoop(layers, layerParams, layoutParams, params, cancelled, start, have && bestScore.rigid ? bestScore.layers : 0);
         if (r.cancelled) return r;
         const Score score = scoreOf(r, silhouette);
         if (!have || bestScore < score) {

@@ -2,18 +2,24 @@
 """Regenerates docs/results.md: `origamic generate` on each real mesh, with a picture of each layout.
 
 Run after a release build (scripts/setup.sh); the meshes come from Debian's libcgal-demo, unpacked
-by the test configure step into build/release/test-meshes.
+by the test configure step into build/release/test-meshes (the other animals are unpacked here).
+With OLD_CLI=/path/to/an/older/origamic the "before" columns come from that binary.
 """
+import collections
 import json
 import os
 import pathlib
 import platform
+import re
 import subprocess
 import sys
+import tarfile
 
 root = pathlib.Path(__file__).resolve().parent.parent
 build = root / "build" / "release"
 cli = build / "app" / "origamic"
+old_cli = os.environ.get("OLD_CLI")
+checker_bin = build / "tests" / "checker" / "check_card_svg"
 meshes = build / "test-meshes"
 images = root / "docs" / "images" / "results"
 images.mkdir(parents=True, exist_ok=True)
@@ -27,52 +33,114 @@ models = [
     ("dino", meshes / "dino.off", "+y,+x"),
     ("pig", meshes / "pig.off", "+y,+z"),
 ]
+# Animals the method was not tuned for (libcgal-demo), each in both side-view orientations.
+others = ["bear", "bull", "camel", "diplodocus", "elk", "lion", "triceratops", "armadillo"]
 
-rows = []
-sections = []
+
+def run(binary, path, orient, stem, extra=()):
+    svg, report = work / f"{stem}.svg", work / f"{stem}.json"
+    for f in (svg, report):
+        f.unlink(missing_ok=True)
+    r = subprocess.run([str(binary), "generate", str(path), "--orient", orient, "-o", str(svg), "--report", str(report), *extra],
+                       capture_output=True, text=True)
+    rep = json.loads(report.read_text()) if report.exists() else None
+    check = None
+    if svg.exists():
+        c = subprocess.run([str(checker_bin), str(svg)], capture_output=True, text=True)
+        check = {0: "valid, rigid", 1: "invalid", 3: "valid, not rigid"}.get(c.returncode, "unreadable")
+    return r, rep, check
+
+
+def summary(rep):
+    layers = rep["layers"]
+    area = sum(l["area_mm2"] for l in layers) or 1
+    large = [l for l in layers if l["area_mm2"] >= 0.01 * area]
+    holds = collections.Counter(l.get("held_by", {}).get("kind", "–") for l in layers)
+    return {
+        "first": len(rep.get("initial_layers", [])),
+        "layers": len(layers),
+        "large": len(large),
+        "distances": len({l["distance"] for l in large}),
+        "shares": ", ".join(f"{100 * l['area_mm2'] / area:.0f} %" for l in sorted(layers, key=lambda l: -l["area_mm2"])),
+        "holds": ", ".join(f"{n} {k}" for k, n in holds.most_common()),
+        "iou": rep["silhouette_iou"],
+        "depth": rep.get("depth_agreement"),
+        "vertical": sum(1 for c in rep["connections"] if c["kind"] == "vertical"),
+        "rigid": rep["stability"]["rigid"],
+        "ms": rep.get("times_ms", {}).get("layout+refinement", 0),
+    }
+
+
+def fmt_depth(v):
+    return "–" if v is None else f"{v:.2f}"
+
+
+rows, before_rows, hold_sections, sections, vertical_rows = [], [], [], [], []
 for name, path, orient in models:
-    svg, report, png = work / f"{name}.svg", work / f"{name}.json", images / f"{name}.png"
-    run = subprocess.run([str(cli), "generate", str(path), "--orient", orient, "-o", str(svg),
-                          "--png", str(png), "--report", str(report)], capture_output=True, text=True)
-    checker = subprocess.run([str(build / "tests" / "checker" / "check_card_svg"), str(svg)],
-                             capture_output=True, text=True) if svg.exists() else None
-    if not report.exists():
-        rows.append(f"| {name} | – | – | – | – | – | failed (exit {run.returncode}) | – | – | – |")
+    r, rep, check = run(cli, path, orient, name, ["--png", str(images / f"{name}.png")])
+    if rep is None:
+        rows.append(f"| {name} | failed (exit {r.returncode}) |" + " – |" * 9)
         continue
-    r = json.loads(report.read_text())
-    layers = r["layers"]
-    cons = r["connections"]
-    hor = sum(1 for c in cons if c["kind"] == "horizontal")
-    times = r.get("times_ms", {})
-    total = sum(times.values())
-    verdict = "rigid" if r["stability"]["rigid"] else "not rigid"
-    check = {0: "valid, rigid", 1: "invalid", 3: "valid, not rigid"}.get(checker.returncode, "unreadable") if checker else "–"
-    initial = len(r.get("initial_layers", []))
-    strips = run.stdout.count("on the ground with a strip of its own")
-    rows.append(f"| {name} | {initial} | {len(layers)} | {strips} | {hor} / {len(cons) - hor} | {r['silhouette_iou']:.3f} | {verdict} "
-                f"| {check} | {total:.0f} | exit {run.returncode} |")
-    stage_list = ", ".join(f"{k} {v:.1f}" for k, v in times.items())
-    sections.append(f"### {name}\n\n![{name} layout](images/results/{name}.png)\n\n"
-                    f"Times (ms): {stage_list}.\n")
+    s = summary(rep)
+    rows.append(f"| {name} | {s['first']} | {s['layers']} | **{s['large']}** | {s['distances']} | {s['shares']} | {s['holds']} "
+                f"| {s['iou']:.3f} | {fmt_depth(s['depth'])} | {check} | exit {r.returncode} |")
+    if old_cli:
+        ro, repo, checko = run(old_cli, path, orient, f"{name}-before")
+        if repo:
+            so = summary(repo)
+            before_rows.append(f"| {name} | {so['first']} → {s['first']} | {so['layers']} → {s['layers']} | {so['large']} → **{s['large']}** "
+                               f"| {so['distances']} → {s['distances']} | {so['iou']:.3f} → {s['iou']:.3f} | – → {fmt_depth(s['depth'])} "
+                               f"| {so['ms']:.0f} → {s['ms']:.0f} |")
+    lines = [f"- layer {l['id']} ({l['area_mm2']:.0f} mm², {l['distance']:g} mm in front of the backdrop): "
+             + l.get("held_by", {}).get("description", l["reason"]) for l in rep["layers"]]
+    hold_sections.append(f"### {name}\n\n![{name} layout](images/results/{name}.png)\n\n" + "\n".join(lines) + "\n")
+    reasons = collections.Counter()
+    for n in rep["notes"]:
+        if n.startswith("vertical connection"):
+            reasons[re.sub(r"\d+(\.\d+)?", "N", n.split(": ", 1)[1])] += 1
+    vertical_rows.append(f"| {name} | {s['vertical']} | " + "; ".join(f"{k} ({v}×)" for k, v in reasons.most_common()) + " |")
 
-# The light decides the bi-level shading (eq. 4.1), so it decides the pieces and the layers: the same
-# five models under a few lights, everything else at its default.
+# Other animals.
+archive = pathlib.Path("/usr/share/doc/libcgal-dev/data.tar.gz")
+other_rows = []
+if archive.exists():
+    unpacked = work / "animals"
+    unpacked.mkdir(exist_ok=True)
+    with tarfile.open(archive) as t:
+        for a in others:
+            member = f"data/meshes/{a}.off"
+            try:
+                f = t.extractfile(member)
+            except KeyError:
+                continue
+            (unpacked / f"{a}.off").write_bytes(f.read())
+    for a in others:
+        path = unpacked / f"{a}.off"
+        if not path.exists():
+            other_rows.append(f"| {a} | not in the archive |" + " – |" * 6)
+            continue
+        for orient in ("+y,+z", "+y,+x"):
+            r, rep, check = run(cli, path, orient, f"other-{a}-{orient.replace(',', '')}")
+            if rep is None:
+                other_rows.append(f"| {a} | `{orient}` | exit {r.returncode}: {r.stderr.strip().splitlines()[-1] if r.stderr.strip() else ''} |" + " – |" * 5)
+                continue
+            s = summary(rep)
+            other_rows.append(f"| {a} | `{orient}` | exit {r.returncode} | {s['layers']} | **{s['large']}** | {s['distances']} "
+                              f"| {s['iou']:.3f} | {fmt_depth(s['depth'])} | {check} |")
+
+# The light decides the bi-level shading (eq. 4.1), so it decides the pieces and the layers.
 lights = ["-0.45,0.75,0.5", "-0.6,0.3,0.75", "-0.8,0.2,0.6", "-0.8,0.5,0.3", "0.8,0.2,0.6"]
 light_rows = []
 for light in lights:
     cells = []
     for name, path, orient in models:
-        report = work / f"{name}-light.json"
-        report.unlink(missing_ok=True)
-        run = subprocess.run([str(cli), "generate", str(path), "--orient", orient, f"--light={light}",
-                              "-o", str(work / f"{name}-light.svg"), "--report", str(report)],
-                             capture_output=True, text=True)
-        if not report.exists():
-            cells.append(f"failed (exit {run.returncode})")
+        r, rep, check = run(cli, path, orient, f"{name}-light", [f"--light={light}"])
+        if rep is None:
+            cells.append(f"failed (exit {r.returncode})")
             continue
-        r = json.loads(report.read_text())
-        rigid = "rigid" if r["stability"]["rigid"] and run.returncode == 0 else f"not rigid (exit {run.returncode})"
-        cells.append(f"{len(r['layers'])} ({rigid}, IoU {r['silhouette_iou']:.2f})")
+        s = summary(rep)
+        rigid = "rigid" if s["rigid"] and r.returncode == 0 else f"not rigid (exit {r.returncode})"
+        cells.append(f"{s['large']} ({rigid}, IoU {s['iou']:.2f}, depth {fmt_depth(s['depth'])})")
     light_rows.append(f"| `{light}`{' (default)' if light == lights[0] else ''} | " + " | ".join(cells) + " |")
 
 cpu = subprocess.run(["sh", "-c", "lscpu | sed -n 's/^Model name: *//p'"], capture_output=True, text=True).stdout.strip()
@@ -80,29 +148,48 @@ doc = ["# Results on real meshes", "",
        "Produced by `scripts/results.py` from a release build: `origamic generate MODEL --orient UP,FRONT`",
        "with every other parameter at its default. *Checker* is the independent SVG checker",
        "(`tests/checker`), which reads only the SVG. IoU compares the pop-up's front view with the",
-       "model's silhouette (target ≥ 0.85).", "",
-       f"Machine: {cpu}, {platform.machine()}, 2 cores; load average {os.getloadavg()[0]:.1f} when this ran",
-       "(the times below are wall times of one run each and grow with the load).", "",
-       "**Reading these results.** Every card is rigid by the physical test and the checker agrees.",
-       "*Layers at first* are the layers after the thesis' §4.2.2 merges of layers that no ground and no",
-       "shallower neighbour hold; *layers* are those left in the card. Before the refinement merges an",
-       "unstable layer it now tries to stand it on the ground with a strip of its own (a support at the",
-       "layer's distance, at least `--min-connection` wide, down through empty front view), kept only",
-       "when the linkage then holds more layers (*strips* counts these during the refinement; a later",
-       "merge lays the card out again, so one layer may get its strip more than once). It merges the",
-       "smallest unstable layer first.",
-       "Under the default light, layers that rest on another layer with no empty column below them (the",
-       "bunny's ears, three of the dino's four layers) cannot be held and are merged, so those two end",
-       "with one layer; under other lights the same two models end with two to four (next section).", "",
-       "| model | layers at first | layers | strips | connections (horizontal / vertical) | IoU | stability | checker | total ms | CLI |",
-       "|---|---|---|---|---|---|---|---|---|---|", *rows, "",
-       "## The light decides the layers", "",
-       "Layers in the card with `--light X,Y,Z` (the direction towards the light in card space) and every",
-       "other parameter at its default. Every card below was written by the CLI (exit 0) unless it says",
-       "otherwise. No one light suits every model: the studio's light handle is the first thing to try",
-       "when a card comes out flat.", "",
-       "| light | " + " | ".join(name for name, _, _ in models) + " |",
-       "|---|" + "---|" * len(models), *light_rows, "", *sections]
+       "model's silhouette (target ≥ 0.85). *Depth agreement* is the Spearman rank correlation, over the",
+       "front view's pixels, of the model's distance in front of the backdrop and the card's (target ≥ 0.5).",
+       "*Layers ≥ 1 %* counts the layers of at least 1 % of the card's front view (the issue's target is",
+       "4 at 3 distinct distances).", "",
+       f"Machine: {cpu}, {platform.machine()}, 2 cores; load average {os.getloadavg()[0]:.1f} when this ran.", "",
+       "**How the refinement keeps layers** (`core/refinement`). Layers that the thesis' §4.2.2 would merge",
+       "before any layout are kept. Slivers under `--min-layer-area` (5 mm²) join a neighbour. The loop then",
+       "lays the card out and repairs each layer that moves before it merges anything: connections and",
+       "shelves first, then a strip of its own to the ground through empty front view, then a support strip",
+       "in front of a deeper layer (first one that splits no layer, then one that does, kept only when the",
+       "linkage holds more layers with it); a layer about to be merged is first re-ranked behind the layer it",
+       "rests on, when their measured depths lie within `--rerank-steps` (1 κ), to stand on that layer's",
+       "shelf. It runs from three starts (the thesis' merges, every layer lifted, the measured order) and",
+       "keeps the rigid card with IoU ≥ 0.85 that has the most layers of at least 1 %, then the most",
+       "distinct distances, the least hidden area and the least depth error.", "",
+       "| model | layers at first | layers | layers ≥ 1 % | distances | shares of the front view | held by | IoU | depth agreement | checker | CLI |",
+       "|---|---|---|---|---|---|---|---|---|---|---|", *rows, ""]
+if before_rows:
+    doc += ["## Before and after the repairs", "",
+            "*Before* is the refinement that merged first (commit 2a99189), *after* this one; the last column",
+            "is the layout and refinement stage's time in ms of one run each (it grows with the load).", "",
+            "| model | layers at first | layers | layers ≥ 1 % | distances | IoU | depth agreement | ms |",
+            "|---|---|---|---|---|---|---|---|", *before_rows, ""]
+doc += ["## Vertical connections (§5.3)", "",
+        "No vertical connection is placed on these models. Every candidate is refused before placement",
+        "because its near-vertical border is shorter than the connection needs: the connecting part must",
+        "be |D| high (the depth step between the two layers, 30 px for one κ at 5 px/mm) plus the ensuring",
+        "part below it (|D|/2) and one row of eroding part, and the borders between layers here run 4–51 px.",
+        "", "| model | placed | why the others were not (count) |", "|---|---|---|", *vertical_rows, ""]
+if other_rows:
+    doc += ["## Animals the method was not tuned for", "",
+            "Meshes of Debian's `libcgal-demo`, each in both orientations whose front view is a side of the",
+            "model, every parameter at its default. Every one tried is listed, failures included.", "",
+            "| model | orientation | CLI | layers | layers ≥ 1 % | distances | IoU | depth agreement | checker |",
+            "|---|---|---|---|---|---|---|---|---|", *other_rows, ""]
+doc += ["## The light decides the layers", "",
+        "Layers of at least 1 % of the front view with `--light X,Y,Z` (the direction towards the light in",
+        "card space) and every other parameter at its default. The studio's light handle is the first thing",
+        "to try when a card comes out flat.", "",
+        "| light | " + " | ".join(name for name, _, _ in models) + " |",
+        "|---|" + "---|" * len(models), *light_rows, "",
+        "## What holds each layer", "", *hold_sections]
 (root / "docs" / "results.md").write_text("\n".join(doc) + "\n")
-print("\n".join(rows))
+print("\n".join(rows + before_rows + other_rows))
 sys.exit(0)

@@ -235,7 +235,10 @@ SheetLayout layoutCard(const LayerSet& layers, const LayoutParams& params)
             seed.border = best;
             std::string why;
             const Candidate probe = verticalCandidate(ctx, seed.source, seed.target, seed.side, seed.border, why);
-            if (!why.empty()) continue;  // too short for ensuring + connecting + eroding parts
+            if (!why.empty()) {  // e.g. too short for ensuring + connecting + eroding parts (§5.3)
+                out.notes.push_back(describe(ctx, seed) + ": not generated, " + why);
+                continue;
+            }
             seed.score = probe.con.score;  // eq. 5.7, H
         }
         seeds.push_back(std::move(seed));

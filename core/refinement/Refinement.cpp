@@ -5,6 +5,8 @@
 #include "common/Error.h"
 
 #include <algorithm>
+#include <atomic>
+#include <future>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -418,7 +420,7 @@ int largeLayerCount(const LayerSet& set)
 
 RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
                          const RefinementParams& params, const std::function<bool()>& cancelled, Start start,
-                         int toBeat)
+                         const std::atomic<int>& toBeat)
 {
     RefinementResult result;
     if (start == Start::PaperMerge) {
@@ -538,7 +540,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         mergeLayers(layers, unstable, into, layerParams);
         best = Best{};
         // Merges only lose layers: once fewer are left than another start kept, this one cannot win.
-        if (largeLayerCount(layers) < toBeat) {
+        if (largeLayerCount(layers) < toBeat.load()) {
             result.failure = "abandoned: fewer layers left than another start kept";
             return result;
         }
@@ -591,30 +593,40 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
                       + " for --max-layers " + std::to_string(params.maxLayers));
         mergeLayers(layers, smallest, into, layerParams);
     }
-    // Three starts of the same loop; the card its users would choose wins (scoreOf).
+    if (cancelled && cancelled()) {  // a stale run stops before its repairs, with its first layout
+        RefinementResult r;
+        r.layout = layoutCard(layers, layoutParams);
+        r.stability = r.initialStability = assessStability(r.layout);
+        r.cancelled = true;
+        r.failure = "cancelled";
+        return r;
+    }
+    // Three starts of the same loop; the card its users would choose wins (scoreOf). The measured
+    // start, the longest, runs on a second core beside the other two.
     Mask silhouette(layers.labels.width, layers.labels.height, 0);
     for (std::size_t i = 0; i < silhouette.pixels.size(); ++i) silhouette.pixels[i] = layers.labels.pixels[i] > 0 ? 1 : 0;
-    RefinementResult best;
-    Score bestScore;
-    bool have = false;
-    // The thesis' merges first: the quickest start sets the count the others must beat.
-    for (Start start : {Start::PaperMerge, Start::Lifted, Start::Measured}) {
-        RefinementResult r = runLoop(layers, layerParams, layoutParams, params, cancelled, start, have && bestScore.rigid ? bestScore.layers : 0);
-        if (r.cancelled) return r;
+    std::atomic<int> toBeat{0};  // layers of at least 1 % in the best rigid, faithful card so far
+    const auto runStart = [&](Start start) {
+        RefinementResult r = runLoop(layers, layerParams, layoutParams, params, cancelled, start, toBeat);
         const Score score = scoreOf(r, silhouette);
-        if (!have || bestScore < score) {
-            r.log.insert(r.log.begin(), std::string("started from ") + startName(start));
-            best = std::move(r);
-            bestScore = score;
-            have = true;
+        for (int seen = toBeat.load(); score.rigid && score.layers > seen && !toBeat.compare_exchange_weak(seen, score.layers);) {
         }
-        // Every layer kept, rigid, in the measured order: no other start can do better.
-        if (bestScore.rigid && best.layout.layers.layers.size() == layers.layers.size() && bestScore.depthError == 0
-            && bestScore.hiddenMm2 == 0)
-            break;
+        r.log.insert(r.log.begin(), std::string("started from ") + startName(start));
+        return std::make_pair(std::move(r), score);
+    };
+    auto measured = std::async(std::launch::async, runStart, Start::Measured);
+    std::vector<std::pair<RefinementResult, Score>> runs;
+    runs.push_back(runStart(Start::PaperMerge));
+    runs.push_back(runStart(Start::Lifted));
+    runs.push_back(measured.get());
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        if (runs[i].first.cancelled) return std::move(runs[i].first);
+        if (runs[best].second < runs[i].second) best = i;  // ties keep the earlier start
     }
-    best.log.insert(best.log.begin(), log.begin(), log.end());
-    return best;
+    RefinementResult result = std::move(runs[best].first);
+    result.log.insert(result.log.begin(), log.begin(), log.end());
+    return result;
 }
 
 double silhouetteIoU(const SheetLayout& layout, const Mask& silhouette)

@@ -54,7 +54,8 @@ def run(binary, path, orient, stem, extra=()):
 def summary(rep):
     layers = rep["layers"]
     area = sum(l["area_mm2"] for l in layers) or 1
-    large = [l for l in layers if l["area_mm2"] >= 0.01 * area]
+    # Layers of at least 1 % that are on the sheet (a hidden one lost all its area to front layers).
+    large = [l for l in layers if l["area_mm2"] >= 0.01 * area and l.get("held_by", {}).get("kind") != "hidden"]
     holds = collections.Counter(l.get("held_by", {}).get("kind", "–") for l in layers)
     return {
         "first": len(rep.get("initial_layers", [])),

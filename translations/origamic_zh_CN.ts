@@ -211,6 +211,11 @@ Commands:
         <translation>没有任何结构支撑它</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>has no patch on the sheet: layers in front took all of its area</source>
+        <translation>在纸张上没有面片：前方的图层占去了它的全部面积</translation>
+    </message>
+    <message>
         <location line="+3"/>
         <source>, re-ranked from %1 to %2 (depth error %3 mm)</source>
         <translation>，深度等级由 %1 调整为 %2（深度误差 %3 mm）</translation>

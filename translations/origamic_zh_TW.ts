@@ -211,6 +211,11 @@ Commands:
         <translation>沒有任何結構支撐它</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>has no patch on the sheet: layers in front took all of its area</source>
+        <translation>在紙張上沒有面片：前方的圖層佔去了它的全部面積</translation>
+    </message>
+    <message>
         <location line="+3"/>
         <source>, re-ranked from %1 to %2 (depth error %3 mm)</source>
         <translation>，深度等級由 %1 調整為 %2（深度誤差 %3 mm）</translation>

@@ -75,6 +75,7 @@ QString holdText(const LayerHold& h)
         break;
     case HoldKind::Connections: s = GenerateCommand::tr("held by its connections to rigid patches"); break;
     case HoldKind::Unheld: s = GenerateCommand::tr("nothing holds it"); break;
+    case HoldKind::Hidden: s = GenerateCommand::tr("has no patch on the sheet: layers in front took all of its area"); break;
     }
     if (h.rank != h.measuredRank)
         s += GenerateCommand::tr(", re-ranked from %1 to %2 (depth error %3 mm)").arg(h.measuredRank).arg(h.rank).arg(h.depthErrorMm, 0, 'f', 1);

@@ -397,8 +397,11 @@ Score scoreOf(const RefinementResult& r, const Mask& silhouette)
     long total = 0;
     for (const Layer& l : r.layout.layers.layers) total += l.pixelCount;
     std::set<double> distances;
+    std::set<int> onSheet;
+    for (const Patch& p : r.layout.patches)
+        if (p.kind == PatchKind::Layer) onSheet.insert(p.layer);
     for (const Layer& l : r.layout.layers.layers)
-        if (total > 0 && l.pixelCount * 100 >= total) {
+        if (total > 0 && l.pixelCount * 100 >= total && onSheet.count(l.id)) {
             ++s.layers;
             distances.insert(l.distanceMm);
         }
@@ -666,8 +669,9 @@ std::vector<LayerHold> holdsOf(const SheetLayout& layout, const StabilityReport&
         const auto s = std::find_if(stability.layers.begin(), stability.layers.end(),
                                     [&](const LayerStability& x) { return x.layer == l.id; });
         h.rigid = s != stability.layers.end() && s->rigid;
-        bool ground = false;
+        bool ground = false, onSheet = false;
         int shelfConnection = -1;
+        for (const Patch& p : layout.patches) onSheet = onSheet || (p.kind == PatchKind::Layer && p.layer == l.id);
         for (const Fold& f : layout.folds) {
             const Patch& v = patchOf(f.verticalPatch);
             const Patch& hp = patchOf(f.horizontalPatch);
@@ -678,7 +682,8 @@ std::vector<LayerHold> holdsOf(const SheetLayout& layout, const StabilityReport&
                 if (c.source != l.id && shelfConnection < 0) shelfConnection = hp.id;
             }
         }
-        if (ground) h.kind = HoldKind::Ground;
+        if (!onSheet) h.kind = HoldKind::Hidden;
+        else if (ground) h.kind = HoldKind::Ground;
         else if (shelfConnection >= 0) {
             h.kind = HoldKind::Shelf;
             h.onLayer = layout.connections[static_cast<std::size_t>(patchOf(shelfConnection).connection)].source;
@@ -705,6 +710,7 @@ const char* holdKindName(HoldKind kind)
     case HoldKind::Shelf: return "shelf";
     case HoldKind::Connections: return "connections";
     case HoldKind::Unheld: return "nothing";
+    case HoldKind::Hidden: return "hidden";
     }
     return "nothing";
 }
@@ -721,6 +727,7 @@ std::string LayerHold::describe() const
         break;
     case HoldKind::Connections: s = "held by its connections to rigid patches"; break;
     case HoldKind::Unheld: s = "nothing holds it"; break;
+    case HoldKind::Hidden: s = "has no patch on the sheet: layers in front took all of its area"; break;
     }
     s += rigid ? "; rigid" : "; not rigid";
     if (rank != measuredRank)

@@ -30,6 +30,7 @@ enum class HoldKind {
     Shelf,         ///< It stands on the top connection of a lower, shallower layer (a step on a step).
     Connections,   ///< Only connections to rigid patches hold it (it is rigid by the linkage).
     Unheld,        ///< Nothing holds it: the card is not rigid.
+    Hidden,        ///< It has no patch on the sheet: layers in front took all of its area.
 };
 
 struct LayerHold {

@@ -67,9 +67,11 @@ TEST_P(Generate, WritesARigidCardThatTheCheckerAccepts)
     std::size_t large = 0;
     for (const auto& layer : json.at("layers")) {
         EXPECT_TRUE(layer.at("rigid").get<bool>()) << layer.at("reason");
-        large += layer.at("area_mm2").get<double>() >= 0.01 * area ? 1 : 0;
+
         // Every layer says what holds it, and the CLI prints the same per layer.
         ASSERT_TRUE(layer.contains("held_by")) << layer.dump();
+        const bool onSheet = layer.at("held_by").at("kind") != "hidden";
+        large += onSheet && layer.at("area_mm2").get<double>() >= 0.01 * area ? 1 : 0;
         EXPECT_NE(layer.at("held_by").at("kind").get<std::string>(), "nothing") << layer.dump();
         EXPECT_NE(r.output.find("layer " + std::to_string(layer.at("id").get<int>()) + ": rigid, "), std::string::npos) << r.output;
     }

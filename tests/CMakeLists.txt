@@ -36,6 +36,7 @@ target_include_directories(origamic_test_support INTERFACE ${CMAKE_CURRENT_SOURC
 target_compile_definitions(origamic_test_support INTERFACE
   ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}"
   ORIGAMIC_TEST_MESH_DIR="${ORIGAMIC_TEST_MESH_DIR}"
+  ORIGAMIC_BROKEN_MESH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/core/mesh/broken"
   ORIGAMIC_CLI="$<TARGET_FILE:origamic>")
 
 add_subdirectory(core)

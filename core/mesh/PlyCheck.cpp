@@ -1,14 +1,19 @@
 // PLY pre-validation: our own header parser and a walk over the body that checks every count
-// against the bytes left, so vtkPLYReader never sees absurd sizes, truncation or NaN.
+// against the bytes left, so vtkPLYReader never sees absurd sizes, truncation or NaN. The walk
+// also holds the file to what vtkPLYReader's parser (VTK 9.1) can take without reading out of
+// bounds: one ASCII entry a line, short lines ending in '\n', the properties it looks up by name in
+// the shape it expects, vertex and face first, and every face corner a vertex that exists.
 
 #include "common/Error.h"
 #include "mesh/MeshReaders.h"
 
+#include <algorithm>
 #include <bit>
-#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <sstream>
 #include <string_view>
 #include <vector>
 
@@ -18,13 +23,17 @@ namespace {
 
 enum class Encoding { Ascii, Little, Big };
 
+struct Scalar {
+    int size = 0;  ///< Bytes in a binary file; 0 for an unknown type name.
+    bool isFloat = false;
+    bool isSigned = false;
+};
+
 struct Property {
     std::string name;
-    int size = 0;          ///< Bytes of a scalar, or of each list item.
-    bool isFloat = false;
+    Scalar type;        ///< The scalar, or each list item.
     bool isList = false;
-    int countSize = 0;     ///< Bytes of a list's length field.
-    bool countFloat = false;
+    Scalar count;       ///< A list's length field.
 };
 
 struct Element {
@@ -34,29 +43,80 @@ struct Element {
     std::size_t line = 0;
 };
 
-/// Byte size and float-ness of a PLY scalar type name; size 0 if unknown.
-std::pair<int, bool> scalarType(std::string_view t)
+/// The PLY parser's line buffer is 4096 bytes; a longer line (with its '\n' and the NUL) is cut and misread.
+constexpr std::size_t maxLineLength = 4093;
+/// vtkPLYReader keeps a face's corner count in an unsigned char and copies corners into 256 slots.
+constexpr double maxCorners = 255;
+
+Scalar scalarType(std::string_view t)
 {
-    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return {1, false};
-    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return {2, false};
-    if (t == "int" || t == "uint" || t == "int32" || t == "uint32") return {4, false};
-    if (t == "float" || t == "float32") return {4, true};
-    if (t == "double" || t == "float64") return {8, true};
-    return {0, false};
+    if (t == "char" || t == "int8") return {1, false, true};
+    if (t == "uchar" || t == "uint8") return {1, false, false};
+    if (t == "short" || t == "int16") return {2, false, true};
+    if (t == "ushort" || t == "uint16") return {2, false, false};
+    if (t == "int" || t == "int32") return {4, false, true};
+    if (t == "uint" || t == "uint32") return {4, false, false};
+    if (t == "float" || t == "float32") return {4, true, true};
+    if (t == "double" || t == "float64") return {8, true, true};
+    return {};
 }
 
+/// Words as the PLY parser splits them: only ' ', '\t' and '\r' separate (a '\v' or '\f' does not).
+std::vector<std::string_view> plyWords(std::string_view line)
+{
+    std::vector<std::string_view> out;
+    const auto gap = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && gap(line[i])) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && !gap(line[i])) ++i;
+        if (i > start) out.push_back(line.substr(start, i - start));
+    }
+    return out;
+}
 
+/// Properties vtkPLYReader reads by name: true if it reads this one as a list, false if as a single
+/// value, nothing if it does not read it.
+std::optional<bool> readAsList(const std::string& element, const std::string& name)
+{
+    static const char* vertexScalars[] = {"x", "y", "z", "u", "v", "texture_u", "texture_v", "nx", "ny", "nz", "red",
+                                          "green", "blue", "alpha", "diffuse_red", "diffuse_green", "diffuse_blue"};
+    static const char* faceScalars[] = {"intensity", "red", "green", "blue", "alpha"};
+    static const char* faceLists[] = {"vertex_indices", "vertex_index", "texcoord"};
+    const auto in = [&name](const auto& names) {
+        return std::any_of(std::begin(names), std::end(names), [&name](const char* n) { return name == n; });
+    };
+    if (element == "vertex" && in(vertexScalars)) return false;
+    if (element == "face" && in(faceScalars)) return false;
+    if (element == "face" && in(faceLists)) return true;
+    return std::nullopt;
+}
 
-/// Reads one binary scalar of `size` bytes at `p` as a double, honouring the file's byte order.
-double readScalar(const char* p, int size, bool isFloat, Encoding enc)
+bool isCornerList(const Element& e, const Property& p)
+{
+    return e.name == "face" && p.isList && (p.name == "vertex_indices" || p.name == "vertex_index");
+}
+
+/// A value for a message: whole numbers without a fraction or exponent.
+std::string number(double v)
+{
+    if (v == std::floor(v) && std::fabs(v) < 1e18) return std::to_string(static_cast<long long>(v));
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+/// Reads one binary scalar at `p` as a double, honouring the file's byte order and the type's sign.
+double readScalar(const char* p, const Scalar& t, Encoding enc)
 {
     unsigned char b[8];
-    std::memcpy(b, p, static_cast<std::size_t>(size));
+    std::memcpy(b, p, static_cast<std::size_t>(t.size));
     const bool swap = (enc == Encoding::Big) != (std::endian::native == std::endian::big);
     if (swap)
-        for (int i = 0; i < size / 2; ++i) std::swap(b[i], b[size - 1 - i]);
-    if (isFloat) {
-        if (size == 4) {
+        for (int i = 0; i < t.size / 2; ++i) std::swap(b[i], b[t.size - 1 - i]);
+    if (t.isFloat) {
+        if (t.size == 4) {
             float f;
             std::memcpy(&f, b, 4);
             return f;
@@ -65,11 +125,115 @@ double readScalar(const char* p, int size, bool isFloat, Encoding enc)
         std::memcpy(&d, b, 8);
         return d;
     }
-    // Integers: signedness does not matter for the checks here beyond sign of counts/indices.
-    switch (size) {
-    case 1: return static_cast<double>(b[0]);
-    case 2: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-    default: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+    switch (t.size) {
+    case 1: return t.isSigned ? double(std::int8_t(b[0])) : double(b[0]);
+    case 2: {
+        std::uint16_t v;
+        std::memcpy(&v, b, 2);
+        return t.isSigned ? double(std::int16_t(v)) : double(v);
+    }
+    default: {
+        std::uint32_t v;
+        std::memcpy(&v, b, 4);
+        return t.isSigned ? double(std::int32_t(v)) : double(v);
+    }
+    }
+}
+
+/// Values of a binary body, one after the other.
+class BinaryValues {
+public:
+    BinaryValues(const std::string& bytes, std::size_t start, Encoding enc) : bytes_(bytes), p_(start), enc_(enc) {}
+    bool next(const Scalar& t, double& v)
+    {
+        if (bytes_.size() - p_ < static_cast<std::size_t>(t.size)) return false;
+        v = readScalar(bytes_.data() + p_, t, enc_);
+        p_ += static_cast<std::size_t>(t.size);
+        return true;
+    }
+    /// Whether `n` list items of type `t` can still follow.
+    bool room(double n, const Scalar& t) const { return n * t.size <= static_cast<double>(bytes_.size() - p_); }
+    /// A mark for the place of the next value, and the location it names in a message.
+    std::size_t mark() const { return p_; }
+    static std::string where(std::size_t mark) { return "byte " + std::to_string(mark); }
+    static std::string pastEnd(const std::string& what) { return "truncated: " + what + " runs past the end of the file"; }
+
+private:
+    const std::string& bytes_;
+    std::size_t p_;
+    Encoding enc_;
+};
+
+/// Values of one ASCII entry: the words of its line, which must hold the whole entry.
+class AsciiValues {
+public:
+    AsciiValues(std::vector<std::string_view> words, std::size_t line, const std::string& file)
+        : words_(std::move(words)), line_(line), file_(file)
+    {
+    }
+    bool next(const Scalar&, double& v)
+    {
+        if (k_ == words_.size()) return false;
+        const std::string_view w = words_[k_++];
+        if (!parseDouble(w, v)) throw InputError(file_, at(line_), "bad number " + quoted(w));
+        return true;
+    }
+    bool room(double n, const Scalar&) const { return n <= static_cast<double>(words_.size() - k_); }
+    std::size_t left() const { return words_.size() - k_; }
+    std::size_t mark() const { return line_; }
+    static std::string where(std::size_t mark) { return at(mark); }
+    static std::string pastEnd(const std::string& what)
+    {
+        return what + " runs past the end of its line (the PLY reader needs the whole entry on one line)";
+    }
+
+private:
+    std::vector<std::string_view> words_;
+    std::size_t k_ = 0, line_;
+    const std::string& file_;
+};
+
+/// Walks entry `i` of `e`, checking what the reader will do with it. Messages are built only on a fault.
+template <typename Values>
+void checkEntry(Values& in, const Element& e, std::uint64_t i, bool isVertex, const int xyz[3], std::uint64_t vertices,
+                const std::string& file)
+{
+    const auto entry = [&] { return e.name + " " + std::to_string(i); };
+    const auto value = [&](const Scalar& t) {
+        double v = 0;
+        if (!in.next(t, v))
+            throw InputError(file, Values::where(in.mark()),
+                             "truncated: data ends inside " + entry() + " of " + std::to_string(e.count));
+        return v;
+    };
+    for (std::size_t k = 0; k < e.properties.size(); ++k) {
+        const Property& prop = e.properties[k];
+        const std::size_t mark = in.mark();
+        if (!prop.isList) {
+            const double v = value(prop.type);
+            if (isVertex && (int(k) == xyz[0] || int(k) == xyz[1] || int(k) == xyz[2]) && !std::isfinite(v))
+                throw InputError(file, Values::where(mark),
+                                 entry() + " has a " + (std::isnan(v) ? "NaN" : "infinite") + " coordinate");
+            continue;
+        }
+        const double n = value(prop.count);
+        if (!(n >= 0) || n != std::floor(n))
+            throw InputError(file, Values::where(mark), entry() + ": list length " + number(n) + " is not a count");
+        if (!in.room(n, prop.type))
+            throw InputError(file, Values::where(mark), Values::pastEnd(entry() + ": list length " + number(n)));
+        const bool corners = isCornerList(e, prop);
+        if (corners && n > maxCorners)
+            throw InputError(file, Values::where(mark), entry() + " has " + number(n) +
+                                                            " corners; the PLY reader takes at most " +
+                                                            number(maxCorners) + " a face");
+        for (double j = 0; j < n; ++j) {
+            const std::size_t itemMark = in.mark();
+            const double v = value(prop.type);
+            if (corners && !(v >= 0 && v < static_cast<double>(vertices) && v == std::floor(v)))
+                throw InputError(file, Values::where(itemMark),
+                                 entry() + " refers to vertex " + number(v) + ", out of range (the file has " +
+                                     std::to_string(vertices) + " vertices)");
+        }
     }
 }
 
@@ -77,33 +241,37 @@ double readScalar(const char* p, int size, bool isFloat, Encoding enc)
 
 void checkPly(const std::string& bytes, const std::string& file)
 {
-    // ---- Header ----
+    // ---- Header, a line at a time up to the first 'end_header' line ----
     if (bytes.compare(0, 3, "ply") != 0 || bytes.size() < 4 || (bytes[3] != '\n' && bytes[3] != '\r'))
         throw InputError(file, "header", "not a PLY file: missing 'ply' magic");
-    const std::size_t headerEnd = bytes.find("end_header");
-    if (headerEnd == std::string::npos || headerEnd > (std::size_t{1} << 20))
-        throw InputError(file, "header", "no 'end_header' line");
-    std::size_t bodyStart = bytes.find('\n', headerEnd);
-    if (bodyStart == std::string::npos) bodyStart = bytes.size();
-    else ++bodyStart;
-
     Encoding enc = Encoding::Ascii;
-    bool haveFormat = false;
+    bool haveFormat = false, ended = false;
     std::vector<Element> elements;
     std::size_t lineNo = 0, pos = 0;
-    while (pos < bodyStart) {
+    while (!ended) {
+        if (pos >= bytes.size() || pos > (std::size_t{1} << 20)) throw InputError(file, "header", "no 'end_header' line");
         std::size_t end = bytes.find('\n', pos);
-        if (end == std::string::npos || end > bodyStart) end = bodyStart;
+        if (end == std::string::npos) end = bytes.size();
         ++lineNo;
-        const auto w = split(std::string_view(bytes).substr(pos, end - pos));
+        const std::string_view text = std::string_view(bytes).substr(pos, end - pos);
         pos = end + 1;
-        if (w.empty() || w[0] == "ply" || w[0] == "comment" || w[0] == "obj_info" || w[0] == "end_header") continue;
-        if (w[0] == "format") {
-            if (w.size() < 2) throw InputError(file, at(lineNo), "format line without a format");
+        if (text.size() > maxLineLength)
+            throw InputError(file, at(lineNo), "header line longer than " + std::to_string(maxLineLength) + " characters");
+        for (const char c : text)
+            if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r')
+                throw InputError(file, at(lineNo), "binary or garbage data in the PLY header");
+        const auto w = plyWords(text);
+        if (w.empty() || w[0] == "ply" || w[0] == "comment" || w[0] == "obj_info") continue;
+        if (w[0] == "end_header") {
+            ended = true;
+        } else if (w[0] == "format") {
+            double version = 0;
+            if (w.size() < 3 || !parseDouble(w[2], version))
+                throw InputError(file, at(lineNo), "format line needs a format and a version ('format ascii 1.0')");
             if (w[1] == "ascii") enc = Encoding::Ascii;
             else if (w[1] == "binary_little_endian") enc = Encoding::Little;
             else if (w[1] == "binary_big_endian") enc = Encoding::Big;
-            else throw InputError(file, at(lineNo), "unknown PLY format '" + std::string(w[1]) + "'");
+            else throw InputError(file, at(lineNo), "unknown PLY format " + quoted(w[1]));
             haveFormat = true;
         } else if (w[0] == "element") {
             std::int64_t n = 0;
@@ -114,38 +282,60 @@ void checkPly(const std::string& bytes, const std::string& file)
             if (elements.empty()) throw InputError(file, at(lineNo), "property before any element");
             Property p;
             if (w.size() >= 5 && w[1] == "list") {
-                const auto [cs, cf] = scalarType(w[2]);
-                const auto [is, isf] = scalarType(w[3]);
-                if (cs == 0 || is == 0) throw InputError(file, at(lineNo), "unknown type in list property");
-                p = {std::string(w[4]), is, isf, true, cs, cf};
-            } else if (w.size() >= 3) {
-                const auto [s, f] = scalarType(w[1]);
-                if (s == 0) throw InputError(file, at(lineNo), "unknown property type '" + std::string(w[1]) + "'");
-                p = {std::string(w[2]), s, f, false, 0, false};
+                p = {std::string(w[4]), scalarType(w[3]), true, scalarType(w[2])};
+                if (p.type.size == 0 || p.count.size == 0) throw InputError(file, at(lineNo), "unknown type in list property");
+            } else if (w.size() >= 3 && w[1] != "list") {
+                p = {std::string(w[2]), scalarType(w[1]), false, {}};
+                if (p.type.size == 0) throw InputError(file, at(lineNo), "unknown property type " + quoted(w[1]));
             } else {
                 throw InputError(file, at(lineNo), "malformed property line");
             }
-            elements.back().properties.push_back(p);
+            Element& e = elements.back();
+            const std::optional<bool> list = readAsList(e.name, p.name);
+            if (list && *list != p.isList)
+                throw InputError(file, at(lineNo), "property '" + p.name + "' of element '" + e.name + "' is " +
+                                                       (p.isList ? "a list; the PLY reader needs a single value"
+                                                                 : "a single value; the PLY reader needs a list"));
+            e.properties.push_back(p);
         } else {
-            throw InputError(file, at(lineNo), "unknown header keyword '" + std::string(w[0]).substr(0, 32) + "'");
+            throw InputError(file, at(lineNo), "unknown header keyword " + quoted(w[0]));
         }
     }
+    const std::size_t bodyStart = std::min(pos, bytes.size());
     if (!haveFormat) throw InputError(file, "header", "no 'format' line");
+
+    // ---- What vtkPLYReader can read: one vertex element, then at most one face element ----
     const Element* vertex = nullptr;
-    for (const Element& e : elements)
-        if (e.name == "vertex") vertex = &e;
+    const Element* face = nullptr;
+    const bool hasFace = std::any_of(elements.begin(), elements.end(), [](const Element& e) { return e.name == "face"; });
+    for (const Element& e : elements) {
+        if (e.name == "vertex" || e.name == "face") {
+            const Element*& slot = e.name == "vertex" ? vertex : face;
+            if (slot) throw InputError(file, at(e.line), "a second '" + e.name + "' element");
+            if (e.name == "face" && !vertex)
+                throw InputError(file, at(e.line), "the 'face' element comes before the 'vertex' element");
+            slot = &e;
+        } else if (!vertex || (hasFace && !face)) {
+            // The reader passes over other elements without reading their data, so what follows is misread.
+            throw InputError(file, at(e.line), "element '" + e.name + "' comes before the '" +
+                                                   std::string(vertex ? "face" : "vertex") +
+                                                   "' element; the PLY reader cannot skip it");
+        }
+    }
     if (!vertex) throw InputError(file, "header", "no 'vertex' element");
     int xyz[3] = {-1, -1, -1};
     for (std::size_t k = 0; k < vertex->properties.size(); ++k)
         for (int a = 0; a < 3; ++a)
-            if (vertex->properties[k].name == std::string(1, static_cast<char>('x' + a)) && !vertex->properties[k].isList)
-                xyz[a] = static_cast<int>(k);
+            if (vertex->properties[k].name == std::string(1, static_cast<char>('x' + a))) xyz[a] = static_cast<int>(k);
     if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) throw InputError(file, "header", "vertex element lacks x, y or z");
-
-    const auto isCoordinate = [&xyz](std::size_t k) {
-        const int i = static_cast<int>(k);
-        return i == xyz[0] || i == xyz[1] || i == xyz[2];
-    };
+    if (face && std::none_of(face->properties.begin(), face->properties.end(),
+                             [face](const Property& p) { return isCornerList(*face, p); })) {
+        std::string names;
+        for (const Property& p : face->properties) names += (names.empty() ? "" : ", ") + p.name;
+        throw InputError(file, at(face->line), "the 'face' element has no 'vertex_indices' list" +
+                                                   (names.empty() ? std::string(" (it has no properties)")
+                                                                  : " (its properties: " + names.substr(0, 200) + ")"));
+    }
 
     // ---- Plausibility of the declared counts, before anything is walked or allocated ----
     const std::uint64_t body = bytes.size() - bodyStart;
@@ -153,7 +343,7 @@ void checkPly(const std::string& bytes, const std::string& file)
     for (const Element& e : elements) {
         std::uint64_t perEntry = 0;
         for (const Property& p : e.properties)
-            perEntry += enc == Encoding::Ascii ? 2 : static_cast<std::uint64_t>(p.isList ? p.countSize : p.size);
+            perEntry += enc == Encoding::Ascii ? 2 : static_cast<std::uint64_t>(p.isList ? p.count.size : p.type.size);
         minBytes += static_cast<long double>(e.count) * static_cast<long double>(perEntry);
         if (e.count > std::numeric_limits<std::uint32_t>::max() || minBytes > static_cast<long double>(body) + 1)
             throw InputError(file, "header",
@@ -161,82 +351,50 @@ void checkPly(const std::string& bytes, const std::string& file)
                                  " entries, impossible in the " + std::to_string(body) + " bytes of data");
     }
 
-    // ---- Walk the body ----
+    // ---- Walk the body, only as far as the reader reads: the vertex and face elements ----
+    const Element* lastRead = face ? face : vertex;
     if (enc != Encoding::Ascii) {
-        std::size_t p = bodyStart;
+        BinaryValues in(bytes, bodyStart, enc);
         for (const Element& e : elements) {
-            for (std::uint64_t i = 0; i < e.count; ++i) {
-                for (std::size_t k = 0; k < e.properties.size(); ++k) {
-                    const Property& prop = e.properties[k];
-                    const auto need = static_cast<std::size_t>(prop.isList ? prop.countSize : prop.size);
-                    if (bytes.size() - p < need)
-                        throw InputError(file, "byte " + std::to_string(p),
-                                         "truncated: data ends inside " + e.name + " " + std::to_string(i) + " of " +
-                                             std::to_string(e.count));
-                    if (prop.isList) {
-                        const double n = readScalar(bytes.data() + p, prop.countSize, prop.countFloat, enc);
-                        p += need;
-                        if (!(n >= 0) || n * prop.size > static_cast<double>(bytes.size() - p))
-                            throw InputError(file, "byte " + std::to_string(p - need),
-                                             "truncated: " + e.name + " " + std::to_string(i) + ": list length " +
-                                                 std::to_string(static_cast<long long>(n)) + " runs past the end of the file");
-                        p += static_cast<std::size_t>(n) * static_cast<std::size_t>(prop.size);
-                    } else {
-                        if (&e == vertex && isCoordinate(k)) {
-                            const double v = readScalar(bytes.data() + p, prop.size, prop.isFloat, enc);
-                            if (!std::isfinite(v))
-                                throw InputError(file, "vertex " + std::to_string(i),
-                                                 std::string("coordinate is ") + (std::isnan(v) ? "NaN" : "infinite"));
-                        }
-                        p += need;
-                    }
-                }
-            }
+            for (std::uint64_t i = 0; i < e.count; ++i) checkEntry(in, e, i, &e == vertex, xyz, vertex->count, file);
+            if (&e == lastRead) break;
         }
         return;
     }
-
-    // ASCII: one entry per line is customary but not required, so walk tokens and track lines.
-    std::size_t p = bodyStart, line = lineNo + 1;
-    auto nextToken = [&]() -> std::string_view {
-        while (p < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[p]))) {
-            if (bytes[p] == '\n') ++line;
-            ++p;
-        }
-        const std::size_t start = p;
-        while (p < bytes.size() && !std::isspace(static_cast<unsigned char>(bytes[p]))) ++p;
-        return std::string_view(bytes).substr(start, p - start);
-    };
+    // ASCII: the reader takes one entry a line, each line ending in '\n'.
+    std::size_t line = lineNo;
+    pos = bodyStart;
     for (const Element& e : elements) {
         for (std::uint64_t i = 0; i < e.count; ++i) {
-            for (std::size_t k = 0; k < e.properties.size(); ++k) {
-                const Property& prop = e.properties[k];
-                std::string_view t = nextToken();
-                double v = 0;
-                if (t.empty())
-                    throw InputError(file, at(line), "truncated: data ends inside " + e.name + " " + std::to_string(i) +
-                                                         " of " + std::to_string(e.count));
-                if (!parseDouble(t, v))
-                    throw InputError(file, at(line), e.name + " " + std::to_string(i) + ": bad number '" +
-                                                         std::string(t.substr(0, 32)) + "'");
-                if (prop.isList) {
-                    if (!(v >= 0) || v * 2 > static_cast<double>(bytes.size() - p) + 1)
-                        throw InputError(file, at(line), "truncated: " + e.name + " " + std::to_string(i) + ": list length " +
-                                                             std::string(t.substr(0, 32)) + " runs past the end of the file");
-                    const auto n = static_cast<std::size_t>(v);
-                    for (std::size_t j = 0; j < n; ++j) {
-                        t = nextToken();
-                        double item = 0;
-                        if (t.empty() || !parseDouble(t, item))
-                            throw InputError(file, at(line), e.name + " " + std::to_string(i) + ": " +
-                                                                 (t.empty() ? "truncated list" : "bad list item '" + std::string(t.substr(0, 32)) + "'"));
-                    }
-                } else if (&e == vertex && !std::isfinite(v) && isCoordinate(k)) {
-                    throw InputError(file, at(line), "vertex " + std::to_string(i) + " has a " +
-                                                         (std::isnan(v) ? "NaN" : "infinite") + " coordinate");
-                }
-            }
+            ++line;
+            const std::size_t end = bytes.find('\n', pos);
+            const std::string_view text =
+                std::string_view(bytes).substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+            pos = end == std::string::npos ? bytes.size() : end + 1;
+            const auto entry = [&] { return e.name + " " + std::to_string(i); };
+            if (text.size() > maxLineLength)
+                throw InputError(file, at(line), entry() + ": line longer than " + std::to_string(maxLineLength) +
+                                                     " characters, more than the PLY reader takes");
+            for (const char c : text)
+                if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r')
+                    throw InputError(file, at(line), "binary or garbage data in " + entry() + " (byte " +
+                                                         std::to_string(static_cast<unsigned char>(c)) + ")");
+            auto words = plyWords(text);
+            if (words.empty())
+                throw InputError(file, at(line), pos >= bytes.size() && end == std::string::npos
+                                                     ? "truncated: data ends before " + entry() + " of " + std::to_string(e.count)
+                                                     : "blank line where " + entry() + " should be");
+            if (end == std::string::npos)
+                throw InputError(file, at(line), entry() + ": the last line does not end with a newline, which the PLY "
+                                                         "reader needs");
+            AsciiValues in(std::move(words), line, file);
+            checkEntry(in, e, i, &e == vertex, xyz, vertex->count, file);
+            if (in.left() > 0)
+                throw InputError(file, at(line), entry() + " has " + std::to_string(in.left()) +
+                                                     " more values than its properties; the PLY reader needs one " + e.name +
+                                                     " a line");
         }
+        if (&e == lastRead) break;
     }
 }
 

@@ -67,8 +67,16 @@ void checkCoordinates(const std::vector<std::string_view>& words, std::size_t fi
 void checkObjText(const std::string& bytes, const std::string& file)
 {
     requireText(bytes, file, "OBJ");
-    std::int64_t vertices = 0;
-    std::vector<std::pair<std::size_t, std::int64_t>> forward;  // indices ahead of the vertices seen so far
+    // A corner is v, v/vt, v//vn or v/vt/vn; vtkOBJReader indexes its arrays with each without a check.
+    static const char* kinds[] = {"vertex", "texture coordinate", "normal"};
+    static const char* statements[] = {"vertices", "texture coordinates ('vt' lines)", "normals ('vn' lines)"};
+    std::int64_t defined[3] = {0, 0, 0};
+    struct Forward {
+        std::size_t line;
+        int kind;
+        std::int64_t index;
+    };
+    std::vector<Forward> forward;  // indices ahead of what is defined so far
     std::size_t recognised = 0;
     forEachLine(bytes, [&](std::size_t line, std::string_view text) {
         const auto words = split(text);
@@ -76,37 +84,55 @@ void checkObjText(const std::string& bytes, const std::string& file)
         const std::string_view key = words[0];
         if (key == "v") {
             checkCoordinates(words, 1, line, file, "vertex");
-            ++vertices;
+            ++defined[0];
             ++recognised;
         } else if (key == "f" || key == "l" || key == "p") {
             ++recognised;
             if (words.size() < 2) throw InputError(file, at(line), std::string("'") + std::string(key) + "' without vertices");
             for (std::size_t k = 1; k < words.size(); ++k) {
-                const std::string_view ref = words[k].substr(0, words[k].find('/'));
-                std::int64_t idx = 0;
-                if (!parseInt(ref, idx)) throw InputError(file, at(line), "bad vertex index " + quoted(words[k]));
-                if (idx == 0) throw InputError(file, at(line), "vertex index 0 (OBJ indices start at 1)");
-                if (idx < 0) {
-                    // Relative index: counts back from the last vertex defined so far.
-                    if (-idx > vertices)
-                        throw InputError(file, at(line), "relative vertex index " + std::to_string(idx) +
-                                                             " points before the first vertex (" +
-                                                             std::to_string(vertices) + " defined so far)");
-                } else if (idx > vertices) {
-                    forward.emplace_back(line, idx);
+                std::string_view rest = words[k];
+                for (int kind = 0; kind < 3; ++kind) {
+                    const std::size_t slash = rest.find('/');
+                    const std::string_view ref = rest.substr(0, slash);
+                    rest = slash == std::string_view::npos ? std::string_view{} : rest.substr(slash + 1);
+                    if (kind > 0 && ref.empty()) {
+                        if (slash == std::string_view::npos) break;
+                        continue;  // "1//3": no texture coordinate
+                    }
+                    std::int64_t idx = 0;
+                    if (!parseInt(ref, idx))
+                        throw InputError(file, at(line), std::string("bad ") + kinds[kind] + " index " + quoted(words[k]));
+                    if (idx == 0)
+                        throw InputError(file, at(line), std::string(kinds[kind]) + " index 0 in " + quoted(words[k]) +
+                                                             " (OBJ indices start at 1)");
+                    if (idx < 0) {
+                        // Relative index: counts back from the last one defined so far.
+                        if (-idx > defined[kind])
+                            throw InputError(file, at(line), std::string("relative ") + kinds[kind] + " index " +
+                                                                 std::to_string(idx) + " in " + quoted(words[k]) +
+                                                                 " points before the first (" +
+                                                                 std::to_string(defined[kind]) + " defined so far)");
+                    } else if (idx > defined[kind]) {
+                        forward.push_back({line, kind, idx});
+                    }
+                    if (slash == std::string_view::npos) break;
+                    if (kind == 2) throw InputError(file, at(line), "corner " + quoted(words[k]) + " has more than three parts");
                 }
             }
-        } else if (key == "vt" || key == "vn" || key == "vp" || key == "g" || key == "o" || key == "s" ||
-                   key == "usemtl" || key == "mtllib") {
+        } else if (key == "vt" || key == "vn") {
+            ++defined[key == "vt" ? 1 : 2];
+            ++recognised;
+        } else if (key == "vp" || key == "g" || key == "o" || key == "s" || key == "usemtl" || key == "mtllib") {
             ++recognised;
         }
     });
-    for (const auto& [line, idx] : forward)
-        if (idx > vertices)
-            throw InputError(file, at(line), "vertex index " + std::to_string(idx) + " out of range (the file has " +
-                                                 std::to_string(vertices) + " vertices)");
+    for (const Forward& f : forward)
+        if (f.index > defined[f.kind])
+            throw InputError(file, at(f.line), std::string(kinds[f.kind]) + " index " + std::to_string(f.index) +
+                                                   " out of range (the file has " + std::to_string(defined[f.kind]) + " " +
+                                                   statements[f.kind] + ")");
     if (recognised == 0) throw InputError(file, "", "not an OBJ file: no OBJ statements found");
-    if (vertices == 0) throw InputError(file, "", "no vertices ('v' lines) in the OBJ file");
+    if (defined[0] == 0) throw InputError(file, "", "no vertices ('v' lines) in the OBJ file");
 }
 
 bool checkStl(const std::string& bytes, const std::string& file, std::size_t& declaredTriangles)

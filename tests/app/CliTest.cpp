@@ -360,3 +360,18 @@ TEST(CliLayerEdits, MoveChangesTheRank)
     }
     EXPECT_TRUE(moved) << "every move was refused";
 }
+
+TEST(Cli, BrokenMeshesFailWithTheirErrorNotACrash)
+{
+    // Each file under tests/core/mesh/broken once crashed `origamic segment` (an abort or a segfault).
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(brokenMeshDir())) {
+        const fs::path model = entry.path();
+        SCOPED_TRACE(model.filename().string());
+        ++files;
+        auto r = runCommand(cli() + " segment " + quoted(model.string()) + " -o /tmp/never-written.png");
+        EXPECT_EQ(r.exitCode, 1) << r.output;  // -1 when a signal ended it
+        EXPECT_TRUE(contains(r.output, "error: " + model.string() + ": ")) << r.output;
+    }
+    EXPECT_GE(files, 20u);
+}

@@ -16,6 +16,9 @@ inline std::filesystem::path cgalMesh(const std::string& name)
     return std::filesystem::path(env ? env : ORIGAMIC_TEST_MESH_DIR) / name;
 }
 
+/// The small broken meshes kept under tests/core/mesh/broken, each once a crash of a reader.
+inline std::filesystem::path brokenMeshDir() { return ORIGAMIC_BROKEN_MESH_DIR; }
+
 inline std::filesystem::path cliProgram() { return ORIGAMIC_CLI; }
 
 } // namespace origamic::test

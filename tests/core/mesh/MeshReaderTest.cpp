@@ -3,6 +3,7 @@
 #include "MeshTestUtil.h"
 #include "TestPaths.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <cmath>
@@ -235,6 +236,69 @@ TEST(MeshReaderFormats, PlyBinary)
     expectCube(m);
     EXPECT_EQ(m.report.polygonsRead, 12u);
     EXPECT_EQ(m.report.polygonsTriangulated, 0u);
+}
+
+TEST(MeshReaderFormats, PlyVariantsTheChecksLetThrough)
+{
+    // The PLY checks hold files to what vtkPLYReader can take; these still load.
+    TempDir dir;
+    const std::string vertices = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+    const std::string data = "0 0 0\n1 0 0\n0 1 0\n";
+    const auto ply = [&](const std::string& face, const std::string& after, const std::string& rows) {
+        return "ply\nformat ascii 1.0\n" + vertices + "element face 1\n" + face + after + "end_header\n" + data + rows;
+    };
+    const std::vector<std::pair<std::string, std::string>> files{
+        {"vertex_index.ply", ply("property list uchar int vertex_index\n", "", "3 0 1 2\n")},
+        {"texcoord.ply", ply("property list uchar int vertex_indices\nproperty list uchar float texcoord\n", "",
+                             "3 0 1 2 6 0 0 1 0 0 1\n")},
+        {"other_list.ply", ply("property list uchar int vertex_indices\nproperty list uchar int flags\n", "", "3 0 1 2 2 7 7\n")},
+        {"edge_after.ply", ply("property list uchar int vertex_indices\n", "element edge 1\nproperty int a\n", "3 0 1 2\n5\n")},
+        {"tabs_and_blank_tail.ply", ply("property list uchar int vertex_indices\n", "", "\t3 0\t1 2 \n\n\n")},
+    };
+    for (const auto& [name, bytes] : files) {
+        SCOPED_TRACE(name);
+        EXPECT_EQ(loadMesh(dir.write(name, bytes)).triangles.size(), 1u);
+    }
+    std::string crlf;
+    for (const char c : ply("property list uchar int vertex_indices\n", "", "3 0 1 2\n")) crlf += c == '\n' ? "\r\n" : std::string(1, c);
+    EXPECT_EQ(loadMesh(dir.write("crlf.ply", crlf)).triangles.size(), 1u);
+    // Big-endian binary, with signed and unsigned list lengths.
+    for (const char* count : {"uchar", "char", "short", "uint"}) {
+        SCOPED_TRACE(count);
+        std::string b = "ply\nformat binary_big_endian 1.0\n" + vertices + "element face 1\nproperty list " + count +
+                        " int vertex_indices\nend_header\n";
+        const auto big = [&b](auto v) {
+            char bytes[sizeof v];
+            std::memcpy(bytes, &v, sizeof v);
+            std::reverse(bytes, bytes + sizeof v);
+            b.append(bytes, sizeof v);
+        };
+        for (float f : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) big(f);
+        if (std::string(count) == "short") big(std::int16_t(3));
+        else if (std::string(count) == "uint") big(std::uint32_t(3));
+        else b += '\3';
+        for (std::int32_t k : {0, 1, 2}) big(k);
+        EXPECT_EQ(loadMesh(dir.write(std::string(count) + "_be.ply", b)).triangles.size(), 1u);
+    }
+}
+
+TEST(MeshReaderFormats, ObjTextureAndNormalIndices)
+{
+    TempDir dir;
+    // v/vt/vn with relative indices and a texture coordinate defined after the face naming it; v//vn; v/vt.
+    const Mesh m = loadMesh(dir.write("refs.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvn 0 0 1\n"
+                                                  "f 1/1/1 2/1/1 3/2/1\nf 2/-1/-1 4/-1/-1 3/-1/1\nvt 1 1\n"));
+    EXPECT_EQ(m.triangles.size(), 2u);
+    EXPECT_EQ(loadMesh(dir.write("normals.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//-1\n")).triangles.size(), 1u);
+    EXPECT_EQ(loadMesh(dir.write("uv.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nf 1/1 2/2 3/-1\n")).triangles.size(), 1u);
+    test::expectInputError(dir.write("late.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//2 2//2 3//2\n"),
+                           {"line 5", "normal index 2 out of range", "1 normals"});
+    test::expectInputError(dir.write("before.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/-2 2/-1 3/-1\n"),
+                           {"line 5", "relative texture coordinate index -2", "1 defined so far"});
+    test::expectInputError(dir.write("parts.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1/1 2 3\n"),
+                           {"line 6", "more than three parts"});
+    test::expectInputError(dir.write("word.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//n 2//1 3//1\n"),
+                           {"line 5", "bad normal index '1//n'"});
 }
 
 TEST(MeshReaderFormats, StlAscii)

@@ -1,0 +1,93 @@
+// The broken meshes kept under broken/: each once crashed a reader (VTK's, behind our checks) and
+// must now be refused with an InputError that names the file, the place and what is wrong.
+
+#include "MeshTestUtil.h"
+#include "TestPaths.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+using namespace origamic;
+
+namespace {
+
+struct Expected {
+    std::vector<std::string> fragments;  ///< Each must appear in the message, besides the file name.
+};
+
+/// Every file in broken/ and what its error must say.
+const std::map<std::string, Expected>& brokenFiles()
+{
+    static const std::map<std::string, Expected> files{
+        // The four kinds of issue 16.
+        {"ply_corners_ascii.ply", {{"line 7", "'face' element has no 'vertex_indices' list", "corners"}}},
+        {"ply_corners_binary.ply", {{"line 7", "'face' element has no 'vertex_indices' list", "corners"}}},
+        {"ply_far_index_binary.ply", {{"byte 214", "face 0 refers to vertex 2000000000", "out of range", "3 vertices"}}},
+        {"obj_normal_without_vn.obj", {{"line 4", "normal index 3 out of range", "0 normals"}}},
+        {"obj_texture_out_of_range.obj", {{"line 6", "texture coordinate index 100000000 out of range", "1 texture coordinates"}}},
+        {"obj_texture_index_zero.obj", {{"line 4", "texture coordinate index 0", "'1/0'"}}},
+        // Found by mutating small files.
+        {"ply_float_index_binary.ply", {{"byte 216", "face 0 refers to vertex 1e+30", "out of range"}}},
+        {"ply_negative_count_binary.ply", {{"byte 204", "face 0", "list length -3 is not a count"}}},
+        {"ply_scalar_indices.ply", {{"line 8", "'vertex_indices' of element 'face' is a single value", "needs a list"}}},
+        {"ply_scalar_texcoord.ply", {{"line 9", "'texcoord' of element 'face' is a single value"}}},
+        {"ply_list_colour.ply", {{"line 9", "'red' of element 'face' is a list", "needs a single value"}}},
+        {"ply_face_before_vertex.ply", {{"line 3", "'face' element comes before the 'vertex' element"}}},
+        {"ply_element_before_face.ply", {{"line 7", "element 'edge' comes before the 'face' element", "cannot skip"}}},
+        {"ply_face_split_over_lines.ply", {{"line 13", "face 0: list length 3 runs past the end of its line"}}},
+        {"ply_vertices_on_one_line.ply", {{"line 10", "vertex 0 has 6 more values than its properties"}}},
+        {"ply_long_line.ply", {{"line 10", "vertex 0", "longer than 4093 characters"}}},
+        {"ply_no_final_newline.ply", {{"line 13", "face 0", "does not end with a newline"}}},
+        {"ply_vertical_tab.ply", {{"line 13", "garbage data in face 0", "byte 11"}}},
+        {"ply_zero_vertices.ply", {{"line 10", "face 0 refers to vertex 0", "0 vertices"}}},
+        {"ply_256_corners.ply", {{"line 13", "face 0 has 256 corners", "at most 255"}}},
+    };
+    return files;
+}
+
+} // namespace
+
+TEST(MeshBrokenFiles, EachIsRefusedWithWhereAndWhat)
+{
+    for (const auto& [name, expected] : brokenFiles()) {
+        SCOPED_TRACE(name);
+        const auto path = test::brokenMeshDir() / name;
+        ASSERT_TRUE(std::filesystem::is_regular_file(path)) << path;
+        try {
+            const Mesh m = loadMesh(path);
+            ADD_FAILURE() << "loaded " << m.triangles.size() << " triangles";
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_EQ(e.file(), path.string());
+            EXPECT_NE(what.find(name), std::string::npos) << what;
+            for (const auto& f : expected.fragments) EXPECT_NE(what.find(f), std::string::npos) << "missing '" << f << "' in: " << what;
+        }
+    }
+}
+
+TEST(MeshBrokenFiles, EveryKeptFileIsChecked)
+{
+    // A file added to broken/ without an expectation here would never be run.
+    std::set<std::string> onDisk;
+    for (const auto& entry : std::filesystem::directory_iterator(test::brokenMeshDir())) onDisk.insert(entry.path().filename().string());
+    std::set<std::string> listed;
+    for (const auto& [name, expected] : brokenFiles()) listed.insert(name);
+    EXPECT_EQ(onDisk, listed);
+}
+
+TEST(MeshBrokenFiles, SameFilesLoadFromMemory)
+{
+    // The studio loads models from bytes (projects embed them); the message names the model, not a temporary copy.
+    for (const char* name : {"ply_corners_binary.ply", "obj_normal_without_vn.obj", "ply_far_index_binary.ply"}) {
+        SCOPED_TRACE(name);
+        MeshFile file = readMeshFile(test::brokenMeshDir() / name);
+        try {
+            loadMeshFromBytes(file);
+            ADD_FAILURE() << "loaded";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.file(), name);
+            EXPECT_FALSE(e.location().empty()) << e.what();
+        }
+    }
+}

@@ -34,6 +34,7 @@ struct Property {
     Scalar type;        ///< The scalar, or each list item.
     bool isList = false;
     Scalar count;       ///< A list's length field.
+    std::size_t line = 0;
 };
 
 struct Element {
@@ -261,7 +262,9 @@ void checkPly(const std::string& bytes, const std::string& file)
             if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r')
                 throw InputError(file, at(lineNo), "binary or garbage data in the PLY header");
         const auto w = plyWords(text);
-        if (w.empty() || w[0] == "ply" || w[0] == "comment" || w[0] == "obj_info") continue;
+        // The PLY parser loses the properties after a blank header line and then reads what it never set up.
+        if (w.empty()) throw InputError(file, at(lineNo), "blank line in the PLY header");
+        if (w[0] == "ply" || w[0] == "comment" || w[0] == "obj_info") continue;
         if (w[0] == "end_header") {
             ended = true;
         } else if (w[0] == "format") {
@@ -296,6 +299,7 @@ void checkPly(const std::string& bytes, const std::string& file)
                 throw InputError(file, at(lineNo), "property '" + p.name + "' of element '" + e.name + "' is " +
                                                        (p.isList ? "a list; the PLY reader needs a single value"
                                                                  : "a single value; the PLY reader needs a list"));
+            p.line = lineNo;
             e.properties.push_back(p);
         } else {
             throw InputError(file, at(lineNo), "unknown header keyword " + quoted(w[0]));
@@ -336,6 +340,22 @@ void checkPly(const std::string& bytes, const std::string& file)
                                                    (names.empty() ? std::string(" (it has no properties)")
                                                                   : " (its properties: " + names.substr(0, 200) + ")"));
     }
+
+    // In ASCII the PLY parser walks a list it does not store through memory it never set (a crash), so the
+    // vertex and face elements may hold only the lists vtkPLYReader reads: one corner list and 'texcoord'.
+    if (enc == Encoding::Ascii)
+        for (const Element* e : {vertex, face}) {
+            bool corners = false;
+            for (const Property& p : e ? e->properties : std::vector<Property>{}) {
+                if (!p.isList) continue;
+                const bool read = p.name == "texcoord" || (isCornerList(*e, p) && !corners);
+                corners = corners || isCornerList(*e, p);
+                if (!read)
+                    throw InputError(file, at(p.line), "list property '" + p.name + "' of element '" + e->name +
+                                                           "': the PLY reader does not read it and cannot skip it in "
+                                                           "an ASCII file");
+            }
+        }
 
     // ---- Plausibility of the declared counts, before anything is walked or allocated ----
     const std::uint64_t body = bytes.size() - bodyStart;

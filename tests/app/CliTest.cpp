@@ -373,5 +373,5 @@ TEST(Cli, BrokenMeshesFailWithTheirErrorNotACrash)
         EXPECT_EQ(r.exitCode, 1) << r.output;  // -1 when a signal ended it
         EXPECT_TRUE(contains(r.output, "error: " + model.string() + ": ")) << r.output;
     }
-    EXPECT_GE(files, 20u);
+    EXPECT_GE(files, 23u);
 }

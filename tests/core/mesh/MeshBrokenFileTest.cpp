@@ -42,6 +42,9 @@ const std::map<std::string, Expected>& brokenFiles()
         {"ply_vertical_tab.ply", {{"line 13", "garbage data in face 0", "byte 11"}}},
         {"ply_zero_vertices.ply", {{"line 10", "face 0 refers to vertex 0", "0 vertices"}}},
         {"ply_256_corners.ply", {{"line 13", "face 0 has 256 corners", "at most 255"}}},
+        {"ply_blank_header_line.ply", {{"line 5", "blank line in the PLY header"}}},
+        {"ply_unread_list_ascii.ply", {{"line 9", "list property 'flags' of element 'face'", "cannot skip it"}}},
+        {"ply_two_corner_lists_ascii.ply", {{"line 9", "list property 'vertex_index' of element 'face'"}}},
     };
     return files;
 }

@@ -251,7 +251,6 @@ TEST(MeshReaderFormats, PlyVariantsTheChecksLetThrough)
         {"vertex_index.ply", ply("property list uchar int vertex_index\n", "", "3 0 1 2\n")},
         {"texcoord.ply", ply("property list uchar int vertex_indices\nproperty list uchar float texcoord\n", "",
                              "3 0 1 2 6 0 0 1 0 0 1\n")},
-        {"other_list.ply", ply("property list uchar int vertex_indices\nproperty list uchar int flags\n", "", "3 0 1 2 2 7 7\n")},
         {"edge_after.ply", ply("property list uchar int vertex_indices\n", "element edge 1\nproperty int a\n", "3 0 1 2\n5\n")},
         {"tabs_and_blank_tail.ply", ply("property list uchar int vertex_indices\n", "", "\t3 0\t1 2 \n\n\n")},
     };

@@ -423,6 +423,14 @@ void mergeOrphans(LayerSet& set, const LayerParams& params)
     quantizeDepths(set, params);
 }
 
+void clearPixels(LayerSet& set, const std::vector<std::size_t>& indices, const LayerParams& params)
+{
+    for (std::size_t i : indices)
+        if (i < set.labels.pixels.size()) set.labels.pixels[i] = 0;
+    normalize(set);
+    quantizeDepths(set, params);
+}
+
 void removeLayer(LayerSet& set, int id, const LayerParams& params)
 {
     for (std::int32_t& l : set.labels.pixels)

@@ -131,6 +131,9 @@ std::vector<std::pair<int, int>> layerNeighbours(const LayerSet& set, int id);
 /// into its neighbour nearest in depth, until none is left (notes say which), then requantizes.
 void mergeOrphans(LayerSet& set, const LayerParams& params);
 
+/// Takes the front-view pixels at `indices` (into labels.pixels) off the card, renumbers, requantizes.
+void clearPixels(LayerSet& set, const std::vector<std::size_t>& indices, const LayerParams& params);
+
 /// Removes layer `id`'s pixels from the card (they become background) and renumbers the rest.
 void removeLayer(LayerSet& set, int id, const LayerParams& params);
 

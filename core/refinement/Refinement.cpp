@@ -242,6 +242,40 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
     }
 }
 
+/// Repair 5, every piece held: where some of moving `layer`'s sheet pieces are rigid and the rest
+/// hold at most 5 % of its sheet area (or, with `mustHold`, nothing else could hold it), the
+/// unheld pieces are cut off the card. Their front-view pixels leave `layers`; true when any did.
+bool cutUnheldPieces(const RefinementResult& result, LayerSet& layers, const LayerParams& layerParams, int layer,
+                     bool mustHold, std::vector<std::string>& log)
+{
+    const SheetLayout& layout = result.layout;
+    std::vector<char> moves(layout.patches.size(), 0);
+    for (int id : result.stability.linkage.moving) moves[static_cast<std::size_t>(id)] = 1;
+    std::vector<std::size_t> cut;
+    for (const LayerStability& s : result.stability.layers) {
+        if (s.rigid || s.layer != layer) continue;
+        long held = 0, loose = 0;
+        for (const Patch& p : layout.patches)
+            if (p.kind == PatchKind::Layer && p.layer == s.layer) (moves[static_cast<std::size_t>(p.id)] ? loose : held) += p.pixelCount;
+        if (held == 0 || loose == 0 || (loose * 20 > held + loose && !mustHold)) continue;
+        // A front pixel belongs to the sheet piece its v = y − d falls on.
+        const int d = static_cast<int>(std::lround(layout.layers.layers[static_cast<std::size_t>(s.layer - 1)].distanceMm * layout.card.pxPerMm));
+        const std::size_t before = cut.size();
+        for (int y = 0; y < layout.front.height; ++y)
+            for (int x = 0; x < layout.front.width; ++x) {
+                if (layout.front.at(x, y) != s.layer || layers.labels.at(x, y) != s.layer || y + d >= layout.sheet.height) continue;
+                const int piece = layout.sheet.at(x, y + d);
+                if (piece >= 0 && moves[static_cast<std::size_t>(piece)]) cut.push_back(layers.labels.index(x, y));
+            }
+        if (cut.size() > before)
+            log.push_back("cut off " + std::to_string(cut.size() - before) + " px of " + describeLayer(layers, s.layer)
+                          + ": pieces of its sheet area that no fold holds (" + fmt(100.0 * loose / (held + loose)) + " % of it)");
+    }
+    if (cut.empty()) return false;
+    clearPixels(layers, cut, layerParams);
+    return true;
+}
+
 } // namespace
 
 void absorbSlivers(LayerSet& set, const LayerParams& layerParams, const RefinementParams& params,
@@ -529,6 +563,12 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         if (!u.lifted && !u.liftTried && restingLayer(layers, unstable) != 0)
             u.repairs.push_back("re-ranking: its measured depth lies more than --rerank-steps behind the layer it rests on");
         u.liftTried = true;
+        // Repair 5: cut off the unheld pieces of a layer whose other pieces stand.
+        if (cutUnheldPieces(result, layers, layerParams, unstable, mergeTarget(layers, unstable) == 0, result.log)) {
+            records.assign(layers.layers.size(), Record{});  // pieces cut, layers renumbered: start the records afresh
+            best = Best{};
+            continue;
+        }
         const int into = mergeTarget(layers, unstable);
         if (into == 0) {
             result.failure = describeLayer(layers, unstable) + " is not rigid and has no neighbouring layer to merge into: "

@@ -29,7 +29,11 @@ std::vector<Model> models()
             {"cow", cgalMesh("cow.off"), "+y,+z", 1},
             {"elephant", cgalMesh("elephant.off"), "+y,+z", 2},
             {"dino", cgalMesh("dino.off"), "+y,+x", 2},
-            {"pig", cgalMesh("pig.off"), "+y,+z", 4}};
+            {"pig", cgalMesh("pig.off"), "+y,+z", 4},
+            // Animals the refinement was not tuned for, which once ended with exit 3 (a piece of one
+            // pixel that no fold held): the piece is cut off now (docs/results.md).
+            {"bull", cgalMesh("bull.off"), "+y,+x", 1},
+            {"diplodocus", cgalMesh("diplodocus.off"), "+y,+z", 1}};
 }
 
 /// Names the model in test output instead of dumping its bytes.

@@ -144,6 +144,25 @@ TEST(Refinement, SliversJoinTheNeighbourWithTheLongestBorder)
     EXPECT_TRUE(log.empty());
 }
 
+TEST(Refinement, AnUnheldPieceIsCutOffInsteadOfFailingTheCard)
+{
+    // One layer on the ground plus a stray 3 x 3 px piece of it in the air, touching nothing: the
+    // piece has no fold and no layer to merge into, so it is cut off and the rest stands.
+    SegmentPainter p(smallCard());
+    const int a = p.add(40, 60, 160, 100, 0.5);
+    p.paint(a, 20, 10, 23, 13);
+    const LayerSet set = buildLayers(p.result(), smallCard(), LayerParams{});
+    ASSERT_EQ(set.layers.size(), 1u);
+    RefinementParams keepSlivers;
+    keepSlivers.minLayerAreaMm2 = 0;
+    const RefinementResult r = refine(set, LayerParams{}, LayoutParams{}, keepSlivers);
+    ASSERT_TRUE(r.failure.empty()) << r.failure << "\n" << allLines(r);
+    EXPECT_TRUE(r.stability.rigid);
+    ASSERT_EQ(r.layout.layers.layers.size(), 1u);
+    EXPECT_EQ(r.layout.layers.layers[0].pixelCount, 120 * 40) << "the stray piece left the card";
+    EXPECT_NE(allLines(r).find("cut off 9 px"), std::string::npos) << allLines(r);
+}
+
 TEST(Refinement, MaxLayersMakesASimplerCard)
 {
     RefinementParams one;

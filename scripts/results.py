@@ -127,7 +127,7 @@ if archive.exists():
                 continue
             s = summary(rep)
             other_rows.append(f"| {a} | `{orient}` | exit {r.returncode} | {s['layers']} | **{s['large']}** | {s['distances']} "
-                              f"| {s['iou']:.3f} | {fmt_depth(s['depth'])} | {check} |")
+                              f"| {s['iou']:.3f} | {fmt_depth(s['depth'])} | {check or 'no SVG (exit 3)'} |")
 
 # The light decides the bi-level shading (eq. 4.1), so it decides the pieces and the layers.
 lights = ["-0.45,0.75,0.5", "-0.6,0.3,0.75", "-0.8,0.2,0.6", "-0.8,0.5,0.3", "0.8,0.2,0.6"]
@@ -181,7 +181,11 @@ doc += ["## Vertical connections (§5.3)", "",
 if other_rows:
     doc += ["## Animals the method was not tuned for", "",
             "Meshes of Debian's `libcgal-demo`, each in both orientations whose front view is a side of the",
-            "model, every parameter at its default. Every one tried is listed, failures included.", "",
+            "model, every parameter at its default. Every one tried is listed, failures included. Two known",
+            "faults show here, both also in the cards of the refinement before this one: *invalid* SVGs, where",
+            "the checker finds a fold 0.2–0.6 mm long lying on a cut (or, for the elk, a face whose position",
+            "two folds disagree on), and an exit 3 on the elk's `+y,+z` view (a loose piece of backdrop and",
+            "a connection still move while every layer is rigid).", "",
             "| model | orientation | CLI | layers | layers ≥ 1 % | distances | IoU | depth agreement | checker |",
             "|---|---|---|---|---|---|---|---|---|", *other_rows, ""]
 doc += ["## The light decides the layers", "",

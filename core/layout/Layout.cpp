@@ -476,6 +476,12 @@ int stripColumn(const SheetLayout& layout, int layer, const LayoutParams& params
 
 } // namespace
 
+void updateConnectionWidths(SheetLayout& layout)
+{
+    const std::vector<double> widths = sheetWidthsMm(layout);
+    for (std::size_t i = 0; i < widths.size(); ++i) layout.connections[i].widthMm = widths[i];
+}
+
 bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& params)
 {
     std::vector<int> need;
@@ -497,7 +503,7 @@ bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params, 
     const int w = stripWidthPx(layout, params);
     for (int x = best; x < best + w; ++x)
         for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y) f.at(x, y) = layer;
-    finish(layout);
+    rebuild(layout);  // widths: updateConnectionWidths, once the caller keeps the strip
     return true;
 }
 
@@ -519,7 +525,7 @@ int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, 
     const int w = stripWidthPx(layout, params);
     for (int x = best; x < best + w; ++x)
         for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y) f.at(x, y) = layer;
-    finish(layout);
+    rebuild(layout);  // widths: updateConnectionWidths, once the caller keeps the strip
     why.clear();
     return hidden;
 }

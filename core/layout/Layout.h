@@ -30,7 +30,8 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params);
 /// Stands floating layer `layer` on the ground: a strip of the layer (at its own distance), at
 /// least --min-connection wide, from its bottom straight down to the ground through empty front
 /// view, where the strip is shortest. A layer on the ground with a connection back to the backdrop
-/// is rigid (GEOMETRY.md). True when it changed the layout (rigidity is checked apart).
+/// is rigid (GEOMETRY.md). True when it changed the layout (rigidity is checked apart); connection
+/// widths are not updated (updateConnectionWidths).
 bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params,
                     const std::function<void()>& beforeChange = {});
 /// True when addGroundStrip would find room for the strip (it changes nothing).
@@ -45,6 +46,10 @@ bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& p
 /// `beforeChange`, when given, is called just before the layout changes (for a caller's undo).
 int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex = -1,
                     const std::function<void()>& beforeChange = {});
+
+/// Sets each connection's widthMm to its narrowest run of columns on the sheet (§5.4 rule 1); the
+/// strips above leave that to their caller, which may try several before it keeps one.
+void updateConnectionWidths(SheetLayout& layout);
 
 /// Rebuilds sheet, patches and folds from layout.front and layout.connections.
 void rebuildSheet(SheetLayout& layout);

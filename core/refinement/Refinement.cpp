@@ -240,6 +240,7 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
             }
         }
     }
+    updateConnectionWidths(layout);
 }
 
 /// Repair 5, every piece held: where some of moving `layer`'s sheet pieces are rigid and the rest

@@ -11,6 +11,11 @@ namespace origamic {
 
 namespace {
 
+// A fold is kept only when it is longer than the cut curves fitted at its two ends may stray
+// (outlineOf's default tolerance, 0.25 mm each) plus a pixel: a shorter one would lie on a cut in
+// the drawing (the checker finds it separating no faces), and no hand can crease it anyway.
+constexpr double kCutFitToleranceMm = 0.25;
+
 int toPx(double mm, double pxPerMm) { return static_cast<int>(std::lround(mm * pxPerMm)); }
 
 /// Owner of a sheet pixel before patches are split into connected pieces, packed in one int:
@@ -269,11 +274,17 @@ void rebuildSheet(SheetLayout& layout)
         foldRows.push_back(centre - 1);
         std::sort(foldRows.begin(), foldRows.end());
     }
+    const int minFoldPx = static_cast<int>(std::ceil(2 * kCutFitToleranceMm * p - 1e-9)) + 1;
     for (int r : foldRows) {
         const int boundaryPx = centre - (r + 1);  // v of the boundary in pixels
         Run run;
         auto flush = [&](int end) {
             if (run.above < 0) return;
+            // Too short to draw or crease (kCutFitToleranceMm): a cut, which holds nothing.
+            if (r != centre - 1 && end - run.start < minFoldPx) {
+                run = Run{};
+                return;
+            }
             const Patch& a = layout.patches[static_cast<std::size_t>(run.above)];
             const Patch& b = layout.patches[static_cast<std::size_t>(run.below)];
             Fold f;

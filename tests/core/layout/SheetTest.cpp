@@ -89,6 +89,23 @@ TEST(Sheet, SlidingLayerHasNoGroundFold)
     for (const Fold& f : l.folds) EXPECT_FALSE(f.verticalPatch == a && f.horizontalPatch == 1);
 }
 
+TEST(Sheet, AFoldTooShortToDrawIsACut)
+{
+    // At 2 px/mm a fold needs 2 px: a layer resting on the ground by one column (0.5 mm) has no
+    // ground fold (the fitted cuts at its ends could cover it), by two columns it has one.
+    for (const auto& [x1, folds] : {std::pair{0.5, 0}, std::pair{1.0, 1}}) {
+        LayoutBuilder b(smallCard());
+        const int a = b.layer(10, -20, 20, 2, 30);
+        b.paint(a, 0, x1, 0, 2);
+        b.connect(a, 0, 30, -20, 20);
+        const SheetLayout l = b.build();
+        const int patch = patchOf(l, PatchKind::Layer, a);
+        int ground = 0;
+        for (const Fold& f : l.folds) ground += f.verticalPatch == patch && f.horizontalPatch == 1 ? 1 : 0;
+        EXPECT_EQ(ground, folds) << "foot up to x = " << x1 << " mm";
+    }
+}
+
 TEST(Sheet, DeeperLayerLosesSheetAreaToTheFrontOne)
 {
     LayoutBuilder b(smallCard());

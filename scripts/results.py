@@ -184,9 +184,10 @@ if other_rows:
             "model, every parameter at its default. Every one tried is listed, failures included. Six of these",
             "cards were *invalid* SVGs before this change, also with the refinement before it: a fold",
             "0.2–0.6 mm long lay on a cut of the drawing. Folds shorter than the cut fit's tolerance at both",
-            "ends plus a pixel are now cuts (`rebuildSheet`). Two faults remain: the elk's `+y,+x` card, where",
-            "two folds disagree on a face's position, and an exit 3 on the elk's `+y,+z` view (a loose piece",
-            "of backdrop and a connection still move while every layer is rigid).", "",
+            "ends plus a pixel are now cuts (`rebuildSheet`). The elk's `+y,+z` view ended with exit 3 (every",
+            "layer rigid, but a connection and a loose piece of backdrop flapped); such a connection is now",
+            "taken off the card. One fault remains: the elk's `+y,+x` card, an SVG in which two folds",
+            "disagree on a face's position.", "",
             "| model | orientation | CLI | layers | layers ≥ 1 % | distances | IoU | depth agreement | checker |",
             "|---|---|---|---|---|---|---|---|---|", *other_rows, ""]
 doc += ["## The light decides the layers", "",

@@ -4,8 +4,8 @@ include(GoogleTest)
 # Real meshes from Debian's libcgal-demo (shared/DATA.md); scripts/setup.sh installs the package,
 # and configure unpacks the few meshes the tests use. They are never committed.
 set(ORIGAMIC_CGAL_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz")
-set(ORIGAMIC_TEST_MESHES cow.off elephant.off dino.off pig.off bunny00.off bull.off diplodocus.off)
-if(EXISTS "${ORIGAMIC_CGAL_ARCHIVE}" AND NOT EXISTS "${ORIGAMIC_TEST_MESH_DIR}/diplodocus.off")
+set(ORIGAMIC_TEST_MESHES cow.off elephant.off dino.off pig.off bunny00.off bull.off diplodocus.off elk.off)
+if(EXISTS "${ORIGAMIC_CGAL_ARCHIVE}" AND NOT EXISTS "${ORIGAMIC_TEST_MESH_DIR}/elk.off")
   file(MAKE_DIRECTORY "${ORIGAMIC_TEST_MESH_DIR}")
   set(members "")
   foreach(m IN LISTS ORIGAMIC_TEST_MESHES)

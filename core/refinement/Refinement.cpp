@@ -243,6 +243,33 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
     updateConnectionWidths(layout);
 }
 
+/// Every layer rigid, yet connections move (with loose pieces of ground or backdrop hanging on
+/// them): such a connection holds no layer, so it is taken off the card when the card is rigid
+/// without it. True when the card is rigid afterwards (`result` then holds the new layout).
+bool dropFlappingConnections(RefinementResult& result)
+{
+    std::vector<char> moves(result.layout.patches.size(), 0);
+    for (int id : result.stability.linkage.moving) moves[static_cast<std::size_t>(id)] = 1;
+    std::set<int> flapping;
+    for (const Patch& p : result.layout.patches)
+        if (p.kind == PatchKind::Connection && moves[static_cast<std::size_t>(p.id)]) flapping.insert(p.connection);
+    if (flapping.empty()) return false;
+    SheetLayout layout = result.layout;
+    std::vector<Connection> kept;
+    for (std::size_t i = 0; i < layout.connections.size(); ++i)
+        if (!flapping.count(static_cast<int>(i))) kept.push_back(layout.connections[i]);
+    layout.connections = std::move(kept);
+    rebuildSheet(layout);
+    updateConnectionWidths(layout);
+    StabilityReport stability = assessStability(layout);
+    if (!stability.rigid) return false;
+    for (int c : flapping)
+        result.log.push_back("took connection " + std::to_string(c) + " off the card: it held no layer and flapped on the sheet");
+    result.layout = std::move(layout);
+    result.stability = std::move(stability);
+    return true;
+}
+
 /// Repair 5, every piece held: where some of moving `layer`'s sheet pieces are rigid and the rest
 /// hold at most 5 % of its sheet area (or, with `mustHold`, nothing else could hold it), the
 /// unheld pieces are cut off the card. Their front-view pixels leave `layers`; true when any did.
@@ -531,6 +558,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         }
         const SheetLayout& layout = result.layout;
         const int unstable = pickUnstableLayer(layout, result.stability);
+        if (unstable == 0 && dropFlappingConnections(result)) break;
         if (unstable == 0) {
             // Every layer is rigid and a piece between them moves: merging layers cannot help.
             std::string ids;

@@ -171,57 +171,12 @@ Commands:
 <context>
     <name>GenerateCommand</name>
     <message>
-        <location filename="../app/cli/GenerateCommand.cpp" line="+36"/>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+37"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：应为 %2，实际为“%3”</translation>
     </message>
     <message>
-        <location line="+31"/>
-        <source>stands on the ground</source>
-        <translation>立于地板上</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>stands on the ground by a strip of its own</source>
-        <translation>以自身的支撑条立于地板上</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>stands on the ground by a support strip hiding %1 mm² of a deeper layer</source>
-        <translation>以支撑条立于地板上，遮住较深图层 %1 mm²</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>stands on the shelf of layer %1</source>
-        <translation>立于图层 %1 的台阶上</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>stands on the shelf of layer %1, which has no shoulder</source>
-        <translation>立于图层 %1 的台阶上，该台阶没有延伸到背板的肩部</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>held by its connections to rigid patches</source>
-        <translation>由连接到刚性面片的连接固定</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>nothing holds it</source>
-        <translation>没有任何结构支撑它</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>has no patch on the sheet: layers in front took all of its area</source>
-        <translation>在纸张上没有面片：前方的图层占去了它的全部面积</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>, re-ranked from %1 to %2 (depth error %3 mm)</source>
-        <translation>，深度等级由 %1 调整为 %2（深度误差 %3 mm）</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="+30"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -431,6 +386,54 @@ repeatable, applied in the order given, before the refinement):
 </source>
         <translation>卡片为刚性
 </translation>
+    </message>
+</context>
+<context>
+    <name>Holds</name>
+    <message>
+        <location filename="../ui/locale/HoldTexts.cpp" line="+17"/>
+        <source>stands on the ground</source>
+        <translation>立于地板上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stands on the ground by a strip of its own</source>
+        <translation>以自身的支撑条立于地板上</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stands on the ground by a support strip hiding %1 mm² of a deeper layer</source>
+        <translation>以支撑条立于地板上，遮住较深图层 %1 mm²</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>stands on the shelf of layer %1</source>
+        <translation>立于图层 %1 的台阶上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stands on the shelf of layer %1, which has no shoulder</source>
+        <translation>立于图层 %1 的台阶上，该台阶没有延伸到背板的肩部</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>held by its connections to rigid patches</source>
+        <translation>由连接到刚性面片的连接固定</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing holds it</source>
+        <translation>没有任何结构支撑它</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>has no patch on the sheet: layers in front took all of its area</source>
+        <translation>在纸张上没有面片：前方的图层占去了它的全部面积</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>, re-ranked from %1 to %2 (depth error %3 mm)</source>
+        <translation>，深度等级由 %1 调整为 %2（深度误差 %3 mm）</translation>
     </message>
 </context>
 <context>
@@ -2100,7 +2103,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::TeachingPanel</name>
     <message>
-        <location filename="../ui/views/TeachingPanel.cpp" line="+183"/>
+        <location filename="../ui/views/TeachingPanel.cpp" line="+184"/>
         <source>Rule 1: connected with both the ground and the backdrop.</source>
         <translation>规则 1：同时与地板和背板相连。</translation>
     </message>
@@ -2175,7 +2178,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>下一步 ▶</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+116"/>
         <source>Select a layer in the graph to see what holds it up.</source>
         <translation>在图层图中选择一个图层，即可查看是什么支撑着它。</translation>
     </message>
@@ -2298,6 +2301,11 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <location line="+4"/>
         <source>The physical test agrees: patches %1 can move.</source>
         <translation>物理检验的结论一致：面片 %1 可以活动。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>In the card it is part of layer %1: %2.</source>
+        <translation>在卡片中它属于图层 %1：%2。</translation>
     </message>
     <message>
         <location line="+9"/>

@@ -171,57 +171,12 @@ Commands:
 <context>
     <name>GenerateCommand</name>
     <message>
-        <location filename="../app/cli/GenerateCommand.cpp" line="+36"/>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+37"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：應為 %2，實際為「%3」</translation>
     </message>
     <message>
-        <location line="+31"/>
-        <source>stands on the ground</source>
-        <translation>立於地板上</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>stands on the ground by a strip of its own</source>
-        <translation>以自身的支撐條立於地板上</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>stands on the ground by a support strip hiding %1 mm² of a deeper layer</source>
-        <translation>以支撐條立於地板上，遮住較深圖層 %1 mm²</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>stands on the shelf of layer %1</source>
-        <translation>立於圖層 %1 的台階上</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>stands on the shelf of layer %1, which has no shoulder</source>
-        <translation>立於圖層 %1 的台階上，該台階沒有延伸到背板的肩部</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>held by its connections to rigid patches</source>
-        <translation>由連接到剛性面片的連接固定</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>nothing holds it</source>
-        <translation>沒有任何結構支撐它</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>has no patch on the sheet: layers in front took all of its area</source>
-        <translation>在紙張上沒有面片：前方的圖層佔去了它的全部面積</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>, re-ranked from %1 to %2 (depth error %3 mm)</source>
-        <translation>，深度等級由 %1 調整為 %2（深度誤差 %3 mm）</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="+30"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -431,6 +386,54 @@ repeatable, applied in the order given, before the refinement):
 </source>
         <translation>卡片為剛性
 </translation>
+    </message>
+</context>
+<context>
+    <name>Holds</name>
+    <message>
+        <location filename="../ui/locale/HoldTexts.cpp" line="+17"/>
+        <source>stands on the ground</source>
+        <translation>立於地板上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stands on the ground by a strip of its own</source>
+        <translation>以自身的支撐條立於地板上</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>stands on the ground by a support strip hiding %1 mm² of a deeper layer</source>
+        <translation>以支撐條立於地板上，遮住較深圖層 %1 mm²</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>stands on the shelf of layer %1</source>
+        <translation>立於圖層 %1 的台階上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stands on the shelf of layer %1, which has no shoulder</source>
+        <translation>立於圖層 %1 的台階上，該台階沒有延伸到背板的肩部</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>held by its connections to rigid patches</source>
+        <translation>由連接到剛性面片的連接固定</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing holds it</source>
+        <translation>沒有任何結構支撐它</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>has no patch on the sheet: layers in front took all of its area</source>
+        <translation>在紙張上沒有面片：前方的圖層佔去了它的全部面積</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>, re-ranked from %1 to %2 (depth error %3 mm)</source>
+        <translation>，深度等級由 %1 調整為 %2（深度誤差 %3 mm）</translation>
     </message>
 </context>
 <context>
@@ -2100,7 +2103,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::TeachingPanel</name>
     <message>
-        <location filename="../ui/views/TeachingPanel.cpp" line="+183"/>
+        <location filename="../ui/views/TeachingPanel.cpp" line="+184"/>
         <source>Rule 1: connected with both the ground and the backdrop.</source>
         <translation>規則 1：同時與地板和背板相連。</translation>
     </message>
@@ -2175,7 +2178,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>下一步 ▶</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+116"/>
         <source>Select a layer in the graph to see what holds it up.</source>
         <translation>在圖層圖中選取一個圖層，即可查看是什麼支撐著它。</translation>
     </message>
@@ -2298,6 +2301,11 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <location line="+4"/>
         <source>The physical test agrees: patches %1 can move.</source>
         <translation>物理檢驗的結論一致：面片 %1 可以活動。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>In the card it is part of layer %1: %2.</source>
+        <translation>在卡片中它屬於圖層 %1：%2。</translation>
     </message>
     <message>
         <location line="+9"/>

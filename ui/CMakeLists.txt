@@ -7,11 +7,12 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMath C
              FiltersCore FiltersSources RenderingCore RenderingOpenGL2 RenderingUI)
 
 # origamic_locale: what both programs share and the command line may link (QtCore only): the language,
-# the printed card's words, the bundled sample's place.
+# the printed card's words, what holds each layer, the bundled sample's place.
 add_library(origamic_locale STATIC
   locale/Language.h locale/Language.cpp
   locale/PrintTexts.h locale/PrintTexts.cpp
-  locale/BundledSample.h locale/BundledSample.cpp)
+  locale/BundledSample.h locale/BundledSample.cpp
+  locale/HoldTexts.h locale/HoldTexts.cpp)
 target_include_directories(origamic_locale PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_locale PUBLIC origamic_core origamic_options Qt6::Core)
 target_compile_definitions(origamic_locale PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}")

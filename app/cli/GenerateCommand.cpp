@@ -2,6 +2,7 @@
 
 #include "common/Error.h"
 #include "locale/BundledSample.h"
+#include "locale/HoldTexts.h"
 #include "locale/PrintTexts.h"
 #include "mesh/Mesh.h"
 #include "output/Export.h"
@@ -57,29 +58,6 @@ GraphEdit parseEdit(const QString& option, const QString& text)
         e.removeFromCard = option == QLatin1String("--remove-layer");
     }
     return e;
-}
-
-/// What holds a layer, in the user's language (core LayerHold::describe is the report's English).
-QString holdText(const LayerHold& h)
-{
-    QString s;
-    switch (h.kind) {
-    case HoldKind::Ground: s = GenerateCommand::tr("stands on the ground"); break;
-    case HoldKind::GroundStrip: s = GenerateCommand::tr("stands on the ground by a strip of its own"); break;
-    case HoldKind::SupportStrip:
-        s = GenerateCommand::tr("stands on the ground by a support strip hiding %1 mm² of a deeper layer").arg(h.hiddenMm2, 0, 'f', 1);
-        break;
-    case HoldKind::Shelf:
-        s = h.shoulder ? GenerateCommand::tr("stands on the shelf of layer %1").arg(h.onLayer)
-                       : GenerateCommand::tr("stands on the shelf of layer %1, which has no shoulder").arg(h.onLayer);
-        break;
-    case HoldKind::Connections: s = GenerateCommand::tr("held by its connections to rigid patches"); break;
-    case HoldKind::Unheld: s = GenerateCommand::tr("nothing holds it"); break;
-    case HoldKind::Hidden: s = GenerateCommand::tr("has no patch on the sheet: layers in front took all of its area"); break;
-    }
-    if (h.rank != h.measuredRank)
-        s += GenerateCommand::tr(", re-ranked from %1 to %2 (depth error %3 mm)").arg(h.measuredRank).arg(h.rank).arg(h.depthErrorMm, 0, 'f', 1);
-    return s;
 }
 
 } // namespace
@@ -219,7 +197,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
             out << tr("layer %1: %2, %3, paper rule %4: %5\n")
                        .arg(s.layer)
                        .arg(s.rigid ? tr("rigid") : tr("moves"))
-                       .arg(h == card.holds.end() ? tr("not assessed") : holdText(*h))
+                       .arg(h == card.holds.end() ? tr("not assessed") : origamic::ui::holdText(*h))
                        .arg(QLatin1String(ruleName(s.paperRule)))
                        .arg(q(s.reason));
         }

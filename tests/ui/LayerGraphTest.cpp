@@ -10,6 +10,7 @@
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
 #include "views/LayerGraphView.h"
+#include "locale/HoldTexts.h"
 #include "views/TeachingPanel.h"
 
 #include "PaintedSegments.h"
@@ -584,6 +585,14 @@ private slots:
                 }
                 const bool agree = n->paperStable == (n->rigidity == LayerGraphModel::Rigidity::Rigid);
                 QCOMPARE(panel.rigidityVerdict().contains("disagrees"), !agree);
+                // What the refinement made of it: the card layer, and what holds that (CardResult::holds).
+                if (n->cardLayer > 0) {
+                    const auto h = std::find_if(card->holds.begin(), card->holds.end(),
+                                                [&](const origamic::LayerHold& x) { return x.layer == n->cardLayer; });
+                    QVERIFY(h != card->holds.end());
+                    const QString line = QString("In the card it is part of layer %1: %2.").arg(n->cardLayer).arg(origamic::ui::holdText(*h));
+                    QVERIFY2(panel.rigidityVerdict().contains(line), qPrintable(panel.rigidityVerdict() + " / " + line));
+                }
                 QCOMPARE(panel.motionAvailable(),
                          n->rigidity == LayerGraphModel::Rigidity::NotRigid && !n->movingPatches.empty());
                 QCOMPARE(panel.connectionRows(), holdingOf(id));

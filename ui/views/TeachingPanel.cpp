@@ -1,5 +1,6 @@
 #include "views/TeachingPanel.h"
 
+#include "locale/HoldTexts.h"
 #include "output/ExportCommon.h"
 #include "views/LayoutView.h"
 
@@ -283,6 +284,7 @@ void TeachingPanel::setCard(const CardResult& card)
     model_->setCard(card);
     connections_ = card.layout.connections;
     cardLayers_ = card.layout.layers.layers;
+    holds_ = card.holds;
     stableCardLayers_.clear();
     for (const LayerStability& s : card.stability.layers)
         if (s.paperStable) stableCardLayers_.push_back(s.layer);
@@ -457,6 +459,10 @@ void TeachingPanel::showLayer()
                        .arg(patchList(n->movingPatches));
     else
         physical = tr("The physical test agrees: patches %1 can move.").arg(patchList(n->movingPatches));
+    // What the refinement made of it: the card layer its pixels went to, and what holds that.
+    const auto hold = std::find_if(holds_.begin(), holds_.end(), [&](const LayerHold& h) { return h.layer == n->cardLayer; });
+    if (hold != holds_.end())
+        physical += QLatin1Char('\n') + tr("In the card it is part of layer %1: %2.").arg(n->cardLayer).arg(holdText(*hold));
     rigidityVerdict_->setText(physical);
     showMotion_->setHidden(rigid || n->movingPatches.empty());
     showMotion_->setEnabled(!n->movingPatches.empty());

@@ -75,6 +75,7 @@ private:
     LayerGraphModel* model_;
     std::vector<Connection> connections_;
     std::vector<Layer> cardLayers_;
+    std::vector<LayerHold> holds_;      ///< What holds each card layer (core/refinement).
     std::vector<int> stableCardLayers_; ///< Card layers stable by the paper's rules.
     std::array<QImage, StepCount> images_;
     std::array<bool, StepCount> custom_{}; ///< Given by setStepImage.

@@ -185,7 +185,16 @@ struct Snapshot {
     std::vector<std::string> notes;
 };
 
-Snapshot snapshotOf(const SheetLayout& l) { return {l.front, l.sheet, l.patches, l.folds, l.connections, l.notes}; }
+/// Copies into `s`'s own buffers: after the first strip no fresh pages are needed (they cost here).
+void keepIn(Snapshot& s, const SheetLayout& l)
+{
+    s.front = l.front;
+    s.sheet = l.sheet;
+    s.patches = l.patches;
+    s.folds = l.folds;
+    s.connections = l.connections;
+    s.notes = l.notes;
+}
 
 void restore(SheetLayout& l, const Snapshot& s)
 {
@@ -209,14 +218,14 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
         if (!s.rigid && reinforceLayer(layout, s.layer, params)) changed = true;
     if (changed) result.stability = assessStability(layout);
     enum class Strip { Empty, Hiding, Splitting };
+    Snapshot before;  // what a refused strip is undone from
     for (Strip kind : {Strip::Empty, Strip::Hiding, Strip::Splitting}) {
         for (std::size_t i = 0; i < result.stability.layers.size() && !result.stability.rigid; ++i) {
             const LayerStability s = result.stability.layers[i];  // the report is replaced below
             if (s.rigid) continue;
             const std::string name = "layer " + std::to_string(s.layer) + ": ";
             for (int attempt = 0; attempt < 1; ++attempt) {
-                Snapshot before;  // taken only when a strip is about to be painted
-                const auto keep = [&] { before = snapshotOf(layout); };
+                const auto keep = [&] { keepIn(before, layout); };  // only when a strip is about to be painted
                 std::string why;
                 const int hidden = kind == Strip::Empty
                                        ? (addGroundStrip(layout, s.layer, params, keep) ? 0 : -1)

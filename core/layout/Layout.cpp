@@ -474,6 +474,19 @@ int stripColumn(const SheetLayout& layout, int layer, const LayoutParams& params
     return -1;
 }
 
+/// Paints the strip found by stripColumn (columns from x0, `need` rows up from the ground) into
+/// the front view as `layer` and rebuilds the sheet; connection widths are the caller's.
+void paintStrip(SheetLayout& layout, int layer, int x0, const std::vector<int>& need, const LayoutParams& params,
+                const std::function<void()>& beforeChange)
+{
+    if (beforeChange) beforeChange();
+    LabelMap& f = layout.front;
+    const int w = stripWidthPx(layout, params);
+    for (int x = x0; x < x0 + w; ++x)
+        for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y) f.at(x, y) = layer;
+    rebuild(layout);
+}
+
 } // namespace
 
 void updateConnectionWidths(SheetLayout& layout)
@@ -498,12 +511,7 @@ bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params, 
                                + " mm wide below it down to the ground for a supporting strip");
         return false;
     }
-    if (beforeChange) beforeChange();
-    LabelMap& f = layout.front;
-    const int w = stripWidthPx(layout, params);
-    for (int x = best; x < best + w; ++x)
-        for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y) f.at(x, y) = layer;
-    rebuild(layout);  // widths: updateConnectionWidths, once the caller keeps the strip
+    paintStrip(layout, layer, best, need, params, beforeChange);
     return true;
 }
 
@@ -520,12 +528,7 @@ int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, 
         why = std::string("no column ") + width + " mm wide runs from it to the ground without passing behind a layer in front of it or splitting one";
         return -1;
     }
-    if (beforeChange) beforeChange();
-    LabelMap& f = layout.front;
-    const int w = stripWidthPx(layout, params);
-    for (int x = best; x < best + w; ++x)
-        for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y) f.at(x, y) = layer;
-    rebuild(layout);  // widths: updateConnectionWidths, once the caller keeps the strip
+    paintStrip(layout, layer, best, need, params, beforeChange);
     why.clear();
     return hidden;
 }

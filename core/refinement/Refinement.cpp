@@ -185,25 +185,17 @@ struct Snapshot {
     std::vector<std::string> notes;
 };
 
-/// Copies into `s`'s own buffers: after the first strip no fresh pages are needed (they cost here).
-void keepIn(Snapshot& s, const SheetLayout& l)
+/// Copies what a strip changes from `from` into `to`'s own buffers, either way between a layout and
+/// a snapshot: after the first strip no fresh pages are needed (they cost here).
+template <typename To, typename From>
+void copyStripFields(To& to, const From& from)
 {
-    s.front = l.front;
-    s.sheet = l.sheet;
-    s.patches = l.patches;
-    s.folds = l.folds;
-    s.connections = l.connections;
-    s.notes = l.notes;
-}
-
-void restore(SheetLayout& l, const Snapshot& s)
-{
-    l.front = s.front;
-    l.sheet = s.sheet;
-    l.patches = s.patches;
-    l.folds = s.folds;
-    l.connections = s.connections;
-    l.notes = s.notes;
+    to.front = from.front;
+    to.sheet = from.sheet;
+    to.patches = from.patches;
+    to.folds = from.folds;
+    to.connections = from.connections;
+    to.notes = from.notes;
 }
 
 /// The repairs of one layout, cheapest for the picture first: connections and shelves (they keep
@@ -225,7 +217,7 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
             if (s.rigid) continue;
             const std::string name = "layer " + std::to_string(s.layer) + ": ";
             for (int attempt = 0; attempt < 1; ++attempt) {
-                const auto keep = [&] { keepIn(before, layout); };  // only when a strip is about to be painted
+                const auto keep = [&] { copyStripFields(before, layout); };  // only when a strip is about to be painted
                 std::string why;
                 const int hidden = kind == Strip::Empty
                                        ? (addGroundStrip(layout, s.layer, params, keep) ? 0 : -1)
@@ -242,7 +234,7 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
                     r.hiddenMm2 = hidden / (layout.card.pxPerMm * layout.card.pxPerMm);
                     break;
                 }
-                restore(layout, before);
+                copyStripFields(layout, before);
                 layout.notes.push_back(name + (kind == Strip::Empty ? "ground strip" : "support strip")
                                        + (kind == Strip::Splitting ? " (one that splits a layer)" : "")
                                        + ": the linkage held no more layers with it");

@@ -129,6 +129,34 @@ if archive.exists():
             other_rows.append(f"| {a} | `{orient}` | exit {r.returncode} | {s['layers']} | **{s['large']}** | {s['distances']} "
                               f"| {s['iou']:.3f} | {fmt_depth(s['depth'])} | {check or 'no SVG (exit 3)'} |")
 
+# Opt-in: depth bands in the shape stage and the measured depth quantization.
+band_configs = [("default", []), ("`--depth-band 6`", ["--depth-band", "6"]),
+                ("`--depth-band 6 --depth-mode measured`", ["--depth-band", "6", "--depth-mode", "measured"])]
+band_models = list(models)
+if archive.exists():
+    band_models += [(f"{a} `{o}`", work / "animals" / f"{a}.off", o) for a in ("bull", "diplodocus", "elk")
+                    for o in ("+y,+z", "+y,+x") if (work / "animals" / f"{a}.off").exists()]
+band_rows, band_totals = [], {label: [0, 0.0, 0, 0] for label, _ in band_configs}
+for name, path, orient in band_models:
+    cells = []
+    for label, extra in band_configs:
+        r, rep, check = run(cli, path, orient, "band-" + re.sub(r"\W+", "-", name + label), extra)
+        if rep is None:
+            cells.append(f"exit {r.returncode}")
+            continue
+        s = summary(rep)
+        t = band_totals[label]
+        t[0] += s["large"]
+        t[1] += s["depth"] or 0
+        t[2] += 1
+        t[3] += 0 if check == "valid, rigid" else 1
+        cells.append(f"{s['large']} at {s['distances']}, IoU {s['iou']:.2f}, depth {fmt_depth(s['depth'])}"
+                     + ("" if check == "valid, rigid" else f", checker: {check}"))
+    band_rows.append(f"| {name} | " + " | ".join(cells) + " |")
+band_rows.append("| **all** | " + " | ".join(
+    f"**{t[0]}** layers ≥ 1 %, mean depth agreement {t[1] / max(1, t[2]):.2f}, {t[3]} not confirmed by the checker"
+    for t in band_totals.values()) + " |")
+
 # The light decides the bi-level shading (eq. 4.1), so it decides the pieces and the layers.
 lights = ["-0.45,0.75,0.5", "-0.6,0.3,0.75", "-0.8,0.2,0.6", "-0.8,0.5,0.3", "0.8,0.2,0.6"]
 light_rows = []
@@ -159,7 +187,9 @@ doc = ["# Results on real meshes", "",
        "lays the card out and repairs each layer that moves before it merges anything: connections and",
        "shelves first, then a strip of its own to the ground through empty front view, then a support strip",
        "in front of a deeper layer (first one that splits no layer, then one that does, kept only when the",
-       "linkage holds more layers with it); a layer about to be merged is first re-ranked behind the layer it",
+       "linkage holds more layers with it, or as many and more layer area). Layers that hold only together",
+       "(a front layer on its strip is rigid once the layer it connects to is) first get strips all at once,",
+       "and each strip the linkage then does without is taken off again. A layer about to be merged is first re-ranked behind the layer it",
        "rests on, when their measured depths lie within `--rerank-steps` (1 κ), to stand on that layer's",
        "shelf. It runs from three starts (the thesis' merges, every layer lifted, the measured order) and",
        "keeps the rigid card with IoU ≥ 0.85 that has the most layers of at least 1 %, then the most",
@@ -190,6 +220,21 @@ if other_rows:
             "disagree on a face's position.", "",
             "| model | orientation | CLI | layers | layers ≥ 1 % | distances | IoU | depth agreement | checker |",
             "|---|---|---|---|---|---|---|---|---|", *other_rows, ""]
+doc += ["## Depth bands and measured depth (options, off by default)", "",
+        "A smooth body that no shading or depth edge closes is one segment however deep it is: the cow's",
+        "side is one segment holding 97 % of the silhouette. `--depth-band MM` cuts every segment whose",
+        "depths (5th to 95th percentile) span more than MM along lines of equal depth MM apart; a band",
+        "piece under 1 % of the silhouette, or thinner than a band (a rim where the surface turns more",
+        "than 45° from the view), rejoins its neighbouring band. `--depth-mode measured` puts each layer",
+        "at the model's own depth in steps of κ (steps no layer stands at are dropped) and joins",
+        "neighbours in one step into one layer. Layers of at least 1 % at their distinct distances, the",
+        "silhouette IoU and the depth agreement, each with every other parameter at its default:", "",
+        "| model | " + " | ".join(label for label, _ in band_configs) + " |",
+        "|---|" + "---|" * len(band_configs), *band_rows, "",
+        "Neither is the default: together they keep more layers and follow the model's depth more",
+        "closely on several models, but not on all, they lengthen the refinement several times, and with",
+        "bands a card can come out whose SVG the checker does not confirm (a sheet patch joined through a",
+        "neck narrower than the cut fit's tolerance, which the drawing severs).", ""]
 doc += ["## The light decides the layers", "",
         "Layers of at least 1 % of the front view with `--light X,Y,Z` (the direction towards the light in",
         "card space) and every other parameter at its default. The studio's light handle is the first thing",

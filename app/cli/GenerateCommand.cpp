@@ -68,7 +68,8 @@ QString GenerateCommand::help()
               "Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).\n\n")
         + shapeOptionsHelp()
         + tr("Layers and layout (thesis sections 4.2 and 5):\n"
-             "  --depth-mode MODE     rank (thesis eq. 4.4) or longest-path (paper eq. 4) (default rank)\n"
+             "  --depth-mode MODE     rank (thesis eq. 4.4), longest-path (paper eq. 4) or measured\n"
+             "                        (the model's own depth in steps of kappa) (default rank)\n"
              "  --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)\n"
              "  --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)\n"
              "  --min-connection MM   narrowest connection width in mm (default 3)\n"
@@ -128,7 +129,8 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
             const QString v = args.value(t);
             if (v == QLatin1String("rank")) params.layers.mode = DepthMode::Rank;
             else if (v == QLatin1String("longest-path")) params.layers.mode = DepthMode::LongestPath;
-            else throw UsageError(tr("--depth-mode: expected rank or longest-path, got \"%1\"").arg(v));
+            else if (v == QLatin1String("measured")) params.layers.mode = DepthMode::Measured;
+            else throw UsageError(tr("--depth-mode: expected rank, longest-path or measured, got \"%1\"").arg(v));
         } else if (t == QLatin1String("--kappa")) params.layers.kappaMm = Arguments::parseNumber(t, args.value(t), 0.5, 100);
         else if (t == QLatin1String("--epsilon")) params.layout.epsilon = Arguments::parseNumber(t, args.value(t), 0, 1000);
         else if (t == QLatin1String("--min-connection"))
@@ -212,6 +214,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
                               {"canny-high", params.shape.cannyHigh},
                               {"canny-low", params.shape.cannyLow},
                               {"erode", params.shape.erodePx},
+                              {"depth-band", params.shape.depthBandMm},
                               {"kappa", params.layers.kappaMm},
                               {"epsilon", params.layout.epsilon},
                               {"min-connection", params.layout.minConnectionMm},
@@ -228,7 +231,9 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
                               {"card-width", params.card.widthMm},
                               {"card-height", params.card.heightMm},
                               {"px-per-mm", params.card.pxPerMm}};
-        context.textParameters = {{"depth-mode", params.layers.mode == DepthMode::Rank ? "rank" : "longest-path"},
+        context.textParameters = {{"depth-mode", params.layers.mode == DepthMode::Rank       ? "rank"
+                                                 : params.layers.mode == DepthMode::Measured ? "measured"
+                                                                                             : "longest-path"},
                                   {"light", std::to_string(params.shape.light.x) + "," + std::to_string(params.shape.light.y)
                                                 + "," + std::to_string(params.shape.light.z)}};
         context.silhouetteIoU = card.silhouetteIoU;

@@ -38,6 +38,8 @@ bool parseShapeOption(Arguments& args, const QString& option, ShapeOptions& o)
         o.shape.cannyLow = Arguments::parseNumber(option, args.value(option), 0, 1);
     else if (option == QLatin1String("--erode"))
         o.shape.erodePx = Arguments::parseInteger(option, args.value(option), 0, 100);
+    else if (option == QLatin1String("--depth-band"))
+        o.shape.depthBandMm = Arguments::parseNumber(option, args.value(option), 0, 1000);
     else if (option == QLatin1String("--merge")) {
         auto groups = Arguments::parseMerges(option, args.value(option));
         o.merges.insert(o.merges.end(), groups.begin(), groups.end());
@@ -67,6 +69,8 @@ QString shapeOptionsHelp()
         "  --canny-high H        Canny high threshold, 0..1 (default 0.25)\n"
         "  --canny-low L         Canny low threshold, 0..H (default 0.1)\n"
         "  --erode PX            drop pieces thinner than this radius in pixels (default 3)\n"
+        "  --depth-band MM       cut segments deeper than MM along iso-depth lines MM apart;\n"
+        "                        0 keeps the thesis' segments (default 0)\n"
         "  --merge \"X,Y+X,Y\"     merge the segments under these card points (mm); repeat or\n"
         "                        separate groups with ';'\n");
 }

@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -216,6 +217,29 @@ void refine(LayerSet& set)
 
 // Layers that §4.2.2 would merge are kept for the refinement, which repairs before it merges; the
 // notes name them so a learner sees where the thesis' rule and the repairs part.
+// Neighbours whose measured depths round to the same step of κ would stand in one plane: one layer.
+void fuseCoplanar(LayerSet& set, double kappaMm)
+{
+    for (;;) {
+        double nearest = -std::numeric_limits<double>::infinity();
+        for (const Layer& l : set.layers) nearest = std::max(nearest, l.measuredMm);
+        const auto step = [&](const Layer& l) { return std::lround((nearest - l.measuredMm) / kappaMm); };
+        const LayerGraph g(set, LayerGraph::Order::MeanDepth);
+        int bestFrom = 0, bestInto = 0, bestBorder = 0;
+        for (int a = 1; a <= g.layerCount(); ++a)
+            for (int b = a + 1; b <= g.layerCount(); ++b) {
+                const int border = g.sharedBorder(a, b);
+                if (border <= bestBorder || step(layer(set, a)) != step(layer(set, b))) continue;
+                const bool aSmaller = layer(set, a).pixelCount < layer(set, b).pixelCount;
+                bestFrom = aSmaller ? a : b;
+                bestInto = aSmaller ? b : a;
+                bestBorder = border;
+            }
+        if (bestBorder == 0) return;
+        absorb(set, bestFrom, bestInto);
+    }
+}
+
 void noteOrphans(LayerSet& set)
 {
     const LayerGraph g(set, LayerGraph::Order::MeanDepth);
@@ -364,6 +388,25 @@ void quantizeDepths(LayerSet& set, const LayerParams& params)
         });
         for (int i = 0; i < n; ++i) rank[static_cast<std::size_t>(ids[static_cast<std::size_t>(i)])] = i;
         count = n;
+    } else if (params.mode == DepthMode::Measured) {
+        // Steps of κ behind the nearest layer's measured depth; along the DAG from the ground a layer
+        // stands at least one step behind each shallower neighbour, as a longest path would put it.
+        double nearest = -std::numeric_limits<double>::infinity();
+        for (const Layer& l : set.layers) nearest = std::max(nearest, l.measuredMm);
+        // Steps no layer stands at are dropped: only the order of depths reads in a pop-up, and
+        // every step between neighbours is sheet a front layer takes from the one behind it.
+        std::set<long> steps;
+        const auto stepOf = [&](const Layer& l) { return std::lround((nearest - l.measuredMm) / params.kappaMm); };
+        for (const Layer& l : set.layers) steps.insert(stepOf(l));
+        const LayerGraph g(set, LayerGraph::Order::MeanDepth);
+        for (int v : g.topologicalOrder()) {
+            if (v < 1 || v > n) continue;
+            int r = static_cast<int>(std::distance(steps.begin(), steps.find(stepOf(layer(set, v)))));
+            for (int u : g.parents(v))
+                if (u >= 1 && u <= n) r = std::max(r, rank[static_cast<std::size_t>(u)] + 1);
+            rank[static_cast<std::size_t>(v)] = r;
+            count = std::max(count, r + 1);
+        }
     } else {
         // Paper eq. 4: k = place on the longest path from the ground (1..N), on the mean-depth DAG.
         const LayerGraph g(set, LayerGraph::Order::MeanDepth);
@@ -495,6 +538,7 @@ LayerSet buildLayers(const ShapeResult& shape, const CardSpec& card, const Layer
     for (Layer& l : set.layers)
         if (count[static_cast<std::size_t>(l.id)] > 0) l.measuredMm = sum[static_cast<std::size_t>(l.id)] / count[static_cast<std::size_t>(l.id)];
     normalize(set);
+    if (params.mode == DepthMode::Measured) fuseCoplanar(set, params.kappaMm);
     if (params.orphans == OrphanRule::Merge) refine(set);
     else noteOrphans(set);
     quantizeDepths(set, params);

@@ -18,6 +18,8 @@ namespace origamic {
 enum class DepthMode {
     Rank,         ///< Thesis eq. 4.4: D' = D_L0 + κ·i by sorted mean depth; backdrop eq. 4.5.
     LongestPath,  ///< Paper eq. 4: D = D_G + k·Δd, k = the layer's place on the longest path from the ground.
+    Measured,     ///< The model's own depth in steps of κ from the nearest layer, pushed one step behind
+                  ///< any shallower neighbour so neighbours never share a plane.
 };
 
 /// What buildLayers does with a layer that touches no ground and has no shallower neighbour.

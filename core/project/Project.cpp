@@ -122,7 +122,10 @@ std::string hex64(std::uint64_t v)
 
 // ---- Names of enumerations in the file ----
 
-const char* depthModeName(DepthMode m) { return m == DepthMode::Rank ? "rank" : "longest-path"; }
+const char* depthModeName(DepthMode m)
+{
+    return m == DepthMode::Rank ? "rank" : m == DepthMode::Measured ? "measured" : "longest-path";
+}
 
 const char* editKindName(GraphEdit::Kind k)
 {
@@ -184,6 +187,7 @@ std::optional<Problem> paramsProblem(const PipelineParams& p)
     for (const auto& f : shapeFields)
         probe(std::string("/params/shape/") + f.key, [&](PipelineParams& q) { q.shape.*f.member = p.shape.*f.member; });
     probe("/params/shape/erode_px", [&](PipelineParams& q) { q.shape.erodePx = p.shape.erodePx; });
+    probe("/params/shape/depth_band_mm", [&](PipelineParams& q) { q.shape.depthBandMm = p.shape.depthBandMm; });
     probe("/params/layers/kappa_mm", [&](PipelineParams& q) { q.layers.kappaMm = p.layers.kappaMm; });
     for (const auto& f : layoutFields)
         probe(std::string("/params/layout/") + f.key,
@@ -279,6 +283,7 @@ json toJson(const Project& project)
     shape["light"] = vec(p.shape.light);
     for (const auto& f : shapeFields) shape[f.key] = p.shape.*f.member;
     shape["erode_px"] = p.shape.erodePx;
+    shape["depth_band_mm"] = p.shape.depthBandMm;
     for (const auto& f : layoutFields) layout[f.key] = p.layout.*f.member;
     json merges = json::array();
     for (const MergeGroup& g : p.merges) {
@@ -546,12 +551,15 @@ PipelineParams readParams(const Reader& r, const json& top)
     p.shape.light = r.vec3(shape, at + "/shape", "light");
     for (const auto& f : shapeFields) p.shape.*f.member = r.number(shape, at + "/shape", f.key);
     p.shape.erodePx = r.integer(shape, at + "/shape", "erode_px");
+    if (shape.contains("depth_band_mm"))  // projects saved before depth bands keep the thesis' segments
+        p.shape.depthBandMm = r.number(shape, at + "/shape", "depth_band_mm");
 
     const json& layers = r.object(params, at, "layers");
     const std::string mode = r.string(layers, at + "/layers", "depth_mode");
     if (mode == "rank") p.layers.mode = DepthMode::Rank;
     else if (mode == "longest-path") p.layers.mode = DepthMode::LongestPath;
-    else r.fail(at + "/layers/depth_mode", "\"" + mode + "\" is not a depth mode (rank or longest-path)");
+    else if (mode == "measured") p.layers.mode = DepthMode::Measured;
+    else r.fail(at + "/layers/depth_mode", "\"" + mode + "\" is not a depth mode (rank, longest-path or measured)");
     p.layers.kappaMm = r.number(layers, at + "/layers", "kappa_mm");
 
     const json& layout = r.object(params, at, "layout");

@@ -99,6 +99,26 @@ int rigidCount(const StabilityReport& report)
     return static_cast<int>(std::count_if(report.layers.begin(), report.layers.end(), [](const LayerStability& s) { return s.rigid; }));
 }
 
+/// Sheet pixels of layer patches that do not move: a repair that stands the larger piece of a layer
+/// is progress even while a smaller piece still hangs (repair 5 gives that piece away next).
+long heldPixels(const SheetLayout& layout, const StabilityReport& report)
+{
+    std::vector<char> moves(layout.patches.size(), 0);
+    for (int id : report.linkage.moving) moves[static_cast<std::size_t>(id)] = 1;
+    long held = 0;
+    for (const Patch& p : layout.patches)
+        if (p.kind == PatchKind::Layer && !moves[static_cast<std::size_t>(p.id)]) held += p.pixelCount;
+    return held;
+}
+
+/// Whether `after` holds more of the card than `before`: more rigid layers, or as many and more
+/// layer area standing.
+bool holdsMore(const SheetLayout& layout, const StabilityReport& after, const StabilityReport& before, long heldBefore)
+{
+    const int a = rigidCount(after), b = rigidCount(before);
+    return a > b || (a == b && heldPixels(layout, after) > heldBefore);
+}
+
 int connectionCount(const SheetLayout& layout, int layer)
 {
     int n = 0;
@@ -211,6 +231,7 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
     if (changed) result.stability = assessStability(layout);
     enum class Strip { Empty, Hiding, Splitting };
     Snapshot before;  // what a refused strip is undone from
+    long heldBefore = heldPixels(layout, result.stability);
     for (Strip kind : {Strip::Empty, Strip::Hiding, Strip::Splitting}) {
         for (std::size_t i = 0; i < result.stability.layers.size() && !result.stability.rigid; ++i) {
             const LayerStability s = result.stability.layers[i];  // the report is replaced below
@@ -227,7 +248,8 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
                     break;
                 }
                 StabilityReport after = assessStability(layout);
-                if (rigidCount(after) > rigidCount(result.stability)) {
+                if (holdsMore(layout, after, result.stability, heldBefore)) {
+                    heldBefore = heldPixels(layout, after);
                     result.stability = std::move(after);
                     Record& r = records[static_cast<std::size_t>(s.layer - 1)];
                     r.strip = hidden > 0 ? HoldKind::SupportStrip : HoldKind::GroundStrip;
@@ -503,6 +525,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
     // The best card of the rounds since the last merge: a lift that held fewer layers is undone.
     struct Best {
         int rigid = -1;
+        long held = 0;
         RefinementResult result;
         std::vector<Record> records;
     };
@@ -533,7 +556,8 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
 
         // A lift that held no more layers than the card before it is undone, and not tried again.
         const int rigid = rigidCount(result.stability);
-        if (best.rigid >= 0 && rigid <= best.rigid) {
+        const long held = heldPixels(result.layout, result.stability);
+        if (best.rigid >= 0 && (rigid < best.rigid || (rigid == best.rigid && held <= best.held))) {
             std::vector<Record> kept = best.records;
             for (std::size_t i = 0; i < kept.size(); ++i) kept[i].liftTried = kept[i].liftTried || records[i].liftTried;
             const StabilityReport initial = result.initialStability;
@@ -542,6 +566,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
             records = std::move(kept);
         } else {
             best.rigid = rigid;
+            best.held = held;
             best.result = result;
             best.records = records;
         }

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -199,6 +200,129 @@ int erodeAndGrow(const LabelMap& pieces, const Mask& coverage, int radiusPx, Lab
         bucket.clear();
     }
     return detail::relabelRasterOrder(segments);
+}
+
+int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, float farthestMm, double bandMm,
+                      double pxPerMm, LabelMap& pieces)
+{
+    const int W = segments.width, H = segments.height;
+    pieces = LabelMap(W, H, 0);
+    if (bandMm <= 0) {
+        pieces = segments;
+        return detail::relabelRasterOrder(pieces);
+    }
+    std::int32_t count = 0;
+    for (std::int32_t l : segments.pixels) count = std::max(count, l);
+    // A segment is banded only when its depths span more than a band between the 5th and 95th
+    // percentiles: a few rim pixels turning away must not split a flat part.
+    std::vector<std::vector<float>> depths(static_cast<std::size_t>(count) + 1);
+    for (std::size_t i = 0; i < segments.pixels.size(); ++i)
+        if (segments.pixels[i] > 0) depths[static_cast<std::size_t>(segments.pixels[i])].push_back(distanceMm.pixels[i]);
+    std::vector<char> banded(depths.size(), 0);
+    for (std::size_t l = 1; l < depths.size(); ++l) {
+        auto& d = depths[l];
+        if (d.size() < 2) continue;
+        const auto at = [&](double q) {
+            auto it = d.begin() + static_cast<std::ptrdiff_t>(q * double(d.size() - 1));
+            std::nth_element(d.begin(), it, d.end());
+            return *it;
+        };
+        banded[l] = at(0.95) - at(0.05) > bandMm;
+        d = {};
+    }
+    // Bands are counted from the farthest point, so neighbouring segments share their boundaries.
+    const auto key = [&](std::size_t i) -> std::int64_t {
+        const std::int32_t l = segments.pixels[i];
+        if (!banded[static_cast<std::size_t>(l)]) return std::int64_t(l) << 20;
+        return (std::int64_t(l) << 20) + 1 + static_cast<std::int64_t>(std::floor((distanceMm.pixels[i] - farthestMm) / bandMm));
+    };
+    std::int32_t next = 0;
+    std::vector<std::int32_t> stack;
+    for (std::size_t start = 0; start < segments.pixels.size(); ++start) {
+        if (segments.pixels[start] <= 0 || pieces.pixels[start] != 0) continue;
+        const std::int64_t k = key(start);
+        pieces.pixels[start] = ++next;
+        stack.assign(1, static_cast<std::int32_t>(start));
+        while (!stack.empty()) {
+            const std::int32_t i = stack.back();
+            stack.pop_back();
+            const int x = i % W, y = i / W;
+            const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
+            for (int n = 0; n < 4; ++n) {
+                if (nx[n] < 0 || ny[n] < 0 || nx[n] >= W || ny[n] >= H) continue;
+                const std::size_t j = segments.index(nx[n], ny[n]);
+                if (segments.pixels[j] <= 0 || pieces.pixels[j] != 0 || key(j) != k) continue;
+                pieces.pixels[j] = next;
+                stack.push_back(static_cast<std::int32_t>(j));
+            }
+        }
+    }
+    // A band piece too small to be a layer of its own (1 % of the silhouette), or thinner than a
+    // band (a rim where the surface turns more than 45° from the view), rejoins its segment's
+    // neighbouring band with the longest shared border: bands are to keep layers, not to add slivers.
+    std::vector<float> radius(static_cast<std::size_t>(next) + 1, 0.0f);
+    {
+        const InteriorDistance dist = labelInteriorDistance(pieces);
+        for (int y = 0; y < dist.dist.height; ++y)
+            for (int x = 0; x < dist.dist.width; ++x) {
+                const std::int32_t l = pieces.at(dist.x0 + x, dist.y0 + y);
+                if (l > 0) radius[static_cast<std::size_t>(l)] = std::max(radius[static_cast<std::size_t>(l)], dist.dist.at(x, y));
+            }
+    }
+    const float minRadius = static_cast<float>(0.5 * bandMm * pxPerMm);
+    std::vector<long> size(static_cast<std::size_t>(next) + 1, 0);
+    std::vector<std::int32_t> parentSegment(static_cast<std::size_t>(next) + 1, 0);
+    long silhouette = 0;
+    for (std::size_t i = 0; i < pieces.pixels.size(); ++i)
+        if (pieces.pixels[i] > 0) {
+            ++size[static_cast<std::size_t>(pieces.pixels[i])];
+            parentSegment[static_cast<std::size_t>(pieces.pixels[i])] = segments.pixels[i];
+            ++silhouette;
+        }
+    std::map<std::pair<std::int32_t, std::int32_t>, long> border;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const std::int32_t a = pieces.at(x, y);
+            if (a <= 0) continue;
+            for (const auto& [u, v] : {std::pair{x + 1, y}, std::pair{x, y + 1}}) {
+                if (u >= W || v >= H) continue;
+                const std::int32_t b = pieces.at(u, v);
+                if (b > 0 && b != a && segments.at(x, y) == segments.at(u, v)) ++border[{std::min(a, b), std::max(a, b)}];
+            }
+        }
+    std::vector<std::int32_t> root(static_cast<std::size_t>(next) + 1);
+    std::iota(root.begin(), root.end(), 0);
+    const auto find = [&](std::int32_t a) {
+        while (root[static_cast<std::size_t>(a)] != a) a = root[static_cast<std::size_t>(a)];
+        return a;
+    };
+    const long minPiece = std::max(1L, silhouette / 100);
+    std::vector<std::int32_t> order(static_cast<std::size_t>(next));
+    std::iota(order.begin(), order.end(), 1);
+    std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+        return size[static_cast<std::size_t>(a)] < size[static_cast<std::size_t>(b)];
+    });
+    for (std::int32_t p : order) {
+        const std::int32_t r = find(p);
+        if (r != p || (size[static_cast<std::size_t>(r)] >= minPiece && radius[static_cast<std::size_t>(r)] >= minRadius)) continue;
+        std::map<std::int32_t, long> around;
+        for (const auto& [pair, n] : border) {
+            const std::int32_t a = find(pair.first), b = find(pair.second);
+            if (a == b) continue;
+            if (a == r) around[b] += n;
+            else if (b == r) around[a] += n;
+        }
+        std::int32_t best = 0;
+        for (const auto& [q, n] : around)
+            if (best == 0 || n > around[best]) best = q;
+        if (best == 0) continue;
+        root[static_cast<std::size_t>(r)] = best;
+        size[static_cast<std::size_t>(best)] += size[static_cast<std::size_t>(r)];
+        radius[static_cast<std::size_t>(best)] = std::max(radius[static_cast<std::size_t>(best)], radius[static_cast<std::size_t>(r)]);
+    }
+    for (std::int32_t& l : pieces.pixels)
+        if (l > 0) l = find(l);
+    return detail::relabelRasterOrder(pieces);
 }
 
 namespace {

@@ -22,6 +22,8 @@ void ShapeParams::validate() const
     if (!finite(cannyLow) || cannyLow < 0 || cannyLow > cannyHigh)
         throw ParameterError("--canny-low", "must be in [0, --canny-high]");
     if (erodePx < 0 || erodePx > 100) throw ParameterError("--erode", "must be in [0, 100] pixels");
+    if (!finite(depthBandMm) || depthBandMm < 0 || depthBandMm > 1000)
+        throw ParameterError("--depth-band", "must be 0 (off) or a depth in (0, 1000] mm");
     if (!finite(light.x) || !finite(light.y) || !finite(light.z) || length(light) == 0)
         throw ParameterError("--light", "must be a finite, non-zero direction");
 }
@@ -108,8 +110,16 @@ ShapeResult runSteps(const ProjectionMaps& maps, const ShapeParams& params, cons
     watch.lap(r.times, "edges");
     r.pieceCount = splitPieces(maps.coverage, r.shadingEdges, r.depthEdges, r.pieces);
     watch.lap(r.times, "pieces");
-    erodeAndGrow(r.pieces, maps.coverage, params.erodePx, r.unmergedSegments, &r.survivingPieceCount);
+    erodeAndGrow(r.pieces, maps.coverage, params.erodePx, r.grownSegments, &r.survivingPieceCount);
     watch.lap(r.times, "segments");
+    if (params.depthBandMm > 0) {
+        LabelMap banded;
+        splitByDepthBands(r.grownSegments, maps.distanceMm, maps.farthestMm, params.depthBandMm, maps.card.pxPerMm, banded);
+        erodeAndGrow(banded, maps.coverage, params.erodePx, r.unmergedSegments);
+    } else {
+        r.unmergedSegments = r.grownSegments;
+    }
+    watch.lap(r.times, "bands");
     applyMerges(r.unmergedSegments, merges, maps.card, r.segments, r.mergeNotes);
     watch.lap(r.times, "merge");
     r.segmentInfo = describeSegments(r.segments, r.remappedDepth, maps.card);
@@ -163,6 +173,7 @@ ShapeResult runShapeStage(const ProjectionMaps& maps, const ShapeParams& params,
     r.shadingEdges = pasteRaster(r.shadingEdges, b, W, H);
     r.depthEdges = pasteRaster(r.depthEdges, b, W, H);
     r.pieces = pasteRaster(r.pieces, b, W, H);
+    r.grownSegments = pasteRaster(r.grownSegments, b, W, H);
     r.unmergedSegments = pasteRaster(r.unmergedSegments, b, W, H);
     r.segments = pasteRaster(r.segments, b, W, H);
     for (Segment& s : r.segmentInfo) {  // bounding boxes back in full-view pixels

@@ -21,6 +21,9 @@ struct ShapeParams {
     double cannyHigh = 0.25;       ///< Canny high threshold (Table 4.1), share of a full-range step, [0, 1].
     double cannyLow = 0.1;         ///< Canny low threshold (Table 4.1), [0, cannyHigh].
     int erodePx = 3;               ///< Pieces that vanish under an erosion of this radius are dropped.
+    /// Segments whose depths span more than this (mm) are cut along iso-depth lines this far apart,
+    /// so a smooth body that no edge closes still becomes layers; 0 keeps the thesis' segments.
+    double depthBandMm = 0.0;
 
     /// Throws ParameterError naming the first parameter outside its range.
     void validate() const;
@@ -54,7 +57,8 @@ struct ShapeResult {
     LabelMap pieces;           ///< Silhouette cut by both edge maps.
     int pieceCount = 0;
     int survivingPieceCount = 0;  ///< Pieces left after erosion.
-    LabelMap unmergedSegments; ///< Survivors grown to fill the silhouette, before merges.
+    LabelMap grownSegments;    ///< Survivors grown to fill the silhouette, before depth bands.
+    LabelMap unmergedSegments; ///< After the depth bands (eroded and grown again), before merges.
     LabelMap segments;         ///< After the user's merges, labels 1..N.
     std::vector<Segment> segmentInfo;  ///< segmentInfo[i].label == i + 1.
     std::vector<MergeNote> mergeNotes;
@@ -73,6 +77,10 @@ int splitPieces(const Mask& coverage, const Mask& edgesA, const Mask& edgesB, La
 /// silhouette pixel belongs to exactly one segment. Returns the segment count.
 int erodeAndGrow(const LabelMap& pieces, const Mask& coverage, int radiusPx, LabelMap& segments,
                  int* survivors = nullptr);
+/// Cuts each segment whose depths (5th to 95th percentile) span more than `bandMm` into its
+/// connected parts within bands of `bandMm`, counted from the farthest point. Returns the piece count.
+int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, float farthestMm, double bandMm,
+                      double pxPerMm, LabelMap& pieces);
 /// Merges the segments under each group's points; relabels 1..N. Notes say what could not be done.
 int applyMerges(const LabelMap& segments, const std::vector<MergeGroup>& groups, const CardSpec& card,
                 LabelMap& merged, std::vector<MergeNote>& notes);

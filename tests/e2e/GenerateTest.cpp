@@ -32,10 +32,10 @@ std::vector<Model> models()
             {"pig", cgalMesh("pig.off"), "+y,+z", 4},
             // Animals the refinement was not tuned for, which once ended with exit 3 (a piece of one
             // pixel that no fold held): the piece is cut off now (docs/results.md).
-            {"bull", cgalMesh("bull.off"), "+y,+x", 1},
+            {"bull", cgalMesh("bull.off"), "+y,+x", 3},
             {"diplodocus", cgalMesh("diplodocus.off"), "+y,+z", 1},
             // Exit 3 once: every layer rigid, but a connection and a loose piece of backdrop flapped.
-            {"elk", cgalMesh("elk.off"), "+y,+z", 2}};
+            {"elk", cgalMesh("elk.off"), "+y,+z", 3}};
 }
 
 /// Names the model in test output instead of dumping its bytes.

@@ -8,7 +8,8 @@ namespace {
 
 // Each choice is its own message, so a translation (or the pseudo locale) cannot merge or split them.
 const char* const depthModeChoices[] = {QT_TRANSLATE_NOOP("Parameters", "Rank"),
-                                        QT_TRANSLATE_NOOP("Parameters", "Longest path"), nullptr};
+                                        QT_TRANSLATE_NOOP("Parameters", "Longest path"),
+                                        QT_TRANSLATE_NOOP("Parameters", "Measured depth"), nullptr};
 
 // Ranges follow the core's validate() functions, narrowed where a wider value makes no sense on paper.
 std::vector<ParameterInfo> makeTable()
@@ -53,12 +54,19 @@ std::vector<ParameterInfo> makeTable()
          QT_TRANSLATE_NOOP("Parameters", "Pieces that vanish under an erosion of this radius are dropped, then the rest grow back."),
          0, 100, 1, 0, S::Shape, [](const P& p) { return static_cast<double>(p.shape.erodePx); },
          [](P& p, double v) { p.shape.erodePx = static_cast<int>(v); }},
+        {"depth-band", QT_TRANSLATE_NOOP("Parameters", "Shape"), QT_TRANSLATE_NOOP("Parameters", "Depth bands"), "mm",
+         QT_TRANSLATE_NOOP("Parameters",
+                           "Segments deeper than this are cut along lines of equal depth this far apart, so a smooth body no edge closes becomes layers; 0 keeps the thesis' segments."),
+         0, 100, 0.5, 1, S::Shape, [](const P& p) { return p.shape.depthBandMm; },
+         [](P& p, double v) { p.shape.depthBandMm = v; }},
         {"depth-mode", QT_TRANSLATE_NOOP("Parameters", "Layers"), QT_TRANSLATE_NOOP("Parameters", "Depth quantization"), "",
          QT_TRANSLATE_NOOP("Parameters",
-                           "Rank: D' = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4)."),
-         0, 1, 1, 0, S::Layout,
-         [](const P& p) { return p.layers.mode == DepthMode::Rank ? 0.0 : 1.0; },
-         [](P& p, double v) { p.layers.mode = v < 0.5 ? DepthMode::Rank : DepthMode::LongestPath; },
+                           "Rank: D' = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4). Measured depth: the model's own depth in steps of κ, neighbours in one step joined."),
+         0, 2, 1, 0, S::Layout,
+         [](const P& p) { return p.layers.mode == DepthMode::Rank ? 0.0 : p.layers.mode == DepthMode::LongestPath ? 1.0 : 2.0; },
+         [](P& p, double v) {
+             p.layers.mode = v < 0.5 ? DepthMode::Rank : v < 1.5 ? DepthMode::LongestPath : DepthMode::Measured;
+         },
          depthModeChoices},
         {"kappa", QT_TRANSLATE_NOOP("Parameters", "Layers"), QT_TRANSLATE_NOOP("Parameters", "Depth step κ / Δd"), "mm",
          QT_TRANSLATE_NOOP("Parameters", "Distance between neighbouring depth ranks; shrunk when the ground is too short."),

@@ -538,5 +538,38 @@ TEST(LayersFromShapeStage, BoxStaircaseBecomesAChainOfLayers)
     EXPECT_DOUBLE_EQ(set.layers[static_cast<std::size_t>(c - 1)].distanceMm, 6);
 }
 
+TEST(LayersFromShapeStage, MeasuredDepthFollowsTheModelAndJoinsCoplanarNeighbours)
+{
+    // Four boxes side by side at 10, 12, 30 and 40 mm in front of the backdrop, on the ground.
+    Mesh m = test::makeBox({-40, 0, 0}, {-20, 30, 10});
+    test::append(m, test::makeBox({-20, 0, 0}, {0, 30, 12}));
+    test::append(m, test::makeBox({0, 0, 0}, {20, 30, 30}));
+    test::append(m, test::makeBox({20, 0, 0}, {40, 30, 40}));
+    const CardSpec card = test::cardWithView(100, 60);
+    ShapeParams fine;  // Canny thresholds low enough to see the 2 mm step as an edge
+    fine.cannyHigh = 0.03;
+    fine.cannyLow = 0.02;
+    const ShapeResult shape = runShapeStage(project(test::sceneInCardCoordinates(m), card), fine);
+    ASSERT_EQ(shape.segmentInfo.size(), 4u);
+    LayerParams params = rankParams(6);
+    params.mode = DepthMode::Measured;
+    const LayerSet set = buildLayers(shape, card, params);
+    // 10 and 12 mm round to one step of κ behind the nearest (40 mm): one plane, one layer.
+    ASSERT_EQ(set.layers.size(), 3u) << allNotes(set);
+    const int near = layerAt(set, {30, 15}), middle = layerAt(set, {10, 15}), far = layerAt(set, {-30, 15});
+    ASSERT_TRUE(near && middle && far);
+    EXPECT_EQ(layerAt(set, {-10, 15}), far);
+    EXPECT_EQ(set.mode, DepthMode::Measured);
+    // Steps no layer stands at are dropped: ranks 0, 1, 2 in the model's order.
+    EXPECT_EQ(set.layers[static_cast<std::size_t>(near - 1)].rank, 0);
+    EXPECT_EQ(set.layers[static_cast<std::size_t>(middle - 1)].rank, 1);
+    EXPECT_EQ(set.layers[static_cast<std::size_t>(far - 1)].rank, 2);
+    EXPECT_EQ(set.rankCount, 3);
+    EXPECT_DOUBLE_EQ(set.layers[static_cast<std::size_t>(near - 1)].distanceMm, 18);
+    EXPECT_DOUBLE_EQ(set.layers[static_cast<std::size_t>(far - 1)].distanceMm, 6);
+    // Rank mode keeps the four segments as four layers.
+    EXPECT_EQ(buildLayers(shape, card, rankParams(6)).layers.size(), 4u);
+}
+
 } // namespace
 } // namespace origamic

@@ -163,6 +163,28 @@ TEST(Refinement, AnUnheldPieceIsCutOffInsteadOfFailingTheCard)
     EXPECT_NE(allLines(r).find("cut off 9 px"), std::string::npos) << allLines(r);
 }
 
+TEST(Refinement, AStripThatStandsALayersLargerPieceIsKeptWhileASmallerPieceHangs)
+{
+    // B floats in the air with a stray 3 x 3 px piece far from it; A stands apart on the ground. A
+    // strip under B holds B's large piece though B is not yet rigid (the stray piece hangs): it is
+    // kept, the stray piece is cut off, and B stands on its strip instead of failing the card.
+    SegmentPainter p(smallCard());
+    p.add(120, 60, 180, 100, 0.5);         // A
+    const int b = p.add(20, 40, 60, 70, 0.4);  // B
+    p.paint(b, 80, 10, 83, 13);
+    const LayerSet set = buildLayers(p.result(), smallCard(), LayerParams{});
+    ASSERT_EQ(set.layers.size(), 2u);
+    RefinementParams keepSlivers;
+    keepSlivers.minLayerAreaMm2 = 0;
+    const RefinementResult r = refine(set, LayerParams{}, LayoutParams{}, keepSlivers);
+    ASSERT_TRUE(r.failure.empty()) << r.failure << "\n" << allLines(r);
+    EXPECT_TRUE(r.stability.rigid) << allLines(r);
+    ASSERT_EQ(r.layout.layers.layers.size(), 2u) << allLines(r);
+    const int floating = r.layout.layers.layers[0].touchesGround ? 2 : 1;
+    EXPECT_EQ(holdOf(r, floating).kind, HoldKind::GroundStrip) << holdOf(r, floating).describe();
+    EXPECT_NE(allLines(r).find("cut off 9 px"), std::string::npos) << allLines(r);
+}
+
 TEST(Refinement, MaxLayersMakesASimplerCard)
 {
     RefinementParams one;

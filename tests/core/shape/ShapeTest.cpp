@@ -218,7 +218,7 @@ TEST(Segments, TwoBoxesBecomeTwoSegments)
     for (const StageTime& t : r.times) EXPECT_GE(t.milliseconds, 0.0);
     std::vector<std::string> names;
     for (const StageTime& t : r.times) names.push_back(t.stage);
-    EXPECT_EQ(names, (std::vector<std::string>{"shading", "depth", "edges", "pieces", "segments", "merge", "depths", "paste"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"shading", "depth", "edges", "pieces", "segments", "bands", "merge", "depths", "paste"}));
 }
 
 // A 40 x 20 silhouette cut by a vertical edge line at column 8: a 3-px sliver (columns 5..7) and
@@ -294,6 +294,41 @@ TEST(Segments, ComponentWithoutSurvivorKeepsItsLargestPiece)
     EXPECT_EQ(survivors, 1);
     expectPartition(segments, cov, 2);
     EXPECT_EQ(segments.at(40, 11), segments.at(56, 11));  // The whole bar is one segment.
+}
+
+TEST(Segments, DepthBandsCutASmoothDomeIntoLayersByDepth)
+{
+    // A sphere lit from the viewer (k = 0 lights all of it): no edge inside, one segment, though
+    // its surface spans 30 mm of depth.
+    const CardSpec card = cardWithView(160, 120);
+    const ProjectionMaps maps = project(sceneInCardCoordinates(makeSphere({0, 60, 0}, 30)), card);
+    ShapeParams params;
+    params.light = {0, 0, 1};
+    params.k = 0;
+    const ShapeResult plain = runShapeStage(maps, params);
+    ASSERT_EQ(plain.segmentInfo.size(), 1u);
+
+    params.depthBandMm = 6;
+    const ShapeResult banded = runShapeStage(maps, params);
+    ASSERT_GE(banded.segmentInfo.size(), 2u);
+    expectPartition(banded.segments, maps.coverage, static_cast<int>(banded.segmentInfo.size()));
+    // The cap facing the viewer is one segment, and it holds only the first band's depths.
+    const int cap = labelAt(banded.segments, card, {0.5, 60.5});
+    long silhouette = 0;
+    std::map<int, long> size;
+    for (std::size_t i = 0; i < maps.coverage.pixels.size(); ++i) {
+        if (!maps.coverage.pixels[i]) continue;
+        ++silhouette;
+        ++size[banded.segments.pixels[i]];
+        if (banded.segments.pixels[i] == cap) {
+            EXPECT_GE(maps.distanceMm.pixels[i], maps.nearestMm - 6.0 - 1.0);
+        }
+    }
+    // No sliver: every band piece holds at least 1 % of the silhouette.
+    for (const auto& [label, n] : size) EXPECT_GE(n * 100, silhouette) << "segment " << label;
+    // The rim, where the sphere turns away faster than 45°, is thinner than a band and is not a layer
+    // of its own: fewer segments than the five bands 30 mm of depth would give.
+    EXPECT_LT(banded.segmentInfo.size(), 5u);
 }
 
 TEST(Merges, PointsOfTwoBoxesMergeIntoOneSegment)
@@ -464,6 +499,9 @@ TEST(ShapeParams, ValidationNamesTheParameter)
     p = {};
     p.erodePx = 101;
     expectName(p, "--erode");
+    p = {};
+    p.depthBandMm = -1;
+    expectName(p, "--depth-band");
     p = {};
     p.light = {0, 0, 0};
     expectName(p, "--light");

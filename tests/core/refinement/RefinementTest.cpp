@@ -47,6 +47,14 @@ std::string allLines(const RefinementResult& r)
     return s;
 }
 
+/// The refinement of painted layers with no sliver absorbed first (the stray pieces under test stay).
+RefinementResult refineKeepingSlivers(const SegmentPainter& p)
+{
+    RefinementParams keepSlivers;
+    keepSlivers.minLayerAreaMm2 = 0;
+    return refine(buildLayers(p.result(), smallCard(), LayerParams{}), LayerParams{}, LayoutParams{}, keepSlivers);
+}
+
 } // namespace
 
 TEST(Refinement, ALayerWithinOneStepStandsBehindWhatItRestsOnAndOnItsShelf)
@@ -151,11 +159,8 @@ TEST(Refinement, AnUnheldPieceIsCutOffInsteadOfFailingTheCard)
     SegmentPainter p(smallCard());
     const int a = p.add(40, 60, 160, 100, 0.5);
     p.paint(a, 20, 10, 23, 13);
-    const LayerSet set = buildLayers(p.result(), smallCard(), LayerParams{});
-    ASSERT_EQ(set.layers.size(), 1u);
-    RefinementParams keepSlivers;
-    keepSlivers.minLayerAreaMm2 = 0;
-    const RefinementResult r = refine(set, LayerParams{}, LayoutParams{}, keepSlivers);
+    ASSERT_EQ(buildLayers(p.result(), smallCard(), LayerParams{}).layers.size(), 1u);
+    const RefinementResult r = refineKeepingSlivers(p);
     ASSERT_TRUE(r.failure.empty()) << r.failure << "\n" << allLines(r);
     EXPECT_TRUE(r.stability.rigid);
     ASSERT_EQ(r.layout.layers.layers.size(), 1u);
@@ -172,11 +177,8 @@ TEST(Refinement, AStripThatStandsALayersLargerPieceIsKeptWhileASmallerPieceHangs
     p.add(120, 60, 180, 100, 0.5);         // A
     const int b = p.add(20, 40, 60, 70, 0.4);  // B
     p.paint(b, 80, 10, 83, 13);
-    const LayerSet set = buildLayers(p.result(), smallCard(), LayerParams{});
-    ASSERT_EQ(set.layers.size(), 2u);
-    RefinementParams keepSlivers;
-    keepSlivers.minLayerAreaMm2 = 0;
-    const RefinementResult r = refine(set, LayerParams{}, LayoutParams{}, keepSlivers);
+    ASSERT_EQ(buildLayers(p.result(), smallCard(), LayerParams{}).layers.size(), 2u);
+    const RefinementResult r = refineKeepingSlivers(p);
     ASSERT_TRUE(r.failure.empty()) << r.failure << "\n" << allLines(r);
     EXPECT_TRUE(r.stability.rigid) << allLines(r);
     ASSERT_EQ(r.layout.layers.layers.size(), 2u) << allLines(r);

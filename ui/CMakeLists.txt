@@ -1,10 +1,15 @@
 # origamic_ui: Qt widgets of the studio. VTK stays PRIVATE: public headers only forward-declare it.
 # Debian's VTK Qt module is built for Qt 5, so VTK is hosted in a plain QOpenGLWidget instead and the
 # VTK components are listed explicitly (without them find_package drags in GUISupportQt / Qt 5).
-# Not InteractionStyle: through FiltersExtraction it needs MPI, whose find module needs language C.
+# InteractionStyle is not asked for as a component: through FiltersExtraction that would find MPI, whose
+# find module needs language C. Its imported target exists anyway (VTK imports every module's target), so
+# below its library file is linked (the target itself would pull in VTK::mpi) and the module auto-initialised.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMath CommonTransforms
              FiltersCore FiltersSources RenderingCore RenderingOpenGL2 RenderingUI)
+if(NOT TARGET VTK::InteractionStyle)
+  message(FATAL_ERROR "VTK has no InteractionStyle module (Debian package libvtk9-dev)")
+endif()
 
 # origamic_locale: what both programs share and the command line may link (QtCore only): the language,
 # the printed card's words, what holds each layer, the bundled sample's place.
@@ -41,5 +46,7 @@ set_target_properties(origamic_ui PROPERTIES AUTOMOC ON)
 target_include_directories(origamic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_ui
   PUBLIC origamic_core origamic_locale origamic_options Qt6::Widgets Qt6::OpenGLWidgets
-  PRIVATE Qt6::OpenGL ${VTK_LIBRARIES})
-vtk_module_autoinit(TARGETS origamic_ui MODULES ${VTK_LIBRARIES})
+  PRIVATE Qt6::OpenGL ${VTK_LIBRARIES} $<TARGET_FILE:VTK::InteractionStyle>)
+# Every render window interactor asks VTK's object factory for its default style at construction:
+# with InteractionStyle registered it gets one instead of a warning on stderr at each start.
+vtk_module_autoinit(TARGETS origamic_ui MODULES ${VTK_LIBRARIES} VTK::InteractionStyle)

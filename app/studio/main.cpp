@@ -31,43 +31,87 @@ QString languageFromSettings()
         : stored;
 }
 
+// The studio's command line; --help and --version are answered before any window system is needed.
+struct StudioOptions {
+    QCommandLineParser parser;
+    QCommandLineOption screenshot{
+        QStringLiteral("screenshot"),
+        StudioMain::tr("Open the file, wait until the card is made, save a picture of the window to FILE and quit."),
+        QStringLiteral("FILE")};
+    QCommandLineOption language{QStringLiteral("language"),
+                                StudioMain::tr("Use language L for this session: en, zh_CN or zh_TW."), QStringLiteral("L")};
+
+    StudioOptions()
+    {
+        parser.setApplicationDescription(StudioMain::tr("Turns a 3D model into an origamic-architecture pop-up card."));
+        parser.addHelpOption();
+        parser.addVersionOption();
+        parser.addPositionalArgument(QStringLiteral("file"),
+                                     StudioMain::tr("A model (OBJ, PLY, STL, OFF, glTF) or an .oaproj project."),
+                                     QStringLiteral("[MODEL|PROJECT]"));
+        parser.addOption(screenshot);
+        parser.addOption(language);
+    }
+
+    /// Parses the arguments (help, version and bad options print and exit there), then applies --language.
+    /// Returns 0, or 2 for a language that does not exist.
+    int process(const QCoreApplication& app)
+    {
+        parser.process(app);
+        if (parser.isSet(language)) {
+            const std::optional<QString> code = origamic::ui::languageOf(parser.value(language));
+            if (!code || !origamic::ui::applyLanguage(*code)) {
+                fprintf(stderr, "%s\n",
+                        qPrintable(StudioMain::tr("origamic-studio: --language: expected en, zh_CN or zh_TW, got \"%1\"")
+                                       .arg(parser.value(language))));
+                return 2;
+            }
+        }
+        return 0;
+    }
+};
+
+// Whether argv asks only for text (help or version): then no QApplication, which needs a display, is made.
+bool asksForText(int argc, char** argv)
+{
+    for (int i = 1; i < argc; ++i) {
+        const QLatin1String arg(argv[i]);
+        if (arg == QLatin1String("--")) return false;
+        if (arg == QLatin1String("-h") || arg == QLatin1String("-?") || arg == QLatin1String("--help")
+            || arg == QLatin1String("--help-all") || arg == QLatin1String("-v") || arg == QLatin1String("--version"))
+            return true;
+    }
+    return false;
+}
+
+void nameApplication()
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("Origamic"));
+    QCoreApplication::setApplicationName(QStringLiteral("Origamic Studio"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(ORIGAMIC_VERSION));
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
     origamic::retainLargeAllocations();  // before any thread starts: one heap for all (common/Memory.h)
+    if (asksForText(argc, argv)) {
+        const QCoreApplication textOnly(argc, argv);
+        nameApplication();
+        origamic::ui::applyLanguage(languageFromSettings());
+        StudioOptions options;
+        return options.process(textOnly);
+    }
     QApplication app(argc, argv);
-    QCoreApplication::setOrganizationName(QStringLiteral("Origamic"));
-    QCoreApplication::setApplicationName(QStringLiteral("Origamic Studio"));
-    QCoreApplication::setApplicationVersion(QStringLiteral(ORIGAMIC_VERSION));
+    nameApplication();
     QGuiApplication::setDesktopFileName(QStringLiteral("origamic-studio"));
     origamic::ui::applyLanguage(languageFromSettings());
 
-    QCommandLineParser parser;
-    parser.setApplicationDescription(StudioMain::tr("Turns a 3D model into an origamic-architecture pop-up card."));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    parser.addPositionalArgument(QStringLiteral("file"), StudioMain::tr("A model (OBJ, PLY, STL, OFF, glTF) or an .oaproj project."),
-                                 QStringLiteral("[MODEL|PROJECT]"));
-    const QCommandLineOption screenshot(
-        QStringLiteral("screenshot"),
-        StudioMain::tr("Open the file, wait until the card is made, save a picture of the window to FILE and quit."),
-        QStringLiteral("FILE"));
-    const QCommandLineOption language(QStringLiteral("language"),
-                                      StudioMain::tr("Use language L for this session: en, zh_CN or zh_TW."),
-                                      QStringLiteral("L"));
-    parser.addOption(screenshot);
-    parser.addOption(language);
-    parser.process(app);
-    if (parser.isSet(language)) {
-        const std::optional<QString> code = origamic::ui::languageOf(parser.value(language));
-        if (!code || !origamic::ui::applyLanguage(*code)) {
-            fprintf(stderr, "%s\n",
-                    qPrintable(StudioMain::tr("origamic-studio: --language: expected en, zh_CN or zh_TW, got \"%1\"")
-                                   .arg(parser.value(language))));
-            return 2;
-        }
-    }
+    StudioOptions options;
+    if (const int rc = options.process(app); rc != 0) return rc;
+    const QCommandLineParser& parser = options.parser;
+    const QCommandLineOption& screenshot = options.screenshot;
 
     origamic::ui::Studio studio;
     origamic::ui::MainWindow* window = studio.window();

@@ -49,6 +49,12 @@ if(ORIGAMIC_XVFB_RUN)
   set_tests_properties(ui.studio_smoke PROPERTIES TIMEOUT 300)
 endif()
 
+# --help and --version need no display: run with none at all, so no xvfb-run.
+add_test(NAME ui.studio_command_line
+         COMMAND ${CMAKE_COMMAND} -DSTUDIO=$<TARGET_FILE:origamic-studio> -DVERSION=${PROJECT_VERSION}
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/command-line -P ${CMAKE_CURRENT_SOURCE_DIR}/StudioCommandLine.cmake)
+set_tests_properties(ui.studio_command_line PROPERTIES TIMEOUT 120)
+
 # The language switch needs the translations the programs embed (built by app/'s lrelease step).
 get_target_property(origamic_qm_files origamic ORIGAMIC_QM_FILES)
 qt_add_resources(test_main_window "test_main_window_translations" PREFIX /i18n BASE ${PROJECT_BINARY_DIR}/app

@@ -1,5 +1,6 @@
 # Runs `origamic-studio --screenshot OUT` with no model argument under Xvfb: it must open the bundled
-# bunny, make the card and write a real picture (a PNG of window size, not a blank one), exit 0.
+# bunny, make the card and write a real picture (a PNG of window size, not a blank one), exit 0, and
+# print no VTK warning or error on the way (a normal start is silent).
 file(REMOVE ${OUT})
 get_filename_component(dir ${OUT} DIRECTORY)
 file(MAKE_DIRECTORY ${dir})
@@ -10,6 +11,9 @@ execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${STUDIO} --l
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 240)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "origamic-studio exited with ${rc}\n${out}\n${err}")
+endif()
+if(err MATCHES "vtkInteractionStyle|WARN\\||ERR\\||Warning: In |ERROR: In ")  # VTK logs either way
+  message(FATAL_ERROR "origamic-studio printed VTK diagnostics on stderr:\n${err}")
 endif()
 if(NOT EXISTS ${OUT})
   message(FATAL_ERROR "origamic-studio wrote no screenshot at ${OUT}")

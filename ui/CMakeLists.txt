@@ -28,6 +28,7 @@ add_library(origamic_ui STATIC
   views/SegmentCanvas.h views/SegmentCanvas.cpp
   views/LayoutView.h views/LayoutView.cpp
   views/ParametersPanel.h views/ParametersPanel.cpp
+  views/VerticalScrollArea.h
   document/Parameters.h document/Parameters.cpp
   document/StudioDocument.h document/StudioDocument.cpp
   document/PipelineRunner.h document/PipelineRunner.cpp

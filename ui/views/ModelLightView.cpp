@@ -1,5 +1,6 @@
 #include "views/ModelLightView.h"
 
+#include "views/VerticalScrollArea.h"
 #include "vtk/VtkOpenGLWidget.h"
 
 #include <QCheckBox>
@@ -143,6 +144,7 @@ QDoubleSpinBox* makeSpin(double lo, double hi, double step, int decimals, bool w
     s->setSuffix(suffix);
     s->setKeyboardTracking(false);  // react on Enter / arrows, not on every typed digit
     s->setAccelerated(true);
+    s->setMinimumWidth(s->sizeHint().width());  // a narrow dock must not cut the numbers short
     return s;
 }
 
@@ -567,7 +569,9 @@ ModelLightView::ModelLightView(QWidget* parent) : QWidget(parent), d(std::make_u
     d->gl->setMinimumSize(320, 240);
     d->gl->setToolTip(tr("Drag to rotate the model. Shift+drag, or drag the sun, to move the light."));
 
-    auto* panel = new QWidget(this);
+    // The fields scroll on a short screen rather than squeeze the view or each other.
+    auto* panelScroll = new VerticalScrollArea(this);
+    auto* panel = new QWidget(panelScroll);
     auto* panelLayout = new QVBoxLayout(panel);
     panelLayout->setContentsMargins(0, 0, 0, 0);
 
@@ -616,9 +620,10 @@ ModelLightView::ModelLightView(QWidget* parent) : QWidget(parent), d(std::make_u
     panelLayout->addWidget(hint);
     panelLayout->addStretch(1);
 
+    panelScroll->setWidget(panel);
     auto* layout = new QHBoxLayout(this);
     layout->addWidget(d->gl, 1);
-    layout->addWidget(panel, 0);
+    layout->addWidget(panelScroll, 0);
 
     d->buildPipeline();
     d->layoutCard();

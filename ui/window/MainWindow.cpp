@@ -39,7 +39,10 @@
 #include <QMenuBar>
 #include <QProgressBar>
 #include <QScopedValueRollback>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
+#include <QShowEvent>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -174,7 +177,6 @@ void MainWindow::buildDocks()
     modelColumn->addLayout(modelRow);
     modelView_ = new ModelLightView(modelPanel);
     modelView_->setObjectName(QStringLiteral("modelLightView"));
-    modelView_->setMinimumSize(320, 220);
     modelColumn->addWidget(modelView_, 1);
     modelView_->vtkWidget()->installEventFilter(this);  // mouse press/release bracket one undo step
     connect(modelChoice_, &QComboBox::currentIndexChanged, this, [this](int index) {
@@ -197,7 +199,6 @@ void MainWindow::buildDocks()
 
     params_ = new ParametersPanel(this);
     params_->setObjectName(QStringLiteral("parametersPanel"));
-    params_->setMinimumWidth(300);
     QDockWidget* paramDock = dock(params_, tr("Parameters"), "dockParameters", Qt::RightDockWidgetArea);
 
     history_ = new QUndoView(doc_->undoStack(), this);
@@ -213,7 +214,12 @@ void MainWindow::buildDocks()
     QDockWidget* graphDock = dock(graph_, tr("Layer graph"), "dockLayerGraph", Qt::BottomDockWidgetArea);
     teaching_ = new TeachingPanel(this);
     teaching_->setObjectName(QStringLiteral("teachingPanel"));
-    QDockWidget* teachingDock = dock(teaching_, tr("Teaching"), "dockTeaching", Qt::BottomDockWidgetArea);
+    // Its explanations are taller than the graph's dock on a laptop screen: they scroll instead.
+    auto* teachingScroll = new QScrollArea(this);
+    teachingScroll->setWidget(teaching_);
+    teachingScroll->setWidgetResizable(true);
+    teachingScroll->setFrameShape(QFrame::NoFrame);
+    QDockWidget* teachingDock = dock(teachingScroll, tr("Teaching"), "dockTeaching", Qt::BottomDockWidgetArea);
     tabifyDockWidget(graphDock, teachingDock);
     graphDock->raise();
     // The teaching panel and the 3D preview are the costliest views to refresh (bench_views): a hidden
@@ -418,7 +424,9 @@ void MainWindow::connectDocument()
 void MainWindow::restoreArrangement()
 {
     QSettings s;
-    resize(1400, 900);
+    // The default size, no larger than the screen: a 1366 x 768 laptop shows the whole window.
+    const QRect screenArea = screen() ? screen()->availableGeometry() : QRect(0, 0, 1400, 900);
+    resize(std::min(1400, screenArea.width()), std::min(900, screenArea.height()));
     restoreGeometry(s.value(settings::windowGeometry).toByteArray());
     restoreState(s.value(settings::windowState).toByteArray());
 }
@@ -855,6 +863,18 @@ QStringList MainWindow::orphanedRecoveryFiles()
         }
     }
     return orphans;
+}
+
+void MainWindow::showEvent(QShowEvent* event)
+{
+    QMainWindow::showEvent(event);
+    if (shownOnce_ || !screen()) return;
+    shownOnce_ = true;
+    // Laying out the docks can grow the window past the size asked for (wrapped texts measured narrow
+    // first); on the screen it is shown on, it is cut back to what that screen holds.
+    const QRect screenArea = screen()->availableGeometry();
+    if (width() > screenArea.width() || height() > screenArea.height())
+        resize(std::min(width(), screenArea.width()), std::min(height(), screenArea.height()));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

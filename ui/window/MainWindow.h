@@ -80,6 +80,7 @@ signals:
     void languageChangeRequested(const QString& code);
 
 protected:
+    void showEvent(QShowEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
 
@@ -153,6 +154,7 @@ private:
     quint64 wheelGesture_ = 0;  ///< The wheel's current burst in the model view.
     QElapsedTimer wheelClock_;  ///< Since the last wheel notch.
     bool syncing_ = false;  ///< Document → widgets: widget signals are echoes, not edits.
+    bool shownOnce_ = false;
     int currentModel_ = 0;
 };
 

@@ -23,7 +23,9 @@
 #include <QPushButton>
 #include <QSet>
 #include <QSignalSpy>
+#include <QScrollBar>
 #include <QTest>
+#include <QWheelEvent>
 #include <QTimer>
 #include <QUndoStack>
 
@@ -109,10 +111,10 @@ int redness(LayerGraphView& view, const QPointF& scenePoint)
     return c.red() - c.green();
 }
 
-// Shows hand-made layers at a size where every node is easy to hit.
+// Shows hand-made layers at a size where every node is easy to hit, all of them at a readable zoom.
 bool showLayers(LayerGraphView& view, const LayerSet& set)
 {
-    view.resize(1400, 640);
+    view.resize(1800, 640);
     view.setLayers(set);
     view.show();
     return QTest::qWaitForWindowExposed(&view);
@@ -311,6 +313,66 @@ private slots:
         for (const auto& a : view.model()->nodes())
             for (const auto& b : view.model()->nodes())
                 if (a.id < b.id) QVERIFY(!view.nodeRect(a.id).intersects(view.nodeRect(b.id)));
+    }
+
+    void manyLayersStayReadableAndScroll()
+    {
+        // Twelve strips stacked from the ground up, each deeper than the one below: twelve ranks.
+        origamic::test::SegmentPainter p(origamic::CardSpec{100, 100, 2});
+        for (int i = 0; i < 12; ++i) p.add(40, 100 - 8 * (i + 1), 120, 100 - 8 * i, 0.05 + 0.075 * i);
+        const LayerSet set = origamic::buildLayers(p.result(), origamic::CardSpec{100, 100, 2}, origamic::LayerParams{});
+        LayerGraphView view;
+        view.resize(900, 300);  // the dock's share of a laptop screen
+        view.setLayers(set);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        QCOMPARE(view.model()->layerCount(), 12);
+        QVERIFY2(view.model()->columnCount() >= 12, qPrintable(QString::number(view.model()->columnCount())));
+        // The smallest node text, as drawn at the view's zoom, in points on this screen.
+        const auto textPt = [&] { return LayerGraphView::kSmallestTextPx * view.zoom() * 72.0 / view.logicalDpiY(); };
+        QVERIFY2(textPt() >= 9.0 - 1e-9, qPrintable(QString::number(textPt())));
+        saveShot(view.grab().toImage(), QStringLiteral("layer-graph-12-layers.png"));
+        const QRect node = view.mapFromScene(view.nodeRect(1)).boundingRect();
+        QVERIFY2(node.height() >= 100, qPrintable(QString::number(node.height())));
+        // Too wide for the dock: a scroll bar reaches the rest, starting from the ground's column.
+        QVERIFY(view.horizontalScrollBar()->isVisible());
+        QVERIFY(view.horizontalScrollBar()->maximum() > 0);
+        QVERIFY(view.viewport()->rect().contains(view.mapFromScene(view.nodeCentre(view.model()->ground()))));
+        // The plain wheel scrolls, Ctrl+wheel zooms.
+        const double readable = view.zoom();
+        const QPoint mid = view.viewport()->rect().center();
+        const auto wheel = [&](Qt::KeyboardModifiers mods, int dy) {
+            QWheelEvent ev(QPointF(mid), QPointF(view.viewport()->mapToGlobal(mid)), QPoint(), QPoint(0, dy), Qt::NoButton,
+                           mods, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(view.viewport(), &ev);
+        };
+        wheel(Qt::NoModifier, -120);
+        QCOMPARE(view.zoom(), readable);
+        wheel(Qt::ControlModifier, 120);
+        QVERIFY(view.zoom() > readable);
+        view.zoomOutAction()->trigger();
+        view.zoomOutAction()->trigger();
+        QVERIFY(view.zoom() < readable);
+        // A zoom of the user's own survives a resize; the +/- keys work in the view.
+        const double chosen = view.zoom();
+        view.resize(1000, 320);
+        QCOMPARE(view.zoom(), chosen);
+        view.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&view));
+        view.setFocus();
+        QTest::keyClick(&view, Qt::Key_Plus);
+        QVERIFY(view.zoom() > chosen);
+        // Fit all: the whole graph in view, an overview whatever its text size.
+        view.fitAllAction()->trigger();
+        const QRect all = view.mapFromScene(view.nodeRect(view.model()->ground()).united(
+                                                view.nodeRect(view.model()->backdrop())))
+                              .boundingRect();
+        QVERIFY2(view.viewport()->rect().contains(all), qPrintable(QStringLiteral("%1 %2").arg(all.left()).arg(all.right())));
+        // Fit selection: the chosen layer, large enough to read again.
+        view.selectLayer(7);
+        view.fitSelectionAction()->trigger();
+        QVERIFY(view.viewport()->rect().contains(view.mapFromScene(view.nodeRect(7)).boundingRect()));
+        QVERIFY2(textPt() >= 9.0 - 1e-9, qPrintable(QString::number(textPt())));
     }
 
     void dragAsksForMoveToRank()

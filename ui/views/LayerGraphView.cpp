@@ -1,5 +1,6 @@
 #include "views/LayerGraphView.h"
 
+#include <QAction>
 #include <QContextMenuEvent>
 #include <QGraphicsItem>
 #include <QGraphicsScene>
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace origamic::ui {
 
@@ -84,7 +86,7 @@ void paintBadge(QPainter* p, const QPointF& c, double r, LayerGraphModel::Rigidi
         p->drawLine(c + QPointF(-k, -k), c + QPointF(k, k));
         p->drawLine(c + QPointF(-k, k), c + QPointF(k, -k));
     } else {
-        p->setFont(uiFont(r * 1.3, true));
+        p->setFont(uiFont(LayerGraphView::kSmallestTextPx, true));
         p->drawText(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r), Qt::AlignCenter, QStringLiteral("?"));
     }
 }
@@ -165,7 +167,7 @@ public:
                                                           : LayerGraphView::tr("Backdrop");
         p->drawText(title, Qt::AlignVCenter | Qt::AlignLeft, name);
         if (layer) {
-            p->setFont(uiFont(11));
+            p->setFont(uiFont(LayerGraphView::kSmallestTextPx));
             p->drawText(QRectF(b.right() - 78, b.top(), 48, kHeaderHeight), Qt::AlignVCenter | Qt::AlignRight,
                         LayerGraphView::tr("r%1").arg(node_.rank));
             paintBadge(p, QPointF(b.right() - 15, b.top() + kHeaderHeight / 2), 8, node_.rigidity);
@@ -173,7 +175,7 @@ public:
 
         const double top = b.top() + kHeaderHeight;
         if (!layer) {
-            p->setFont(uiFont(11.5));
+            p->setFont(uiFont(LayerGraphView::kSmallestTextPx));
             p->setPen(kTextDim);
             const int held = int(node_.kind == Kind::Ground ? view_->model()->children(node_.id).size()
                                                             : view_->model()->parents(node_.id).size());
@@ -205,7 +207,7 @@ public:
         p->setFont(uiFont(12.5, true));
         p->drawText(QRectF(tx, top + 6, tw, 18), Qt::AlignLeft | Qt::AlignVCenter,
                     LayerGraphView::tr("depth %1 mm").arg(node_.distanceMm, 0, 'f', 1));
-        p->setFont(uiFont(11.5));
+        p->setFont(uiFont(LayerGraphView::kSmallestTextPx));
         p->setPen(kTextDim);
         p->drawText(QRectF(tx, top + 25, tw, 16), Qt::AlignLeft | Qt::AlignVCenter,
                     LayerGraphView::tr("area %1 mm²").arg(node_.areaMm2, 0, 'f', 0));
@@ -362,11 +364,29 @@ LayerGraphView::LayerGraphView(QWidget* parent)
     setTransformationAnchor(QGraphicsView::AnchorUnderMouse);
     setResizeAnchor(QGraphicsView::AnchorViewCenter);
     setViewportUpdateMode(QGraphicsView::FullViewportUpdate); // The column highlight spans the view.
-    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    // A graph of many ranks is shown at a readable zoom and scrolled, not shrunk until nothing reads.
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     setFrameShape(QFrame::NoFrame);
     setMinimumSize(240, 180);
     setFocusPolicy(Qt::StrongFocus);
+    const auto action = [this](const QString& text, const char* name, const QList<QKeySequence>& keys,
+                               const std::function<void()>& slot) {
+        auto* a = new QAction(text, this);
+        a->setObjectName(QLatin1String(name));
+        a->setShortcuts(keys);
+        a->setShortcutContext(Qt::WidgetWithChildrenShortcut);  // the other views keep their own keys
+        connect(a, &QAction::triggered, this, slot);
+        addAction(a);
+        return a;
+    };
+    zoomIn_ = action(tr("Zoom in"), "graphZoomIn", {QKeySequence::ZoomIn, QKeySequence(Qt::Key_Plus), QKeySequence(Qt::Key_Equal)},
+                     [this] { zoomBy(1.25); });
+    zoomOut_ = action(tr("Zoom out"), "graphZoomOut", {QKeySequence::ZoomOut, QKeySequence(Qt::Key_Minus)},
+                      [this] { zoomBy(1 / 1.25); });
+    fitAll_ = action(tr("Fit all"), "graphFitAll", {QKeySequence(Qt::Key_F)}, [this] { fitToGraph(); });
+    fitSelection_ = action(tr("Fit selection"), "graphFitSelection", {QKeySequence(Qt::SHIFT | Qt::Key_F)},
+                           [this] { fitToSelection(); });
     connect(model_, &LayerGraphModel::graphReset, this, &LayerGraphView::rebuild);
     connect(scene_, &QGraphicsScene::selectionChanged, this, &LayerGraphView::onSelectionChanged);
 }
@@ -397,7 +417,7 @@ void LayerGraphView::rebuild()
     edgeItems_.clear();
     selection_.clear();
     syncing_ = false;
-    userZoomed_ = false;
+    framing_ = Framing::Readable;
     const auto& nodes = model_->nodes();
     std::vector<int> column;
     std::vector<double> height;
@@ -436,11 +456,10 @@ void LayerGraphView::rebuild()
     }
     graphRect_ = scene_->itemsBoundingRect();
     if (graphRect_.isEmpty()) graphRect_ = QRectF(-100, -100, 200, 200);
-    // Room above for the column headings, and a margin that lets nodes be dragged past the ends.
-    const QRectF headed = graphRect_.adjusted(0, -56, 0, 0);
-    graphRect_ = headed;
-    scene_->setSceneRect(headed.adjusted(-kColumnPitch, -kColumnPitch * 0.6, kColumnPitch, kColumnPitch * 0.6));
-    fitToGraph();
+    graphRect_ = graphRect_.adjusted(0, -56, 0, 0);  // room above for the column headings
+    // Scroll bars span the graph and no more: they show only when the readable zoom needs them.
+    scene_->setSceneRect(framedRect());
+    frameReadably();
 }
 
 QPointF LayerGraphView::nodeCentre(int node) const
@@ -618,10 +637,6 @@ void LayerGraphView::keyPressEvent(QKeyEvent* event)
             emit statusMessage(tr("Select two neighbouring layers (Ctrl+click) to merge them."));
         event->accept();
         return;
-    case Qt::Key_F:
-        fitToGraph();
-        event->accept();
-        return;
     default: break;
     }
     QGraphicsView::keyPressEvent(event);
@@ -660,7 +675,8 @@ void LayerGraphView::contextMenuEvent(QContextMenuEvent* event)
         menu.setToolTipsVisible(true);
         menu.addSeparator();
     }
-    menu.addAction(tr("Fit to view"), this, &LayerGraphView::fitToGraph);
+    fitSelection_->setEnabled(!selection_.empty());
+    menu.addActions({zoomIn_, zoomOut_, fitAll_, fitSelection_});
     menu.exec(event->globalPos());
 }
 
@@ -702,37 +718,87 @@ void LayerGraphView::drawBackground(QPainter* painter, const QRectF& rect)
         painter->setFont(uiFont(12, true));
         painter->drawText(QRectF(band.left(), top, band.width(), 20), Qt::AlignCenter, head);
         painter->setPen(kTextDim);
-        painter->setFont(uiFont(11));
+        painter->setFont(uiFont(kSmallestTextPx));
         painter->drawText(QRectF(band.left(), top + 18, band.width(), 18), Qt::AlignCenter, sub);
     }
+}
+
+QRectF LayerGraphView::framedRect() const { return graphRect_.adjusted(-24, -28, 24, 20); }
+
+double LayerGraphView::zoom() const { return transform().m11(); }
+
+double LayerGraphView::readableZoom() const
+{
+    const double ninePointPx = 9.0 * logicalDpiY() / 72.0;
+    return ninePointPx / kSmallestTextPx;
+}
+
+void LayerGraphView::setZoom(double zoom) { setTransform(QTransform::fromScale(zoom, zoom)); }
+
+void LayerGraphView::frameReadably()
+{
+    if (graphRect_.isEmpty()) return;
+    framing_ = Framing::Readable;
+    const QRectF all = framedRect();
+    const double fit = std::min(viewport()->width() / all.width(), viewport()->height() / all.height());
+    // Fitted when that reads; never below the readable zoom, nor blown up past 1:1 (text is drawn for it).
+    const double readable = readableZoom();
+    const double z = std::clamp(fit, readable, std::max(1.0, readable));
+    setZoom(z);
+    // Too big for the view: start where the graph starts, at the ground's column and the ground node.
+    const double halfW = viewport()->width() / (2 * z), halfH = viewport()->height() / (2 * z);
+    const double groundY = nodeItems_.empty() ? all.center().y() : nodeItems_[LayerGraphModel::ground()]->pos().y();
+    centerOn(QPointF(std::min(all.center().x(), all.left() + halfW),
+                     all.height() * z <= viewport()->height() ? all.center().y() : std::max(groundY, all.top() + halfH)));
 }
 
 void LayerGraphView::fitToGraph()
 {
     if (graphRect_.isEmpty()) return;
-    userZoomed_ = false;
-    fitInView(graphRect_.adjusted(-24, -28, 24, 20), Qt::KeepAspectRatio);
+    framing_ = Framing::All;
+    fitInView(framedRect(), Qt::KeepAspectRatio);
     // Never blow a small graph up past 1:1; text is drawn for that scale.
-    if (transform().m11() > 1.0) {
-        resetTransform();
+    if (zoom() > 1.0) {
+        setZoom(1.0);
         centerOn(graphRect_.center());
     }
 }
 
+void LayerGraphView::fitToSelection()
+{
+    QRectF area;
+    for (int node : selection_)
+        if (node >= 0 && node < int(nodeItems_.size()))
+            area = area.united(nodeItems_[static_cast<std::size_t>(node)]->sceneBoundingRect());
+    if (area.isEmpty()) return fitToGraph();
+    framing_ = Framing::User;
+    area.adjust(-40, -40, 40, 40);
+    const double fit = std::min(viewport()->width() / area.width(), viewport()->height() / area.height());
+    setZoom(std::min(fit, std::max(1.0, readableZoom())));
+    centerOn(area.center());
+}
+
+void LayerGraphView::zoomBy(double factor)
+{
+    const double z = zoom();
+    if ((factor > 1 && z > 4) || (factor < 1 && z < 0.05)) return;
+    framing_ = Framing::User;
+    scale(factor, factor);
+}
+
 void LayerGraphView::wheelEvent(QWheelEvent* event)
 {
-    const double factor = std::pow(1.0015, event->angleDelta().y());
-    const double current = transform().m11();
-    if ((factor > 1 && current > 4) || (factor < 1 && current < 0.05)) return;
-    userZoomed_ = true;
-    scale(factor, factor);
+    // Ctrl+wheel zooms about the pointer (the transformation anchor); the plain wheel scrolls.
+    if (!(event->modifiers() & Qt::ControlModifier)) return QGraphicsView::wheelEvent(event);
+    zoomBy(std::pow(1.0015, event->angleDelta().y()));
     event->accept();
 }
 
 void LayerGraphView::resizeEvent(QResizeEvent* event)
 {
     QGraphicsView::resizeEvent(event);
-    if (!userZoomed_) fitToGraph();
+    if (framing_ == Framing::Readable) frameReadably();
+    else if (framing_ == Framing::All) fitToGraph();
 }
 
 } // namespace origamic::ui

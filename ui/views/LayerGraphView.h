@@ -15,6 +15,7 @@
 
 #include <vector>
 
+class QAction;
 class QGraphicsScene;
 
 namespace origamic::ui {
@@ -30,7 +31,7 @@ public:
     ~LayerGraphView() override;
 
     LayerGraphModel* model() const { return model_; }
-    /// Shows the layer graph of `card` (see LayerGraphModel::setCard) and fits it into the view.
+    /// Shows the layer graph of `card` (see LayerGraphModel::setCard), framed readably (frameReadably).
     void setCard(const CardResult& card);
     void setLayers(const LayerSet& set, const StabilityReport* stability = nullptr);
 
@@ -49,11 +50,30 @@ public:
 
     static constexpr double kNodeWidth = 220;
     static constexpr double kColumnPitch = 272;
+    /// The smallest text the graph draws, in scene pixels (at zoom 1 one scene pixel is one screen pixel):
+    /// 9 pt at 96 dpi, so 1:1 reads on a common screen.
+    static constexpr int kSmallestTextPx = 12;
+    /// The zoom at which that text is 9 pt on this screen: the graph is never framed smaller than this.
+    double readableZoom() const;
+    /// Screen pixels per scene pixel.
+    double zoom() const;
+
+    QAction* zoomInAction() const { return zoomIn_; }
+    QAction* zoomOutAction() const { return zoomOut_; }
+    QAction* fitAllAction() const { return fitAll_; }
+    QAction* fitSelectionAction() const { return fitSelection_; }
 
 public slots:
     /// Selects a layer (graph node id) without emitting layerSelected; 0 clears the selection.
     void selectLayer(int layer);
+    /// Shows the graph at a readable zoom: all of it when it fits, else from the ground's column on.
+    /// New graphs and resizes frame it so until the user zooms.
+    void frameReadably();
+    /// Fits the whole graph into the view, however small its text gets (an overview on request).
     void fitToGraph();
+    /// Fits the selected nodes into the view, never zoomed in past a readable 1:1.
+    void fitToSelection();
+    void zoomBy(double factor);
     /// Checks and, if accepted, emits the edit; else emits statusMessage with the reason.
     bool requestMove(int node, int rank);
     bool requestDelete(int node, bool removeFromCard = false);
@@ -75,6 +95,9 @@ protected:
 
 private:
     friend class LayerGraphNodeItem;
+    enum class Framing { Readable, All, User };
+    void setZoom(double zoom);
+    QRectF framedRect() const;
     void rebuild();
     void onSelectionChanged();
     void nodeDragged(int node, double sceneX);
@@ -90,7 +113,11 @@ private:
     std::vector<int> selection_;
     QRectF graphRect_;
     bool syncing_ = false;
-    bool userZoomed_ = false;
+    Framing framing_ = Framing::Readable;  ///< What a resize keeps: readable framing, all of it, or the user's zoom.
+    QAction* zoomIn_ = nullptr;
+    QAction* zoomOut_ = nullptr;
+    QAction* fitAll_ = nullptr;
+    QAction* fitSelection_ = nullptr;
     int dragColumn_ = -1; ///< Column under a dragged node, −1 when nothing is dragged.
     bool dragAllowed_ = false;
 };

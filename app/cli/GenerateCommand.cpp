@@ -3,6 +3,7 @@
 #include "common/Error.h"
 #include "locale/BundledSample.h"
 #include "locale/HoldTexts.h"
+#include "locale/Plurals.h"
 #include "locale/PrintTexts.h"
 #include "mesh/Mesh.h"
 #include "output/Export.h"
@@ -171,10 +172,9 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
         scene.models.push_back({loadMesh(o.model), o.placement});
         const double loadMs = clock.elapsedMs();
         const Mesh& mesh = scene.models.front().mesh;
-        out << tr("read %1: %2 vertices, %3 triangles (%4 degenerate skipped) in %5 ms\n")
-                   .arg(q(o.model))
-                   .arg(mesh.positions.size())
-                   .arg(mesh.triangles.size())
+        out << tr("read %1: %2, %3 (%4 degenerate skipped) in %5 ms\n")
+                   .arg(q(o.model), tr("%n vert(ex|ices)", nullptr, int(mesh.positions.size())),
+                        tr("%n triangle(s)", nullptr, int(mesh.triangles.size())))
                    .arg(mesh.report.degenerateSkipped)
                    .arg(loadMs, 0, 'f', 1);
 

@@ -3,6 +3,7 @@
 #include "common/Error.h"
 #include "common/Stopwatch.h"
 #include "locale/BundledSample.h"
+#include "locale/Plurals.h"
 #include "mesh/Mesh.h"
 #include "projection/Projection.h"
 
@@ -152,11 +153,10 @@ int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
         scene.models.push_back({loadMesh(o.model), o.placement});
         const Mesh& mesh = scene.models.front().mesh;
         const double loadMs = clock.elapsedMs();
-        out << tr("read %1: %2 vertices, %3 triangles (%4 polygons triangulated, %5 degenerate skipped) in %6 ms\n")
-                   .arg(QString::fromStdString(o.model.string()))
-                   .arg(mesh.positions.size())
-                   .arg(mesh.triangles.size())
-                   .arg(mesh.report.polygonsTriangulated)
+        out << tr("read %1: %2, %3 (%4, %5 degenerate skipped) in %6 ms\n")
+                   .arg(QString::fromStdString(o.model.string()), tr("%n vert(ex|ices)", nullptr, int(mesh.positions.size())),
+                        tr("%n triangle(s)", nullptr, int(mesh.triangles.size())),
+                        tr("%n polygon(s) triangulated", nullptr, int(mesh.report.polygonsTriangulated)))
                    .arg(mesh.report.degenerateSkipped)
                    .arg(ms(loadMs));
 

@@ -3,6 +3,7 @@
 // recurses forever on a cyclic node graph, or sizes an allocation from a bogus count.
 
 #include "common/Error.h"
+#include "common/Plural.h"
 #include "mesh/MeshReaders.h"
 
 #include <vtk_jsoncpp.h>
@@ -102,8 +103,8 @@ private:
                 }
             }
             if (length > available)
-                fail(where, "declares " + std::to_string(length) + " bytes but only " + std::to_string(available) +
-                                " are present (truncated)");
+                fail(where, "declares " + counted(length, "byte", "bytes") + " but only " + std::to_string(available) +
+                                (available == 1 ? " is" : " are") + " present (truncated)");
             bufferLengths_.push_back(length);
         }
     }
@@ -165,9 +166,9 @@ private:
                 const std::uint64_t stride = v.stride ? v.stride : element;
                 // Divide rather than multiply so a huge count cannot overflow the check itself.
                 if (offset > v.length || v.length - offset < element || (v.length - offset - element) / stride < count - 1)
-                    fail(where, std::to_string(count) + " elements of " + std::to_string(element) +
-                                    " bytes do not fit in bufferView " + std::to_string(view) + " (" +
-                                    std::to_string(v.length) + " bytes)");
+                    fail(where, counted(count, "element", "elements") + " of " + counted(element, "byte", "bytes") +
+                                    (count == 1 ? " does" : " do") + " not fit in bufferView " + std::to_string(view) +
+                                    " (" + counted(v.length, "byte", "bytes") + ")");
             }
             accessorCount_.push_back(count);
             accessorType_.push_back(type);

@@ -2,6 +2,7 @@
 // triangles and drops degenerate ones, so every reader reports faults the same way.
 
 #include "common/Error.h"
+#include "common/Plural.h"
 #include "mesh/MeshReaders.h"
 
 #include <cmath>
@@ -59,7 +60,7 @@ Mesh buildMesh(RawMesh raw, const std::string& file, const std::string& format)
             if (v < 0 || static_cast<std::uint64_t>(v) >= nv)
                 throw InputError(file, faceLocation(raw, f),
                                  "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
-                                     ", out of range (the file has " + std::to_string(nv) + " vertices)");
+                                     ", out of range (the file has " + counted(nv, "vertex", "vertices") + ")");
         }
         if (corners < 3) {
             ++mesh.report.linesOrPointsSkipped;  // a "face" with one or two corners is a point or a line
@@ -82,11 +83,13 @@ Mesh buildMesh(RawMesh raw, const std::string& file, const std::string& format)
     if (mesh.triangles.empty()) {
         std::string why = "no triangles";
         if (mesh.report.polygonsRead == 0 && mesh.report.linesOrPointsSkipped > 0)
-            why += " (only " + std::to_string(mesh.report.linesOrPointsSkipped) + " line or point cells)";
+            why += " (only " + counted(mesh.report.linesOrPointsSkipped, "line or point cell", "line or point cells") + ")";
         else if (mesh.report.degenerateSkipped > 0)
-            why += " (all " + std::to_string(mesh.report.degenerateSkipped) + " triangles are degenerate)";
+            why += mesh.report.degenerateSkipped == 1
+                ? std::string(" (its one triangle is degenerate)")
+                : " (all " + std::to_string(mesh.report.degenerateSkipped) + " triangles are degenerate)";
         else if (nv > 0)
-            why += " (" + std::to_string(nv) + " vertices but no faces)";
+            why += " (" + counted(nv, "vertex", "vertices") + " but no faces)";
         throw InputError(file, "", why);
     }
     mesh.positions = std::move(raw.positions);

@@ -2,6 +2,7 @@
 // the bytes: every count is checked against what is left before anything is reserved.
 
 #include "common/Error.h"
+#include "common/Plural.h"
 #include "mesh/MeshReaders.h"
 
 #include <algorithm>
@@ -143,9 +144,9 @@ RawMesh readOff(const std::string& bytes, const std::string& file)
     if (nv > std::numeric_limits<std::uint32_t>::max() || nf > std::numeric_limits<std::uint32_t>::max() ||
         minBytes > tok.remaining() + 1)
         throw InputError(file, at(headerLine),
-                         "header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-                             " faces but only " + std::to_string(tok.remaining()) +
-                             " bytes follow: the file is truncated or the counts are absurd");
+                         "header declares " + counted(nv, "vertex", "vertices") + " and " + counted(nf, "face", "faces") +
+                             " but only " + counted(tok.remaining(), "byte follows", "bytes follow") +
+                             ": the file is truncated or the counts are absurd");
 
     RawMesh raw;
     raw.positions.reserve(nv);
@@ -158,7 +159,7 @@ RawMesh readOff(const std::string& bytes, const std::string& file)
             if (k == 0) line = tok.line();
             if (t.empty())
                 throw InputError(file, at(tok.line()), "unexpected end of file: truncated after " + std::to_string(i) +
-                                                           " of " + std::to_string(nv) + " vertices");
+                                                           " of " + counted(nv, "vertex", "vertices"));
             if (!parseDouble(t, c[k]))
                 throw InputError(file, at(tok.line()), "vertex " + std::to_string(i) + ": bad coordinate " + quoted(t));
         }
@@ -179,13 +180,13 @@ RawMesh readOff(const std::string& bytes, const std::string& file)
         const std::size_t line = tok.line();
         if (t.empty())
             throw InputError(file, at(line), "unexpected end of file: truncated after " + std::to_string(f) + " of " +
-                                                 std::to_string(nf) + " faces");
+                                                 counted(nf, "face", "faces"));
         std::int64_t k = 0;
         if (!parseInt(t, k) || k < 0)
             throw InputError(file, at(line), "face " + std::to_string(f) + ": bad corner count " + quoted(t));
         if (static_cast<std::uint64_t>(k) * 2 > tok.remaining() + 1)
-            throw InputError(file, at(line), "face " + std::to_string(f) + " declares " + std::to_string(k) +
-                                                 " corners, more than the remaining bytes can hold (truncated or corrupt)");
+            throw InputError(file, at(line), "face " + std::to_string(f) + " declares " + counted(static_cast<std::uint64_t>(k), "corner", "corners") +
+                                                 ", more than the remaining bytes can hold (truncated or corrupt)");
         for (std::int64_t j = 0; j < k; ++j) {
             t = tok.next();
             std::int64_t v = 0;

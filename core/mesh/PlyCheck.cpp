@@ -5,6 +5,7 @@
 // the shape it expects, vertex and face first, and every face corner a vertex that exists.
 
 #include "common/Error.h"
+#include "common/Plural.h"
 #include "mesh/MeshReaders.h"
 
 #include <algorithm>
@@ -233,7 +234,7 @@ void checkEntry(Values& in, const Element& e, std::uint64_t i, bool isVertex, co
             if (corners && !(v >= 0 && v < static_cast<double>(vertices) && v == std::floor(v)))
                 throw InputError(file, Values::where(itemMark),
                                  entry() + " refers to vertex " + number(v) + ", out of range (the file has " +
-                                     std::to_string(vertices) + " vertices)");
+                                     counted(vertices, "vertex", "vertices") + ")");
         }
     }
 }
@@ -367,8 +368,8 @@ void checkPly(const std::string& bytes, const std::string& file)
         minBytes += static_cast<long double>(e.count) * static_cast<long double>(perEntry);
         if (e.count > std::numeric_limits<std::uint32_t>::max() || minBytes > static_cast<long double>(body) + 1)
             throw InputError(file, "header",
-                             "element '" + e.name + "' declares " + std::to_string(e.count) +
-                                 " entries, impossible in the " + std::to_string(body) + " bytes of data");
+                             "element '" + e.name + "' declares " + counted(e.count, "entry", "entries") +
+                                 ", impossible in the " + counted(body, "byte", "bytes") + " of data");
     }
 
     // ---- Walk the body, only as far as the reader reads: the vertex and face elements ----

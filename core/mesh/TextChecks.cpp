@@ -2,6 +2,7 @@
 // out-of-range OBJ indices straight through, and guess the STL flavour; we check all of that here.
 
 #include "common/Error.h"
+#include "common/Plural.h"
 #include "mesh/MeshReaders.h"
 
 #include <cctype>
@@ -168,8 +169,8 @@ bool checkStl(const std::string& bytes, const std::string& file, std::size_t& de
         const std::uint64_t expected = 84 + 50 * static_cast<std::uint64_t>(n);
         throw InputError(file, "byte 80",
                          std::string(bytes.size() < expected ? "truncated" : "corrupt") + " binary STL: header declares " +
-                             std::to_string(n) + " triangles (" + std::to_string(expected) +
-                             " bytes) but the file has " + std::to_string(bytes.size()) + " bytes");
+                             counted(n, "triangle", "triangles") + " (" + std::to_string(expected) +
+                             " bytes) but the file has " + counted(bytes.size(), "byte", "bytes"));
     }
     requireText(bytes, file, "ASCII STL");
     std::size_t facets = 0, vertices = 0, lastLine = 0;

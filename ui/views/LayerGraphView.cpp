@@ -1,5 +1,7 @@
 #include "views/LayerGraphView.h"
 
+#include "locale/Plurals.h"
+
 #include <QAction>
 #include <QContextMenuEvent>
 #include <QGraphicsItem>
@@ -179,10 +181,9 @@ public:
             p->setPen(kTextDim);
             const int held = int(node_.kind == Kind::Ground ? view_->model()->children(node_.id).size()
                                                             : view_->model()->parents(node_.id).size());
-            const QString layers =
-                held == 1 ? LayerGraphView::tr("1 layer") : LayerGraphView::tr("%1 layers").arg(held);
-            const QString line = node_.kind == Kind::Ground ? LayerGraphView::tr("holds %1 from below").arg(layers)
-                                                            : LayerGraphView::tr("holds %1 from behind").arg(layers);
+            const QString line = node_.kind == Kind::Ground
+                ? LayerGraphView::tr("holds %n layer(s) from below", nullptr, held)
+                : LayerGraphView::tr("holds %n layer(s) from behind", nullptr, held);
             p->drawText(QRectF(b.left() + 10, top + 4, b.width() - 20, b.height() - kHeaderHeight - 8),
                         Qt::AlignLeft | Qt::AlignVCenter,
                         line + QLatin1Char('\n') +

@@ -1,6 +1,7 @@
 #include "views/TeachingPanel.h"
 
 #include "locale/HoldTexts.h"
+#include "locale/Plurals.h"
 #include "output/ExportCommon.h"
 #include "views/LayoutView.h"
 
@@ -444,7 +445,7 @@ void TeachingPanel::showLayer()
         const int k = int(stableNeighbours.size());
         const QString held = k == 0   ? tr("is connected with no stable layer")
                              : k == 1 ? tr("is connected with only one stable layer")
-                                      : tr("is connected with %1 stable layers").arg(k);
+                                      : tr("is connected with %n stable layer(s)", nullptr, k);
         ruleVerdict_->setText(tr("None of the three rules applies: it %1, %2, and %3.").arg(g, b, held));
     }
     const bool rigid = n->rigidity == LayerGraphModel::Rigidity::Rigid;
@@ -454,11 +455,13 @@ void TeachingPanel::showLayer()
     else if (rigid)
         physical = tr("The physical test disagrees: the hinge linkage holds it although no rule applies.");
     else if (applied > 0)
-        physical = tr("The physical test disagrees: rule %1 calls it stable, yet patches %2 can move.")
+        physical = tr("The physical test disagrees: rule %1 calls it stable, yet patch(es) %2 can move.", nullptr,
+                      int(n->movingPatches.size()))
                        .arg(applied)
                        .arg(patchList(n->movingPatches));
     else
-        physical = tr("The physical test agrees: patches %1 can move.").arg(patchList(n->movingPatches));
+        physical = tr("The physical test agrees: patch(es) %1 can move.", nullptr, int(n->movingPatches.size()))
+                       .arg(patchList(n->movingPatches));
     // What the refinement made of it: the card layer its pixels went to, and what holds that.
     const auto hold = std::find_if(holds_.begin(), holds_.end(), [&](const LayerHold& h) { return h.layer == n->cardLayer; });
     if (hold != holds_.end())

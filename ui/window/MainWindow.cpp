@@ -16,6 +16,7 @@
 #include "vtk/VtkOpenGLWidget.h"
 #include "locale/Language.h"
 #include "locale/PrintTexts.h"
+#include "locale/Plurals.h"
 #include "window/SettingsKeys.h"
 
 #include <QAction>
@@ -492,7 +493,7 @@ void MainWindow::runFinished(quint64, const CardResultPtr& result)
     }
     if (rigid) {
         const int layers = static_cast<int>(result->layout.layers.layers.size());
-        cardState_->setText(layers == 1 ? tr("Rigid card: 1 layer") : tr("Rigid card: %1 layers").arg(layers));
+        cardState_->setText(tr("Rigid card: %n layer(s)", nullptr, layers));
         cardState_->setStyleSheet(QStringLiteral("color: #1e7b34"));
     } else {
         cardState_->setText(tr("Not rigid: %1").arg(QString::fromStdString(result->failure)));

@@ -3,6 +3,7 @@
 
 #include "MeshTestUtil.h"
 #include "TestPaths.h"
+#include "common/Plural.h"
 
 #include <algorithm>
 #include <map>
@@ -93,4 +94,29 @@ TEST(MeshBrokenFiles, SameFilesLoadFromMemory)
             EXPECT_FALSE(e.location().empty()) << e.what();
         }
     }
+}
+
+TEST(MeshBrokenFiles, ACountOfOneIsSingular)
+{
+    // Messages read as the user would say them: "the file has 1 vertex", never "1 vertices".
+    const std::map<std::string, std::vector<std::string>> cases{
+        {"OFF\n1 1 0\n0 0 0\n3 0 1 2\n", {"(the file has 1 vertex)"}},
+        {"OFF\n1 0 0\n0 0 0\n", {"(1 vertex but no faces)"}},
+        {"OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n", {"truncated after 0 of 1 face"}},
+        {"OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n", {"(its one triangle is degenerate)"}},
+    };
+    for (const auto& [bytes, fragments] : cases) {
+        SCOPED_TRACE(bytes);
+        try {
+            loadMeshFromBytes({"small.off", bytes, {}});
+            ADD_FAILURE() << "loaded";
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            for (const auto& f : fragments) EXPECT_NE(what.find(f), std::string::npos) << "missing '" << f << "' in: " << what;
+            EXPECT_EQ(what.find(" 1 vertices"), std::string::npos) << what;
+        }
+    }
+    EXPECT_EQ(counted(1, "face", "faces"), "1 face");
+    EXPECT_EQ(counted(0, "face", "faces"), "0 faces");
+    EXPECT_EQ(counted(2, "vertex", "vertices"), "2 vertices");
 }

@@ -1,27 +1,38 @@
 // The studio window's default arrangement on a 1366 x 768 laptop screen (the Xvfb screen this test runs
 // on): the window fits the screen, no control is squeezed below its minimum size, every control is on
 // screen or in a scroll area, and the light-direction fields and the "Drag moves the light" switch show
-// their whole text.
+// their whole text. A model or project dropped on the window opens as File › Open opens it, with the
+// same error report; other drops are refused. The first-run welcome card shows until it is put away,
+// and then never again.
 
 #include "ImageChecks.h"
 #include "document/PipelineRunner.h"
 #include "document/StudioDocument.h"
 #include "views/ModelLightView.h"
 #include "window/MainWindow.h"
+#include "window/SettingsKeys.h"
 
 #include <QAbstractButton>
 #include <QAbstractSpinBox>
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QDropEvent>
+#include <QFile>
+#include <QLabel>
+#include <QMimeData>
+#include <QPushButton>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTabBar>
+#include <QTemporaryDir>
 #include <QTest>
+#include <QUrl>
 
 using namespace origamic::ui;
 
@@ -67,6 +78,14 @@ QString where(const QWidget* w)
     return QStringLiteral("%1 %2 (%3)").arg(QLatin1String(w->metaObject()->className()), path, w->property("text").toString());
 }
 
+QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& bytes)
+{
+    QFile f(dir.filePath(name));
+    if (!f.open(QIODevice::WriteOnly)) return {};
+    f.write(bytes);
+    return f.fileName();
+}
+
 } // namespace
 
 class FirstHourTest : public QObject {
@@ -75,6 +94,23 @@ class FirstHourTest : public QObject {
     StudioDocument* doc = nullptr;
     PipelineRunner* runner = nullptr;
     MainWindow* window = nullptr;
+    QTemporaryDir tmp;
+    QStringList reports;  ///< Title and text of every message the window showed.
+
+    /// Drags `files` over the window and drops them; true when the window took the drag.
+    bool drop(const QList<QUrl>& files)
+    {
+        QMimeData data;
+        data.setUrls(files);
+        const QPointF at = window->rect().center();
+        QDragEnterEvent enter(at.toPoint(), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(window, &enter);
+        if (!enter.isAccepted()) return false;
+        QDropEvent dropped(at, Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(window, &dropped);
+        QCoreApplication::processEvents();  // the file opens once the drop has returned
+        return dropped.isAccepted();
+    }
 
 private slots:
     void initTestCase()
@@ -88,6 +124,10 @@ private slots:
         doc = new StudioDocument;
         runner = new PipelineRunner;
         window = new MainWindow(doc, runner);
+        window->setPrompt([this](const QString& title, const QString& text, QMessageBox::StandardButtons) {
+            reports << title + QStringLiteral(": ") + text;
+            return QMessageBox::Ok;
+        });
         window->show();
         QVERIFY(QTest::qWaitForWindowExposed(window));
         origamic::test::settle();
@@ -151,6 +191,48 @@ private slots:
         const QRect inParent = drag->geometry();
         QVERIFY2(drag->parentWidget()->rect().contains(inParent), "the switch is cut off by its group");
         origamic::test::saveShot(window->grab().toImage(), QStringLiteral("main-window-1366x768.png"));
+    }
+
+    void theWelcomeCardGoesAwayForGood()
+    {
+        auto* card = window->findChild<QWidget*>(QStringLiteral("welcomeCard"));
+        QVERIFY(card);
+        QVERIFY(card->isVisible());
+        auto* text = card->findChild<QLabel*>(QStringLiteral("welcomeText"));
+        QVERIFY(text && text->text().contains(QStringLiteral("File › Open")));
+        auto* done = card->findChild<QPushButton*>(QStringLiteral("welcomeDismiss"));
+        QVERIFY(done);
+        QTest::mouseClick(done, Qt::LeftButton);
+        QVERIFY(!card->isVisible());
+        QVERIFY(QSettings().value(settings::welcomeDismissed).toBool());
+        // The next window (a language switch, the next start) goes without it.
+        const MainWindow next(doc, runner);
+        QVERIFY(!next.findChild<QWidget*>(QStringLiteral("welcomeCard")));
+    }
+
+    void aDroppedModelOpensAndABrokenOneIsReported()
+    {
+        QVERIFY(tmp.isValid());
+        const QString tetra = writeFile(tmp, QStringLiteral("tetra.obj"),
+                                        "v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+        const QString broken = writeFile(tmp, QStringLiteral("broken.obj"), "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+        const QString notes = writeFile(tmp, QStringLiteral("notes.txt"), "not a model\n");
+        reports.clear();
+        QVERIFY(window->acceptDrops());
+        QVERIFY(drop({QUrl::fromLocalFile(tetra)}));
+        QCOMPARE(doc->models().size(), std::size_t(1));
+        QCOMPARE(doc->models().front().mesh.triangles.size(), std::size_t(4));
+        QVERIFY2(reports.isEmpty(), qPrintable(reports.join(QLatin1Char('\n'))));
+        // A broken model is reported by name, as File › Open reports it, and the open model stays.
+        QVERIFY(drop({QUrl::fromLocalFile(broken)}));
+        QCOMPARE(reports.size(), 1);
+        QVERIFY2(reports.first().contains(QLatin1String("broken.obj")), qPrintable(reports.first()));
+        QCOMPARE(doc->models().front().mesh.triangles.size(), std::size_t(4));
+        // Not a model, two files at once, or no local file: the window does not take the drag.
+        QVERIFY(!drop({QUrl::fromLocalFile(notes)}));
+        QVERIFY(!drop({QUrl::fromLocalFile(tetra), QUrl::fromLocalFile(tetra)}));
+        QVERIFY(!drop({QUrl(QStringLiteral("https://example.org/bunny.obj"))}));
+        QCOMPARE(reports.size(), 1);
     }
 
     void cleanupTestCase()

@@ -29,16 +29,22 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QFrame>
 #include <QHBoxLayout>
 #include <QKeySequence>
 #include <QLabel>
 #include <QLockFile>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMimeData>
+#include <QPalette>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QScopedValueRollback>
 #include <QScreen>
 #include <QScrollArea>
@@ -52,6 +58,7 @@
 #include <QUndoView>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <map>
 
 namespace origamic::ui {
@@ -76,9 +83,16 @@ MainWindow::MainWindow(StudioDocument* document, PipelineRunner* runner, QWidget
 {
     setObjectName(QStringLiteral("OrigamicStudioMainWindow"));
     setDockNestingEnabled(true);
+    setAcceptDrops(true);  // a model or project dropped anywhere on the window opens as File › Open does
     layout_ = new LayoutView(this);
     layout_->setObjectName(QStringLiteral("layoutView"));
-    setCentralWidget(layout_);
+    auto* centre = new QWidget(this);
+    auto* centreColumn = new QVBoxLayout(centre);
+    centreColumn->setContentsMargins(0, 0, 0, 0);
+    centreColumn->setSpacing(0);
+    if (!QSettings().value(settings::welcomeDismissed, false).toBool()) centreColumn->addWidget(buildWelcome(centre));
+    centreColumn->addWidget(layout_, 1);
+    setCentralWidget(centre);
     buildActions();
     buildDocks();
     buildMenus();
@@ -117,6 +131,36 @@ MainWindow::~MainWindow()
 }
 
 // --- construction -------------------------------------------------------------------------------
+
+QWidget* MainWindow::buildWelcome(QWidget* parent)
+{
+    auto* card = new QFrame(parent);
+    card->setObjectName(QStringLiteral("welcomeCard"));
+    card->setFrameShape(QFrame::StyledPanel);
+    card->setAutoFillBackground(true);
+    QPalette tint = card->palette();
+    tint.setColor(QPalette::Window, QColor(255, 248, 225));
+    tint.setColor(QPalette::WindowText, QColor(40, 36, 28));
+    card->setPalette(tint);
+    auto* row = new QHBoxLayout(card);
+    auto* text = new QLabel(tr("<b>Welcome to Origamic Studio.</b> The card made from the model is in the middle. "
+                               "Change a parameter on the right, or drag in the model view, and the card follows. "
+                               "Open your own model with File › Open, or drop it on the window. Once the status bar "
+                               "says the card is rigid, File › Export writes it for printing, cutting and folding."),
+                            card);
+    text->setObjectName(QStringLiteral("welcomeText"));
+    text->setWordWrap(true);
+    row->addWidget(text, 1);
+    auto* done = new QPushButton(tr("Got it"), card);
+    done->setObjectName(QStringLiteral("welcomeDismiss"));
+    done->setToolTip(tr("Put this card away; it does not come back."));
+    connect(done, &QPushButton::clicked, card, [card] {
+        QSettings().setValue(settings::welcomeDismissed, true);
+        card->hide();
+    });
+    row->addWidget(done, 0, Qt::AlignTop);
+    return card;
+}
 
 void MainWindow::buildActions()
 {
@@ -876,6 +920,33 @@ void MainWindow::showEvent(QShowEvent* event)
     const QRect screenArea = screen()->availableGeometry();
     if (width() > screenArea.width() || height() > screenArea.height())
         resize(std::min(width(), screenArea.width()), std::min(height(), screenArea.height()));
+}
+
+QString MainWindow::droppedFile(const QMimeData* data)
+{
+    if (!data || data->urls().size() != 1 || !data->urls().first().isLocalFile()) return {};
+    const QString path = data->urls().first().toLocalFile();
+    if (isProjectPath(path)) return path;
+    const std::string suffix = QStringLiteral(".%1").arg(QFileInfo(path).suffix().toLower()).toStdString();
+    const auto& models = supportedMeshExtensions();
+    return std::find(models.begin(), models.end(), suffix) != models.end() ? path : QString();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (droppedFile(event->mimeData()).isEmpty()) return event->ignore();
+    event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QString path = droppedFile(event->mimeData());
+    if (path.isEmpty()) return event->ignore();
+    event->acceptProposedAction();
+    // After the drop returns: a question asked inside it would keep the dragging program waiting.
+    QMetaObject::invokeMethod(this, [this, path] {
+        if (maybeSave()) openFile(path);
+    }, Qt::QueuedConnection);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -17,6 +17,7 @@ class QDockWidget;
 class QLabel;
 class QLockFile;
 class QMenu;
+class QMimeData;
 class QProgressBar;
 class QTimer;
 class QUndoView;
@@ -74,6 +75,8 @@ public:
     bool restoreRecovery(const QString& recoveryFile);
     /// Recovery files left by a studio that did not exit cleanly.
     static QStringList orphanedRecoveryFiles();
+    /// The one local model or project file a drag carries, or "" when it carries anything else.
+    static QString droppedFile(const QMimeData* data);
 
 signals:
     /// The language changed in Preferences; the application rebuilds the window.
@@ -82,9 +85,13 @@ signals:
 protected:
     void showEvent(QShowEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    /// The first-run card above the layout view: what to try first; put away for good with its button.
+    QWidget* buildWelcome(QWidget* parent);
     void buildActions();
     void buildMenus();
     void buildDocks();

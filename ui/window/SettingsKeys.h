@@ -10,6 +10,7 @@ inline constexpr char lastDirectory[] = "files/lastDirectory";   ///< Where the 
 inline constexpr char autosaveSeconds[] = "autosave/intervalSeconds";  ///< 0 turns autosave off
 inline constexpr char language[] = "ui/language";                ///< "", "en", "zh_CN" or "zh_TW"; "" = system
 inline constexpr char paperSize[] = "export/paper";              ///< "A4" or "Letter"
+inline constexpr char welcomeDismissed[] = "ui/welcomeDismissed";  ///< true once the first-run card is put away
 
 inline constexpr int recentFilesMax = 10;
 inline constexpr int autosaveDefaultSeconds = 60;

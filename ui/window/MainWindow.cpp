@@ -16,6 +16,7 @@
 #include "vtk/VtkOpenGLWidget.h"
 #include "locale/Language.h"
 #include "locale/PrintTexts.h"
+#include "locale/Plurals.h"
 #include "window/SettingsKeys.h"
 
 #include <QAction>
@@ -28,18 +29,27 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QFrame>
 #include <QHBoxLayout>
 #include <QKeySequence>
 #include <QLabel>
 #include <QLockFile>
 #include <QMenu>
 #include <QMenuBar>
+#include <QMimeData>
+#include <QPalette>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QScopedValueRollback>
+#include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
+#include <QShowEvent>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -48,6 +58,7 @@
 #include <QUndoView>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <map>
 
 namespace origamic::ui {
@@ -72,9 +83,16 @@ MainWindow::MainWindow(StudioDocument* document, PipelineRunner* runner, QWidget
 {
     setObjectName(QStringLiteral("OrigamicStudioMainWindow"));
     setDockNestingEnabled(true);
+    setAcceptDrops(true);  // a model or project dropped anywhere on the window opens as File › Open does
     layout_ = new LayoutView(this);
     layout_->setObjectName(QStringLiteral("layoutView"));
-    setCentralWidget(layout_);
+    auto* centre = new QWidget(this);
+    auto* centreColumn = new QVBoxLayout(centre);
+    centreColumn->setContentsMargins(0, 0, 0, 0);
+    centreColumn->setSpacing(0);
+    if (!QSettings().value(settings::welcomeDismissed, false).toBool()) centreColumn->addWidget(buildWelcome(centre));
+    centreColumn->addWidget(layout_, 1);
+    setCentralWidget(centre);
     buildActions();
     buildDocks();
     buildMenus();
@@ -113,6 +131,36 @@ MainWindow::~MainWindow()
 }
 
 // --- construction -------------------------------------------------------------------------------
+
+QWidget* MainWindow::buildWelcome(QWidget* parent)
+{
+    auto* card = new QFrame(parent);
+    card->setObjectName(QStringLiteral("welcomeCard"));
+    card->setFrameShape(QFrame::StyledPanel);
+    card->setAutoFillBackground(true);
+    QPalette tint = card->palette();
+    tint.setColor(QPalette::Window, QColor(255, 248, 225));
+    tint.setColor(QPalette::WindowText, QColor(40, 36, 28));
+    card->setPalette(tint);
+    auto* row = new QHBoxLayout(card);
+    auto* text = new QLabel(tr("<b>Welcome to Origamic Studio.</b> The card made from the model is in the middle. "
+                               "Change a parameter on the right, or drag in the model view, and the card follows. "
+                               "Open your own model with File › Open, or drop it on the window. Once the status bar "
+                               "says the card is rigid, File › Export writes it for printing, cutting and folding."),
+                            card);
+    text->setObjectName(QStringLiteral("welcomeText"));
+    text->setWordWrap(true);
+    row->addWidget(text, 1);
+    auto* done = new QPushButton(tr("Got it"), card);
+    done->setObjectName(QStringLiteral("welcomeDismiss"));
+    done->setToolTip(tr("Put this card away; it does not come back."));
+    connect(done, &QPushButton::clicked, card, [card] {
+        QSettings().setValue(settings::welcomeDismissed, true);
+        card->hide();
+    });
+    row->addWidget(done, 0, Qt::AlignTop);
+    return card;
+}
 
 void MainWindow::buildActions()
 {
@@ -174,7 +222,6 @@ void MainWindow::buildDocks()
     modelColumn->addLayout(modelRow);
     modelView_ = new ModelLightView(modelPanel);
     modelView_->setObjectName(QStringLiteral("modelLightView"));
-    modelView_->setMinimumSize(320, 220);
     modelColumn->addWidget(modelView_, 1);
     modelView_->vtkWidget()->installEventFilter(this);  // mouse press/release bracket one undo step
     connect(modelChoice_, &QComboBox::currentIndexChanged, this, [this](int index) {
@@ -197,7 +244,6 @@ void MainWindow::buildDocks()
 
     params_ = new ParametersPanel(this);
     params_->setObjectName(QStringLiteral("parametersPanel"));
-    params_->setMinimumWidth(300);
     QDockWidget* paramDock = dock(params_, tr("Parameters"), "dockParameters", Qt::RightDockWidgetArea);
 
     history_ = new QUndoView(doc_->undoStack(), this);
@@ -213,7 +259,12 @@ void MainWindow::buildDocks()
     QDockWidget* graphDock = dock(graph_, tr("Layer graph"), "dockLayerGraph", Qt::BottomDockWidgetArea);
     teaching_ = new TeachingPanel(this);
     teaching_->setObjectName(QStringLiteral("teachingPanel"));
-    QDockWidget* teachingDock = dock(teaching_, tr("Teaching"), "dockTeaching", Qt::BottomDockWidgetArea);
+    // Its explanations are taller than the graph's dock on a laptop screen: they scroll instead.
+    auto* teachingScroll = new QScrollArea(this);
+    teachingScroll->setWidget(teaching_);
+    teachingScroll->setWidgetResizable(true);
+    teachingScroll->setFrameShape(QFrame::NoFrame);
+    QDockWidget* teachingDock = dock(teachingScroll, tr("Teaching"), "dockTeaching", Qt::BottomDockWidgetArea);
     tabifyDockWidget(graphDock, teachingDock);
     graphDock->raise();
     // The teaching panel and the 3D preview are the costliest views to refresh (bench_views): a hidden
@@ -418,7 +469,9 @@ void MainWindow::connectDocument()
 void MainWindow::restoreArrangement()
 {
     QSettings s;
-    resize(1400, 900);
+    // The default size, no larger than the screen: a 1366 x 768 laptop shows the whole window.
+    const QRect screenArea = screen() ? screen()->availableGeometry() : QRect(0, 0, 1400, 900);
+    resize(std::min(1400, screenArea.width()), std::min(900, screenArea.height()));
     restoreGeometry(s.value(settings::windowGeometry).toByteArray());
     restoreState(s.value(settings::windowState).toByteArray());
 }
@@ -484,7 +537,7 @@ void MainWindow::runFinished(quint64, const CardResultPtr& result)
     }
     if (rigid) {
         const int layers = static_cast<int>(result->layout.layers.layers.size());
-        cardState_->setText(layers == 1 ? tr("Rigid card: 1 layer") : tr("Rigid card: %1 layers").arg(layers));
+        cardState_->setText(tr("Rigid card: %n layer(s)", nullptr, layers));
         cardState_->setStyleSheet(QStringLiteral("color: #1e7b34"));
     } else {
         cardState_->setText(tr("Not rigid: %1").arg(QString::fromStdString(result->failure)));
@@ -855,6 +908,45 @@ QStringList MainWindow::orphanedRecoveryFiles()
         }
     }
     return orphans;
+}
+
+void MainWindow::showEvent(QShowEvent* event)
+{
+    QMainWindow::showEvent(event);
+    if (shownOnce_ || !screen()) return;
+    shownOnce_ = true;
+    // Laying out the docks can grow the window past the size asked for (wrapped texts measured narrow
+    // first); on the screen it is shown on, it is cut back to what that screen holds.
+    const QRect screenArea = screen()->availableGeometry();
+    if (width() > screenArea.width() || height() > screenArea.height())
+        resize(std::min(width(), screenArea.width()), std::min(height(), screenArea.height()));
+}
+
+QString MainWindow::droppedFile(const QMimeData* data)
+{
+    if (!data || data->urls().size() != 1 || !data->urls().first().isLocalFile()) return {};
+    const QString path = data->urls().first().toLocalFile();
+    if (isProjectPath(path)) return path;
+    const std::string suffix = QStringLiteral(".%1").arg(QFileInfo(path).suffix().toLower()).toStdString();
+    const auto& models = supportedMeshExtensions();
+    return std::find(models.begin(), models.end(), suffix) != models.end() ? path : QString();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (droppedFile(event->mimeData()).isEmpty()) return event->ignore();
+    event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QString path = droppedFile(event->mimeData());
+    if (path.isEmpty()) return event->ignore();
+    event->acceptProposedAction();
+    // After the drop returns: a question asked inside it would keep the dragging program waiting.
+    QMetaObject::invokeMethod(this, [this, path] {
+        if (maybeSave()) openFile(path);
+    }, Qt::QueuedConnection);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -187,15 +187,18 @@ doc = ["# Results on real meshes", "",
        "lays the card out and repairs each layer that moves before it merges anything: connections and",
        "shelves first, then a strip of its own to the ground through empty front view, then a support strip",
        "in front of a deeper layer (first one that splits no layer, then one that does, kept only when the",
-       "linkage holds more layers with it, or as many and more layer area). Layers that hold only together",
-       "(a front layer on its strip is rigid once the layer it connects to is) first get strips all at once,",
-       "and each strip the linkage then does without is taken off again. A layer about to be merged is first re-ranked behind the layer it",
+       "linkage holds more layers with it, or as many and more layer area); a layer about to be merged is",
+       "first re-ranked behind the layer it",
        "rests on, when their measured depths lie within `--rerank-steps` (1 κ), to stand on that layer's",
        "shelf. It runs from three starts (the thesis' merges, every layer lifted, the measured order) and",
        "keeps the rigid card with IoU ≥ 0.85 that has the most layers of at least 1 %, then the most",
        "distinct distances, the least hidden area and the least depth error.", "",
        "| model | layers at first | layers | layers ≥ 1 % | distances | shares of the front view | held by | IoU | depth agreement | checker | CLI |",
        "|---|---|---|---|---|---|---|---|---|---|---|", *rows, ""]
+previous = (root / "docs" / "results.md").read_text() if (root / "docs" / "results.md").exists() else ""
+kept_before = re.search(r"^## Before and after the repairs\n.*?(?=^## )", previous, re.S | re.M)
+if not before_rows and kept_before:  # without OLD_CLI the last comparison stays, as it was measured
+    doc += [kept_before.group(0).rstrip("\n"), ""]
 if before_rows:
     doc += ["## Before and after the repairs", "",
             "*Before* is the refinement that merged first (commit 2a99189), *after* this one; the last column",

@@ -171,7 +171,7 @@ Commands:
 <context>
     <name>GenerateCommand</name>
     <message>
-        <location filename="../app/cli/GenerateCommand.cpp" line="+37"/>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+38"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：应为 %2，实际为“%3”</translation>
     </message>
@@ -187,56 +187,7 @@ Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 </translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Layers and layout (thesis sections 4.2 and 5):
-  --depth-mode MODE     rank (thesis eq. 4.4) or longest-path (paper eq. 4) (default rank)
-  --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)
-  --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)
-  --min-connection MM   narrowest connection width in mm (default 3)
-  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)
-  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)
-Refinement (repairs before merges):
-  --max-layers N        at most N layers in the card, for a simpler card (default 0: no limit)
-  --min-layer-area MM2  layers smaller than this join a neighbour before layout (default 5)
-  --rerank-steps S      re-ranking may reorder layers whose measured depths differ by at most
-                        S depth steps (default 1)
-  --max-refinements N   repair-or-merge rounds before giving up (default 60)
-Output:
-  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)
-  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend
-  --paper SIZE          a4 or letter for the PDF (default a4)
-  --dxf FILE            DXF for cutting machines (layers CUT, MOUNTAIN, VALLEY, OUTLINE)
-  --png FILE            a preview picture
-  --report FILE         a JSON report of layers, connections, stability and timings
-Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
-3 no rigid card could be made (nothing but the report is written).
-</source>
-        <translation>图层与展开图（学位论文第 4.2 节与第 5 节）：
-  --depth-mode MODE     rank（学位论文的式 4.4）或 longest-path（论文的式 4）（默认 rank）
-  --kappa K             相邻图层之间的深度间距，单位 mm（kappa，即 delta-d）（默认 6）
-  --epsilon E           水平连接的最大侵蚀分数，式 5.5（默认 0.6）
-  --min-connection MM   连接的最小宽度，单位 mm（默认 3）
-  --vertical-width MM   垂直连接的宽度 W_C，式 5.6（默认 4）
-  --nu V                水平连接分数的权重，式 5.7（默认 1）
-细化（先修补，后合并）：
-  --max-layers N        卡片中最多 N 个图层，用于较简单的卡片（默认 0：不限）
-  --min-layer-area MM2  小于此面积的图层在生成展开图前并入相邻图层（默认 5）
-  --rerank-steps S      深度等级调整只可交换实测深度之差不超过 S 个深度间距的图层
-                        （默认 1）
-  --max-refinements N   放弃之前的修补或合并轮数（默认 60）
-输出：
-  -o, --output FILE     SVG 格式的展开图（单位 mm；含切割线、山折线、谷折线与轮廓线图层）
-  --pdf FILE            1:1 可打印的 PDF，附比例尺与图例
-  --paper SIZE          PDF 的纸张尺寸：a4 或 letter（默认 a4）
-  --dxf FILE            供切割机使用的 DXF（图层 CUT、MOUNTAIN、VALLEY、OUTLINE）
-  --png FILE            预览图
-  --report FILE         JSON 报告，包含图层、连接、稳定性与耗时
-退出状态：0 已写出刚性卡片，1 输入文件有误，2 参数有误，
-3 无法制作刚性卡片（只写出报告）。
-</translation>
-    </message>
-    <message>
-        <location line="+22"/>
+        <location line="+26"/>
         <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
 repeatable, applied in the order given, before the refinement):
   --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
@@ -259,12 +210,7 @@ repeatable, applied in the order given, before the refinement):
         <translation>--paper：应为 a4 或 letter，实际收到“%1”</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>--depth-mode: expected rank or longest-path, got &quot;%1&quot;</source>
-        <translation>--depth-mode：应为 rank 或 longest-path，实际收到“%1”</translation>
-    </message>
-    <message>
-        <location line="+19"/>
+        <location line="+25"/>
         <source>unknown option %1</source>
         <translation>未知选项 %1</translation>
     </message>
@@ -291,14 +237,7 @@ repeatable, applied in the order given, before the refinement):
 </translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>read %1: %2 vertices, %3 triangles (%4 degenerate skipped) in %5 ms
-</source>
-        <translation>已读取 %1：%2 个顶点，%3 个三角形（跳过 %4 个退化三角形），耗时 %5 ms
-</translation>
-    </message>
-    <message>
-        <location line="+9"/>
+        <location line="+20"/>
         <source>note: %1
 </source>
         <translation>提示：%1
@@ -357,12 +296,89 @@ repeatable, applied in the order given, before the refinement):
         <translation>刚性</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-130"/>
+        <source>Layers and layout (thesis sections 4.2 and 5):
+  --depth-mode MODE     rank (thesis eq. 4.4), longest-path (paper eq. 4) or measured
+                        (the model&apos;s own depth in steps of kappa) (default rank)
+  --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)
+  --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)
+  --min-connection MM   narrowest connection width in mm (default 3)
+  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)
+  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)
+Refinement (repairs before merges):
+  --max-layers N        at most N layers in the card, for a simpler card (default 0: no limit)
+  --min-layer-area MM2  layers smaller than this join a neighbour before layout (default 5)
+  --rerank-steps S      re-ranking may reorder layers whose measured depths differ by at most
+                        S depth steps (default 1)
+  --max-refinements N   repair-or-merge rounds before giving up (default 60)
+Output:
+  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)
+  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend
+  --paper SIZE          a4 or letter for the PDF (default a4)
+  --dxf FILE            DXF for cutting machines (layers CUT, MOUNTAIN, VALLEY, OUTLINE)
+  --png FILE            a preview picture
+  --report FILE         a JSON report of layers, connections, stability and timings
+Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
+3 no rigid card could be made (nothing but the report is written).
+</source>
+        <translation>图层与展开图（学位论文第 4.2 节与第 5 节）：
+  --depth-mode MODE     rank（学位论文的式 4.4）、longest-path（论文的式 4）或 measured
+                        （按模型自身的深度，以 kappa 为步长）（默认 rank）
+  --kappa K             相邻图层之间的深度间距，单位 mm（kappa，即 delta-d）（默认 6）
+  --epsilon E           水平连接的最大侵蚀分数，式 5.5（默认 0.6）
+  --min-connection MM   连接的最小宽度，单位 mm（默认 3）
+  --vertical-width MM   垂直连接的宽度 W_C，式 5.6（默认 4）
+  --nu V                水平连接分数的权重，式 5.7（默认 1）
+细化（先修补，后合并）：
+  --max-layers N        卡片中最多 N 个图层，用于较简单的卡片（默认 0：不限）
+  --min-layer-area MM2  小于此面积的图层在生成展开图前并入相邻图层（默认 5）
+  --rerank-steps S      深度等级调整只可交换实测深度之差不超过 S 个深度间距的图层
+                        （默认 1）
+  --max-refinements N   放弃之前的修补或合并轮数（默认 60）
+输出：
+  -o, --output FILE     SVG 格式的展开图（单位 mm；含切割线、山折线、谷折线与轮廓线图层）
+  --pdf FILE            1:1 可打印的 PDF，附比例尺与图例
+  --paper SIZE          PDF 的纸张尺寸：a4 或 letter（默认 a4）
+  --dxf FILE            供切割机使用的 DXF（图层 CUT、MOUNTAIN、VALLEY、OUTLINE）
+  --png FILE            预览图
+  --report FILE         JSON 报告，包含图层、连接、稳定性与耗时
+退出状态：0 已写出刚性卡片，1 输入文件有误，2 参数有误，
+3 无法制作刚性卡片（只写出报告）。
+</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>--depth-mode: expected rank, longest-path or measured, got &quot;%1&quot;</source>
+        <translation>--depth-mode：应为 rank、longest-path 或 measured，实际收到“%1”</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>read %1: %2, %3 (%4 degenerate skipped) in %5 ms
+</source>
+        <translation>已读取 %1：%2，%3（跳过 %4 个退化三角形），耗时 %5 ms
+</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n vert(ex|ices)</source>
+        <translation>
+            <numerusform>%n 个顶点</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n triangle(s)</source>
+        <translation>
+            <numerusform>%n 个三角形</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>moves</source>
         <translation>可活动</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+45"/>
         <source>error: could not make a rigid card: %1
 </source>
         <translation>错误：无法制作刚性卡片：%1
@@ -457,6 +473,11 @@ repeatable, applied in the order given, before the refinement):
         <translation>最长路径</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>Measured depth</source>
+        <translation>实测深度</translation>
+    </message>
+    <message>
         <location line="+8"/>
         <location line="+4"/>
         <location line="+5"/>
@@ -500,11 +521,12 @@ repeatable, applied in the order given, before the refinement):
         <location line="+4"/>
         <location line="+4"/>
         <location line="+4"/>
+        <location line="+4"/>
         <source>Shape</source>
         <translation>形状</translation>
     </message>
     <message>
-        <location line="-19"/>
+        <location line="-23"/>
         <source>Shading threshold k</source>
         <translation>着色阈值 k</translation>
     </message>
@@ -565,22 +587,32 @@ repeatable, applied in the order given, before the refinement):
     </message>
     <message>
         <location line="+3"/>
-        <location line="+7"/>
+        <source>Depth bands</source>
+        <translation>深度分带</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Segments deeper than this are cut along lines of equal depth this far apart, so a smooth body no edge closes becomes layers; 0 keeps the thesis&apos; segments.</source>
+        <translation>深度跨度超过此值的区块沿相隔此距离的等深线切开，使没有边缘围住的光滑形体也能分成图层；0 保留学位论文的区块。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+9"/>
         <source>Layers</source>
         <translation>图层</translation>
     </message>
     <message>
-        <location line="-7"/>
+        <location line="-9"/>
         <source>Depth quantization</source>
         <translation>深度量化</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Rank: D&apos; = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4).</source>
-        <translation>排序：D&apos; = D_L0 + κ·i（学位论文的式 4.4）。最长路径：沿图层图计算 D = D_G + kΔd（论文的式 4）。</translation>
+        <source>Rank: D&apos; = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4). Measured depth: the model&apos;s own depth in steps of κ, neighbours in one step joined.</source>
+        <translation>排序：D&apos; = D_L0 + κ·i（学位论文的式 4.4）。最长路径：沿图层图计算 D = D_G + kΔd（论文的式 4）。实测深度：按模型自身的深度以 κ 为步长，同一步长内的相邻图层合并。</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Depth step κ / Δd</source>
         <translation>深度间距 κ / Δd</translation>
     </message>
@@ -772,12 +804,12 @@ repeatable, applied in the order given, before the refinement):
 <context>
     <name>SegmentCommand</name>
     <message>
-        <location filename="../app/cli/SegmentCommand.cpp" line="+28"/>
+        <location filename="../app/cli/SegmentCommand.cpp" line="+29"/>
         <source>--light: the direction must not be zero</source>
         <translation>--light：方向不能为零向量</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>Model placement:
   --orient UP,FRONT     signed model axes: UP becomes card up, FRONT faces the viewer (default +y,+z)
   --rotate X,Y,Z        extra rotations in degrees about card x, y, z (default 0,0,0)
@@ -792,6 +824,8 @@ Shape stage (thesis section 4.1):
   --canny-high H        Canny high threshold, 0..1 (default 0.25)
   --canny-low L         Canny low threshold, 0..H (default 0.1)
   --erode PX            drop pieces thinner than this radius in pixels (default 3)
+  --depth-band MM       cut segments deeper than MM along iso-depth lines MM apart;
+                        0 keeps the thesis&apos; segments (default 0)
   --merge &quot;X,Y+X,Y&quot;     merge the segments under these card points (mm); repeat or
                         separate groups with &apos;;&apos;
 </source>
@@ -809,12 +843,14 @@ Shape stage (thesis section 4.1):
   --canny-high H        Canny 高阈值，0..1（默认 0.25）
   --canny-low L         Canny 低阈值，0..H（默认 0.1）
   --erode PX            去除比此半径（像素）更细的碎片（默认 3）
+  --depth-band MM       把深度跨度超过 MM 的区块沿相隔 MM 的等深线切开；
+                        0 保留学位论文的区块（默认 0）
   --merge &quot;X,Y+X,Y&quot;     合并这些卡片坐标点（mm）所在的区块；可重复指定，
                         或用 &apos;;&apos; 分隔多组
 </translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>Usage: origamic segment [MODEL] [options] -o segments.png [--debug-dir DIR]
 Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette into segments and writes them as an image.
 
@@ -873,13 +909,34 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     </message>
     <message>
         <location line="+8"/>
-        <source>read %1: %2 vertices, %3 triangles (%4 polygons triangulated, %5 degenerate skipped) in %6 ms
+        <source>read %1: %2, %3 (%4, %5 degenerate skipped) in %6 ms
 </source>
-        <translation>已读取 %1：%2 个顶点，%3 个三角形（三角化 %4 个多边形，跳过 %5 个退化三角形），耗时 %6 ms
+        <translation>已读取 %1：%2，%3（%4，跳过 %5 个退化三角形），耗时 %6 ms
 </translation>
     </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n vert(ex|ices)</source>
+        <translation>
+            <numerusform>%n 个顶点</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n triangle(s)</source>
+        <translation>
+            <numerusform>%n 个三角形</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n polygon(s) triangulated</source>
+        <translation>
+            <numerusform>三角化 %n 个多边形</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+12"/>
+        <location line="+8"/>
         <source>projected to %1 x %2 px (%3 px/mm), silhouette %4 px, in %5 ms
 </source>
         <translation>已投影为 %1 x %2 px（%3 px/mm），剪影 %4 px，耗时 %5 ms
@@ -938,17 +995,17 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
 <context>
     <name>StudioMain</name>
     <message>
-        <location filename="../app/studio/main.cpp" line="+47"/>
+        <location filename="../app/studio/main.cpp" line="+46"/>
         <source>Turns a 3D model into an origamic-architecture pop-up card.</source>
         <translation>将 3D 模型制作成纸雕立体卡片。</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>A model (OBJ, PLY, STL, OFF, glTF) or an .oaproj project.</source>
         <translation>模型文件（OBJ、PLY、STL、OFF、glTF）或 .oaproj 项目。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-11"/>
         <source>Open the file, wait until the card is made, save a picture of the window to FILE and quit.</source>
         <translation>打开文件，等待卡片生成完毕，将窗口截图保存到 FILE，然后退出。</translation>
     </message>
@@ -958,12 +1015,12 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>本次运行使用 L 语言：en、zh_CN 或 zh_TW。</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+23"/>
         <source>origamic-studio: --language: expected en, zh_CN or zh_TW, got &quot;%1&quot;</source>
         <translation>origamic-studio：--language：应为 en、zh_CN 或 zh_TW，实际为“%1”</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+61"/>
         <source>Recover unsaved work</source>
         <translation>恢复未保存的工作</translation>
     </message>
@@ -1113,7 +1170,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
 <context>
     <name>origamic::ui::LayerGraphView</name>
     <message>
-        <location filename="../ui/views/LayerGraphView.cpp" line="+57"/>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+61"/>
         <source>rule 1 · ground and backdrop</source>
         <translation>规则 1 · 地板与背板</translation>
     </message>
@@ -1152,25 +1209,19 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <source>r%1</source>
         <translation>%1级</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+11"/>
-        <source>1 layer</source>
-        <translation>1 个图层</translation>
+        <source>holds %n layer(s) from below</source>
+        <translation>
+            <numerusform>从下方支撑 %n 个图层</numerusform>
+        </translation>
     </message>
-    <message>
-        <location line="+0"/>
-        <source>%1 layers</source>
-        <translation>%1 个图层</translation>
-    </message>
-    <message>
+    <message numerus="yes">
         <location line="+1"/>
-        <source>holds %1 from below</source>
-        <translation>从下方支撑 %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>holds %1 from behind</source>
-        <translation>从后方支撑 %1</translation>
+        <source>holds %n layer(s) from behind</source>
+        <translation>
+            <numerusform>从后方支撑 %n 个图层</numerusform>
+        </translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1218,12 +1269,32 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>属于卡片图层 %1</translation>
     </message>
     <message>
-        <location line="+209"/>
+        <location line="+157"/>
+        <source>Zoom in</source>
+        <translation>放大</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Zoom out</source>
+        <translation>缩小</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fit all</source>
+        <translation>全部适应视图</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit selection</source>
+        <translation>适应所选内容</translation>
+    </message>
+    <message>
+        <location line="+65"/>
         <source>%1 → %2: shared border %3 px</source>
         <translation>%1 → %2：共同边界 %3 px</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+30"/>
         <source>Ground: the card&apos;s lower half, lying flat; layers that reach it stand on it.</source>
         <translation>地板：卡片的下半部，平放；接触到它的图层立于其上。</translation>
     </message>
@@ -1290,7 +1361,7 @@ The refinement made it part of the card&apos;s layer %1.</source>
         <translation>请选择两个相邻的图层（Ctrl+单击）以合并。</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+23"/>
         <source>Delete layer</source>
         <translation>删除图层</translation>
     </message>
@@ -1320,12 +1391,7 @@ The refinement made it part of the card&apos;s layer %1.</source>
         <translation>等级 %1（%2 mm）</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>Fit to view</source>
-        <translation>适应窗口</translation>
-    </message>
-    <message>
-        <location line="+29"/>
+        <location line="+37"/>
         <source>GROUND</source>
         <translation>地板</translation>
     </message>
@@ -1477,7 +1543,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/MainWindow.cpp" line="+57"/>
+        <location filename="../ui/window/MainWindow.cpp" line="+68"/>
         <source>Origamic projects (*.oaproj)</source>
         <translation>Origamic 项目 (*.oaproj)</translation>
     </message>
@@ -1487,7 +1553,22 @@ Moving patches: %1</source>
         <translation>3D 模型 (%1)</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+72"/>
+        <source>&lt;b&gt;Welcome to Origamic Studio.&lt;/b&gt; The card made from the model is in the middle. Change a parameter on the right, or drag in the model view, and the card follows. Open your own model with File › Open, or drop it on the window. Once the status bar says the card is rigid, File › Export writes it for printing, cutting and folding.</source>
+        <translation>&lt;b&gt;欢迎使用 Origamic Studio。&lt;/b&gt;中间是由模型生成的卡片。在右侧修改参数，或在模型视图中拖动，卡片会随之更新。用“文件 › 打开”打开自己的模型，或把模型拖到窗口上。状态栏显示卡片为刚性后，“文件 › 导出”即可写出用于打印、切割和折叠的文件。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Got it</source>
+        <translation>知道了</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Put this card away; it does not come back.</source>
+        <translation>收起这张提示卡，之后不再显示。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
@@ -1517,7 +1598,7 @@ Moving patches: %1</source>
         <translation>在模型居中、立于地板并靠上背板之后再移动它：x 向右，y 向上，z 朝向观看者。</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+22"/>
         <source>Model &amp; light</source>
         <translation>模型与光源</translation>
     </message>
@@ -1532,7 +1613,7 @@ Moving patches: %1</source>
         <translation>3D 预览</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Parameters</source>
         <translation>参数</translation>
     </message>
@@ -1552,7 +1633,7 @@ Moving patches: %1</source>
         <translation>图层图</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+8"/>
         <source>Teaching</source>
         <translation>教学</translation>
     </message>
@@ -1589,13 +1670,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+399"/>
+        <location line="+401"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-395"/>
+        <location line="-397"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -1705,7 +1786,7 @@ Moving patches: %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+102"/>
         <source>No model: use File › Import Model</source>
         <translation>没有模型：请使用 文件 › 导入模型</translation>
     </message>
@@ -1715,15 +1796,12 @@ Moving patches: %1</source>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="-286"/>
-        <source>Rigid card: 1 layer</source>
-        <translation>刚性卡片：1 个图层</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Rigid card: %1 layers</source>
-        <translation>刚性卡片：%1 个图层</translation>
+        <source>Rigid card: %n layer(s)</source>
+        <translation>
+            <numerusform>刚性卡片：%n 个图层</numerusform>
+        </translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1876,7 +1954,7 @@ Moving patches: %1</source>
         <translation>已从 %1 恢复未保存的工作</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+80"/>
         <source>Preferences</source>
         <translation>首选项</translation>
     </message>
@@ -1934,12 +2012,12 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::ModelLightView</name>
     <message>
-        <location filename="../ui/views/ModelLightView.cpp" line="+568"/>
+        <location filename="../ui/views/ModelLightView.cpp" line="+570"/>
         <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
         <translation>拖动可旋转模型。按住 Shift 拖动，或拖动太阳图标，可移动光源。</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Model rotation</source>
         <translation>模型旋转</translation>
     </message>
@@ -2018,7 +2096,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::ParametersPanel</name>
     <message>
-        <location filename="../ui/views/ParametersPanel.cpp" line="+87"/>
+        <location filename="../ui/views/ParametersPanel.cpp" line="+85"/>
         <source>Reset to the default, %1</source>
         <translation>重置为默认值 %1</translation>
     </message>
@@ -2103,7 +2181,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::TeachingPanel</name>
     <message>
-        <location filename="../ui/views/TeachingPanel.cpp" line="+184"/>
+        <location filename="../ui/views/TeachingPanel.cpp" line="+185"/>
         <source>Rule 1: connected with both the ground and the backdrop.</source>
         <translation>规则 1：同时与地板和背板相连。</translation>
     </message>
@@ -2272,13 +2350,29 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <source>is connected with only one stable layer</source>
         <translation>只与一个稳定图层相连</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+1"/>
-        <source>is connected with %1 stable layers</source>
-        <translation>与 %1 个稳定图层相连</translation>
+        <source>is connected with %n stable layer(s)</source>
+        <translation>
+            <numerusform>与 %n 个稳定图层相连</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>The physical test disagrees: rule %1 calls it stable, yet patch(es) %2 can move.</source>
+        <translation>
+            <numerusform>物理检验的结论不同：规则 %1 判定它稳定，但面片 %2 仍可活动。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>The physical test agrees: patch(es) %1 can move.</source>
+        <translation>
+            <numerusform>物理检验的结论一致：面片 %1 可以活动。</numerusform>
+        </translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-14"/>
         <source>None of the three rules applies: it %1, %2, and %3.</source>
         <translation>三条规则均不适用：它%1，%2，并且%3。</translation>
     </message>
@@ -2293,17 +2387,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>物理检验的结论不同：虽然没有规则适用，铰链机构仍然固定住了它。</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>The physical test disagrees: rule %1 calls it stable, yet patches %2 can move.</source>
-        <translation>物理检验的结论不同：规则 %1 判定它稳定，但面片 %2 仍可活动。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>The physical test agrees: patches %1 can move.</source>
-        <translation>物理检验的结论一致：面片 %1 可以活动。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location line="+12"/>
         <source>In the card it is part of layer %1: %2.</source>
         <translation>在卡片中它属于图层 %1：%2。</translation>
     </message>

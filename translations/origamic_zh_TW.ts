@@ -171,7 +171,7 @@ Commands:
 <context>
     <name>GenerateCommand</name>
     <message>
-        <location filename="../app/cli/GenerateCommand.cpp" line="+37"/>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+38"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：應為 %2，實際為「%3」</translation>
     </message>
@@ -187,56 +187,7 @@ Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 </translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Layers and layout (thesis sections 4.2 and 5):
-  --depth-mode MODE     rank (thesis eq. 4.4) or longest-path (paper eq. 4) (default rank)
-  --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)
-  --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)
-  --min-connection MM   narrowest connection width in mm (default 3)
-  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)
-  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)
-Refinement (repairs before merges):
-  --max-layers N        at most N layers in the card, for a simpler card (default 0: no limit)
-  --min-layer-area MM2  layers smaller than this join a neighbour before layout (default 5)
-  --rerank-steps S      re-ranking may reorder layers whose measured depths differ by at most
-                        S depth steps (default 1)
-  --max-refinements N   repair-or-merge rounds before giving up (default 60)
-Output:
-  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)
-  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend
-  --paper SIZE          a4 or letter for the PDF (default a4)
-  --dxf FILE            DXF for cutting machines (layers CUT, MOUNTAIN, VALLEY, OUTLINE)
-  --png FILE            a preview picture
-  --report FILE         a JSON report of layers, connections, stability and timings
-Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
-3 no rigid card could be made (nothing but the report is written).
-</source>
-        <translation>圖層與展開圖（學位論文第 4.2 節與第 5 節）：
-  --depth-mode MODE     rank（學位論文的式 4.4）或 longest-path（論文的式 4）（預設 rank）
-  --kappa K             相鄰圖層之間的深度間距，單位 mm（kappa，即 delta-d）（預設 6）
-  --epsilon E           水平連接的最大侵蝕分數，式 5.5（預設 0.6）
-  --min-connection MM   連接的最小寬度，單位 mm（預設 3）
-  --vertical-width MM   垂直連接的寬度 W_C，式 5.6（預設 4）
-  --nu V                水平連接分數的權重，式 5.7（預設 1）
-細化（先修補，後合併）：
-  --max-layers N        卡片中最多 N 個圖層，用於較簡單的卡片（預設 0：不限）
-  --min-layer-area MM2  小於此面積的圖層在產生展開圖前併入相鄰圖層（預設 5）
-  --rerank-steps S      深度等級調整只可交換實測深度之差不超過 S 個深度間距的圖層
-                        （預設 1）
-  --max-refinements N   放棄之前的修補或合併輪數（預設 60）
-輸出：
-  -o, --output FILE     SVG 格式的展開圖（單位 mm；含切割線、山摺線、谷摺線與輪廓線圖層）
-  --pdf FILE            1:1 可列印的 PDF，附比例尺與圖例
-  --paper SIZE          PDF 的紙張尺寸：a4 或 letter（預設 a4）
-  --dxf FILE            供切割機使用的 DXF（圖層 CUT、MOUNTAIN、VALLEY、OUTLINE）
-  --png FILE            預覽圖
-  --report FILE         JSON 報告，包含圖層、連接、穩定性與耗時
-結束狀態：0 已寫出剛性卡片，1 輸入檔案有誤，2 參數有誤，
-3 無法製作剛性卡片（只寫出報告）。
-</translation>
-    </message>
-    <message>
-        <location line="+22"/>
+        <location line="+26"/>
         <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
 repeatable, applied in the order given, before the refinement):
   --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
@@ -259,12 +210,7 @@ repeatable, applied in the order given, before the refinement):
         <translation>--paper：應為 a4 或 letter，實際收到「%1」</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>--depth-mode: expected rank or longest-path, got &quot;%1&quot;</source>
-        <translation>--depth-mode：應為 rank 或 longest-path，實際收到「%1」</translation>
-    </message>
-    <message>
-        <location line="+19"/>
+        <location line="+25"/>
         <source>unknown option %1</source>
         <translation>未知的選項 %1</translation>
     </message>
@@ -291,14 +237,7 @@ repeatable, applied in the order given, before the refinement):
 </translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>read %1: %2 vertices, %3 triangles (%4 degenerate skipped) in %5 ms
-</source>
-        <translation>已讀取 %1：%2 個頂點，%3 個三角形（略過 %4 個退化三角形），耗時 %5 ms
-</translation>
-    </message>
-    <message>
-        <location line="+9"/>
+        <location line="+20"/>
         <source>note: %1
 </source>
         <translation>提示：%1
@@ -357,12 +296,89 @@ repeatable, applied in the order given, before the refinement):
         <translation>剛性</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-130"/>
+        <source>Layers and layout (thesis sections 4.2 and 5):
+  --depth-mode MODE     rank (thesis eq. 4.4), longest-path (paper eq. 4) or measured
+                        (the model&apos;s own depth in steps of kappa) (default rank)
+  --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)
+  --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)
+  --min-connection MM   narrowest connection width in mm (default 3)
+  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)
+  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)
+Refinement (repairs before merges):
+  --max-layers N        at most N layers in the card, for a simpler card (default 0: no limit)
+  --min-layer-area MM2  layers smaller than this join a neighbour before layout (default 5)
+  --rerank-steps S      re-ranking may reorder layers whose measured depths differ by at most
+                        S depth steps (default 1)
+  --max-refinements N   repair-or-merge rounds before giving up (default 60)
+Output:
+  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)
+  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend
+  --paper SIZE          a4 or letter for the PDF (default a4)
+  --dxf FILE            DXF for cutting machines (layers CUT, MOUNTAIN, VALLEY, OUTLINE)
+  --png FILE            a preview picture
+  --report FILE         a JSON report of layers, connections, stability and timings
+Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
+3 no rigid card could be made (nothing but the report is written).
+</source>
+        <translation>圖層與展開圖（學位論文第 4.2 節與第 5 節）：
+  --depth-mode MODE     rank（學位論文的式 4.4）、longest-path（論文的式 4）或 measured
+                        （依模型本身的深度，以 kappa 為步長）（預設 rank）
+  --kappa K             相鄰圖層之間的深度間距，單位 mm（kappa，即 delta-d）（預設 6）
+  --epsilon E           水平連接的最大侵蝕分數，式 5.5（預設 0.6）
+  --min-connection MM   連接的最小寬度，單位 mm（預設 3）
+  --vertical-width MM   垂直連接的寬度 W_C，式 5.6（預設 4）
+  --nu V                水平連接分數的權重，式 5.7（預設 1）
+細化（先修補，後合併）：
+  --max-layers N        卡片中最多 N 個圖層，用於較簡單的卡片（預設 0：不限）
+  --min-layer-area MM2  小於此面積的圖層在產生展開圖前併入相鄰圖層（預設 5）
+  --rerank-steps S      深度等級調整只可交換實測深度之差不超過 S 個深度間距的圖層
+                        （預設 1）
+  --max-refinements N   放棄之前的修補或合併輪數（預設 60）
+輸出：
+  -o, --output FILE     SVG 格式的展開圖（單位 mm；含切割線、山摺線、谷摺線與輪廓線圖層）
+  --pdf FILE            1:1 可列印的 PDF，附比例尺與圖例
+  --paper SIZE          PDF 的紙張尺寸：a4 或 letter（預設 a4）
+  --dxf FILE            供切割機使用的 DXF（圖層 CUT、MOUNTAIN、VALLEY、OUTLINE）
+  --png FILE            預覽圖
+  --report FILE         JSON 報告，包含圖層、連接、穩定性與耗時
+結束狀態：0 已寫出剛性卡片，1 輸入檔案有誤，2 參數有誤，
+3 無法製作剛性卡片（只寫出報告）。
+</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>--depth-mode: expected rank, longest-path or measured, got &quot;%1&quot;</source>
+        <translation>--depth-mode：應為 rank、longest-path 或 measured，實際收到「%1」</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>read %1: %2, %3 (%4 degenerate skipped) in %5 ms
+</source>
+        <translation>已讀取 %1：%2，%3（略過 %4 個退化三角形），耗時 %5 ms
+</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n vert(ex|ices)</source>
+        <translation>
+            <numerusform>%n 個頂點</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n triangle(s)</source>
+        <translation>
+            <numerusform>%n 個三角形</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>moves</source>
         <translation>可活動</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+45"/>
         <source>error: could not make a rigid card: %1
 </source>
         <translation>錯誤：無法製作剛性卡片：%1
@@ -457,6 +473,11 @@ repeatable, applied in the order given, before the refinement):
         <translation>最長路徑</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>Measured depth</source>
+        <translation>實測深度</translation>
+    </message>
+    <message>
         <location line="+8"/>
         <location line="+4"/>
         <location line="+5"/>
@@ -500,11 +521,12 @@ repeatable, applied in the order given, before the refinement):
         <location line="+4"/>
         <location line="+4"/>
         <location line="+4"/>
+        <location line="+4"/>
         <source>Shape</source>
         <translation>形狀</translation>
     </message>
     <message>
-        <location line="-19"/>
+        <location line="-23"/>
         <source>Shading threshold k</source>
         <translation>著色門檻值 k</translation>
     </message>
@@ -565,22 +587,32 @@ repeatable, applied in the order given, before the refinement):
     </message>
     <message>
         <location line="+3"/>
-        <location line="+7"/>
+        <source>Depth bands</source>
+        <translation>深度分帶</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Segments deeper than this are cut along lines of equal depth this far apart, so a smooth body no edge closes becomes layers; 0 keeps the thesis&apos; segments.</source>
+        <translation>深度跨度超過此值的區塊沿相隔此距離的等深線切開，使沒有邊緣圍住的平滑形體也能分成圖層；0 保留學位論文的區塊。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+9"/>
         <source>Layers</source>
         <translation>圖層</translation>
     </message>
     <message>
-        <location line="-7"/>
+        <location line="-9"/>
         <source>Depth quantization</source>
         <translation>深度量化</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Rank: D&apos; = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4).</source>
-        <translation>排序：D&apos; = D_L0 + κ·i（學位論文的式 4.4）。最長路徑：沿圖層圖計算 D = D_G + kΔd（論文的式 4）。</translation>
+        <source>Rank: D&apos; = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4). Measured depth: the model&apos;s own depth in steps of κ, neighbours in one step joined.</source>
+        <translation>排序：D&apos; = D_L0 + κ·i（學位論文的式 4.4）。最長路徑：沿圖層圖計算 D = D_G + kΔd（論文的式 4）。實測深度：依模型本身的深度以 κ 為步長，同一步長內的相鄰圖層合併。</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Depth step κ / Δd</source>
         <translation>深度間距 κ / Δd</translation>
     </message>
@@ -772,12 +804,12 @@ repeatable, applied in the order given, before the refinement):
 <context>
     <name>SegmentCommand</name>
     <message>
-        <location filename="../app/cli/SegmentCommand.cpp" line="+28"/>
+        <location filename="../app/cli/SegmentCommand.cpp" line="+29"/>
         <source>--light: the direction must not be zero</source>
         <translation>--light：方向不能為零向量</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>Model placement:
   --orient UP,FRONT     signed model axes: UP becomes card up, FRONT faces the viewer (default +y,+z)
   --rotate X,Y,Z        extra rotations in degrees about card x, y, z (default 0,0,0)
@@ -792,6 +824,8 @@ Shape stage (thesis section 4.1):
   --canny-high H        Canny high threshold, 0..1 (default 0.25)
   --canny-low L         Canny low threshold, 0..H (default 0.1)
   --erode PX            drop pieces thinner than this radius in pixels (default 3)
+  --depth-band MM       cut segments deeper than MM along iso-depth lines MM apart;
+                        0 keeps the thesis&apos; segments (default 0)
   --merge &quot;X,Y+X,Y&quot;     merge the segments under these card points (mm); repeat or
                         separate groups with &apos;;&apos;
 </source>
@@ -809,12 +843,14 @@ Shape stage (thesis section 4.1):
   --canny-high H        Canny 高門檻值，0..1（預設 0.25）
   --canny-low L         Canny 低門檻值，0..H（預設 0.1）
   --erode PX            去除比此半徑（像素）更細的碎片（預設 3）
+  --depth-band MM       把深度跨度超過 MM 的區塊沿相隔 MM 的等深線切開；
+                        0 保留學位論文的區塊（預設 0）
   --merge &quot;X,Y+X,Y&quot;     合併這些卡片座標點（mm）所在的區塊；可重複指定，
                         或用 &apos;;&apos; 分隔多組
 </translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>Usage: origamic segment [MODEL] [options] -o segments.png [--debug-dir DIR]
 Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette into segments and writes them as an image.
 
@@ -873,13 +909,34 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     </message>
     <message>
         <location line="+8"/>
-        <source>read %1: %2 vertices, %3 triangles (%4 polygons triangulated, %5 degenerate skipped) in %6 ms
+        <source>read %1: %2, %3 (%4, %5 degenerate skipped) in %6 ms
 </source>
-        <translation>已讀取 %1：%2 個頂點，%3 個三角形（三角化 %4 個多邊形，略過 %5 個退化三角形），耗時 %6 ms
+        <translation>已讀取 %1：%2，%3（%4，略過 %5 個退化三角形），耗時 %6 ms
 </translation>
     </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n vert(ex|ices)</source>
+        <translation>
+            <numerusform>%n 個頂點</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n triangle(s)</source>
+        <translation>
+            <numerusform>%n 個三角形</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n polygon(s) triangulated</source>
+        <translation>
+            <numerusform>三角化 %n 個多邊形</numerusform>
+        </translation>
+    </message>
     <message>
-        <location line="+12"/>
+        <location line="+8"/>
         <source>projected to %1 x %2 px (%3 px/mm), silhouette %4 px, in %5 ms
 </source>
         <translation>已投影為 %1 x %2 px（%3 px/mm），剪影 %4 px，耗時 %5 ms
@@ -938,17 +995,17 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
 <context>
     <name>StudioMain</name>
     <message>
-        <location filename="../app/studio/main.cpp" line="+47"/>
+        <location filename="../app/studio/main.cpp" line="+46"/>
         <source>Turns a 3D model into an origamic-architecture pop-up card.</source>
         <translation>將 3D 模型製作成紙雕立體卡片。</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>A model (OBJ, PLY, STL, OFF, glTF) or an .oaproj project.</source>
         <translation>模型檔案（OBJ、PLY、STL、OFF、glTF）或 .oaproj 專案。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-11"/>
         <source>Open the file, wait until the card is made, save a picture of the window to FILE and quit.</source>
         <translation>開啟檔案，等待卡片產生完成，將視窗截圖儲存至 FILE，然後結束。</translation>
     </message>
@@ -958,12 +1015,12 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>本次執行使用 L 語言：en、zh_CN 或 zh_TW。</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+23"/>
         <source>origamic-studio: --language: expected en, zh_CN or zh_TW, got &quot;%1&quot;</source>
         <translation>origamic-studio：--language：應為 en、zh_CN 或 zh_TW，實際為「%1」</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+61"/>
         <source>Recover unsaved work</source>
         <translation>還原未儲存的工作</translation>
     </message>
@@ -1113,7 +1170,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
 <context>
     <name>origamic::ui::LayerGraphView</name>
     <message>
-        <location filename="../ui/views/LayerGraphView.cpp" line="+57"/>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+61"/>
         <source>rule 1 · ground and backdrop</source>
         <translation>規則 1 · 地板與背板</translation>
     </message>
@@ -1152,25 +1209,19 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <source>r%1</source>
         <translation>%1級</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+11"/>
-        <source>1 layer</source>
-        <translation>1 個圖層</translation>
+        <source>holds %n layer(s) from below</source>
+        <translation>
+            <numerusform>從下方支撐 %n 個圖層</numerusform>
+        </translation>
     </message>
-    <message>
-        <location line="+0"/>
-        <source>%1 layers</source>
-        <translation>%1 個圖層</translation>
-    </message>
-    <message>
+    <message numerus="yes">
         <location line="+1"/>
-        <source>holds %1 from below</source>
-        <translation>從下方支撐 %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>holds %1 from behind</source>
-        <translation>從後方支撐 %1</translation>
+        <source>holds %n layer(s) from behind</source>
+        <translation>
+            <numerusform>從後方支撐 %n 個圖層</numerusform>
+        </translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1218,12 +1269,32 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>屬於卡片圖層 %1</translation>
     </message>
     <message>
-        <location line="+209"/>
+        <location line="+157"/>
+        <source>Zoom in</source>
+        <translation>放大</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Zoom out</source>
+        <translation>縮小</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fit all</source>
+        <translation>全部符合視圖</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fit selection</source>
+        <translation>符合所選內容</translation>
+    </message>
+    <message>
+        <location line="+65"/>
         <source>%1 → %2: shared border %3 px</source>
         <translation>%1 → %2：共用邊界 %3 px</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+30"/>
         <source>Ground: the card&apos;s lower half, lying flat; layers that reach it stand on it.</source>
         <translation>地板：卡片的下半部，平放；接觸到它的圖層立於其上。</translation>
     </message>
@@ -1290,7 +1361,7 @@ The refinement made it part of the card&apos;s layer %1.</source>
         <translation>請選取兩個相鄰的圖層（Ctrl+按一下）以合併。</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+23"/>
         <source>Delete layer</source>
         <translation>刪除圖層</translation>
     </message>
@@ -1320,12 +1391,7 @@ The refinement made it part of the card&apos;s layer %1.</source>
         <translation>等級 %1（%2 mm）</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>Fit to view</source>
-        <translation>符合視窗</translation>
-    </message>
-    <message>
-        <location line="+29"/>
+        <location line="+37"/>
         <source>GROUND</source>
         <translation>地板</translation>
     </message>
@@ -1477,7 +1543,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/MainWindow.cpp" line="+57"/>
+        <location filename="../ui/window/MainWindow.cpp" line="+68"/>
         <source>Origamic projects (*.oaproj)</source>
         <translation>Origamic 專案 (*.oaproj)</translation>
     </message>
@@ -1487,7 +1553,22 @@ Moving patches: %1</source>
         <translation>3D 模型 (%1)</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+72"/>
+        <source>&lt;b&gt;Welcome to Origamic Studio.&lt;/b&gt; The card made from the model is in the middle. Change a parameter on the right, or drag in the model view, and the card follows. Open your own model with File › Open, or drop it on the window. Once the status bar says the card is rigid, File › Export writes it for printing, cutting and folding.</source>
+        <translation>&lt;b&gt;歡迎使用 Origamic Studio。&lt;/b&gt;中間是由模型產生的卡片。在右側修改參數，或在模型視圖中拖曳，卡片會隨之更新。以「檔案 › 開啟」開啟自己的模型，或把模型拖到視窗上。狀態列顯示卡片為剛性後，「檔案 › 匯出」即可寫出用於列印、切割和摺疊的檔案。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Got it</source>
+        <translation>知道了</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Put this card away; it does not come back.</source>
+        <translation>收起這張提示卡，之後不再顯示。</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>&amp;Undo</source>
         <translation>復原(&amp;U)</translation>
     </message>
@@ -1517,7 +1598,7 @@ Moving patches: %1</source>
         <translation>在模型置中、立於地板並靠上背板之後再移動它：x 向右，y 向上，z 朝向觀看者。</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+22"/>
         <source>Model &amp; light</source>
         <translation>模型與光源</translation>
     </message>
@@ -1532,7 +1613,7 @@ Moving patches: %1</source>
         <translation>3D 預覽</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Parameters</source>
         <translation>參數</translation>
     </message>
@@ -1552,7 +1633,7 @@ Moving patches: %1</source>
         <translation>圖層圖</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+8"/>
         <source>Teaching</source>
         <translation>教學</translation>
     </message>
@@ -1589,13 +1670,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+399"/>
+        <location line="+401"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-395"/>
+        <location line="-397"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -1705,7 +1786,7 @@ Moving patches: %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+102"/>
         <source>No model: use File › Import Model</source>
         <translation>沒有模型：請使用 檔案 › 匯入模型</translation>
     </message>
@@ -1715,15 +1796,12 @@ Moving patches: %1</source>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="-286"/>
-        <source>Rigid card: 1 layer</source>
-        <translation>剛性卡片：1 個圖層</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Rigid card: %1 layers</source>
-        <translation>剛性卡片：%1 個圖層</translation>
+        <source>Rigid card: %n layer(s)</source>
+        <translation>
+            <numerusform>剛性卡片：%n 個圖層</numerusform>
+        </translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1876,7 +1954,7 @@ Moving patches: %1</source>
         <translation>已從 %1 還原未儲存的工作</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+80"/>
         <source>Preferences</source>
         <translation>偏好設定</translation>
     </message>
@@ -1934,12 +2012,12 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::ModelLightView</name>
     <message>
-        <location filename="../ui/views/ModelLightView.cpp" line="+568"/>
+        <location filename="../ui/views/ModelLightView.cpp" line="+570"/>
         <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
         <translation>拖曳可旋轉模型。按住 Shift 拖曳，或拖曳太陽圖示，可移動光源。</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Model rotation</source>
         <translation>模型旋轉</translation>
     </message>
@@ -2018,7 +2096,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::ParametersPanel</name>
     <message>
-        <location filename="../ui/views/ParametersPanel.cpp" line="+87"/>
+        <location filename="../ui/views/ParametersPanel.cpp" line="+85"/>
         <source>Reset to the default, %1</source>
         <translation>重設為預設值 %1</translation>
     </message>
@@ -2103,7 +2181,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::TeachingPanel</name>
     <message>
-        <location filename="../ui/views/TeachingPanel.cpp" line="+184"/>
+        <location filename="../ui/views/TeachingPanel.cpp" line="+185"/>
         <source>Rule 1: connected with both the ground and the backdrop.</source>
         <translation>規則 1：同時與地板和背板相連。</translation>
     </message>
@@ -2272,13 +2350,29 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <source>is connected with only one stable layer</source>
         <translation>只與一個穩定圖層相連</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+1"/>
-        <source>is connected with %1 stable layers</source>
-        <translation>與 %1 個穩定圖層相連</translation>
+        <source>is connected with %n stable layer(s)</source>
+        <translation>
+            <numerusform>與 %n 個穩定圖層相連</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>The physical test disagrees: rule %1 calls it stable, yet patch(es) %2 can move.</source>
+        <translation>
+            <numerusform>物理檢驗的結論不同：規則 %1 判定它穩定，但面片 %2 仍可活動。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>The physical test agrees: patch(es) %1 can move.</source>
+        <translation>
+            <numerusform>物理檢驗的結論一致：面片 %1 可以活動。</numerusform>
+        </translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-14"/>
         <source>None of the three rules applies: it %1, %2, and %3.</source>
         <translation>三條規則皆不適用：它%1，%2，並且%3。</translation>
     </message>
@@ -2293,17 +2387,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>物理檢驗的結論不同：雖然沒有規則適用，鉸鏈機構仍然固定住了它。</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>The physical test disagrees: rule %1 calls it stable, yet patches %2 can move.</source>
-        <translation>物理檢驗的結論不同：規則 %1 判定它穩定，但面片 %2 仍可活動。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>The physical test agrees: patches %1 can move.</source>
-        <translation>物理檢驗的結論一致：面片 %1 可以活動。</translation>
-    </message>
-    <message>
-        <location line="+4"/>
+        <location line="+12"/>
         <source>In the card it is part of layer %1: %2.</source>
         <translation>在卡片中它屬於圖層 %1：%2。</translation>
     </message>

@@ -27,9 +27,9 @@ packages=(
 if [ "$mode" = test ]; then
   # Real meshes for the tests (shared/DATA.md), a virtual display for GUI tests, CJK fonts; the package
   # test validates the desktop entry, the metainfo and the MIME type it installs; ezdxf reads our DXF
-  # back (under Debian's /usr/bin/python3).
+  # back (under Debian's /usr/bin/python3), Inkscape opens and renders our SVG.
   packages+=(libcgal-demo xvfb xauth libglx-mesa0 libgl1-mesa-dri librsvg2-bin poppler-utils
-             desktop-file-utils appstream shared-mime-info libglib2.0-bin python3-ezdxf)
+             desktop-file-utils appstream shared-mime-info libglib2.0-bin python3-ezdxf inkscape)
 fi
 
 missing=()

@@ -43,21 +43,25 @@ struct PageFrame {
     double y(double v) const { return oy + H / 2 - v; }
 };
 
-void drawShading(cairo_t* cr, const SheetLayout& layout, const PageFrame& at)
+void drawShading(cairo_t* cr, const CardOutline& outline, const SheetLayout& layout, const PageFrame& at)
 {
     const auto shades = patchShades(layout);
-    const double p = layout.card.pxPerMm;
-    std::vector<std::vector<PixelRect>> byPatch(shades.size());
-    for (const PixelRect& r : patchRects(layout.sheet))
-        if (static_cast<std::size_t>(r.patch) < shades.size()) byPatch[static_cast<std::size_t>(r.patch)].push_back(r);
-    // One path per patch: rectangles filled separately would leave antialiasing seams between them.
-    for (std::size_t i = 0; i < byPatch.size(); ++i) {
-        if (!shades[i] || byPatch[i].empty()) continue;
-        for (const PixelRect& r : byPatch[i])
-            cairo_rectangle(cr, at.ox + r.c0 / p, at.oy + r.r0 / p, (r.c1 - r.c0) / p, (r.r1 - r.r0) / p);
+    // One path per patch, bounded by the cut curves themselves: no seams between pixel rows, and the
+    // shade meets the cut line exactly; holes by the even-odd rule, as in the SVG.
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+    for (const PatchRegion& region : outline.regions) {
+        const auto i = static_cast<std::size_t>(region.patch);
+        if (i >= shades.size() || !shades[i] || region.loops.empty()) continue;
+        for (const auto& loop : region.loops) {
+            cairo_move_to(cr, at.x(loop.front().p0.x), at.y(loop.front().p0.v));
+            for (const CubicSegment& s : loop)
+                cairo_curve_to(cr, at.x(s.c0.x), at.y(s.c0.v), at.x(s.c1.x), at.y(s.c1.v), at.x(s.p1.x), at.y(s.p1.v));
+            cairo_close_path(cr);
+        }
         setColour(cr, *shades[i]);
         cairo_fill(cr);
     }
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
 }
 
 /// Outline, cuts and folds; `minWidth` keeps lines visible on coarse raster previews.
@@ -218,7 +222,7 @@ void writePdf(const SheetLayout& layout, const CardOutline& outline, const std::
     at.oy = roomy ? kMarginMm + 9 : (ph - H) / 2;
     const double textWidthMax = pw - 2 * kMarginMm;
 
-    if (options.shadeLayers) drawShading(cr.get(), layout, at);
+    if (options.shadeLayers) drawShading(cr.get(), outline, layout, at);
     drawLines(cr.get(), outline, at, 0);
     drawLabels(cr.get(), layout, at, 3);
 
@@ -255,7 +259,7 @@ void writePng(const SheetLayout& layout, const CardOutline& outline, const std::
     PageFrame at;
     at.W = outline.widthMm;
     at.H = outline.heightMm;
-    if (options.shadeLayers) drawShading(cr.get(), layout, at);
+    if (options.shadeLayers) drawShading(cr.get(), outline, layout, at);
     drawLines(cr.get(), outline, at, 1.0 / s);
     drawLabels(cr.get(), layout, at, 3);
     cr.reset();

@@ -10,7 +10,9 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <set>
+#include <unordered_map>
 
 namespace origamic {
 
@@ -114,6 +116,22 @@ public:
     }
     std::size_t edgeCount() const { return vcut_.size() + hcut_.size(); }
 
+    /// The label of pixel (c, r); kOutside beyond the sheet.
+    static constexpr int kOutside = std::numeric_limits<int>::min();
+    int label(int c, int r) const { return sheet_.contains(c, r) ? sheet_.at(c, r) : kOutside; }
+    /// Labels of the two pixels beside the edge that leaves (i, j) in direction dir.
+    std::array<int, 2> edgeSides(int i, int j, int dir) const
+    {
+        switch (dir) {
+        case 0: return {label(i, j - 1), label(i, j)};
+        case 1: return {label(i - 1, j), label(i, j)};
+        case 2: return {label(i - 1, j - 1), label(i - 1, j)};
+        default: return {label(i - 1, j - 1), label(i, j - 1)};
+        }
+    }
+    bool hcut(int c, int j) const { return j > 0 && j < rows_ && hcut_[hIndex(c, j)] != 0; }
+    bool vcut(int i, int r) const { return i > 0 && i < cols_ && vcut_[vIndex(i, r)] != 0; }
+
 private:
     const LabelMap& sheet_;
     int cols_, rows_;
@@ -128,6 +146,7 @@ constexpr int kDj[4] = {0, 1, 0, -1};
 struct Chain {
     std::vector<std::array<int, 2>> vertices;  // lattice vertices; closed chains do not repeat the first
     bool closed = false;
+    std::array<int, 2> sides{};  // labels beside it: the same along the whole chain, which ends where they change
 };
 
 std::vector<Chain> traceChains(const Lattice& lat)
@@ -137,6 +156,7 @@ std::vector<Chain> traceChains(const Lattice& lat)
     auto walk = [&](int i0, int j0, int dir0, bool stopAtStart) {
         Chain ch;
         ch.vertices.push_back({i0, j0});
+        ch.sides = lat.edgeSides(i0, j0, dir0);
         int i = i0, j = j0, dir = dir0;
         for (;;) {
             used[lat.edgeKey(i, j, dir)] = 1;
@@ -354,6 +374,90 @@ private:
     std::vector<std::size_t> knots_;
 };
 
+/// A piece of one patch's boundary between two lattice vertices: a whole cut, or one straight
+/// lattice edge along a fold or the sheet border.
+struct BoundaryPiece {
+    int from = 0, to = 0;            // lattice vertex ids
+    const CutPath* cut = nullptr;    // null: the straight edge a → b
+    SheetPoint a, b;
+};
+
+CubicSegment straightSegment(SheetPoint a, SheetPoint b)
+{
+    const double dx = b.x - a.x, dv = b.v - a.v;
+    return {a, {a.x + dx / 3, a.v + dv / 3}, {a.x + 2 * dx / 3, a.v + 2 * dv / 3}, b};
+}
+
+/// Consecutive straight pieces along one pixel row or column (a cut's straight end and the fold
+/// edges beyond it) become one line; curves are kept as they are.
+std::vector<CubicSegment> mergeStraightRuns(const std::vector<CubicSegment>& loop)
+{
+    auto axis = [](const CubicSegment& s) {  // 0 vertical, 1 horizontal, -1 neither
+        if (s.p0.x == s.p1.x && s.c0.x == s.p0.x && s.c1.x == s.p0.x) return 0;
+        if (s.p0.v == s.p1.v && s.c0.v == s.p0.v && s.c1.v == s.p0.v) return 1;
+        return -1;
+    };
+    auto sameWay = [](const CubicSegment& a, const CubicSegment& b) {
+        return (a.p1.x - a.p0.x) * (b.p1.x - b.p0.x) + (a.p1.v - a.p0.v) * (b.p1.v - b.p0.v) > 0;
+    };
+    std::vector<CubicSegment> out;
+    for (const CubicSegment& s : loop) {
+        const int a = axis(s);
+        if (!out.empty() && a >= 0 && axis(out.back()) == a && sameWay(out.back(), s))
+            out.back() = straightSegment(out.back().p0, s.p1);
+        else
+            out.push_back(s);
+    }
+    return out;
+}
+
+/// Joins the pieces of one patch's boundary into closed loops. Every lattice vertex has an even
+/// number of boundary edges of a pixel region, so walking from piece to piece always comes back;
+/// which piece is taken at a vertex where four meet does not matter under the even-odd rule.
+std::vector<std::vector<CubicSegment>> joinLoops(const std::vector<BoundaryPiece>& pieces)
+{
+    std::unordered_map<int, std::vector<std::size_t>> at;
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+        at[pieces[k].from].push_back(k);
+        at[pieces[k].to].push_back(k);
+    }
+    std::vector<std::uint8_t> used(pieces.size(), 0);
+    std::vector<std::vector<CubicSegment>> loops;
+    for (std::size_t first = 0; first < pieces.size(); ++first) {
+        if (used[first]) continue;
+        std::vector<CubicSegment> loop;
+        const int start = pieces[first].from;
+        std::size_t k = first;
+        bool forward = true;
+        for (;;) {
+            used[k] = 1;
+            const BoundaryPiece& piece = pieces[k];
+            if (piece.cut) {
+                const auto& segs = piece.cut->segments;
+                if (forward) loop.insert(loop.end(), segs.begin(), segs.end());
+                else
+                    for (auto it = segs.rbegin(); it != segs.rend(); ++it) loop.push_back({it->p1, it->c1, it->c0, it->p0});
+            } else
+                loop.push_back(forward ? straightSegment(piece.a, piece.b) : straightSegment(piece.b, piece.a));
+            const int here = forward ? piece.to : piece.from;
+            if (here == start) break;
+            std::size_t next = pieces.size();
+            for (std::size_t candidate : at[here])
+                if (!used[candidate]) {
+                    next = candidate;
+                    break;
+                }
+            if (next == pieces.size()) break;  // cannot happen for a pixel region; keep what was walked
+            k = next;
+            forward = pieces[k].from == here;
+        }
+        if (loop.empty()) continue;
+        loop.back().p1 = loop.front().p0;
+        loops.push_back(mergeStraightRuns(loop));
+    }
+    return loops;
+}
+
 } // namespace
 
 CardOutline outlineOf(const SheetLayout& layout, double toleranceMm)
@@ -384,17 +488,49 @@ CardOutline outlineOf(const SheetLayout& layout, double toleranceMm)
         return {x, v};
     };
     const double tolPx = std::max(1e-6, toleranceMm * p);
+    std::vector<std::pair<int, int>> cutEnds;  // lattice vertex ids of each cut's ends
     for (const Chain& chain : traceChains(lat)) {
         if (chain.vertices.size() < 2) continue;
         ChainFitter fitter(chain, tolPx);
         CutPath path;
         path.closed = chain.closed;
+        path.sides[0] = chain.sides[0] == Lattice::kOutside ? -1 : chain.sides[0];
+        path.sides[1] = chain.sides[1] == Lattice::kOutside ? -1 : chain.sides[1];
         for (const auto& c : fitter.fit()) path.segments.push_back({toSheet(c[0]), toSheet(c[1]), toSheet(c[2]), toSheet(c[3])});
         // Exactly shared end points between consecutive pieces (and around a loop).
         for (std::size_t k = 0; k + 1 < path.segments.size(); ++k) path.segments[k + 1].p0 = path.segments[k].p1;
         if (path.closed && !path.segments.empty()) path.segments.back().p1 = path.segments.front().p0;
-        if (!path.segments.empty()) out.cuts.push_back(std::move(path));
+        if (path.segments.empty()) continue;
+        const auto& first = chain.vertices.front();
+        const auto& last = chain.vertices.back();
+        cutEnds.push_back({lat.vertexId(first[0], first[1]), chain.closed ? lat.vertexId(first[0], first[1])
+                                                                          : lat.vertexId(last[0], last[1])});
+        out.cuts.push_back(std::move(path));
     }
+
+    // Patch regions: each patch's cuts whole, plus its straight lattice edges along folds and the border.
+    std::map<int, std::vector<BoundaryPiece>> pieces;
+    for (std::size_t k = 0; k < out.cuts.size(); ++k)
+        for (int side : out.cuts[k].sides)
+            if (side >= 0) pieces[side].push_back({cutEnds[k].first, cutEnds[k].second, &out.cuts[k], {}, {}});
+    auto addStraight = [&](int i0, int j0, int dir, std::array<int, 2> sides) {
+        const int i1 = i0 + kDi[dir], j1 = j0 + kDj[dir];
+        const BoundaryPiece piece{lat.vertexId(i0, j0), lat.vertexId(i1, j1), nullptr,
+                                  toSheet({double(i0), double(j0)}), toSheet({double(i1), double(j1)})};
+        for (int side : sides)
+            if (side >= 0) pieces[side].push_back(piece);
+    };
+    for (int j = 0; j <= lat.rows(); ++j)
+        for (int c = 0; c < lat.cols(); ++c) {
+            const auto sides = lat.edgeSides(c, j, 0);
+            if (sides[0] != sides[1] && !lat.hcut(c, j)) addStraight(c, j, 0, sides);
+        }
+    for (int r = 0; r < lat.rows(); ++r)
+        for (int i = 0; i <= lat.cols(); ++i) {
+            const auto sides = lat.edgeSides(i, r, 1);
+            if (sides[0] != sides[1] && !lat.vcut(i, r)) addStraight(i, r, 1, sides);
+        }
+    for (const auto& [patch, list] : pieces) out.regions.push_back({patch, joinLoops(list)});
     return out;
 }
 

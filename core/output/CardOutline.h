@@ -22,6 +22,7 @@ struct CubicSegment {
 struct CutPath {
     std::vector<CubicSegment> segments;  ///< Consecutive: segments[i].p1 == segments[i+1].p0.
     bool closed = false;
+    int sides[2] = {-1, -1};  ///< Sheet labels (patch ids, −1 cut away) on its two sides.
 };
 
 struct FoldLine {
@@ -30,10 +31,19 @@ struct FoldLine {
     int verticalPatch = 0, horizontalPatch = 0;
 };
 
+/// One patch's area on the sheet as closed loops drawn from the same pieces as the cuts (the fitted
+/// curves, bit-identical) and the folds and sheet border (straight); fill it with the even-odd rule,
+/// so loops inside loops are holes.
+struct PatchRegion {
+    int patch = 0;
+    std::vector<std::vector<CubicSegment>> loops;  ///< Each closed: back().p1 == front().p0.
+};
+
 struct CardOutline {
     double widthMm = 0, heightMm = 0;  ///< The sheet.
     std::vector<FoldLine> folds;
     std::vector<CutPath> cuts;
+    std::vector<PatchRegion> regions;  ///< Every patch with pixels on the sheet, ascending id.
 };
 
 /// Traces the boundaries between patches (and cut-away areas) that are not folds, fits curves.

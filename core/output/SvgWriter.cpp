@@ -77,37 +77,43 @@ void writeSvg(const SheetLayout& layout, const CardOutline& outline, const std::
       << ".label{font-family:'Noto Sans CJK SC','Noto Sans',sans-serif;font-size:3px;fill:#606060}\n"
       << "</style>\n";
 
-    // Shading first so every line is drawn over it.
+    auto pathData = [&](const std::vector<CubicSegment>& segments, bool closed) {
+        std::string d = "M " + pt(segments.front().p0);
+        for (const CubicSegment& s : segments) {
+            // Straight pieces as L: plotter software then cuts them as lines, not as flattened curves.
+            if (isStraight(s)) d += " L " + pt(s.p1);
+            else d += " C " + pt(s.c0) + " " + pt(s.c1) + " " + pt(s.p1);
+        }
+        if (closed) d += " Z";
+        return d;
+    };
+
+    // Shading first so every line is drawn over it: each patch one path, bounded by the very curves
+    // the cuts are drawn with, holes by the even-odd rule.
     o << "<g inkscape:groupmode=\"layer\" inkscape:label=\"Shading\" id=\"shading\">\n";
     if (options.shadeLayers) {
         const auto shades = patchShades(layout);
-        const double p = layout.card.pxPerMm;
-        std::vector<std::string> d(shades.size());
-        for (const PixelRect& r : patchRects(layout.sheet)) {
-            const auto i = static_cast<std::size_t>(r.patch);
-            if (i >= shades.size() || !shades[i]) continue;
-            const std::string x0 = num(r.c0 / p), x1 = num(r.c1 / p), y0 = num(r.r0 / p), y1 = num(r.r1 / p);
-            d[i] += "M " + x0 + " " + y0 + " L " + x1 + " " + y0 + " L " + x1 + " " + y1 + " L " + x0 + " " + y1 + " Z ";
+        for (const PatchRegion& region : outline.regions) {
+            const auto i = static_cast<std::size_t>(region.patch);
+            if (i >= shades.size() || !shades[i] || region.loops.empty()) continue;
+            std::string d;
+            for (const auto& loop : region.loops) {
+                // The closepath draws a last straight piece itself.
+                const bool lastStraight = loop.size() > 1 && isStraight(loop.back());
+                const std::vector<CubicSegment> drawn(loop.begin(), loop.end() - (lastStraight ? 1 : 0));
+                d += (d.empty() ? "" : " ") + pathData(drawn, true);
+            }
+            o << "<path class=\"shade\" id=\"patch-" << i << "\" fill=\"" << hex(*shades[i])
+              << "\" fill-rule=\"evenodd\" stroke=\"none\" d=\"" << d << "\"/>\n";
         }
-        for (std::size_t i = 0; i < d.size(); ++i)
-            if (!d[i].empty())
-                o << "<path class=\"shade\" id=\"patch-" << i << "\" fill=\"" << hex(*shades[i])
-                  << "\" stroke=\"none\" d=\"" << d[i] << "\"/>\n";
     }
     o << "</g>\n";
 
     o << "<g inkscape:groupmode=\"layer\" inkscape:label=\"Cut\" id=\"cut\">\n";
     for (const CutPath& c : outline.cuts) {
         if (c.segments.empty()) continue;
-        o << "<path class=\"cut\" fill=\"none\" stroke=\"#000000\" stroke-width=\"" << num(kLineWidthMm) << "\" d=\"M "
-          << pt(c.segments.front().p0);
-        for (const CubicSegment& s : c.segments) {
-            // Straight pieces as L: plotter software then cuts them as lines, not as flattened curves.
-            if (isStraight(s)) o << " L " << pt(s.p1);
-            else o << " C " << pt(s.c0) << " " << pt(s.c1) << " " << pt(s.p1);
-        }
-        if (c.closed) o << " Z";
-        o << "\"/>\n";
+        o << "<path class=\"cut\" fill=\"none\" stroke=\"#000000\" stroke-width=\"" << num(kLineWidthMm) << "\" d=\""
+          << pathData(c.segments, c.closed) << "\"/>\n";
     }
     o << "</g>\n";
 

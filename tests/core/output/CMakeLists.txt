@@ -1,9 +1,12 @@
-origamic_add_test(test_output OutlineTest.cpp ExportTest.cpp)
-# The DXF and JSON read-back use dime and nlohmann directly; core keeps them PRIVATE.
+origamic_add_test(test_output OutlineTest.cpp ExportTest.cpp InkscapeTest.cpp)
+# The DXF and JSON read-back use dime and nlohmann directly, the PNG comparison with Inkscape cairo;
+# core keeps them PRIVATE.
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OUTPUT_TEST_DIME REQUIRED IMPORTED_TARGET dime)
-target_link_libraries(test_output PRIVATE nlohmann_json::nlohmann_json PkgConfig::OUTPUT_TEST_DIME)
+pkg_check_modules(OUTPUT_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
+target_link_libraries(test_output PRIVATE nlohmann_json::nlohmann_json PkgConfig::OUTPUT_TEST_DIME
+                      PkgConfig::OUTPUT_TEST_CAIRO)
 
 # Every DXF we write, read back by ezdxf (Debian's python3-ezdxf, so Debian's /usr/bin/python3, not a
 # python3 earlier on PATH): layers, millimetres, each fold of the report and each cut of the SVG.

@@ -9,8 +9,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -70,15 +72,20 @@ StabilityReport handStability()
     return s;
 }
 
+/// Writes the SVG of `l` into the test folder and reads it back.
+std::string svgText(const SheetLayout& l, const CardOutline& o, const std::string& name)
+{
+    const fs::path path = outDir() / name;
+    writeSvg(l, o, path);
+    return slurp(path);
+}
+
 } // namespace
 
 TEST(Svg, BoxCardHasLayersUnitsAndExactFolds)
 {
     const SheetLayout l = boxCard();
-    const CardOutline o = outlineOf(l);
-    const fs::path path = outDir() / "box.svg";
-    writeSvg(l, o, path);
-    const std::string svg = slurp(path);
+    const std::string svg = svgText(l, outlineOf(l), "box.svg");
     const auto roots = elements(svg, "svg");
     ASSERT_EQ(roots.size(), 1u);
     EXPECT_EQ(attr(roots[0], "width"), "100mm");
@@ -133,6 +140,35 @@ TEST(Svg, BoxCardHasLayersUnitsAndExactFolds)
     ASSERT_EQ(rects.size(), 1u);
     EXPECT_EQ(attr(rects[0], "class"), "outline");
     EXPECT_EQ(attr(rects[0], "width"), "100");
+}
+
+TEST(Svg, ShadingIsOneClosedOutlinePerPatch)
+{
+    const SheetLayout l = supportedStaircaseCard();
+    const CardOutline o = outlineOf(l);
+    const std::string svg = svgText(l, o, "staircase-shading.svg");
+    std::map<std::string, std::string> shades;  // id → d
+    for (const std::string& p : elements(svg, "path")) {
+        if (attr(p, "class") != "shade") continue;
+        EXPECT_EQ(attr(p, "fill-rule"), "evenodd") << p;
+        EXPECT_EQ(attr(p, "stroke"), "none") << p;
+        EXPECT_TRUE(shades.emplace(attr(p, "id"), attr(p, "d")).second) << "two paths for " << attr(p, "id");
+    }
+    std::size_t shaded = 0;
+    for (const PatchRegion& r : o.regions) {
+        if (r.patch < 2) continue;  // the backdrop and the ground are the bare paper
+        ++shaded;
+        const auto it = shades.find("patch-" + std::to_string(r.patch));
+        ASSERT_NE(it, shades.end()) << r.patch;
+        const std::string& d = it->second;
+        EXPECT_TRUE(std::regex_match(d, std::regex("[MLCZ0-9. -]+"))) << d;
+        // One subpath per loop, each closed: no scanline boxes.
+        const auto count = [&](char ch) { return static_cast<std::size_t>(std::count(d.begin(), d.end(), ch)); };
+        EXPECT_EQ(count('M'), r.loops.size()) << d;
+        EXPECT_EQ(count('Z'), r.loops.size()) << d;
+    }
+    EXPECT_EQ(shades.size(), shaded);
+    EXPECT_GE(shaded, 3u);
 }
 
 TEST(Svg, UnwritablePathThrowsNamingIt)

@@ -104,6 +104,26 @@ void paintDisk(LayoutBuilder& b, const CardSpec& card, int id, double cx, double
     }
 }
 
+/// A layer with a rectangular window cut out of it (sheet x −5..5, v 5..15); `windowPatch` gets the
+/// patch the window was cut from.
+SheetLayout cardWithWindow(int* windowPatch = nullptr)
+{
+    LayoutBuilder b(smallCard());
+    const int a = b.layer(10, -20, 20, 0, 30);
+    b.connect(a, 0, 30, -20, 20);
+    SheetLayout l = b.build();
+    const double p = l.card.pxPerMm;
+    for (int r = 0; r < l.sheet.height; ++r)
+        for (int c = 0; c < l.sheet.width; ++c) {
+            const double x = (c + 0.5) / p - 50, v = (l.front.height - r - 0.5) / p;
+            if (x > -5 && x < 5 && v > 5 && v < 15) {
+                if (windowPatch) *windowPatch = l.sheet.at(c, r);
+                l.sheet.at(c, r) = -1;
+            }
+        }
+    return l;
+}
+
 void expectConsecutive(const CutPath& c)
 {
     for (std::size_t k = 0; k + 1 < c.segments.size(); ++k) {
@@ -252,16 +272,7 @@ TEST(Outline, FloatingDiskIsOneClosedSmoothLoop)
 TEST(Outline, RectangularHoleKeepsSharpCorners)
 {
     // A layer with a rectangular window: a closed loop whose four corners stay exact lattice corners.
-    LayoutBuilder b(smallCard());
-    const int a = b.layer(10, -20, 20, 0, 30);
-    b.connect(a, 0, 30, -20, 20);
-    SheetLayout l = b.build();
-    const double p = l.card.pxPerMm;
-    for (int r = 0; r < l.sheet.height; ++r)
-        for (int c = 0; c < l.sheet.width; ++c) {
-            const double x = (c + 0.5) / p - 50, v = (l.front.height - r - 0.5) / p;
-            if (x > -5 && x < 5 && v > 5 && v < 15) l.sheet.at(c, r) = -1;
-        }
+    const SheetLayout l = cardWithWindow();
     const CardOutline o = outlineOf(l);
     int closed = 0;
     for (const CutPath& c : o.cuts) {
@@ -274,4 +285,111 @@ TEST(Outline, RectangularHoleKeepsSharpCorners)
         }
     }
     EXPECT_EQ(closed, 1);
+}
+
+namespace {
+
+/// Even-odd test of a sheet point against a region's loops, each flattened finely.
+bool insideRegion(const PatchRegion& region, SheetPoint q)
+{
+    bool inside = false;
+    for (const auto& loop : region.loops) {
+        std::vector<SheetPoint> pts{loop.front().p0};
+        for (const CubicSegment& s : loop)
+            for (int k = 1; k <= 16; ++k) pts.push_back(bezier(s, k / 16.0));
+        for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+            const SheetPoint a = pts[k], b = pts[k + 1];
+            if ((a.v > q.v) != (b.v > q.v) && q.x < a.x + (q.v - a.v) * (b.x - a.x) / (b.v - a.v)) inside = !inside;
+        }
+    }
+    return inside;
+}
+
+/// Every region is closed loops of exactly joined pieces, and fills its patch's pixels (even-odd)
+/// wherever the patch is more than the tolerance from its border.
+void expectRegionsFillTheirPatches(const SheetLayout& l, const CardOutline& o, double tol)
+{
+    std::set<int> labels;
+    for (int r = 0; r < l.sheet.height; ++r)
+        for (int c = 0; c < l.sheet.width; ++c)
+            if (l.sheet.at(c, r) >= 0) labels.insert(l.sheet.at(c, r));
+    std::set<int> regions;
+    for (const PatchRegion& region : o.regions) {
+        regions.insert(region.patch);
+        ASSERT_FALSE(region.loops.empty()) << region.patch;
+        for (const auto& loop : region.loops) {
+            CutPath asPath;
+            asPath.segments = loop;
+            asPath.closed = true;
+            expectConsecutive(asPath);
+        }
+    }
+    EXPECT_EQ(regions, labels);
+    const double p = l.card.pxPerMm;
+    const int reach = static_cast<int>(std::ceil(tol * p)) + 1;
+    int checked = 0;
+    for (int r = 0; r < l.sheet.height; ++r)
+        for (int c = 0; c < l.sheet.width; ++c) {
+            const int id = l.sheet.at(c, r);
+            bool interior = true;
+            for (int dr = -reach; dr <= reach && interior; ++dr)
+                for (int dc = -reach; dc <= reach && interior; ++dc)
+                    interior = l.sheet.contains(c + dc, r + dr) && l.sheet.at(c + dc, r + dr) == id;
+            if (!interior || (c + r) % 3 != 0) continue;  // every third pixel keeps the test quick
+            const SheetPoint q{(c + 0.5) / p - l.card.widthMm / 2, (l.front.height - r - 0.5) / p};
+            for (const PatchRegion& region : o.regions)
+                EXPECT_EQ(insideRegion(region, q), region.patch == id)
+                    << "patch " << region.patch << " at pixel " << c << "," << r << " (label " << id << ")";
+            ++checked;
+        }
+    EXPECT_GT(checked, 100);
+}
+
+} // namespace
+
+TEST(Outline, PatchRegionsFillTheirPatchesWithTheCutCurves)
+{
+    const CardSpec card = smallCard();
+    LayoutBuilder b(card);
+    const int a = b.layer(10, -20, 20, 0, 30);
+    paintDisk(b, card, a, 20, 15, 10);
+    b.connect(a, 0, 30, -20, 20);
+    const SheetLayout l = b.build();
+    const CardOutline o = outlineOf(l, 0.25);
+    expectRegionsFillTheirPatches(l, o, 0.25);
+    // A region's curved pieces are the cuts' own segments, bit for bit (the shade meets the line);
+    // a straight piece of a cut lies on a line of the region (joined there with the fold edges beyond).
+    for (const CutPath& c : o.cuts)
+        for (int side : c.sides) {
+            if (side < 0) continue;
+            const auto region = std::find_if(o.regions.begin(), o.regions.end(), [&](const PatchRegion& r) { return r.patch == side; });
+            ASSERT_NE(region, o.regions.end());
+            for (const CubicSegment& s : c.segments) {
+                bool found = false;
+                for (const auto& loop : region->loops)
+                    for (const CubicSegment& t : loop) {
+                        if (straight(s))
+                            found = found || (straight(t) && distToSeg(s.p0, t.p0, t.p1) == 0 && distToSeg(s.p1, t.p0, t.p1) == 0);
+                        else
+                            found = found || (t.p0.x == s.p0.x && t.p0.v == s.p0.v && t.c0.x == s.c0.x && t.c0.v == s.c0.v
+                                              && t.c1.x == s.c1.x && t.c1.v == s.c1.v && t.p1.x == s.p1.x && t.p1.v == s.p1.v)
+                                || (t.p0.x == s.p1.x && t.p0.v == s.p1.v && t.c0.x == s.c1.x && t.c0.v == s.c1.v
+                                    && t.c1.x == s.c0.x && t.c1.v == s.c0.v && t.p1.x == s.p0.x && t.p1.v == s.p0.v);
+                    }
+                EXPECT_TRUE(found) << "a segment of a cut beside patch " << side << " is not in its region";
+            }
+        }
+}
+
+TEST(Outline, PatchRegionWithAHoleHasTwoLoops)
+{
+    int layerPatch = -1;
+    const SheetLayout l = cardWithWindow(&layerPatch);
+    const CardOutline o = outlineOf(l);
+    expectRegionsFillTheirPatches(l, o, 0.25);
+    const auto region = std::find_if(o.regions.begin(), o.regions.end(), [&](const PatchRegion& r) { return r.patch == layerPatch; });
+    ASSERT_NE(region, o.regions.end());
+    EXPECT_EQ(region->loops.size(), 2u) << "its outline and the window";
+    EXPECT_FALSE(insideRegion(*region, {0, 10})) << "the window is a hole";
+    EXPECT_TRUE(insideRegion(*region, {0, 2})) << "below the window is the layer";
 }

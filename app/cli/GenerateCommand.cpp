@@ -267,6 +267,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
         clock.lap(card.times, "export");
         if (!report.empty()) {
             context.times = card.times;
+            context.outline = &outline;
             writeReport(card.layout, card.stability, context, report);
             out << tr("wrote %1\n").arg(q(report));
         }

@@ -140,6 +140,10 @@ private:
 };
 
 constexpr double kMinDiagonalStraightPx = 8;  // shorter slanted collinear spans belong to a curve
+constexpr double kMinAxisStraightPx = 8;      // ... and so do short flat steps between curved spans
+constexpr std::size_t kTangentReach = 4;      // lattice points (two pixels) for an end's tangent
+constexpr int kReparameterizations = 4;       // Newton passes before a longer curve is given up
+constexpr double kReparameterizeWithin = 4;   // ... when the error is within this many tolerances
 constexpr int kDi[4] = {1, 0, -1, 0};
 constexpr int kDj[4] = {0, 1, 0, -1};
 
@@ -253,8 +257,20 @@ public:
             }
         knots.push_back(pts_.size() - 1);
         knots_ = knots;
+        // Straight spans stay lines. Curved spans are merged greedily: from each knot, one cubic is
+        // fitted over as many following curved spans as the tolerance allows (least squares with the
+        // knots' own tangents, so neighbouring pieces stay G1); never more pieces than spans.
         std::vector<std::array<P2, 4>> out;
-        for (std::size_t s = 0; s + 1 < knots_.size(); ++s) out.push_back(fitSpan(s));
+        for (std::size_t s = 0; s + 1 < knots_.size();) {
+            std::array<P2, 4> piece = fitSpan(s);
+            std::size_t e = s + 1;
+            if (!straightSpan(s))
+                for (std::array<P2, 4> longer; e + 1 < knots_.size() && !straightSpan(e) && tangentAt(e).first
+                                               && fitOne(s, e + 1, longer);)
+                    piece = longer, ++e;
+            out.push_back(piece);
+            s = e;
+        }
         return out;
     }
 
@@ -304,7 +320,7 @@ private:
         const std::size_t i = knots_[s], j = knots_[s + 1];
         const P2 d = pts_[j].p - pts_[i].p;
         const bool axis = d.x == 0 || d.y == 0;
-        if (knots_.size() > 2 && !axis && norm(d) < kMinDiagonalStraightPx) return false;
+        if (knots_.size() > 2 && norm(d) < (axis ? kMinAxisStraightPx : kMinDiagonalStraightPx)) return false;
         for (std::size_t k = i + 1; k < j; ++k)
             if (chordDistance(k, i, j) > 1e-9) return false;
         return true;
@@ -346,10 +362,82 @@ private:
         return deviation(curve, i, j) <= tol_ ? curve : straight;
     }
 
+    /// Direction of the data leaving pts_[i] (atStart) or arriving at pts_[j], over a few points, for
+    /// an end without a tangent of its own (a chain end or a corner).
+    P2 dataDirection(std::size_t i, std::size_t j, bool atStart) const
+    {
+        const std::size_t m = std::min<std::size_t>(kTangentReach, j - i);
+        return atStart ? unit(pts_[i + m].p - pts_[i].p) : unit(pts_[j].p - pts_[j - m].p);
+    }
+
+    /// One cubic from knot s to knot e in the manner of Schneider (Graphics Gems I, "An algorithm for
+    /// automatically fitting digitized curves"): least squares over chord-length parameters with the
+    /// knots' tangents, refined by a few Newton reparameterizations; kept only within tol_ both ways.
+    bool fitOne(std::size_t s, std::size_t e, std::array<P2, 4>& out) const
+    {
+        const std::size_t i = knots_[s], j = knots_[e];
+        auto [hasT0, t0] = tangentAt(s);
+        auto [hasT1, t1] = tangentAt(e);
+        if (!hasT0) t0 = dataDirection(i, j, true);
+        if (!hasT1) t1 = dataDirection(i, j, false);
+        std::vector<double> u{0};
+        for (std::size_t k = i + 1; k <= j; ++k) u.push_back(u.back() + norm(pts_[k].p - pts_[k - 1].p));
+        for (double& x : u) x /= u.back();
+        for (int attempt = 0; attempt < kReparameterizations; ++attempt) {
+            const std::array<P2, 4> c = leastSquares(i, j, u, t0, t1);
+            double err = 0;
+            for (std::size_t k = i + 1; k < j; ++k) err = std::max(err, norm(bezierAt(c[0], c[1], c[2], c[3], u[k - i]) - pts_[k].p));
+            // The error at the parameters bounds the distance from above; the sampled check both ways
+            // also catches a curve that bulges between data points.
+            if (err <= tol_ && deviation(c, i, j) <= tol_) {
+                out = c;
+                return true;
+            }
+            if (err > kReparameterizeWithin * tol_) return false;
+            for (std::size_t k = i + 1; k < j; ++k) u[k - i] = newtonStep(c, pts_[k].p, u[k - i]);
+        }
+        return false;
+    }
+
+    std::array<P2, 4> leastSquares(std::size_t i, std::size_t j, const std::vector<double>& u, P2 t0, P2 t1) const
+    {
+        const P2 a = pts_[i].p, b = pts_[j].p;
+        auto dot = [](P2 p, P2 q) { return p.x * q.x + p.y * q.y; };
+        double c00 = 0, c01 = 0, c11 = 0, x0 = 0, x1 = 0;
+        for (std::size_t k = i; k <= j; ++k) {
+            const double t = u[k - i], s = 1 - t;
+            const double b0 = s * s * s, b1 = 3 * s * s * t, b2 = 3 * s * t * t, b3 = t * t * t;
+            const P2 A0 = t0 * b1, A1 = t1 * (-b2);
+            const P2 rest = pts_[k].p - (a * (b0 + b1) + b * (b2 + b3));
+            c00 += dot(A0, A0);
+            c01 += dot(A0, A1);
+            c11 += dot(A1, A1);
+            x0 += dot(A0, rest);
+            x1 += dot(A1, rest);
+        }
+        const double det = c00 * c11 - c01 * c01;
+        const double len = norm(b - a);
+        double alpha0 = std::abs(det) > 1e-12 ? (x0 * c11 - x1 * c01) / det : 0;
+        double alpha1 = std::abs(det) > 1e-12 ? (c00 * x1 - c01 * x0) / det : 0;
+        // Degenerate or backwards handles: Schneider's fallback, a third of the chord each.
+        if (alpha0 < 1e-6 * len || alpha1 < 1e-6 * len) alpha0 = alpha1 = len / 3;
+        return {a, a + t0 * alpha0, b - t1 * alpha1, b};
+    }
+
+    static double newtonStep(const std::array<P2, 4>& c, P2 d, double t)
+    {
+        const double s = 1 - t;
+        const P2 q = bezierAt(c[0], c[1], c[2], c[3], t) - d;
+        const P2 q1 = (c[1] - c[0]) * (3 * s * s) + (c[2] - c[1]) * (6 * s * t) + (c[3] - c[2]) * (3 * t * t);
+        const P2 q2 = (c[2] - c[1] * 2 + c[0]) * (6 * s) + (c[3] - c[2] * 2 + c[1]) * (6 * t);
+        const double num = q.x * q1.x + q.y * q1.y, den = q1.x * q1.x + q1.y * q1.y + q.x * q2.x + q.y * q2.y;
+        return den != 0 ? std::clamp(t - num / den, 0.0, 1.0) : t;
+    }
+
     /// Largest distance between the Bézier and the lattice polyline pts_[i..j], both ways (sampled).
     double deviation(const std::array<P2, 4>& c, std::size_t i, std::size_t j) const
     {
-        constexpr int kSamples = 48;
+        const int kSamples = std::max(48, static_cast<int>(2 * (j - i)));
         std::vector<P2> samples;
         for (int k = 0; k <= kSamples; ++k) samples.push_back(bezierAt(c[0], c[1], c[2], c[3], double(k) / kSamples));
         double worst = 0;

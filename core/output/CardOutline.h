@@ -1,6 +1,8 @@
 #pragma once
 // The printable drawing of a layout in millimetres: folds as exact straight lines at v = h − d,
-// cuts as smooth curves fitted to the pixel contours (no staircase) that end exactly on fold ends.
+// cuts as smooth curves fitted to the pixel contours (no staircase) that end exactly on fold ends:
+// few cubic Béziers, each fitted by least squares over as many simplified spans as the tolerance
+// allows (after Schneider), joined with shared tangents.
 // Every exporter (SVG, PDF, DXF, PNG) draws from this one description.
 
 #include "layout/SheetLayout.h"

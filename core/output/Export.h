@@ -59,6 +59,7 @@ struct ReportContext {
     double depthAgreement = 0;      ///< Spearman correlation of model depth and card distance (pipeline/Pipeline.h).
     std::vector<LayerHold> holds;   ///< What holds each layer; empty = not written.
     std::vector<std::string> refinementLog;  ///< The refinement's repairs, re-ranks and merges.
+    const CardOutline* outline = nullptr;    ///< The drawing; when given, the report lists its cuts.
 };
 
 void writeReport(const SheetLayout& layout, const StabilityReport& stability, const ReportContext& context,

@@ -127,6 +127,16 @@ std::string num(double value)
     return s;
 }
 
+bool isStraight(const CubicSegment& s)
+{
+    auto off = [&](SheetPoint q) {
+        const double dx = s.p1.x - s.p0.x, dv = s.p1.v - s.p0.v;
+        const double l = std::hypot(dx, dv);
+        return l > 0 ? std::abs((q.x - s.p0.x) * dv - (q.v - s.p0.v) * dx) / l : std::hypot(q.x - s.p0.x, q.v - s.p0.v);
+    };
+    return off(s.c0) < 1e-9 && off(s.c1) < 1e-9;
+}
+
 void flatten(const CubicSegment& s, double toleranceMm, std::vector<SheetPoint>& out)
 {
     auto distToChord = [&](SheetPoint q) {

@@ -48,6 +48,9 @@ std::vector<LayerLabel> layerLabels(const SheetLayout& layout);
 /// At most 4 decimals, no trailing zeros, never "-0".
 std::string num(double value);
 
+/// A piece with its control points on the chord: written as a line (SVG L), counted as one.
+bool isStraight(const CubicSegment& s);
+
 /// Cubic flattened to points (excluding the start) with chord error ≤ toleranceMm.
 void flatten(const CubicSegment& s, double toleranceMm, std::vector<SheetPoint>& out);
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -14,6 +15,8 @@
 namespace origamic {
 
 namespace {
+
+constexpr double kLengthToleranceMm = 0.001;  // flattening for a cut's length
 
 const char* kindName(PatchKind k)
 {
@@ -125,6 +128,27 @@ void writeReport(const SheetLayout& layout, const StabilityReport& stability, co
                               {"x1", f.x1Mm},
                               {"vertical_patch", f.verticalPatch},
                               {"horizontal_patch", f.horizontalPatch}});
+
+    // The cuts as drawn: how many nodes a cutting machine's software gets for each.
+    j["cuts"] = json::array();
+    if (context.outline)
+        for (const CutPath& c : context.outline->cuts) {
+            if (c.segments.empty()) continue;
+            int lines = 0;
+            std::vector<SheetPoint> pts{c.segments.front().p0};
+            for (const CubicSegment& s : c.segments) {
+                lines += exportdetail::isStraight(s) ? 1 : 0;
+                exportdetail::flatten(s, kLengthToleranceMm, pts);
+            }
+            double length = 0;
+            for (std::size_t k = 0; k + 1 < pts.size(); ++k) length += std::hypot(pts[k + 1].x - pts[k].x, pts[k + 1].v - pts[k].v);
+            const int pieces = static_cast<int>(c.segments.size());
+            j["cuts"].push_back({{"nodes", pieces + (c.closed ? 0 : 1)},
+                                 {"curves", pieces - lines},
+                                 {"lines", lines},
+                                 {"closed", c.closed},
+                                 {"length", length}});
+        }
 
     j["stability"] = {{"rigid", stability.rigid},
                       {"paper_stable", stability.paperStable},

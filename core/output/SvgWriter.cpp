@@ -40,16 +40,6 @@ std::string xmlEscape(const std::string& s)
     return out;
 }
 
-bool isStraight(const CubicSegment& s)
-{
-    auto off = [&](SheetPoint q) {
-        const double dx = s.p1.x - s.p0.x, dv = s.p1.v - s.p0.v;
-        const double l = std::hypot(dx, dv);
-        return l > 0 ? std::abs((q.x - s.p0.x) * dv - (q.v - s.p0.v) * dx) / l : std::hypot(q.x - s.p0.x, q.v - s.p0.v);
-    };
-    return off(s.c0) < 1e-9 && off(s.c1) < 1e-9;
-}
-
 } // namespace
 
 void writeSvg(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,

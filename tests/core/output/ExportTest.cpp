@@ -72,6 +72,20 @@ StabilityReport handStability()
     return s;
 }
 
+/// The box card with a round bump on its right side: straight cuts on the left, curves on the right.
+SheetLayout bumpCard()
+{
+    CardSpec card{100, 100, 4};
+    LayoutBuilder b(card);
+    const int a = b.layer(10, -20, 20, 0, 30);
+    for (int r = 0; r < card.viewHeightPx(); ++r) {
+        const double y = card.pixelToCard(0, r).y, dy = y - 15;
+        if (std::abs(dy) < 10) b.paint(a, 20 - 1, 20 + std::sqrt(100 - dy * dy), y - 0.1, y + 0.1);
+    }
+    b.connect(a, 0, 30, -20, 20);
+    return b.build();
+}
+
 /// Writes the SVG of `l` into the test folder and reads it back.
 std::string svgText(const SheetLayout& l, const CardOutline& o, const std::string& name)
 {
@@ -246,15 +260,7 @@ TEST(Pdf, SheetLargerThanThePageThrows)
 
 TEST(Dxf, LayersLinesAndReadBack)
 {
-    CardSpec card{100, 100, 4};
-    LayoutBuilder b(card);
-    const int a = b.layer(10, -20, 20, 0, 30);
-    for (int r = 0; r < card.viewHeightPx(); ++r) {  // a round bump: curved cuts to flatten
-        const double y = card.pixelToCard(0, r).y, dy = y - 15;
-        if (std::abs(dy) < 10) b.paint(a, 20 - 1, 20 + std::sqrt(100 - dy * dy), y - 0.1, y + 0.1);
-    }
-    b.connect(a, 0, 30, -20, 20);
-    const SheetLayout l = b.build();
+    const SheetLayout l = bumpCard();
     const fs::path path = outDir() / "bump.dxf";
     writeDxf(outlineOf(l), path);
     writePng(l, outlineOf(l), outDir() / "bump.png");  // for a look at the curves
@@ -309,7 +315,7 @@ TEST(Report, HasEveryDocumentedKey)
     EXPECT_NE(text.find("\n  \"central_fold\""), std::string::npos);  // pretty, 2-space
     const nlohmann::json j = nlohmann::json::parse(text);
     for (const char* key : {"format", "version", "units", "sheet", "central_fold", "model", "model_to_card", "layers",
-                            "connections", "patches", "folds", "stability", "parameters", "times_ms",
+                            "connections", "patches", "folds", "cuts", "stability", "parameters", "times_ms",
                             "silhouette_iou", "notes"})
         EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["format"], "origamic-card-report");
@@ -352,6 +358,47 @@ TEST(Report, HasEveryDocumentedKey)
     EXPECT_EQ(j["parameters"]["depth-mode"], "rank");
     EXPECT_DOUBLE_EQ(j["times_ms"]["total"].get<double>(), 4.0);
     EXPECT_DOUBLE_EQ(j["silhouette_iou"].get<double>(), 0.93);
+}
+
+TEST(Report, ListsEveryCutWithItsNodes)
+{
+    // The box's two sides are straight cuts of two nodes each; a round bump's side is curves.
+    const SheetLayout l = bumpCard();
+    const CardOutline o = outlineOf(l);
+    ReportContext ctx;
+    ctx.outline = &o;
+    const fs::path path = outDir() / "bump.json";
+    writeReport(l, assessStability(l), ctx, path);
+    const nlohmann::json j = nlohmann::json::parse(slurp(path));
+    ASSERT_EQ(j["cuts"].size(), o.cuts.size());
+    int curves = 0;
+    double leftSide = 0;
+    for (std::size_t k = 0; k < o.cuts.size(); ++k) {
+        const auto& c = j["cuts"][k];
+        for (const char* key : {"nodes", "curves", "lines", "closed", "length"}) EXPECT_TRUE(c.contains(key)) << key;
+        EXPECT_EQ(c["nodes"], o.cuts[k].segments.size() + 1) << "open cuts: one node more than pieces";
+        EXPECT_EQ(c["curves"].get<int>() + c["lines"].get<int>(), static_cast<int>(o.cuts[k].segments.size()));
+        EXPECT_FALSE(c["closed"].get<bool>());
+        curves += c["curves"].get<int>();
+        const SheetPoint p0 = o.cuts[k].segments.front().p0, p1 = o.cuts[k].segments.back().p1;
+        // No shorter than the chord between its ends, and no longer than a staircase between them.
+        const double chord = std::hypot(p1.x - p0.x, p1.v - p0.v);
+        EXPECT_GE(c["length"].get<double>(), chord - 1e-9);
+        EXPECT_LE(c["length"].get<double>(), std::abs(p1.x - p0.x) + std::abs(p1.v - p0.v) + 1e-9);
+        if (p0.x == -20 && p1.x == -20) {  // the straight left side: lines
+            EXPECT_EQ(c["nodes"], 2);
+            EXPECT_EQ(c["lines"], 1);
+            EXPECT_NEAR(c["length"].get<double>(), std::abs(p1.v - p0.v), 1e-9);
+            leftSide += c["length"].get<double>();
+        }
+    }
+    EXPECT_GT(curves, 0);
+    // The layer's side from the ground fold (v = -10) to its top (v = 20), then the connection's to the
+    // backdrop (v = 30), split where the paper beside it changes.
+    EXPECT_NEAR(leftSide, 40, 1e-9);
+    // Without the drawing (a card that was not drawn) the list is there and empty.
+    writeReport(l, assessStability(l), ReportContext{}, path);
+    EXPECT_TRUE(nlohmann::json::parse(slurp(path))["cuts"].empty());
 }
 
 TEST(Report, CarriesTheLinkageVerdict)

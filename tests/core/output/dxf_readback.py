@@ -6,7 +6,7 @@
 For each model it runs `CLI generate MODEL -o card.svg --dxf card.dxf --report card.json`, then checks
 the DXF against the report and the SVG: the layers CUT, MOUNTAIN, VALLEY and OUTLINE, millimetres
 ($INSUNITS 4), the sheet border, every fold of the report (kind, place, length) and every cut of the
-SVG (count, ends, total length). Exit 0 all good, 1 a check failed, 77 (CTest's skip) without ezdxf.
+SVG (count, ends, total length); and the report's node count per cut against the SVG's paths. Exit 0 all good, 1 a check failed, 77 (CTest's skip) without ezdxf.
 It must run under Debian's /usr/bin/python3, where python3-ezdxf installs the module.
 """
 import json
@@ -36,14 +36,14 @@ def fail(card, message):
 
 
 def svg_cuts(path):
-    """Cut paths of the SVG as (polyline in SVG mm, closed), cubic pieces sampled finely."""
+    """Cut paths of the SVG as (polyline in SVG mm, closed, nodes), cubic pieces sampled finely."""
     cuts = []
     root = ET.parse(path).getroot()
     for el in root.iter(SVG_NS + "path"):
         if el.get("class") != "cut":
             continue
         tokens = re.findall(r"[MLCZ]|-?\d+(?:\.\d+)?", el.get("d"))
-        pts, closed, k, cmd = [], False, 0, None
+        pts, closed, k, cmd, nodes = [], False, 0, None, 0
         while k < len(tokens):
             t = tokens[k]
             if t in "MLCZ":
@@ -55,6 +55,7 @@ def svg_cuts(path):
             n = {"M": 2, "L": 2, "C": 6}[cmd]
             v = [float(x) for x in tokens[k:k + n]]
             k += n
+            nodes += 1
             if cmd in "ML":
                 pts.append((v[0], v[1]))
             else:
@@ -64,7 +65,7 @@ def svg_cuts(path):
                     a, b, c, d = (1 - u) ** 3, 3 * (1 - u) ** 2 * u, 3 * (1 - u) * u * u, u ** 3
                     pts.append((a * p0[0] + b * c0[0] + c * c1[0] + d * p1[0],
                                 a * p0[1] + b * c0[1] + c * c1[1] + d * p1[1]))
-        cuts.append((pts, closed))
+        cuts.append((pts, closed, nodes - (1 if closed else 0)))
     return cuts
 
 
@@ -141,7 +142,12 @@ def check(card, svg, dxf, report):
         else:
             fail(card, f"CUT: unexpected {e.dxftype()}")
     # SVG y runs down from the top edge, DXF y up from the bottom edge.
-    theirs = [([(x, H - y) for (x, y) in pts], closed) for pts, closed in svg_cuts(svg)]
+    svg_paths = svg_cuts(svg)
+    theirs = [([(x, H - y) for (x, y) in pts], closed) for pts, closed, _ in svg_paths]
+    # The report's node count per cut is the SVG path's, cut by cut.
+    nodes = [c["nodes"] for c in rep.get("cuts", [])]
+    if nodes != [n for _, _, n in svg_paths]:
+        fail(card, f"report cuts[].nodes {nodes} differ from the SVG paths' {[n for _, _, n in svg_paths]}")
     if len(cuts) != len(theirs):
         fail(card, f"{len(theirs)} cut paths in the SVG, {len(cuts)} CUT entities in the DXF")
     if sum(c for _, c in cuts) != sum(c for _, c in theirs):
@@ -161,7 +167,8 @@ def check(card, svg, dxf, report):
     if want <= 0 or abs(want - got) > LENGTH_REL_TOL * want:
         fail(card, f"cuts: {want:.2f} mm in the SVG, {got:.2f} mm in the DXF")
     folds = len(rep["folds"])
-    print(f"{card}: {len(cuts)} cuts ({got:.1f} mm, SVG {want:.1f} mm), {folds} folds, layers {sorted(names)}")
+    print(f"{card}: {len(cuts)} cuts ({got:.1f} mm, SVG {want:.1f} mm, {sum(nodes)} nodes), {folds} folds, "
+          f"layers {sorted(names)}")
 
 
 def main():

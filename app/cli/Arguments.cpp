@@ -1,5 +1,7 @@
 #include "cli/Arguments.h"
 
+#include "common/CardPresets.h"
+
 #include <cmath>
 
 namespace origamic::cli {
@@ -81,6 +83,11 @@ Orientation Arguments::parseOrientation(const QString& option, const QString& te
 
 void Arguments::parseCardSize(const QString& option, const QString& text, CardSpec& card)
 {
+    if (const auto preset = cardPreset(text.toLower().toStdString())) {
+        card.widthMm = preset->widthMm;
+        card.heightMm = preset->heightMm;
+        return;
+    }
     const QStringList parts = text.toLower().split(QLatin1Char('x'));
     if (parts.size() != 2)
         throw UsageError(tr("%1: expected WIDTHxHEIGHT in millimetres such as 150x200, got \"%2\"").arg(option, text));

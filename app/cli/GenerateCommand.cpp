@@ -123,7 +123,8 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
             const QString v = args.value(t).toLower();
             if (v == QLatin1String("a4")) exportOptions.paper = PaperSize::A4;
             else if (v == QLatin1String("letter")) exportOptions.paper = PaperSize::Letter;
-            else throw UsageError(tr("--paper: expected a4 or letter, got \"%1\"").arg(v));
+            else if (v == QLatin1String("a5")) exportOptions.paper = PaperSize::A5;
+            else throw UsageError(tr("%1: expected %2, got \"%3\"").arg(t, QStringLiteral("a4, letter, a5"), v));
         } else if (t == QLatin1String("--depth-mode")) {
             const QString v = args.value(t);
             if (v == QLatin1String("rank")) params.layers.mode = DepthMode::Rank;

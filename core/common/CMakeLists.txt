@@ -1,2 +1,2 @@
-target_sources(origamic_core PRIVATE Geometry.h Raster.h Error.h Stopwatch.h Card.h Memory.h Memory.cpp
+target_sources(origamic_core PRIVATE Geometry.h Raster.h Error.h Stopwatch.h Card.h CardPresets.h Memory.h Memory.cpp
   InteriorDistance.h InteriorDistance.cpp)

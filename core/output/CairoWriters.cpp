@@ -1,4 +1,4 @@
-// PDF (1:1 on A4 or Letter, scale bar and legend) and PNG preview, both drawn with cairo (Export.h).
+// PDF (1:1 on A4, Letter or A5, scale bar and legend) and PNG preview, both drawn with cairo (Export.h).
 #include "output/Export.h"
 #include "output/ExportCommon.h"
 
@@ -117,9 +117,11 @@ double textWidth(cairo_t* cr, const std::string& s)
     return e.x_advance;
 }
 
-/// Legend items and the 50 mm scale bar in one row starting at (x, baseline y), font `size` mm.
-void drawLegendRow(cairo_t* cr, const PrintTexts& t, double x, double y, double size)
+/// Legend items and the 50 mm scale bar in one row starting at (x, baseline y), font `size` mm; the
+/// bar on a row of its own below when `barBelow` (narrow pages).
+void drawLegendRow(cairo_t* cr, const PrintTexts& t, double x, double y, double size, bool barBelow)
 {
+    const double x0 = x;
     cairo_set_font_size(cr, size);
     const double sample = 8, gap = 1.5, itemGap = 5;
     struct Item {
@@ -146,6 +148,10 @@ void drawLegendRow(cairo_t* cr, const PrintTexts& t, double x, double y, double 
         cairo_show_text(cr, it.text->c_str());
         x += sample + gap + textWidth(cr, *it.text) + itemGap;
     }
+    if (barBelow) {
+        x = x0;
+        y += size * 2.2;
+    }
     // Scale bar: 50 mm with a tick every 10 mm, so the print can be checked with a ruler.
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_set_line_width(cr, 0.3);
@@ -161,12 +167,25 @@ void drawLegendRow(cairo_t* cr, const PrintTexts& t, double x, double y, double 
     cairo_show_text(cr, t.scaleBar.c_str());
 }
 
-double legendRowWidth(cairo_t* cr, const PrintTexts& t, double size)
+/// The legend row's width at font `size`: its texts, which grow with the size, and its fixed parts
+/// (line samples, gaps and, `withBar`, the 50 mm bar), which do not.
+struct LegendWidth {
+    double text = 0, fixed = 0;
+    double total() const { return text + fixed; }
+};
+LegendWidth legendRowWidth(cairo_t* cr, const PrintTexts& t, double size, bool withBar)
 {
     cairo_set_font_size(cr, size);
-    double w = 0;
-    for (const std::string* s : {&t.cut, &t.mountain, &t.valley, &t.outline}) w += 8 + 1.5 + textWidth(cr, *s) + 5;
-    return w + 50 + 1.5 + textWidth(cr, t.scaleBar);
+    LegendWidth w;
+    for (const std::string* s : {&t.cut, &t.mountain, &t.valley, &t.outline}) {
+        w.text += textWidth(cr, *s);
+        w.fixed += 8 + 1.5 + 5;
+    }
+    if (withBar) {
+        w.text += textWidth(cr, t.scaleBar);
+        w.fixed += 50 + 1.5;
+    }
+    return w;
 }
 
 /// Shows `text` at (x, y) shrunk so that it is at most `maxWidth` wide.
@@ -186,13 +205,23 @@ void checkCairo(cairo_status_t status, const std::filesystem::path& path)
 
 } // namespace
 
+PaperSheet paperSheet(PaperSize paper)
+{
+    switch (paper) {
+    case PaperSize::Letter: return {215.9, 279.4, "Letter (215.9 x 279.4 mm)"};
+    case PaperSize::A5: return {148, 210, "A5 (148 x 210 mm)"};
+    case PaperSize::A4: break;
+    }
+    return {210, 297, "A4 (210 x 297 mm)"};
+}
+
 void writePdf(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
               const ExportOptions& options)
 {
     const double W = outline.widthMm, H = outline.heightMm;
-    const bool a4 = options.paper == PaperSize::A4;
-    const double shortSide = a4 ? 210 : 215.9, longSide = a4 ? 297 : 279.4;
-    const char* paperName = a4 ? "A4 (210 x 297 mm)" : "Letter (215.9 x 279.4 mm)";
+    const PaperSheet paper = paperSheet(options.paper);
+    const double shortSide = paper.widthMm, longSide = paper.heightMm;
+    const char* paperName = paper.name;
     // Portrait or landscape, whichever fits 1:1 with the margins; prefer more room for the legend.
     double pw = 0, ph = 0;
     for (const auto& [w, h] : {std::pair{shortSide, longSide}, std::pair{longSide, shortSide}}) {
@@ -231,12 +260,22 @@ void writePdf(const SheetLayout& layout, const CardOutline& outline, const std::
     fitText(cr.get(), options.texts.title, kMarginMm, at.oy - (roomy ? 4 : 2), titleSize, textWidthMax);
     const double bottom = at.oy + H;
     double legendSize = roomy ? 3 : 2.5;
-    const double rowWidth = legendRowWidth(cr.get(), options.texts, legendSize);
-    if (rowWidth > textWidthMax) legendSize *= textWidthMax / rowWidth;
+    const LegendWidth row = legendRowWidth(cr.get(), options.texts, legendSize, true);
+    bool barBelow = false;
+    if (row.total() > textWidthMax) {
+        // Smaller type fits the row unless its fixed parts nearly fill it (A5): then the bar goes below.
+        const double shrunk = legendSize * textWidthMax / row.total();
+        if (legendRowWidth(cr.get(), options.texts, shrunk, true).total() <= textWidthMax) legendSize = shrunk;
+        else {
+            barBelow = true;
+            const LegendWidth items = legendRowWidth(cr.get(), options.texts, legendSize, false);
+            if (items.total() > textWidthMax) legendSize *= (textWidthMax - items.fixed) / items.text;
+        }
+    }
     cairo_set_source_rgb(cr.get(), 0, 0, 0);
     fitText(cr.get(), options.texts.instructions, kMarginMm, bottom + (roomy ? 7 : 3.5), roomy ? 3.5 : 2.5,
             textWidthMax);
-    drawLegendRow(cr.get(), options.texts, kMarginMm, bottom + (roomy ? 15 : 7.5), legendSize);
+    drawLegendRow(cr.get(), options.texts, kMarginMm, bottom + (roomy ? 15 : 7.5), legendSize, barBelow);
 
     cairo_show_page(cr.get());
     cr.reset();

@@ -16,7 +16,14 @@
 
 namespace origamic {
 
-enum class PaperSize { A4, Letter };
+enum class PaperSize { A4, Letter, A5 };
+
+/// A paper's portrait size in mm and its name as the PDF's error messages give it.
+struct PaperSheet {
+    double widthMm = 0, heightMm = 0;
+    const char* name = "";
+};
+PaperSheet paperSheet(PaperSize paper);
 
 /// Texts printed on the PDF, passed in already translated (core has no Qt).
 struct PrintTexts {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <tuple>
 #include <vector>
 
 using namespace origamic::test;
@@ -254,6 +255,44 @@ TEST(CliTranslations, EveryMessageIsTranslated)
         EXPECT_EQ(countOf(text, "<translation></translation>"), 0u) << ts << " has empty translations";
         EXPECT_EQ(countOf(text, "<translation>"), messages) << ts;
     }
+}
+
+TEST(CliSizes, PostcardOnA5)
+{
+    // A postcard-sized sheet (100 x 148 mm) printed 1:1 on A5 (148 x 210 mm, 419.528 x 595.276 pt).
+    const fs::path dir = freshDir("postcard");
+    const Generated g = generateBunny("postcard", "--card postcard --paper a5 --pdf " + quoted((dir / "card.pdf").string()));
+    ASSERT_EQ(g.run.exitCode, 0) << g.run.output;
+    EXPECT_EQ(g.report.at("sheet").at("width"), 100.0);
+    EXPECT_EQ(g.report.at("sheet").at("height"), 148.0);
+    EXPECT_EQ(g.report.at("parameters").at("card-width"), 100.0);
+    const ProcessResult info = runCommand("pdfinfo " + quoted((dir / "card.pdf").string()));
+    EXPECT_NE(info.output.find("419.528 x 595.276"), std::string::npos) << info.output;
+}
+
+TEST(CliSizes, CardPresetsAndSizesByNumber)
+{
+    const std::vector<std::tuple<std::string, double, double>> sizes{{"a6", 105, 148}, {"A5", 148, 210}, {"120x160", 120, 160}};
+    for (const auto& [card, width, height] : sizes) {
+        const Generated g = generateBunny("card-" + card, "--card " + card);
+        ASSERT_EQ(g.run.exitCode, 0) << card << "\n" << g.run.output;
+        EXPECT_EQ(g.report.at("sheet").at("width"), width) << card;
+        EXPECT_EQ(g.report.at("sheet").at("height"), height) << card;
+    }
+}
+
+TEST(CliSizes, UnknownSizesNameTheChoices)
+{
+    expectUsageErrors(cli() + " generate -o " + quoted((freshDir("sizes-bad") / "card.svg").string()), {
+        {"--paper a3", "--paper: expected a4, letter, a5, got \"a3\""},
+        {"--card poster", "--card: expected WIDTHxHEIGHT"},
+    });
+    // A postcard's PDF on A5 fits; the default 150 x 200 mm sheet does not, and the error says so.
+    const fs::path dir = freshDir("a5-too-small");
+    const ProcessResult r = runCommand(cli() + " generate --px-per-mm 2 -o " + quoted((dir / "card.svg").string())
+                                       + " --paper a5 --pdf " + quoted((dir / "card.pdf").string()));
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_TRUE(contains(r.output, "does not fit on A5 (148 x 210 mm)")) << r.output;
 }
 
 TEST(CliLayerEdits, HelpListsThem)

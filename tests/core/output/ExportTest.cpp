@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -84,6 +85,18 @@ SheetLayout bumpCard()
     }
     b.connect(a, 0, 30, -20, 20);
     return b.build();
+}
+
+/// The PDF of a card with nothing on it but the border, legend and scale bar.
+fs::path blankCardPdf(const CardSpec& card, PaperSize paper, const std::string& name)
+{
+    LayoutBuilder b(card);
+    const SheetLayout l = b.build();
+    const fs::path path = outDir() / name;
+    ExportOptions opt;
+    opt.paper = paper;
+    writePdf(l, outlineOf(l), path, opt);
+    return path;
 }
 
 /// Writes the SVG of `l` into the test folder and reads it back.
@@ -230,21 +243,44 @@ TEST(Pdf, BoxCardIsAPdfThatPopplerRenders)
 
 TEST(Pdf, LetterLandscapeWhenOnlyThatFits)
 {
-    LayoutBuilder b(CardSpec{250, 150, 1});
-    const SheetLayout l = b.build();
-    const fs::path path = outDir() / "wide.pdf";
-    ExportOptions opt;
-    opt.paper = PaperSize::Letter;
-    writePdf(l, outlineOf(l), path, opt);
-    const ProcessResult info = runCommand("pdfinfo " + quoted(path.string()));
+    const ProcessResult info = runCommand("pdfinfo " + quoted(blankCardPdf({250, 150, 1}, PaperSize::Letter, "wide.pdf").string()));
     EXPECT_NE(info.output.find("792 x 612"), std::string::npos) << info.output;
+}
+
+TEST(Pdf, PostcardOnA5Portrait)
+{
+    // 100 x 148 mm with 10 mm margins fits A5 (148 x 210 mm) upright: 419.528 x 595.276 pt.
+    const fs::path path = blankCardPdf({100, 148, 1}, PaperSize::A5, "postcard.pdf");
+    const ProcessResult info = runCommand("pdfinfo " + quoted(path.string()));
+    EXPECT_NE(info.output.find("419.528 x 595.276"), std::string::npos) << info.output;
+    // Nothing is printed in the 10 mm margins: the legend and its 50 mm scale bar stay on the page
+    // (on A5 the bar goes on a row of its own). 1 px = 0.254 mm at 100 dpi.
+    const fs::path prefix = outDir() / "postcard-pdf";
+    ASSERT_EQ(runCommand("pdftoppm -r 100 -gray -singlefile " + quoted(path.string()) + " " + quoted(prefix.string())).exitCode, 0);
+    const std::string pgm = slurp(prefix.string() + ".pgm");
+    int w = 0, h = 0, maxValue = 0, used = 0;
+    ASSERT_EQ(std::sscanf(pgm.c_str(), "P5 %d %d %d%n", &w, &h, &maxValue, &used), 3);
+    const std::size_t start = static_cast<std::size_t>(used) + 1;
+    ASSERT_EQ(pgm.size(), start + static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    const int margin = static_cast<int>(9.5 / 0.254);
+    int inkInMargins = 0, ink = 0;
+    for (int r = 0; r < h; ++r)
+        for (int c = 0; c < w; ++c) {
+            const bool dark = static_cast<unsigned char>(pgm[start + static_cast<std::size_t>(r * w + c)]) < 200;
+            ink += dark;
+            inkInMargins += dark && (c < margin || c >= w - margin || r < margin || r >= h - margin);
+        }
+    EXPECT_GT(ink, 1000);
+    EXPECT_EQ(inkInMargins, 0);
+    EXPECT_STREQ(paperSheet(PaperSize::A5).name, "A5 (148 x 210 mm)");
+    EXPECT_EQ(paperSheet(PaperSize::Letter).widthMm, 215.9);
 }
 
 TEST(Pdf, SheetLargerThanThePageThrows)
 {
     LayoutBuilder b(CardSpec{300, 300, 1});
     const SheetLayout l = b.build();
-    for (PaperSize paper : {PaperSize::A4, PaperSize::Letter}) {
+    for (PaperSize paper : {PaperSize::A4, PaperSize::Letter, PaperSize::A5}) {
         ExportOptions opt;
         opt.paper = paper;
         try {
@@ -253,7 +289,7 @@ TEST(Pdf, SheetLargerThanThePageThrows)
         } catch (const std::runtime_error& e) {
             const std::string what = e.what();
             EXPECT_NE(what.find("300 x 300 mm"), std::string::npos) << what;
-            EXPECT_NE(what.find(paper == PaperSize::A4 ? "A4" : "Letter"), std::string::npos) << what;
+            EXPECT_NE(what.find(paperSheet(paper).name), std::string::npos) << what;
         }
     }
 }

@@ -20,12 +20,16 @@ set(ORIGAMIC_DOC_DIR ${CMAKE_INSTALL_DATADIR}/doc/origamic-studio)  # Debian's p
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/README.zh-CN.md
         DESTINATION ${ORIGAMIC_DOC_DIR})
 install(FILES ${PROJECT_SOURCE_DIR}/resources/README.md DESTINATION ${ORIGAMIC_DOC_DIR} RENAME README.bunny.md)
+# Debian's machine-readable copyright file (the program's Apache-2.0 licence, the bunny's origin) and
+# the licence's NOTICE, which Apache-2.0 asks redistributions to keep.
+install(FILES copyright ${PROJECT_SOURCE_DIR}/NOTICE DESTINATION ${ORIGAMIC_DOC_DIR})
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME origamic-studio)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "Origamic Studio")
 set(CPACK_PACKAGE_CONTACT "Origamic Studio <dev@origamic.invalid>")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "turns 3D models into origamic-architecture pop-up cards")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_PACKAGE_DIRECTORY ${CMAKE_BINARY_DIR}/packages)

@@ -2,6 +2,7 @@
 <component type="desktop-application">
   <id>io.github.origamic.studio</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>Apache-2.0</project_license>
   <name>Origamic Studio</name>
   <name xml:lang="zh_CN">Origamic 纸雕工作室</name>
   <name xml:lang="zh_TW">Origamic 紙雕工作室</name>

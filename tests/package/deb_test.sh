@@ -65,6 +65,8 @@ expected=(
   /usr/share/doc/origamic-studio/README.md
   /usr/share/doc/origamic-studio/README.zh-CN.md
   /usr/share/doc/origamic-studio/README.bunny.md
+  /usr/share/doc/origamic-studio/copyright
+  /usr/share/doc/origamic-studio/NOTICE
 )
 for b in "${binaries[@]}"; do expected+=("/usr/bin/$b"); done
 for s in 16 22 24 32 48 64 128 256 512; do expected+=("/usr/share/icons/hicolor/${s}x${s}/apps/origamic-studio.png"); done

@@ -16,7 +16,14 @@
 
 namespace origamic {
 
-enum class PaperSize { A4, Letter };
+enum class PaperSize { A4, Letter, A5 };
+
+/// A paper's portrait size in mm and its name as the PDF's error messages give it.
+struct PaperSheet {
+    double widthMm = 0, heightMm = 0;
+    const char* name = "";
+};
+PaperSheet paperSheet(PaperSize paper);
 
 /// Texts printed on the PDF, passed in already translated (core has no Qt).
 struct PrintTexts {
@@ -59,6 +66,7 @@ struct ReportContext {
     double depthAgreement = 0;      ///< Spearman correlation of model depth and card distance (pipeline/Pipeline.h).
     std::vector<LayerHold> holds;   ///< What holds each layer; empty = not written.
     std::vector<std::string> refinementLog;  ///< The refinement's repairs, re-ranks and merges.
+    const CardOutline* outline = nullptr;    ///< The drawing; when given, the report lists its cuts.
 };
 
 void writeReport(const SheetLayout& layout, const StabilityReport& stability, const ReportContext& context,

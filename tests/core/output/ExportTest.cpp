@@ -9,8 +9,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -70,15 +73,46 @@ StabilityReport handStability()
     return s;
 }
 
+/// The box card with a round bump on its right side: straight cuts on the left, curves on the right.
+SheetLayout bumpCard()
+{
+    CardSpec card{100, 100, 4};
+    LayoutBuilder b(card);
+    const int a = b.layer(10, -20, 20, 0, 30);
+    for (int r = 0; r < card.viewHeightPx(); ++r) {
+        const double y = card.pixelToCard(0, r).y, dy = y - 15;
+        if (std::abs(dy) < 10) b.paint(a, 20 - 1, 20 + std::sqrt(100 - dy * dy), y - 0.1, y + 0.1);
+    }
+    b.connect(a, 0, 30, -20, 20);
+    return b.build();
+}
+
+/// The PDF of a card with nothing on it but the border, legend and scale bar.
+fs::path blankCardPdf(const CardSpec& card, PaperSize paper, const std::string& name)
+{
+    LayoutBuilder b(card);
+    const SheetLayout l = b.build();
+    const fs::path path = outDir() / name;
+    ExportOptions opt;
+    opt.paper = paper;
+    writePdf(l, outlineOf(l), path, opt);
+    return path;
+}
+
+/// Writes the SVG of `l` into the test folder and reads it back.
+std::string svgText(const SheetLayout& l, const CardOutline& o, const std::string& name)
+{
+    const fs::path path = outDir() / name;
+    writeSvg(l, o, path);
+    return slurp(path);
+}
+
 } // namespace
 
 TEST(Svg, BoxCardHasLayersUnitsAndExactFolds)
 {
     const SheetLayout l = boxCard();
-    const CardOutline o = outlineOf(l);
-    const fs::path path = outDir() / "box.svg";
-    writeSvg(l, o, path);
-    const std::string svg = slurp(path);
+    const std::string svg = svgText(l, outlineOf(l), "box.svg");
     const auto roots = elements(svg, "svg");
     ASSERT_EQ(roots.size(), 1u);
     EXPECT_EQ(attr(roots[0], "width"), "100mm");
@@ -135,6 +169,35 @@ TEST(Svg, BoxCardHasLayersUnitsAndExactFolds)
     EXPECT_EQ(attr(rects[0], "width"), "100");
 }
 
+TEST(Svg, ShadingIsOneClosedOutlinePerPatch)
+{
+    const SheetLayout l = supportedStaircaseCard();
+    const CardOutline o = outlineOf(l);
+    const std::string svg = svgText(l, o, "staircase-shading.svg");
+    std::map<std::string, std::string> shades;  // id → d
+    for (const std::string& p : elements(svg, "path")) {
+        if (attr(p, "class") != "shade") continue;
+        EXPECT_EQ(attr(p, "fill-rule"), "evenodd") << p;
+        EXPECT_EQ(attr(p, "stroke"), "none") << p;
+        EXPECT_TRUE(shades.emplace(attr(p, "id"), attr(p, "d")).second) << "two paths for " << attr(p, "id");
+    }
+    std::size_t shaded = 0;
+    for (const PatchRegion& r : o.regions) {
+        if (r.patch < 2) continue;  // the backdrop and the ground are the bare paper
+        ++shaded;
+        const auto it = shades.find("patch-" + std::to_string(r.patch));
+        ASSERT_NE(it, shades.end()) << r.patch;
+        const std::string& d = it->second;
+        EXPECT_TRUE(std::regex_match(d, std::regex("[MLCZ0-9. -]+"))) << d;
+        // One subpath per loop, each closed: no scanline boxes.
+        const auto count = [&](char ch) { return static_cast<std::size_t>(std::count(d.begin(), d.end(), ch)); };
+        EXPECT_EQ(count('M'), r.loops.size()) << d;
+        EXPECT_EQ(count('Z'), r.loops.size()) << d;
+    }
+    EXPECT_EQ(shades.size(), shaded);
+    EXPECT_GE(shaded, 3u);
+}
+
 TEST(Svg, UnwritablePathThrowsNamingIt)
 {
     const SheetLayout l = boxCard();
@@ -180,21 +243,44 @@ TEST(Pdf, BoxCardIsAPdfThatPopplerRenders)
 
 TEST(Pdf, LetterLandscapeWhenOnlyThatFits)
 {
-    LayoutBuilder b(CardSpec{250, 150, 1});
-    const SheetLayout l = b.build();
-    const fs::path path = outDir() / "wide.pdf";
-    ExportOptions opt;
-    opt.paper = PaperSize::Letter;
-    writePdf(l, outlineOf(l), path, opt);
-    const ProcessResult info = runCommand("pdfinfo " + quoted(path.string()));
+    const ProcessResult info = runCommand("pdfinfo " + quoted(blankCardPdf({250, 150, 1}, PaperSize::Letter, "wide.pdf").string()));
     EXPECT_NE(info.output.find("792 x 612"), std::string::npos) << info.output;
+}
+
+TEST(Pdf, PostcardOnA5Portrait)
+{
+    // 100 x 148 mm with 10 mm margins fits A5 (148 x 210 mm) upright: 419.528 x 595.276 pt.
+    const fs::path path = blankCardPdf({100, 148, 1}, PaperSize::A5, "postcard.pdf");
+    const ProcessResult info = runCommand("pdfinfo " + quoted(path.string()));
+    EXPECT_NE(info.output.find("419.528 x 595.276"), std::string::npos) << info.output;
+    // Nothing is printed in the 10 mm margins: the legend and its 50 mm scale bar stay on the page
+    // (on A5 the bar goes on a row of its own). 1 px = 0.254 mm at 100 dpi.
+    const fs::path prefix = outDir() / "postcard-pdf";
+    ASSERT_EQ(runCommand("pdftoppm -r 100 -gray -singlefile " + quoted(path.string()) + " " + quoted(prefix.string())).exitCode, 0);
+    const std::string pgm = slurp(prefix.string() + ".pgm");
+    int w = 0, h = 0, maxValue = 0, used = 0;
+    ASSERT_EQ(std::sscanf(pgm.c_str(), "P5 %d %d %d%n", &w, &h, &maxValue, &used), 3);
+    const std::size_t start = static_cast<std::size_t>(used) + 1;
+    ASSERT_EQ(pgm.size(), start + static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+    const int margin = static_cast<int>(9.5 / 0.254);
+    int inkInMargins = 0, ink = 0;
+    for (int r = 0; r < h; ++r)
+        for (int c = 0; c < w; ++c) {
+            const bool dark = static_cast<unsigned char>(pgm[start + static_cast<std::size_t>(r * w + c)]) < 200;
+            ink += dark;
+            inkInMargins += dark && (c < margin || c >= w - margin || r < margin || r >= h - margin);
+        }
+    EXPECT_GT(ink, 1000);
+    EXPECT_EQ(inkInMargins, 0);
+    EXPECT_STREQ(paperSheet(PaperSize::A5).name, "A5 (148 x 210 mm)");
+    EXPECT_EQ(paperSheet(PaperSize::Letter).widthMm, 215.9);
 }
 
 TEST(Pdf, SheetLargerThanThePageThrows)
 {
     LayoutBuilder b(CardSpec{300, 300, 1});
     const SheetLayout l = b.build();
-    for (PaperSize paper : {PaperSize::A4, PaperSize::Letter}) {
+    for (PaperSize paper : {PaperSize::A4, PaperSize::Letter, PaperSize::A5}) {
         ExportOptions opt;
         opt.paper = paper;
         try {
@@ -203,22 +289,14 @@ TEST(Pdf, SheetLargerThanThePageThrows)
         } catch (const std::runtime_error& e) {
             const std::string what = e.what();
             EXPECT_NE(what.find("300 x 300 mm"), std::string::npos) << what;
-            EXPECT_NE(what.find(paper == PaperSize::A4 ? "A4" : "Letter"), std::string::npos) << what;
+            EXPECT_NE(what.find(paperSheet(paper).name), std::string::npos) << what;
         }
     }
 }
 
 TEST(Dxf, LayersLinesAndReadBack)
 {
-    CardSpec card{100, 100, 4};
-    LayoutBuilder b(card);
-    const int a = b.layer(10, -20, 20, 0, 30);
-    for (int r = 0; r < card.viewHeightPx(); ++r) {  // a round bump: curved cuts to flatten
-        const double y = card.pixelToCard(0, r).y, dy = y - 15;
-        if (std::abs(dy) < 10) b.paint(a, 20 - 1, 20 + std::sqrt(100 - dy * dy), y - 0.1, y + 0.1);
-    }
-    b.connect(a, 0, 30, -20, 20);
-    const SheetLayout l = b.build();
+    const SheetLayout l = bumpCard();
     const fs::path path = outDir() / "bump.dxf";
     writeDxf(outlineOf(l), path);
     writePng(l, outlineOf(l), outDir() / "bump.png");  // for a look at the curves
@@ -273,7 +351,7 @@ TEST(Report, HasEveryDocumentedKey)
     EXPECT_NE(text.find("\n  \"central_fold\""), std::string::npos);  // pretty, 2-space
     const nlohmann::json j = nlohmann::json::parse(text);
     for (const char* key : {"format", "version", "units", "sheet", "central_fold", "model", "model_to_card", "layers",
-                            "connections", "patches", "folds", "stability", "parameters", "times_ms",
+                            "connections", "patches", "folds", "cuts", "stability", "parameters", "times_ms",
                             "silhouette_iou", "notes"})
         EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_EQ(j["format"], "origamic-card-report");
@@ -316,6 +394,47 @@ TEST(Report, HasEveryDocumentedKey)
     EXPECT_EQ(j["parameters"]["depth-mode"], "rank");
     EXPECT_DOUBLE_EQ(j["times_ms"]["total"].get<double>(), 4.0);
     EXPECT_DOUBLE_EQ(j["silhouette_iou"].get<double>(), 0.93);
+}
+
+TEST(Report, ListsEveryCutWithItsNodes)
+{
+    // The box's two sides are straight cuts of two nodes each; a round bump's side is curves.
+    const SheetLayout l = bumpCard();
+    const CardOutline o = outlineOf(l);
+    ReportContext ctx;
+    ctx.outline = &o;
+    const fs::path path = outDir() / "bump.json";
+    writeReport(l, assessStability(l), ctx, path);
+    const nlohmann::json j = nlohmann::json::parse(slurp(path));
+    ASSERT_EQ(j["cuts"].size(), o.cuts.size());
+    int curves = 0;
+    double leftSide = 0;
+    for (std::size_t k = 0; k < o.cuts.size(); ++k) {
+        const auto& c = j["cuts"][k];
+        for (const char* key : {"nodes", "curves", "lines", "closed", "length"}) EXPECT_TRUE(c.contains(key)) << key;
+        EXPECT_EQ(c["nodes"], o.cuts[k].segments.size() + 1) << "open cuts: one node more than pieces";
+        EXPECT_EQ(c["curves"].get<int>() + c["lines"].get<int>(), static_cast<int>(o.cuts[k].segments.size()));
+        EXPECT_FALSE(c["closed"].get<bool>());
+        curves += c["curves"].get<int>();
+        const SheetPoint p0 = o.cuts[k].segments.front().p0, p1 = o.cuts[k].segments.back().p1;
+        // No shorter than the chord between its ends, and no longer than a staircase between them.
+        const double chord = std::hypot(p1.x - p0.x, p1.v - p0.v);
+        EXPECT_GE(c["length"].get<double>(), chord - 1e-9);
+        EXPECT_LE(c["length"].get<double>(), std::abs(p1.x - p0.x) + std::abs(p1.v - p0.v) + 1e-9);
+        if (p0.x == -20 && p1.x == -20) {  // the straight left side: lines
+            EXPECT_EQ(c["nodes"], 2);
+            EXPECT_EQ(c["lines"], 1);
+            EXPECT_NEAR(c["length"].get<double>(), std::abs(p1.v - p0.v), 1e-9);
+            leftSide += c["length"].get<double>();
+        }
+    }
+    EXPECT_GT(curves, 0);
+    // The layer's side from the ground fold (v = -10) to its top (v = 20), then the connection's to the
+    // backdrop (v = 30), split where the paper beside it changes.
+    EXPECT_NEAR(leftSide, 40, 1e-9);
+    // Without the drawing (a card that was not drawn) the list is there and empty.
+    writeReport(l, assessStability(l), ReportContext{}, path);
+    EXPECT_TRUE(nlohmann::json::parse(slurp(path))["cuts"].empty());
 }
 
 TEST(Report, CarriesTheLinkageVerdict)

@@ -219,8 +219,9 @@ if other_rows:
             "0.2–0.6 mm long lay on a cut of the drawing. Folds shorter than the cut fit's tolerance at both",
             "ends plus a pixel are now cuts (`rebuildSheet`). The elk's `+y,+z` view ended with exit 3 (every",
             "layer rigid, but a connection and a loose piece of backdrop flapped); such a connection is now",
-            "taken off the card. One fault remains: the elk's `+y,+x` card, an SVG in which two folds",
-            "disagree on a face's position.", "",
+            "taken off the card. The elk's `+y,+x` card was an invalid SVG until a cut that meets a fold at",
+            "a grazing angle kept its pixel steps near the fold (its fitted curve had crossed the fold",
+            "line, so two folds disagreed on a face's position).", "",
             "| model | orientation | CLI | layers | layers ≥ 1 % | distances | IoU | depth agreement | checker |",
             "|---|---|---|---|---|---|---|---|---|", *other_rows, ""]
 doc += ["## Depth bands and measured depth (options, off by default)", "",

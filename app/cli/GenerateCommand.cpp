@@ -85,7 +85,7 @@ QString GenerateCommand::help()
              "Output:\n"
              "  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)\n"
              "  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend\n"
-             "  --paper SIZE          a4 or letter for the PDF (default a4)\n"
+             "  --paper SIZE          a4, letter or a5 for the PDF (default a4)\n"
              "  --dxf FILE            DXF for cutting machines (layers CUT, MOUNTAIN, VALLEY, OUTLINE)\n"
              "  --png FILE            a preview picture\n"
              "  --report FILE         a JSON report of layers, connections, stability and timings\n"

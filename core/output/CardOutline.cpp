@@ -227,6 +227,25 @@ public:
             const std::size_t before = (k + edges - 1) % edges, after = k % edges;
             if (!sameDir(before, after) && runLen[before] >= 2 && runLen[after] >= 2) corner[k] = true;
         }
+        // Near an open chain's ends (fold ends, on horizontal fold lines) the staircase is kept as
+        // it is until the chain leaves the rows the fit's tolerance reaches: a cut meeting a fold at
+        // a grazing angle would otherwise cross the fold line and join the faces the fold parts.
+        if (!closed_) {
+            const double band = std::ceil(tolPx) + 1;
+            const auto pinEnd = [&](std::size_t end, int step) {
+                std::vector<std::size_t> near;
+                double reach = 0;  // how far sideways the chain runs within the band
+                for (auto k = static_cast<std::ptrdiff_t>(end); k >= 0 && k < static_cast<std::ptrdiff_t>(n); k += step) {
+                    if (std::abs(vtx(static_cast<std::size_t>(k)).y - vtx(end).y) > band) break;
+                    near.push_back(static_cast<std::size_t>(k));
+                    reach = std::max(reach, std::abs(vtx(static_cast<std::size_t>(k)).x - vtx(end).x));
+                }
+                if (reach > 1)  // a steep cut leaves the fold within a pixel: nothing to keep
+                    for (std::size_t k : near) corner[k] = true;
+            };
+            pinEnd(0, 1);
+            pinEnd(n - 1, -1);
+        }
         // Start a closed chain at a corner when it has one, so every piece has fixed ends.
         std::size_t start = 0;
         if (closed_)

@@ -35,7 +35,10 @@ std::vector<Model> models()
             {"bull", cgalMesh("bull.off"), "+y,+x", 3},
             {"diplodocus", cgalMesh("diplodocus.off"), "+y,+z", 1},
             // Exit 3 once: every layer rigid, but a connection and a loose piece of backdrop flapped.
-            {"elk", cgalMesh("elk.off"), "+y,+z", 3}};
+            {"elk", cgalMesh("elk.off"), "+y,+z", 3},
+            // An invalid SVG once: a cut met the central fold at a grazing angle and its fitted
+            // curve crossed the fold line, joining a layer to the ground the fold parts.
+            {"elkOtherSide", cgalMesh("elk.off"), "+y,+x", 1}};
 }
 
 /// Names the model in test output instead of dumping its bytes.

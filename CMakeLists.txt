@@ -15,6 +15,7 @@ option(ORIGAMIC_BUILD_TESTS "Build the unit tests" ON)
 option(ORIGAMIC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ORIGAMIC_WERROR "Treat warnings as errors" OFF)
 option(ORIGAMIC_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(ORIGAMIC_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; the fuzz preset)" OFF)
 set(ORIGAMIC_TEST_MESH_DIR "${CMAKE_BINARY_DIR}/test-meshes" CACHE PATH
     "Folder holding the unpacked libcgal-demo meshes (cow.off, elephant.off, ...)")
 
@@ -27,6 +28,16 @@ endif()
 if(ORIGAMIC_SANITIZE)
   target_compile_options(origamic_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(origamic_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(ORIGAMIC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ORIGAMIC_FUZZ needs clang (the fuzz preset uses clang++-15 from Debian's clang-15)")
+  endif()
+  # Every library is instrumented for coverage and checked; only the fuzz executables link libFuzzer's main.
+  # A sanitizer report must stop the run, so the fuzzer keeps the input that caused it.
+  target_compile_options(origamic_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(origamic_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined)
 endif()
 
 set(ORIGAMIC_SAMPLE_MODEL "${CMAKE_SOURCE_DIR}/resources/models/bunny.obj")

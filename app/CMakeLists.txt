@@ -1,10 +1,14 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets LinguistTools)
 set(CMAKE_AUTOMOC ON)
 
-add_executable(origamic cli/main.cpp cli/SegmentCommand.cpp cli/SegmentCommand.h cli/Arguments.cpp cli/Arguments.h
+# The subcommands as a library: the program's main, and the fuzz target of the argument parsers (tests/fuzz).
+add_library(origamic_cli STATIC cli/SegmentCommand.cpp cli/SegmentCommand.h cli/Arguments.cpp cli/Arguments.h
   cli/GenerateCommand.cpp cli/GenerateCommand.h)
-target_include_directories(origamic PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(origamic PRIVATE origamic_core origamic_locale origamic_options Qt6::Core Qt6::Gui)
+target_include_directories(origamic_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(origamic_cli PUBLIC origamic_core origamic_locale origamic_options Qt6::Core Qt6::Gui)
+
+add_executable(origamic cli/main.cpp)
+target_link_libraries(origamic PRIVATE origamic_cli origamic_options)
 
 add_executable(origamic-studio studio/main.cpp)
 target_link_libraries(origamic-studio PRIVATE origamic_ui origamic_core origamic_options Qt6::Widgets)

@@ -3,6 +3,8 @@
 #   scripts/setup.sh          install what is missing, build, run the main job on the bundled bunny
 #                             (the studio when a display is available, else the command-line tool)
 #   scripts/setup.sh --test   the same, then run every test (what CI runs)
+#   scripts/setup.sh --fuzz   install clang-15 and libFuzzer too, build the fuzz targets (fuzz preset,
+#                             build/fuzz/tests/fuzz/) and replay their corpora once (tests/fuzz/README.md)
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -11,8 +13,9 @@ mode="run"
 case "${1:-}" in
   "" | --run) mode="run" ;;
   --test) mode="test" ;;
-  -h | --help) sed -n '2,5p' "$0"; exit 0 ;;
-  *) echo "setup.sh: unknown argument '$1' (use --test or nothing)" >&2; exit 2 ;;
+  --fuzz) mode="fuzz" ;;
+  -h | --help) sed -n '2,7p' "$0"; exit 0 ;;
+  *) echo "setup.sh: unknown argument '$1' (use --test, --fuzz or nothing)" >&2; exit 2 ;;
 esac
 
 # Debian packages the build, the tests and the studio need (Qt 6, VTK 9.1, OpenCV 4.6, Boost 1.74).
@@ -29,6 +32,10 @@ if [ "$mode" = test ]; then
   # test validates the desktop entry, the metainfo and the MIME type it installs.
   packages+=(libcgal-demo xvfb xauth libglx-mesa0 libgl1-mesa-dri librsvg2-bin poppler-utils
              desktop-file-utils appstream shared-mime-info libglib2.0-bin)
+fi
+if [ "$mode" = fuzz ]; then
+  # Only the fuzz build needs them; CI builds with GCC and replays the corpora without libFuzzer.
+  packages+=(clang-15 libfuzzer-15-dev)
 fi
 
 missing=()
@@ -48,6 +55,15 @@ if [ "${#missing[@]}" -gt 0 ]; then
   echo "== installing ${#missing[@]} Debian packages: ${missing[*]}"
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+if [ "$mode" = fuzz ]; then
+  echo "== configuring and building the fuzz targets (fuzz preset, clang-15)"
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz -j "$(nproc)" --target fuzz_obj fuzz_ply fuzz_stl fuzz_off fuzz_gltf fuzz_project \
+    fuzz_cli_lists fuzz_svg_checker
+  echo "== replaying every corpus once (fuzzing itself: tests/fuzz/README.md)"
+  exec ctest --preset fuzz
 fi
 
 echo "== configuring and building (release preset)"

@@ -38,8 +38,9 @@ std::pair<QString, QString> splitPair(const QString& option, const QString& text
     return {parts[0], parts[1]};
 }
 
-/// A graph edit of the layers (core GraphEdit), addressed by card points in mm.
-GraphEdit parseEdit(const QString& option, const QString& text)
+} // namespace
+
+GraphEdit GenerateCommand::parseEdit(const QString& option, const QString& text)
 {
     GraphEdit e;
     if (option == QLatin1String("--move-layer")) {
@@ -59,8 +60,6 @@ GraphEdit parseEdit(const QString& option, const QString& text)
     }
     return e;
 }
-
-} // namespace
 
 QString GenerateCommand::help()
 {

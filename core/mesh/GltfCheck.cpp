@@ -89,6 +89,15 @@ private:
                     const std::size_t comma = uri.find(',');
                     if (comma == std::string::npos || uri.find(";base64", 0) > comma)
                         fail(where, "data URI is not base64");
+                    // VTK decodes whatever follows the comma; a stray byte gives it a length it cannot hold.
+                    const std::string_view data = std::string_view(uri).substr(comma + 1);
+                    const std::size_t bad = data.find_first_not_of(
+                        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/=");
+                    if (bad != std::string_view::npos)
+                        fail(where, "data URI: byte " + std::to_string(comma + 1 + bad) + " of the uri is not a base64 character");
+                    const std::size_t firstPad = data.find('=');
+                    if (firstPad != std::string_view::npos && data.size() - firstPad > 2)
+                        fail(where, "data URI: '=' padding at byte " + std::to_string(comma + 1 + firstPad) + ", before the end");
                     std::size_t chars = uri.size() - comma - 1;
                     std::size_t pad = 0;
                     while (pad < 2 && chars > pad && uri[uri.size() - 1 - pad] == '=') ++pad;
@@ -121,6 +130,10 @@ private:
             const std::uint64_t stride = number(v["byteStride"], where, "byteStride", 0);
             if (length == 0) fail(where, "missing or zero byteLength");
             if (stride > 252) fail(where, "byteStride above 252");
+            // vtkGLTFDocumentLoader crashes on a view whose target is neither vertex data nor indices.
+            const std::uint64_t target = number(v["target"], where, "target", 34962);
+            if (target != 34962 && target != 34963)
+                fail(where, "unknown target " + std::to_string(target) + " (34962 for vertex data, 34963 for indices)");
             if (offset > bufferLengths_[static_cast<std::size_t>(buffer)] ||
                 length > bufferLengths_[static_cast<std::size_t>(buffer)] - offset)
                 fail(where, "byte range " + std::to_string(offset) + "+" + std::to_string(length) +
@@ -154,11 +167,21 @@ private:
             const std::uint64_t count = number(a["count"], where, "count", 0);
             if (count == 0) fail(where, "missing or zero count");
             if (!a["sparse"].isNull()) fail(where, "sparse accessors are not supported");
+            // vtkGLTFDocumentLoader reads the bounds as numbers, and a jsoncpp exception escapes it otherwise.
+            for (const char* key : {"min", "max"}) {
+                const Json::Value& bound = a[key];
+                if (bound.isNull()) continue;
+                if (!bound.isArray() || bound.size() != components)
+                    fail(where, std::string(key) + " is not an array of " + std::to_string(components) + " numbers");
+                for (const Json::Value& x : bound)
+                    if (!x.isNumeric()) fail(where, std::string(key) + " holds a value that is not a number");
+            }
             const std::uint64_t element = componentSize * components;
             const auto view = index(a["bufferView"], views_.size(), where, "bufferView", false);
             if (view < 0) {
-                // No view means all zeros; VTK would allocate count elements from nothing.
-                if (count > (std::uint64_t{1} << 24)) fail(where, "count " + std::to_string(count) + " without data");
+                // No view means all zeros (glTF 2.0, 3.6.2): nothing a mesh can use, and vtkGLTFDocumentLoader
+                // crashes reading the data that is not there.
+                fail(where, "has no bufferView: accessors without data are not supported");
             } else {
                 const auto& v = views_[static_cast<std::size_t>(view)];
                 const std::uint64_t offset = number(a["byteOffset"], where, "byteOffset", 0);
@@ -171,6 +194,7 @@ private:
             }
             accessorCount_.push_back(count);
             accessorType_.push_back(type);
+            accessorKind_.push_back(kind);
         }
     }
 
@@ -190,6 +214,16 @@ private:
                 if (ind >= 0) {
                     const auto t = accessorType_[static_cast<std::size_t>(ind)];
                     if (t != 5121 && t != 5123 && t != 5125) fail(where, "indices must be unsigned integers");
+                    if (accessorKind_[static_cast<std::size_t>(ind)] != "SCALAR")
+                        fail(where, "indices accessor " + std::to_string(ind) + " is " +
+                                        accessorKind_[static_cast<std::size_t>(ind)] + ", not SCALAR");
+                }
+                const auto position = index(prim["attributes"]["POSITION"], accessorCount_.size(), where, "attribute POSITION", true);
+                {
+                    const auto at = static_cast<std::size_t>(position);
+                    if (accessorKind_[at] != "VEC3" || accessorType_[at] != 5126)
+                        fail(where, "POSITION accessor " + std::to_string(position) + " is " + accessorKind_[at] +
+                                        " of componentType " + std::to_string(accessorType_[at]) + ", not VEC3 of float (5126)");
                 }
                 if (number(prim["mode"], where, "mode", 4) > 6) fail(where, "unknown primitive mode");
                 index(prim["material"], array(root, "materials").size(), where, "material", false);
@@ -309,6 +343,7 @@ private:
     std::vector<std::uint64_t> bufferLengths_;
     std::vector<View> views_;
     std::vector<std::uint64_t> accessorCount_, accessorType_;
+    std::vector<std::string> accessorKind_;
     std::size_t meshCount_ = 0, nodeCount_ = 0;
 };
 

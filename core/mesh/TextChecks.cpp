@@ -4,6 +4,7 @@
 #include "common/Error.h"
 #include "mesh/MeshReaders.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -96,7 +97,10 @@ void checkObjText(const std::string& bytes, const std::string& file)
                     const std::string_view ref = rest.substr(0, slash);
                     rest = slash == std::string_view::npos ? std::string_view{} : rest.substr(slash + 1);
                     if (kind > 0 && ref.empty()) {
-                        if (slash == std::string_view::npos) break;
+                        // "2/" or "2//": vtkOBJReader reads an index that is not there (a crash, issue 16).
+                        if (slash == std::string_view::npos)
+                            throw InputError(file, at(line), "corner " + quoted(words[k]) + " ends with '/': its " +
+                                                                 kinds[kind] + " index is missing");
                         continue;  // "1//3": no texture coordinate
                     }
                     std::int64_t idx = 0;
@@ -159,15 +163,29 @@ bool checkStl(const std::string& bytes, const std::string& file, std::size_t& de
     std::size_t s = 0;
     while (s < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[s]))) ++s;
     const bool solid = bytes.compare(s, 5, "solid") == 0;
-    if (!solid || bytes.find('\0') != std::string::npos) {
+    // vtkSTLReader reads a file as binary when 5 % or more of its first 256 bytes are not text (vtksys
+    // DetectFileType: text is 0x20..0x7F, tab, CR, LF), "solid" or not; such a file is judged as binary here too,
+    // or VTK trusts a triangle count made of text (issue 16: 800 million triangles allocated).
+    const std::size_t head = std::min<std::size_t>(bytes.size(), 256);
+    std::size_t notText = 0;
+    for (std::size_t i = 0; i < head; ++i) {
+        const auto c = static_cast<unsigned char>(bytes[i]);
+        if (!((c >= 0x20 && c <= 0x7F) || c == '\n' || c == '\r' || c == '\t')) ++notText;
+    }
+    const bool readAsBinary = head > 0 && static_cast<double>(notText) / static_cast<double>(head) >= 0.05;
+    if (!solid || bytes.find('\0') != std::string::npos || readAsBinary) {
         if (bytes.size() < 84)
             throw InputError(file, "byte " + std::to_string(bytes.size()),
                              "truncated binary STL: " + std::to_string(bytes.size()) + " bytes, the header alone needs 84");
         std::uint32_t n = 0;
         std::memcpy(&n, bytes.data() + 80, sizeof n);
         const std::uint64_t expected = 84 + 50 * static_cast<std::uint64_t>(n);
+        const std::string why = solid && bytes.find('\0') == std::string::npos
+            ? "starts with 'solid' but " + std::to_string(notText) + " of its first " + std::to_string(head) +
+                  " bytes are not text, so it is read as binary STL, and as such it is "
+            : std::string();
         throw InputError(file, "byte 80",
-                         std::string(bytes.size() < expected ? "truncated" : "corrupt") + " binary STL: header declares " +
+                         why + std::string(bytes.size() < expected ? "truncated" : "corrupt") + " binary STL: header declares " +
                              std::to_string(n) + " triangles (" + std::to_string(expected) +
                              " bytes) but the file has " + std::to_string(bytes.size()) + " bytes");
     }

@@ -45,6 +45,17 @@ const std::map<std::string, Expected>& brokenFiles()
         {"ply_blank_header_line.ply", {{"line 5", "blank line in the PLY header"}}},
         {"ply_unread_list_ascii.ply", {{"line 9", "list property 'flags' of element 'face'", "cannot skip it"}}},
         {"ply_two_corner_lists_ascii.ply", {{"line 9", "list property 'vertex_index' of element 'face'"}}},
+        // Found by the fuzz targets (tests/fuzz, docs/reliability.md).
+        {"obj_corner_ends_with_slash.obj", {{"line 5", "corner '2/' ends with '/'", "texture coordinate index is missing"}}},
+        {"obj_corner_missing_normal.obj", {{"line 6", "corner '2//' ends with '/'", "normal index is missing"}}},
+        {"gltf_view_unknown_target.gltf", {{"bufferView 0", "unknown target 54962", "34962 for vertex data"}}},
+        {"gltf_accessor_without_view.gltf", {{"accessor 1", "has no bufferView", "accessors without data are not supported"}}},
+        {"gltf_position_not_vec3.gltf", {{"mesh 0 primitive 0", "POSITION accessor 1 is SCALAR of componentType 5123", "not VEC3 of float"}}},
+        {"gltf_indices_not_scalar.gltf", {{"mesh 0 primitive 0", "indices accessor 1 is VEC3, not SCALAR"}}},
+        {"gltf_data_uri_not_base64.gltf", {{"buffer 0", "data URI: byte 45 of the uri is not a base64 character"}}},
+        {"gltf_accessor_min_not_numbers.gltf", {{"accessor 0", "min holds a value that is not a number"}}},
+        {"stl_solid_read_as_binary.stl", {{"byte 80", "starts with 'solid' but 30 of its first 150 bytes are not text",
+                                             "read as binary STL", "header declares"}}},
     };
     return files;
 }

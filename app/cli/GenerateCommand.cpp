@@ -165,6 +165,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
     params.merges = o.merges;
 
     return runReportingErrors(err, [&]() -> int {
+        checkCardFitsInMemory(o.card);  // before the model is read: a card this machine cannot hold is refused at once
         Stopwatch clock;
         Scene scene;
         scene.models.push_back({loadMesh(o.model), o.placement});

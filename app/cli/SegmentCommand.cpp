@@ -4,6 +4,7 @@
 #include "common/Stopwatch.h"
 #include "locale/BundledSample.h"
 #include "mesh/Mesh.h"
+#include "pipeline/Pipeline.h"
 #include "projection/Projection.h"
 
 #include <QImage>
@@ -147,6 +148,7 @@ int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
         throw UsageError(tr("--canny-low (%1) must not exceed --canny-high (%2)").arg(o.shape.cannyLow).arg(o.shape.cannyHigh));
 
     return runReportingErrors(err, [&]() -> int {
+        checkCardFitsInMemory(o.card);  // before the model is read: a card this machine cannot hold is refused at once
         Stopwatch clock;
         Scene scene;
         scene.models.push_back({loadMesh(o.model), o.placement});

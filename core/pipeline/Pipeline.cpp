@@ -9,6 +9,7 @@
 #include <limits>
 #include <numeric>
 #include <set>
+#include <unistd.h>
 
 namespace origamic {
 
@@ -80,9 +81,40 @@ double depthAgreement(const SheetLayout& layout, const ProjectionMaps& projectio
     return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0;
 }
 
+std::uint64_t pipelineMemoryBytes(const CardSpec& card)
+{
+    const double pixels = std::max(0.0, std::round(card.widthMm * card.pxPerMm))
+                        * std::max(0.0, std::round(card.backdropHeightMm() * card.pxPerMm));
+    return static_cast<std::uint64_t>(std::min(pixels * pipelineBytesPerPixel, 1e19));
+}
+
+std::uint64_t physicalMemoryBytes()
+{
+    const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+    return pages > 0 && pageSize > 0 ? std::uint64_t(pages) * std::uint64_t(pageSize) : 0;
+}
+
+void checkCardFitsInMemory(const CardSpec& card, std::uint64_t availableBytes)
+{
+    if (availableBytes == 0) availableBytes = physicalMemoryBytes();
+    const std::uint64_t needed = pipelineMemoryBytes(card);
+    if (availableBytes == 0 || needed <= availableBytes) return;
+    const auto gib = [](std::uint64_t bytes) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.1f GiB", static_cast<double>(bytes) / double(1ull << 30));
+        return std::string(text);
+    };
+    char what[96];
+    std::snprintf(what, sizeof what, "a %g x %g mm card at %g px/mm (%d x %d pixels)", card.widthMm, card.heightMm,
+                  card.pxPerMm, card.viewWidthPx(), card.viewHeightPx());
+    throw ParameterError("--px-per-mm", std::string(what) + " needs about " + gib(needed) + " of memory; this machine has "
+                                            + gib(availableBytes) + ": lower the resolution or the card size");
+}
+
 CardResult generateCard(const Scene& scene, const PipelineParams& params)
 {
     params.validate();
+    checkCardFitsInMemory(params.card);
     CardResult result;
     if (stopIfCancelled(params, result)) return result;
     runProjectionStage(scene, params, result);

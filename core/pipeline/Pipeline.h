@@ -11,6 +11,7 @@
 #include "shape/Shape.h"
 #include "stability/Stability.h"
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -54,6 +55,19 @@ struct CardResult {
     std::shared_ptr<const CardOutline> outline;
     bool rigid() const { return failure.empty() && stability.rigid; }
 };
+
+/// Bytes of memory the stages' rasters take for `card`: pipelineBytesPerPixel for each front-view pixel
+/// (measured on the bundled bunny, docs/reliability.md), the part that grows with the card and resolution.
+inline constexpr double pipelineBytesPerPixel = 180;
+std::uint64_t pipelineMemoryBytes(const CardSpec& card);
+
+/// The physical memory of this machine in bytes (0 when it cannot be told).
+std::uint64_t physicalMemoryBytes();
+
+/// Refuses up front a card and resolution this machine cannot hold: throws ParameterError("--px-per-mm")
+/// naming the card, the memory it would need and the memory there is, when pipelineMemoryBytes(card)
+/// exceeds `availableBytes` (physicalMemoryBytes() when 0). generateCard calls it after validate().
+void checkCardFitsInMemory(const CardSpec& card, std::uint64_t availableBytes = 0);
 
 /// Runs every stage. Never throws for a card that cannot be made rigid: `failure` says why.
 /// Throws ParameterError for bad parameters. A cancelled run returns early with `cancelled` set,

@@ -155,6 +155,23 @@ TEST(Cli, MissingModelFileIsNamed)
     EXPECT_NE(r.output.find("/nonexistent/cat.obj"), std::string::npos) << r.output;
 }
 
+TEST(Cli, ACardTheMachineCannotHoldIsRefusedBeforeTheModelIsRead)
+{
+    // 2 m x 2 m at 20 px/mm is 40000 x 20000 front-view pixels: far beyond any machine this runs on. The
+    // model does not exist, so the memory error (exit 2) proves the check comes before reading it.
+    const fs::path dir = freshDir("too-big");
+    for (const char* command : {" generate", " segment"}) {
+        auto r = runCommand(cli() + command + " /nonexistent/cat.obj --card 2000x2000 --px-per-mm 20 -o "
+                            + quoted((dir / "out").string()));
+        EXPECT_EQ(r.exitCode, 2) << command << r.output;
+        EXPECT_TRUE(contains(r.output, "--px-per-mm: a 2000 x 2000 mm card at 20 px/mm (40000 x 20000 pixels) needs about"))
+            << r.output;
+        EXPECT_TRUE(contains(r.output, "GiB of memory; this machine has")) << r.output;
+        EXPECT_FALSE(contains(r.output, "cat.obj")) << r.output;
+        EXPECT_FALSE(fs::exists(dir / "out"));
+    }
+}
+
 TEST(Cli, SegmentsTheBunnyWithDefaults)
 {
     const fs::path dir = freshDir("segment");

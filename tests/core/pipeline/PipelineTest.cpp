@@ -1,5 +1,6 @@
 // The whole pipeline in one call: the cancellation hook a worker thread uses to drop a stale run.
 #include "TestPaths.h"
+#include "common/Error.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
 
@@ -90,4 +91,46 @@ TEST(Pipeline, CancelledRefinementStopsAtTheNextRound)
     EXPECT_EQ(calls, 1);
     EXPECT_TRUE(r.refinementLog.empty()) << "no round ran";
     EXPECT_FALSE(r.layout.sheet.empty()) << "the first layout is there";
+}
+
+TEST(PipelineMemory, GrowsWithThePixelsOfTheFrontView)
+{
+    const CardSpec base{150, 200, 5};  // 750 x 500 pixels
+    CardSpec finer = base;
+    finer.pxPerMm = 10;
+    EXPECT_EQ(pipelineMemoryBytes(base), static_cast<std::uint64_t>(750.0 * 500 * pipelineBytesPerPixel));
+    EXPECT_EQ(pipelineMemoryBytes(finer), 4 * pipelineMemoryBytes(base));
+    EXPECT_GT(physicalMemoryBytes(), std::uint64_t{1} << 28);
+}
+
+TEST(PipelineMemory, ACardTheMachineCannotHoldIsRefusedWithWhatItNeeds)
+{
+    const CardSpec huge{2000, 2000, 20};  // 40000 x 20000 pixels
+    try {
+        checkCardFitsInMemory(huge);
+        FAIL() << "a 2 m x 2 m card at 20 px/mm was accepted";
+    } catch (const ParameterError& e) {
+        const std::string m = e.what();
+        EXPECT_EQ(e.name(), "--px-per-mm");
+        EXPECT_NE(m.find("a 2000 x 2000 mm card at 20 px/mm (40000 x 20000 pixels) needs about 134.1 GiB"), std::string::npos) << m;
+        EXPECT_NE(m.find("this machine has"), std::string::npos) << m;
+    }
+    // The same card at 5 px/mm fits in 16 GiB and not in 1 GiB, whose figure the message gives.
+    const CardSpec coarse{2000, 2000, 5};
+    EXPECT_NO_THROW(checkCardFitsInMemory(coarse, std::uint64_t{16} << 30));
+    try {
+        checkCardFitsInMemory(coarse, std::uint64_t{1} << 30);
+        FAIL() << "8.4 GiB fitted into 1 GiB";
+    } catch (const ParameterError& e) {
+        EXPECT_NE(std::string(e.what()).find("needs about 8.4 GiB of memory; this machine has 1.0 GiB"), std::string::npos) << e.what();
+    }
+    EXPECT_NO_THROW(checkCardFitsInMemory(CardSpec{}));
+}
+
+TEST(PipelineMemory, GenerateCardRefusesBeforeAllocatingAnything)
+{
+    PipelineParams params;
+    params.card = {2000, 2000, 20};
+    if (physicalMemoryBytes() >= pipelineMemoryBytes(params.card)) GTEST_SKIP() << "this machine could hold it";
+    EXPECT_THROW(generateCard(Scene{}, params), ParameterError);
 }

@@ -679,6 +679,15 @@ Project loadProject(const std::filesystem::path& path)
         const std::size_t colon = column == std::string::npos ? std::string::npos : what.find(": ", column);
         if (colon != std::string::npos) what = what.substr(colon + 2);
         throw InputError(file, lineColumn(text, e.byte), "not valid JSON: " + what);
+    } catch (const json::out_of_range& e) {
+        // A number beyond a double ("1e400") is out_of_range, not a parse error, and carries no place
+        // (it escaped loadProject and ended the studio, issue 16): find the number nlohmann quotes.
+        const std::string what = e.what();
+        const std::size_t open = what.find('\''), close = what.rfind('\'');
+        const std::string number = open < close ? what.substr(open + 1, close - open - 1) : std::string();
+        const std::size_t at = number.empty() ? std::string::npos : text.find(number);
+        throw InputError(file, at == std::string::npos ? std::string() : lineColumn(text, at + 1),
+                         "not valid JSON: the number " + number + " is too large for a double");
     }
     const Reader r(file);
     if (!top.is_object()) r.fail("", std::string("not an Origamic project: the document is ") + typeName(top));

@@ -465,6 +465,14 @@ TEST(ProjectErrors, NotJsonGivesLineAndColumn)
     expectLoadError(dir.path() / "absent.oaproj", "", {"not found"});
 }
 
+TEST(ProjectErrors, NumberTooLargeForADoubleGivesItsPlace)
+{
+    // Found by fuzz_project: nlohmann reports this as out_of_range, not a parse error, and it once escaped.
+    TempDir dir;
+    expectLoadError(dir.write("huge.oaproj", "{\n  \"format\": \"origamic-project\",\n  \"version\": 1e400\n}\n"),
+                    "line 3, column 14", {"not valid JSON", "the number 1e400 is too large for a double"});
+}
+
 TEST(ProjectErrors, WrongFormatName)
 {
     TempDir dir;

@@ -499,7 +499,9 @@ struct Grid {
   // Marks every pixel the segment passes through (a 4-connected supercover), so 4-connected
   // fills can never leak through a line or where two lines cross.
   void drawSegment(Pt a, Pt b) {
-    const double ax = px(a.x), ay = py(a.y), bx = px(b.x), by = py(b.y);
+    double ax = px(a.x), ay = py(a.y), bx = px(b.x), by = py(b.y);
+    // Only the part over the grid is walked: a point far outside it overflowed the int walk below.
+    if (!clipToGrid(ax, ay, bx, by)) return;
     int i = static_cast<int>(std::floor(ax)), j = static_cast<int>(std::floor(ay));
     const int ei = static_cast<int>(std::floor(bx)), ej = static_cast<int>(std::floor(by));
     const double dx = bx - ax, dy = by - ay;
@@ -522,6 +524,31 @@ struct Grid {
       }
       mark(i, j);
     }
+  }
+
+  // Clips the pixel-space segment to the grid and a pixel around it (Liang-Barsky); false when nothing is left.
+  bool clipToGrid(double& ax, double& ay, double& bx, double& by) const {
+    const double dx = bx - ax, dy = by - ay;
+    if (!std::isfinite(ax) || !std::isfinite(ay) || !std::isfinite(dx) || !std::isfinite(dy)) return false;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {ax + 1, w + 1 - ax, ay + 1, h + 1 - ay};
+    double t0 = 0, t1 = 1;
+    for (int k = 0; k < 4; ++k) {
+      if (p[k] == 0) {
+        if (q[k] < 0) return false;
+        continue;
+      }
+      const double r = q[k] / p[k];
+      if (p[k] < 0) t0 = std::max(t0, r);
+      else t1 = std::min(t1, r);
+    }
+    if (t0 > t1) return false;
+    const double x0 = ax + t0 * dx, y0 = ay + t0 * dy;
+    bx = ax + t1 * dx;
+    by = ay + t1 * dy;
+    ax = x0;
+    ay = y0;
+    return true;
   }
 };
 
@@ -695,8 +722,17 @@ class Checker {
     maxX = std::max(maxX, outMaxX_);
     minY = std::min(minY, outMinY_);
     maxY = std::max(maxY, outMaxY_);
+    const double spanX = maxX - minX, spanY = maxY - minY;
+    // A sheet without area or larger than any cutter would make a grid whose size does not fit an int.
+    if (!(spanX > 0 && spanY > 0 && spanX <= 1e5 && spanY <= 1e5)) {
+      char spans[64];
+      std::snprintf(spans, sizeof spans, "%g x %g mm", spanX, spanY);
+      r_.errors.push_back("the sheet (viewBox and outline) spans " + std::string(spans) +
+                          ": not a card (each side must be above 0 and at most 100 m)");
+      return false;
+    }
     grid_.res = opt_.pixelsPerMm;
-    const double area = (maxX - minX) * (maxY - minY);
+    const double area = spanX * spanY;
     if (area * grid_.res * grid_.res > opt_.maxPixels) {
       grid_.res = std::sqrt(opt_.maxPixels / area);
       r_.warnings.push_back("sheet too large for " + fmt(opt_.pixelsPerMm, 1) + " px/mm; rasterised at " +
@@ -772,11 +808,18 @@ class Checker {
         int column, above, below;
       };
       std::vector<Sample> samples;
-      const int i0 = static_cast<int>(std::floor(grid_.px(left.x))), i1 = static_cast<int>(std::floor(grid_.px(right.x)));
+      // Only the columns and rows over the grid: a fold running far off the sheet overflowed the int (and
+      // would have walked billions of columns).
+      const auto onGrid = [](double pixel, int size) { return static_cast<int>(std::clamp(std::floor(pixel), -1.0, double(size))); };
+      const double c0 = grid_.px(left.x), c1 = grid_.px(right.x);
+      if (!std::isfinite(c0) || !std::isfinite(c1) || !std::isfinite(left.y) || !std::isfinite(right.y)) continue;
+      const int i0 = onGrid(c0, grid_.w), i1 = onGrid(c1, grid_.w);
       for (int i = i0; i <= i1; ++i) {
         const double x = std::clamp(grid_.x0 + (i + 0.5) / grid_.res, left.x, right.x);
         const double t = right.x > left.x ? (x - left.x) / (right.x - left.x) : 0.0;
-        const int row = static_cast<int>(std::floor(grid_.py(left.y + t * (right.y - left.y))));
+        const double rowPixel = grid_.py(left.y + t * (right.y - left.y));
+        if (!std::isfinite(rowPixel)) continue;
+        const int row = onGrid(rowPixel, grid_.h);
         const int above = faceBeside(i, row, -1), below = faceBeside(i, row, +1);
         if (above >= 0 && below >= 0) samples.push_back({i, above, below});
       }

@@ -240,6 +240,36 @@ TEST(SvgChecker, NonHorizontalFoldIsInvalid) {
   EXPECT_TRUE(anyErrorContains(r, "not horizontal")) << report(r);
 }
 
+// Found by fuzz_svg_checker: such drawings once overflowed the raster walk (undefined behaviour).
+TEST(SvgChecker, ACutFarOutsideTheSheetLeavesTheCardAsItWas) {
+  const CheckResult plain = checkCardSvg(box().svg());
+  Card far = box();
+  far.cut(1e30, 10, 2e30, 20);
+  const CheckResult r = checkCardSvg(far.svg());
+  ASSERT_TRUE(r.readable) << report(r);
+  EXPECT_EQ(r.cutLines, plain.cutLines + 1) << report(r);
+  EXPECT_EQ(r.faces.size(), plain.faces.size()) << report(r);
+  EXPECT_EQ(r.valid, plain.valid) << report(r);
+  EXPECT_EQ(r.rigid, plain.rigid) << report(r);
+  // A cut from a kilometre below to a kilometre above is clipped to the sheet, not walked pixel by pixel
+  // over two million rows, and still cuts the card in two at x = 50.
+  Card across = box();
+  across.cut(50, -1e6, 50, 1e6);
+  const CheckResult cutInTwo = checkCardSvg(across.svg());
+  EXPECT_GT(cutInTwo.faces.size(), plain.faces.size()) << report(cutInTwo);
+  EXPECT_GT(cutInTwo.cutOutPieces, 0) << report(cutInTwo);
+}
+
+TEST(SvgChecker, ASheetLargerThanAnyCutterIsNotACard) {
+  Card c = box();
+  c.outline = false;
+  c.extra.push_back("<rect class=\"outline\" x=\"0\" y=\"0\" width=\"1e30\" height=\"100\" fill=\"none\"/>");
+  const CheckResult r = checkCardSvg(c.svg());
+  EXPECT_TRUE(r.readable);
+  EXPECT_FALSE(r.valid);
+  EXPECT_TRUE(anyErrorContains(r, "spans 1e+30 x 100 mm: not a card")) << report(r);
+}
+
 TEST(SvgChecker, UnreadableXmlIsReported) {
   const CheckResult r = checkCardSvg("<svg width=\"10mm\"><g><path d=\"M 0 0\"></svg");
   EXPECT_FALSE(r.readable);

@@ -153,7 +153,9 @@ double chordLength(std::initializer_list<Pt> pts) {
 }
 
 int segmentCount(double length, double step) {
-  return std::clamp(static_cast<int>(std::ceil(length / step)), 1, 100000);
+  // Clamped as a double: a curve 1e55 mm long (or NaN) overflowed the int (fuzz_svg_checker).
+  const double n = std::ceil(length / step);
+  return n >= 1 ? static_cast<int>(std::min(n, 100000.0)) : 1;
 }
 
 // Flattens path data into polylines in document coordinates (transform applied).

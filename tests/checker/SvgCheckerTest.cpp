@@ -244,10 +244,10 @@ TEST(SvgChecker, NonHorizontalFoldIsInvalid) {
 TEST(SvgChecker, ACutFarOutsideTheSheetLeavesTheCardAsItWas) {
   const CheckResult plain = checkCardSvg(box().svg());
   Card far = box();
-  far.cut(1e30, 10, 2e30, 20);
+  far.cut(1e30, 10, 2e30, 20).cutPath("M 1e30 10 C 1e55 0 1e55 1e55 1e30 20");  // a curve 1e55 mm long
   const CheckResult r = checkCardSvg(far.svg());
   ASSERT_TRUE(r.readable) << report(r);
-  EXPECT_EQ(r.cutLines, plain.cutLines + 1) << report(r);
+  EXPECT_EQ(r.cutLines, plain.cutLines + 2) << report(r);
   EXPECT_EQ(r.faces.size(), plain.faces.size()) << report(r);
   EXPECT_EQ(r.valid, plain.valid) << report(r);
   EXPECT_EQ(r.rigid, plain.rigid) << report(r);

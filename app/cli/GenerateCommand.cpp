@@ -39,8 +39,9 @@ std::pair<QString, QString> splitPair(const QString& option, const QString& text
     return {parts[0], parts[1]};
 }
 
-/// A graph edit of the layers (core GraphEdit), addressed by card points in mm.
-GraphEdit parseEdit(const QString& option, const QString& text)
+} // namespace
+
+GraphEdit GenerateCommand::parseEdit(const QString& option, const QString& text)
 {
     GraphEdit e;
     if (option == QLatin1String("--move-layer")) {
@@ -60,8 +61,6 @@ GraphEdit parseEdit(const QString& option, const QString& text)
     }
     return e;
 }
-
-} // namespace
 
 QString GenerateCommand::help()
 {
@@ -170,6 +169,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
     params.merges = o.merges;
 
     return runReportingErrors(err, [&]() -> int {
+        checkCardFitsInMemory(o.card);  // before the model is read: a card this machine cannot hold is refused at once
         Stopwatch clock;
         Scene scene;
         scene.models.push_back({loadMesh(o.model), o.placement});

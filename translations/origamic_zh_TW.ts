@@ -4,7 +4,7 @@
 <context>
     <name>Arguments</name>
     <message>
-        <location filename="../app/cli/Arguments.cpp" line="+10"/>
+        <location filename="../app/cli/Arguments.cpp" line="+12"/>
         <source>unexpected value &quot;%1&quot;</source>
         <translation>不應有的值「%1」</translation>
     </message>
@@ -50,7 +50,7 @@
         <translation>%1：上方軸與正面軸必須互相垂直，實際收到「%2」</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+13"/>
         <source>%1: expected WIDTHxHEIGHT in millimetres such as 150x200, got &quot;%2&quot;</source>
         <translation>%1：應為以公釐為單位的 WIDTHxHEIGHT（例如 150x200），實際收到「%2」</translation>
     </message>
@@ -172,11 +172,12 @@ Commands:
     <name>GenerateCommand</name>
     <message>
         <location filename="../app/cli/GenerateCommand.cpp" line="+38"/>
+        <location line="+90"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：應為 %2，實際為「%3」</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="-61"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -187,7 +188,58 @@ Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 </translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+3"/>
+        <source>Layers and layout (thesis sections 4.2 and 5):
+  --depth-mode MODE     rank (thesis eq. 4.4), longest-path (paper eq. 4) or measured
+                        (the model&apos;s own depth in steps of kappa) (default rank)
+  --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)
+  --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)
+  --min-connection MM   narrowest connection width in mm (default 3)
+  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)
+  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)
+Refinement (repairs before merges):
+  --max-layers N        at most N layers in the card, for a simpler card (default 0: no limit)
+  --min-layer-area MM2  layers smaller than this join a neighbour before layout (default 5)
+  --rerank-steps S      re-ranking may reorder layers whose measured depths differ by at most
+                        S depth steps (default 1)
+  --max-refinements N   repair-or-merge rounds before giving up (default 60)
+Output:
+  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)
+  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend
+  --paper SIZE          a4, letter or a5 for the PDF (default a4)
+  --dxf FILE            DXF for cutting machines (layers CUT, MOUNTAIN, VALLEY, OUTLINE)
+  --png FILE            a preview picture
+  --report FILE         a JSON report of layers, connections, stability and timings
+Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
+3 no rigid card could be made (nothing but the report is written).
+</source>
+        <translation>圖層與展開圖（學位論文第 4.2 節與第 5 節）：
+  --depth-mode MODE     rank（學位論文的式 4.4）、longest-path（論文的式 4）或 measured
+                        （依模型本身的深度，以 kappa 為步長）（預設 rank）
+  --kappa K             相鄰圖層之間的深度間距，單位 mm（kappa，即 delta-d）（預設 6）
+  --epsilon E           水平連接的最大侵蝕分數，式 5.5（預設 0.6）
+  --min-connection MM   連接的最小寬度，單位 mm（預設 3）
+  --vertical-width MM   垂直連接的寬度 W_C，式 5.6（預設 4）
+  --nu V                水平連接分數的權重，式 5.7（預設 1）
+細化（先修補，後合併）：
+  --max-layers N        卡片中最多 N 個圖層，用於較簡單的卡片（預設 0：不限）
+  --min-layer-area MM2  小於此面積的圖層在產生展開圖前併入相鄰圖層（預設 5）
+  --rerank-steps S      深度等級調整只可交換實測深度之差不超過 S 個深度間距的圖層
+                        （預設 1）
+  --max-refinements N   放棄之前的修補或合併輪數（預設 60）
+輸出：
+  -o, --output FILE     SVG 格式的展開圖（單位 mm；含切割線、山摺線、谷摺線與輪廓線圖層）
+  --pdf FILE            1:1 可列印的 PDF，附比例尺與圖例
+  --paper SIZE          PDF 的紙張尺寸：a4、letter 或 a5（預設 a4）
+  --dxf FILE            供切割機使用的 DXF（圖層 CUT、MOUNTAIN、VALLEY、OUTLINE）
+  --png FILE            預覽圖
+  --report FILE         JSON 報告，包含圖層、連接、穩定性與耗時
+結束狀態：0 已寫出剛性卡片，1 輸入檔案有誤，2 參數有誤，
+3 無法製作剛性卡片（只寫出報告）。
+</translation>
+    </message>
+    <message>
+        <location line="+23"/>
         <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
 repeatable, applied in the order given, before the refinement):
   --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
@@ -205,12 +257,7 @@ repeatable, applied in the order given, before the refinement):
 </translation>
     </message>
     <message>
-        <location line="+34"/>
-        <source>--paper: expected a4 or letter, got &quot;%1&quot;</source>
-        <translation>--paper：應為 a4 或 letter，實際收到「%1」</translation>
-    </message>
-    <message>
-        <location line="+25"/>
+        <location line="+60"/>
         <source>unknown option %1</source>
         <translation>未知的選項 %1</translation>
     </message>
@@ -237,7 +284,7 @@ repeatable, applied in the order given, before the refinement):
 </translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>note: %1
 </source>
         <translation>提示：%1
@@ -296,63 +343,12 @@ repeatable, applied in the order given, before the refinement):
         <translation>剛性</translation>
     </message>
     <message>
-        <location line="-130"/>
-        <source>Layers and layout (thesis sections 4.2 and 5):
-  --depth-mode MODE     rank (thesis eq. 4.4), longest-path (paper eq. 4) or measured
-                        (the model&apos;s own depth in steps of kappa) (default rank)
-  --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)
-  --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)
-  --min-connection MM   narrowest connection width in mm (default 3)
-  --vertical-width MM   width W_C of vertical connections, eq. 5.6 (default 4)
-  --nu V                weight of horizontal connection scores, eq. 5.7 (default 1)
-Refinement (repairs before merges):
-  --max-layers N        at most N layers in the card, for a simpler card (default 0: no limit)
-  --min-layer-area MM2  layers smaller than this join a neighbour before layout (default 5)
-  --rerank-steps S      re-ranking may reorder layers whose measured depths differ by at most
-                        S depth steps (default 1)
-  --max-refinements N   repair-or-merge rounds before giving up (default 60)
-Output:
-  -o, --output FILE     the layout as SVG (mm; cut, mountain, valley and outline layers)
-  --pdf FILE            a 1:1 printable PDF with a scale bar and a legend
-  --paper SIZE          a4 or letter for the PDF (default a4)
-  --dxf FILE            DXF for cutting machines (layers CUT, MOUNTAIN, VALLEY, OUTLINE)
-  --png FILE            a preview picture
-  --report FILE         a JSON report of layers, connections, stability and timings
-Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
-3 no rigid card could be made (nothing but the report is written).
-</source>
-        <translation>圖層與展開圖（學位論文第 4.2 節與第 5 節）：
-  --depth-mode MODE     rank（學位論文的式 4.4）、longest-path（論文的式 4）或 measured
-                        （依模型本身的深度，以 kappa 為步長）（預設 rank）
-  --kappa K             相鄰圖層之間的深度間距，單位 mm（kappa，即 delta-d）（預設 6）
-  --epsilon E           水平連接的最大侵蝕分數，式 5.5（預設 0.6）
-  --min-connection MM   連接的最小寬度，單位 mm（預設 3）
-  --vertical-width MM   垂直連接的寬度 W_C，式 5.6（預設 4）
-  --nu V                水平連接分數的權重，式 5.7（預設 1）
-細化（先修補，後合併）：
-  --max-layers N        卡片中最多 N 個圖層，用於較簡單的卡片（預設 0：不限）
-  --min-layer-area MM2  小於此面積的圖層在產生展開圖前併入相鄰圖層（預設 5）
-  --rerank-steps S      深度等級調整只可交換實測深度之差不超過 S 個深度間距的圖層
-                        （預設 1）
-  --max-refinements N   放棄之前的修補或合併輪數（預設 60）
-輸出：
-  -o, --output FILE     SVG 格式的展開圖（單位 mm；含切割線、山摺線、谷摺線與輪廓線圖層）
-  --pdf FILE            1:1 可列印的 PDF，附比例尺與圖例
-  --paper SIZE          PDF 的紙張尺寸：a4 或 letter（預設 a4）
-  --dxf FILE            供切割機使用的 DXF（圖層 CUT、MOUNTAIN、VALLEY、OUTLINE）
-  --png FILE            預覽圖
-  --report FILE         JSON 報告，包含圖層、連接、穩定性與耗時
-結束狀態：0 已寫出剛性卡片，1 輸入檔案有誤，2 參數有誤，
-3 無法製作剛性卡片（只寫出報告）。
-</translation>
-    </message>
-    <message>
-        <location line="+63"/>
+        <location line="-68"/>
         <source>--depth-mode: expected rank, longest-path or measured, got &quot;%1&quot;</source>
         <translation>--depth-mode：應為 rank、longest-path 或 measured，實際收到「%1」</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+44"/>
         <source>read %1: %2, %3 (%4 degenerate skipped) in %5 ms
 </source>
         <translation>已讀取 %1：%2，%3（略過 %4 個退化三角形），耗時 %5 ms
@@ -390,7 +386,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <location line="+3"/>
         <location line="+4"/>
         <location line="+4"/>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>wrote %1
 </source>
         <translation>已寫入 %1
@@ -804,7 +800,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 <context>
     <name>SegmentCommand</name>
     <message>
-        <location filename="../app/cli/SegmentCommand.cpp" line="+29"/>
+        <location filename="../app/cli/SegmentCommand.cpp" line="+30"/>
         <source>--light: the direction must not be zero</source>
         <translation>--light：方向不能為零向量</translation>
     </message>
@@ -815,7 +811,8 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
   --rotate X,Y,Z        extra rotations in degrees about card x, y, z (default 0,0,0)
   --scale S             millimetres per model unit (default: fit the card)
 Card:
-  --card WxH            flat sheet size in millimetres (default 150x200)
+  --card WxH|NAME       flat sheet size in millimetres, or postcard (100x148), a6 (105x148)
+                        or a5 (148x210) (default 150x200)
   --px-per-mm N         raster resolution (default 5)
 Shape stage (thesis section 4.1):
   --light X,Y,Z         direction towards the light in card space (default -0.45,0.75,0.5)
@@ -834,7 +831,8 @@ Shape stage (thesis section 4.1):
   --rotate X,Y,Z        繞卡片 x、y、z 軸的額外旋轉，單位為度（預設 0,0,0）
   --scale S             每個模型單位對應的公釐數（預設：配合卡片大小）
 卡片：
-  --card WxH            攤平紙張的尺寸，單位公釐（預設 150x200）
+  --card WxH|NAME       攤平紙張的尺寸，單位公釐，或 postcard（100x148）、a6（105x148）
+                        或 a5（148x210）（預設 150x200）
   --px-per-mm N         點陣解析度（預設 5）
 形狀階段（學位論文第 4.1 節）：
   --light X,Y,Z         卡片空間中指向光源的方向（預設 -0.45,0.75,0.5）
@@ -850,7 +848,7 @@ Shape stage (thesis section 4.1):
 </translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>Usage: origamic segment [MODEL] [options] -o segments.png [--debug-dir DIR]
 Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette into segments and writes them as an image.
 
@@ -908,7 +906,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>--canny-low（%1）不得大於 --canny-high（%2）</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>read %1: %2, %3 (%4, %5 degenerate skipped) in %6 ms
 </source>
         <translation>已讀取 %1：%2，%3（%4，略過 %5 個退化三角形），耗時 %6 ms
@@ -1020,7 +1018,12 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>origamic-studio：--language：應為 en、zh_CN 或 zh_TW，實際為「%1」</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+57"/>
+        <source>origamic-studio: %1: %2</source>
+        <translation>origamic-studio：%1：%2</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Recover unsaved work</source>
         <translation>還原未儲存的工作</translation>
     </message>

@@ -115,13 +115,26 @@ int main(int argc, char** argv)
 
     origamic::ui::Studio studio;
     origamic::ui::MainWindow* window = studio.window();
+    // A screenshot run has nobody to click a dialog away: a message goes to stderr and the first
+    // way out (No, Discard, Ok) is taken, so a model that fails to load ends the run with exit 1.
+    const bool unattended = parser.isSet(screenshot);
+    const auto printInsteadOfAsking = [](const QString& title, const QString& text, QMessageBox::StandardButtons buttons) {
+        fprintf(stderr, "%s\n", qPrintable(StudioMain::tr("origamic-studio: %1: %2").arg(title, text)));
+        for (const QMessageBox::StandardButton b : {QMessageBox::No, QMessageBox::Discard, QMessageBox::Ok})
+            if (buttons.testFlag(b)) return b;
+        return QMessageBox::NoButton;
+    };
+    if (unattended) window->setPrompt(printInsteadOfAsking);
     QObject::connect(&studio, &origamic::ui::Studio::windowRebuilt, &app,
-                     [&window](origamic::ui::MainWindow* w) { window = w; });
+                     [&window, unattended, printInsteadOfAsking](origamic::ui::MainWindow* w) {
+                         window = w;
+                         if (unattended) window->setPrompt(printInsteadOfAsking);
+                     });
     window->show();
 
     const QStringList orphans = origamic::ui::MainWindow::orphanedRecoveryFiles();
     bool restored = false;
-    if (!orphans.isEmpty()) {
+    if (!orphans.isEmpty() && !unattended) {
         const auto answer = QMessageBox::question(
             window, StudioMain::tr("Recover unsaved work"),
             StudioMain::tr("Origamic Studio did not close properly last time. Restore the work it saved automatically?"),

@@ -49,6 +49,14 @@ if(ORIGAMIC_XVFB_RUN)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshots/studio-smoke.png
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/StudioSmoke.cmake)
   set_tests_properties(ui.studio_smoke PROPERTIES TIMEOUT 300)
+  # A model that fails to load: the error on stderr and exit 1, never a dialog waiting for ever.
+  add_test(NAME ui.studio_screenshot_bad_model
+           COMMAND ${CMAKE_COMMAND} -DSTUDIO=$<TARGET_FILE:origamic-studio> -DXVFB_RUN=${ORIGAMIC_XVFB_RUN}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshots/studio-bad-model.png
+                   -DMODEL=${PROJECT_SOURCE_DIR}/tests/core/mesh/broken/ply_256_corners.ply
+                   "-DEXPECT=line 13;face 0 has 256 corners"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/StudioBadModel.cmake)
+  set_tests_properties(ui.studio_screenshot_bad_model PROPERTIES TIMEOUT 180)
 endif()
 
 # --help and --version need no display: run with none at all, so no xvfb-run.

@@ -1,0 +1,26 @@
+# Runs `origamic-studio --screenshot OUT MODEL` under Xvfb on a model that cannot load: the error must
+# reach stderr (file, place, fault) and the program must exit non-zero without a picture, instead of
+# waiting behind an error dialog that nobody can close. TIMEOUT only stops a regression from hanging CI.
+file(REMOVE ${OUT})
+get_filename_component(dir ${OUT} DIRECTORY)
+file(MAKE_DIRECTORY ${dir})
+set(ENV{QT_QPA_PLATFORM} xcb)
+set(ENV{XDG_CONFIG_HOME} ${dir}/config-bad-model)
+set(ENV{XDG_DATA_HOME} ${dir}/data-bad-model)
+set(ENV{XDG_STATE_HOME} ${dir}/state-bad-model)
+execute_process(COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" ${STUDIO} --language en --screenshot ${OUT} ${MODEL}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+if(rc EQUAL 0 OR NOT rc MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "origamic-studio on a broken model: expected a non-zero exit, got '${rc}'\n${out}\n${err}")
+endif()
+get_filename_component(name ${MODEL} NAME)
+foreach(fragment "Could not open" "${name}" ${EXPECT})
+  string(FIND "${err}" "${fragment}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "stderr does not name '${fragment}':\n${err}")
+  endif()
+endforeach()
+if(EXISTS ${OUT})
+  message(FATAL_ERROR "origamic-studio wrote a screenshot of a model that did not load")
+endif()
+message(STATUS "exit ${rc}; stderr: ${err}")

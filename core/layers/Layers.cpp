@@ -217,13 +217,22 @@ void refine(LayerSet& set)
 
 // Layers that §4.2.2 would merge are kept for the refinement, which repairs before it merges; the
 // notes name them so a learner sees where the thesis' rule and the repairs part.
+// Per layer (index id − 1), its measured depth in whole steps of κ behind the nearest layer.
+std::vector<long> measuredSteps(const LayerSet& set, double kappaMm)
+{
+    double nearest = -std::numeric_limits<double>::infinity();
+    for (const Layer& l : set.layers) nearest = std::max(nearest, l.measuredMm);
+    std::vector<long> steps;
+    for (const Layer& l : set.layers) steps.push_back(std::lround((nearest - l.measuredMm) / kappaMm));
+    return steps;
+}
+
 // Neighbours whose measured depths round to the same step of κ would stand in one plane: one layer.
 void fuseCoplanar(LayerSet& set, double kappaMm)
 {
     for (;;) {
-        double nearest = -std::numeric_limits<double>::infinity();
-        for (const Layer& l : set.layers) nearest = std::max(nearest, l.measuredMm);
-        const auto step = [&](const Layer& l) { return std::lround((nearest - l.measuredMm) / kappaMm); };
+        const std::vector<long> steps = measuredSteps(set, kappaMm);
+        const auto step = [&](const Layer& l) { return steps[static_cast<std::size_t>(l.id - 1)]; };
         const LayerGraph g(set, LayerGraph::Order::MeanDepth);
         int bestFrom = 0, bestInto = 0, bestBorder = 0;
         for (int a = 1; a <= g.layerCount(); ++a)
@@ -391,13 +400,11 @@ void quantizeDepths(LayerSet& set, const LayerParams& params)
     } else if (params.mode == DepthMode::Measured) {
         // Steps of κ behind the nearest layer's measured depth; along the DAG from the ground a layer
         // stands at least one step behind each shallower neighbour, as a longest path would put it.
-        double nearest = -std::numeric_limits<double>::infinity();
-        for (const Layer& l : set.layers) nearest = std::max(nearest, l.measuredMm);
         // Steps no layer stands at are dropped: only the order of depths reads in a pop-up, and
         // every step between neighbours is sheet a front layer takes from the one behind it.
-        std::set<long> steps;
-        const auto stepOf = [&](const Layer& l) { return std::lround((nearest - l.measuredMm) / params.kappaMm); };
-        for (const Layer& l : set.layers) steps.insert(stepOf(l));
+        const std::vector<long> stepOfLayer = measuredSteps(set, params.kappaMm);
+        const std::set<long> steps(stepOfLayer.begin(), stepOfLayer.end());
+        const auto stepOf = [&](const Layer& l) { return stepOfLayer[static_cast<std::size_t>(l.id - 1)]; };
         const LayerGraph g(set, LayerGraph::Order::MeanDepth);
         for (int v : g.topologicalOrder()) {
             if (v < 1 || v > n) continue;

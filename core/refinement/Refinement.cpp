@@ -99,12 +99,19 @@ int rigidCount(const StabilityReport& report)
     return static_cast<int>(std::count_if(report.layers.begin(), report.layers.end(), [](const LayerStability& s) { return s.rigid; }));
 }
 
-/// Sheet pixels of layer patches that do not move: a repair that stands the larger piece of a layer
-/// is progress even while a smaller piece still hangs (repair 5 gives that piece away next).
-long heldPixels(const SheetLayout& layout, const StabilityReport& report)
+/// Per sheet patch of `layout`, whether the linkage of `report` lets it move.
+std::vector<char> movingPatches(const SheetLayout& layout, const StabilityReport& report)
 {
     std::vector<char> moves(layout.patches.size(), 0);
     for (int id : report.linkage.moving) moves[static_cast<std::size_t>(id)] = 1;
+    return moves;
+}
+
+/// Sheet pixels of layer patches that do not move: a repair that stands the larger piece of a layer
+/// is progress even while a smaller piece still hangs (repair 5 cuts that piece off next).
+long heldPixels(const SheetLayout& layout, const StabilityReport& report)
+{
+    const std::vector<char> moves = movingPatches(layout, report);
     long held = 0;
     for (const Patch& p : layout.patches)
         if (p.kind == PatchKind::Layer && !moves[static_cast<std::size_t>(p.id)]) held += p.pixelCount;
@@ -271,8 +278,7 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
 /// without it. True when the card is rigid afterwards (`result` then holds the new layout).
 bool dropFlappingConnections(RefinementResult& result)
 {
-    std::vector<char> moves(result.layout.patches.size(), 0);
-    for (int id : result.stability.linkage.moving) moves[static_cast<std::size_t>(id)] = 1;
+    const std::vector<char> moves = movingPatches(result.layout, result.stability);
     std::set<int> flapping;
     for (const Patch& p : result.layout.patches)
         if (p.kind == PatchKind::Connection && moves[static_cast<std::size_t>(p.id)]) flapping.insert(p.connection);
@@ -300,8 +306,7 @@ bool cutUnheldPieces(const RefinementResult& result, LayerSet& layers, const Lay
                      bool mustHold, std::vector<std::string>& log)
 {
     const SheetLayout& layout = result.layout;
-    std::vector<char> moves(layout.patches.size(), 0);
-    for (int id : result.stability.linkage.moving) moves[static_cast<std::size_t>(id)] = 1;
+    const std::vector<char> moves = movingPatches(layout, result.stability);
     std::vector<std::size_t> cut;
     for (const LayerStability& s : result.stability.layers) {
         if (s.rigid || s.layer != layer) continue;

@@ -16,6 +16,8 @@ namespace {
 // the drawing (the checker finds it separating no faces), and no hand can crease it anyway.
 constexpr double kCutFitToleranceMm = 0.25;
 
+constexpr double kMinNeckMm = 0.6;  // the narrowest paper bridge a cut card keeps
+
 int toPx(double mm, double pxPerMm) { return static_cast<int>(std::lround(mm * pxPerMm)); }
 
 /// Owner of a sheet pixel before patches are split into connected pieces, packed in one int:
@@ -174,6 +176,9 @@ void rebuildSheet(SheetLayout& layout)
     // union-find over runs), numbered in the raster order of their first pixel. Ground and
     // backdrop pieces touching the sheet's border are the held halves (patches 0 and 1); other
     // pieces of them are loose.
+    // Pieces joined only through a neck narrower than kMinNeckMm are apart: a knife (and the SVG's
+    // fitted cuts) sever such a neck, so the linkage must not count on it.
+    const int neckPx = std::max(1, toPx(kMinNeckMm, p));
     thread_local std::vector<OwnerRun> runs;
     runs.clear();
     std::size_t previousRow = 0;  // first run of the row above
@@ -203,6 +208,8 @@ void rebuildSheet(SheetLayout& layout)
             while (above < rowStart && runs[above].c1 <= c0) ++above;
             for (std::size_t k = above; k < rowStart && runs[k].c0 < c1; ++k) {
                 if (runs[k].owner != runs[self].owner) continue;
+                const bool thin = c1 - c0 < neckPx && runs[k].c1 - runs[k].c0 < neckPx;  // a thin strip stays one piece
+                if (!thin && std::min(c1, runs[k].c1) - std::max(c0, runs[k].c0) < neckPx) continue;
                 const int a = findRoot(runs, static_cast<int>(k)), b = findRoot(runs, static_cast<int>(self));
                 if (a != b) runs[static_cast<std::size_t>(std::max(a, b))].parent = std::min(a, b);
             }

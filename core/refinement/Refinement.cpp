@@ -229,7 +229,7 @@ void copyStripFields(To& to, const From& from)
 /// the layer's shape), then strips to the ground through empty view, then support strips in front
 /// of deeper layers, first those that split no layer. A strip is kept only when the linkage then
 /// holds more layers than before (GEOMETRY.md decides, not the picture).
-void repairLayout(RefinementResult& result, std::vector<Record>& records, const LayoutParams& params)
+void repairLayout(RefinementResult& result, std::vector<Record>& records, const LayoutParams& params, bool eager = false)
 {
     SheetLayout& layout = result.layout;
     bool changed = false;
@@ -255,7 +255,8 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
                     break;
                 }
                 StabilityReport after = assessStability(layout);
-                if (holdsMore(layout, after, result.stability, heldBefore)) {
+                if (holdsMore(layout, after, result.stability, heldBefore)
+                    || (eager && rigidCount(after) >= rigidCount(result.stability) && heldPixels(layout, after) >= heldBefore)) {
                     heldBefore = heldPixels(layout, after);
                     result.stability = std::move(after);
                     Record& r = records[static_cast<std::size_t>(s.layer - 1)];
@@ -449,6 +450,7 @@ enum class Start {
     Measured,   ///< The measured order; a layer is lifted only when it is about to be merged.
     Lifted,     ///< Every layer that may be lifted stands behind what it rests on.
     PaperMerge, ///< Thesis §4.2.2 first: layers no ground and no shallower neighbour holds are merged.
+    Strips,     ///< The measured order, every strip kept that loses nothing (held together, not one by one).
 };
 
 const char* startName(Start s)
@@ -457,6 +459,7 @@ const char* startName(Start s)
     case Start::Measured: return "the measured depth order";
     case Start::Lifted: return "every layer behind what it rests on";
     case Start::PaperMerge: return "the thesis' §4.2.2 merges";
+    case Start::Strips: return "strips for every floating layer";
     }
     return "";
 }
@@ -556,7 +559,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
             result.log.clear();  // the caller drops a cancelled card; its first layout is all it keeps
             return result;
         }
-        repairLayout(result, records, layoutParams);
+        repairLayout(result, records, layoutParams, start == Start::Strips);
         if (result.stability.rigid) break;
 
         // A lift that held no more layers than the card before it is undone, and not tried again.
@@ -722,6 +725,7 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
     runs.push_back(runStart(Start::PaperMerge));
     runs.push_back(runStart(Start::Lifted));
     runs.push_back(measured.get());
+    runs.push_back(runStart(Start::Strips));
     std::size_t best = 0;
     for (std::size_t i = 0; i < runs.size(); ++i) {
         if (runs[i].first.cancelled) return std::move(runs[i].first);

@@ -28,7 +28,7 @@ std::vector<Model> models()
     return {{"bunny", sampleModel(), "+y,+z", 3},
             {"cow", cgalMesh("cow.off"), "+y,+z", 1},
             {"elephant", cgalMesh("elephant.off"), "+y,+z", 2},
-            {"dino", cgalMesh("dino.off"), "+y,+x", 2},
+            {"dino", cgalMesh("dino.off"), "+y,+x", 4},
             {"pig", cgalMesh("pig.off"), "+y,+z", 4},
             // Animals the refinement was not tuned for, which once ended with exit 3 (a piece of one
             // pixel that no fold held): the piece is cut off now (docs/results.md).
@@ -38,7 +38,7 @@ std::vector<Model> models()
             {"elk", cgalMesh("elk.off"), "+y,+z", 3},
             // An invalid SVG once: a cut met the central fold at a grazing angle and its fitted
             // curve crossed the fold line, joining a layer to the ground the fold parts.
-            {"elkOtherSide", cgalMesh("elk.off"), "+y,+x", 1}};
+            {"elkOtherSide", cgalMesh("elk.off"), "+y,+x", 3}};
 }
 
 /// Names the model in test output instead of dumping its bytes.

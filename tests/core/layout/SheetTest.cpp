@@ -185,3 +185,19 @@ TEST(Sheet, LooseBackdropAndGroundPairIsCutAway)
     EXPECT_EQ(l.sheet.at(10, 50), 0);
     EXPECT_EQ(l.sheet.at(10, 150), 1);
 }
+
+TEST(Sheet, ANeckTooNarrowToCutJoinsNothing)
+{
+    // Two blocks of one layer joined by a 2 mm tall neck: 0.4 mm wide is severed by any knife (and
+    // the SVG's fitted cuts), 1 mm holds.
+    for (const auto& [widthMm, pieces] : {std::pair{0.4, 2}, std::pair{1.0, 1}}) {
+        LayoutBuilder b(CardSpec{100, 100, 5});
+        const int a = b.layer(10, -20, 20, 0, 10);
+        b.paint(a, 0, widthMm, 10, 12);
+        b.paint(a, -20, 20, 12, 22);
+        const SheetLayout l = b.build();
+        const auto blocks = std::count_if(l.patches.begin(), l.patches.end(),
+                                          [&](const Patch& p) { return p.layer == a && p.pixelCount > 1000; });
+        EXPECT_EQ(blocks, pieces) << "neck " << widthMm << " mm wide";
+    }
+}

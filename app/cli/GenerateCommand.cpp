@@ -122,9 +122,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
         else if (t == QLatin1String("--report")) report = args.value(t).toStdString();
         else if (t == QLatin1String("--paper")) {
             const QString v = args.value(t).toLower();
-            if (v == QLatin1String("a4")) exportOptions.paper = PaperSize::A4;
-            else if (v == QLatin1String("letter")) exportOptions.paper = PaperSize::Letter;
-            else if (v == QLatin1String("a5")) exportOptions.paper = PaperSize::A5;
+            if (const auto paper = paperSizeNamed(v.toStdString())) exportOptions.paper = *paper;
             else throw UsageError(tr("%1: expected %2, got \"%3\"").arg(t, QStringLiteral("a4, letter, a5"), v));
         } else if (t == QLatin1String("--depth-mode")) {
             const QString v = args.value(t);

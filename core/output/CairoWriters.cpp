@@ -1,4 +1,6 @@
-// PDF (1:1 on A4, Letter or A5, scale bar and legend) and PNG preview, both drawn with cairo (Export.h).
+// PDF (1:1 on A4, Letter or A5, scale bar and legend, then the assembly page) and PNG preview, both
+// drawn with cairo (Export.h).
+#include "output/CairoDrawing.h"
 #include "output/Export.h"
 #include "output/ExportCommon.h"
 
@@ -6,6 +8,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -15,10 +18,7 @@ namespace origamic {
 namespace {
 
 using namespace exportdetail;
-
-constexpr double kPointsPerMm = 72.0 / 25.4;
-constexpr double kMarginMm = 10;
-const char* const kFontFamily = "Noto Sans CJK SC";  // fontconfig falls back to Noto Sans / sans-serif
+using namespace cairodetail;
 
 struct SurfaceDeleter {
     void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
@@ -28,13 +28,6 @@ struct ContextDeleter {
 };
 using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
 using Context = std::unique_ptr<cairo_t, ContextDeleter>;
-
-void setColour(cairo_t* cr, const Rgb& c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
-
-void setDash(cairo_t* cr, const std::vector<double>& dash)
-{
-    cairo_set_dash(cr, dash.data(), static_cast<int>(dash.size()), 0);
-}
 
 /// Maps sheet mm to the current user space (mm) with the sheet's top-left corner at (ox, oy).
 struct PageFrame {
@@ -108,13 +101,6 @@ void drawLabels(cairo_t* cr, const SheetLayout& layout, const PageFrame& at, dou
         cairo_move_to(cr, at.x(l.at.x) - e.width / 2 - e.x_bearing, at.y(l.at.v) + e.height / 2);
         cairo_show_text(cr, text.c_str());
     }
-}
-
-double textWidth(cairo_t* cr, const std::string& s)
-{
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, s.c_str(), &e);
-    return e.x_advance;
 }
 
 /// Legend items and the 50 mm scale bar in one row starting at (x, baseline y), font `size` mm; the
@@ -215,6 +201,16 @@ PaperSheet paperSheet(PaperSize paper)
     return {210, 297, "A4 (210 x 297 mm)"};
 }
 
+std::optional<PaperSize> paperSizeNamed(std::string_view name)
+{
+    std::string lower(name);
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lower == "a4") return PaperSize::A4;
+    if (lower == "letter") return PaperSize::Letter;
+    if (lower == "a5") return PaperSize::A5;
+    return std::nullopt;
+}
+
 void writePdf(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
               const ExportOptions& options)
 {
@@ -276,7 +272,9 @@ void writePdf(const SheetLayout& layout, const CardOutline& outline, const std::
     fitText(cr.get(), options.texts.instructions, kMarginMm, bottom + (roomy ? 7 : 3.5), roomy ? 3.5 : 2.5,
             textWidthMax);
     drawLegendRow(cr.get(), options.texts, kMarginMm, bottom + (roomy ? 15 : 7.5), legendSize, barBelow);
+    cairo_show_page(cr.get());
 
+    drawAssemblyPage(cr.get(), layout, outline, pw, ph, options);
     cairo_show_page(cr.get());
     cr.reset();
     cairo_surface_finish(surface.get());

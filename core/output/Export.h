@@ -11,7 +11,9 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace origamic {
@@ -24,6 +26,8 @@ struct PaperSheet {
     const char* name = "";
 };
 PaperSheet paperSheet(PaperSize paper);
+/// The paper called "a4", "letter" or "a5" (any case: the CLI's --paper, the studio's setting).
+std::optional<PaperSize> paperSizeNamed(std::string_view name);
 
 /// Texts printed on the PDF, passed in already translated (core has no Qt).
 struct PrintTexts {
@@ -34,6 +38,21 @@ struct PrintTexts {
     std::string outline = "Sheet border";
     std::string scaleBar = "50 mm";
     std::string instructions = "Cut the solid lines, score and fold the dashed lines, open to 90°.";
+    // The assembly page (the PDF's second page).
+    std::string assemblyTitle = "How to make the card";
+    std::string openedCaption = "Open at 90°";
+    std::string halfOpenCaption = "Half open (45°)";
+    /// In this order: cut, score, valley folds, mountain folds, open.
+    std::vector<std::string> steps = {
+        "Cut the solid black lines with a craft knife on a cutting mat; do not cut the dashed lines.",
+        "Score every dashed line along a ruler with a blunt point (an empty ballpoint pen).",
+        "Fold the valley folds (blue, dashed) towards you.",
+        "Fold the mountain folds (red, dash-dot) away from you.",
+        "Open the card to 90° and press each layer into place; close it flat to keep it."};
+    /// %1 sheet width, %2 sheet height, %3 the folded card's height; each with its unit (mm or in).
+    std::string cardSize = "Sheet %1 × %2; folded card %1 × %3.";
+    std::string paperAdvice = "Paper: card stock of 160–220 g/m² (about 60–80 lb cover). Thinner paper sags, "
+                              "thicker paper cracks along the folds.";
 };
 
 struct ExportOptions {

@@ -1,6 +1,6 @@
 // The command-line tool's languages: under the pseudo locale every line it prints went through tr(), the
 // --language option picks the translation, and the PDF's legend and instructions come out in the chosen
-// language (read back with pdftotext, compared with the .ts files' own translations).
+// language (read back with pdftotext, compared with the .ts files' own translations), on both pages.
 #include "PseudoLocale.h"
 #include "RunProcess.h"
 #include "TestPaths.h"
@@ -84,6 +84,36 @@ const char* const kPrintSources[] = {"Origamic architecture card",
                                      "Sheet border",
                                      "Cut the solid lines, score and fold the dashed lines, open to 90°."};
 
+// The assembly page's fixed texts, in the English source of ui::printTexts().
+const char* const kAssemblySources[] = {
+    "How to make the card", "Open at 90°", "Half open (45°)",
+    "Cut the solid black lines with a craft knife on a cutting mat; do not cut the dashed lines.",
+    "Score every dashed line along a ruler with a blunt point (an empty ballpoint pen).",
+    "Fold the valley folds (blue, dashed) towards you.", "Fold the mountain folds (red, dash-dot) away from you.",
+    "Open the card to 90° and press each layer into place; close it flat to keep it.",
+    "Paper: card stock of 160–220 g/m² (about 60–80 lb cover). Thinner paper sags, thicker paper cracks along the "
+    "folds."};
+
+/// The PDF (pdftotext's `raw` text) has two pages, and the second is the assembly page in `language`:
+/// each text as the .ts translates it, or its English source until it is translated, as Qt falls back.
+void expectAssemblyPage(const QString& raw, const std::string& language)
+{
+    ASSERT_EQ(raw.count(QLatin1Char('\f')), 2) << "not two pages (pdftotext ends each with a form feed)";
+    const QString first = withoutSpace(raw.section(QLatin1Char('\f'), 0, 0));
+    const QString second = withoutSpace(raw.section(QLatin1Char('\f'), 1, 1));
+    EXPECT_TRUE(second.contains(QStringLiteral("mm×"))) << "no card size on page 2: " << second.toStdString();
+    std::map<QString, QString> translations;
+    if (language != "en") translations = translationsOf("origamic_" + language + ".ts", QStringLiteral("PrintedCard"));
+    for (const char* source : kAssemblySources) {
+        const auto it = translations.find(QString::fromUtf8(source));
+        const QString expected = withoutSpace(
+            it != translations.end() && !it->second.isEmpty() ? it->second : QString::fromUtf8(source));
+        EXPECT_TRUE(second.contains(expected)) << "page 2 lacks \"" << expected.toStdString() << "\"\nin: "
+                                               << second.toStdString();
+        EXPECT_FALSE(first.contains(expected)) << "\"" << expected.toStdString() << "\" belongs on page 2";
+    }
+}
+
 } // namespace
 
 TEST(CliPseudoLocale, EveryHelpLineIsTranslated)
@@ -142,8 +172,10 @@ TEST_P(PdfLegend, IsInTheChosenLanguage)
                                        + " -o " + quoted((dir / "card.svg").string()) + " --pdf "
                                        + quoted((dir / "card.pdf").string()));
     ASSERT_EQ(r.exitCode, 0) << r.output;
-    const QString text = withoutSpace(pdfText(dir / "card.pdf"));
+    const QString raw = pdfText(dir / "card.pdf");
+    const QString text = withoutSpace(raw.section(QLatin1Char('\f'), 0, 0));  // the legend's page
     ASSERT_FALSE(text.isEmpty()) << "pdftotext read nothing from " << (dir / "card.pdf");
+    expectAssemblyPage(raw, language);
 
     if (language == "en") {
         for (const char* source : kPrintSources)
@@ -171,3 +203,4 @@ TEST_P(PdfLegend, IsInTheChosenLanguage)
 }
 
 INSTANTIATE_TEST_SUITE_P(Languages, PdfLegend, ::testing::Values("en", "zh_CN", "zh_TW"));
+

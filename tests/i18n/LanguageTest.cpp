@@ -55,13 +55,12 @@ TEST(PrintTexts, EnglishWordsAreCoresDefaults)
 {
     ASSERT_TRUE(applyLanguage(QString()));
     const PrintTexts english = printTexts(), core;
-    EXPECT_EQ(english.title, core.title);
-    EXPECT_EQ(english.cut, core.cut);
-    EXPECT_EQ(english.mountain, core.mountain);
-    EXPECT_EQ(english.valley, core.valley);
-    EXPECT_EQ(english.outline, core.outline);
-    EXPECT_EQ(english.scaleBar, core.scaleBar);
-    EXPECT_EQ(english.instructions, core.instructions);
+    for (std::string PrintTexts::*text :
+         {&PrintTexts::title, &PrintTexts::cut, &PrintTexts::mountain, &PrintTexts::valley, &PrintTexts::outline,
+          &PrintTexts::scaleBar, &PrintTexts::instructions, &PrintTexts::assemblyTitle, &PrintTexts::openedCaption,
+          &PrintTexts::halfOpenCaption, &PrintTexts::cardSize, &PrintTexts::paperAdvice})
+        EXPECT_EQ(english.*text, core.*text);
+    EXPECT_EQ(english.steps, core.steps);
 }
 
 TEST(BundledSample, IsFoundFromABuildTree)

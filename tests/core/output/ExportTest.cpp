@@ -273,7 +273,129 @@ TEST(Pdf, PostcardOnA5Portrait)
     EXPECT_GT(ink, 1000);
     EXPECT_EQ(inkInMargins, 0);
     EXPECT_STREQ(paperSheet(PaperSize::A5).name, "A5 (148 x 210 mm)");
+    EXPECT_EQ(paperSizeNamed("A5"), PaperSize::A5);  // the studio's setting
+    EXPECT_EQ(paperSizeNamed("letter"), PaperSize::Letter);  // the CLI's --paper
+    EXPECT_EQ(paperSizeNamed("Letter"), PaperSize::Letter);
+    EXPECT_EQ(paperSizeNamed("a4"), PaperSize::A4);
+    EXPECT_EQ(paperSizeNamed("a3"), std::nullopt);
     EXPECT_EQ(paperSheet(PaperSize::Letter).widthMm, 215.9);
+}
+
+/// The PDF's text on page `page` (pdftotext), with every run of white space made one space.
+std::string pdfPageText(const fs::path& pdf, int page)
+{
+    const std::string p = std::to_string(page);
+    const ProcessResult r = runCommand("pdftotext -f " + p + " -l " + p + " " + quoted(pdf.string()) + " -");
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    return std::regex_replace(r.output, std::regex("\\s+"), " ");
+}
+
+/// Page `page` of `pdf` rendered in colour at `dpi` (pdftoppm), as RGB bytes row by row.
+struct Rendered {
+    int w = 0, h = 0;
+    std::string rgb;
+    const unsigned char* at(int c, int r) const
+    {
+        return reinterpret_cast<const unsigned char*>(rgb.data()) + 3 * (static_cast<std::size_t>(r) * w + c);
+    }
+};
+Rendered renderPage(const fs::path& pdf, int page, int dpi, const std::string& name)
+{
+    const fs::path prefix = outDir() / name;
+    const std::string p = std::to_string(page);
+    const ProcessResult r = runCommand("pdftoppm -f " + p + " -l " + p + " -r " + std::to_string(dpi)
+                                       + " -singlefile " + quoted(pdf.string()) + " " + quoted(prefix.string()));
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    const std::string ppm = slurp(prefix.string() + ".ppm");
+    Rendered out;
+    int maxValue = 0, used = 0;
+    if (std::sscanf(ppm.c_str(), "P6 %d %d %d%n", &out.w, &out.h, &maxValue, &used) != 3) return {};
+    out.rgb = ppm.substr(static_cast<std::size_t>(used) + 1);
+    if (out.rgb.size() != 3 * static_cast<std::size_t>(out.w) * static_cast<std::size_t>(out.h)) return {};
+    return out;
+}
+
+/// Pixels of the layer shades (blue above red, ExportCommon's patchShades) in columns [c0, c1), rows [r0, r1).
+int layerShadedPixels(const Rendered& img, int c0, int c1, int r0, int r1)
+{
+    int n = 0;
+    for (int r = r0; r < r1; ++r)
+        for (int c = c0; c < c1; ++c) {
+            const unsigned char* px = img.at(c, r);
+            n += px[2] > px[0] + 20 && px[2] < 250;
+        }
+    return n;
+}
+
+TEST(Pdf, AssemblyPageHasStepsSizeAndBothPoses)
+{
+    const SheetLayout l = supportedStaircaseCard();
+    const fs::path path = outDir() / "assembly.pdf";
+    writePdf(l, outlineOf(l), path);
+    const ProcessResult info = runCommand("pdfinfo " + quoted(path.string()));
+    EXPECT_TRUE(std::regex_search(info.output, std::regex("Pages:\\s+2\\n"))) << info.output;
+
+    const std::string text = pdfPageText(path, 2);
+    const PrintTexts t;
+    EXPECT_NE(text.find(t.assemblyTitle), std::string::npos) << text;
+    EXPECT_NE(text.find("Open at 90°"), std::string::npos) << text;
+    EXPECT_NE(text.find("Half open (45°)"), std::string::npos) << text;
+    for (const char* words : {"Cut the solid black lines", "Score every dashed line", "Fold the valley folds",
+                              "Fold the mountain folds", "Open the card to 90°"})
+        EXPECT_NE(text.find(words), std::string::npos) << words << "\nin: " << text;
+    // Steps numbered in order: cut, score, valley, mountain, open.
+    EXPECT_LT(text.find("1. "), text.find("2. ")) << text;
+    EXPECT_LT(text.find("Fold the valley folds"), text.find("Fold the mountain folds")) << text;
+    EXPECT_NE(text.find("Sheet 100 mm × 100 mm; folded card 100 mm × 50 mm."), std::string::npos) << text;
+    EXPECT_NE(text.find("160–220 g/m²"), std::string::npos) << text;
+    EXPECT_EQ(pdfPageText(path, 1).find("Fold the valley folds"), std::string::npos) << "the steps belong on page 2";
+
+    // Both pictures (left: 90°, right: 45°) in the upper half of the A4 page show the layers' shades;
+    // page 1 at the same place shows them only where the flat card is, not in the right picture's place.
+    const Rendered page = renderPage(path, 2, 50, "assembly-page2");
+    ASSERT_GT(page.w, 0);
+    const int mid = page.w / 2, top = page.h / 10, bottom = page.h / 2;
+    const int left = layerShadedPixels(page, 0, mid, top, bottom), right = layerShadedPixels(page, mid, page.w, top, bottom);
+    EXPECT_GT(left, 300) << "no layers drawn in the 90° picture";
+    EXPECT_GT(right, 300) << "no layers drawn in the half-open picture";
+    EXPECT_EQ(layerShadedPixels(page, 0, page.w, page.h * 3 / 4, page.h), 0) << "shades below the pictures";
+    // Half open, the layers lean over the ground and their faces are seen more from the front than at 90°.
+    EXPECT_NE(left, right);
+}
+
+TEST(Pdf, AssemblyPageInChineseUsesACjkFont)
+{
+    const SheetLayout l = boxCard();
+    const fs::path path = outDir() / "assembly-zh.pdf";
+    ExportOptions opt;
+    opt.texts.assemblyTitle = "制作方法";
+    opt.texts.steps = {"用美工刀沿实线剪开，虚线不要剪。", "沿直尺用钝头在每条虚线上压出折痕。", "谷折（蓝色虚线）向自己折。",
+                       "山折（红色点划线）向外折。", "把卡片打开到90°，把每一层按到位。"};
+    opt.texts.cardSize = "纸张 %1 × %2；折好后 %1 × %3。";
+    writePdf(l, outlineOf(l), path, opt);
+    const std::string text = pdfPageText(path, 2);
+    for (const std::string& step : opt.texts.steps) {
+        // pdftotext may break a long line; compare without white space.
+        const std::string squeezed = std::regex_replace(text, std::regex(" "), "");
+        EXPECT_NE(squeezed.find(step), std::string::npos) << step << "\nin: " << text;
+    }
+    EXPECT_NE(text.find("制作方法"), std::string::npos) << text;
+    EXPECT_NE(text.find("纸张 100 mm × 100 mm；折好后 100 mm × 50 mm。"), std::string::npos) << text;
+    const ProcessResult fonts = runCommand("pdffonts -f 2 -l 2 " + quoted(path.string()));
+    EXPECT_NE(fonts.output.find("CJK"), std::string::npos) << "page 2 has no CJK font:\n" << fonts.output;
+}
+
+TEST(Pdf, AssemblyPageGivesInchesOnLetter)
+{
+    LayoutBuilder b(CardSpec{127, 177.8, 1});  // 5 x 7 in
+    const SheetLayout l = b.build();
+    const fs::path path = outDir() / "assembly-letter.pdf";
+    ExportOptions opt;
+    opt.paper = PaperSize::Letter;
+    writePdf(l, outlineOf(l), path, opt);
+    const std::string text = pdfPageText(path, 2);
+    EXPECT_NE(text.find("Sheet 5 in × 7 in; folded card 5 in × 3.5 in."), std::string::npos) << text;
+    EXPECT_EQ(text.find(" mm"), std::string::npos) << text;
 }
 
 TEST(Pdf, SheetLargerThanThePageThrows)

@@ -18,7 +18,8 @@ add_library(origamic_locale STATIC
   locale/PrintTexts.h locale/PrintTexts.cpp
   locale/BundledSample.h locale/BundledSample.cpp
   locale/HoldTexts.h locale/HoldTexts.cpp
-  locale/Plurals.h locale/Plurals.cpp)
+  locale/Plurals.h locale/Plurals.cpp
+  locale/Lengths.h locale/Lengths.cpp)
 target_include_directories(origamic_locale PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_locale PUBLIC origamic_core origamic_options Qt6::Core)
 target_compile_definitions(origamic_locale PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIGAMIC_SAMPLE_MODEL}")

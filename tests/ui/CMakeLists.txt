@@ -37,6 +37,8 @@ origamic_add_gui_test(test_views ui.views ViewsTest.cpp OFFSCREEN TIMEOUT 180 DO
 origamic_add_gui_test(test_main_window ui.MainWindow MainWindowTest.cpp XVFB SCREEN 1600x1000x24 TIMEOUT 600)
 # The window as a new user meets it on a 1366 x 768 laptop screen; no card is made, so it takes seconds.
 origamic_add_gui_test(test_first_hour ui.first_hour FirstHourTest.cpp XVFB SCREEN 1366x768x24 TIMEOUT 120)
+# File › Preferences: the PDF paper and the unit lengths are shown in; no card is made.
+origamic_add_gui_test(test_preferences ui.preferences PreferencesTest.cpp XVFB SCREEN 1366x768x24 TIMEOUT 120)
 # The layer-graph editor, its undo command and the teaching panel: plain widgets.
 origamic_add_gui_test(test_layer_graph ui.layer_graph LayerGraphTest.cpp OFFSCREEN TIMEOUT 300 DOCS_IMAGES)
 # The 3D pop-up preview: VTK in a QOpenGLWidget.

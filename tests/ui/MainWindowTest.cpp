@@ -462,6 +462,22 @@ private slots:
         const QString pdf = tmp.filePath(QStringLiteral("card.pdf"));
         QVERIFY(window->exportCard(pdf));
         QVERIFY(fileBytes(pdf).startsWith("%PDF"));
+        // The same assembly page as the command line's: the steps on page 2.
+        const QString pdftotext = QStandardPaths::findExecutable(QStringLiteral("pdftotext"));
+        if (!pdftotext.isEmpty()) {
+            QProcess text;
+            text.start(pdftotext, {QStringLiteral("-f"), QStringLiteral("2"), pdf, QStringLiteral("-")});
+            QVERIFY(text.waitForFinished(30000));
+            const QString page2 = QString::fromUtf8(text.readAllStandardOutput());
+            QVERIFY2(page2.contains(QStringLiteral("Fold the valley folds")), qPrintable(page2.left(400)));
+        }
+        // A5 from Preferences reaches the PDF writer: the 150 x 200 mm sheet does not fit it at 1:1.
+        QSettings().setValue(settings::paperSize, QStringLiteral("A5"));
+        const int asked = promptTexts.size();
+        QVERIFY(!window->exportCard(tmp.filePath(QStringLiteral("card-a5.pdf"))));
+        QSettings().remove(settings::paperSize);
+        QCOMPARE(promptTexts.size(), asked + 1);
+        QVERIFY2(promptTexts.back().contains(QStringLiteral("A5 (148 x 210 mm)")), qPrintable(promptTexts.back()));
     }
 
     void cleanupTestCase()

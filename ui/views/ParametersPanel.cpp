@@ -8,6 +8,7 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -18,7 +19,14 @@ namespace origamic::ui {
 
 namespace {
 constexpr int sliderSteps = 1000;
+
+/// 1 for a length in mm, 2 for an area in mm², 0 for anything else.
+int lengthPower(const ParameterInfo& info)
+{
+    const QString unit = QString::fromUtf8(info.unit);
+    return unit == QLatin1String("mm") ? 1 : unit == QStringLiteral("mm²") ? 2 : 0;
 }
+} // namespace
 
 quint64 nextGestureId()
 {
@@ -73,7 +81,8 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent)
             row.spin->setAccelerated(true);
             if (*info.unit) row.spin->setSuffix(QStringLiteral(" ") + QString::fromUtf8(info.unit));
             connect(row.spin, &QDoubleSpinBox::valueChanged, this, [this, key = QString::fromLatin1(info.key)](double v) {
-                edited(rows_.at(key), v);
+                const Row& r = rows_.at(key);
+                edited(r, v / r.toShown);
             });
             editor = row.spin;
         }
@@ -82,9 +91,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent)
         grid->addWidget(editor, line, 1);
         row.reset = new QToolButton(box);
         row.reset->setText(QStringLiteral("↺"));
-        row.reset->setToolTip(tr("Reset to the default, %1")
-                                  .arg(info.choices ? translatedChoices(info).value(static_cast<int>(info.get(defaults)))
-                                                    : QString::number(info.get(defaults), 'g', 6)));
+        row.reset->setToolTip(resetTip(row));
         connect(row.reset, &QToolButton::clicked, this, [this, key = QString::fromLatin1(info.key)] {
             const Row& r = rows_.at(key);
             edited(r, r.info->get(PipelineParams{}));
@@ -118,6 +125,40 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent)
     setParams(defaults);
 }
 
+QString ParametersPanel::resetTip(const Row& row) const
+{
+    const ParameterInfo& info = *row.info;
+    const double value = info.get(PipelineParams{});
+    return tr("Reset to the default, %1")
+        .arg(info.choices ? translatedChoices(info).value(static_cast<int>(value))
+                          : QString::number(value * row.toShown, 'g', 6));
+}
+
+void ParametersPanel::setLengthUnit(LengthUnit unit)
+{
+    lengthUnit_ = unit;
+    for (auto& [key, row] : rows_) {
+        const int power = lengthPower(*row.info);
+        if (!row.spin || power == 0) continue;
+        const ParameterInfo& info = *row.info;
+        row.toShown = std::pow(fromMm(1, unit), power);
+        const QSignalBlocker block(row.spin);
+        if (unit == LengthUnit::Inches) {
+            // Tenths or hundredths of an inch, not 5 mm shown as 0.19685 in.
+            row.spin->setDecimals(info.decimals + (power == 1 ? 2 : 3));
+            row.spin->setSingleStep(std::pow(10.0, std::round(std::log10(info.step * row.toShown))));
+            row.spin->setSuffix(power == 1 ? QStringLiteral(" in") : QStringLiteral(" in²"));
+        } else {
+            row.spin->setDecimals(info.decimals);
+            row.spin->setSingleStep(info.step);
+            row.spin->setSuffix(QStringLiteral(" ") + QString::fromUtf8(info.unit));
+        }
+        row.spin->setRange(info.minimum * row.toShown, info.maximum * row.toShown);
+        row.reset->setToolTip(resetTip(row));
+    }
+    setParams(shown_);
+}
+
 int ParametersPanel::sliderPosition(const ParameterInfo& info, double value)
 {
     const double t = (value - info.minimum) / (info.maximum - info.minimum);
@@ -128,7 +169,7 @@ void ParametersPanel::show(Row& row, double value)
 {
     if (row.spin) {
         const QSignalBlocker b(row.spin);
-        row.spin->setValue(value);
+        row.spin->setValue(value * row.toShown);
     }
     if (row.combo) {
         const QSignalBlocker b(row.combo);

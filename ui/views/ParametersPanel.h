@@ -4,6 +4,7 @@
 // not applied: the window turns them into undo commands. A slider drag reports one gesture id.
 
 #include "document/Parameters.h"
+#include "locale/Lengths.h"
 
 #include <QWidget>
 
@@ -25,6 +26,9 @@ public:
     void setParams(const PipelineParams& params);
     /// The editor of a parameter, for tests and for focus (nullptr for an unknown key).
     QWidget* editorOf(const QString& key) const;
+    /// Shows lengths (mm) and areas (mm²) in `unit`; edits are still reported in mm.
+    void setLengthUnit(LengthUnit unit);
+    LengthUnit lengthUnit() const { return lengthUnit_; }
 
 signals:
     /// The user changed a parameter. `gesture` is non-zero while a slider is being dragged.
@@ -40,7 +44,9 @@ private:
         QComboBox* combo = nullptr;
         QSlider* slider = nullptr;
         QToolButton* reset = nullptr;
+        double toShown = 1;  ///< Shown value per stored one (mm → in, mm² → in²).
     };
+    QString resetTip(const Row& row) const;
     void show(Row& row, double value);
     void edited(const Row& row, double value);
     static int sliderPosition(const ParameterInfo& info, double value);
@@ -48,6 +54,7 @@ private:
     std::map<QString, Row> rows_;
     PipelineParams shown_;
     quint64 gesture_ = 0;
+    LengthUnit lengthUnit_ = LengthUnit::Millimetres;
 };
 
 /// A new id for one mouse gesture (never 0).

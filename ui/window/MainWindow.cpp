@@ -15,6 +15,7 @@
 #include "views/TeachingPanel.h"
 #include "vtk/VtkOpenGLWidget.h"
 #include "locale/Language.h"
+#include "locale/Lengths.h"
 #include "locale/PrintTexts.h"
 #include "locale/Plurals.h"
 #include "window/SettingsKeys.h"
@@ -108,6 +109,7 @@ MainWindow::MainWindow(StudioDocument* document, PipelineRunner* runner, QWidget
     });
     if (seconds > 0) autosave_->start();
 
+    setLengthUnit(displayLengthUnit());
     syncModelView();
     params_->setParams(doc_->params());
     updateTitle();
@@ -204,7 +206,6 @@ void MainWindow::buildDocks()
         offset_[i]->setRange(-1000, 1000);
         offset_[i]->setDecimals(1);
         offset_[i]->setSingleStep(1);
-        offset_[i]->setSuffix(QStringLiteral(" mm"));
         offset_[i]->setKeyboardTracking(false);
         offset_[i]->setPrefix(QLatin1String(axes[i]) + QStringLiteral(" "));
         offset_[i]->setToolTip(tr("Moves the model after it is centred, stood on the ground and put against the "
@@ -215,7 +216,7 @@ void MainWindow::buildDocks()
             if (syncing_ || currentModel_ >= static_cast<int>(doc_->models().size())) return;
             const Placement before = doc_->models()[static_cast<std::size_t>(currentModel_)].placement;
             Placement after = before;
-            (i == 0 ? after.offsetMm.x : i == 1 ? after.offsetMm.y : after.offsetMm.z) = v;
+            (i == 0 ? after.offsetMm.x : i == 1 ? after.offsetMm.y : after.offsetMm.z) = toMm(v, lengthUnit_);
             doc_->undoStack()->push(new SetPlacementCommand(doc_, currentModel_, before, after, 0));
         });
     }
@@ -327,6 +328,7 @@ void MainWindow::buildMenus()
     file->addSeparator();
     a = file->addAction(tr("&Preferences…"), this, [this] { preferences(); });
     a->setShortcut(QKeySequence::Preferences);
+    a->setObjectName(QStringLiteral("actionPreferences"));
     a = file->addAction(tr("&Quit"), this, [this] { close(); });
     a->setShortcut(QKeySequence::Quit);
 
@@ -634,8 +636,23 @@ void MainWindow::syncModelFields()
     const double o[3] = {p.offsetMm.x, p.offsetMm.y, p.offsetMm.z};
     for (int i = 0; i < 3; ++i) {
         const QSignalBlocker b(offset_[i]);
-        offset_[i]->setValue(o[i]);
+        offset_[i]->setValue(fromMm(o[i], lengthUnit_));
     }
+}
+
+void MainWindow::setLengthUnit(LengthUnit unit)
+{
+    lengthUnit_ = unit;
+    for (QDoubleSpinBox* offset : offset_) {
+        const QSignalBlocker b(offset);
+        // A tenth of a millimetre, or a hundredth of an inch.
+        offset->setDecimals(unit == LengthUnit::Inches ? 2 : 1);
+        offset->setSingleStep(unit == LengthUnit::Inches ? 0.05 : 1);
+        offset->setRange(fromMm(-1000, unit), fromMm(1000, unit));
+        offset->setSuffix(QStringLiteral(" ") + unitSymbol(unit));
+    }
+    params_->setLengthUnit(unit);
+    syncModelFields();
 }
 
 // --- files --------------------------------------------------------------------------------------
@@ -827,8 +844,7 @@ bool MainWindow::exportCard(const QString& path)
         return false;
     }
     ExportOptions options;
-    options.paper = QSettings().value(settings::paperSize).toString() == QLatin1String("Letter") ? PaperSize::Letter
-                                                                                                  : PaperSize::A4;
+    options.paper = paperSizeNamed(QSettings().value(settings::paperSize).toString().toStdString()).value_or(PaperSize::A4);
     options.texts = printTexts();
     const std::filesystem::path file(path.toStdString());
     const QString ext = QFileInfo(path).suffix().toLower();
@@ -983,8 +999,18 @@ void MainWindow::preferences()
     auto* paper = new QComboBox(&dialog);
     paper->addItem(tr("A4"), QStringLiteral("A4"));
     paper->addItem(tr("US Letter"), QStringLiteral("Letter"));
+    paper->addItem(tr("A5"), QStringLiteral("A5"));
+    paper->setObjectName(QStringLiteral("preferencesPaper"));
     paper->setCurrentIndex(std::max(0, paper->findData(QSettings().value(settings::paperSize, QStringLiteral("A4")))));
     form->addRow(tr("PDF paper"), paper);
+    auto* lengths = new QComboBox(&dialog);
+    lengths->setObjectName(QStringLiteral("preferencesLengthUnit"));
+    //: %1 is the unit the system's region measures in, "mm" or "in".
+    lengths->addItem(tr("As the system's region (%1)").arg(unitSymbol(lengthUnitOf(QLocale()))), QStringLiteral("system"));
+    lengths->addItem(tr("Millimetres"), QStringLiteral("mm"));
+    lengths->addItem(tr("Inches"), QStringLiteral("in"));
+    lengths->setCurrentIndex(std::max(0, lengths->findData(QSettings().value(settings::lengthUnit, QStringLiteral("system")))));
+    form->addRow(tr("Lengths in"), lengths);
     auto* autosave = new QSpinBox(&dialog);
     autosave->setRange(0, 3600);
     autosave->setSuffix(tr(" s"));
@@ -998,6 +1024,8 @@ void MainWindow::preferences()
     if (dialog.exec() != QDialog::Accepted) return;
     QSettings s;
     s.setValue(settings::paperSize, paper->currentData());
+    s.setValue(settings::lengthUnit, lengths->currentData());
+    setLengthUnit(lengthUnitFor(lengths->currentData().toString()));
     s.setValue(settings::autosaveSeconds, autosave->value());
     autosave_->setInterval(std::max(5, autosave->value()) * 1000);
     if (autosave->value() > 0) autosave_->start();

@@ -5,6 +5,7 @@
 
 #include "document/PipelineRunner.h"
 #include "document/StudioDocument.h"
+#include "locale/Lengths.h"
 
 #include <QElapsedTimer>
 #include <QMainWindow>
@@ -63,6 +64,9 @@ public:
     int segmentCount() const;
     /// The status bar's timing text ("project 38 ms · shape 55 ms · ...").
     QString timingText() const;
+    /// Shows lengths in `unit` (the model offsets and the parameters); the document keeps mm.
+    void setLengthUnit(LengthUnit unit);
+    LengthUnit lengthUnit() const { return lengthUnit_; }
 
     // File operations; each reports failures to the user and returns false.
     bool openFile(const QString& path);  ///< A model (new scene) or a .oaproj project.
@@ -144,6 +148,7 @@ private:
     bool selecting_ = false;  ///< Selection sync in progress: views' echoes are ignored.
     QComboBox* modelChoice_ = nullptr;
     QDoubleSpinBox* offset_[3] = {};
+    LengthUnit lengthUnit_ = LengthUnit::Millimetres;
     QList<QDockWidget*> docks_;
 
     QMenu* recentMenu_ = nullptr;

@@ -3,12 +3,13 @@
 // screen or in a scroll area, and the light-direction fields and the "Drag moves the light" switch show
 // their whole text. A model or project dropped on the window opens as File › Open opens it, with the
 // same error report; other drops are refused. The first-run welcome card shows until it is put away,
-// and then never again.
+// and then never again. Help starts the teaching panel's tour through the pipeline.
 
 #include "ImageChecks.h"
 #include "document/PipelineRunner.h"
 #include "document/StudioDocument.h"
 #include "views/ModelLightView.h"
+#include "views/TeachingPanel.h"
 #include "window/MainWindow.h"
 #include "window/SettingsKeys.h"
 
@@ -22,6 +23,8 @@
 #include <QDropEvent>
 #include <QFile>
 #include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
 #include <QMimeData>
 #include <QPushButton>
 #include <QScreen>
@@ -208,6 +211,29 @@ private slots:
         // The next window (a language switch, the next start) goes without it.
         const MainWindow next(doc, runner);
         QVERIFY(!next.findChild<QWidget*>(QStringLiteral("welcomeCard")));
+    }
+
+    void helpStartsTheTeachingTour()
+    {
+        auto* action = window->findChild<QAction*>(QStringLiteral("actionTeachingTour"));
+        QVERIFY(action);
+        QMenu* help = window->menuBar()->actions().last()->menu();
+        QVERIFY(help && help->actions().contains(action));
+        TeachingPanel* panel = window->teachingPanel();
+        panel->setStep(3);  // where a user might have left it
+        action->trigger();
+        QCOMPARE(panel->currentStep(), 0);
+        QTRY_VERIFY(panel->isVisible());  // its dock raised over the layer graph's
+        QVERIFY(window->teachingTourRunning());
+        // A quick tour for the test: it walks every step and stops at the last.
+        window->startTeachingTour(20);
+        QTRY_COMPARE(panel->currentStep(), panel->stepCount() - 1);
+        QVERIFY(!window->teachingTourRunning());
+        // A step by hand ends a running tour where the user is.
+        window->startTeachingTour(5000);
+        panel->next();
+        QVERIFY(!window->teachingTourRunning());
+        QCOMPARE(panel->currentStep(), 1);
     }
 
     void aDroppedModelOpensAndABrokenOneIsReported()

@@ -287,6 +287,16 @@ void MainWindow::buildDocks()
         });
     }
     teachingDock_ = teachingDock;
+    // The tour steps on by itself until its last step, or until the user steps back or on.
+    tour_ = new QTimer(this);
+    connect(tour_, &QTimer::timeout, this, [this] {
+        const QScopedValueRollback<bool> guard(touring_, true);
+        teaching_->next();
+        if (teaching_->currentStep() >= teaching_->stepCount() - 1) tour_->stop();
+    });
+    connect(teaching_, &TeachingPanel::stepChanged, this, [this] {
+        if (!touring_) tour_->stop();
+    });
     // The side docks run the full height; the graph sits under the layout only, so the model view keeps room.
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
@@ -355,8 +365,26 @@ void MainWindow::buildMenus()
     connect(a, &QAction::toggled, modelView_, &ModelLightView::setLightDragMode);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    // Named as the panel's walk-through is, so the menu and the panel say the same thing.
+    a = help->addAction(TeachingPanel::tr("How the card was made"), this,
+                        [this] { startTeachingTour(); });
+    a->setObjectName(QStringLiteral("actionTeachingTour"));
     help->addAction(tr("&About Origamic Studio"), this, [this] { about(); });
 }
+
+void MainWindow::startTeachingTour(int stepMs)
+{
+    teachingDock_->show();
+    teachingDock_->raise();
+    {
+        const QScopedValueRollback<bool> guard(touring_, true);
+        teaching_->setStep(0);
+    }
+    tour_->setInterval(stepMs);
+    tour_->start();
+}
+
+bool MainWindow::teachingTourRunning() const { return tour_->isActive(); }
 
 void MainWindow::buildStatusBar()
 {

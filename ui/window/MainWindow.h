@@ -64,6 +64,9 @@ public:
     int segmentCount() const;
     /// The status bar's timing text ("project 38 ms · shape 55 ms · ...").
     QString timingText() const;
+    /// Help's tour: shows the teaching panel at its first step and steps on every `stepMs`.
+    void startTeachingTour(int stepMs = 7000);
+    bool teachingTourRunning() const;
     /// Shows lengths in `unit` (the model offsets and the parameters); the document keeps mm.
     void setLengthUnit(LengthUnit unit);
     LengthUnit lengthUnit() const { return lengthUnit_; }
@@ -159,6 +162,8 @@ private:
     QLabel* timing_ = nullptr;
     QLabel* cardState_ = nullptr;
     QTimer* autosave_ = nullptr;
+    QTimer* tour_ = nullptr;
+    bool touring_ = false;  ///< The tour itself is changing the step.
     QLockFile* recoveryLock_ = nullptr;
 
     CardResultPtr shown_;

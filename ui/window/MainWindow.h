@@ -5,6 +5,7 @@
 
 #include "document/PipelineRunner.h"
 #include "document/StudioDocument.h"
+#include "locale/Lengths.h"
 
 #include <QElapsedTimer>
 #include <QMainWindow>
@@ -63,6 +64,12 @@ public:
     int segmentCount() const;
     /// The status bar's timing text ("project 38 ms · shape 55 ms · ...").
     QString timingText() const;
+    /// Help's tour: shows the teaching panel at its first step and steps on every `stepMs`.
+    void startTeachingTour(int stepMs = 7000);
+    bool teachingTourRunning() const;
+    /// Shows lengths in `unit` (the model offsets and the parameters); the document keeps mm.
+    void setLengthUnit(LengthUnit unit);
+    LengthUnit lengthUnit() const { return lengthUnit_; }
 
     // File operations; each reports failures to the user and returns false.
     bool openFile(const QString& path);  ///< A model (new scene) or a .oaproj project.
@@ -144,6 +151,7 @@ private:
     bool selecting_ = false;  ///< Selection sync in progress: views' echoes are ignored.
     QComboBox* modelChoice_ = nullptr;
     QDoubleSpinBox* offset_[3] = {};
+    LengthUnit lengthUnit_ = LengthUnit::Millimetres;
     QList<QDockWidget*> docks_;
 
     QMenu* recentMenu_ = nullptr;
@@ -154,6 +162,8 @@ private:
     QLabel* timing_ = nullptr;
     QLabel* cardState_ = nullptr;
     QTimer* autosave_ = nullptr;
+    QTimer* tour_ = nullptr;
+    bool touring_ = false;  ///< The tour itself is changing the step.
     QLockFile* recoveryLock_ = nullptr;
 
     CardResultPtr shown_;

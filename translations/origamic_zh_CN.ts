@@ -172,12 +172,12 @@ Commands:
     <name>GenerateCommand</name>
     <message>
         <location filename="../app/cli/GenerateCommand.cpp" line="+38"/>
-        <location line="+90"/>
+        <location line="+88"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：应为 %2，实际为“%3”</translation>
     </message>
     <message>
-        <location line="-61"/>
+        <location line="-59"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -257,7 +257,7 @@ repeatable, applied in the order given, before the refinement):
 </translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+58"/>
         <source>unknown option %1</source>
         <translation>未知选项 %1</translation>
     </message>
@@ -795,6 +795,58 @@ repeatable, applied in the order given, before the refinement):
         <location line="+1"/>
         <source>Cut the solid lines, score and fold the dashed lines, open to 90°.</source>
         <translation>沿实线切割，沿虚线压痕并折叠，打开到 90°。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How to make the card</source>
+        <translation>卡片制作步骤</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open at 90°</source>
+        <extracomment>Caption of the assembly page&apos;s picture of the card opened to a right angle.</extracomment>
+        <translation>打开至 90°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Half open (45°)</source>
+        <translation>半开（45°）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cut the solid black lines with a craft knife on a cutting mat; do not cut the dashed lines.</source>
+        <translation>在切割垫上用美工刀沿黑色实线切割；虚线不要切。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Score every dashed line along a ruler with a blunt point (an empty ballpoint pen).</source>
+        <translation>用钝头（没有墨水的圆珠笔）沿直尺在每条虚线上压痕。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fold the valley folds (blue, dashed) towards you.</source>
+        <translation>将谷折线（蓝色虚线）向自己一侧折。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fold the mountain folds (red, dash-dot) away from you.</source>
+        <translation>将山折线（红色点划线）向远离自己的一侧折。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open the card to 90° and press each layer into place; close it flat to keep it.</source>
+        <translation>将卡片打开至 90°，把每个图层按到位；保存时合平。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sheet %1 × %2; folded card %1 × %3.</source>
+        <extracomment>%1 and %2 are the flat sheet&apos;s width and height, %3 the folded card&apos;s height, each with its unit (&quot;150 mm&quot;).</extracomment>
+        <translation>纸张 %1 × %2；对折后的卡片 %1 × %3。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Paper: card stock of 160–220 g/m² (about 60–80 lb cover). Thinner paper sags, thicker paper cracks along the folds.</source>
+        <translation>纸张：160–220 g/m² 的卡纸（约 60–80 lb cover）。更薄的纸会下垂，更厚的纸会沿折线开裂。</translation>
     </message>
 </context>
 <context>
@@ -1546,7 +1598,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/MainWindow.cpp" line="+68"/>
+        <location filename="../ui/window/MainWindow.cpp" line="+69"/>
         <source>Origamic projects (*.oaproj)</source>
         <translation>Origamic 项目 (*.oaproj)</translation>
     </message>
@@ -1556,7 +1608,7 @@ Moving patches: %1</source>
         <translation>3D 模型 (%1)</translation>
     </message>
     <message>
-        <location line="+72"/>
+        <location line="+73"/>
         <source>&lt;b&gt;Welcome to Origamic Studio.&lt;/b&gt; The card made from the model is in the middle. Change a parameter on the right, or drag in the model view, and the card follows. Open your own model with File › Open, or drop it on the window. Once the status bar says the card is rigid, File › Export writes it for printing, cutting and folding.</source>
         <translation>&lt;b&gt;欢迎使用 Origamic Studio。&lt;/b&gt;中间是由模型生成的卡片。在右侧修改参数，或在模型视图中拖动，卡片会随之更新。用“文件 › 打开”打开自己的模型，或把模型拖到窗口上。状态栏显示卡片为刚性后，“文件 › 导出”即可写出用于打印、切割和折叠的文件。</translation>
     </message>
@@ -1596,7 +1648,7 @@ Moving patches: %1</source>
         <translation>偏移</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>Moves the model after it is centred, stood on the ground and put against the backdrop: x to the right, y up, z towards the viewer.</source>
         <translation>在模型居中、立于地板并靠上背板之后再移动它：x 向右，y 向上，z 朝向观看者。</translation>
     </message>
@@ -1641,7 +1693,7 @@ Moving patches: %1</source>
         <translation>教学</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+41"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -1673,13 +1725,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+401"/>
+        <location line="+434"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-397"/>
+        <location line="-430"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -1719,7 +1771,7 @@ Moving patches: %1</source>
         <translation>首选项(&amp;P)…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
@@ -1780,11 +1832,16 @@ Moving patches: %1</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>&amp;Teaching Tour</source>
+        <translation>教学导览(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>&amp;About Origamic Studio</source>
         <translation>关于 Origamic Studio(&amp;A)</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+58"/>
         <source>Stopped: %1</source>
         <translation>已停止：%1</translation>
     </message>
@@ -1795,12 +1852,12 @@ Moving patches: %1</source>
     </message>
     <message>
         <location line="+34"/>
-        <location line="+290"/>
+        <location line="+305"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-286"/>
+        <location line="-301"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>刚性卡片：%n 个图层</numerusform>
@@ -1842,7 +1899,7 @@ Moving patches: %1</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location line="+72"/>
+        <location line="+87"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -1921,18 +1978,18 @@ Moving patches: %1</source>
     <message>
         <location line="+13"/>
         <location line="+4"/>
-        <location line="+16"/>
+        <location line="+15"/>
         <location line="+4"/>
         <source>Could not export</source>
         <translation>无法导出</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location line="-23"/>
         <source>The card is still being made; export it once the status bar says it is ready.</source>
         <translation>卡片仍在生成中；请等状态栏显示完成后再导出。</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+19"/>
         <source>%1: unknown export type; use .svg, .pdf, .dxf or .png</source>
         <translation>%1：未知的导出类型；请使用 .svg、.pdf、.dxf 或 .png</translation>
     </message>
@@ -1982,9 +2039,35 @@ Moving patches: %1</source>
         <translation>US Letter</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <source>A5</source>
+        <translation>A5</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>PDF paper</source>
         <translation>PDF 纸张</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>As the system&apos;s region (%1)</source>
+        <extracomment>%1 is the unit the system&apos;s region measures in, &quot;mm&quot; or &quot;in&quot;.</extracomment>
+        <translation>跟随系统区域（%1）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Millimetres</source>
+        <translation>毫米</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Inches</source>
+        <translation>英寸</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lengths in</source>
+        <translation>长度单位</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -2002,7 +2085,7 @@ Moving patches: %1</source>
         <translation>自动保存间隔</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>About Origamic Studio</source>
         <translation>关于 Origamic Studio</translation>
     </message>
@@ -2099,12 +2182,12 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::ParametersPanel</name>
     <message>
-        <location filename="../ui/views/ParametersPanel.cpp" line="+85"/>
+        <location filename="../ui/views/ParametersPanel.cpp" line="+132"/>
         <source>Reset to the default, %1</source>
         <translation>重置为默认值 %1</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="-12"/>
         <source>Reset all to defaults</source>
         <translation>全部重置为默认值</translation>
     </message>

@@ -172,12 +172,12 @@ Commands:
     <name>GenerateCommand</name>
     <message>
         <location filename="../app/cli/GenerateCommand.cpp" line="+38"/>
-        <location line="+90"/>
+        <location line="+88"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：應為 %2，實際為「%3」</translation>
     </message>
     <message>
-        <location line="-61"/>
+        <location line="-59"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -257,7 +257,7 @@ repeatable, applied in the order given, before the refinement):
 </translation>
     </message>
     <message>
-        <location line="+60"/>
+        <location line="+58"/>
         <source>unknown option %1</source>
         <translation>未知的選項 %1</translation>
     </message>
@@ -795,6 +795,58 @@ repeatable, applied in the order given, before the refinement):
         <location line="+1"/>
         <source>Cut the solid lines, score and fold the dashed lines, open to 90°.</source>
         <translation>沿實線切割，沿虛線壓痕並摺疊，打開到 90°。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How to make the card</source>
+        <translation>卡片製作步驟</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open at 90°</source>
+        <extracomment>Caption of the assembly page&apos;s picture of the card opened to a right angle.</extracomment>
+        <translation>打開至 90°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Half open (45°)</source>
+        <translation>半開（45°）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cut the solid black lines with a craft knife on a cutting mat; do not cut the dashed lines.</source>
+        <translation>在切割墊上用美工刀沿黑色實線切割；虛線不要切。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Score every dashed line along a ruler with a blunt point (an empty ballpoint pen).</source>
+        <translation>用鈍頭（沒有墨水的原子筆）沿直尺在每條虛線上壓痕。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fold the valley folds (blue, dashed) towards you.</source>
+        <translation>將谷摺線（藍色虛線）向自己一側摺。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fold the mountain folds (red, dash-dot) away from you.</source>
+        <translation>將山摺線（紅色點劃線）向遠離自己的一側摺。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open the card to 90° and press each layer into place; close it flat to keep it.</source>
+        <translation>將卡片打開至 90°，把每個圖層按到位；保存時合平。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sheet %1 × %2; folded card %1 × %3.</source>
+        <extracomment>%1 and %2 are the flat sheet&apos;s width and height, %3 the folded card&apos;s height, each with its unit (&quot;150 mm&quot;).</extracomment>
+        <translation>紙張 %1 × %2；對摺後的卡片 %1 × %3。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Paper: card stock of 160–220 g/m² (about 60–80 lb cover). Thinner paper sags, thicker paper cracks along the folds.</source>
+        <translation>紙張：160–220 g/m² 的卡紙（約 60–80 lb cover）。更薄的紙會下垂，更厚的紙會沿摺線開裂。</translation>
     </message>
 </context>
 <context>
@@ -1546,7 +1598,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/MainWindow.cpp" line="+68"/>
+        <location filename="../ui/window/MainWindow.cpp" line="+69"/>
         <source>Origamic projects (*.oaproj)</source>
         <translation>Origamic 專案 (*.oaproj)</translation>
     </message>
@@ -1556,7 +1608,7 @@ Moving patches: %1</source>
         <translation>3D 模型 (%1)</translation>
     </message>
     <message>
-        <location line="+72"/>
+        <location line="+73"/>
         <source>&lt;b&gt;Welcome to Origamic Studio.&lt;/b&gt; The card made from the model is in the middle. Change a parameter on the right, or drag in the model view, and the card follows. Open your own model with File › Open, or drop it on the window. Once the status bar says the card is rigid, File › Export writes it for printing, cutting and folding.</source>
         <translation>&lt;b&gt;歡迎使用 Origamic Studio。&lt;/b&gt;中間是由模型產生的卡片。在右側修改參數，或在模型視圖中拖曳，卡片會隨之更新。以「檔案 › 開啟」開啟自己的模型，或把模型拖到視窗上。狀態列顯示卡片為剛性後，「檔案 › 匯出」即可寫出用於列印、切割和摺疊的檔案。</translation>
     </message>
@@ -1596,7 +1648,7 @@ Moving patches: %1</source>
         <translation>偏移</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>Moves the model after it is centred, stood on the ground and put against the backdrop: x to the right, y up, z towards the viewer.</source>
         <translation>在模型置中、立於地板並靠上背板之後再移動它：x 向右，y 向上，z 朝向觀看者。</translation>
     </message>
@@ -1641,7 +1693,7 @@ Moving patches: %1</source>
         <translation>教學</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+41"/>
         <source>&amp;File</source>
         <translation>檔案(&amp;F)</translation>
     </message>
@@ -1673,13 +1725,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+401"/>
+        <location line="+434"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-397"/>
+        <location line="-430"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -1719,7 +1771,7 @@ Moving patches: %1</source>
         <translation>偏好設定(&amp;P)…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Quit</source>
         <translation>結束(&amp;Q)</translation>
     </message>
@@ -1780,11 +1832,16 @@ Moving patches: %1</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>&amp;Teaching Tour</source>
+        <translation>教學導覽(&amp;T)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>&amp;About Origamic Studio</source>
         <translation>關於 Origamic Studio(&amp;A)</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+58"/>
         <source>Stopped: %1</source>
         <translation>已停止：%1</translation>
     </message>
@@ -1795,12 +1852,12 @@ Moving patches: %1</source>
     </message>
     <message>
         <location line="+34"/>
-        <location line="+290"/>
+        <location line="+305"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-286"/>
+        <location line="-301"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>剛性卡片：%n 個圖層</numerusform>
@@ -1842,7 +1899,7 @@ Moving patches: %1</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location line="+72"/>
+        <location line="+87"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -1921,18 +1978,18 @@ Moving patches: %1</source>
     <message>
         <location line="+13"/>
         <location line="+4"/>
-        <location line="+16"/>
+        <location line="+15"/>
         <location line="+4"/>
         <source>Could not export</source>
         <translation>無法匯出</translation>
     </message>
     <message>
-        <location line="-24"/>
+        <location line="-23"/>
         <source>The card is still being made; export it once the status bar says it is ready.</source>
         <translation>卡片仍在產生中；請等狀態列顯示完成後再匯出。</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+19"/>
         <source>%1: unknown export type; use .svg, .pdf, .dxf or .png</source>
         <translation>%1：未知的匯出類型；請使用 .svg、.pdf、.dxf 或 .png</translation>
     </message>
@@ -1982,9 +2039,35 @@ Moving patches: %1</source>
         <translation>US Letter</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <source>A5</source>
+        <translation>A5</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>PDF paper</source>
         <translation>PDF 紙張</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>As the system&apos;s region (%1)</source>
+        <extracomment>%1 is the unit the system&apos;s region measures in, &quot;mm&quot; or &quot;in&quot;.</extracomment>
+        <translation>依系統地區（%1）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Millimetres</source>
+        <translation>公釐</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Inches</source>
+        <translation>英吋</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Lengths in</source>
+        <translation>長度單位</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -2002,7 +2085,7 @@ Moving patches: %1</source>
         <translation>自動儲存間隔</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>About Origamic Studio</source>
         <translation>關於 Origamic Studio</translation>
     </message>
@@ -2099,12 +2182,12 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::ParametersPanel</name>
     <message>
-        <location filename="../ui/views/ParametersPanel.cpp" line="+85"/>
+        <location filename="../ui/views/ParametersPanel.cpp" line="+132"/>
         <source>Reset to the default, %1</source>
         <translation>重設為預設值 %1</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="-12"/>
         <source>Reset all to defaults</source>
         <translation>全部重設為預設值</translation>
     </message>

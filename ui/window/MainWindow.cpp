@@ -365,8 +365,7 @@ void MainWindow::buildMenus()
     connect(a, &QAction::toggled, modelView_, &ModelLightView::setLightDragMode);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    // Named as the panel's walk-through is, so the menu and the panel say the same thing.
-    a = help->addAction(TeachingPanel::tr("How the card was made"), this,
+    a = help->addAction(tr("&Teaching Tour"), this,
                         [this] { startTeachingTour(); });
     a->setObjectName(QStringLiteral("actionTeachingTour"));
     help->addAction(tr("&About Origamic Studio"), this, [this] { about(); });

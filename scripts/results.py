@@ -130,7 +130,7 @@ if archive.exists():
                               f"| {s['iou']:.3f} | {fmt_depth(s['depth'])} | {check or 'no SVG (exit 3)'} |")
 
 # Opt-in: depth bands in the shape stage and the measured depth quantization.
-band_configs = [("default", []), ("`--depth-band 6`", ["--depth-band", "6"]),
+band_configs = [("default", []), ("`--depth-band 4`", ["--depth-band", "4"]), ("`--depth-band 6`", ["--depth-band", "6"]),
                 ("`--depth-band 6 --depth-mode measured`", ["--depth-band", "6", "--depth-mode", "measured"])]
 band_models = list(models)
 if archive.exists():
@@ -190,9 +190,13 @@ doc = ["# Results on real meshes", "",
        "linkage holds more layers with it, or as many and more layer area); a layer about to be merged is",
        "first re-ranked behind the layer it",
        "rests on, when their measured depths lie within `--rerank-steps` (1 κ), to stand on that layer's",
-       "shelf. It runs from three starts (the thesis' merges, every layer lifted, the measured order) and",
-       "keeps the rigid card with IoU ≥ 0.85 that has the most layers of at least 1 %, then the most",
-       "distinct distances, the least hidden area and the least depth error.", "",
+       "shelf. It runs from four starts (the thesis' merges, every layer lifted, the measured order, and",
+       "the measured order keeping every strip that loses nothing, so that layers which hold each other",
+       "get their strips together) and keeps the rigid card with IoU ≥ 0.85 that has the most layers of",
+       "at least 1 %, then the most distinct distances, the least hidden area and the least depth error.",
+       "Sheet pieces joined only through a neck narrower than 0.6 mm count as apart (a knife, and the",
+       "SVG's fitted cuts, sever such a neck): with it the dino keeps 4 layers instead of 2 and the elk's",
+       "`+y,+x` side 3 instead of 1, and a banded bunny the checker had found not rigid is now honest.", "",
        "| model | layers at first | layers | layers ≥ 1 % | distances | shares of the front view | held by | IoU | depth agreement | checker | CLI |",
        "|---|---|---|---|---|---|---|---|---|---|---|", *rows, ""]
 previous = (root / "docs" / "results.md").read_text() if (root / "docs" / "results.md").exists() else ""
@@ -235,10 +239,10 @@ doc += ["## Depth bands and measured depth (options, off by default)", "",
         "silhouette IoU and the depth agreement, each with every other parameter at its default:", "",
         "| model | " + " | ".join(label for label, _ in band_configs) + " |",
         "|---|" + "---|" * len(band_configs), *band_rows, "",
-        "Neither is the default: together they keep more layers and follow the model's depth more",
-        "closely on several models, but not on all, they lengthen the refinement several times, and with",
-        "bands a card can come out whose SVG the checker does not confirm (a sheet patch joined through a",
-        "neck narrower than the cut fit's tolerance, which the drawing severs).", ""]
+        "Neither is the default: bands follow the model's depth more closely (before the refinement,",
+        "4 mm bands with `--depth-mode measured` give depth agreements of 0.77–0.89 on the five models),",
+        "but the refinement then merges most bands away, so the finished cards keep no more layers than",
+        "the default on most models, and they lengthen the refinement several times.", ""]
 doc += ["## The light decides the layers", "",
         "Layers of at least 1 % of the front view with `--light X,Y,Z` (the direction towards the light in",
         "card space) and every other parameter at its default. The studio's light handle is the first thing",

@@ -257,9 +257,10 @@ int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, floa
             }
         }
     }
-    // A band piece too small to be a layer of its own (1 % of the silhouette), or thinner than a
-    // band (a rim where the surface turns more than 45° from the view), rejoins its segment's
-    // neighbouring band with the longest shared border: bands are to keep layers, not to add slivers.
+    // A band piece too small to be a layer of its own (1 % of the silhouette), thinner than a band
+    // (a rim where the surface turns more than 45° from the view), or a ring around a neighbouring
+    // band, rejoins the neighbouring band with the longest shared border: bands are to keep parts at
+    // their depths (a head behind a body), not to add slivers or contour rings that need strips.
     std::vector<float> radius(static_cast<std::size_t>(next) + 1, 0.0f);
     {
         const InteriorDistance dist = labelInteriorDistance(pieces);
@@ -290,6 +291,17 @@ int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, floa
                 if (b > 0 && b != a && segments.at(x, y) == segments.at(u, v)) ++border[{std::min(a, b), std::max(a, b)}];
             }
         }
+    // Each piece's outline length, in pixel edges: a band whose border with one neighbour is most
+    // of its outline is a ring around that neighbour, not a part of its own.
+    std::vector<long> perimeter(static_cast<std::size_t>(next) + 1, 0);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const std::int32_t a = pieces.at(x, y);
+            if (a <= 0) continue;
+            for (const auto& [u, v] : {std::pair{x + 1, y}, std::pair{x - 1, y}, std::pair{x, y + 1}, std::pair{x, y - 1}})
+                if (u < 0 || v < 0 || u >= W || v >= H || pieces.at(u, v) != a) ++perimeter[static_cast<std::size_t>(a)];
+        }
+    constexpr double maxShare = 0.45;  // more than this of its outline on one neighbour: a ring
     std::vector<std::int32_t> root(static_cast<std::size_t>(next) + 1);
     std::iota(root.begin(), root.end(), 0);
     const auto find = [&](std::int32_t a) {
@@ -304,7 +316,7 @@ int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, floa
     });
     for (std::int32_t p : order) {
         const std::int32_t r = find(p);
-        if (r != p || (size[static_cast<std::size_t>(r)] >= minPiece && radius[static_cast<std::size_t>(r)] >= minRadius)) continue;
+        if (r != p) continue;
         std::map<std::int32_t, long> around;
         for (const auto& [pair, n] : border) {
             const std::int32_t a = find(pair.first), b = find(pair.second);
@@ -316,6 +328,9 @@ int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, floa
         for (const auto& [q, n] : around)
             if (best == 0 || n > around[best]) best = q;
         if (best == 0) continue;
+        const bool ring = around[best] > maxShare * perimeter[static_cast<std::size_t>(r)];
+        if (!ring && size[static_cast<std::size_t>(r)] >= minPiece && radius[static_cast<std::size_t>(r)] >= minRadius) continue;
+        perimeter[static_cast<std::size_t>(best)] += perimeter[static_cast<std::size_t>(r)] - 2 * around[best];
         root[static_cast<std::size_t>(r)] = best;
         size[static_cast<std::size_t>(best)] += size[static_cast<std::size_t>(r)];
         radius[static_cast<std::size_t>(best)] = std::max(radius[static_cast<std::size_t>(best)], radius[static_cast<std::size_t>(r)]);

@@ -296,10 +296,11 @@ TEST(Segments, ComponentWithoutSurvivorKeepsItsLargestPiece)
     EXPECT_EQ(segments.at(40, 11), segments.at(56, 11));  // The whole bar is one segment.
 }
 
-TEST(Segments, DepthBandsCutASmoothDomeIntoLayersByDepth)
+TEST(Segments, DepthBandsLeaveASmoothDomeWhole)
 {
-    // A sphere lit from the viewer (k = 0 lights all of it): no edge inside, one segment, though
-    // its surface spans 30 mm of depth.
+    // A sphere lit from the viewer (k = 0 lights all of it): no edge inside, one segment, though its
+    // surface spans 30 mm of depth. Its bands are rings, each around the one in front: no ring is a
+    // part of its own (it would stand only on strips), so the dome stays one segment.
     const CardSpec card = cardWithView(160, 120);
     const ProjectionMaps maps = project(sceneInCardCoordinates(makeSphere({0, 60, 0}, 30)), card);
     ShapeParams params;
@@ -307,28 +308,55 @@ TEST(Segments, DepthBandsCutASmoothDomeIntoLayersByDepth)
     params.k = 0;
     const ShapeResult plain = runShapeStage(maps, params);
     ASSERT_EQ(plain.segmentInfo.size(), 1u);
-
     params.depthBandMm = 6;
     const ShapeResult banded = runShapeStage(maps, params);
-    ASSERT_GE(banded.segmentInfo.size(), 2u);
+    EXPECT_EQ(banded.segmentInfo.size(), 1u);
     expectPartition(banded.segments, maps.coverage, static_cast<int>(banded.segmentInfo.size()));
-    // The cap facing the viewer is one segment, and it holds only the first band's depths.
-    const int cap = labelAt(banded.segments, card, {0.5, 60.5});
-    long silhouette = 0;
-    std::map<int, long> size;
-    for (std::size_t i = 0; i < maps.coverage.pixels.size(); ++i) {
-        if (!maps.coverage.pixels[i]) continue;
-        ++silhouette;
-        ++size[banded.segments.pixels[i]];
-        if (banded.segments.pixels[i] == cap) {
-            EXPECT_GE(maps.distanceMm.pixels[i], maps.nearestMm - 6.0 - 1.0);
+}
+
+namespace {
+
+/// One segment, 1 px = 1 mm: a 60 x 40 body at 30 mm and a 16 x 16 head beside it at 10 mm, joined
+/// along 8 rows, with a 4 mm ramp between them so no depth edge parts them.
+std::pair<LabelMap, FloatMap> bodyAndHead()
+{
+    LabelMap segments(100, 60, 0);
+    FloatMap distance(100, 60, 0.0f);
+    for (int y = 10; y < 50; ++y)
+        for (int x = 5; x < 65; ++x) {
+            segments.at(x, y) = 1;
+            distance.at(x, y) = 30.0f;
         }
-    }
-    // No sliver: every band piece holds at least 1 % of the silhouette.
-    for (const auto& [label, n] : size) EXPECT_GE(n * 100, silhouette) << "segment " << label;
-    // The rim, where the sphere turns away faster than 45°, is thinner than a band and is not a layer
-    // of its own: fewer segments than the five bands 30 mm of depth would give.
-    EXPECT_LT(banded.segmentInfo.size(), 5u);
+    for (int y = 10; y < 26; ++y)
+        for (int x = 65; x < 81; ++x) {
+            segments.at(x, y) = 1;
+            distance.at(x, y) = 10.0f;
+        }
+    for (int y = 10; y < 18; ++y)
+        for (int x = 61; x < 69; ++x) distance.at(x, y) = 30.0f - 20.0f * static_cast<float>(x - 61) / 8.0f;
+    for (int y = 18; y < 26; ++y)
+        for (int x = 61; x < 65; ++x) distance.at(x, y) = 30.0f;
+    // Rows 18..25 of the head touch the body only through the body's last column (x = 64).
+    return {segments, distance};
+}
+
+} // namespace
+
+TEST(Segments, DepthBandsCutAPartAtItsOwnDepthButNotARing)
+{
+    auto [segments, distance] = bodyAndHead();
+    LabelMap pieces;
+    EXPECT_EQ(splitByDepthBands(segments, distance, 0.0f, 6.0, 1.0, pieces), 2);
+    EXPECT_NE(pieces.at(30, 30), pieces.at(75, 15));  // the head is a part of its own
+
+    // A frame around the body at 10 mm: a ring around it, more than 45 % of its outline on the body.
+    for (int y = 4; y < 56; ++y)
+        for (int x = 0; x < 90; ++x)
+            if (segments.at(x, y) == 0) {
+                segments.at(x, y) = 1;
+                distance.at(x, y) = 10.0f;
+            }
+    EXPECT_EQ(splitByDepthBands(segments, distance, 0.0f, 6.0, 1.0, pieces), 1);
 }
 
 TEST(Merges, PointsOfTwoBoxesMergeIntoOneSegment)

@@ -369,9 +369,10 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params)
         if (best >= 0)
             for (int dir : {-1, 1}) reached = extendConnection(ctx, best, dir, true, sideWhy) || reached;
         changed = changed || reached;
+        const std::string& reason = best < 0 ? why : sideWhy;
         if (!reached)
-            layout.notes.push_back(layerName(layer) + ": floats, and no strip to the backdrop could be added beside it, "
-                                   + (best < 0 ? why : sideWhy));
+            layout.notes.push_back(layerName(layer) + ": floats, and no strip to the backdrop could be added beside it"
+                                   + (reason.empty() ? std::string() : ", " + reason));
     }
 
     if (changed) finish(layout);

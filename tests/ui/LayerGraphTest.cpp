@@ -600,6 +600,14 @@ private slots:
                 QCOMPARE(n->rigidity == LayerGraphModel::Rigidity::Rigid, verdict[n->cardLayer]->rigid);
                 QCOMPARE(view.nodeCentre(id).x(), LayerGraphView::columnX(n->rank + 1));
                 QVERIFY(view.nodeToolTip(id).contains(QString::fromStdString(verdict[n->cardLayer]->reason)));
+                // What holds its card layer, as the refinement's report says, in the node and its tip.
+                const auto hold = std::find_if(card->holds.begin(), card->holds.end(),
+                                               [&](const origamic::LayerHold& h) { return h.layer == n->cardLayer; });
+                QVERIFY(hold != card->holds.end());
+                QCOMPARE(int(n->hold), int(hold->kind));
+                QCOMPARE(n->holdText, LayerGraphModel::holdSummary(*hold));
+                QVERIFY(!n->holdText.isEmpty());
+                QVERIFY(view.nodeToolTip(id).contains(n->holdText));
             }
             for (const auto& a : model.nodes())
                 for (const auto& b : model.nodes())

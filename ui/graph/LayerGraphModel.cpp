@@ -88,7 +88,21 @@ void LayerGraphModel::clear()
 
 void LayerGraphModel::setCard(const CardResult& card)
 {
-    build(card.initialLayers, &card.stability, &card.layout.layers);
+    build(card.initialLayers, &card.stability, &card.layout.layers, &card.holds);
+}
+
+QString LayerGraphModel::holdSummary(const LayerHold& hold)
+{
+    switch (hold.kind) {
+    case HoldKind::Ground: return tr("stands on the ground");
+    case HoldKind::GroundStrip: return tr("on a strip to the ground");
+    case HoldKind::SupportStrip: return tr("on a support strip hiding %1 mm²").arg(hold.hiddenMm2, 0, 'f', 0);
+    case HoldKind::Shelf: return tr("on layer %1's shelf").arg(hold.onLayer);
+    case HoldKind::Connections: return tr("held by its connections");
+    case HoldKind::Unheld: return tr("nothing holds it");
+    case HoldKind::Hidden: return tr("hidden by the layers in front");
+    }
+    return {};
 }
 
 void LayerGraphModel::setLayers(const LayerSet& set, const StabilityReport* stability)
@@ -96,7 +110,8 @@ void LayerGraphModel::setLayers(const LayerSet& set, const StabilityReport* stab
     build(set, stability, nullptr);
 }
 
-void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers)
+void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers,
+                            const std::vector<LayerHold>* holds)
 {
     nodes_.clear();
     edges_.clear();
@@ -135,6 +150,12 @@ void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stabilit
             node.reason = QString::fromStdString(s.reason);
             node.movingPatches = s.movingPatches;
         }
+        if (holds)
+            for (const LayerHold& h : *holds)
+                if (h.layer == node.cardLayer) {
+                    node.hold = h.kind;
+                    node.holdText = holdSummary(h);
+                }
         nodes_.push_back(std::move(node));
     }
     Node backdropNode;

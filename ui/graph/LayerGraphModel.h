@@ -51,6 +51,8 @@ public:
         bool paperStable = false;
         QString reason;                 ///< The stability report's sentence for its card layer.
         std::vector<int> movingPatches; ///< Sheet patches that move with it (empty when rigid).
+        HoldKind hold = HoldKind::Unheld; ///< What holds its card layer (core/refinement); Unheld when unknown.
+        QString holdText;               ///< That, in a few translated words ("on layer 2's shelf"); empty when unknown.
         QImage thumbnail;               ///< The silhouette in grey with this layer's pixels in colour.
     };
 
@@ -108,12 +110,16 @@ public:
     /// Fill of a depth rank: warm at the front (rank 0), cool towards the backdrop.
     static QColor depthColour(int rank, int rankCount);
 
+    /// What holds a card layer, in a few translated words.
+    static QString holdSummary(const LayerHold& hold);
+
 signals:
     /// The whole graph was rebuilt (new card or cleared).
     void graphReset();
 
 private:
-    void build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers);
+    void build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers,
+               const std::vector<LayerHold>* holds = nullptr);
 
     std::vector<Node> nodes_;
     std::vector<Edge> edges_;

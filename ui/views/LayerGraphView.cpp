@@ -222,9 +222,33 @@ public:
                                         : LayerGraphView::tr("not rigid · no rule holds it");
             verdictColour = kNotRigid.lighter(115);
         }
+        // What holds it in the card (a glyph, then the words), after the card layer it went into.
+        QString held = node_.holdText;
         if (node_.cardLayer != node_.id && node_.cardLayer > 0)
-            p->drawText(QRectF(tx, top + 42, tw, 16), Qt::AlignLeft | Qt::AlignVCenter,
-                        LayerGraphView::tr("in card layer %1").arg(node_.cardLayer));
+            held = held.isEmpty() ? LayerGraphView::tr("in card layer %1").arg(node_.cardLayer)
+                                  : LayerGraphView::tr("in card layer %1, %2").arg(node_.cardLayer).arg(held);
+        if (!held.isEmpty()) {
+            const QRectF line(tx, top + 42, tw, 16);
+            const double gx = line.left() + 5, gy = line.center().y();
+            p->save();
+            p->setPen(QPen(kTextDim, 1.4));
+            switch (node_.hold) {  // ground: a base line; strips: a post; shelf: a step; else none
+            case HoldKind::Ground: p->drawLine(QPointF(gx - 5, gy + 5), QPointF(gx + 5, gy + 5)); break;
+            case HoldKind::GroundStrip:
+            case HoldKind::SupportStrip:
+                p->drawLine(QPointF(gx, gy - 5), QPointF(gx, gy + 5));
+                p->drawLine(QPointF(gx - 5, gy + 5), QPointF(gx + 5, gy + 5));
+                break;
+            case HoldKind::Shelf:
+                p->drawPolyline(QPolygonF({QPointF(gx - 5, gy + 5), QPointF(gx - 5, gy), QPointF(gx + 5, gy),
+                                           QPointF(gx + 5, gy - 5)}));
+                break;
+            default: break;
+            }
+            p->restore();
+            p->drawText(line.adjusted(14, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter,
+                        p->fontMetrics().elidedText(held, Qt::ElideRight, int(line.width() - 14)));
+        }
         // The verdict gets the node's full width: the rule's words are the point of it.
         const QRectF strip(b.left() + 1, b.bottom() - 24, b.width() - 2, 23);
         p->setPen(QPen(QColor(30, 32, 36), 1));
@@ -498,6 +522,7 @@ QString LayerGraphView::nodeToolTip(int node) const
                           : tr("\nNone of the paper's three rules makes it stable");
     if (n->cardLayer != n->id && n->cardLayer > 0)
         tip += tr("\nThe refinement made it part of the card's layer %1.").arg(n->cardLayer);
+    if (!n->holdText.isEmpty()) tip += tr("\nHeld in the card: %1").arg(n->holdText);
     return tip;
 }
 

@@ -3,7 +3,7 @@ set(CMAKE_AUTOMOC ON)
 
 # The subcommands as a library: the program's main, and the fuzz target of the argument parsers (tests/fuzz).
 add_library(origamic_cli STATIC cli/SegmentCommand.cpp cli/SegmentCommand.h cli/Arguments.cpp cli/Arguments.h
-  cli/GenerateCommand.cpp cli/GenerateCommand.h)
+  cli/GenerateCommand.cpp cli/GenerateCommand.h cli/SuggestCommand.cpp cli/SuggestCommand.h)
 target_include_directories(origamic_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_cli PUBLIC origamic_core origamic_locale origamic_options Qt6::Core Qt6::Gui)
 

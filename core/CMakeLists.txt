@@ -29,6 +29,7 @@ add_subdirectory(refinement)
 add_subdirectory(popup)
 add_subdirectory(output)
 add_subdirectory(pipeline)
+add_subdirectory(suggest)
 add_subdirectory(project)
 
 vtk_module_autoinit(TARGETS origamic_core MODULES ${VTK_LIBRARIES})

@@ -34,6 +34,11 @@ QString Arguments::value(const QString& option)
     return args_.at(pos_++);
 }
 
+void Arguments::insertNext(const QStringList& tokens)
+{
+    for (qsizetype i = 0; i < tokens.size(); ++i) args_.insert(pos_ + i, tokens[i]);
+}
+
 double Arguments::parseNumber(const QString& option, const QString& text, double min, double max)
 {
     bool ok = false;

@@ -37,6 +37,8 @@ public:
     QString next(bool& isOption);
     /// The value of the option just read; UsageError when it is missing.
     QString value(const QString& option);
+    /// Puts `tokens` next in line, read before the rest (--from-suggestion's parameters).
+    void insertNext(const QStringList& tokens);
 
     static double parseNumber(const QString& option, const QString& text, double min, double max);
     static int parseInteger(const QString& option, const QString& text, int min, int max);

@@ -8,8 +8,17 @@
 #include "mesh/Mesh.h"
 #include "output/Export.h"
 #include "pipeline/Pipeline.h"
+#include "suggest/Suggest.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLocale>
 
 #include <algorithm>
+#include <optional>
 #include <utility>
 
 namespace origamic::cli {
@@ -62,6 +71,123 @@ GraphEdit GenerateCommand::parseEdit(const QString& option, const QString& text)
     return e;
 }
 
+ReportContext reportContextOf(const CardResult& card, const PipelineParams& params, const std::filesystem::path& model)
+{
+    ReportContext context;
+    context.modelPath = model.string();
+    context.modelToCard = card.projection.modelToCard.empty() ? Mat4{} : card.projection.modelToCard.front();
+    context.parameters = {{"k", params.shape.k},
+                          {"alpha", params.shape.alpha},
+                          {"beta", params.shape.beta},
+                          {"canny-high", params.shape.cannyHigh},
+                          {"canny-low", params.shape.cannyLow},
+                          {"erode", params.shape.erodePx},
+                          {"depth-band", params.shape.depthBandMm},
+                          {"kappa", params.layers.kappaMm},
+                          {"epsilon", params.layout.epsilon},
+                          {"min-connection", params.layout.minConnectionMm},
+                          {"vertical-width", params.layout.verticalWidthMm},
+                          {"nu", params.layout.nu},
+                          {"max-layers", params.refinement.maxLayers},
+                          {"min-layer-area", params.refinement.minLayerAreaMm2},
+                          {"rerank-steps", params.refinement.reRankSteps},
+                          {"max-refinements", params.maxRefinements},
+                          {"delta11", params.layout.delta11},
+                          {"delta12", params.layout.delta12},
+                          {"delta21", params.layout.delta21},
+                          {"delta22", params.layout.delta22},
+                          {"card-width", params.card.widthMm},
+                          {"card-height", params.card.heightMm},
+                          {"px-per-mm", params.card.pxPerMm}};
+    context.textParameters = {{"depth-mode", params.layers.mode == DepthMode::Rank       ? "rank"
+                                             : params.layers.mode == DepthMode::Measured ? "measured"
+                                                                                         : "longest-path"},
+                              {"light", std::to_string(params.shape.light.x) + "," + std::to_string(params.shape.light.y)
+                                            + "," + std::to_string(params.shape.light.z)}};
+    context.silhouetteIoU = card.silhouetteIoU;
+    context.initialLayers = card.initialLayers.layers;
+    context.depthAgreement = card.depthAgreement;
+    context.holds = card.holds;
+    context.refinementLog = card.refinementLog;
+    return context;
+}
+
+QStringList generateArguments(const Placement& placement, const PipelineParams& params)
+{
+    const auto n = [](double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); };
+    const auto triple = [&](const Vec3& v) { return n(v.x) + QLatin1Char(',') + n(v.y) + QLatin1Char(',') + n(v.z); };
+    QStringList a;
+    a << QStringLiteral("--orient")
+      << q(axisName(placement.orientation.up)) + QLatin1Char(',') + q(axisName(placement.orientation.front));
+    a << QStringLiteral("--rotate") << triple(placement.rotationDeg);
+    if (placement.scale > 0) a << QStringLiteral("--scale") << n(placement.scale);
+    a << QStringLiteral("--card") << n(params.card.widthMm) + QLatin1Char('x') + n(params.card.heightMm);
+    a << QStringLiteral("--px-per-mm") << n(params.card.pxPerMm);
+    a << QStringLiteral("--light") << triple(params.shape.light) << QStringLiteral("--k") << n(params.shape.k);
+    a << QStringLiteral("--alpha") << n(params.shape.alpha) << QStringLiteral("--beta") << n(params.shape.beta);
+    a << QStringLiteral("--canny-high") << n(params.shape.cannyHigh) << QStringLiteral("--canny-low") << n(params.shape.cannyLow);
+    a << QStringLiteral("--erode") << QString::number(params.shape.erodePx);
+    a << QStringLiteral("--depth-band") << n(params.shape.depthBandMm);
+    a << QStringLiteral("--depth-mode") << QLatin1String(depthModeName(params.layers.mode));
+    a << QStringLiteral("--kappa") << n(params.layers.kappaMm);
+    a << QStringLiteral("--epsilon") << n(params.layout.epsilon);
+    a << QStringLiteral("--min-connection") << n(params.layout.minConnectionMm);
+    a << QStringLiteral("--vertical-width") << n(params.layout.verticalWidthMm) << QStringLiteral("--nu") << n(params.layout.nu);
+    a << QStringLiteral("--max-layers") << QString::number(params.refinement.maxLayers);
+    a << QStringLiteral("--min-layer-area") << n(params.refinement.minLayerAreaMm2);
+    a << QStringLiteral("--rerank-steps") << n(params.refinement.reRankSteps);
+    a << QStringLiteral("--max-refinements") << QString::number(params.maxRefinements);
+    return a;
+}
+
+SuggestedRun readSuggestion(const QString& path)
+{
+    const QString option = QStringLiteral("--from-suggestion");
+    const QString file = QFileInfo(path).isDir() ? path + QStringLiteral("/suggestion.json") : path;
+    QFile f(file);
+    if (!f.open(QIODevice::ReadOnly))
+        throw UsageError(GenerateCommand::tr("%1: cannot read %2").arg(option, file));
+    QJsonParseError error;
+    const QJsonObject json = QJsonDocument::fromJson(f.readAll(), &error).object();
+    const QJsonArray arguments = json.value(QStringLiteral("arguments")).toArray();
+    if (error.error != QJsonParseError::NoError || arguments.isEmpty() || !json.value(QStringLiteral("model")).isString())
+        throw UsageError(GenerateCommand::tr("%1: %2 is not a suggestion written by origamic suggest").arg(option, file));
+    SuggestedRun run;
+    run.model = json.value(QStringLiteral("model")).toString().toStdString();
+    for (const QJsonValue& v : arguments) run.arguments << v.toString();
+    return run;
+}
+
+bool GenerateCommand::parseLayoutOption(Arguments& args, const QString& t, PipelineParams& params)
+{
+    if (t == QLatin1String("--depth-mode")) {
+        const QString v = args.value(t);
+        if (v == QLatin1String("rank")) params.layers.mode = DepthMode::Rank;
+        else if (v == QLatin1String("longest-path")) params.layers.mode = DepthMode::LongestPath;
+        else if (v == QLatin1String("measured")) params.layers.mode = DepthMode::Measured;
+        else throw UsageError(tr("--depth-mode: expected rank, longest-path or measured, got \"%1\"").arg(v));
+    } else if (t == QLatin1String("--kappa")) params.layers.kappaMm = Arguments::parseNumber(t, args.value(t), 0.5, 100);
+    else if (t == QLatin1String("--epsilon")) params.layout.epsilon = Arguments::parseNumber(t, args.value(t), 0, 1000);
+    else if (t == QLatin1String("--min-connection"))
+        params.layout.minConnectionMm = Arguments::parseNumber(t, args.value(t), 0.1, 200);
+    else if (t == QLatin1String("--vertical-width"))
+        params.layout.verticalWidthMm = Arguments::parseNumber(t, args.value(t), 0.5, 200);
+    else if (t == QLatin1String("--nu")) params.layout.nu = Arguments::parseNumber(t, args.value(t), 1e-6, 1e6);
+    else if (t == QLatin1String("--max-layers")) params.refinement.maxLayers = Arguments::parseInteger(t, args.value(t), 0, 1000);
+    else if (t == QLatin1String("--min-layer-area"))
+        params.refinement.minLayerAreaMm2 = Arguments::parseNumber(t, args.value(t), 0, 10000);
+    else if (t == QLatin1String("--rerank-steps"))
+        params.refinement.reRankSteps = Arguments::parseNumber(t, args.value(t), 0, 100);
+    else if (t == QLatin1String("--max-refinements"))
+        params.maxRefinements = Arguments::parseInteger(t, args.value(t), 0, 10000);
+    else if (t == QLatin1String("--move-layer") || t == QLatin1String("--delete-layer")
+             || t == QLatin1String("--remove-layer") || t == QLatin1String("--merge-layers"))
+        params.edits.push_back(parseEdit(t, args.value(t)));
+    else
+        return false;
+    return true;
+}
+
 QString GenerateCommand::help()
 {
     return tr("Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]\n"
@@ -96,7 +222,10 @@ QString GenerateCommand::help()
              "  --delete-layer X,Y          delete the layer under X,Y; its pixels join the neighbour\n"
              "                              sharing the longest border\n"
              "  --remove-layer X,Y          delete the layer under X,Y and cut its pixels off the card\n"
-             "  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2\n");
+             "  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2\n")
+        + tr("Suggestions (origamic suggest):\n"
+             "  --from-suggestion DIR       remake the card of DIR (DIR/N written by origamic suggest) from its\n"
+             "                              suggestion.json; options after it override its parameters\n");
 }
 
 int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream& err)
@@ -108,6 +237,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
     ExportOptions exportOptions;
     exportOptions.texts = origamic::ui::printTexts();
     bool haveModel = false;
+    std::optional<std::filesystem::path> suggestedModel;
     while (!args.atEnd()) {
         bool isOption = false;
         const QString t = args.next(isOption);
@@ -124,41 +254,20 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
             const QString v = args.value(t).toLower();
             if (const auto paper = paperSizeNamed(v.toStdString())) exportOptions.paper = *paper;
             else throw UsageError(tr("%1: expected %2, got \"%3\"").arg(t, QStringLiteral("a4, letter, a5"), v));
-        } else if (t == QLatin1String("--depth-mode")) {
-            const QString v = args.value(t);
-            if (v == QLatin1String("rank")) params.layers.mode = DepthMode::Rank;
-            else if (v == QLatin1String("longest-path")) params.layers.mode = DepthMode::LongestPath;
-            else if (v == QLatin1String("measured")) params.layers.mode = DepthMode::Measured;
-            else throw UsageError(tr("--depth-mode: expected rank, longest-path or measured, got \"%1\"").arg(v));
-        } else if (t == QLatin1String("--kappa")) params.layers.kappaMm = Arguments::parseNumber(t, args.value(t), 0.5, 100);
-        else if (t == QLatin1String("--epsilon")) params.layout.epsilon = Arguments::parseNumber(t, args.value(t), 0, 1000);
-        else if (t == QLatin1String("--min-connection"))
-            params.layout.minConnectionMm = Arguments::parseNumber(t, args.value(t), 0.1, 200);
-        else if (t == QLatin1String("--vertical-width"))
-            params.layout.verticalWidthMm = Arguments::parseNumber(t, args.value(t), 0.5, 200);
-        else if (t == QLatin1String("--nu")) params.layout.nu = Arguments::parseNumber(t, args.value(t), 1e-6, 1e6);
-        else if (t == QLatin1String("--max-layers")) params.refinement.maxLayers = Arguments::parseInteger(t, args.value(t), 0, 1000);
-        else if (t == QLatin1String("--min-layer-area"))
-            params.refinement.minLayerAreaMm2 = Arguments::parseNumber(t, args.value(t), 0, 10000);
-        else if (t == QLatin1String("--rerank-steps"))
-            params.refinement.reRankSteps = Arguments::parseNumber(t, args.value(t), 0, 100);
-        else if (t == QLatin1String("--max-refinements"))
-            params.maxRefinements = Arguments::parseInteger(t, args.value(t), 0, 10000);
-        else if (t == QLatin1String("--move-layer") || t == QLatin1String("--delete-layer")
-                 || t == QLatin1String("--remove-layer") || t == QLatin1String("--merge-layers"))
-            params.edits.push_back(parseEdit(t, args.value(t)));
-        else if (isOption || t.startsWith(QLatin1Char('-'))) {
-            if (!parseShapeOption(args, t, o)) throw UsageError(tr("unknown option %1").arg(t));
-        } else if (!haveModel) {
-            o.model = t.toStdString();
-            haveModel = true;
-        } else
-            throw UsageError(tr("only one MODEL may be given, \"%1\" is a second").arg(t));
+        } else if (t == QLatin1String("--from-suggestion")) {
+            // Its parameters next in line: options after it on the command line override them.
+            const SuggestedRun run = readSuggestion(args.value(t));
+            suggestedModel = run.model;
+            args.insertNext(run.arguments);
+        } else if (parseLayoutOption(args, t, params))
+            continue;
+        else
+            parseShapeOptionOrModel(args, t, isOption, o, haveModel);
     }
     if (svg.empty()) throw UsageError(tr("no output file given (-o card.svg)"));
-    if (o.shape.cannyLow > o.shape.cannyHigh)
-        throw UsageError(tr("--canny-low (%1) must not exceed --canny-high (%2)").arg(o.shape.cannyLow).arg(o.shape.cannyHigh));
-    if (!haveModel) {
+    checkShapeOptions(o);
+    if (!haveModel && suggestedModel) o.model = *suggestedModel;
+    else if (!haveModel) {
         o.model = origamic::ui::bundledSamplePath().toStdString();
         out << tr("no MODEL given: using the bundled Stanford bunny (%1)\n").arg(q(o.model));
     }
@@ -204,42 +313,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
         }
         out << tr("silhouette IoU %1, depth agreement %2\n").arg(card.silhouetteIoU, 0, 'f', 3).arg(card.depthAgreement, 0, 'f', 2);
 
-        ReportContext context;
-        context.modelPath = o.model.string();
-        context.modelToCard = card.projection.modelToCard.empty() ? Mat4{} : card.projection.modelToCard.front();
-        context.parameters = {{"k", params.shape.k},
-                              {"alpha", params.shape.alpha},
-                              {"beta", params.shape.beta},
-                              {"canny-high", params.shape.cannyHigh},
-                              {"canny-low", params.shape.cannyLow},
-                              {"erode", params.shape.erodePx},
-                              {"depth-band", params.shape.depthBandMm},
-                              {"kappa", params.layers.kappaMm},
-                              {"epsilon", params.layout.epsilon},
-                              {"min-connection", params.layout.minConnectionMm},
-                              {"vertical-width", params.layout.verticalWidthMm},
-                              {"nu", params.layout.nu},
-                              {"max-layers", params.refinement.maxLayers},
-                              {"min-layer-area", params.refinement.minLayerAreaMm2},
-                              {"rerank-steps", params.refinement.reRankSteps},
-                              {"max-refinements", params.maxRefinements},
-                              {"delta11", params.layout.delta11},
-                              {"delta12", params.layout.delta12},
-                              {"delta21", params.layout.delta21},
-                              {"delta22", params.layout.delta22},
-                              {"card-width", params.card.widthMm},
-                              {"card-height", params.card.heightMm},
-                              {"px-per-mm", params.card.pxPerMm}};
-        context.textParameters = {{"depth-mode", params.layers.mode == DepthMode::Rank       ? "rank"
-                                                 : params.layers.mode == DepthMode::Measured ? "measured"
-                                                                                             : "longest-path"},
-                                  {"light", std::to_string(params.shape.light.x) + "," + std::to_string(params.shape.light.y)
-                                                + "," + std::to_string(params.shape.light.z)}};
-        context.silhouetteIoU = card.silhouetteIoU;
-        context.initialLayers = card.initialLayers.layers;
-        context.depthAgreement = card.depthAgreement;
-        context.holds = card.holds;
-        context.refinementLog = card.refinementLog;
+        ReportContext context = reportContextOf(card, params, o.model);
 
         if (!card.rigid()) {
             err << tr("error: could not make a rigid card: %1\n").arg(q(card.failure));

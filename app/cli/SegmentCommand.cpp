@@ -54,6 +54,25 @@ bool parseShapeOption(Arguments& args, const QString& option, ShapeOptions& o)
     return true;
 }
 
+void parseShapeOptionOrModel(Arguments& args, const QString& t, bool isOption, ShapeOptions& o, bool& haveModel)
+{
+    if (isOption || t.startsWith(QLatin1Char('-'))) {
+        if (!parseShapeOption(args, t, o)) throw UsageError(SegmentCommand::tr("unknown option %1").arg(t));
+    } else if (!haveModel) {
+        o.model = t.toStdString();
+        haveModel = true;
+    } else
+        throw UsageError(SegmentCommand::tr("only one MODEL may be given, \"%1\" is a second").arg(t));
+}
+
+void checkShapeOptions(const ShapeOptions& o)
+{
+    if (o.shape.cannyLow > o.shape.cannyHigh)
+        throw UsageError(SegmentCommand::tr("--canny-low (%1) must not exceed --canny-high (%2)")
+                             .arg(o.shape.cannyLow)
+                             .arg(o.shape.cannyHigh));
+}
+
 QString shapeOptionsHelp()
 {
     return SegmentCommand::tr(
@@ -135,14 +154,8 @@ int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
             output = args.value(token).toStdString();
         else if (token == QLatin1String("--debug-dir"))
             debugDir = args.value(token).toStdString();
-        else if (isOption || token.startsWith(QLatin1Char('-'))) {
-            if (!parseShapeOption(args, token, o))
-                throw UsageError(tr("unknown option %1").arg(token));
-        } else if (!haveModel) {
-            o.model = token.toStdString();
-            haveModel = true;
-        } else
-            throw UsageError(tr("only one MODEL may be given, \"%1\" is a second").arg(token));
+        else
+            parseShapeOptionOrModel(args, token, isOption, o, haveModel);
     }
     if (!haveModel) {
         o.model = origamic::ui::bundledSamplePath().toStdString();
@@ -150,8 +163,7 @@ int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
     }
     if (output.empty())
         throw UsageError(tr("no output file given (-o segments.png)"));
-    if (o.shape.cannyLow > o.shape.cannyHigh)
-        throw UsageError(tr("--canny-low (%1) must not exceed --canny-high (%2)").arg(o.shape.cannyLow).arg(o.shape.cannyHigh));
+    checkShapeOptions(o);
 
     return runReportingErrors(err, [&]() -> int {
         checkCardFitsInMemory(o.card);  // before the model is read: a card this machine cannot hold is refused at once

@@ -21,6 +21,11 @@ struct ShapeOptions {
 
 /// Consumes `option` (and its value) when it is a shape option; false when it is not one.
 bool parseShapeOption(Arguments& args, const QString& option, ShapeOptions& out);
+/// Any other token of a pipeline command: a shape option, else the one MODEL; UsageError for an
+/// unknown option or a second model.
+void parseShapeOptionOrModel(Arguments& args, const QString& token, bool isOption, ShapeOptions& out, bool& haveModel);
+/// UsageError when the shape options contradict each other (--canny-low above --canny-high).
+void checkShapeOptions(const ShapeOptions& options);
 /// The help text for the shared options.
 QString shapeOptionsHelp();
 

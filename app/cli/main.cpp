@@ -2,6 +2,7 @@
 #include "cli/Arguments.h"
 #include "cli/GenerateCommand.h"
 #include "cli/SegmentCommand.h"
+#include "cli/SuggestCommand.h"
 #include "common/Memory.h"
 #include "locale/Language.h"
 
@@ -25,6 +26,7 @@ public:
                   "  generate   make a rigid, printable pop-up card (SVG, PDF, DXF, PNG, JSON report)\n\n"
                   "  origamic COMMAND --help    options of a command\n"
                   "  origamic --version         the version\n")
+            + tr("  suggest    search the light and the placement for the best cards, with a contact sheet\n")
             + tr("  origamic --language L COMMAND ...   messages and PDF texts in L: en, zh_CN or zh_TW\n");
     }
 };
@@ -76,6 +78,8 @@ int main(int argc, char** argv)
             return origamic::cli::SegmentCommand::run(args, out, err);
         if (command == QLatin1String("generate"))
             return origamic::cli::GenerateCommand::run(args, out, err);
+        if (command == QLatin1String("suggest"))
+            return origamic::cli::SuggestCommand::run(args, out, err);
         err << Cli::tr("origamic: unknown command \"%1\"\n").arg(command) << Cli::usage();
         return 2;
     } catch (const origamic::cli::UsageError& e) {

@@ -305,3 +305,55 @@ void writePng(const SheetLayout& layout, const CardOutline& outline, const std::
 }
 
 } // namespace origamic
+
+namespace origamic {
+
+void writeContactSheet(const std::vector<ContactSheetCard>& cards, const std::filesystem::path& path, int columns,
+                       int thumbnailWidthPx)
+{
+    using namespace cairodetail;
+    const int n = static_cast<int>(cards.size());
+    columns = std::max(1, std::min(columns, std::max(1, n)));
+    const int rows = std::max(1, (n + columns - 1) / columns);
+    std::size_t captionLines = 0;
+    double sheetW = 1, sheetH = 1;
+    for (const ContactSheetCard& c : cards) {
+        captionLines = std::max(captionLines, c.caption.size());
+        sheetW = std::max(sheetW, c.outline->widthMm);
+        sheetH = std::max(sheetH, c.outline->heightMm);
+    }
+    const double s = thumbnailWidthPx / sheetW;  // px per mm, one scale for every thumbnail
+    const int pad = 12, line = 16;
+    const int cellW = thumbnailWidthPx + 2 * pad;
+    const int cellH = static_cast<int>(std::lround(sheetH * s)) + 2 * pad + line * static_cast<int>(captionLines);
+    Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, cellW * columns, cellH * rows));
+    checkCairo(cairo_surface_status(surface.get()), path);
+    Context cr(cairo_create(surface.get()));
+    cairo_set_source_rgb(cr.get(), 1, 1, 1);
+    cairo_paint(cr.get());
+    for (int i = 0; i < n; ++i) {
+        const ContactSheetCard& c = cards[static_cast<std::size_t>(i)];
+        const double x0 = (i % columns) * cellW + pad, y0 = (i / columns) * cellH + pad;
+        cairo_save(cr.get());
+        cairo_translate(cr.get(), x0, y0);
+        cairo_scale(cr.get(), s, s);
+        PageFrame at;
+        at.W = c.outline->widthMm;
+        at.H = c.outline->heightMm;
+        drawShading(cr.get(), *c.outline, *c.layout, at);
+        drawLines(cr.get(), *c.outline, at, 1.0 / s);
+        cairo_restore(cr.get());
+        cairo_select_font_face(cr.get(), kFontFamily, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+        cairo_set_source_rgb(cr.get(), 0.1, 0.1, 0.1);
+        double y = y0 + c.outline->heightMm * s + line;
+        for (const std::string& text : c.caption) {
+            fitText(cr.get(), text, x0, y, 12, thumbnailWidthPx);
+            y += line;
+        }
+    }
+    cr.reset();
+    cairo_surface_flush(surface.get());
+    checkCairo(cairo_surface_write_to_png(surface.get(), path.c_str()), path);
+}
+
+} // namespace origamic

@@ -72,6 +72,18 @@ void writeDxf(const CardOutline& outline, const std::filesystem::path& path);
 void writePng(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
               const ExportOptions& options = {});
 
+/// One card of a contact sheet: its layout, its drawing and the lines written under its thumbnail.
+struct ContactSheetCard {
+    const SheetLayout* layout = nullptr;
+    const CardOutline* outline = nullptr;
+    std::vector<std::string> caption;
+};
+
+/// Thumbnails of `cards` in a grid of `columns`, each `thumbnailWidthPx` wide with its caption below, as PNG
+/// (the suggestions' contact sheet). Throws std::runtime_error naming the file when it cannot be written.
+void writeContactSheet(const std::vector<ContactSheetCard>& cards, const std::filesystem::path& path, int columns = 3,
+                       int thumbnailWidthPx = 300);
+
 /// Everything the JSON report (docs/report-format.md) carries beyond the layout itself.
 struct ReportContext {
     std::string modelPath;

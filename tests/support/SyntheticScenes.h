@@ -25,22 +25,25 @@ inline void append(Mesh& a, const Mesh& b)
     for (auto t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
+/// A flat quad with normal `n`, its four corners counter-clockwise seen from the side `n` points to.
+inline void addQuad(Mesh& m, const Vec3& n, std::initializer_list<Vec3> corners)
+{
+    const auto base = static_cast<std::uint32_t>(m.positions.size());
+    for (const Vec3& c : corners) {
+        m.positions.push_back(c);
+        m.normals.push_back(n);
+    }
+    m.triangles.push_back({base, base + 1, base + 2});
+    m.triangles.push_back({base, base + 2, base + 3});
+}
+
 /// An axis-aligned box, 4 vertices per face so every face has its exact flat normal.
 /// Triangles are counter-clockwise seen from outside.
 inline Mesh makeBox(const Vec3& lo, const Vec3& hi)
 {
     Mesh m;
     m.name = "box";
-    // Each face: outward normal and its four corners counter-clockwise seen from outside.
-    const auto face = [&](const Vec3& n, std::initializer_list<Vec3> corners) {
-        const auto base = static_cast<std::uint32_t>(m.positions.size());
-        for (const Vec3& c : corners) {
-            m.positions.push_back(c);
-            m.normals.push_back(n);
-        }
-        m.triangles.push_back({base, base + 1, base + 2});
-        m.triangles.push_back({base, base + 2, base + 3});
-    };
+    const auto face = [&](const Vec3& n, std::initializer_list<Vec3> corners) { addQuad(m, n, corners); };
     const double x0 = lo.x, y0 = lo.y, z0 = lo.z, x1 = hi.x, y1 = hi.y, z1 = hi.z;
     face({0, 0, 1}, {{x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}});
     face({0, 0, -1}, {{x1, y0, z0}, {x0, y0, z0}, {x0, y1, z0}, {x1, y1, z0}});

@@ -1,0 +1,1 @@
+target_sources(origamic_core PRIVATE Suggest.h Suggest.cpp)

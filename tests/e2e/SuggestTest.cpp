@@ -77,7 +77,7 @@ TEST(Suggest, FromSuggestionRemakesTheSameSvg)
     // The printed parameters, as plain generate options, make the same card too.
     const auto s = nlohmann::json::parse(readFile(dir / "2" / "suggestion.json"));
     std::string options;
-    for (const auto& a : s.at("arguments")) options += " " + quoted(a.get<std::string>());
+    for (const auto& a : s.at("arguments")) options.append(" ").append(quoted(a.get<std::string>()));
     fs::remove(out);
     const auto r = runCommand(cli() + " generate " + quoted(sampleModel().string()) + options + " -o " + quoted(out.string()));
     ASSERT_EQ(r.exitCode, 0) << r.output;
@@ -86,15 +86,18 @@ TEST(Suggest, FromSuggestionRemakesTheSameSvg)
 
 TEST(Suggest, BadArgumentsNameTheOption)
 {
-    const std::string o = " -o " + quoted((fs::temp_directory_path() / "origamic-suggest-bad").string());
+    const std::string o = quoted((fs::temp_directory_path() / "origamic-suggest-bad").string());
     for (const auto& [args, expected] : std::vector<std::pair<std::string, std::string>>{
-             {"-n 0" + o, "-n"},
-             {"-n 8 --full 6" + o, "-n (8) must not exceed --full (6)"},
-             {"--max-turn 40" + o, "--max-turn"},
-             {"--merge 1,1+2,2" + o, "--merge"},
-             {"--threads 0" + o, "--threads"},
+             {"-n 0 -o", "-n"},
+             {"-n 8 --full 6 -o", "-n (8) must not exceed --full (6)"},
+             {"--max-turn 40 -o", "--max-turn"},
+             {"--merge 1,1+2,2 -o", "--merge"},
+             {"--threads 0 -o", "--threads"},
              {"", "no output directory"}}) {
-        const auto r = runCommand(cli() + " suggest " + args);
+        std::string command = cli();
+        command.append(" suggest ").append(args);
+        if (!args.empty()) command.append(" ").append(o);
+        const auto r = runCommand(command);
         EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.output;
         EXPECT_NE(r.output.find(expected), std::string::npos) << args << "\n" << r.output;
     }

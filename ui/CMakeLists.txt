@@ -44,7 +44,8 @@ add_library(origamic_ui STATIC
   graph/LayerGraphModel.h graph/LayerGraphModel.cpp
   graph/LayeredLayout.h graph/LayeredLayout.cpp
   commands/GraphEditCommand.h commands/GraphEditCommand.cpp
-  views/PopupPreview.h views/PopupPreview.cpp)
+  views/PopupPreview.h views/PopupPreview.cpp
+  views/SuggestionsPanel.h views/SuggestionsPanel.cpp)
 set_target_properties(origamic_ui PROPERTIES AUTOMOC ON)
 target_include_directories(origamic_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(origamic_ui

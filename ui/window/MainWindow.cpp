@@ -12,6 +12,7 @@
 #include "views/ParametersPanel.h"
 #include "views/PopupPreview.h"
 #include "views/SegmentCanvas.h"
+#include "views/SuggestionsPanel.h"
 #include "views/TeachingPanel.h"
 #include "vtk/VtkOpenGLWidget.h"
 #include "locale/Language.h"
@@ -252,6 +253,11 @@ void MainWindow::buildDocks()
     history_->setObjectName(QStringLiteral("historyView"));
     QDockWidget* historyDock = dock(history_, tr("History"), "dockHistory", Qt::RightDockWidgetArea);
     tabifyDockWidget(paramDock, historyDock);
+    paramDock->raise();
+    suggestions_ = new SuggestionsPanel(doc_, this);
+    suggestions_->setObjectName(QStringLiteral("suggestionsPanel"));
+    QDockWidget* suggestionsDock = dock(suggestions_, tr("Suggestions"), "dockSuggestions", Qt::RightDockWidgetArea);
+    tabifyDockWidget(paramDock, suggestionsDock);
     paramDock->raise();
 
     graph_ = new LayerGraphView(this);

@@ -30,6 +30,7 @@ namespace origamic::ui {
 class LayerGraphView;
 class LayoutView;
 class TeachingPanel;
+class SuggestionsPanel;
 class ModelLightView;
 class ParametersPanel;
 class PopupPreview;
@@ -57,6 +58,7 @@ public:
     ParametersPanel* parametersPanel() const { return params_; }
     LayerGraphView* layerGraphView() const { return graph_; }
     TeachingPanel* teachingPanel() const { return teaching_; }
+    SuggestionsPanel* suggestionsPanel() const { return suggestions_; }
     PopupPreview* popupPreview() const { return preview_; }
     /// The newest result shown (null before the first run).
     CardResultPtr shownResult() const { return shown_; }
@@ -143,6 +145,7 @@ private:
     QUndoView* history_ = nullptr;
     LayerGraphView* graph_ = nullptr;
     TeachingPanel* teaching_ = nullptr;
+    SuggestionsPanel* suggestions_ = nullptr;
     PopupPreview* preview_ = nullptr;
     QDockWidget* previewDock_ = nullptr;
     QDockWidget* teachingDock_ = nullptr;

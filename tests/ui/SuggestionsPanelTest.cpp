@@ -1,0 +1,97 @@
+// The Suggestions dock: Suggest fills it with scored cards and a full progress bar, Cancel stops the
+// search, and clicking a suggestion applies its parameters as one undo step that undo takes back.
+#include "TestPaths.h"
+#include "document/StudioDocument.h"
+#include "views/SuggestionsPanel.h"
+
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace origamic;
+using namespace origamic::ui;
+
+class SuggestionsPanelTest : public QObject {
+    Q_OBJECT
+
+    StudioDocument* bunnyDocument()
+    {
+        auto* doc = new StudioDocument(this);
+        PipelineParams params;
+        params.card.pxPerMm = 2;  // quick, still several layers
+        std::vector<ModelEntry> models;
+        models.push_back(loadModelFile(QString::fromStdString(test::sampleModel().string())));
+        doc->reset(std::move(models), params, QString());
+        return doc;
+    }
+
+private slots:
+    void suggestFillsTheListAndApplyingIsOneUndoStep()
+    {
+        StudioDocument* doc = bunnyDocument();
+        SuggestionsPanel panel(doc);
+        panel.setSearch(6, 2, 2);
+        panel.show();
+        QSignalSpy finished(&panel, &SuggestionsPanel::searchFinished);
+        panel.findChild<QPushButton*>(QStringLiteral("suggestButton"))->click();
+        QVERIFY(panel.searching());
+        QVERIFY(!panel.findChild<QPushButton*>(QStringLiteral("suggestButton"))->isEnabled());
+        QVERIFY(finished.wait(300000));
+        QCOMPARE(finished.first().first().toBool(), false);
+        QVERIFY(panel.suggestionCount() >= 1);
+        const auto* list = panel.findChild<QListWidget*>(QStringLiteral("suggestionList"));
+        QCOMPARE(list->count(), panel.suggestionCount());
+        QVERIFY(list->item(0)->text().contains(QStringLiteral("score")));
+        QVERIFY(!list->item(0)->icon().isNull());
+        const auto* bar = panel.findChild<QProgressBar*>(QStringLiteral("suggestProgress"));
+        QCOMPARE(bar->value(), bar->maximum());
+
+        // Pick the suggestion whose parameters differ most visibly from the document's: its light.
+        const Suggestion& s = panel.suggestion(0);
+        const Vec3 before = doc->params().shape.light;
+        const Placement placementBefore = doc->models().front().placement;
+        const int steps = doc->undoStack()->count();
+        panel.applySuggestion(0);
+        QCOMPARE(doc->undoStack()->count(), steps + 1);
+        QCOMPARE(doc->params().shape.light.x, s.candidate.light.x);
+        QCOMPARE(doc->params().shape.k, s.candidate.k);
+        QCOMPARE(doc->params().layers.kappaMm, s.candidate.kappaMm);
+        QVERIFY(doc->params().layers.mode == s.candidate.mode);
+        QCOMPARE(doc->models().front().placement.rotationDeg.y, placementBefore.rotationDeg.y + s.candidate.turnDeg);
+        doc->undoStack()->undo();
+        QCOMPARE(doc->params().shape.light.x, before.x);
+        QCOMPARE(doc->params().shape.light.z, before.z);
+        QCOMPARE(doc->models().front().placement.rotationDeg.y, placementBefore.rotationDeg.y);
+    }
+
+    void cancelStopsTheSearch()
+    {
+        StudioDocument* doc = bunnyDocument();
+        SuggestionsPanel panel(doc);
+        panel.setSearch(48, 6, 6);
+        QSignalSpy finished(&panel, &SuggestionsPanel::searchFinished);
+        panel.startSearch();
+        panel.findChild<QPushButton*>(QStringLiteral("cancelSuggestButton"))->click();
+        QVERIFY(finished.wait(120000));
+        QCOMPARE(finished.first().first().toBool(), true);
+        QVERIFY(!panel.searching());
+        QVERIFY(panel.findChild<QPushButton*>(QStringLiteral("suggestButton"))->isEnabled());
+        QCOMPARE(panel.suggestionCount(), 0);
+    }
+
+    void closingDuringASearchJoinsTheWorker()
+    {
+        StudioDocument* doc = bunnyDocument();
+        auto* panel = new SuggestionsPanel(doc);
+        panel->startSearch();
+        delete panel;  // must neither hang nor crash: the worker stops and its events die with the panel
+        QCoreApplication::processEvents();
+        QVERIFY(true);
+    }
+};
+
+QTEST_MAIN(SuggestionsPanelTest)
+#include "SuggestionsPanelTest.moc"

@@ -1,0 +1,181 @@
+#include "views/SuggestionsPanel.h"
+
+#include "commands/DocumentCommands.h"
+#include "document/StudioDocument.h"
+
+#include <QHBoxLayout>
+#include <QImage>
+#include <QLabel>
+#include <QListWidget>
+#include <QPixmap>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace origamic::ui {
+
+namespace {
+
+/// The card's front view, one colour per layer, `width` pixels wide: the thumbnail of a suggestion.
+QPixmap thumbnail(const CardResult& card, int width)
+{
+    const LabelMap& f = card.layout.front;
+    if (f.empty()) return {};
+    QImage image(f.width, f.height, QImage::Format_RGB888);
+    for (int y = 0; y < f.height; ++y) {
+        uchar* row = image.scanLine(y);
+        for (int x = 0; x < f.width; ++x) {
+            const int id = f.at(x, y);
+            const auto c = id > 0 ? labelColour(id) : std::array<std::uint8_t, 3>{255, 255, 255};
+            row[3 * x] = c[0];
+            row[3 * x + 1] = c[1];
+            row[3 * x + 2] = c[2];
+        }
+    }
+    return QPixmap::fromImage(image.scaledToWidth(width, Qt::SmoothTransformation));
+}
+
+QString number(double v) { return QString::number(v, 'g', 3); }
+
+} // namespace
+
+SuggestionsPanel::SuggestionsPanel(StudioDocument* doc, QWidget* parent)
+    : QWidget(parent), doc_(doc), suggest_(new QPushButton(tr("Suggest"), this)),
+      cancel_(new QPushButton(tr("Cancel"), this)), progress_(new QProgressBar(this)), status_(new QLabel(this)),
+      list_(new QListWidget(this))
+{
+    suggest_->setObjectName(QStringLiteral("suggestButton"));
+    suggest_->setToolTip(tr("Search the light, k, a turn of the model, the depth mode and κ for the best rigid cards."));
+    cancel_->setObjectName(QStringLiteral("cancelSuggestButton"));
+    cancel_->setEnabled(false);
+    progress_->setObjectName(QStringLiteral("suggestProgress"));
+    progress_->setValue(0);
+    list_->setObjectName(QStringLiteral("suggestionList"));
+    list_->setViewMode(QListView::IconMode);
+    list_->setIconSize(QSize(140, 95));
+    list_->setResizeMode(QListView::Adjust);
+    list_->setWordWrap(true);
+    list_->setToolTip(tr("Click a suggestion to apply its parameters (one undo step)."));
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(suggest_);
+    buttons->addWidget(cancel_);
+    buttons->addWidget(progress_, 1);
+    auto* column = new QVBoxLayout(this);
+    column->setContentsMargins(2, 2, 2, 2);
+    column->addLayout(buttons);
+    column->addWidget(status_);
+    column->addWidget(list_, 1);
+    connect(suggest_, &QPushButton::clicked, this, &SuggestionsPanel::startSearch);
+    connect(cancel_, &QPushButton::clicked, this, &SuggestionsPanel::cancelSearch);
+    connect(list_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) { applySuggestion(list_->row(item)); });
+}
+
+SuggestionsPanel::~SuggestionsPanel() = default;  // worker_ requests stop and joins
+
+void SuggestionsPanel::setSearch(int candidates, int fullResolution, int count)
+{
+    search_.candidates = candidates;
+    search_.fullResolution = fullResolution;
+    search_.count = count;
+}
+
+void SuggestionsPanel::startSearch()
+{
+    if (searching_ || doc_->models().empty()) return;
+    const PipelineInput input = doc_->input();
+    searching_ = true;
+    suggestions_.clear();
+    list_->clear();
+    progress_->setValue(0);
+    status_->setText(tr("Searching…"));
+    suggest_->setEnabled(false);
+    cancel_->setEnabled(true);
+    SuggestionSearch search = search_;
+    worker_ = std::jthread([this, input, search](std::stop_token stop) mutable {
+        search.stop = stop;
+        // Posted to the GUI thread; the events die with this widget if it goes first.
+        search.progress = [this](int done, int total) {
+            QMetaObject::invokeMethod(this, [this, done, total] {
+                progress_->setMaximum(total);
+                progress_->setValue(done);
+            }, Qt::QueuedConnection);
+        };
+        search.found = [this](const Suggestion& s) {
+            auto copy = std::make_shared<const Suggestion>(s);
+            QMetaObject::invokeMethod(this, [this, copy] { addFound(copy); }, Qt::QueuedConnection);
+        };
+        std::vector<std::shared_ptr<const Suggestion>> ranked;
+        bool cancelled = true;
+        try {
+            SuggestionSet set = suggest(*input.scene, input.params, search);
+            cancelled = set.cancelled;
+            for (Suggestion& s : set.suggestions) ranked.push_back(std::make_shared<const Suggestion>(std::move(s)));
+        } catch (const std::exception&) {
+            cancelled = true;  // bad parameters: the document's own run reports them
+        }
+        QMetaObject::invokeMethod(this, [this, ranked, cancelled] { showRanked(ranked, cancelled); }, Qt::QueuedConnection);
+    });
+}
+
+void SuggestionsPanel::cancelSearch()
+{
+    if (searching_) worker_.request_stop();
+}
+
+void SuggestionsPanel::addFound(std::shared_ptr<const Suggestion> s)
+{
+    if (searching_) appendItem(std::move(s));  // a late event of a search already shown ranked is dropped
+}
+
+void SuggestionsPanel::appendItem(std::shared_ptr<const Suggestion> s)
+{
+    suggestions_.push_back(s);
+    auto* item = new QListWidgetItem(QIcon(thumbnail(s->card, 140)), tr("score %1").arg(s->score.total, 0, 'f', 2), list_);
+    item->setToolTip(tr("light %1,%2,%3, k %4, turn %5°").arg(number(s->candidate.light.x), number(s->candidate.light.y),
+                                                             number(s->candidate.light.z), number(s->candidate.k),
+                                                             number(s->candidate.turnDeg)));
+}
+
+void SuggestionsPanel::showRanked(std::vector<std::shared_ptr<const Suggestion>> ranked, bool cancelled)
+{
+    if (worker_.joinable()) worker_.join();  // it has posted its last event
+    searching_ = false;
+    suggest_->setEnabled(true);
+    cancel_->setEnabled(false);
+    if (!cancelled) {
+        // The cards as they came, replaced by the ranked, diverse set.
+        suggestions_.clear();
+        list_->clear();
+        for (auto& s : ranked) appendItem(s);
+        progress_->setValue(progress_->maximum());
+    }
+    status_->setText(cancelled ? tr("Cancelled: %n card(s) found.", nullptr, suggestionCount())
+                               : tr("%n suggestion(s), best first.", nullptr, suggestionCount()));
+    emit searchFinished(cancelled);
+}
+
+void SuggestionsPanel::applySuggestion(int row)
+{
+    if (row < 0 || row >= suggestionCount() || doc_->models().empty()) return;
+    const Suggestion& s = suggestion(row);
+    QUndoStack* undo = doc_->undoStack();
+    const PipelineParams& now = doc_->params();
+    undo->beginMacro(tr("Apply suggestion %1").arg(row + 1));
+    undo->push(new SetLightCommand(doc_, now.shape.light, s.candidate.light, 0));
+    for (const auto& [key, value] : {std::pair{"k", s.candidate.k},
+                                     std::pair{"depth-mode", s.candidate.mode == DepthMode::Rank          ? 0.0
+                                                             : s.candidate.mode == DepthMode::LongestPath ? 1.0
+                                                                                                          : 2.0},
+                                     std::pair{"kappa", s.candidate.kappaMm}}) {
+        const ParameterInfo* info = findParameter(QLatin1String(key));
+        undo->push(new SetParameterCommand(doc_, *info, info->get(doc_->params()), value, 0));
+    }
+    // The first model as the search turned it (its placement then, plus the turn).
+    undo->push(new SetPlacementCommand(doc_, 0, doc_->models().front().placement, s.placement, 0));
+    undo->endMacro();
+}
+
+} // namespace origamic::ui

@@ -1,0 +1,59 @@
+#pragma once
+// The Suggestions dock (issue 13): *Suggest* runs core/suggest on a worker thread with a progress bar
+// and Cancel; cards appear as they are finished, each as a thumbnail of its layout with its score, and
+// clicking one applies its light, k, turn, depth mode and κ to the document as one undo step.
+
+#include "suggest/Suggest.h"
+
+#include <QWidget>
+
+#include <memory>
+#include <thread>
+#include <vector>
+
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+
+namespace origamic::ui {
+
+class StudioDocument;
+
+class SuggestionsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit SuggestionsPanel(StudioDocument* doc, QWidget* parent = nullptr);
+    ~SuggestionsPanel() override;  ///< Stops and joins a running search.
+
+    /// The search's size; the dock uses SuggestionSearch's defaults, tests a smaller one.
+    void setSearch(int candidates, int fullResolution, int count);
+    void startSearch();
+    void cancelSearch();
+    bool searching() const { return searching_; }
+    int suggestionCount() const { return static_cast<int>(suggestions_.size()); }
+    const Suggestion& suggestion(int row) const { return *suggestions_.at(static_cast<std::size_t>(row)); }
+    /// Applies suggestion `row` to the document: one undo step.
+    void applySuggestion(int row);
+
+signals:
+    void searchFinished(bool cancelled);
+
+private:
+    void addFound(std::shared_ptr<const Suggestion> s);
+    void appendItem(std::shared_ptr<const Suggestion> s);
+    void showRanked(std::vector<std::shared_ptr<const Suggestion>> ranked, bool cancelled);
+
+    StudioDocument* doc_;
+    QPushButton* suggest_;
+    QPushButton* cancel_;
+    QProgressBar* progress_;
+    QLabel* status_;
+    QListWidget* list_;
+    SuggestionSearch search_;
+    bool searching_ = false;
+    std::vector<std::shared_ptr<const Suggestion>> suggestions_;
+    std::jthread worker_;  ///< Last member: joined first, while the widgets it posts to still exist.
+};
+
+} // namespace origamic::ui

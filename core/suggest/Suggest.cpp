@@ -174,8 +174,10 @@ SuggestionScore scoreCard(const CardResult& card)
         const double w = card.layout.connections[i].widthMm;
         s.narrowestMm = i == 0 ? w : std::min(s.narrowestMm, w);
     }
-    const CardOutline outline = outlineOf(card.layout);
-    for (const CutPath& cut : outline.cuts)
+    // The studio's worker has fitted the curves already; fitting them again would hold the GUI thread.
+    const std::shared_ptr<const CardOutline> outline =
+        card.outline ? card.outline : std::make_shared<const CardOutline>(outlineOf(card.layout));
+    for (const CutPath& cut : outline->cuts)
         for (const CubicSegment& seg : cut.segments) s.cutMm += cubicLength(seg);
     s.total = s.layers + 0.5 * s.distances + 2 * s.agreement + 2 * s.iou + 0.5 * std::min(s.narrowestMm, 3.0) / 3.0
             - 0.25 * s.cutMm / 1000;

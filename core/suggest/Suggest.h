@@ -39,7 +39,8 @@ struct SuggestionScore {
 
 /// The score's formula in words and symbols, as printed by `origamic suggest`.
 extern const char* const scoreFormula;
-/// Scores a finished card; a card that is not rigid scores nothing (total = −infinity).
+/// Scores a finished card (its `outline` when fitted, else outlineOf); a card that is not rigid scores
+/// nothing (total = −infinity).
 SuggestionScore scoreCard(const CardResult& card);
 
 struct Suggestion {

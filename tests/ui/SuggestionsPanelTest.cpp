@@ -4,6 +4,7 @@
 #include "document/StudioDocument.h"
 #include "views/SuggestionsPanel.h"
 
+#include <QLabel>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
@@ -48,6 +49,13 @@ private slots:
         QVERIFY(!list->item(0)->icon().isNull());
         const auto* bar = panel.findChild<QProgressBar*>(QStringLiteral("suggestProgress"));
         QCOMPARE(bar->value(), bar->maximum());
+
+        // The current card beside them: the first candidate is the document's own parameters.
+        const CardResult current = generateCard(*doc->input().scene, doc->params());
+        panel.setCurrentCard(current);
+        const auto* currentText = panel.findChild<QLabel*>(QStringLiteral("currentCardText"));
+        QVERIFY2(currentText->text().contains(QString::number(scoreCard(current).total, 'f', 2)), qPrintable(currentText->text()));
+        QVERIFY(!panel.findChild<QLabel*>(QStringLiteral("currentCardPicture"))->pixmap().isNull());
 
         // Pick the suggestion whose parameters differ most visibly from the document's: its light.
         const Suggestion& s = panel.suggestion(0);

@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 
 namespace origamic::ui {
 
@@ -45,8 +46,11 @@ QString number(double v) { return QString::number(v, 'g', 3); }
 SuggestionsPanel::SuggestionsPanel(StudioDocument* doc, QWidget* parent)
     : QWidget(parent), doc_(doc), suggest_(new QPushButton(tr("Suggest"), this)),
       cancel_(new QPushButton(tr("Cancel"), this)), progress_(new QProgressBar(this)), status_(new QLabel(this)),
-      list_(new QListWidget(this))
+      currentPicture_(new QLabel(this)), currentText_(new QLabel(this)), list_(new QListWidget(this))
 {
+    currentPicture_->setObjectName(QStringLiteral("currentCardPicture"));
+    currentText_->setObjectName(QStringLiteral("currentCardText"));
+    currentText_->setWordWrap(true);
     suggest_->setObjectName(QStringLiteral("suggestButton"));
     suggest_->setToolTip(tr("Search the light, k, a turn of the model, the depth mode and κ for the best rigid cards."));
     cancel_->setObjectName(QStringLiteral("cancelSuggestButton"));
@@ -66,6 +70,10 @@ SuggestionsPanel::SuggestionsPanel(StudioDocument* doc, QWidget* parent)
     auto* column = new QVBoxLayout(this);
     column->setContentsMargins(2, 2, 2, 2);
     column->addLayout(buttons);
+    auto* current = new QHBoxLayout;
+    current->addWidget(currentPicture_);
+    current->addWidget(currentText_, 1);
+    column->addLayout(current);
     column->addWidget(status_);
     column->addWidget(list_, 1);
     connect(suggest_, &QPushButton::clicked, this, &SuggestionsPanel::startSearch);
@@ -155,6 +163,15 @@ void SuggestionsPanel::showRanked(std::vector<std::shared_ptr<const Suggestion>>
     status_->setText(cancelled ? tr("Cancelled: %n card(s) found.", nullptr, suggestionCount())
                                : tr("%n suggestion(s), best first.", nullptr, suggestionCount()));
     emit searchFinished(cancelled);
+}
+
+void SuggestionsPanel::setCurrentCard(const CardResult& card)
+{
+    currentPicture_->setPixmap(thumbnail(card, 100));
+    const SuggestionScore score = scoreCard(card);
+    currentText_->setText(std::isfinite(score.total)
+                              ? tr("Current card: score %1, %n layer(s)", nullptr, score.layers).arg(score.total, 0, 'f', 2)
+                              : tr("Current card: not rigid"));
 }
 
 void SuggestionsPanel::applySuggestion(int row)

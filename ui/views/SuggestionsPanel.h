@@ -35,6 +35,8 @@ public:
     const Suggestion& suggestion(int row) const { return *suggestions_.at(static_cast<std::size_t>(row)); }
     /// Applies suggestion `row` to the document: one undo step.
     void applySuggestion(int row);
+    /// The document's card, shown above the suggestions with its score for comparison.
+    void setCurrentCard(const CardResult& card);
 
 signals:
     void searchFinished(bool cancelled);
@@ -49,6 +51,8 @@ private:
     QPushButton* cancel_;
     QProgressBar* progress_;
     QLabel* status_;
+    QLabel* currentPicture_;
+    QLabel* currentText_;
     QListWidget* list_;
     SuggestionSearch search_;
     bool searching_ = false;

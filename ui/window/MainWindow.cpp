@@ -547,6 +547,7 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
     if (stage == PipelineStage::Layout) {
         layout_->setCard(*result);
         graph_->setCard(*result);
+        suggestions_->setCurrentCard(*result);
         teachingStale_ = previewStale_ = true;
         if (teaching_->isVisible()) {
             teaching_->setCard(*result);

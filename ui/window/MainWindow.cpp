@@ -12,6 +12,7 @@
 #include "views/ParametersPanel.h"
 #include "views/PopupPreview.h"
 #include "views/SegmentCanvas.h"
+#include "views/SuggestionsPanel.h"
 #include "views/TeachingPanel.h"
 #include "vtk/VtkOpenGLWidget.h"
 #include "locale/Language.h"
@@ -252,6 +253,11 @@ void MainWindow::buildDocks()
     history_->setObjectName(QStringLiteral("historyView"));
     QDockWidget* historyDock = dock(history_, tr("History"), "dockHistory", Qt::RightDockWidgetArea);
     tabifyDockWidget(paramDock, historyDock);
+    paramDock->raise();
+    suggestions_ = new SuggestionsPanel(doc_, this);
+    suggestions_->setObjectName(QStringLiteral("suggestionsPanel"));
+    QDockWidget* suggestionsDock = dock(suggestions_, tr("Suggestions"), "dockSuggestions", Qt::RightDockWidgetArea);
+    tabifyDockWidget(paramDock, suggestionsDock);
     paramDock->raise();
 
     graph_ = new LayerGraphView(this);
@@ -541,6 +547,7 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
     if (stage == PipelineStage::Layout) {
         layout_->setCard(*result);
         graph_->setCard(*result);
+        suggestions_->setCurrentCard(*result);
         teachingStale_ = previewStale_ = true;
         if (teaching_->isVisible()) {
             teaching_->setCard(*result);

@@ -14,7 +14,7 @@
         <translation>%1 需要一個值</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+14"/>
         <source>%1: &quot;%2&quot; is not a number</source>
         <translation>%1：「%2」不是數字</translation>
     </message>
@@ -68,7 +68,7 @@
 <context>
     <name>Cli</name>
     <message>
-        <location filename="../app/cli/main.cpp" line="+21"/>
+        <location filename="../app/cli/main.cpp" line="+22"/>
         <source>Usage: origamic COMMAND [options]
 Turns a 3D model into an origamic-architecture pop-up card.
 
@@ -92,6 +92,12 @@ Commands:
     </message>
     <message>
         <location line="+7"/>
+        <source>  suggest    search the light and the placement for the best cards, with a contact sheet
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>  origamic --language L COMMAND ...   messages and PDF texts in L: en, zh_CN or zh_TW
 </source>
         <translation>  origamic --language L COMMAND ...   以 L 語言顯示訊息與 PDF 文字：en、zh_CN 或 zh_TW
@@ -112,7 +118,7 @@ Commands:
 </translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>origamic: unknown command &quot;%1&quot;
 </source>
         <translation>origamic：未知的命令「%1」
@@ -171,13 +177,13 @@ Commands:
 <context>
     <name>GenerateCommand</name>
     <message>
-        <location filename="../app/cli/GenerateCommand.cpp" line="+38"/>
-        <location line="+88"/>
+        <location filename="../app/cli/GenerateCommand.cpp" line="+47"/>
+        <location line="+209"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：應為 %2，實際為「%3」</translation>
     </message>
     <message>
-        <location line="-59"/>
+        <location line="-63"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -257,27 +263,12 @@ repeatable, applied in the order given, before the refinement):
 </translation>
     </message>
     <message>
-        <location line="+58"/>
-        <source>unknown option %1</source>
-        <translation>未知的選項 %1</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>only one MODEL may be given, &quot;%1&quot; is a second</source>
-        <translation>只能指定一個 MODEL，「%1」是第二個</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+48"/>
         <source>no output file given (-o card.svg)</source>
         <translation>未指定輸出檔案（-o card.svg）</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>--canny-low (%1) must not exceed --canny-high (%2)</source>
-        <translation>--canny-low（%1）不得大於 --canny-high（%2）</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>no MODEL given: using the bundled Stanford bunny (%1)
 </source>
         <translation>未指定 MODEL：使用隨附的史丹佛兔子模型（%1）
@@ -343,12 +334,30 @@ repeatable, applied in the order given, before the refinement):
         <translation>剛性</translation>
     </message>
     <message>
-        <location line="-68"/>
+        <location line="-160"/>
+        <source>%1: cannot read %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: %2 is not a suggestion written by origamic suggest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>--depth-mode: expected rank, longest-path or measured, got &quot;%1&quot;</source>
         <translation>--depth-mode：應為 rank、longest-path 或 measured，實際收到「%1」</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+58"/>
+        <source>Suggestions (origamic suggest):
+  --from-suggestion DIR       remake the card of DIR (DIR/N written by origamic suggest) from its
+                              suggestion.json; options after it override its parameters
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+59"/>
         <source>read %1: %2, %3 (%4 degenerate skipped) in %5 ms
 </source>
         <translation>已讀取 %1：%2，%3（略過 %4 個退化三角形），耗時 %5 ms
@@ -374,7 +383,7 @@ repeatable, applied in the order given, before the refinement):
         <translation>可活動</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+10"/>
         <source>error: could not make a rigid card: %1
 </source>
         <translation>錯誤：無法製作剛性卡片：%1
@@ -857,7 +866,7 @@ repeatable, applied in the order given, before the refinement):
         <translation>--light：方向不能為零向量</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+48"/>
         <source>Model placement:
   --orient UP,FRONT     signed model axes: UP becomes card up, FRONT faces the viewer (default +y,+z)
   --rotate X,Y,Z        extra rotations in degrees about card x, y, z (default 0,0,0)
@@ -931,7 +940,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
 </translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="-60"/>
         <source>unknown option %1</source>
         <translation>未知的選項 %1</translation>
     </message>
@@ -941,7 +950,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>只能指定一個 MODEL，「%1」是第二個</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+97"/>
         <source>no MODEL given: using the bundled Stanford bunny (%1)
 </source>
         <translation>未指定 MODEL：使用隨附的史丹佛兔子模型（%1）
@@ -953,12 +962,12 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>未指定輸出檔案（-o segments.png）</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-94"/>
         <source>--canny-low (%1) must not exceed --canny-high (%2)</source>
         <translation>--canny-low（%1）不得大於 --canny-high（%2）</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+104"/>
         <source>read %1: %2, %3 (%4, %5 degenerate skipped) in %6 ms
 </source>
         <translation>已讀取 %1：%2，%3（%4，略過 %5 個退化三角形），耗時 %6 ms
@@ -1091,6 +1100,125 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     </message>
 </context>
 <context>
+    <name>SuggestCommand</name>
+    <message>
+        <location filename="../app/cli/SuggestCommand.cpp" line="+53"/>
+        <source>Usage: origamic suggest [MODEL] [options] -o DIR
+Searches the light, the shading threshold k, a turn of the model about the vertical axis, the depth
+mode and kappa for the best rigid cards of MODEL (default: the bundled bunny), and writes DIR/1..N
+(card.svg, card.png, report.json, suggestion.json) and DIR/contact-sheet.png.
+
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Layers and layout: the options of origamic generate (--depth-mode, --kappa, --epsilon, ...) set the
+parameters the search starts from and keeps.
+Search:
+  -n N                  suggestions to write (default 6)
+  --candidates N        candidates of the coarse pass; the first is the given parameters (default 48)
+  --full N              best candidates rerun at full resolution (default: the larger of 6 and N)
+  --coarse S            the coarse pass runs at S times --px-per-mm (default 0.5)
+  --max-turn DEG        turns of the model up to DEG degrees either way, 0..30 (default 30)
+  --min-distance DEG    suggestions at least this far apart: light angle + turn difference +
+                        50 per unit of k + 10 for another depth mode + 2 per mm of kappa (default 20)
+  --threads N           worker threads (default: one per core)
+  -o, --output DIR      the directory to write
+Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigid card found.
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>--merge: not with suggest, the segments change with every light</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>no output directory given (-o DIR)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>--full (%1) must not exceed --candidates (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>-n (%1) must not exceed --full (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>no MODEL given: using the bundled Stanford bunny (%1)
+</source>
+        <translation type="unfinished">未指定 MODEL：使用隨附的史丹佛兔子模型（%1）
+</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+13"/>
+        <source>error: none of the %n candidate(s) made a rigid card</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 candidates, %2 at full resolution, in %3 s
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>score = L + 0.5*D + 2*rho + 2*IoU + 0.5*min(w, 3 mm)/3 mm - 0.25*C/m: L layers of at least 1 % of the card, D their distinct distances, rho depth agreement, IoU silhouette IoU, w narrowest connection, C cut length; rigid cards only
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>rank  score  layers  distances  agreement  IoU    light               k     turn  depth mode    kappa
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>error: could not write %1
+</source>
+        <translation type="unfinished">錯誤：無法寫入 %1
+</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>      generate options: %1
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>%1. score %2: %n layer(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>light %1, k %2, turn %3°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, kappa %2 mm, agreement %3, IoU %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>wrote %1 and %2
+</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>origamic::ui</name>
     <message>
         <location filename="../ui/commands/GraphEditCommand.cpp" line="+14"/>
@@ -1129,7 +1257,42 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
 <context>
     <name>origamic::ui::LayerGraphModel</name>
     <message>
-        <location filename="../ui/graph/LayerGraphModel.cpp" line="+204"/>
+        <location filename="../ui/graph/LayerGraphModel.cpp" line="+97"/>
+        <source>stands on the ground</source>
+        <translation type="unfinished">立於地板上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>on a strip to the ground</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>on a support strip hiding %1 mm²</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>on layer %1&apos;s shelf</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>held by its connections</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nothing holds it</source>
+        <translation type="unfinished">沒有任何結構支撐它</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>hidden by the layers in front</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+122"/>
         <source>node %1</source>
         <translation>節點 %1</translation>
     </message>
@@ -1319,12 +1482,17 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>非剛性 · 不符合任何規則</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>in card layer %1</source>
         <translation>屬於卡片圖層 %1</translation>
     </message>
     <message>
-        <location line="+157"/>
+        <location line="+1"/>
+        <source>in card layer %1, %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+179"/>
         <source>Zoom in</source>
         <translation>放大</translation>
     </message>
@@ -1404,6 +1572,12 @@ None of the paper&apos;s three rules makes it stable</source>
 The refinement made it part of the card&apos;s layer %1.</source>
         <translation>
 細化後，它成為卡片圖層 %1 的一部分。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Held in the card: %1</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <location line="+130"/>
@@ -1598,7 +1772,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/MainWindow.cpp" line="+69"/>
+        <location filename="../ui/window/MainWindow.cpp" line="+70"/>
         <source>Origamic projects (*.oaproj)</source>
         <translation>Origamic 專案 (*.oaproj)</translation>
     </message>
@@ -1683,6 +1857,11 @@ Moving patches: %1</source>
         <translation>歷程</translation>
     </message>
     <message>
+        <location line="+5"/>
+        <source>Suggestions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <location line="+7"/>
         <source>Layer graph</source>
         <translation>圖層圖</translation>
@@ -1725,13 +1904,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+434"/>
+        <location line="+435"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-430"/>
+        <location line="-431"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -1851,7 +2030,7 @@ Moving patches: %1</source>
         <translation>沒有模型：請使用 檔案 › 匯入模型</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <location line="+305"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
@@ -2262,6 +2441,75 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <location line="+35"/>
         <source>Segment %1: depth %2, %3 px (%4 mm²)</source>
         <translation>區塊 %1：深度 %2，%3 px（%4 mm²）</translation>
+    </message>
+</context>
+<context>
+    <name>origamic::ui::SuggestionsPanel</name>
+    <message>
+        <location filename="../ui/views/SuggestionsPanel.cpp" line="+47"/>
+        <source>Suggest</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Search the light, k, a turn of the model, the depth mode and κ for the best rigid cards.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Click a suggestion to apply its parameters (one undo step).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>Searching…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>score %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>light %1,%2,%3, k %4, turn %5°</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location line="+18"/>
+        <source>Cancelled: %n card(s) found.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>%n suggestion(s), best first.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+9"/>
+        <source>Current card: score %1, %n layer(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Current card: not rigid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Apply suggestion %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

@@ -42,6 +42,13 @@ origamic_add_gui_test(test_layer_graph ui.layer_graph LayerGraphTest.cpp OFFSCRE
 # The 3D pop-up preview: VTK in a QOpenGLWidget.
 origamic_add_gui_test(test_popup_preview ui.PopupPreview PopupPreviewTest.cpp XVFB SCREEN 1280x1024x24 TIMEOUT 300)
 
+# A seeded random session of the whole studio (issue 16): 200 actions here; ORIGAMIC_STRESS_ACTIONS and
+# ORIGAMIC_STRESS_SEED run a longer or another one by hand (docs/reliability.md).
+origamic_add_gui_test(test_stress_session ui.stress_session StressSessionTest.cpp XVFB SCREEN 1600x1000x24 TIMEOUT 300)
+
+# Autosave under SIGKILL: the program runs itself as the studio to kill (--child), then restores its copy.
+origamic_add_gui_test(test_autosave_kill ui.autosave_kill AutosaveKillTest.cpp XVFB SCREEN 1600x1000x24 TIMEOUT 300)
+
 # The studio program itself: opens the bundled bunny (no argument), makes the card, saves a picture, quits.
 if(ORIGAMIC_XVFB_RUN)
   add_test(NAME ui.studio_smoke
@@ -68,4 +75,6 @@ set_tests_properties(ui.studio_command_line PROPERTIES TIMEOUT 120)
 # The language switch needs the translations the programs embed (built by app/'s lrelease step).
 get_target_property(origamic_qm_files origamic ORIGAMIC_QM_FILES)
 qt_add_resources(test_main_window "test_main_window_translations" PREFIX /i18n BASE ${PROJECT_BINARY_DIR}/app
+                 FILES ${origamic_qm_files})
+qt_add_resources(test_stress_session "test_stress_session_translations" PREFIX /i18n BASE ${PROJECT_BINARY_DIR}/app
                  FILES ${origamic_qm_files})

@@ -33,6 +33,11 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <cstring>
+#include <memory>
+#include <new>
+#include <type_traits>
+
 using namespace origamic;
 using namespace origamic::ui;
 using namespace origamic::test;
@@ -450,6 +455,71 @@ private slots:
         studio.switchLanguage(QString());
         QCOMPARE(studio.window()->menuBar()->actions().first()->text(), english);
         studio.document()->undoStack()->setClean();  // nothing to ask about on close
+    }
+
+    void aGraphEditUndoesAfterTheWindowItWasMadeInIsGone()
+    {
+        // Found by ui.stress_session: a language switch deletes the window and builds another on the same
+        // document; the edit's undo command called back into the deleted window and crashed. The first
+        // window lives in memory the test owns, overwritten once it is destroyed, so a command still
+        // holding it crashes every time, not only when the heap happens to reuse the memory.
+        StudioDocument ownDoc;
+        PipelineRunner ownRunner;
+        auto storage = std::make_unique<std::aligned_storage_t<sizeof(MainWindow), alignof(MainWindow)>>();
+        auto* first = new (storage.get()) MainWindow(&ownDoc, &ownRunner);
+        QVERIFY(first->openFile(QStringLiteral(ORIGAMIC_SAMPLE_MODEL)));
+        QVERIFY(waitForRun(*first));
+        LayerGraphView* graph = first->layerGraphView();
+        const int layers = graph->model()->layerCount();
+        int victim = 0;
+        for (int node = 1; node <= layers && !victim; ++node)
+            if (graph->model()->deleteLayer(node)) victim = node;
+        QVERIFY(victim);
+        QVERIFY(graph->requestDelete(victim));
+        QCOMPARE(ownDoc.params().edits.size(), std::size_t(1));
+        QVERIFY(waitForRun(*first));
+        first->~MainWindow();
+        std::memset(static_cast<void*>(storage.get()), 0xff, sizeof(MainWindow));
+        MainWindow second(&ownDoc, &ownRunner);
+        ownDoc.undoStack()->undo();
+        QVERIFY(ownDoc.params().edits.empty());
+        QVERIFY(waitForRun(second));
+        QCOMPARE(second.layerGraphView()->model()->layerCount(), layers);  // the undo reran the pipeline
+        ownDoc.undoStack()->redo();
+        QCOMPARE(ownDoc.params().edits.size(), std::size_t(1));
+        QVERIFY(waitForRun(second));
+        QCOMPARE(second.layerGraphView()->model()->layerCount(), layers - 1);
+        ownDoc.undoStack()->setClean();
+    }
+
+    void cannyThresholdsStayInOrderSoTheWorkCanAlwaysBeSaved()
+    {
+        // Found by ui.stress_session: canny-low above canny-high stopped the pipeline and made Save and
+        // autosave fail ("--canny-low: must be in [0, --canny-high]"), so the work could not be kept.
+        auto* low = qobject_cast<QDoubleSpinBox*>(window->parametersPanel()->editorOf(QStringLiteral("canny-low")));
+        auto* high = qobject_cast<QDoubleSpinBox*>(window->parametersPanel()->editorOf(QStringLiteral("canny-high")));
+        QVERIFY(low && high);
+        const double low0 = doc->params().shape.cannyLow, high0 = doc->params().shape.cannyHigh;
+        const int steps = doc->undoStack()->index();
+        high->setValue(0.3);
+        low->setValue(0.5);  // above the high threshold: stops at it
+        QCOMPARE(doc->params().shape.cannyLow, 0.3);
+        QCOMPARE(low->value(), 0.3);  // the panel shows what the document holds
+        high->setValue(0.1);  // below the low threshold: takes it down, one undo step
+        QCOMPARE(doc->params().shape.cannyHigh, 0.1);
+        QCOMPARE(doc->params().shape.cannyLow, 0.1);
+        QCOMPARE(doc->undoStack()->index(), steps + 3);
+        QVERIFY(window->saveProjectAs(tmp.filePath(QStringLiteral("canny.oaproj"))));
+        QVERIFY(!window->autosaveNow().isEmpty());
+        doc->undoStack()->undo();
+        QCOMPARE(doc->params().shape.cannyHigh, 0.3);
+        QCOMPARE(doc->params().shape.cannyLow, 0.3);
+        doc->undoStack()->undo();
+        doc->undoStack()->undo();
+        QCOMPARE(doc->params().shape.cannyLow, low0);
+        QCOMPARE(doc->params().shape.cannyHigh, high0);
+        QVERIFY(waitForRun(*window));
+        QVERIFY2(!window->shownResult()->layout.sheet.empty(), "the card was not made again");
     }
 
     void exportWritesTheCard()

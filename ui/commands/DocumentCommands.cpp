@@ -3,6 +3,8 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 
+#include <algorithm>
+
 namespace origamic::ui {
 
 SetParameterCommand::SetParameterCommand(StudioDocument* doc, const ParameterInfo& info, double before, double after,
@@ -12,8 +14,42 @@ SetParameterCommand::SetParameterCommand(StudioDocument* doc, const ParameterInf
     setText(QCoreApplication::translate("DocumentCommands", "Set %1 to %2").arg(translatedLabel(info), QString::number(after, 'g', 6)));
 }
 
-void SetParameterCommand::redo() { doc_->setParameter(info_, after_); }
-void SetParameterCommand::undo() { doc_->setParameter(info_, before_); }
+namespace {
+
+const ParameterInfo& cannyLow()
+{
+    static const ParameterInfo& info = *findParameter(QStringLiteral("canny-low"));
+    return info;
+}
+
+const ParameterInfo& cannyHigh()
+{
+    static const ParameterInfo& info = *findParameter(QStringLiteral("canny-high"));
+    return info;
+}
+
+} // namespace
+
+// The pipeline and the project format both refuse canny-low above canny-high (ShapeParams::validate):
+// such a document could be neither made into a card nor saved nor autosaved, so the pair is kept valid
+// here. A low threshold set above the high one stops at it; a high one set below the low one takes the
+// low one down with it, in the same undo step.
+void SetParameterCommand::redo()
+{
+    double value = after_;
+    if (&info_ == &cannyLow()) value = std::min(value, doc_->params().shape.cannyHigh);
+    if (&info_ == &cannyHigh()) {
+        if (!lowBefore_) lowBefore_ = doc_->params().shape.cannyLow;
+        if (doc_->params().shape.cannyLow > value) doc_->setParameter(cannyLow(), value);
+    }
+    doc_->setParameter(info_, value);
+}
+
+void SetParameterCommand::undo()
+{
+    doc_->setParameter(info_, before_);
+    if (lowBefore_ && doc_->params().shape.cannyLow != *lowBefore_) doc_->setParameter(cannyLow(), *lowBefore_);
+}
 
 bool SetParameterCommand::mergeWith(const QUndoCommand* other)
 {

@@ -9,6 +9,10 @@
 
 #include <exception>
 
+#ifdef __linux__
+#include <pthread.h>
+#endif
+
 namespace origamic::ui {
 
 PipelineRunner::PipelineRunner(QObject* parent) : QObject(parent)
@@ -48,6 +52,9 @@ void PipelineRunner::post(std::function<void()> onGuiThread)
 
 void PipelineRunner::loop()
 {
+#ifdef __linux__
+    pthread_setname_np(pthread_self(), workerThreadName);
+#endif
     for (;;) {
         PipelineInput input;
         quint64 generation = 0;

@@ -25,6 +25,9 @@ public:
     explicit PipelineRunner(QObject* parent = nullptr);
     ~PipelineRunner() override;
 
+    /// The worker thread's name (Linux), so a test or a debugger can tell it from VTK's and Qt's threads.
+    static constexpr char workerThreadName[] = "origamic-run";
+
     /// Queues a run; returns its generation. Only the newest queued request runs.
     quint64 request(PipelineInput input);
     bool isBusy() const { return busy_; }

@@ -195,6 +195,7 @@ void MainWindow::buildDocks()
     auto* modelRow = new QHBoxLayout;
     modelRow->addWidget(new QLabel(tr("Model"), modelPanel));
     modelChoice_ = new QComboBox(modelPanel);
+    modelChoice_->setObjectName(QStringLiteral("modelChoice"));
     modelChoice_->setToolTip(tr("The model whose placement the view and the fields edit."));
     modelRow->addWidget(modelChoice_, 1);
     modelRow->addWidget(new QLabel(tr("Offset"), modelPanel));
@@ -435,7 +436,9 @@ void MainWindow::connectDocument()
         doc_->undoStack()->push(new MergeSegmentsCommand(doc_, group));
     });
     connect(graph_, &LayerGraphView::editRequested, this, [this](const GraphEdit& edit) {
-        doc_->undoStack()->push(new GraphEditCommand(doc_->edits(), edit, [this] { doc_->editsChanged(PipelineStage::Layout); }));
+        // The command outlives this window (a language switch rebuilds it): it holds the document, never the window.
+        StudioDocument* doc = doc_;
+        doc->undoStack()->push(new GraphEditCommand(doc->edits(), edit, [doc] { doc->editsChanged(PipelineStage::Layout); }));
     });
     connect(graph_, &LayerGraphView::statusMessage, this, [this](const QString& text) {
         statusBar()->showMessage(text, 8000);

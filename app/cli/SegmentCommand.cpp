@@ -10,6 +10,8 @@
 
 #include <QImage>
 
+#include <new>
+
 namespace origamic::cli {
 
 namespace {
@@ -97,6 +99,10 @@ int runReportingErrors(QTextStream& err, const std::function<int()>& body)
     } catch (const ParameterError& e) {
         err << SegmentCommand::tr("error: %1\n").arg(QString::fromStdString(e.what()));
         return 2;
+    } catch (const std::bad_alloc&) {
+        // Past the up-front checks (the card's rasters, the model's file): say what to lower, not "std::bad_alloc".
+        err << SegmentCommand::tr("error: not enough memory to make this card: use a simplified model, a lower "
+                                  "--px-per-mm or a smaller card\n");
     } catch (const std::exception& e) {
         err << SegmentCommand::tr("error: %1\n").arg(QString::fromStdString(e.what()));
     }

@@ -9,9 +9,11 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <new>
 #include <system_error>
 
 namespace origamic {
@@ -136,7 +138,9 @@ std::string sniffFormat(const std::string& bytes)
 
 } // namespace
 
-Mesh loadMesh(const std::filesystem::path& path)
+namespace {
+
+Mesh loadMeshUnguarded(const std::filesystem::path& path)
 {
     using namespace detail;
     const std::string file = path.string();
@@ -192,6 +196,25 @@ Mesh loadMesh(const std::filesystem::path& path)
     Mesh mesh = buildMesh(std::move(raw), file, reportFormat);
     mesh.name = path.stem().string();
     return mesh;
+}
+
+} // namespace
+
+Mesh loadMesh(const std::filesystem::path& path)
+{
+    try {
+        return loadMeshUnguarded(path);
+    } catch (const std::bad_alloc&) {
+        // A mesh too big for the machine (a 6-million-triangle PLY of 108 MiB peaks at 742 MiB): a message
+        // naming the file, not "std::bad_alloc". What the failed read held is freed by now.
+        std::error_code ec;
+        const double mib = static_cast<double>(std::filesystem::file_size(path, ec)) / double(1 << 20);
+        char size[64];
+        std::snprintf(size, sizeof size, "%.1f MiB", ec ? 0.0 : mib);
+        throw InputError(path.string(), "",
+                         std::string("not enough memory to read this ") + size
+                             + " model (reading takes several times its size): simplify the mesh or close other programs");
+    }
 }
 
 void Mesh::updateClosed()

@@ -6,7 +6,9 @@
 // project reopens to the same state.
 //
 // ORIGAMIC_STRESS_SEED picks the session (default 16), ORIGAMIC_STRESS_ACTIONS its length (default
-// 200); every failure names both, so `ORIGAMIC_STRESS_SEED=S ORIGAMIC_STRESS_ACTIONS=N` replays it.
+// 200); every failure names both, so `ORIGAMIC_STRESS_SEED=S ORIGAMIC_STRESS_ACTIONS=N` replays it (the
+// same actions; what they hit also depends on how far each rerun got). A long run needs Qt Test's
+// 300 s limit raised: QTEST_FUNCTION_TIMEOUT=3600000 (milliseconds).
 
 #include "commands/DocumentCommands.h"
 #include "document/Parameters.h"
@@ -570,6 +572,8 @@ private slots:
             if (did) ++tally[name];
             QVERIFY2(unexpected.isEmpty(), qPrintable(where(action) + QStringLiteral(" (") + name
                                                       + QStringLiteral("): ") + unexpected.join(QLatin1Char('\n'))));
+            if (action % 100 == 0)
+                qInfo("%d actions, %.1f s, %d undo steps", action, clock.elapsed() / 1000.0, static_cast<int>(undo()->count()));
             // Mostly the next edit comes while this one reruns; now and then the card is let finish.
             if (chance(0.1)) {
                 ++waits;

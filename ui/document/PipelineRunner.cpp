@@ -8,6 +8,7 @@
 #include <QPointer>
 
 #include <exception>
+#include <new>
 
 #ifdef __linux__
 #include <pthread.h>
@@ -121,7 +122,10 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
         }
         cacheLayout_ = rev.layout;
     } catch (const std::exception& e) {
-        const QString message = QString::fromStdString(e.what());
+        // The worker's allocation failing says nothing to a user as "std::bad_alloc"; what to lower does.
+        const QString message = dynamic_cast<const std::bad_alloc*>(&e)
+            ? tr("not enough memory to make this card: use a simplified model, a lower resolution or a smaller card")
+            : QString::fromStdString(e.what());
         post([this, generation, message] {
             if (generation != requested_.load()) return;
             busy_ = false;

@@ -361,24 +361,37 @@ class StressSessionTest : public QObject {
         return true;
     }
 
+    /// Tries a few random edits, as a user tries another drag after a refusal, and asks for the first
+    /// the graph accepts through the view's own request (which checks it again).
     bool editGraph()
     {
         LayerGraphView* graph = w()->layerGraphView();
         const LayerGraphModel* model = graph->model();
         if (model->layerCount() < 1) return false;
-        const int node = uniform(1, model->layerCount());
         const int index = undo()->index();
         bool accepted = false;
-        switch (uniform(0, 2)) {
-        case 0: accepted = graph->requestMove(node, uniform(0, model->rankCount())); break;
-        case 1: accepted = graph->requestDelete(node, chance(0.3)); break;
-        default: {
-            std::vector<int> others = model->parents(node);
-            for (int c : model->children(node)) others.push_back(c);
-            std::erase_if(others, [&](int n) { return !model->isLayer(n); });
-            if (others.empty()) return false;
-            accepted = graph->requestMerge(node, others[static_cast<std::size_t>(uniform(0, static_cast<int>(others.size()) - 1))]);
-        }
+        for (int attempt = 0; attempt < 8 && !accepted; ++attempt) {
+            const int node = uniform(1, model->layerCount());
+            switch (uniform(0, 2)) {
+            case 0: {
+                const int rank = uniform(0, model->rankCount());
+                if (model->moveToRank(node, rank)) accepted = graph->requestMove(node, rank);
+                break;
+            }
+            case 1: {
+                const bool remove = chance(0.3);
+                if (model->deleteLayer(node, remove)) accepted = graph->requestDelete(node, remove);
+                break;
+            }
+            default: {
+                std::vector<int> others = model->parents(node);
+                for (int c : model->children(node)) others.push_back(c);
+                std::erase_if(others, [&](int n) { return !model->isLayer(n); });
+                if (others.empty()) break;
+                const int other = others[static_cast<std::size_t>(uniform(0, static_cast<int>(others.size()) - 1))];
+                if (model->mergeLayers(node, other)) accepted = graph->requestMerge(node, other);
+            }
+            }
         }
         if (!accepted || !pushedOne(index)) return false;
         Step s(Step::Kind::GraphEdit);
@@ -406,7 +419,7 @@ class StressSessionTest : public QObject {
 
     bool importModel()
     {
-        if (doc()->models().size() >= 3) return false;
+        if (doc()->models().size() >= 2) return false;  // a second model; a third would slow every rerun
         const QString path = meshes[uniform(0, static_cast<int>(meshes.size()) - 1)];
         const int index = undo()->index();
         if (!w()->importModel(path) || !pushedOne(index)) return false;

@@ -505,17 +505,19 @@ private slots:
         low->setValue(0.5);  // above the high threshold: stops at it
         QCOMPARE(doc->params().shape.cannyLow, 0.3);
         QCOMPARE(low->value(), 0.3);  // the panel shows what the document holds
-        high->setValue(0.1);  // below the low threshold: takes it down, one undo step
-        QCOMPARE(doc->params().shape.cannyHigh, 0.1);
-        QCOMPARE(doc->params().shape.cannyLow, 0.1);
-        QCOMPARE(doc->undoStack()->index(), steps + 3);
+        low->setValue(0.2);
+        high->setValue(0.1);  // below the low threshold: stops at it
+        QCOMPARE(doc->params().shape.cannyHigh, 0.2);
+        QCOMPARE(high->value(), 0.2);
+        QCOMPARE(doc->params().shape.cannyLow, 0.2);
+        QCOMPARE(doc->undoStack()->index(), steps + 4);
         QVERIFY(window->saveProjectAs(tmp.filePath(QStringLiteral("canny.oaproj"))));
         QVERIFY(!window->autosaveNow().isEmpty());
         doc->undoStack()->undo();
         QCOMPARE(doc->params().shape.cannyHigh, 0.3);
-        QCOMPARE(doc->params().shape.cannyLow, 0.3);
-        doc->undoStack()->undo();
-        doc->undoStack()->undo();
+        doc->undoStack()->redo();  // the same stop again
+        QCOMPARE(doc->params().shape.cannyHigh, 0.2);
+        for (int i = 0; i < 4; ++i) doc->undoStack()->undo();
         QCOMPARE(doc->params().shape.cannyLow, low0);
         QCOMPARE(doc->params().shape.cannyHigh, high0);
         QVERIFY(waitForRun(*window));

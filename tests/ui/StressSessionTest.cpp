@@ -194,7 +194,10 @@ class StressSessionTest : public QObject {
     std::vector<Step> steps;  ///< Since startFile was opened.
     QStringList meshes;
     QMap<QString, int> tally;  ///< Actions done, by name.
-    int saves = 0, exports = 0, refusedExports = 0, waits = 0;
+    int saves = 0, exports = 0, refusedExports = 0, waits = 0, replays = 0, replayedSteps = 0;
+    OutcomeWatch* sessionWatch = nullptr;  ///< The studio's newest outcome.
+    QByteArray lastReplayedSvg;  ///< The session's card at the last replay check.
+    double lastEdited = 0;  ///< The value the parameters panel reported last.
 
     QString where(int action) const
     {
@@ -219,6 +222,10 @@ class StressSessionTest : public QObject {
             return buttons.testFlag(QMessageBox::Discard) ? QMessageBox::Discard : QMessageBox::Ok;
         });
         window->setFileChooser([](bool, const QString&, const QString&) { return QString(); });
+        // What the user asked for, which the command keeps even when the document takes less (canny-low
+        // above canny-high stops at it) or nothing (a drag back to where it started).
+        connect(window->parametersPanel(), &ParametersPanel::parameterEdited, this,
+                [this](const ParameterInfo*, double value, quint64) { lastEdited = value; });
     }
 
     /// Value for a parameter: mostly near its default, sometimes anywhere in its range. The card's size
@@ -256,7 +263,7 @@ class StressSessionTest : public QObject {
         if (!pushedOne(index)) return false;
         Step s(Step::Kind::Parameter);
         s.key = QLatin1String(info.key);
-        s.value = info.get(doc()->params());
+        s.value = lastEdited;
         steps.push_back(s);
         return true;
     }
@@ -284,7 +291,7 @@ class StressSessionTest : public QObject {
         if (!pushedOne(index)) return false;
         Step s(Step::Kind::Parameter);
         s.key = QLatin1String(info->key);
-        s.value = info->get(doc()->params());
+        s.value = lastEdited;
         steps.push_back(s);
         return true;
     }
@@ -448,9 +455,48 @@ class StressSessionTest : public QObject {
         return studio->window() != old;
     }
 
-    /// Save As, then open what was saved: the reopened document must be the one saved.
+    /// The history since startFile, given to a fresh window from the same start, must give the same undo
+    /// stack, the same document and the same card (SVG bytes) as the session has now, its rerun finished.
+    void checkReplay(int action)
+    {
+        QVERIFY2(waitIdle(studio->runner()), qPrintable(where(action) + QStringLiteral(": the rerun never finished")));
+        QTest::qWait(50);  // anything still queued from a stale run arrives now
+        StudioDocument replayDoc;
+        PipelineRunner replayRunner;
+        OutcomeWatch replayed(&replayRunner);
+        MainWindow fresh(&replayDoc, &replayRunner);
+        fresh.setPrompt([this](const QString& title, const QString& text, QMessageBox::StandardButtons) {
+            unexpected << QStringLiteral("replay: ") + title + QStringLiteral(": ") + text;
+            return QMessageBox::Ok;
+        });
+        fresh.resize(1400, 900);
+        fresh.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&fresh));
+        replayDoc.reset({}, startParams, QString());
+        QVERIFY(fresh.openFile(startFile));
+        replay(fresh, replayDoc);
+        QVERIFY2(waitIdle(&replayRunner), qPrintable(where(action) + QStringLiteral(": the replay's last run never finished")));
+        QTest::qWait(50);
+        QVERIFY2(unexpected.isEmpty(), qPrintable(where(action) + QStringLiteral(": ") + unexpected.join(QLatin1Char('\n'))));
+        QCOMPARE(replayDoc.undoStack()->index(), undo()->index());
+        QCOMPARE(replayDoc.undoStack()->count(), undo()->count());
+        QCOMPARE(stateOf(replayDoc), stateOf(*doc()));
+        const QString mine = tmp.filePath(QStringLiteral("session-%1.svg").arg(action));
+        const QString theirs = tmp.filePath(QStringLiteral("replayed-%1.svg").arg(action));
+        lastReplayedSvg = svgOf(sessionWatch->last(), mine);
+        QVERIFY2(lastReplayedSvg == svgOf(replayed.last(), theirs),
+                 qPrintable(where(action) + QStringLiteral(": the replayed history made another card (%1 vs %2)").arg(mine, theirs)));
+        ++replays;
+        replayedSteps += static_cast<int>(steps.size());
+        replayDoc.undoStack()->setClean();
+    }
+
+    /// Save As, then open what was saved: the reopened document must be the one saved. Opening clears the
+    /// undo history, so the history so far is replayed and checked first.
     bool saveAndReopen(int action)
     {
+        checkReplay(action);
+        if (QTest::currentTestFailed()) return false;
         const QString path = tmp.filePath(QStringLiteral("session-%1.oaproj").arg(++saves));
         const QString before = stateOf(*doc());
         if (!w()->saveProjectAs(path)) return false;
@@ -490,12 +536,9 @@ class StressSessionTest : public QObject {
     {
         for (const Step& s : steps) {
             switch (s.kind) {
-            case Step::Kind::Parameter: {
-                QWidget* editor = window.parametersPanel()->editorOf(s.key);
-                if (auto* spin = qobject_cast<QDoubleSpinBox*>(editor)) spin->setValue(s.value);
-                else if (auto* combo = qobject_cast<QComboBox*>(editor)) combo->setCurrentIndex(static_cast<int>(s.value));
+            case Step::Kind::Parameter:  // as the panel reports an edit: one command, even one that changes nothing
+                emit window.parametersPanel()->parameterEdited(findParameter(s.key), s.value, 0);
                 break;
-            }
             case Step::Kind::Light: emit window.modelLightView()->lightChanged(s.vector.x, s.vector.y, s.vector.z); break;
             case Step::Kind::Rotation:
                 window.findChild<QComboBox*>(QStringLiteral("modelChoice"))->setCurrentIndex(s.model);
@@ -553,12 +596,13 @@ private slots:
         startFile = QStringLiteral(ORIGAMIC_SAMPLE_MODEL);
         QVERIFY(w()->openFile(startFile));
         OutcomeWatch session(studio->runner());
+        sessionWatch = &session;
         QVERIFY2(waitIdle(studio->runner()), "the first run did not finish");
 
         const std::vector<std::pair<int, const char*>> weights{
             {14, "parameter"}, {8, "slider drag"}, {8, "light drag"}, {5, "rotation drag"}, {8, "merge"},
             {10, "graph edit"}, {8, "undo burst"}, {6, "redo burst"}, {2, "import"}, {2, "choose model"},
-            {2, "language"}, {2, "save and reopen"}, {3, "export"}};
+            {2, "language"}, {1, "save and reopen"}, {3, "export"}};
         int total = 0;
         for (const auto& [weight, name] : weights) total += weight;
         for (int action = 1; action <= actions; ++action) {
@@ -582,13 +626,14 @@ private slots:
             case 11: did = saveAndReopen(action); break;
             default: did = exportCard(); break;
             }
+            if (QTest::currentTestFailed()) return;  // a replay check inside the action failed
             if (did) ++tally[name];
             QVERIFY2(unexpected.isEmpty(), qPrintable(where(action) + QStringLiteral(" (") + name
                                                       + QStringLiteral("): ") + unexpected.join(QLatin1Char('\n'))));
             if (action % 100 == 0)
                 qInfo("%d actions, %.1f s, %d undo steps", action, clock.elapsed() / 1000.0, static_cast<int>(undo()->count()));
             // Mostly the next edit comes while this one reruns; now and then the card is let finish.
-            if (chance(0.1)) {
+            if (chance(0.08)) {
                 ++waits;
                 QVERIFY2(waitIdle(studio->runner()), qPrintable(where(action) + QStringLiteral(": the rerun never finished")));
             } else {
@@ -600,41 +645,16 @@ private slots:
         QVERIFY(!studio->runner()->isBusy());
         QCOMPARE(workerThreads(), threadsBefore + 1);  // language switches rebuilt windows, never runners
 
-        // The same history, given to a fresh window from the same start.
-        studio->switchLanguage(QString());  // both cards exported in one language
-        {
-            StudioDocument replayDoc;
-            PipelineRunner replayRunner;
-            OutcomeWatch replayed(&replayRunner);
-            MainWindow fresh(&replayDoc, &replayRunner);
-            fresh.setPrompt([this](const QString& title, const QString& text, QMessageBox::StandardButtons) {
-                unexpected << QStringLiteral("replay: ") + title + QStringLiteral(": ") + text;
-                return QMessageBox::Ok;
-            });
-            fresh.resize(1400, 900);
-            fresh.show();
-            QVERIFY(QTest::qWaitForWindowExposed(&fresh));
-            replayDoc.reset({}, startParams, QString());
-            QVERIFY(fresh.openFile(startFile));
-            replay(fresh, replayDoc);
-            QVERIFY2(waitIdle(&replayRunner), "the replayed session's last run never finished");
-            QTest::qWait(100);
-            QVERIFY2(unexpected.isEmpty(), qPrintable(unexpected.join(QLatin1Char('\n'))));
-            QCOMPARE(replayDoc.undoStack()->index(), undo()->index());
-            QCOMPARE(replayDoc.undoStack()->count(), undo()->count());
-            QCOMPARE(stateOf(replayDoc), stateOf(*doc()));
-            const QByteArray mine = svgOf(session.last(), tmp.filePath(QStringLiteral("session.svg")));
-            const QByteArray theirs = svgOf(replayed.last(), tmp.filePath(QStringLiteral("replayed.svg")));
-            QVERIFY2(mine == theirs, qPrintable(where(actions) + QStringLiteral(": the replayed history made another card (")
-                                                + tmp.filePath(QStringLiteral("session.svg")) + QStringLiteral(" vs replayed.svg)")));
-            if (session.last().card && session.last().card->rigid()) {
-                QVERIFY(w()->exportCard(tmp.filePath(QStringLiteral("exported.svg"))));
-                QCOMPARE(fileBytes(tmp.filePath(QStringLiteral("exported.svg"))), mine);  // File › Export writes the same
-            }
-            qInfo("final card: %s, %d steps replayed", session.last().card ? (session.last().card->rigid() ? "rigid" : "not rigid") : "failed",
-                  static_cast<int>(steps.size()));
-            replayDoc.undoStack()->setClean();
+        studio->switchLanguage(QString());  // File › Export below writes the English legend, as svgOf does now
+        checkReplay(actions);
+        if (QTest::currentTestFailed()) return;
+        if (sessionWatch->last().card && sessionWatch->last().card->rigid()) {
+            QVERIFY(w()->exportCard(tmp.filePath(QStringLiteral("exported.svg"))));
+            QCOMPARE(fileBytes(tmp.filePath(QStringLiteral("exported.svg"))), lastReplayedSvg);  // File › Export writes the same
         }
+        qInfo("final card: %s; %d replays, %d steps replayed in all", sessionWatch->last().card
+                  ? (sessionWatch->last().card->rigid() ? "rigid" : "not rigid") : "failed",
+              replays, replayedSteps);
 
         // The project saved at the end opens to the same state, and saved again is the same file.
         const QString last = tmp.filePath(QStringLiteral("final.oaproj"));

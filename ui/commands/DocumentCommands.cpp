@@ -31,25 +31,17 @@ const ParameterInfo& cannyHigh()
 } // namespace
 
 // The pipeline and the project format both refuse canny-low above canny-high (ShapeParams::validate):
-// such a document could be neither made into a card nor saved nor autosaved, so the pair is kept valid
-// here. A low threshold set above the high one stops at it; a high one set below the low one takes the
-// low one down with it, in the same undo step.
+// such a document could be neither made into a card nor saved nor autosaved, so each threshold stops at
+// the other. Only this parameter changes, so a merged slider drag and its undo stay one plain step.
 void SetParameterCommand::redo()
 {
     double value = after_;
     if (&info_ == &cannyLow()) value = std::min(value, doc_->params().shape.cannyHigh);
-    if (&info_ == &cannyHigh()) {
-        if (!lowBefore_) lowBefore_ = doc_->params().shape.cannyLow;
-        if (doc_->params().shape.cannyLow > value) doc_->setParameter(cannyLow(), value);
-    }
+    if (&info_ == &cannyHigh()) value = std::max(value, doc_->params().shape.cannyLow);
     doc_->setParameter(info_, value);
 }
 
-void SetParameterCommand::undo()
-{
-    doc_->setParameter(info_, before_);
-    if (lowBefore_ && doc_->params().shape.cannyLow != *lowBefore_) doc_->setParameter(cannyLow(), *lowBefore_);
-}
+void SetParameterCommand::undo() { doc_->setParameter(info_, before_); }
 
 bool SetParameterCommand::mergeWith(const QUndoCommand* other)
 {

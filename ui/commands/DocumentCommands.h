@@ -7,8 +7,6 @@
 
 #include <QUndoCommand>
 
-#include <optional>
-
 namespace origamic::ui {
 
 class SetParameterCommand : public QUndoCommand {
@@ -24,7 +22,6 @@ private:
     const ParameterInfo& info_;
     double before_, after_;
     quint64 gesture_;
-    std::optional<double> lowBefore_;  ///< canny-high only: canny-low before the first redo lowered it.
 };
 
 class SetLightCommand : public QUndoCommand {

@@ -60,14 +60,16 @@ QByteArray fileBytes(const QString& path)
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-/// Threads of this process named as the pipeline worker names itself (PipelineRunner::loop).
-int workerThreads()
+/// Whether a thread of this process with kernel id `tid` is still running.
+bool threadAlive(long tid) { return tid > 0 && QFileInfo::exists(QStringLiteral("/proc/self/task/%1").arg(tid)); }
+
+/// The runner's worker thread id, once the worker has started.
+long workerOf(const PipelineRunner& runner)
 {
-    int n = 0;
-    for (const QString& task : QDir(QStringLiteral("/proc/self/task")).entryList(QDir::Dirs | QDir::NoDotAndDotDot))
-        if (fileBytes(QStringLiteral("/proc/self/task/%1/comm").arg(task)).trimmed() == PipelineRunner::workerThreadName)
-            ++n;
-    return n;
+    QElapsedTimer t;
+    t.start();
+    while (runner.workerThreadId() == 0 && t.elapsed() < 10000) QTest::qWait(5);
+    return runner.workerThreadId();
 }
 
 QString number(double v) { return QString::number(v, 'g', 17); }
@@ -198,6 +200,7 @@ class StressSessionTest : public QObject {
     OutcomeWatch* sessionWatch = nullptr;  ///< The studio's newest outcome.
     QByteArray lastReplayedSvg;  ///< The session's card at the last replay check.
     double lastEdited = 0;  ///< The value the parameters panel reported last.
+    long replayWorker = 0;  ///< The last replay runner's worker thread.
 
     QString where(int action) const
     {
@@ -489,6 +492,7 @@ class StressSessionTest : public QObject {
         ++replays;
         replayedSteps += static_cast<int>(steps.size());
         replayDoc.undoStack()->setClean();
+        replayWorker = workerOf(replayRunner);
     }
 
     /// Save As, then open what was saved: the reopened document must be the one saved. Opening clears the
@@ -497,6 +501,10 @@ class StressSessionTest : public QObject {
     {
         checkReplay(action);
         if (QTest::currentTestFailed()) return false;
+        if (threadAlive(replayWorker)) {
+            unexpected << where(action) + QStringLiteral(": the replay window's worker outlived its runner");
+            return false;
+        }
         const QString path = tmp.filePath(QStringLiteral("session-%1.oaproj").arg(++saves));
         const QString before = stateOf(*doc());
         if (!w()->saveProjectAs(path)) return false;
@@ -583,9 +591,9 @@ private slots:
     {
         QElapsedTimer clock;
         clock.start();
-        const int threadsBefore = workerThreads();
         studio = new Studio;
-        QCOMPARE(workerThreads(), threadsBefore + 1);
+        const long worker = workerOf(*studio->runner());
+        QVERIFY(threadAlive(worker));
         watchWindow(w());
         connect(studio, &Studio::windowRebuilt, this, [this](MainWindow* window) { watchWindow(window); });
         w()->resize(1400, 900);
@@ -643,11 +651,13 @@ private slots:
         QVERIFY2(waitIdle(studio->runner()), qPrintable(where(actions) + QStringLiteral(": the last rerun never finished")));
         QTest::qWait(100);  // anything still queued from a stale run would arrive now
         QVERIFY(!studio->runner()->isBusy());
-        QCOMPARE(workerThreads(), threadsBefore + 1);  // language switches rebuilt windows, never runners
+        QCOMPARE(studio->runner()->workerThreadId(), worker);  // language switches rebuilt windows, never the runner
+        QVERIFY(threadAlive(worker));
 
         studio->switchLanguage(QString());  // File › Export below writes the English legend, as svgOf does now
         checkReplay(actions);
         if (QTest::currentTestFailed()) return;
+        QVERIFY2(!threadAlive(replayWorker), "the replay window's worker outlived its runner");
         if (sessionWatch->last().card && sessionWatch->last().card->rigid()) {
             QVERIFY(w()->exportCard(tmp.filePath(QStringLiteral("exported.svg"))));
             QCOMPARE(fileBytes(tmp.filePath(QStringLiteral("exported.svg"))), lastReplayedSvg);  // File › Export writes the same
@@ -670,7 +680,7 @@ private slots:
             QCOMPARE(fileBytes(again), fileBytes(last));
             QVERIFY(waitIdle(&reopenedRunner));
         }
-        QCOMPARE(workerThreads(), threadsBefore + 1);
+        QVERIFY(threadAlive(worker));
 
         QStringList done;
         for (auto it = tally.cbegin(); it != tally.cend(); ++it) done << QStringLiteral("%1 %2").arg(it.key()).arg(it.value());
@@ -680,7 +690,7 @@ private slots:
         undo()->setClean();
         delete studio;
         studio = nullptr;
-        QCOMPARE(workerThreads(), threadsBefore);  // the worker was joined with its studio
+        QVERIFY2(!threadAlive(worker), "the studio's worker outlived it");  // joined by the runner's destructor
     }
 };
 

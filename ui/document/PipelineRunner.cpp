@@ -12,6 +12,7 @@
 
 #ifdef __linux__
 #include <pthread.h>
+#include <unistd.h>
 #endif
 
 namespace origamic::ui {
@@ -55,6 +56,7 @@ void PipelineRunner::loop()
 {
 #ifdef __linux__
     pthread_setname_np(pthread_self(), workerThreadName);
+    workerTid_ = static_cast<long>(gettid());
 #endif
     for (;;) {
         PipelineInput input;

@@ -25,8 +25,11 @@ public:
     explicit PipelineRunner(QObject* parent = nullptr);
     ~PipelineRunner() override;
 
-    /// The worker thread's name (Linux), so a test or a debugger can tell it from VTK's and Qt's threads.
+    /// The worker thread's name (Linux), so a debugger or top tells it from VTK's and Qt's threads; the
+    /// thread pools it starts inherit it.
     static constexpr char workerThreadName[] = "origamic-run";
+    /// The worker's kernel thread id (Linux; 0 until it has started), so a test can see it end with the runner.
+    long workerThreadId() const { return workerTid_.load(); }
 
     /// Queues a run; returns its generation. Only the newest queued request runs.
     quint64 request(PipelineInput input);
@@ -56,6 +59,7 @@ private:
     std::optional<PipelineInput> pending_;
     bool stop_ = false;
     std::atomic<quint64> requested_{0};
+    std::atomic<long> workerTid_{0};
     std::thread worker_;
 
     // Worker-thread cache: the stages kept between runs and the revisions they were made from.

@@ -8,6 +8,12 @@
 #include <QPointer>
 
 #include <exception>
+#include <new>
+
+#ifdef __linux__
+#include <pthread.h>
+#include <unistd.h>
+#endif
 
 namespace origamic::ui {
 
@@ -48,6 +54,10 @@ void PipelineRunner::post(std::function<void()> onGuiThread)
 
 void PipelineRunner::loop()
 {
+#ifdef __linux__
+    pthread_setname_np(pthread_self(), workerThreadName);
+    workerTid_ = static_cast<long>(gettid());
+#endif
     for (;;) {
         PipelineInput input;
         quint64 generation = 0;
@@ -114,7 +124,10 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
         }
         cacheLayout_ = rev.layout;
     } catch (const std::exception& e) {
-        const QString message = QString::fromStdString(e.what());
+        // The worker's allocation failing says nothing to a user as "std::bad_alloc"; what to lower does.
+        const QString message = dynamic_cast<const std::bad_alloc*>(&e)
+            ? tr("not enough memory to make this card: use a simplified model, a lower resolution or a smaller card")
+            : QString::fromStdString(e.what());
         post([this, generation, message] {
             if (generation != requested_.load()) return;
             busy_ = false;

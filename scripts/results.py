@@ -249,7 +249,12 @@ doc += ["## The light decides the layers", "",
         "to try when a card comes out flat.", "",
         "| light | " + " | ".join(name for name, _, _ in models) + " |",
         "|---|" + "---|" * len(models), *light_rows, "",
-        "## What holds each layer", "", *hold_sections]
+        ]
+# The suggestion search's section comes from scripts/suggest_results.py; it stays as it was measured.
+kept_suggest = re.search(r"^## Suggestions: .*?(?=^## )", previous, re.S | re.M)
+if kept_suggest:
+    doc += [kept_suggest.group(0).rstrip("\n"), ""]
+doc += ["## What holds each layer", "", *hold_sections]
 (root / "docs" / "results.md").write_text("\n".join(doc) + "\n")
 print("\n".join(rows + before_rows + other_rows))
 sys.exit(0)

@@ -94,7 +94,8 @@ Commands:
         <location line="+7"/>
         <source>  suggest    search the light and the placement for the best cards, with a contact sheet
 </source>
-        <translation type="unfinished"></translation>
+        <translation>  suggest    搜索光源和摆放方式，找出最好的卡片，并生成缩略图总览
+</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -142,12 +143,12 @@ Commands:
 <context>
     <name>DocumentCommands</name>
     <message>
-        <location filename="../ui/commands/DocumentCommands.cpp" line="+12"/>
+        <location filename="../ui/commands/DocumentCommands.cpp" line="+14"/>
         <source>Set %1 to %2</source>
         <translation>将%1设为 %2</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+44"/>
         <source>Move the light to (%1, %2, %3)</source>
         <translation>将光源移至 (%1, %2, %3)</translation>
     </message>
@@ -336,12 +337,12 @@ repeatable, applied in the order given, before the refinement):
     <message>
         <location line="-160"/>
         <source>%1: cannot read %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法读取 %2</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>%1: %2 is not a suggestion written by origamic suggest</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 不是 origamic suggest 写出的建议</translation>
     </message>
     <message>
         <location line="+14"/>
@@ -354,7 +355,10 @@ repeatable, applied in the order given, before the refinement):
   --from-suggestion DIR       remake the card of DIR (DIR/N written by origamic suggest) from its
                               suggestion.json; options after it override its parameters
 </source>
-        <translation type="unfinished"></translation>
+        <translation>建议（origamic suggest）：
+  --from-suggestion DIR       按 DIR（origamic suggest 写出的 DIR/N）中的 suggestion.json
+                              重新生成其卡片；其后的选项覆盖其参数
+</translation>
     </message>
     <message>
         <location line="+59"/>
@@ -861,7 +865,7 @@ repeatable, applied in the order given, before the refinement):
 <context>
     <name>SegmentCommand</name>
     <message>
-        <location filename="../app/cli/SegmentCommand.cpp" line="+30"/>
+        <location filename="../app/cli/SegmentCommand.cpp" line="+32"/>
         <source>--light: the direction must not be zero</source>
         <translation>--light：方向不能为零向量</translation>
     </message>
@@ -933,14 +937,14 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location line="+10"/>
         <location line="+2"/>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>error: %1
 </source>
         <translation>错误：%1
 </translation>
     </message>
     <message>
-        <location line="-60"/>
+        <location line="-64"/>
         <source>unknown option %1</source>
         <translation>未知选项 %1</translation>
     </message>
@@ -950,7 +954,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>只能指定一个 MODEL，“%1”是第二个</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+101"/>
         <source>no MODEL given: using the bundled Stanford bunny (%1)
 </source>
         <translation>未指定 MODEL：使用随附的斯坦福兔子模型（%1）
@@ -962,12 +966,19 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>未指定输出文件（-o segments.png）</translation>
     </message>
     <message>
-        <location line="-94"/>
+        <location line="-98"/>
         <source>--canny-low (%1) must not exceed --canny-high (%2)</source>
         <translation>--canny-low（%1）不得大于 --canny-high（%2）</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+50"/>
+        <source>error: not enough memory to make this card: use a simplified model, a lower --px-per-mm or a smaller card
+</source>
+        <translation>错误：内存不足，无法制作这张卡片：请使用简化的模型、较低的 --px-per-mm 或较小的卡片
+</translation>
+    </message>
+    <message>
+        <location line="+58"/>
         <source>read %1: %2, %3 (%4, %5 degenerate skipped) in %6 ms
 </source>
         <translation>已读取 %1：%2，%3（%4，跳过 %5 个退化三角形），耗时 %6 ms
@@ -1109,7 +1120,12 @@ mode and kappa for the best rigid cards of MODEL (default: the bundled bunny), a
 (card.svg, card.png, report.json, suggestion.json) and DIR/contact-sheet.png.
 
 </source>
-        <translation type="unfinished"></translation>
+        <translation>用法：origamic suggest [MODEL] [选项] -o DIR
+在光源、明暗阈值 k、模型绕竖直轴的转动、深度模式和 kappa 中搜索 MODEL（默认：随附的兔子）
+最好的刚性卡片，并写出 DIR/1..N（card.svg、card.png、report.json、suggestion.json）
+和 DIR/contact-sheet.png。
+
+</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -1127,95 +1143,113 @@ Search:
   -o, --output DIR      the directory to write
 Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigid card found.
 </source>
-        <translation type="unfinished"></translation>
+        <translation>图层与布局：origamic generate 的选项（--depth-mode、--kappa、--epsilon……）设定搜索的起点
+及保持不变的参数。
+搜索：
+  -n N                  写出的建议数（默认 6）
+  --candidates N        粗搜索的候选数；第一个是给定的参数（默认 48）
+  --full N              以完整分辨率重算的最佳候选数（默认：6 和 N 中较大者）
+  --coarse S            粗搜索以 --px-per-mm 的 S 倍运行（默认 0.5）
+  --max-turn DEG        模型向两侧最多转动 DEG 度，0..30（默认 30）
+  --min-distance DEG    建议之间至少相距：光源夹角 + 转动之差 + 每单位 k 计 50
+                        + 不同深度模式计 10 + 每毫米 kappa 计 2（默认 20）
+  --threads N           工作线程数（默认：每个核心一个）
+  -o, --output DIR      要写入的目录
+退出状态：0 已写出建议，1 输入文件有误，2 参数有误，3 找不到刚性卡片。
+</translation>
     </message>
     <message>
         <location line="+40"/>
         <source>--merge: not with suggest, the segments change with every light</source>
-        <translation type="unfinished"></translation>
+        <translation>--merge：不能与 suggest 一起使用，区块随每个光源而变</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>no output directory given (-o DIR)</source>
-        <translation type="unfinished"></translation>
+        <translation>未给出输出目录（-o DIR）</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>--full (%1) must not exceed --candidates (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>--full（%1）不得超过 --candidates（%2）</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>-n (%1) must not exceed --full (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>-n（%1）不得超过 --full（%2）</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>no MODEL given: using the bundled Stanford bunny (%1)
 </source>
-        <translation type="unfinished">未指定 MODEL：使用随附的斯坦福兔子模型（%1）
+        <translation>未指定 MODEL：使用随附的斯坦福兔子模型（%1）
 </translation>
     </message>
     <message numerus="yes">
         <location line="+13"/>
         <source>error: none of the %n candidate(s) made a rigid card</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>错误：%n 个候选都没有做出刚性卡片</numerusform>
         </translation>
     </message>
     <message>
         <location line="+4"/>
         <source>%1 candidates, %2 at full resolution, in %3 s
 </source>
-        <translation type="unfinished"></translation>
+        <translation>%1 个候选，其中 %2 个以完整分辨率计算，用时 %3 s
+</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>score = L + 0.5*D + 2*rho + 2*IoU + 0.5*min(w, 3 mm)/3 mm - 0.25*C/m: L layers of at least 1 % of the card, D their distinct distances, rho depth agreement, IoU silhouette IoU, w narrowest connection, C cut length; rigid cards only
 </source>
-        <translation type="unfinished"></translation>
+        <translation>分数 = L + 0.5*D + 2*rho + 2*IoU + 0.5*min(w, 3 mm)/3 mm - 0.25*C/m：L 为占卡片至少 1 % 的图层数，D 为其不同距离数，rho 为深度一致度，IoU 为剪影 IoU，w 为最窄的连接，C 为切割线长度；只计刚性卡片
+</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>rank  score  layers  distances  agreement  IoU    light               k     turn  depth mode    kappa
 </source>
-        <translation type="unfinished"></translation>
+        <translation>名次  分数   图层    距离       一致度     IoU    光源                k     转动  深度模式      kappa
+</translation>
     </message>
     <message>
         <location line="+48"/>
         <source>error: could not write %1
 </source>
-        <translation type="unfinished">错误：无法写入 %1
+        <translation>错误：无法写入 %1
 </translation>
     </message>
     <message>
         <location line="+3"/>
         <source>      generate options: %1
 </source>
-        <translation type="unfinished"></translation>
+        <translation>      generate 选项：%1
+</translation>
     </message>
     <message numerus="yes">
         <location line="+3"/>
         <source>%1. score %2: %n layer(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1. 分数 %2：%n 个图层</numerusform>
         </translation>
     </message>
     <message>
         <location line="+4"/>
         <source>light %1, k %2, turn %3°</source>
-        <translation type="unfinished"></translation>
+        <translation>光源 %1，k %2，转动 %3°</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>%1, kappa %2 mm, agreement %3, IoU %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1，kappa %2 mm，一致度 %3，IoU %4</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>wrote %1 and %2
 </source>
-        <translation type="unfinished"></translation>
+        <translation>已写出 %1 和 %2
+</translation>
     </message>
 </context>
 <context>
@@ -1259,37 +1293,37 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
     <message>
         <location filename="../ui/graph/LayerGraphModel.cpp" line="+97"/>
         <source>stands on the ground</source>
-        <translation type="unfinished">立于地板上</translation>
+        <translation>立于地板上</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>on a strip to the ground</source>
-        <translation type="unfinished"></translation>
+        <translation>立于通向地板的支撑条上</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>on a support strip hiding %1 mm²</source>
-        <translation type="unfinished"></translation>
+        <translation>立于支撑条上，遮住 %1 mm²</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>on layer %1&apos;s shelf</source>
-        <translation type="unfinished"></translation>
+        <translation>立于图层 %1 的台阶上</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>held by its connections</source>
-        <translation type="unfinished"></translation>
+        <translation>由其连接固定</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>nothing holds it</source>
-        <translation type="unfinished">没有任何结构支撑它</translation>
+        <translation>没有任何结构支撑它</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>hidden by the layers in front</source>
-        <translation type="unfinished"></translation>
+        <translation>被前方的图层遮住</translation>
     </message>
     <message>
         <location line="+122"/>
@@ -1489,7 +1523,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
     <message>
         <location line="+1"/>
         <source>in card layer %1, %2</source>
-        <translation type="unfinished"></translation>
+        <translation>在卡片图层 %1 中，%2</translation>
     </message>
     <message>
         <location line="+179"/>
@@ -1577,7 +1611,8 @@ The refinement made it part of the card&apos;s layer %1.</source>
         <location line="+1"/>
         <source>
 Held in the card: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>
+在卡片中：%1</translation>
     </message>
     <message>
         <location line="+130"/>
@@ -1812,7 +1847,7 @@ Moving patches: %1</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>The model whose placement the view and the fields edit.</source>
         <translation>视图与各栏位所编辑其位置的模型。</translation>
     </message>
@@ -1859,7 +1894,7 @@ Moving patches: %1</source>
     <message>
         <location line="+5"/>
         <source>Suggestions</source>
-        <translation type="unfinished"></translation>
+        <translation>建议</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1904,13 +1939,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+435"/>
+        <location line="+437"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-431"/>
+        <location line="-433"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -2025,7 +2060,7 @@ Moving patches: %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+102"/>
+        <location line="+104"/>
         <source>No model: use File › Import Model</source>
         <translation>没有模型：请使用 文件 › 导入模型</translation>
     </message>
@@ -2377,6 +2412,14 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
     </message>
 </context>
 <context>
+    <name>origamic::ui::PipelineRunner</name>
+    <message>
+        <location filename="../ui/document/PipelineRunner.cpp" line="+129"/>
+        <source>not enough memory to make this card: use a simplified model, a lower resolution or a smaller card</source>
+        <translation>内存不足，无法制作这张卡片：请使用简化的模型、较低的分辨率或较小的卡片</translation>
+    </message>
+</context>
+<context>
     <name>origamic::ui::PopupPreview</name>
     <message>
         <location filename="../ui/views/PopupPreview.cpp" line="+436"/>
@@ -2448,68 +2491,68 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
     <message>
         <location filename="../ui/views/SuggestionsPanel.cpp" line="+47"/>
         <source>Suggest</source>
-        <translation type="unfinished"></translation>
+        <translation>搜索建议</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>取消</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Search the light, k, a turn of the model, the depth mode and κ for the best rigid cards.</source>
-        <translation type="unfinished"></translation>
+        <translation>在光源、k、模型转动、深度模式和 κ 中搜索最好的刚性卡片。</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Click a suggestion to apply its parameters (one undo step).</source>
-        <translation type="unfinished"></translation>
+        <translation>点击一个建议即应用其参数（一步撤销）。</translation>
     </message>
     <message>
         <location line="+36"/>
         <source>Searching…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在搜索…</translation>
     </message>
     <message>
         <location line="+43"/>
         <source>score %1</source>
-        <translation type="unfinished"></translation>
+        <translation>分数 %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>light %1,%2,%3, k %4, turn %5°</source>
-        <translation type="unfinished"></translation>
+        <translation>光源 %1,%2,%3，k %4，转动 %5°</translation>
     </message>
     <message numerus="yes">
         <location line="+18"/>
         <source>Cancelled: %n card(s) found.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已取消：找到 %n 张卡片。</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n suggestion(s), best first.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n 个建议，最好的在前。</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <location line="+9"/>
         <source>Current card: score %1, %n layer(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>当前卡片：分数 %1，%n 个图层</numerusform>
         </translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Current card: not rigid</source>
-        <translation type="unfinished"></translation>
+        <translation>当前卡片：非刚性</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Apply suggestion %1</source>
-        <translation type="unfinished"></translation>
+        <translation>应用建议 %1</translation>
     </message>
 </context>
 <context>

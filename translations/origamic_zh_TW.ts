@@ -94,7 +94,8 @@ Commands:
         <location line="+7"/>
         <source>  suggest    search the light and the placement for the best cards, with a contact sheet
 </source>
-        <translation type="unfinished"></translation>
+        <translation>  suggest    搜尋光源和擺放方式，找出最好的卡片，並產生縮圖總覽
+</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -142,12 +143,12 @@ Commands:
 <context>
     <name>DocumentCommands</name>
     <message>
-        <location filename="../ui/commands/DocumentCommands.cpp" line="+12"/>
+        <location filename="../ui/commands/DocumentCommands.cpp" line="+14"/>
         <source>Set %1 to %2</source>
         <translation>將%1設為 %2</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+44"/>
         <source>Move the light to (%1, %2, %3)</source>
         <translation>將光源移至 (%1, %2, %3)</translation>
     </message>
@@ -336,12 +337,12 @@ repeatable, applied in the order given, before the refinement):
     <message>
         <location line="-160"/>
         <source>%1: cannot read %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：無法讀取 %2</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>%1: %2 is not a suggestion written by origamic suggest</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 不是 origamic suggest 寫出的建議</translation>
     </message>
     <message>
         <location line="+14"/>
@@ -354,7 +355,10 @@ repeatable, applied in the order given, before the refinement):
   --from-suggestion DIR       remake the card of DIR (DIR/N written by origamic suggest) from its
                               suggestion.json; options after it override its parameters
 </source>
-        <translation type="unfinished"></translation>
+        <translation>建議（origamic suggest）：
+  --from-suggestion DIR       依 DIR（origamic suggest 寫出的 DIR/N）中的 suggestion.json
+                              重新產生其卡片；其後的選項覆蓋其參數
+</translation>
     </message>
     <message>
         <location line="+59"/>
@@ -861,7 +865,7 @@ repeatable, applied in the order given, before the refinement):
 <context>
     <name>SegmentCommand</name>
     <message>
-        <location filename="../app/cli/SegmentCommand.cpp" line="+30"/>
+        <location filename="../app/cli/SegmentCommand.cpp" line="+32"/>
         <source>--light: the direction must not be zero</source>
         <translation>--light：方向不能為零向量</translation>
     </message>
@@ -933,14 +937,14 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
     <message>
         <location line="+10"/>
         <location line="+2"/>
-        <location line="+3"/>
+        <location line="+7"/>
         <source>error: %1
 </source>
         <translation>錯誤：%1
 </translation>
     </message>
     <message>
-        <location line="-60"/>
+        <location line="-64"/>
         <source>unknown option %1</source>
         <translation>未知的選項 %1</translation>
     </message>
@@ -950,7 +954,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>只能指定一個 MODEL，「%1」是第二個</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+101"/>
         <source>no MODEL given: using the bundled Stanford bunny (%1)
 </source>
         <translation>未指定 MODEL：使用隨附的史丹佛兔子模型（%1）
@@ -962,12 +966,19 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>未指定輸出檔案（-o segments.png）</translation>
     </message>
     <message>
-        <location line="-94"/>
+        <location line="-98"/>
         <source>--canny-low (%1) must not exceed --canny-high (%2)</source>
         <translation>--canny-low（%1）不得大於 --canny-high（%2）</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+50"/>
+        <source>error: not enough memory to make this card: use a simplified model, a lower --px-per-mm or a smaller card
+</source>
+        <translation>錯誤：記憶體不足，無法製作這張卡片：請使用簡化的模型、較低的 --px-per-mm 或較小的卡片
+</translation>
+    </message>
+    <message>
+        <location line="+58"/>
         <source>read %1: %2, %3 (%4, %5 degenerate skipped) in %6 ms
 </source>
         <translation>已讀取 %1：%2，%3（%4，略過 %5 個退化三角形），耗時 %6 ms
@@ -1109,7 +1120,12 @@ mode and kappa for the best rigid cards of MODEL (default: the bundled bunny), a
 (card.svg, card.png, report.json, suggestion.json) and DIR/contact-sheet.png.
 
 </source>
-        <translation type="unfinished"></translation>
+        <translation>用法：origamic suggest [MODEL] [選項] -o DIR
+在光源、明暗門檻值 k、模型繞垂直軸的轉動、深度模式和 kappa 中搜尋 MODEL（預設：隨附的兔子）
+最好的剛性卡片，並寫出 DIR/1..N（card.svg、card.png、report.json、suggestion.json）
+和 DIR/contact-sheet.png。
+
+</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -1127,95 +1143,113 @@ Search:
   -o, --output DIR      the directory to write
 Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigid card found.
 </source>
-        <translation type="unfinished"></translation>
+        <translation>圖層與版面：origamic generate 的選項（--depth-mode、--kappa、--epsilon……）設定搜尋的起點
+及保持不變的參數。
+搜尋：
+  -n N                  寫出的建議數（預設 6）
+  --candidates N        粗搜尋的候選數；第一個是給定的參數（預設 48）
+  --full N              以完整解析度重算的最佳候選數（預設：6 和 N 中較大者）
+  --coarse S            粗搜尋以 --px-per-mm 的 S 倍執行（預設 0.5）
+  --max-turn DEG        模型向兩側最多轉動 DEG 度，0..30（預設 30）
+  --min-distance DEG    建議之間至少相距：光源夾角 + 轉動之差 + 每單位 k 計 50
+                        + 不同深度模式計 10 + 每公釐 kappa 計 2（預設 20）
+  --threads N           工作執行緒數（預設：每個核心一個）
+  -o, --output DIR      要寫入的目錄
+結束狀態：0 已寫出建議，1 輸入檔案有誤，2 參數有誤，3 找不到剛性卡片。
+</translation>
     </message>
     <message>
         <location line="+40"/>
         <source>--merge: not with suggest, the segments change with every light</source>
-        <translation type="unfinished"></translation>
+        <translation>--merge：不能與 suggest 一起使用，區塊隨每個光源而變</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>no output directory given (-o DIR)</source>
-        <translation type="unfinished"></translation>
+        <translation>未給出輸出目錄（-o DIR）</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>--full (%1) must not exceed --candidates (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>--full（%1）不得超過 --candidates（%2）</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>-n (%1) must not exceed --full (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>-n（%1）不得超過 --full（%2）</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>no MODEL given: using the bundled Stanford bunny (%1)
 </source>
-        <translation type="unfinished">未指定 MODEL：使用隨附的史丹佛兔子模型（%1）
+        <translation>未指定 MODEL：使用隨附的史丹佛兔子模型（%1）
 </translation>
     </message>
     <message numerus="yes">
         <location line="+13"/>
         <source>error: none of the %n candidate(s) made a rigid card</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>錯誤：%n 個候選都沒有做出剛性卡片</numerusform>
         </translation>
     </message>
     <message>
         <location line="+4"/>
         <source>%1 candidates, %2 at full resolution, in %3 s
 </source>
-        <translation type="unfinished"></translation>
+        <translation>%1 個候選，其中 %2 個以完整解析度計算，用時 %3 s
+</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>score = L + 0.5*D + 2*rho + 2*IoU + 0.5*min(w, 3 mm)/3 mm - 0.25*C/m: L layers of at least 1 % of the card, D their distinct distances, rho depth agreement, IoU silhouette IoU, w narrowest connection, C cut length; rigid cards only
 </source>
-        <translation type="unfinished"></translation>
+        <translation>分數 = L + 0.5*D + 2*rho + 2*IoU + 0.5*min(w, 3 mm)/3 mm - 0.25*C/m：L 為占卡片至少 1 % 的圖層數，D 為其不同距離數，rho 為深度一致度，IoU 為剪影 IoU，w 為最窄的連接，C 為切割線長度；只計剛性卡片
+</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>rank  score  layers  distances  agreement  IoU    light               k     turn  depth mode    kappa
 </source>
-        <translation type="unfinished"></translation>
+        <translation>名次  分數   圖層    距離       一致度     IoU    光源                k     轉動  深度模式      kappa
+</translation>
     </message>
     <message>
         <location line="+48"/>
         <source>error: could not write %1
 </source>
-        <translation type="unfinished">錯誤：無法寫入 %1
+        <translation>錯誤：無法寫入 %1
 </translation>
     </message>
     <message>
         <location line="+3"/>
         <source>      generate options: %1
 </source>
-        <translation type="unfinished"></translation>
+        <translation>      generate 選項：%1
+</translation>
     </message>
     <message numerus="yes">
         <location line="+3"/>
         <source>%1. score %2: %n layer(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1. 分數 %2：%n 個圖層</numerusform>
         </translation>
     </message>
     <message>
         <location line="+4"/>
         <source>light %1, k %2, turn %3°</source>
-        <translation type="unfinished"></translation>
+        <translation>光源 %1，k %2，轉動 %3°</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>%1, kappa %2 mm, agreement %3, IoU %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1，kappa %2 mm，一致度 %3，IoU %4</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>wrote %1 and %2
 </source>
-        <translation type="unfinished"></translation>
+        <translation>已寫出 %1 和 %2
+</translation>
     </message>
 </context>
 <context>
@@ -1259,37 +1293,37 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
     <message>
         <location filename="../ui/graph/LayerGraphModel.cpp" line="+97"/>
         <source>stands on the ground</source>
-        <translation type="unfinished">立於地板上</translation>
+        <translation>立於地板上</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>on a strip to the ground</source>
-        <translation type="unfinished"></translation>
+        <translation>立於通向地板的支撐條上</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>on a support strip hiding %1 mm²</source>
-        <translation type="unfinished"></translation>
+        <translation>立於支撐條上，遮住 %1 mm²</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>on layer %1&apos;s shelf</source>
-        <translation type="unfinished"></translation>
+        <translation>立於圖層 %1 的台階上</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>held by its connections</source>
-        <translation type="unfinished"></translation>
+        <translation>由其連接固定</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>nothing holds it</source>
-        <translation type="unfinished">沒有任何結構支撐它</translation>
+        <translation>沒有任何結構支撐它</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>hidden by the layers in front</source>
-        <translation type="unfinished"></translation>
+        <translation>被前方的圖層遮住</translation>
     </message>
     <message>
         <location line="+122"/>
@@ -1489,7 +1523,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
     <message>
         <location line="+1"/>
         <source>in card layer %1, %2</source>
-        <translation type="unfinished"></translation>
+        <translation>在卡片圖層 %1 中，%2</translation>
     </message>
     <message>
         <location line="+179"/>
@@ -1577,7 +1611,8 @@ The refinement made it part of the card&apos;s layer %1.</source>
         <location line="+1"/>
         <source>
 Held in the card: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>
+在卡片中：%1</translation>
     </message>
     <message>
         <location line="+130"/>
@@ -1812,7 +1847,7 @@ Moving patches: %1</source>
         <translation>模型</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>The model whose placement the view and the fields edit.</source>
         <translation>檢視與各欄位所編輯其位置的模型。</translation>
     </message>
@@ -1859,7 +1894,7 @@ Moving patches: %1</source>
     <message>
         <location line="+5"/>
         <source>Suggestions</source>
-        <translation type="unfinished"></translation>
+        <translation>建議</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1904,13 +1939,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+435"/>
+        <location line="+437"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-431"/>
+        <location line="-433"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -2025,7 +2060,7 @@ Moving patches: %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+102"/>
+        <location line="+104"/>
         <source>No model: use File › Import Model</source>
         <translation>沒有模型：請使用 檔案 › 匯入模型</translation>
     </message>
@@ -2377,6 +2412,14 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
     </message>
 </context>
 <context>
+    <name>origamic::ui::PipelineRunner</name>
+    <message>
+        <location filename="../ui/document/PipelineRunner.cpp" line="+129"/>
+        <source>not enough memory to make this card: use a simplified model, a lower resolution or a smaller card</source>
+        <translation>記憶體不足，無法製作這張卡片：請使用簡化的模型、較低的解析度或較小的卡片</translation>
+    </message>
+</context>
+<context>
     <name>origamic::ui::PopupPreview</name>
     <message>
         <location filename="../ui/views/PopupPreview.cpp" line="+436"/>
@@ -2448,68 +2491,68 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
     <message>
         <location filename="../ui/views/SuggestionsPanel.cpp" line="+47"/>
         <source>Suggest</source>
-        <translation type="unfinished"></translation>
+        <translation>搜尋建議</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>取消</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Search the light, k, a turn of the model, the depth mode and κ for the best rigid cards.</source>
-        <translation type="unfinished"></translation>
+        <translation>在光源、k、模型轉動、深度模式和 κ 中搜尋最好的剛性卡片。</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Click a suggestion to apply its parameters (one undo step).</source>
-        <translation type="unfinished"></translation>
+        <translation>點擊一個建議即套用其參數（一步復原）。</translation>
     </message>
     <message>
         <location line="+36"/>
         <source>Searching…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在搜尋…</translation>
     </message>
     <message>
         <location line="+43"/>
         <source>score %1</source>
-        <translation type="unfinished"></translation>
+        <translation>分數 %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>light %1,%2,%3, k %4, turn %5°</source>
-        <translation type="unfinished"></translation>
+        <translation>光源 %1,%2,%3，k %4，轉動 %5°</translation>
     </message>
     <message numerus="yes">
         <location line="+18"/>
         <source>Cancelled: %n card(s) found.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已取消：找到 %n 張卡片。</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <location line="+1"/>
         <source>%n suggestion(s), best first.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n 個建議，最好的在前。</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <location line="+9"/>
         <source>Current card: score %1, %n layer(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>目前卡片：分數 %1，%n 個圖層</numerusform>
         </translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Current card: not rigid</source>
-        <translation type="unfinished"></translation>
+        <translation>目前卡片：非剛性</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Apply suggestion %1</source>
-        <translation type="unfinished"></translation>
+        <translation>套用建議 %1</translation>
     </message>
 </context>
 <context>

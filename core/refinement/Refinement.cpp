@@ -721,11 +721,12 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
         return std::make_pair(std::move(r), score);
     };
     auto measured = std::async(std::launch::async, runStart, Start::Measured);
+    auto strips = std::async(std::launch::async, runStart, Start::Strips);
     std::vector<std::pair<RefinementResult, Score>> runs;
     runs.push_back(runStart(Start::PaperMerge));
     runs.push_back(runStart(Start::Lifted));
     runs.push_back(measured.get());
-    runs.push_back(runStart(Start::Strips));
+    runs.push_back(strips.get());
     std::size_t best = 0;
     for (std::size_t i = 0; i < runs.size(); ++i) {
         if (runs[i].first.cancelled) return std::move(runs[i].first);

@@ -228,7 +228,8 @@ void copyStripFields(To& to, const From& from)
 /// The repairs of one layout, cheapest for the picture first: connections and shelves (they keep
 /// the layer's shape), then strips to the ground through empty view, then support strips in front
 /// of deeper layers, first those that split no layer. A strip is kept only when the linkage then
-/// holds more layers than before (GEOMETRY.md decides, not the picture).
+/// holds more layers than before (GEOMETRY.md decides, not the picture); `eager` also keeps one
+/// that loses nothing, for layers that only stand once their neighbours have strips too.
 void repairLayout(RefinementResult& result, std::vector<Record>& records, const LayoutParams& params, bool eager = false)
 {
     SheetLayout& layout = result.layout;
@@ -707,8 +708,8 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
         r.failure = "cancelled";
         return r;
     }
-    // Three starts of the same loop; the card its users would choose wins (scoreOf). The measured
-    // start, the longest, runs on a second core beside the other two.
+    // Four starts of the same loop; the card its users would choose wins (scoreOf). The measured
+    // start, the longest, and the strips start run on threads of their own beside the other two.
     Mask silhouette(layers.labels.width, layers.labels.height, 0);
     for (std::size_t i = 0; i < silhouette.pixels.size(); ++i) silhouette.pixels[i] = layers.labels.pixels[i] > 0 ? 1 : 0;
     std::atomic<int> toBeat{0};  // layers of at least 1 % in the best rigid, faithful card so far

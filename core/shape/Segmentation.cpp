@@ -272,12 +272,10 @@ int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, floa
     }
     const float minRadius = static_cast<float>(0.5 * bandMm * pxPerMm);
     std::vector<long> size(static_cast<std::size_t>(next) + 1, 0);
-    std::vector<std::int32_t> parentSegment(static_cast<std::size_t>(next) + 1, 0);
     long silhouette = 0;
     for (std::size_t i = 0; i < pieces.pixels.size(); ++i)
         if (pieces.pixels[i] > 0) {
             ++size[static_cast<std::size_t>(pieces.pixels[i])];
-            parentSegment[static_cast<std::size_t>(pieces.pixels[i])] = segments.pixels[i];
             ++silhouette;
         }
     std::map<std::pair<std::int32_t, std::int32_t>, long> border;

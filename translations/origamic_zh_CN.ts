@@ -179,12 +179,14 @@ Commands:
     <name>GenerateCommand</name>
     <message>
         <location filename="../app/cli/GenerateCommand.cpp" line="+47"/>
-        <location line="+209"/>
+        <location line="+19"/>
+        <location line="+10"/>
+        <location line="+216"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：应为 %2，实际为“%3”</translation>
     </message>
     <message>
-        <location line="-63"/>
+        <location line="-67"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -246,25 +248,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 </translation>
     </message>
     <message>
-        <location line="+23"/>
-        <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
-repeatable, applied in the order given, before the refinement):
-  --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
-  --delete-layer X,Y          delete the layer under X,Y; its pixels join the neighbour
-                              sharing the longest border
-  --remove-layer X,Y          delete the layer under X,Y and cut its pixels off the card
-  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2
-</source>
-        <translation>图层编辑（卡片上的点，单位 mm：x 为中线右侧距离，y 为地板以上高度；
-可重复，按给出的顺序在细化之前应用）：
-  --move-layer X,Y:RANK       把 X,Y 处的图层移到深度等级 RANK（0 = 最前）
-  --delete-layer X,Y          删除 X,Y 处的图层；其像素并入共同边界最长的相邻图层
-  --remove-layer X,Y          删除 X,Y 处的图层，并把其像素从卡片上剪去
-  --merge-layers X1,Y1:X2,Y2  把 X1,Y1 处的图层合并到 X2,Y2 处的图层
-</translation>
-    </message>
-    <message>
-        <location line="+48"/>
+        <location line="+75"/>
         <source>no output file given (-o card.svg)</source>
         <translation>未指定输出文件（-o card.svg）</translation>
     </message>
@@ -335,7 +319,12 @@ repeatable, applied in the order given, before the refinement):
         <translation>刚性</translation>
     </message>
     <message>
-        <location line="-160"/>
+        <location line="-272"/>
+        <source>%1: &quot;%2&quot; is not a way to hold a layer (shelf, strip, rank, merge or auto)</source>
+        <translation>%1：“%2”不是支撑图层的方式（shelf、strip、rank、merge 或 auto）</translation>
+    </message>
+    <message>
+        <location line="+107"/>
         <source>%1: cannot read %2</source>
         <translation>%1：无法读取 %2</translation>
     </message>
@@ -350,7 +339,32 @@ repeatable, applied in the order given, before the refinement):
         <translation>--depth-mode：应为 rank、longest-path 或 measured，实际收到“%1”</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+52"/>
+        <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
+repeatable, applied in the order given, before the refinement):
+  --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
+  --delete-layer X,Y          delete the layer under X,Y; its pixels join the neighbour
+                              sharing the longest border
+  --remove-layer X,Y          delete the layer under X,Y and cut its pixels off the card
+  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2
+  --hold-layer X,Y:KIND[:ARG] choose what holds the layer under X,Y: shelf:X2,Y2 (it stands on
+                              the shelf of the layer under X2,Y2), strip[:X] (a support strip
+                              down to the ground at card x X, default its own x), rank:R,
+                              merge:X2,Y2, or auto (leave it to the program again)
+</source>
+        <translation>图层编辑（卡片上的点，单位 mm：x 为中线右侧距离，y 为地板以上高度；
+可重复，按给出的顺序在细化之前应用）：
+  --move-layer X,Y:RANK       把 X,Y 处的图层移到深度等级 RANK（0 = 最前）
+  --delete-layer X,Y          删除 X,Y 处的图层；其像素并入共同边界最长的相邻图层
+  --remove-layer X,Y          删除 X,Y 处的图层，并把其像素从卡片上剪去
+  --merge-layers X1,Y1:X2,Y2  把 X1,Y1 处的图层合并到 X2,Y2 处的图层
+  --hold-layer X,Y:KIND[:ARG] 选择支撑 X,Y 处图层的方式：shelf:X2,Y2（立于 X2,Y2 处图层的台阶上），
+                              strip[:X]（在卡片 x = X 处向下到地板的支撑条，默认取其自身的 x），
+                              rank:R、merge:X2,Y2，或 auto（重新交给程序决定）
+</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Suggestions (origamic suggest):
   --from-suggestion DIR       remake the card of DIR (DIR/N written by origamic suggest) from its
                               suggestion.json; options after it override its parameters
@@ -1284,6 +1298,21 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
     </message>
     <message>
         <location line="+2"/>
+        <source>Stand layer at %1 on the shelf of layer at %2</source>
+        <translation>让 %1 处的图层立于 %2 处图层的台阶上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add a support strip to layer at %1</source>
+        <translation>为 %1 处的图层添加支撑条</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Leave holding layer at %1 to the program</source>
+        <translation>把 %1 处图层的支撑交给程序决定</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Edit the layer graph</source>
         <translation>编辑图层图</translation>
     </message>
@@ -1326,7 +1355,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>被前方的图层遮住</translation>
     </message>
     <message>
-        <location line="+122"/>
+        <location line="+136"/>
         <source>node %1</source>
         <translation>节点 %1</translation>
     </message>
@@ -1417,6 +1446,28 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <location line="+4"/>
         <source>%1 and %2 are not neighbours: only layers that share a border can become one.</source>
         <translation>%1与%2不相邻：只有具有共同边界的图层才能合为一体。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <location line="+22"/>
+        <location line="+19"/>
+        <source>There is no layer %1 in the layer graph.</source>
+        <translation>图层图中没有图层 %1。</translation>
+    </message>
+    <message>
+        <location line="-36"/>
+        <source>%1 does not rest on %2: a layer can only stand on the shelf of a layer under its bottom edge.</source>
+        <translation>%1 并不依托于 %2：图层只能立于其底边下方图层的台阶上。</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1 already stands on the ground: it needs no strip.</source>
+        <translation>%1 已立于地板上，不需要支撑条。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>The program already chooses what holds %1.</source>
+        <translation>%1 的支撑已由程序决定。</translation>
     </message>
 </context>
 <context>
@@ -1517,6 +1568,16 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
     </message>
     <message>
         <location line="+6"/>
+        <source>%1 (your choice)</source>
+        <translation>%1（你的选择）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (your choice did not hold)</source>
+        <translation>%1（你的选择未能支撑住）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>in card layer %1</source>
         <translation>属于卡片图层 %1</translation>
     </message>
@@ -1615,7 +1676,85 @@ Held in the card: %1</source>
 在卡片中：%1</translation>
     </message>
     <message>
-        <location line="+130"/>
+        <location line="+2"/>
+        <source>
+You chose a shelf for it; the card is built so.</source>
+        <translation>
+你为它选择了台阶，卡片已按此生成。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+You chose a shelf for it, but the card does not hold it that way.</source>
+        <translation>
+你为它选择了台阶，但卡片并未以这种方式支撑它。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>
+You chose a support strip for it; the card is built so.</source>
+        <translation>
+你为它选择了支撑条，卡片已按此生成。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+You chose a support strip for it, but the card does not hold it that way.</source>
+        <translation>
+你为它选择了支撑条，但卡片并未以这种方式支撑它。</translation>
+    </message>
+    <message>
+        <location line="+136"/>
+        <source>Hold this layer</source>
+        <translation>支撑此图层</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Stand on %1&apos;s shelf</source>
+        <translation>立于%1的台阶上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Puts this layer behind %1 and lays out %1&apos;s top connection as a shelf that runs back to the backdrop beside it.</source>
+        <translation>把此图层放到%1后方，并把%1的顶部连接排成一个台阶，在其旁边一直延伸到背板。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stand on a shelf (no layer under it)</source>
+        <translation>立于台阶上（其下方没有图层）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Add a support strip here</source>
+        <translation>在此添加支撑条</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A narrow strip at this layer&apos;s distance from its bottom edge down to the ground, in front of whatever is deeper.</source>
+        <translation>一条与此图层同距离的窄条，从其底边向下直到地板，位于所有较深部分的前面。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Merge into</source>
+        <translation>合并到</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The two layers become one.</source>
+        <translation>两个图层合为一个。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Leave it to the program</source>
+        <translation>交给程序决定</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drops your choice of what holds this layer and your move of its rank.</source>
+        <translation>撤销你对此图层支撑方式的选择以及对其深度等级的移动。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Select one layer to delete.</source>
         <translation>请选择一个要删除的图层。</translation>
     </message>
@@ -1655,7 +1794,7 @@ Held in the card: %1</source>
         <translation>等级 %1（%2 mm）</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+38"/>
         <source>GROUND</source>
         <translation>地板</translation>
     </message>

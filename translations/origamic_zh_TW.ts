@@ -179,12 +179,14 @@ Commands:
     <name>GenerateCommand</name>
     <message>
         <location filename="../app/cli/GenerateCommand.cpp" line="+47"/>
-        <location line="+209"/>
+        <location line="+19"/>
+        <location line="+10"/>
+        <location line="+216"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：應為 %2，實際為「%3」</translation>
     </message>
     <message>
-        <location line="-63"/>
+        <location line="-67"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -246,25 +248,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 </translation>
     </message>
     <message>
-        <location line="+23"/>
-        <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
-repeatable, applied in the order given, before the refinement):
-  --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
-  --delete-layer X,Y          delete the layer under X,Y; its pixels join the neighbour
-                              sharing the longest border
-  --remove-layer X,Y          delete the layer under X,Y and cut its pixels off the card
-  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2
-</source>
-        <translation>圖層編輯（卡片上的點，單位 mm：x 為中線右側距離，y 為地板以上高度；
-可重複，依給出的順序在細化之前套用）：
-  --move-layer X,Y:RANK       把 X,Y 處的圖層移到深度等級 RANK（0 = 最前）
-  --delete-layer X,Y          刪除 X,Y 處的圖層；其像素併入共用邊界最長的相鄰圖層
-  --remove-layer X,Y          刪除 X,Y 處的圖層，並把其像素從卡片上剪去
-  --merge-layers X1,Y1:X2,Y2  把 X1,Y1 處的圖層合併到 X2,Y2 處的圖層
-</translation>
-    </message>
-    <message>
-        <location line="+48"/>
+        <location line="+75"/>
         <source>no output file given (-o card.svg)</source>
         <translation>未指定輸出檔案（-o card.svg）</translation>
     </message>
@@ -335,7 +319,12 @@ repeatable, applied in the order given, before the refinement):
         <translation>剛性</translation>
     </message>
     <message>
-        <location line="-160"/>
+        <location line="-272"/>
+        <source>%1: &quot;%2&quot; is not a way to hold a layer (shelf, strip, rank, merge or auto)</source>
+        <translation>%1：“%2”不是支撐圖層的方式（shelf、strip、rank、merge 或 auto）</translation>
+    </message>
+    <message>
+        <location line="+107"/>
         <source>%1: cannot read %2</source>
         <translation>%1：無法讀取 %2</translation>
     </message>
@@ -350,7 +339,32 @@ repeatable, applied in the order given, before the refinement):
         <translation>--depth-mode：應為 rank、longest-path 或 measured，實際收到「%1」</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+52"/>
+        <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
+repeatable, applied in the order given, before the refinement):
+  --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
+  --delete-layer X,Y          delete the layer under X,Y; its pixels join the neighbour
+                              sharing the longest border
+  --remove-layer X,Y          delete the layer under X,Y and cut its pixels off the card
+  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2
+  --hold-layer X,Y:KIND[:ARG] choose what holds the layer under X,Y: shelf:X2,Y2 (it stands on
+                              the shelf of the layer under X2,Y2), strip[:X] (a support strip
+                              down to the ground at card x X, default its own x), rank:R,
+                              merge:X2,Y2, or auto (leave it to the program again)
+</source>
+        <translation>圖層編輯（卡片上的點，單位 mm：x 為中線右側距離，y 為地板以上高度；
+可重複，依給出的順序在細化之前套用）：
+  --move-layer X,Y:RANK       把 X,Y 處的圖層移到深度等級 RANK（0 = 最前）
+  --delete-layer X,Y          刪除 X,Y 處的圖層；其像素併入共用邊界最長的相鄰圖層
+  --remove-layer X,Y          刪除 X,Y 處的圖層，並把其像素從卡片上剪去
+  --merge-layers X1,Y1:X2,Y2  把 X1,Y1 處的圖層合併到 X2,Y2 處的圖層
+  --hold-layer X,Y:KIND[:ARG] 選擇支撐 X,Y 處圖層的方式：shelf:X2,Y2（立於 X2,Y2 處圖層的台階上），
+                              strip[:X]（在卡片 x = X 處向下到地板的支撐條，預設取其自身的 x），
+                              rank:R、merge:X2,Y2，或 auto（重新交給程式決定）
+</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Suggestions (origamic suggest):
   --from-suggestion DIR       remake the card of DIR (DIR/N written by origamic suggest) from its
                               suggestion.json; options after it override its parameters
@@ -1284,6 +1298,21 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
     </message>
     <message>
         <location line="+2"/>
+        <source>Stand layer at %1 on the shelf of layer at %2</source>
+        <translation>讓 %1 處的圖層立於 %2 處圖層的台階上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Add a support strip to layer at %1</source>
+        <translation>為 %1 處的圖層新增支撐條</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Leave holding layer at %1 to the program</source>
+        <translation>把 %1 處圖層的支撐交給程式決定</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Edit the layer graph</source>
         <translation>編輯圖層圖</translation>
     </message>
@@ -1326,7 +1355,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>被前方的圖層遮住</translation>
     </message>
     <message>
-        <location line="+122"/>
+        <location line="+136"/>
         <source>node %1</source>
         <translation>節點 %1</translation>
     </message>
@@ -1417,6 +1446,28 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <location line="+4"/>
         <source>%1 and %2 are not neighbours: only layers that share a border can become one.</source>
         <translation>%1與%2不相鄰：只有具有共用邊界的圖層才能合而為一。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <location line="+22"/>
+        <location line="+19"/>
+        <source>There is no layer %1 in the layer graph.</source>
+        <translation>圖層圖中沒有圖層 %1。</translation>
+    </message>
+    <message>
+        <location line="-36"/>
+        <source>%1 does not rest on %2: a layer can only stand on the shelf of a layer under its bottom edge.</source>
+        <translation>%1 並不依託於 %2：圖層只能立於其底邊下方圖層的台階上。</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>%1 already stands on the ground: it needs no strip.</source>
+        <translation>%1 已立於地板上，不需要支撐條。</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>The program already chooses what holds %1.</source>
+        <translation>%1 的支撐已由程式決定。</translation>
     </message>
 </context>
 <context>
@@ -1517,6 +1568,16 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
     </message>
     <message>
         <location line="+6"/>
+        <source>%1 (your choice)</source>
+        <translation>%1（你的選擇）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (your choice did not hold)</source>
+        <translation>%1（你的選擇未能支撐住）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>in card layer %1</source>
         <translation>屬於卡片圖層 %1</translation>
     </message>
@@ -1615,7 +1676,85 @@ Held in the card: %1</source>
 在卡片中：%1</translation>
     </message>
     <message>
-        <location line="+130"/>
+        <location line="+2"/>
+        <source>
+You chose a shelf for it; the card is built so.</source>
+        <translation>
+你為它選擇了台階，卡片已依此產生。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+You chose a shelf for it, but the card does not hold it that way.</source>
+        <translation>
+你為它選擇了台階，但卡片並未以這種方式支撐它。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>
+You chose a support strip for it; the card is built so.</source>
+        <translation>
+你為它選擇了支撐條，卡片已依此產生。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+You chose a support strip for it, but the card does not hold it that way.</source>
+        <translation>
+你為它選擇了支撐條，但卡片並未以這種方式支撐它。</translation>
+    </message>
+    <message>
+        <location line="+136"/>
+        <source>Hold this layer</source>
+        <translation>支撐此圖層</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Stand on %1&apos;s shelf</source>
+        <translation>立於%1的台階上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Puts this layer behind %1 and lays out %1&apos;s top connection as a shelf that runs back to the backdrop beside it.</source>
+        <translation>把此圖層放到%1後方，並把%1的頂部連接排成一個台階，在其旁邊一直延伸到背板。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Stand on a shelf (no layer under it)</source>
+        <translation>立於台階上（其下方沒有圖層）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Add a support strip here</source>
+        <translation>在此新增支撐條</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A narrow strip at this layer&apos;s distance from its bottom edge down to the ground, in front of whatever is deeper.</source>
+        <translation>一條與此圖層同距離的窄條，從其底邊向下直到地板，位於所有較深部分的前面。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Merge into</source>
+        <translation>合併到</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The two layers become one.</source>
+        <translation>兩個圖層合為一個。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Leave it to the program</source>
+        <translation>交給程式決定</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drops your choice of what holds this layer and your move of its rank.</source>
+        <translation>撤銷你對此圖層支撐方式的選擇以及對其深度等級的移動。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Select one layer to delete.</source>
         <translation>請選取一個要刪除的圖層。</translation>
     </message>
@@ -1655,7 +1794,7 @@ Held in the card: %1</source>
         <translation>等級 %1（%2 mm）</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+38"/>
         <source>GROUND</source>
         <translation>地板</translation>
     </message>

@@ -58,6 +58,37 @@ GraphEdit GenerateCommand::parseEdit(const QString& option, const QString& text)
         e.kind = GraphEdit::Kind::MoveToRank;
         e.anchorMm = Arguments::parsePoint(option, point);
         e.rank = Arguments::parseInteger(option, rank, 0, 1000);
+    } else if (option == QLatin1String("--hold-layer")) {
+        // X,Y:KIND[:ARG] — what holds the layer, as the layer graph's context menu offers it.
+        const QString form = QStringLiteral("X,Y:shelf:X2,Y2, X,Y:strip[:X], X,Y:rank:R, X,Y:merge:X2,Y2 or X,Y:auto");
+        const QStringList parts = text.split(QLatin1Char(':'));
+        if (parts.size() < 2 || parts.size() > 3)
+            throw UsageError(GenerateCommand::tr("%1: expected %2, got \"%3\"").arg(option, form, text));
+        e.anchorMm = Arguments::parsePoint(option, parts[0]);
+        const QString kind = parts[1];
+        const bool hasArg = parts.size() == 3;
+        const bool needsArg = kind == QLatin1String("shelf") || kind == QLatin1String("rank") || kind == QLatin1String("merge");
+        const bool takesArg = needsArg || kind == QLatin1String("strip");
+        if (!needsArg && !takesArg && kind != QLatin1String("auto"))
+            throw UsageError(GenerateCommand::tr("%1: \"%2\" is not a way to hold a layer (shelf, strip, rank, merge or auto)")
+                                 .arg(option, kind));
+        if (hasArg != needsArg && !(kind == QLatin1String("strip")))
+            throw UsageError(GenerateCommand::tr("%1: expected %2, got \"%3\"").arg(option, form, text));
+        if (kind == QLatin1String("shelf")) {
+            e.kind = GraphEdit::Kind::HoldShelf;
+            e.otherMm = Arguments::parsePoint(option, parts[2]);
+        } else if (kind == QLatin1String("strip")) {
+            e.kind = GraphEdit::Kind::HoldStrip;
+            e.otherMm = {hasArg ? Arguments::parseNumber(option, parts[2], -5000, 5000) : e.anchorMm.x, 0};
+        } else if (kind == QLatin1String("rank")) {
+            e.kind = GraphEdit::Kind::MoveToRank;
+            e.rank = Arguments::parseInteger(option, parts[2], 0, 1000);
+        } else if (kind == QLatin1String("merge")) {
+            e.kind = GraphEdit::Kind::Merge;
+            e.otherMm = Arguments::parsePoint(option, parts[2]);
+        } else {
+            e.kind = GraphEdit::Kind::HoldAuto;
+        }
     } else if (option == QLatin1String("--merge-layers")) {
         const auto [a, b] = splitPair(option, text, QStringLiteral("X1,Y1:X2,Y2"));
         e.kind = GraphEdit::Kind::Merge;
@@ -181,7 +212,8 @@ bool GenerateCommand::parseLayoutOption(Arguments& args, const QString& t, Pipel
     else if (t == QLatin1String("--max-refinements"))
         params.maxRefinements = Arguments::parseInteger(t, args.value(t), 0, 10000);
     else if (t == QLatin1String("--move-layer") || t == QLatin1String("--delete-layer")
-             || t == QLatin1String("--remove-layer") || t == QLatin1String("--merge-layers"))
+             || t == QLatin1String("--remove-layer") || t == QLatin1String("--merge-layers")
+             || t == QLatin1String("--hold-layer"))
         params.edits.push_back(parseEdit(t, args.value(t)));
     else
         return false;
@@ -222,7 +254,11 @@ QString GenerateCommand::help()
              "  --delete-layer X,Y          delete the layer under X,Y; its pixels join the neighbour\n"
              "                              sharing the longest border\n"
              "  --remove-layer X,Y          delete the layer under X,Y and cut its pixels off the card\n"
-             "  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2\n")
+             "  --merge-layers X1,Y1:X2,Y2  merge the layer under X1,Y1 into the one under X2,Y2\n"
+             "  --hold-layer X,Y:KIND[:ARG] choose what holds the layer under X,Y: shelf:X2,Y2 (it stands on\n"
+             "                              the shelf of the layer under X2,Y2), strip[:X] (a support strip\n"
+             "                              down to the ground at card x X, default its own x), rank:R,\n"
+             "                              merge:X2,Y2, or auto (leave it to the program again)\n")
         + tr("Suggestions (origamic suggest):\n"
              "  --from-suggestion DIR       remake the card of DIR (DIR/N written by origamic suggest) from its\n"
              "                              suggestion.json; options after it override its parameters\n");

@@ -17,7 +17,7 @@ public:
     /// 0 with a rigid card written, 3 when no rigid card could be made, 1 on bad input files.
     static int run(const QStringList& args, QTextStream& out, QTextStream& err);
     /// The value of --move-layer (X,Y:RANK), --merge-layers (X1,Y1:X2,Y2), --delete-layer or
-    /// --remove-layer (X,Y) as a layer-graph edit addressed by card points in mm; UsageError otherwise.
+    /// --remove-layer (X,Y), --hold-layer (X,Y:KIND[:ARG]) as a layer-graph edit addressed by card points in mm; UsageError otherwise.
     static GraphEdit parseEdit(const QString& option, const QString& text);
     /// Consumes a layers, layout or refinement option (--depth-mode … --max-refinements, layer edits);
     /// false when `option` is not one. `suggest` shares them.

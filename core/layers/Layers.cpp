@@ -183,7 +183,8 @@ void refine(LayerSet& set)
         int orphan = 0;
         std::vector<int> around;
         for (int a = 1; a <= g.layerCount() && orphan == 0; ++a) {
-            if (!g.parents(a).empty()) continue;
+            // A layer the user chose a hold for is theirs to keep: the refinement builds the choice.
+            if (!g.parents(a).empty() || layer(set, a).hold.kind != HoldRequest::Kind::None) continue;
             around = neighbours(g, a);
             if (!around.empty()) orphan = a;
         }
@@ -276,6 +277,9 @@ const char* kindName(GraphEdit::Kind k)
     case GraphEdit::Kind::MoveToRank: return "move to rank";
     case GraphEdit::Kind::Delete: return "delete";
     case GraphEdit::Kind::Merge: return "merge";
+    case GraphEdit::Kind::HoldShelf: return "hold on a shelf";
+    case GraphEdit::Kind::HoldStrip: return "hold by a strip";
+    case GraphEdit::Kind::HoldAuto: return "hold left to the program";
     }
     return "edit";
 }
@@ -349,6 +353,30 @@ void applyEdit(LayerSet& set, const GraphEdit& e, std::size_t index, const Layer
         mergeLayers(set, a, b, params);
         return;
     }
+    case GraphEdit::Kind::HoldShelf: {
+        const int b = layerAt(set, e.otherMm);
+        if (b == 0 || b == a) {
+            note(set, what + " refused: the point " + at(e.otherMm) + (b == a ? " lies in the layer itself" : " hits no layer"));
+            return;
+        }
+        if (LayerGraph(set).sharedBorder(a, b) == 0) {
+            note(set, what + " refused: the layer at " + at(where) + " does not touch the layer at "
+                          + at(layer(set, b).anchorMm) + ", so it cannot stand on its shelf");
+            return;
+        }
+        layer(set, a).hold = {HoldRequest::Kind::Shelf, layer(set, b).anchorMm, 0};
+        return;
+    }
+    case GraphEdit::Kind::HoldStrip:
+        layer(set, a).hold = {HoldRequest::Kind::Strip, {}, e.otherMm.x};
+        return;
+    case GraphEdit::Kind::HoldAuto:
+        layer(set, a).hold = {};
+        if (layer(set, a).rankOverride >= 0) {
+            layer(set, a).rankOverride = -1;
+            quantizeDepths(set, params);
+        }
+        return;
     }
 }
 

@@ -35,6 +35,15 @@ struct LayerParams {
     void validate() const;  ///< Throws ParameterError ("--kappa").
 };
 
+/// A user's choice of what holds a layer (GraphEdit::Kind::HoldShelf, HoldStrip): the refinement
+/// builds it first and keeps it; it still merges the layer if the linkage then finds it loose.
+struct HoldRequest {
+    enum class Kind { None, Shelf, Strip };
+    Kind kind = Kind::None;
+    Vec2 onMm;            ///< Shelf: a point inside the lower layer whose top connection it stands on.
+    double stripXmm = 0;  ///< Strip: card x (mm) the strip runs down at, or the nearest column that can take it.
+};
+
 struct Layer {
     int id = 0;                 ///< 1..N: value in LayerSet::labels and vertex in LayerGraph.
     int pixelCount = 0;
@@ -46,14 +55,18 @@ struct Layer {
     Vec2 anchorMm;              ///< Its most interior point, card mm: how edits find it again.
     std::vector<int> segments;  ///< Shape-stage segment labels that make it up.
     int rankOverride = -1;      ///< MoveToRank: a rank that wins over quantization; -1 = none.
+    HoldRequest hold;           ///< HoldShelf / HoldStrip: what the user chose to hold it.
 };
 
 /// A user edit on the graph. Layers are found by a card point, so an edit survives upstream reruns.
 struct GraphEdit {
-    enum class Kind { MoveToRank, Delete, Merge };
+    /// HoldShelf, HoldStrip and HoldAuto choose what holds the layer (HoldRequest); HoldAuto
+    /// leaves it to the program again, dropping an earlier hold choice and move to another rank.
+    enum class Kind { MoveToRank, Delete, Merge, HoldShelf, HoldStrip, HoldAuto };
     Kind kind = Kind::MoveToRank;
     Vec2 anchorMm;               ///< A point inside the layer edited.
-    Vec2 otherMm;                ///< Merge: a point inside the layer it joins.
+    Vec2 otherMm;                ///< Merge: a point inside the layer it joins; HoldShelf: inside the layer below it;
+                                 ///< HoldStrip: x is the strip's card x.
     int rank = 0;                ///< MoveToRank: the new depth rank (0 = frontmost).
     bool removeFromCard = false; ///< Delete: the pixels leave the card instead of joining a neighbour.
 };
@@ -130,7 +143,8 @@ void setDepthRanks(LayerSet& set, const std::vector<int>& rank, int rankCount, c
 std::vector<std::pair<int, int>> layerNeighbours(const LayerSet& set, int id);
 
 /// Thesis §4.2.2 on its own: merges every layer with no ground contact and no shallower neighbour
-/// into its neighbour nearest in depth, until none is left (notes say which), then requantizes.
+/// into its neighbour nearest in depth, until none is left (notes say which), then requantizes;
+/// a layer the user chose a hold for (HoldRequest) is kept.
 void mergeOrphans(LayerSet& set, const LayerParams& params);
 
 /// Takes the front-view pixels at `indices` (into labels.pixels) off the card, renumbers, requantizes.

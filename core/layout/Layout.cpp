@@ -425,7 +425,7 @@ void stripColumns(const SheetLayout& layout, int layer, bool mayHide, std::vecto
 /// shortest window wins (the least paper added); in front of deeper layers the one hiding least,
 /// and only where the strip leaves every layer it crosses in one piece.
 int stripColumn(const SheetLayout& layout, int layer, const LayoutParams& params, bool mayHide,
-                std::vector<int>& need, int* hiddenPx = nullptr, int splitIndex = -1)
+                std::vector<int>& need, int* hiddenPx = nullptr, int splitIndex = -1, int preferX = -1)
 {
     if (layer < 1 || static_cast<std::size_t>(layer) > layout.layers.layers.size()) return -1;
     const LabelMap& f = layout.front;
@@ -447,6 +447,17 @@ int stripColumn(const SheetLayout& layout, int layer, const LayoutParams& params
         options.push_back({static_cast<long>(covered) * f.height + tallest, x0});
     }
     std::stable_sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.cost < b.cost; });
+    if (preferX >= 0) {  // the user's column: nearest first, and the linkage alone judges a split
+        if (options.empty()) return -1;
+        const auto off = [&](const Option& o) { return std::abs(o.x0 + w / 2 - preferX); };
+        const Option& o = *std::min_element(options.begin(), options.end(),
+                                            [&](const Option& a, const Option& b) { return off(a) < off(b); });
+        if (hiddenPx) {
+            *hiddenPx = 0;
+            for (int x = o.x0; x < o.x0 + w; ++x) *hiddenPx += hidden[static_cast<std::size_t>(x)];
+        }
+        return o.x0;
+    }
     // Rule 2 (§5.4) for strips: a strip that leaves every layer it crosses in one piece comes first;
     // with `splitIndex` ≥ 0 the caller takes the splitIndex-th strip that splits one (the linkage
     // then judges whether every piece is still held).
@@ -527,6 +538,23 @@ int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, 
         char width[32];
         std::snprintf(width, sizeof width, "%.1f", params.minConnectionMm);
         why = std::string("no column ") + width + " mm wide runs from it to the ground without passing behind a layer in front of it or splitting one";
+        return -1;
+    }
+    paintStrip(layout, layer, best, need, params, beforeChange);
+    why.clear();
+    return hidden;
+}
+
+int addStripAt(SheetLayout& layout, int layer, const LayoutParams& params, double xMm, std::string& why,
+               const std::function<void()>& beforeChange)
+{
+    params.validate();
+    std::vector<int> need;
+    int hidden = 0;
+    const int preferX = std::max(0, static_cast<int>(std::lround(layout.card.cardToPixel(xMm, 0).x)));
+    const int best = stripColumn(layout, layer, params, true, need, &hidden, -1, preferX);
+    if (best < 0) {
+        why = "no column runs from it down to the ground without passing behind a layer in front of it";
         return -1;
     }
     paintStrip(layout, layer, best, need, params, beforeChange);

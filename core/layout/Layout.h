@@ -47,6 +47,12 @@ bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& p
 int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex = -1,
                     const std::function<void()>& beforeChange = {});
 
+/// A strip the user chose (GEOMETRY.md's support strip): the column nearest card x `xMm` that can
+/// run from `layer` down to the ground, in front of deeper layers or through empty view; it may
+/// split a layer (the linkage judges). Returns the pixels hidden, or −1 with `why` (nothing changed).
+int addStripAt(SheetLayout& layout, int layer, const LayoutParams& params, double xMm, std::string& why,
+               const std::function<void()>& beforeChange = {});
+
 /// Sets each connection's widthMm to its narrowest run of columns on the sheet (§5.4 rule 1); the
 /// strips above leave that to their caller, which may try several before it keeps one.
 void updateConnectionWidths(SheetLayout& layout);

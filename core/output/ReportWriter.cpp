@@ -69,6 +69,7 @@ void writeReport(const SheetLayout& layout, const StabilityReport& stability, co
         if (h != context.holds.end()) {
             json held = {{"kind", holdKindName(h->kind)},
                          {"rigid", h->rigid},
+                         {"chosen", h->chosen},
                          {"measured_rank", h->measuredRank},
                          {"rank", h->rank},
                          {"depth_error_mm", h->depthErrorMm},

@@ -133,6 +133,9 @@ const char* editKindName(GraphEdit::Kind k)
     case GraphEdit::Kind::MoveToRank: return "move-to-rank";
     case GraphEdit::Kind::Delete: return "delete";
     case GraphEdit::Kind::Merge: return "merge";
+    case GraphEdit::Kind::HoldShelf: return "hold-shelf";
+    case GraphEdit::Kind::HoldStrip: return "hold-strip";
+    case GraphEdit::Kind::HoldAuto: return "hold-auto";
     }
     return "move-to-rank";
 }
@@ -596,7 +599,10 @@ PipelineParams readParams(const Reader& r, const json& top)
         if (kind == "move-to-rank") e.kind = GraphEdit::Kind::MoveToRank;
         else if (kind == "delete") e.kind = GraphEdit::Kind::Delete;
         else if (kind == "merge") e.kind = GraphEdit::Kind::Merge;
-        else r.fail(eAt + "/kind", "\"" + kind + "\" is not an edit (move-to-rank, delete or merge)");
+        else if (kind == "hold-shelf") e.kind = GraphEdit::Kind::HoldShelf;
+        else if (kind == "hold-strip") e.kind = GraphEdit::Kind::HoldStrip;
+        else if (kind == "hold-auto") e.kind = GraphEdit::Kind::HoldAuto;
+        else r.fail(eAt + "/kind", "\"" + kind + "\" is not an edit (move-to-rank, delete, merge, hold-shelf, hold-strip or hold-auto)");
         e.anchorMm = r.vec2(edits[i], eAt, "anchor_mm");
         e.otherMm = r.vec2(edits[i], eAt, "other_mm");
         e.rank = r.integer(edits[i], eAt, "rank");

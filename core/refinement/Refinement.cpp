@@ -181,6 +181,7 @@ struct Record {
     int measuredRank = 0;
     HoldKind strip = HoldKind::Unheld;  // GroundStrip or SupportStrip when this round gave it one
     double hiddenMm2 = 0;
+    std::string chosen;      // the user's hold choice, as the report says it
     bool lifted = false;     // re-ranked to stand behind the layer it rests on
     bool liftTried = false;  // a lift was tried (and kept or undone)
 };
@@ -223,6 +224,30 @@ void copyStripFields(To& to, const From& from)
     to.folds = from.folds;
     to.connections = from.connections;
     to.notes = from.notes;
+}
+
+/// The strips the user chose (HoldRequest::Strip), painted before any other repair and kept
+/// whatever the linkage says: the user decides the picture, the linkage whether it stands.
+void buildChosenStrips(RefinementResult& result, std::vector<Record>& records, const LayoutParams& params)
+{
+    SheetLayout& layout = result.layout;
+    bool changed = false;
+    for (const Layer& l : layout.layers.layers) {
+        if (l.hold.kind != HoldRequest::Kind::Strip) continue;
+        Record& r = records[static_cast<std::size_t>(l.id - 1)];
+        std::string why;
+        const int hidden = addStripAt(layout, l.id, params, l.hold.stripXmm, why);
+        if (hidden < 0) {
+            r.chosen = "the strip you chose at x = " + fmt(l.hold.stripXmm) + " mm could not be built: " + why;
+            layout.notes.push_back("layer " + std::to_string(l.id) + ": chosen strip: " + why);
+            continue;
+        }
+        r.chosen = "a strip you chose, at x = " + fmt(l.hold.stripXmm) + " mm";
+        r.strip = hidden > 0 ? HoldKind::SupportStrip : HoldKind::GroundStrip;
+        r.hiddenMm2 = hidden / (layout.card.pxPerMm * layout.card.pxPerMm);
+        changed = true;
+    }
+    if (changed) result.stability = assessStability(layout);
 }
 
 /// The repairs of one layout, cheapest for the picture first: connections and shelves (they keep
@@ -407,6 +432,14 @@ std::vector<int> rankForSupport(LayerSet& set, const LayerParams& layerParams, c
         const double gap = l.measuredMm - set.layers[static_cast<std::size_t>(under - 1)].measuredMm;
         if (holds || gap <= slackMm + 1e-9) edges.push_back({under, l.id, contact, holds});
     }
+    // The user's shelves come first, whatever the measured depths say: a choice, not a guess.
+    for (const Layer& l : set.layers) {
+        if (l.hold.kind != HoldRequest::Kind::Shelf) continue;
+        const int under = layerAt(set, l.hold.onMm);
+        if (under == 0 || under == l.id) continue;
+        edges.erase(std::remove_if(edges.begin(), edges.end(), [&](const Edge& e) { return e.over == l.id; }), edges.end());
+        edges.push_back({under, l.id, std::numeric_limits<int>::max(), true});
+    }
     std::stable_sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) {
         return a.holds != b.holds ? a.holds : a.contact > b.contact;
     });
@@ -469,11 +502,13 @@ const char* startName(Start s)
 /// card's front view, distinct distances among them, the least hidden area, the least depth error.
 struct Score {
     bool rigid = false;  // rigid, and its front view still the model's (IoU ≥ 0.85)
+    int chosen = 0;      // layers held as the user chose: a choice outranks every other merit
     int layers = 0, distances = 0;
     double hiddenMm2 = 0, depthError = 0;
     bool operator<(const Score& o) const
     {
         if (rigid != o.rigid) return !rigid;
+        if (chosen != o.chosen) return chosen < o.chosen;
         if (layers != o.layers) return layers < o.layers;
         if (distances != o.distances) return distances < o.distances;
         // The repairs' order of cost to the picture: a strip hiding a layer costs more than a re-rank.
@@ -501,6 +536,7 @@ Score scoreOf(const RefinementResult& r, const Mask& silhouette)
         }
     s.distances = static_cast<int>(distances.size());
     for (const LayerHold& h : r.holds) {
+        s.chosen += h.chosen ? 1 : 0;
         s.hiddenMm2 += h.hiddenMm2;
         s.depthError += h.depthErrorMm;
     }
@@ -530,6 +566,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         Record& r = records[static_cast<std::size_t>(l.id - 1)];
         r.lifted = start == Start::Lifted && mayLift(layers, l.id, layerParams, params);
         r.liftTried = r.lifted || start == Start::PaperMerge;
+        if (l.hold.kind == HoldRequest::Kind::Shelf) r.lifted = r.liftTried = true;  // rankForSupport stands it on its shelf
     }
     // The best card of the rounds since the last merge: a lift that held fewer layers is undone.
     struct Best {
@@ -560,6 +597,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
             result.log.clear();  // the caller drops a cancelled card; its first layout is all it keeps
             return result;
         }
+        buildChosenStrips(result, records, layoutParams);
         repairLayout(result, records, layoutParams, start == Start::Strips);
         if (result.stability.rigid) break;
 
@@ -642,6 +680,10 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         std::string line = "merged " + describeLayer(layers, unstable) + " into " + describeLayer(layers, into);
         const std::vector<std::string> tried = notesOf(layout, unstable);
         if (!tried.empty()) line += " (" + tried.back() + ")";
+        if (layers.layers[static_cast<std::size_t>(unstable - 1)].hold.kind != HoldRequest::Kind::None)
+            line += std::string("; the ")
+                + (layers.layers[static_cast<std::size_t>(unstable - 1)].hold.kind == HoldRequest::Kind::Shelf ? "shelf" : "strip")
+                + " you chose did not hold it";
         result.log.push_back(line);
         mergeRecords(records, unstable, into, "took in " + describeLayer(layers, unstable) + ", which nothing else held");
         mergeLayers(layers, unstable, into, layerParams);
@@ -655,14 +697,27 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
 
     result.holds = holdsOf(result.layout, result.stability);
     for (LayerHold& h : result.holds) {
-        const Record& r = records[static_cast<std::size_t>(h.layer - 1)];
+        Record& r = records[static_cast<std::size_t>(h.layer - 1)];
         if (h.kind == HoldKind::Ground && r.strip != HoldKind::Unheld) {
             h.kind = r.strip;
             h.hiddenMm2 = r.hiddenMm2;
         }
+        const Layer& card = result.layout.layers.layers[static_cast<std::size_t>(h.layer - 1)];
+        if (card.hold.kind == HoldRequest::Kind::Shelf) {
+            const int on = layerAt(result.layout.layers, card.hold.onMm);
+            h.chosen = h.kind == HoldKind::Shelf && h.onLayer == on;
+            r.chosen = h.chosen ? "stands on the shelf you chose, layer " + std::to_string(on) + "'s"
+                                : "the shelf you chose on layer " + std::to_string(on) + " does not hold it";
+        } else if (card.hold.kind == HoldRequest::Kind::Strip) {
+            h.chosen = h.kind == HoldKind::GroundStrip || h.kind == HoldKind::SupportStrip;
+        }
+        if (!r.chosen.empty()) {
+            h.repairs.insert(h.repairs.begin(), r.chosen);
+            result.log.push_back(describeLayer(result.layout.layers, h.layer) + ": " + r.chosen);
+        }
         h.measuredRank = r.measuredRank;
         h.depthErrorMm = std::abs(h.rank - h.measuredRank) * result.layout.layers.kappaMm;
-        h.repairs = r.repairs;
+        h.repairs.insert(h.repairs.end(), r.repairs.begin(), r.repairs.end());
         if (!h.rigid)
             for (const std::string& n : notesOf(result.layout, h.layer)) h.repairs.push_back(n);
         if (h.rank != h.measuredRank)
@@ -835,6 +890,7 @@ std::string LayerHold::describe() const
     case HoldKind::Unheld: s = "nothing holds it"; break;
     case HoldKind::Hidden: s = "has no patch on the sheet: layers in front took all of its area"; break;
     }
+    if (chosen) s += ", as you chose";
     s += rigid ? "; rigid" : "; not rigid";
     if (rank != measuredRank)
         s += "; re-ranked from " + std::to_string(measuredRank) + " to " + std::to_string(rank) + " (depth error " + fmt(depthErrorMm) + " mm)";

@@ -43,6 +43,7 @@ struct LayerHold {
     int rank = 0;                 ///< Its rank in the card.
     double depthErrorMm = 0;      ///< |rank − measuredRank| · κ: what a re-rank cost the relief.
     bool rigid = false;
+    bool chosen = false;          ///< It is held the way the user chose (a HoldShelf or HoldStrip edit).
     std::vector<std::string> repairs;  ///< What was done for it and why other repairs failed, in order.
     std::string describe() const;      ///< "stands on layer 2's shelf, re-ranked 1 → 3 (12.0 mm)…"
 };

@@ -316,7 +316,8 @@ TEST(CliLayerEdits, HelpListsThem)
 {
     auto h = runCommand(cli() + " generate --help");
     EXPECT_EQ(h.exitCode, 0);
-    for (const char* option : {"--move-layer X,Y:RANK", "--delete-layer X,Y", "--remove-layer X,Y", "--merge-layers X1,Y1:X2,Y2"})
+    for (const char* option : {"--move-layer X,Y:RANK", "--delete-layer X,Y", "--remove-layer X,Y", "--merge-layers X1,Y1:X2,Y2",
+                               "--hold-layer X,Y:KIND[:ARG]"})
         EXPECT_TRUE(contains(h.output, option)) << option << "\n" << h.output;
 }
 
@@ -332,7 +333,63 @@ TEST(CliLayerEdits, BadValuesNameTheOption)
         {"--merge-layers 1,2", "--merge-layers: expected X1,Y1:X2,Y2"},
         {"--merge-layers 1,2:3", "--merge-layers: a point is X,Y"},
         {"--delete-layer", "--delete-layer needs a value"},
+        {"--hold-layer 1,2", "--hold-layer: expected X,Y:shelf:X2,Y2"},
+        {"--hold-layer 1,2:float", "--hold-layer: \"float\" is not a way to hold a layer"},
+        {"--hold-layer 1,2:shelf", "--hold-layer: expected X,Y:shelf:X2,Y2"},
+        {"--hold-layer 1,2:auto:3", "--hold-layer: expected"},
+        {"--hold-layer 1,2:rank:x", "--hold-layer: \"x\" is not a whole number"},
+        {"--hold-layer 1,2:strip:left", "--hold-layer: \"left\" is not a number"},
     });
+}
+
+TEST(CliLayerEdits, HoldLayerBuildsAChosenStripOrSaysWhyNot)
+{
+    // At the default raster: a layer the program stands on a strip gets the strip the user asks
+    // for, 10 mm to the side; the report marks it chosen.
+    const fs::path dir = freshDir("hold");
+    const auto generate = [&](const std::string& name, const std::string& extra) {
+        Generated g;
+        g.run = runCommand(cli() + " generate -o " + quoted((dir / (name + ".svg")).string()) + " --report "
+                           + quoted((dir / (name + ".json")).string()) + " " + extra);
+        std::ifstream in(dir / (name + ".json"));
+        if (in) g.report = nlohmann::json::parse(in);
+        return g;
+    };
+    const Generated plain = generate("plain", "");
+    ASSERT_EQ(plain.run.exitCode, 0) << plain.run.output;
+    const nlohmann::json* strip = nullptr;
+    for (const auto& l : plain.report.at("layers")) {
+        const std::string kind = l.at("held_by").at("kind");
+        if (kind == "support strip" || kind == "ground strip") strip = &l;
+        EXPECT_FALSE(l.at("held_by").at("chosen").get<bool>()) << "nothing was chosen";
+    }
+    ASSERT_NE(strip, nullptr) << "the bunny has no layer on a strip:\n" << plain.run.output;
+    const double x = strip->at("anchor").at("x").get<double>() + 10;
+    const Generated chosen = generate("chosen", "--hold-layer " + point(*strip) + ":strip:" + std::to_string(x));
+    ASSERT_EQ(chosen.run.exitCode, 0) << chosen.run.output;
+    EXPECT_TRUE(contains(chosen.run.output, "a strip you chose")) << chosen.run.output;
+    int chosenLayers = 0;
+    for (const auto& l : chosen.report.at("layers"))
+        if (l.at("held_by").at("chosen").get<bool>()) {
+            ++chosenLayers;
+            EXPECT_TRUE(contains(l.at("held_by").at("kind").get<std::string>(), "strip")) << l.dump();
+            EXPECT_TRUE(contains(l.at("held_by").at("description").get<std::string>(), "as you chose")) << l.dump();
+        }
+    EXPECT_EQ(chosenLayers, 1) << chosen.run.output;
+    EXPECT_NE(readFile(dir / "chosen.svg"), readFile(dir / "plain.svg")) << "the choice changed the card";
+
+    // A strip that would pass behind a layer in front cannot be built: the output says so, and
+    // the card is the program's own. The bunny's head stands behind its body on the body's shelf.
+    const Generated coarse = generateBunny("hold-plain", "");
+    ASSERT_EQ(coarse.run.exitCode, 0) << coarse.run.output;
+    const nlohmann::json* shelf = nullptr;
+    for (const auto& l : coarse.report.at("layers"))
+        if (l.at("held_by").at("kind") == "shelf") shelf = &l;
+    ASSERT_NE(shelf, nullptr) << coarse.run.output;
+    const Generated refused = generateBunny("hold-refused", "--hold-layer " + point(*shelf) + ":strip");
+    ASSERT_EQ(refused.run.exitCode, 0) << refused.run.output;
+    EXPECT_TRUE(contains(refused.run.output, "could not be built")) << refused.run.output;
+    EXPECT_EQ(refused.report.at("layers").size(), coarse.report.at("layers").size()) << refused.run.output;
 }
 
 TEST(CliLayerEdits, DeleteAndRemoveLeaveOneLayerFewer)

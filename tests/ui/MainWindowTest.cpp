@@ -8,6 +8,7 @@
 #include "document/StudioDocument.h"
 #include "graph/LayerGraphModel.h"
 #include "output/CardOutline.h"
+#include "project/Project.h"
 #include "views/LayerGraphView.h"
 #include "views/LayoutView.h"
 #include "views/ModelLightView.h"
@@ -19,7 +20,11 @@
 #include "window/SettingsKeys.h"
 #include "window/Studio.h"
 
+#include <QApplication>
+#include <QContextMenuEvent>
 #include <QDockWidget>
+#include <QMenu>
+#include <QTimer>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
@@ -241,6 +246,71 @@ private slots:
         const std::size_t steps = static_cast<std::size_t>(doc->undoStack()->count());
         QVERIFY(!graph->requestDelete(LayerGraphModel::ground()));
         QCOMPARE(static_cast<std::size_t>(doc->undoStack()->count()), steps);
+    }
+
+    void aHoldChoiceFromTheGraphMenuReachesTheCardSavesAndUndoes()
+    {
+        LayerGraphView* graph = window->layerGraphView();
+        LayerGraphModel* model = graph->model();
+        int node = 0;  // a layer off the ground, which a strip could stand on it
+        for (const LayerGraphModel::Node& n : model->nodes())
+            if (model->isLayer(n.id) && model->holdByStrip(n.id)) {
+                node = n.id;
+                break;
+            }
+        QVERIFY2(node, "every layer of the bunny touches the ground");
+        const auto joined = [](const std::vector<std::string>& lines) {
+            std::string s;
+            for (const std::string& l : lines) s += l + "\n";
+            return s;
+        };
+        QVERIFY(joined(window->shownResult()->refinementLog).find("you chose") == std::string::npos);
+        const int steps = doc->undoStack()->index();
+
+        // The node's context menu, as a right click opens it: "Hold this layer" › "Add a support strip here".
+        QStringList offered;
+        bool leaveEnabled = true, triggered = false;
+        QTimer::singleShot(200, this, [&] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu) return;
+            for (QAction* a : menu->actions())
+                if (a->menu() && a->text() == LayerGraphView::tr("Hold this layer"))
+                    for (QAction* h : a->menu()->actions()) {
+                        offered << h->text();
+                        if (h->text() == LayerGraphView::tr("Leave it to the program")) leaveEnabled = h->isEnabled();
+                        if (h->text() == LayerGraphView::tr("Add a support strip here") && h->isEnabled()) {
+                            h->trigger();
+                            triggered = true;
+                        }
+                    }
+            menu->close();
+        });
+        const QPoint at = graph->mapFromScene(graph->nodeCentre(node));
+        QContextMenuEvent click(QContextMenuEvent::Mouse, at, graph->viewport()->mapToGlobal(at));
+        QApplication::sendEvent(graph->viewport(), &click);
+        QVERIFY2(triggered, qPrintable(offered.join(QStringLiteral(" | "))));
+        QVERIFY(!leaveEnabled);  // nothing chosen yet
+        QCOMPARE(doc->undoStack()->index(), steps + 1);
+        QCOMPARE(doc->params().edits.size(), std::size_t(1));
+        QCOMPARE(doc->params().edits[0].kind, GraphEdit::Kind::HoldStrip);
+        QVERIFY(waitForRun(*window));
+        // The refinement built it first, or says why it could not.
+        const std::string log = joined(window->shownResult()->refinementLog);
+        QVERIFY2(log.find("strip you chose") != std::string::npos, log.c_str());
+        QCOMPARE(model->node(node)->request, HoldRequest::Kind::Strip);
+        QVERIFY(model->holdAuto(node));  // now it can be left to the program again
+
+        const QString file = tmp.filePath(QStringLiteral("hold.oaproj"));
+        QVERIFY(window->saveProjectAs(file));
+        const Project saved = loadProject(file.toStdString());
+        QCOMPARE(saved.params.edits.size(), std::size_t(1));
+        QCOMPARE(saved.params.edits[0].kind, GraphEdit::Kind::HoldStrip);
+
+        doc->undoStack()->undo();
+        QVERIFY(doc->params().edits.empty());
+        QVERIFY(waitForRun(*window));
+        QVERIFY(joined(window->shownResult()->refinementLog).find("you chose") == std::string::npos);
+        QCOMPARE(model->node(node)->request, HoldRequest::Kind::None);
     }
 
     void selectingALayerSelectsItInEveryView()

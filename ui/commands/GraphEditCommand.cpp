@@ -30,6 +30,10 @@ QString GraphEditCommand::describe(const GraphEdit& edit)
                                    : tr("Delete layer at %1 into its neighbour").arg(at(edit.anchorMm));
     case GraphEdit::Kind::Merge:
         return tr("Merge layer at %1 into layer at %2").arg(at(edit.anchorMm), at(edit.otherMm));
+    case GraphEdit::Kind::HoldShelf:
+        return tr("Stand layer at %1 on the shelf of layer at %2").arg(at(edit.anchorMm), at(edit.otherMm));
+    case GraphEdit::Kind::HoldStrip: return tr("Add a support strip to layer at %1").arg(at(edit.anchorMm));
+    case GraphEdit::Kind::HoldAuto: return tr("Leave holding layer at %1 to the program").arg(at(edit.anchorMm));
     }
     return tr("Edit the layer graph");
 }

@@ -124,6 +124,13 @@ void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stabilit
     if (stability)
         for (const LayerStability& s : stability->layers) verdict[s.layer] = &s;
     const std::vector<QImage> thumbs = thumbnails(set);
+    // Per layer, the layers under its bottom edge and how many pixels rest on each.
+    std::vector<std::map<int, int>> under(set.layers.size() + 1);
+    for (int y = 0; y + 1 < set.labels.height; ++y)
+        for (int x = 0; x < set.labels.width; ++x) {
+            const int a = set.labels.at(x, y), b = set.labels.at(x, y + 1);
+            if (a > 0 && b > 0 && a != b) ++under[static_cast<std::size_t>(a)][b];
+        }
 
     Node groundNode;
     groundNode.id = ground();
@@ -142,6 +149,12 @@ void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stabilit
         node.anchorMm = QPointF(l.anchorMm.x, l.anchorMm.y);
         node.cardLayer = cardLayers ? layerAt(*cardLayers, l.anchorMm) : l.id;
         node.thumbnail = thumbs[static_cast<std::size_t>(l.id - 1)];
+        node.request = l.hold.kind;
+        node.rankChosen = l.rankOverride >= 0;
+        std::vector<std::pair<int, int>> rests;
+        for (const auto& [b, count] : under[static_cast<std::size_t>(l.id)]) rests.push_back({count, b});
+        std::sort(rests.rbegin(), rests.rend());
+        for (const auto& [count, b] : rests) node.restsOn.push_back(b);
         if (const auto it = verdict.find(node.cardLayer); it != verdict.end()) {
             const LayerStability& s = *it->second;
             node.rigidity = s.rigid ? Rigidity::Rigid : Rigidity::NotRigid;
@@ -155,6 +168,7 @@ void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stabilit
                 if (h.layer == node.cardLayer) {
                     node.hold = h.kind;
                     node.holdText = holdSummary(h);
+                    node.holdChosen = h.chosen;
                 }
         nodes_.push_back(std::move(node));
     }
@@ -371,6 +385,67 @@ LayerGraphModel::EditCheck LayerGraphModel::mergeLayers(int a, int b) const
     check.edit.anchorMm = {na.anchorMm.x(), na.anchorMm.y()};
     check.edit.otherMm = {nb.anchorMm.x(), nb.anchorMm.y()};
     return check;
+}
+
+namespace {
+
+/// A hold choice's edit for layer node `nd`, accepted.
+LayerGraphModel::EditCheck holdEdit(const LayerGraphModel::Node& nd, GraphEdit::Kind kind, Vec2 other = {})
+{
+    LayerGraphModel::EditCheck check;
+    check.accepted = true;
+    check.edit.kind = kind;
+    check.edit.anchorMm = {nd.anchorMm.x(), nd.anchorMm.y()};
+    check.edit.otherMm = other;
+    return check;
+}
+
+} // namespace
+
+const LayerGraphModel::Node* LayerGraphModel::layerNode(int node, EditCheck& check) const
+{
+    if (isLayer(node)) return &nodes_[static_cast<std::size_t>(node)];
+    check.reason = tr("There is no layer %1 in the layer graph.").arg(node);
+    return nullptr;
+}
+
+LayerGraphModel::EditCheck LayerGraphModel::holdOnShelf(int node, int lower) const
+{
+    EditCheck check;
+    const Node* nd = layerNode(node, check);
+    const Node* nl = nd ? layerNode(lower, check) : nullptr;
+    if (!nl) return check;
+    if (std::find(nd->restsOn.begin(), nd->restsOn.end(), lower) == nd->restsOn.end()) {
+        check.reason = tr("%1 does not rest on %2: a layer can only stand on the shelf of a layer under its bottom edge.")
+                           .arg(nodeName(node))
+                           .arg(nodeName(lower));
+        return check;
+    }
+    return holdEdit(*nd, GraphEdit::Kind::HoldShelf, {nl->anchorMm.x(), nl->anchorMm.y()});
+}
+
+LayerGraphModel::EditCheck LayerGraphModel::holdByStrip(int node) const
+{
+    EditCheck check;
+    const Node* nd = layerNode(node, check);
+    if (!nd) return check;
+    if (nd->touchesGround) {
+        check.reason = tr("%1 already stands on the ground: it needs no strip.").arg(nodeName(node));
+        return check;
+    }
+    return holdEdit(*nd, GraphEdit::Kind::HoldStrip, {nd->anchorMm.x(), 0});
+}
+
+LayerGraphModel::EditCheck LayerGraphModel::holdAuto(int node) const
+{
+    EditCheck check;
+    const Node* nd = layerNode(node, check);
+    if (!nd) return check;
+    if (nd->request == HoldRequest::Kind::None && !nd->rankChosen) {
+        check.reason = tr("The program already chooses what holds %1.").arg(nodeName(node));
+        return check;
+    }
+    return holdEdit(*nd, GraphEdit::Kind::HoldAuto);
 }
 
 } // namespace origamic::ui

@@ -53,6 +53,10 @@ public:
         std::vector<int> movingPatches; ///< Sheet patches that move with it (empty when rigid).
         HoldKind hold = HoldKind::Unheld; ///< What holds its card layer (core/refinement); Unheld when unknown.
         QString holdText;               ///< That, in a few translated words ("on layer 2's shelf"); empty when unknown.
+        bool holdChosen = false;        ///< The user chose what holds it (a hold edit), and the card is built so.
+        HoldRequest::Kind request = HoldRequest::Kind::None; ///< The user's hold choice, if any.
+        bool rankChosen = false;        ///< The user moved it to its rank (a move-to-rank edit).
+        std::vector<int> restsOn;       ///< Layers directly under its bottom edge, most contact first: shelves it could stand on.
         QImage thumbnail;               ///< The silhouette in grey with this layer's pixels in colour.
     };
 
@@ -104,6 +108,11 @@ public:
     EditCheck deleteLayer(int node, bool removeFromCard = false) const;
     /// Merge: layer `a` joins its neighbour `b`.
     EditCheck mergeLayers(int a, int b) const;
+    /// Hold choices (core/refinement tries them first): `node` stands on the shelf of `lower`, one
+    /// of its restsOn; a support strip down to the ground at its own x; or back to the program.
+    EditCheck holdOnShelf(int node, int lower) const;
+    EditCheck holdByStrip(int node) const;
+    EditCheck holdAuto(int node) const;
 
     /// How the user reads a node: "ground", "layer 3", "backdrop".
     QString nodeName(int node) const;
@@ -118,6 +127,8 @@ signals:
     void graphReset();
 
 private:
+    /// The layer node `node`, or null with check.reason set.
+    const Node* layerNode(int node, EditCheck& check) const;
     void build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers,
                const std::vector<LayerHold>* holds = nullptr);
 

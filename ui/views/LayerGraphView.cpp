@@ -224,6 +224,9 @@ public:
         }
         // What holds it in the card (a glyph, then the words), after the card layer it went into.
         QString held = node_.holdText;
+        if (node_.request != HoldRequest::Kind::None)  // the user's choice, and whether the card is built so
+            held = node_.holdChosen ? LayerGraphView::tr("%1 (your choice)").arg(held)
+                                    : LayerGraphView::tr("%1 (your choice did not hold)").arg(held);
         if (node_.cardLayer != node_.id && node_.cardLayer > 0)
             held = held.isEmpty() ? LayerGraphView::tr("in card layer %1").arg(node_.cardLayer)
                                   : LayerGraphView::tr("in card layer %1, %2").arg(node_.cardLayer).arg(held);
@@ -523,6 +526,12 @@ QString LayerGraphView::nodeToolTip(int node) const
     if (n->cardLayer != n->id && n->cardLayer > 0)
         tip += tr("\nThe refinement made it part of the card's layer %1.").arg(n->cardLayer);
     if (!n->holdText.isEmpty()) tip += tr("\nHeld in the card: %1").arg(n->holdText);
+    if (n->request == HoldRequest::Kind::Shelf)
+        tip += n->holdChosen ? tr("\nYou chose a shelf for it; the card is built so.")
+                             : tr("\nYou chose a shelf for it, but the card does not hold it that way.");
+    else if (n->request == HoldRequest::Kind::Strip)
+        tip += n->holdChosen ? tr("\nYou chose a support strip for it; the card is built so.")
+                             : tr("\nYou chose a support strip for it, but the card does not hold it that way.");
     return tip;
 }
 
@@ -644,6 +653,52 @@ bool LayerGraphView::requestMerge(int a, int b)
     return true;
 }
 
+bool LayerGraphView::requestEdit(const LayerGraphModel::EditCheck& check)
+{
+    if (!check) {
+        emit statusMessage(check.reason);
+        return false;
+    }
+    emit editRequested(check.edit);
+    return true;
+}
+
+void LayerGraphView::addHoldMenu(QMenu& menu, int node)
+{
+    // The refinement's repairs, offered by hand (GEOMETRY.md "What holds a layer…"): each one a
+    // graph edit, so it undoes, saves and replays like the others.
+    QMenu* hold = menu.addMenu(tr("Hold this layer"));
+    hold->setToolTipsVisible(true);
+    const LayerGraphModel::Node* nd = model_->node(node);
+    const auto add = [&](QMenu* into, const QString& text, const LayerGraphModel::EditCheck& check, const QString& tip) {
+        QAction* a = into->addAction(text, this, [this, check] { requestEdit(check); });
+        a->setEnabled(check.accepted);
+        a->setToolTip(check.accepted ? tip : check.reason);
+        return a;
+    };
+    for (int lower : nd->restsOn)
+        add(hold, tr("Stand on %1's shelf").arg(model_->nodeName(lower)), model_->holdOnShelf(node, lower),
+            tr("Puts this layer behind %1 and lays out %1's top connection as a shelf that runs back to the "
+               "backdrop beside it.")
+                .arg(model_->nodeName(lower)));
+    if (nd->restsOn.empty()) {
+        QAction* none = hold->addAction(tr("Stand on a shelf (no layer under it)"));
+        none->setEnabled(false);
+    }
+    add(hold, tr("Add a support strip here"), model_->holdByStrip(node),
+        tr("A narrow strip at this layer's distance from its bottom edge down to the ground, in front of "
+           "whatever is deeper."));
+    QMenu* merge = hold->addMenu(tr("Merge into"));
+    merge->setToolTipsVisible(true);
+    for (int other = 1; other <= model_->layerCount(); ++other)
+        if (other != node && model_->neighbours(node, other))
+            add(merge, model_->nodeName(other), model_->mergeLayers(node, other), tr("The two layers become one."));
+    merge->setEnabled(!merge->isEmpty());
+    hold->addSeparator();
+    add(hold, tr("Leave it to the program"), model_->holdAuto(node),
+        tr("Drops your choice of what holds this layer and your move of its rank."));
+}
+
 void LayerGraphView::keyPressEvent(QKeyEvent* event)
 {
     switch (event->key()) {
@@ -698,6 +753,7 @@ void LayerGraphView::contextMenuEvent(QContextMenuEvent* event)
                                             this, [this, node, r] { requestMove(node, r); });
             act->setEnabled(check.accepted);
         }
+        addHoldMenu(menu, node);
         menu.setToolTipsVisible(true);
         menu.addSeparator();
     }

@@ -16,6 +16,7 @@
 #include <vector>
 
 class QAction;
+class QMenu;
 class QGraphicsScene;
 
 namespace origamic::ui {
@@ -79,6 +80,8 @@ public slots:
     bool requestDelete(int node, bool removeFromCard = false);
     /// Layer `a` joins its neighbour `b`.
     bool requestMerge(int a, int b);
+    /// Emits an accepted check's edit (a hold choice, say), else its reason on statusMessage.
+    bool requestEdit(const LayerGraphModel::EditCheck& check);
 
 signals:
     void editRequested(const origamic::GraphEdit& edit);
@@ -104,6 +107,7 @@ private:
     void nodeDropped(int node, double sceneX);
     void updateEdges(int node, bool direct = false);
     void refreshHighlights();
+    void addHoldMenu(QMenu& menu, int node);
 
     LayerGraphModel* model_;
     QGraphicsScene* scene_;

@@ -159,6 +159,9 @@ Project awkwardProject(const TempDir& dir)
     q.edits.push_back({GraphEdit::Kind::MoveToRank, {12.5, 30.25}, {}, 3, false});
     q.edits.push_back({GraphEdit::Kind::Delete, {-4.1, 2.2}, {}, 0, true});
     q.edits.push_back({GraphEdit::Kind::Merge, {anyFinite(), anyFinite()}, {anyFinite(), anyFinite()}, -1, false});
+    q.edits.push_back({GraphEdit::Kind::HoldShelf, {-20.5, 60.25}, {-22.0, 50.75}, 0, false});
+    q.edits.push_back({GraphEdit::Kind::HoldStrip, {2.5, 37.3}, {10.125, 0}, 0, false});
+    q.edits.push_back({GraphEdit::Kind::HoldAuto, {2.5, 37.3}, {}, 0, false});
     p.uiState = {{"camera", R"({"azimuth": 30.5, "elevation": -10})"},
                  {"a/b~c", "keys with pointer characters"},
                  {"说明", "非 ASCII 文本"},

@@ -21,12 +21,12 @@ namespace {
 
 /// A wide layer A on the ground (rows 60..99, columns 20..179) and a narrower B resting on its
 /// top (rows 30..59, columns 70..129). B's mean depth is the smaller: measured, B is in front.
-LayerSet pile(double aMeasuredMm, double bMeasuredMm)
+LayerSet pile(double aMeasuredMm, double bMeasuredMm, const std::vector<GraphEdit>& edits = {})
 {
     SegmentPainter p(smallCard());
     p.add(20, 60, 180, 100, 0.5);  // A
     p.add(70, 30, 130, 60, 0.4);   // B
-    LayerSet set = buildLayers(p.result(), smallCard(), LayerParams{});
+    LayerSet set = buildLayers(p.result(), smallCard(), LayerParams{}, edits);
     set.layers[0].measuredMm = aMeasuredMm;
     set.layers[1].measuredMm = bMeasuredMm;
     return set;
@@ -102,6 +102,79 @@ TEST(Refinement, AWiderReachLetsTheSamePileStandOnAShelf)
     const RefinementResult r = refine(pile(30, 40), LayerParams{}, LayoutParams{}, wide);
     ASSERT_TRUE(r.stability.rigid) << allLines(r);
     EXPECT_EQ(holdOf(r, 2).kind, HoldKind::Shelf) << holdOf(r, 2).describe();
+}
+
+TEST(Refinement, AChosenShelfHoldsALayerBeyondTheReach)
+{
+    // The case above, where the program stands B on a strip: the user chooses A's shelf instead,
+    // which the measured depths alone would not allow.
+    const LayerSet plain = pile(30, 40);
+    GraphEdit shelf;
+    shelf.kind = GraphEdit::Kind::HoldShelf;
+    shelf.anchorMm = plain.layers[1].anchorMm;
+    shelf.otherMm = plain.layers[0].anchorMm;
+    const LayerSet set = pile(30, 40, {shelf});
+    ASSERT_EQ(set.layers[1].hold.kind, HoldRequest::Kind::Shelf) << "the edit reached the layer";
+    const RefinementResult r = refine(set, LayerParams{}, LayoutParams{}, RefinementParams{});
+    ASSERT_TRUE(r.stability.rigid) << r.failure << "\n" << allLines(r);
+    ASSERT_EQ(r.layout.layers.layers.size(), 2u) << allLines(r);
+    const LayerHold& b = holdOf(r, 2);
+    EXPECT_EQ(b.kind, HoldKind::Shelf) << b.describe();
+    EXPECT_TRUE(b.chosen) << b.describe();
+    EXPECT_NE(b.describe().find("as you chose"), std::string::npos) << b.describe();
+    EXPECT_GT(r.layout.layers.layers[1].rank, r.layout.layers.layers[0].rank) << "B now behind A";
+    EXPECT_FALSE(holdOf(r, 1).chosen) << "A was not chosen for";
+
+    // Leaving it to the program again gives back the program's card.
+    GraphEdit back;
+    back.kind = GraphEdit::Kind::HoldAuto;
+    back.anchorMm = shelf.anchorMm;
+    const RefinementResult again = refine(pile(30, 40, {shelf, back}), LayerParams{}, LayoutParams{}, RefinementParams{});
+    EXPECT_EQ(holdOf(again, 2).kind, HoldKind::SupportStrip) << holdOf(again, 2).describe();
+    EXPECT_FALSE(holdOf(again, 2).chosen);
+}
+
+TEST(Refinement, AChosenStripRunsDownNearTheChosenX)
+{
+    // The program would stand B on A's shelf; the user asks for a strip near B's left edge.
+    const LayerSet plain = pile(30, 34);
+    GraphEdit strip;
+    strip.kind = GraphEdit::Kind::HoldStrip;
+    strip.anchorMm = plain.layers[1].anchorMm;
+    const Vec2 left = smallCard().pixelToCard(76, 80);  // 6 px inside B's left edge (column 70)
+    strip.otherMm = {left.x, 0};
+    const RefinementResult r = refine(pile(30, 34, {strip}), LayerParams{}, LayoutParams{}, RefinementParams{});
+    ASSERT_TRUE(r.stability.rigid) << r.failure << "\n" << allLines(r);
+    const LayerHold& b = holdOf(r, 2);
+    EXPECT_EQ(b.kind, HoldKind::SupportStrip) << b.describe();
+    EXPECT_TRUE(b.chosen) << b.describe();
+    // B's pixels below its own bottom (row 59) are the strip: all of them within a few columns of 76.
+    int lo = 1 << 30, hi = -1;
+    for (int y = 60; y < r.layout.front.height; ++y)
+        for (int x = 0; x < r.layout.front.width; ++x)
+            if (r.layout.front.at(x, y) == 2) {
+                lo = std::min(lo, x);
+                hi = std::max(hi, x);
+            }
+    ASSERT_GE(hi, 0) << "no strip under B";
+    EXPECT_LE(std::abs((lo + hi) / 2 - 76), 3) << "strip columns " << lo << ".." << hi;
+    EXPECT_NE(allLines(r).find("a strip you chose"), std::string::npos) << allLines(r);
+}
+
+TEST(Refinement, AShelfChoiceOnALayerThatDoesNotTouchIsRefusedWithANote)
+{
+    SegmentPainter p(smallCard());
+    p.add(20, 60, 80, 100, 0.5);    // A
+    p.add(120, 60, 180, 100, 0.4);  // C, apart from A
+    const LayerSet plain = buildLayers(p.result(), smallCard(), LayerParams{});
+    GraphEdit shelf;
+    shelf.kind = GraphEdit::Kind::HoldShelf;
+    shelf.anchorMm = plain.layers[0].anchorMm;
+    shelf.otherMm = plain.layers[1].anchorMm;
+    const LayerSet set = buildLayers(p.result(), smallCard(), LayerParams{}, {shelf});
+    EXPECT_EQ(set.layers[0].hold.kind, HoldRequest::Kind::None);
+    ASSERT_FALSE(set.notes.empty());
+    EXPECT_NE(set.notes.back().message.find("does not touch"), std::string::npos) << set.notes.back().message;
 }
 
 TEST(Refinement, MayLiftOnlyWithinTheReach)

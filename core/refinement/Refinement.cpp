@@ -862,6 +862,21 @@ std::vector<LayerHold> holdsOf(const SheetLayout& layout, const StabilityReport&
     return holds;
 }
 
+std::vector<char> rigidAtDistances(const SheetLayout& layout, int layer, const std::vector<double>& distancesMm)
+{
+    std::vector<char> rigid(distancesMm.size(), 0);
+    if (layer < 1 || static_cast<std::size_t>(layer) > layout.layers.layers.size()) return rigid;
+    SheetLayout moved = layout;
+    for (std::size_t i = 0; i < distancesMm.size(); ++i) {
+        moved.layers.layers[static_cast<std::size_t>(layer - 1)].distanceMm = distancesMm[i];
+        rebuildSheet(moved);  // every patch where the new distance puts it (GEOMETRY.md, v = y − d)
+        const StabilityReport report = assessStability(moved);
+        for (const LayerStability& s : report.layers)
+            if (s.layer == layer) rigid[i] = s.rigid;
+    }
+    return rigid;
+}
+
 const char* holdKindName(HoldKind kind)
 {
     switch (kind) {

@@ -83,6 +83,11 @@ std::vector<LayerHold> holdsOf(const SheetLayout& layout, const StabilityReport&
 
 const char* holdKindName(HoldKind kind);
 
+/// Whether `layer` of a finished `layout` would still be rigid at each of `distancesMm`, with its
+/// connections and strips kept: the sheet is rebuilt and the linkage asked, without a rerun (the
+/// layer graph's hints while a node is dragged to another rank).
+std::vector<char> rigidAtDistances(const SheetLayout& layout, int layer, const std::vector<double>& distancesMm);
+
 /// Intersection over union of the pop-up's front view (layer patches at 90°) and the silhouette.
 double silhouetteIoU(const SheetLayout& layout, const Mask& silhouette);  ///< "ground", "ground strip", "support strip", "shelf", …
 

@@ -1,6 +1,7 @@
 #include "views/LayerGraphView.h"
 
 #include "locale/Plurals.h"
+#include "refinement/Refinement.h"
 
 #include <QAction>
 #include <QContextMenuEvent>
@@ -44,6 +45,8 @@ const QColor kRigid(63, 185, 80);
 const QColor kNotRigid(240, 82, 73);
 const QColor kAllowed(63, 185, 80, 40);
 const QColor kRefused(240, 82, 73, 40);
+const QColor kRigidHint(63, 185, 80, 22);  // a rank where a dragged layer would stay rigid
+const QColor kMovesHint(240, 82, 73, 22);  // one where it would move
 
 double heightOf(Kind kind) { return kind == Kind::Layer ? kLayerNodeHeight : kEndNodeHeight; }
 
@@ -422,7 +425,42 @@ LayerGraphView::LayerGraphView(QWidget* parent)
 // The scene dies with the view's children and deselects its items on the way: no slot may see that.
 LayerGraphView::~LayerGraphView() { disconnect(scene_, nullptr, this, nullptr); }
 
-void LayerGraphView::setCard(const CardResult& card) { model_->setCard(card); }
+void LayerGraphView::setCard(const CardResult& card)
+{
+    card_.reset();
+    hintNode_ = -1;
+    model_->setCard(card);
+}
+
+void LayerGraphView::setCard(std::shared_ptr<const CardResult> card)
+{
+    if (!card) return;
+    model_->setCard(*card);
+    card_ = std::move(card);
+    hintNode_ = -1;
+}
+
+std::vector<int> LayerGraphView::rigidityHints(int node)
+{
+    if (node == hintNode_) return hints_;
+    std::vector<int> hints(static_cast<std::size_t>(model_->columnCount()), -1);
+    const LayerGraphModel::Node* nd = model_->node(node);
+    // Only a layer that is a card layer of its own: a merged one has no patches of its own to move.
+    if (card_ && nd && model_->isLayer(node) && nd->cardLayer > 0 && model_->nodeOfCardLayer(nd->cardLayer) == node) {
+        std::vector<double> distances;
+        std::vector<int> columns;
+        for (int c = 1; c + 1 < model_->columnCount(); ++c)
+            if (c != model_->column(node)) {
+                distances.push_back(model_->distanceOfRank(c - 1));
+                columns.push_back(c);
+            }
+        const std::vector<char> rigid = rigidAtDistances(card_->layout, nd->cardLayer, distances);
+        for (std::size_t i = 0; i < columns.size(); ++i) hints[static_cast<std::size_t>(columns[i])] = rigid[i] ? 1 : 0;
+    }
+    hintNode_ = node;
+    hints_ = hints;
+    return hints;
+}
 
 void LayerGraphView::setLayers(const LayerSet& set, const StabilityReport* stability)
 {
@@ -592,7 +630,16 @@ void LayerGraphView::nodeDragged(int node, double sceneX)
     const int was = dragColumn_;
     dragColumn_ = c;
     dragAllowed_ = c == model_->column(node) || bool(model_->moveToRank(node, c - 1));
-    if (c != was) viewport()->update();
+    if (was < 0) rigidityHints(node);  // once per drag: the columns' colours while it lasts
+    if (c != was) {
+        viewport()->update();
+        const int hint = c < static_cast<int>(hints_.size()) ? hints_[static_cast<std::size_t>(c)] : -1;
+        if (hint >= 0 && dragAllowed_)
+            emit statusMessage(hint ? tr("At rank %1 %2 would stay rigid (judged on the last layout).").arg(c - 1).arg(model_->nodeName(node))
+                                    : tr("At rank %1 %2 would move: the refinement would have to repair or merge it.")
+                                          .arg(c - 1)
+                                          .arg(model_->nodeName(node)));
+    }
 }
 
 void LayerGraphView::nodeDropped(int node, double sceneX)
@@ -781,7 +828,11 @@ void LayerGraphView::drawBackground(QPainter* painter, const QRectF& rect)
         const double x = columnX(c);
         const QRectF band(x - kColumnPitch / 2 + 6, top - 8, kColumnPitch - 12, bottom - top + 8);
         QColor fill = c % 2 ? QColor(255, 255, 255, 7) : QColor(255, 255, 255, 13);
-        if (c == dragColumn_) fill = dragAllowed_ ? kAllowed : kRefused;
+        if (dragColumn_ >= 0 && hintNode_ >= 0 && c < static_cast<int>(hints_.size()) && hints_[static_cast<std::size_t>(c)] >= 0)
+            fill = hints_[static_cast<std::size_t>(c)] ? kRigidHint : kMovesHint;  // every rank, while dragging
+        if (c == dragColumn_) fill = dragAllowed_ && (c >= static_cast<int>(hints_.size()) || hints_[static_cast<std::size_t>(c)] != 0)
+                                         ? kAllowed
+                                         : kRefused;
         painter->setPen(Qt::NoPen);
         painter->setBrush(fill);
         painter->drawRoundedRect(band, 8, 8);

@@ -13,6 +13,8 @@
 #include <QGraphicsView>
 #include <QString>
 
+#include <memory>
+
 #include <vector>
 
 class QAction;
@@ -34,6 +36,12 @@ public:
     LayerGraphModel* model() const { return model_; }
     /// Shows the layer graph of `card` (see LayerGraphModel::setCard), framed readably (frameReadably).
     void setCard(const CardResult& card);
+    /// The same, keeping the card for the drag hints (rigidityHints).
+    void setCard(std::shared_ptr<const CardResult> card);
+    /// Per column, whether the node's layer would stay rigid at that rank, judged on the last card's
+    /// layout with its connections and strips kept (no rerun): 1 rigid, 0 it would move, −1 unknown
+    /// (the ground and backdrop columns, its own column, a layer merged into another, no card).
+    std::vector<int> rigidityHints(int node);
     void setLayers(const LayerSet& set, const StabilityReport* stability = nullptr);
 
     /// The drawing: per node its column and centre along it, per edge its route.
@@ -123,6 +131,9 @@ private:
     QAction* fitAll_ = nullptr;
     QAction* fitSelection_ = nullptr;
     int dragColumn_ = -1; ///< Column under a dragged node, −1 when nothing is dragged.
+    std::shared_ptr<const CardResult> card_; ///< The card shown, for the drag hints.
+    int hintNode_ = -1;                      ///< Node whose hints are cached in hints_.
+    std::vector<int> hints_;
     bool dragAllowed_ = false;
 };
 

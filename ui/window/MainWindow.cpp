@@ -549,7 +549,7 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
         segments_->setResult(result->shape, result->projection.card);
     if (stage == PipelineStage::Layout) {
         layout_->setCard(*result);
-        graph_->setCard(*result);
+        graph_->setCard(result);
         suggestions_->setCurrentCard(*result);
         teachingStale_ = previewStale_ = true;
         if (teaching_->isVisible()) {

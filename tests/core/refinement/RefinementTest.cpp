@@ -161,6 +161,23 @@ TEST(Refinement, AChosenStripRunsDownNearTheChosenX)
     EXPECT_NE(allLines(r).find("a strip you chose"), std::string::npos) << allLines(r);
 }
 
+TEST(Refinement, RigidAtDistancesTellsWhereADraggedLayerStillStands)
+{
+    // B stands on A's shelf, behind A. Kept behind A it stays rigid; brought in front of A, the
+    // shelf would meet it from behind and nothing would stand it on the ground.
+    const RefinementResult r = refine(pile(30, 34), LayerParams{}, LayoutParams{}, RefinementParams{});
+    ASSERT_TRUE(r.stability.rigid) << allLines(r);
+    ASSERT_EQ(holdOf(r, 2).kind, HoldKind::Shelf);
+    const double dA = r.layout.layers.layers[0].distanceMm, dB = r.layout.layers.layers[1].distanceMm;
+    ASSERT_LT(dB, dA);
+    const std::vector<char> rigid = rigidAtDistances(r.layout, 2, {dB, dA + 6});
+    ASSERT_EQ(rigid.size(), 2u);
+    EXPECT_TRUE(rigid[0]) << "where it is";
+    EXPECT_FALSE(rigid[1]) << "in front of the layer it rests on";
+    EXPECT_DOUBLE_EQ(r.layout.layers.layers[1].distanceMm, dB) << "the layout itself is left alone";
+    EXPECT_TRUE(rigidAtDistances(r.layout, 7, {dB}).size() == 1 && !rigidAtDistances(r.layout, 7, {dB})[0]);
+}
+
 TEST(Refinement, AShelfChoiceOnALayerThatDoesNotTouchIsRefusedWithANote)
 {
     SegmentPainter p(smallCard());

@@ -35,6 +35,7 @@ add_library(origamic_ui STATIC
   document/StudioDocument.h document/StudioDocument.cpp
   document/PipelineRunner.h document/PipelineRunner.cpp
   document/ProjectFile.h document/ProjectFile.cpp
+  document/FileLoad.h document/FileLoad.cpp
   commands/DocumentCommands.h commands/DocumentCommands.cpp
   window/SettingsKeys.h
   window/MainWindow.h window/MainWindow.cpp

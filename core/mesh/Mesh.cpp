@@ -3,6 +3,7 @@
 #include "mesh/Mesh.h"
 
 #include "common/Error.h"
+#include "mesh/LoadProgress.h"
 #include "mesh/MeshReaders.h"
 
 #include <algorithm>
@@ -140,7 +141,10 @@ std::string sniffFormat(const std::string& bytes)
 
 namespace {
 
-Mesh loadMeshUnguarded(const std::filesystem::path& path)
+/// The shares of a load: reading the bytes, parsing them, building the mesh.
+constexpr double readShare = 0.1, parseShare = 0.75;
+
+Mesh loadMeshUnguarded(const std::filesystem::path& path, const detail::ProgressSpan& progress)
 {
     using namespace detail;
     const std::string file = path.string();
@@ -154,6 +158,8 @@ Mesh loadMeshUnguarded(const std::filesystem::path& path)
     if (size == 0) throw InputError(file, "", "empty file (0 bytes)");
 
     std::string bytes = readWholeFile(path, file);
+    progress.report(readShare);
+    const ProgressSpan parsing = progress.part(readShare, parseShare);
     std::string format = lower(path.extension().string());
     if (!format.empty()) format.erase(0, 1);
     const auto& known = supportedMeshExtensions();
@@ -166,7 +172,7 @@ Mesh loadMeshUnguarded(const std::filesystem::path& path)
     RawMesh raw;
     std::string reportFormat = format;
     if (format == "off") {
-        raw = readOff(bytes, file);
+        raw = readOff(bytes, file, parsing);
     } else {
         VtkFormat vtkFormat = VtkFormat::Gltf;
         std::size_t stlTriangles = 0;
@@ -187,23 +193,21 @@ Mesh loadMeshUnguarded(const std::filesystem::path& path)
         }
         // VTK reads the file again itself; drop our copy first so peak memory is not doubled.
         std::string().swap(bytes);
-        raw = readWithVtk(vtkFormat, path, file);
+        raw = readWithVtk(vtkFormat, path, file, parsing);
         // vtkSTLReader silently drops triangles that collapse when it merges points; count them.
         if (vtkFormat == VtkFormat::Stl && stlTriangles > raw.faceCount())
             raw.degenerateDropped = stlTriangles - raw.faceCount();
     }
     std::string().swap(bytes);
-    Mesh mesh = buildMesh(std::move(raw), file, reportFormat);
+    Mesh mesh = buildMesh(std::move(raw), file, reportFormat, progress.part(parseShare, 1));
     mesh.name = path.stem().string();
     return mesh;
 }
 
-} // namespace
-
-Mesh loadMesh(const std::filesystem::path& path)
+Mesh loadMeshGuarded(const std::filesystem::path& path, const detail::ProgressSpan& progress)
 {
     try {
-        return loadMeshUnguarded(path);
+        return loadMeshUnguarded(path, progress);
     } catch (const std::bad_alloc&) {
         // A mesh too big for the machine (a 6-million-triangle PLY of 108 MiB peaks at 742 MiB): a message
         // naming the file, not "std::bad_alloc". What the failed read held is freed by now.
@@ -215,6 +219,15 @@ Mesh loadMesh(const std::filesystem::path& path)
                          std::string("not enough memory to read this ") + size
                              + " model (reading takes several times its size): simplify the mesh or close other programs");
     }
+}
+
+} // namespace
+
+Mesh loadMesh(const std::filesystem::path& path) { return loadMeshGuarded(path, {}); }
+
+Mesh loadMesh(const std::filesystem::path& path, const LoadProgress& progress)
+{
+    return loadMeshGuarded(path, detail::ProgressSpan(&progress, 0, 1));
 }
 
 void Mesh::updateClosed()

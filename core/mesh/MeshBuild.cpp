@@ -30,7 +30,7 @@ bool zeroArea(const Vec3& a, const Vec3& b, const Vec3& c)
 
 } // namespace
 
-Mesh buildMesh(RawMesh raw, const std::string& file, const std::string& format)
+Mesh buildMesh(RawMesh raw, const std::string& file, const std::string& format, const ProgressSpan& progress)
 {
     Mesh mesh;
     mesh.report.format = format;
@@ -52,7 +52,10 @@ Mesh buildMesh(RawMesh raw, const std::string& file, const std::string& format)
     }
 
     mesh.triangles.reserve(raw.indices.size() / 3 + 1);
+    // The faces take most of the time; the normals and the closed test share the last fifth.
+    const ProgressSpan faces = progress.part(0, 0.8);
     for (std::size_t f = 0; f < raw.faceCount(); ++f) {
+        if (f % 65536 == 0) faces.report(static_cast<double>(f) / static_cast<double>(raw.faceCount()));
         const std::size_t begin = raw.faceStart[f], end = raw.faceStart[f + 1];
         const std::size_t corners = end - begin;
         for (std::size_t k = begin; k < end; ++k) {
@@ -93,8 +96,11 @@ Mesh buildMesh(RawMesh raw, const std::string& file, const std::string& format)
         throw InputError(file, "", why);
     }
     mesh.positions = std::move(raw.positions);
+    progress.report(0.8);
     mesh.computeNormals();
+    progress.report(0.9);
     mesh.updateClosed();
+    progress.report(1);
     return mesh;
 }
 

@@ -2,8 +2,10 @@
 // Private to core/mesh: the per-format readers and the shared raw-mesh-to-Mesh conversion.
 // Not installed and not included outside core/mesh; still free of VTK so it stays cheap to include.
 
+#include "mesh/LoadProgress.h"
 #include "mesh/Mesh.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstddef>
 #include <cstdint>
@@ -29,9 +31,32 @@ struct RawMesh {
     void endFace() { faceStart.push_back(indices.size()); }
 };
 
+/// The share [from, to] of a load's progress that one step covers. report() passes how far the step has come
+/// to the load's LoadProgress and throws LoadCancelled when that says stop; with no LoadProgress it does nothing.
+class ProgressSpan {
+public:
+    ProgressSpan() = default;
+    ProgressSpan(const LoadProgress* progress, double from, double to) : progress_(progress), from_(from), to_(to) {}
+    /// `done` of this step, from 0 to 1.
+    void report(double done) const
+    {
+        if (progress_ && *progress_ && !(*progress_)(from_ + (to_ - from_) * std::clamp(done, 0.0, 1.0)))
+            throw LoadCancelled();
+    }
+    /// The share [from, to] of this step, for a part of it.
+    ProgressSpan part(double from, double to) const
+    {
+        return {progress_, from_ + (to_ - from_) * from, from_ + (to_ - from_) * to};
+    }
+
+private:
+    const LoadProgress* progress_ = nullptr;
+    double from_ = 0, to_ = 1;
+};
+
 /// Validates and triangulates `raw` into a Mesh: fans polygons, drops degenerate triangles,
 /// rejects NaN/Inf and out-of-range indices, computes normals. Throws InputError.
-Mesh buildMesh(RawMesh raw, const std::string& file, const std::string& format);
+Mesh buildMesh(RawMesh raw, const std::string& file, const std::string& format, const ProgressSpan& progress = {});
 
 /// Whole-file helpers; they throw InputError naming `file`.
 std::string readWholeFile(const std::filesystem::path& path, const std::string& file);
@@ -41,7 +66,7 @@ bool parseDouble(std::string_view token, double& out);
 bool parseInt(std::string_view token, std::int64_t& out);
 
 /// The OFF reader (no VTK reader exists). `bytes` is the whole file, already known to be non-empty.
-RawMesh readOff(const std::string& bytes, const std::string& file);
+RawMesh readOff(const std::string& bytes, const std::string& file, const ProgressSpan& progress = {});
 
 // Pre-validation run before a file is handed to VTK; each throws InputError on a fault.
 void checkObjText(const std::string& bytes, const std::string& file);
@@ -52,7 +77,9 @@ void checkGltf(const std::filesystem::path& path, const std::string& bytes, cons
 
 // VTK-backed readers (VtkReaders.cpp); they assume the checks above passed.
 enum class VtkFormat { Obj, Ply, Stl, Gltf, Glb };
-RawMesh readWithVtk(VtkFormat format, const std::filesystem::path& path, const std::string& file);
+/// `progress` hears the reader's own ProgressEvents; a stop asks the reader to abort and throws LoadCancelled after it.
+RawMesh readWithVtk(VtkFormat format, const std::filesystem::path& path, const std::string& file,
+                    const ProgressSpan& progress = {});
 
 /// Whitespace-separated tokens of a text line, shared by the text-format checks.
 inline std::vector<std::string_view> split(std::string_view line)

@@ -100,7 +100,7 @@ OffHeader parseKeyword(std::string_view word)
 
 } // namespace
 
-RawMesh readOff(const std::string& bytes, const std::string& file)
+RawMesh readOff(const std::string& bytes, const std::string& file, const ProgressSpan& progress)
 {
     if (bytes.find('\0') != std::string::npos)
         throw InputError(file, "byte " + std::to_string(bytes.find('\0')),
@@ -151,7 +151,13 @@ RawMesh readOff(const std::string& bytes, const std::string& file)
     RawMesh raw;
     raw.positions.reserve(nv);
     raw.vertexLine.reserve(nv);
+    // Progress by the bytes read: vertices and faces take them at about the same pace.
+    const auto reportEvery = [&](std::uint64_t element) {
+        if (element % 16384 == 0)
+            progress.report(static_cast<double>(tok.offset()) / static_cast<double>(bytes.size()));
+    };
     for (std::uint64_t i = 0; i < nv; ++i) {
+        reportEvery(i);
         double c[4] = {0, 0, 0, 1};
         std::size_t line = 0;
         for (int k = 0; k < dims; ++k) {
@@ -176,6 +182,7 @@ RawMesh readOff(const std::string& bytes, const std::string& file)
     raw.faceStart.reserve(nf + 1);
     raw.indices.reserve(std::min<std::uint64_t>(nf * 3, tok.remaining() / 2 + 1));
     for (std::uint64_t f = 0; f < nf; ++f) {
+        reportEvery(f);
         t = tok.next();
         const std::size_t line = tok.line();
         if (t.empty())
@@ -200,6 +207,7 @@ RawMesh readOff(const std::string& bytes, const std::string& file)
         raw.endFace();
         raw.faceLine.push_back(line);
     }
+    progress.report(1);
     return raw;
 }
 

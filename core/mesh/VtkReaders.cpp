@@ -4,6 +4,7 @@
 #include "common/Error.h"
 #include "mesh/MeshReaders.h"
 
+#include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCommand.h>
@@ -38,6 +39,24 @@ public:
         if (message.empty()) message = callData ? static_cast<const char*>(callData) : "unknown VTK error";
     }
     std::string message;
+};
+
+/// Passes a reader's ProgressEvents on; once told to stop it asks the reader to abort (those that look).
+class ProgressRelay : public vtkCommand {
+public:
+    static ProgressRelay* New() { return new ProgressRelay; }
+    void Execute(vtkObject* caller, unsigned long, void* callData) override
+    {
+        if (stopped) return;
+        try {
+            span.report(callData ? *static_cast<const double*>(callData) : 0.0);
+        } catch (const LoadCancelled&) {
+            stopped = true;  // not thrown through VTK: the reader unwinds by itself and readWithVtk throws
+            if (auto* algorithm = vtkAlgorithm::SafeDownCast(caller)) algorithm->SetAbortExecute(1);
+        }
+    }
+    ProgressSpan span;
+    bool stopped = false;
 };
 
 /// Replaces VTK's terminal output window: loading must stay quiet, and errors raised by objects we
@@ -156,21 +175,27 @@ private:
 
 } // namespace
 
-RawMesh readWithVtk(VtkFormat format, const std::filesystem::path& path, const std::string& file)
+RawMesh readWithVtk(VtkFormat format, const std::filesystem::path& path, const std::string& file,
+                    const ProgressSpan& progress)
 {
     silenceVtk();
     vtkNew<ErrorCatcher> errors;
+    vtkNew<ProgressRelay> relay;
+    relay->span = progress;
+    progress.report(0);
     RawMesh raw;
     const std::string name = path.string();
     if (format == VtkFormat::Gltf || format == VtkFormat::Glb) {
         const GltfAlias alias(path, format == VtkFormat::Glb);
         vtkNew<vtkGLTFReader> reader;
         reader->AddObserver(vtkCommand::ErrorEvent, errors);
+        reader->AddObserver(vtkCommand::ProgressEvent, relay);
         reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
         reader->SetFileName(alias.path().string().c_str());
         reader->SetApplyDeformationsToGeometry(true);  // bake node transforms and morph weights into points
         reader->SetFrameRate(0);                        // no animation sampling
         reader->Update();
+        if (relay->stopped) throw LoadCancelled();
         if (!errors->message.empty() || !QuietOutputWindow::lastError().empty() || reader->GetErrorCode() != 0)
             throw InputError(file, "", "glTF reader failed: " + tidy(errors->message.empty() ? QuietOutputWindow::lastError() : errors->message));
         vtkMultiBlockDataSet* blocks = reader->GetOutput();
@@ -178,6 +203,7 @@ RawMesh readWithVtk(VtkFormat format, const std::filesystem::path& path, const s
         auto it = vtk::TakeSmartPointer(blocks->NewIterator());
         for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
             appendPolyData(vtkPolyData::SafeDownCast(it->GetCurrentDataObject()), raw);
+        progress.report(1);
         return raw;
     }
 
@@ -192,12 +218,15 @@ RawMesh readWithVtk(VtkFormat format, const std::filesystem::path& path, const s
         reader = stl;
     }
     reader->AddObserver(vtkCommand::ErrorEvent, errors);
+    reader->AddObserver(vtkCommand::ProgressEvent, relay);
     reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
     reader->SetFileName(name.c_str());
     reader->Update();
+    if (relay->stopped) throw LoadCancelled();
     if (!errors->message.empty() || !QuietOutputWindow::lastError().empty() || reader->GetErrorCode() != 0)
         throw InputError(file, "", "reader failed: " + tidy(errors->message.empty() ? QuietOutputWindow::lastError() : errors->message));
     appendPolyData(reader->GetOutput(), raw);
+    progress.report(1);
     return raw;
 }
 

@@ -35,6 +35,8 @@ origamic_add_gui_test(test_ui ui.ModelLightView ModelLightViewTest.cpp XVFB SCRE
 origamic_add_gui_test(test_views ui.views ViewsTest.cpp OFFSCREEN TIMEOUT 180 DOCS_IMAGES)
 # The whole studio window: VTK view included.
 origamic_add_gui_test(test_main_window ui.MainWindow MainWindowTest.cpp XVFB SCREEN 1600x1000x24 TIMEOUT 600)
+# Opening and importing on a worker thread (issues 15 and 16): progress, Cancel, errors, one undo step.
+origamic_add_gui_test(test_background_load ui.background_load BackgroundLoadTest.cpp XVFB SCREEN 1600x1000x24 TIMEOUT 120)
 # The window as a new user meets it on a 1366 x 768 laptop screen; no card is made, so it takes seconds.
 origamic_add_gui_test(test_first_hour ui.first_hour FirstHourTest.cpp XVFB SCREEN 1366x768x24 TIMEOUT 120)
 # File › Preferences: the PDF paper and the unit lengths are shown in; no card is made.

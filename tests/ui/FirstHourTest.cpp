@@ -6,6 +6,7 @@
 // and then never again. Help starts the teaching panel's tour through the pipeline.
 
 #include "ImageChecks.h"
+#include "RecordedReports.h"
 #include "document/PipelineRunner.h"
 #include "document/StudioDocument.h"
 #include "views/ModelLightView.h"
@@ -127,10 +128,7 @@ private slots:
         doc = new StudioDocument;
         runner = new PipelineRunner;
         window = new MainWindow(doc, runner);
-        window->setPrompt([this](const QString& title, const QString& text, QMessageBox::StandardButtons) {
-            reports << title + QStringLiteral(": ") + text;
-            return QMessageBox::Ok;
-        });
+        window->setPrompt(origamic::test::recordReports(reports));
         window->show();
         QVERIFY(QTest::qWaitForWindowExposed(window));
         origamic::test::settle();

@@ -14,18 +14,28 @@ void saveDocument(StudioDocument& doc, const QString& path)
     saveProject(project, std::filesystem::path(path.toStdString()));
 }
 
-void loadDocument(StudioDocument& doc, const QString& path)
+ProjectContents readProject(const QString& path)
 {
     const std::string file = path.toStdString();
-    const Project project = loadProject(std::filesystem::path(file));
-    const Scene scene = sceneOf(project, file);  // parses every embedded copy before anything changes
-    std::vector<ModelEntry> models;
+    Project project = loadProject(std::filesystem::path(file));
+    Scene scene = sceneOf(project, file);  // parses every embedded copy before anything changes
+    ProjectContents contents;
     for (std::size_t i = 0; i < project.models.size(); ++i) {
-        const ProjectModel& pm = project.models[i];
-        models.push_back({QString::fromStdString(pm.path.string()), pm.file, scene.models[i].mesh, pm.placement});
+        ProjectModel& pm = project.models[i];
+        contents.models.push_back({QString::fromStdString(pm.path.string()), std::move(pm.file),
+                                   std::move(scene.models[i].mesh), pm.placement});
     }
-    doc.reset(std::move(models), project.params, path);
-    doc.uiState() = project.uiState;
+    contents.params = std::move(project.params);
+    contents.uiState = std::move(project.uiState);
+    return contents;
 }
+
+void applyProject(StudioDocument& doc, ProjectContents contents, const QString& path)
+{
+    doc.reset(std::move(contents.models), contents.params, path);
+    doc.uiState() = std::move(contents.uiState);
+}
+
+void loadDocument(StudioDocument& doc, const QString& path) { applyProject(doc, readProject(path), path); }
 
 } // namespace origamic::ui

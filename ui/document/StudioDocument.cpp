@@ -8,13 +8,14 @@
 
 namespace origamic::ui {
 
-ModelEntry loadModelFile(const QString& path)
+ModelEntry loadModelFile(const QString& path, const LoadProgress& progress)
 {
     ModelEntry entry;
     entry.path = path;
     const std::filesystem::path file(path.toStdString());
     entry.file = readMeshFile(file);
-    entry.mesh = loadMesh(file);
+    if (progress && !progress(0)) throw LoadCancelled();
+    entry.mesh = progress ? loadMesh(file, progress) : loadMesh(file);
     return entry;
 }
 

@@ -4,6 +4,7 @@
 // runner reruns only from there; the undo stack holds one command per user edit.
 
 #include "document/Parameters.h"
+#include "mesh/LoadProgress.h"
 
 #include <QObject>
 #include <QString>
@@ -24,8 +25,10 @@ struct ModelEntry {
     Placement placement;
 };
 
-/// Reads and parses a model file. Throws InputError naming the file and what is wrong.
-ModelEntry loadModelFile(const QString& path);
+/// Reads and parses a model file. Throws InputError naming the file and what is wrong; with a
+/// `progress`, throws LoadCancelled once it returned false (see mesh/LoadProgress.h). Touches no document,
+/// so it may run on a worker thread.
+ModelEntry loadModelFile(const QString& path, const LoadProgress& progress = {});
 
 /// Which inputs of each stage changed: a stage's result can be kept while its revision is equal.
 struct Revisions {

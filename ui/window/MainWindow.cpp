@@ -2,6 +2,7 @@
 
 #include "commands/DocumentCommands.h"
 #include "commands/GraphEditCommand.h"
+#include "document/FileLoad.h"
 #include "graph/LayerGraphModel.h"
 #include "document/ProjectFile.h"
 #include "output/CardOutline.h"
@@ -33,6 +34,7 @@
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -46,6 +48,7 @@
 #include <QMimeData>
 #include <QPalette>
 #include <QProgressBar>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QScopedValueRollback>
 #include <QScreen>
@@ -62,6 +65,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 
 namespace origamic::ui {
 
@@ -784,24 +788,66 @@ bool MainWindow::saveProjectAs(const QString& path)
     return true;
 }
 
+std::optional<ProjectContents> MainWindow::loadInBackground(const QString& path, bool projects, const QString& title,
+                                                            const QString& failTitle)
+{
+    const QString name = QFileInfo(path).fileName();
+    if (load_) {
+        report(failTitle, tr("%1 is still loading. Wait for it or cancel it, then try %2 again.")
+                              .arg(QFileInfo(load_->path()).fileName(), name));
+        return std::nullopt;
+    }
+    FileLoad load(path, projects);
+    const QScopedValueRollback<FileLoad*> running(load_, &load);
+    // Window-modal: the window paints and the pipeline shows its stages, but nothing can edit the
+    // document the result will replace or add to. Busy until the reader reports how far it is.
+    QProgressDialog dialog(tr("Loading %1…").arg(name), tr("Cancel"), 0, 0, this);
+    dialog.setObjectName(QStringLiteral("loadProgress"));
+    dialog.setWindowTitle(title);
+    dialog.setWindowModality(Qt::WindowModal);
+    dialog.setAutoClose(false);
+    dialog.setAutoReset(false);
+    dialog.setMinimumDuration(400);  // a small model comes and goes without a dialog flashing
+    dialog.setValue(0);              // starts the minimum-duration clock
+    connect(&load, &FileLoad::progress, &dialog, [&dialog](double done) {
+        dialog.setMaximum(1000);
+        dialog.setValue(static_cast<int>(done * 1000));
+    });
+    connect(&dialog, &QProgressDialog::canceled, &load, &FileLoad::cancel);
+    statusBar()->showMessage(tr("Loading %1…").arg(QDir::toNativeSeparators(path)));
+    QEventLoop loop;
+    connect(&load, &FileLoad::finished, &loop, &QEventLoop::quit);
+    if (!load.isFinished()) loop.exec();
+    dialog.hide();
+    statusBar()->clearMessage();
+
+    LoadOutcome outcome = load.takeOutcome();
+    switch (outcome.status) {
+    case LoadOutcome::Status::Loaded: return std::move(outcome.contents);
+    case LoadOutcome::Status::Cancelled:
+        statusBar()->showMessage(tr("Cancelled loading %1; nothing changed").arg(name), 5000);
+        break;
+    case LoadOutcome::Status::OutOfMemory:
+        report(failTitle, tr("%1: not enough memory to load this model; simplify the mesh or close other programs")
+                              .arg(QDir::toNativeSeparators(path)));
+        break;
+    case LoadOutcome::Status::Failed: report(failTitle, outcome.error); break;
+    }
+    return std::nullopt;
+}
+
 bool MainWindow::openFile(const QString& path)
 {
-    try {
-        if (isProjectPath(path)) {
-            loadDocument(*doc_, path);
-        } else {
-            ModelEntry model = loadModelFile(path);
-            std::vector<ModelEntry> models;
-            models.push_back(std::move(model));
-            // Parameters carry over to the new model; merges and graph edits are points on the old one.
-            PipelineParams params = doc_->params();
-            params.merges.clear();
-            params.edits.clear();
-            doc_->reset(std::move(models), params, QString());
-        }
-    } catch (const std::exception& e) {
-        report(tr("Could not open"), QString::fromStdString(e.what()));
-        return false;
+    std::optional<ProjectContents> loaded = loadInBackground(path, true, tr("Open"), tr("Could not open"));
+    if (!loaded) return false;
+    if (isProjectPath(path)) {
+        applyProject(*doc_, std::move(*loaded), path);
+    } else {
+        // Parameters carry over to the new model; merges and graph edits are points on the old one.
+        PipelineParams params = doc_->params();
+        params.merges.clear();
+        params.edits.clear();
+        doc_->reset(std::move(loaded->models), params, QString());
     }
     currentModel_ = 0;
     shown_.reset();
@@ -813,12 +859,9 @@ bool MainWindow::openFile(const QString& path)
 
 bool MainWindow::importModel(const QString& path)
 {
-    try {
-        doc_->undoStack()->push(new ImportModelCommand(doc_, loadModelFile(path)));
-    } catch (const std::exception& e) {
-        report(tr("Could not import"), QString::fromStdString(e.what()));
-        return false;
-    }
+    std::optional<ProjectContents> loaded = loadInBackground(path, false, tr("Import model"), tr("Could not import"));
+    if (!loaded) return false;
+    doc_->undoStack()->push(new ImportModelCommand(doc_, std::move(loaded->models.front())));
     currentModel_ = static_cast<int>(doc_->models().size()) - 1;
     syncModelView();
     return true;
@@ -1008,6 +1051,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
         event->ignore();
         return;
     }
+    if (load_) load_->cancel();  // what it would have opened is not the user's work yet
     QSettings s;
     s.setValue(settings::windowGeometry, saveGeometry());
     s.setValue(settings::windowState, saveState());

@@ -4,6 +4,7 @@
 // document; every change reruns the pipeline in the worker thread from the first stage it affects.
 
 #include "document/PipelineRunner.h"
+#include "document/ProjectFile.h"
 #include "document/StudioDocument.h"
 #include "locale/Lengths.h"
 
@@ -12,6 +13,7 @@
 #include <QMessageBox>
 
 #include <functional>
+#include <optional>
 
 class QAction;
 class QDockWidget;
@@ -27,6 +29,7 @@ class QDoubleSpinBox;
 
 namespace origamic::ui {
 
+class FileLoad;
 class LayerGraphView;
 class LayoutView;
 class TeachingPanel;
@@ -74,8 +77,13 @@ public:
     LengthUnit lengthUnit() const { return lengthUnit_; }
 
     // File operations; each reports failures to the user and returns false.
-    bool openFile(const QString& path);  ///< A model (new scene) or a .oaproj project.
-    bool importModel(const QString& path);
+    /// A model (new scene) or a .oaproj project. Opening and importing read the file on a worker thread
+    /// behind a progress dialog with Cancel, and return once it is loaded, failed or cancelled; a cancelled
+    /// or failed load leaves the document as it was. One load at a time: another meanwhile is refused.
+    bool openFile(const QString& path);
+    bool importModel(const QString& path);  ///< Adds a model to the scene: one undo step.
+    /// A file is being read for openFile or importModel.
+    bool isLoading() const { return load_ != nullptr; }
     bool saveProjectAs(const QString& path);
     bool exportCard(const QString& path);  ///< By extension: .svg, .pdf, .dxf, .png.
     /// Writes the recovery copy now (autosave does this on a timer). Returns the file written.
@@ -130,6 +138,12 @@ private:
     /// Selects graph node `node` (initial layer id; 0 clears) in every view but `from`.
     void selectLayerEverywhere(int node, QObject* from);
 
+    /// Reads `path` on a worker thread (as a project if `projects` allows and it is one) while the window
+    /// keeps running behind a progress dialog titled `title`. Reports a failure under `failTitle`; nullopt
+    /// when it failed or was cancelled.
+    std::optional<ProjectContents> loadInBackground(const QString& path, bool projects, const QString& title,
+                                                    const QString& failTitle);
+
     QMessageBox::StandardButton ask(const QString& title, const QString& text, QMessageBox::StandardButtons buttons);
     void report(const QString& title, const QString& text);  ///< An error the user must see.
 
@@ -168,6 +182,7 @@ private:
     QTimer* tour_ = nullptr;
     bool touring_ = false;  ///< The tour itself is changing the step.
     QLockFile* recoveryLock_ = nullptr;
+    FileLoad* load_ = nullptr;  ///< The file being read, while loadInBackground waits for it.
 
     CardResultPtr shown_;
     quint64 gesture_ = 0;   ///< Non-zero while a mouse drag in the model view lasts.

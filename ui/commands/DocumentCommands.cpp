@@ -126,7 +126,8 @@ ImportModelCommand::ImportModelCommand(StudioDocument* doc, ModelEntry model) : 
     setText(QCoreApplication::translate("DocumentCommands", "Import %1").arg(QFileInfo(model_.path).fileName()));
 }
 
-void ImportModelCommand::redo() { doc_->addModel(model_); }
-void ImportModelCommand::undo() { doc_->removeLastModel(); }
+// The model moves between the command and the document rather than being copied: it may be millions of triangles.
+void ImportModelCommand::redo() { doc_->addModel(std::move(model_)); }
+void ImportModelCommand::undo() { model_ = doc_->takeLastModel(); }
 
 } // namespace origamic::ui

@@ -78,13 +78,15 @@ void StudioDocument::addModel(ModelEntry model)
     emit changed(PipelineStage::Projection);
 }
 
-void StudioDocument::removeLastModel()
+ModelEntry StudioDocument::takeLastModel()
 {
-    if (models_.empty()) return;
+    if (models_.empty()) return {};
+    ModelEntry last = std::move(models_.back());
     models_.pop_back();
     bump(PipelineStage::Projection);
     emit modelsChanged();
     emit changed(PipelineStage::Projection);
+    return last;
 }
 
 void StudioDocument::setPlacement(int model, const Placement& placement)

@@ -70,7 +70,8 @@ public:
 
     // The edits undo commands make. Each emits changed() with the first stage it affects.
     void addModel(ModelEntry model);
-    void removeLastModel();
+    /// Removes the last model and hands it back (an empty entry when there is none).
+    ModelEntry takeLastModel();
     void setPlacement(int model, const Placement& placement);
     void setParameter(const ParameterInfo& info, double value);
     void setLight(Vec3 light);

@@ -793,6 +793,7 @@ std::optional<ProjectContents> MainWindow::loadInBackground(const QString& path,
 {
     const QString name = QFileInfo(path).fileName();
     if (load_) {
+        //: %1 is the file being loaded, %2 the one asked for meanwhile.
         report(failTitle, tr("%1 is still loading. Wait for it or cancel it, then try %2 again.")
                               .arg(QFileInfo(load_->path()).fileName(), name));
         return std::nullopt;
@@ -801,6 +802,7 @@ std::optional<ProjectContents> MainWindow::loadInBackground(const QString& path,
     const QScopedValueRollback<FileLoad*> running(load_, &load);
     // Window-modal: the window paints and the pipeline shows its stages, but nothing can edit the
     // document the result will replace or add to. Busy until the reader reports how far it is.
+    //: %1 is the model or project file, by name in the progress dialog and by path in the status bar.
     QProgressDialog dialog(tr("Loading %1…").arg(name), tr("Cancel"), 0, 0, this);
     dialog.setObjectName(QStringLiteral("loadProgress"));
     dialog.setWindowTitle(title);
@@ -825,9 +827,11 @@ std::optional<ProjectContents> MainWindow::loadInBackground(const QString& path,
     switch (outcome.status) {
     case LoadOutcome::Status::Loaded: return std::move(outcome.contents);
     case LoadOutcome::Status::Cancelled:
+        //: %1 is the file name; the document is as it was before the load.
         statusBar()->showMessage(tr("Cancelled loading %1; nothing changed").arg(name), 5000);
         break;
     case LoadOutcome::Status::OutOfMemory:
+        //: %1 is the file's path.
         report(failTitle, tr("%1: not enough memory to load this model; simplify the mesh or close other programs")
                               .arg(QDir::toNativeSeparators(path)));
         break;

@@ -24,8 +24,9 @@ public:
 };
 
 /// loadMesh(path) telling `progress` as it reads the file, parses it and builds the mesh. The OFF reader
-/// reports as it goes; VTK's readers (OBJ, PLY, STL, glTF) report at their start and end only, so a stop
-/// takes effect after them. Throws LoadCancelled once `progress` returned false, else as loadMesh(path).
+/// and the mesh builder report as they go; VTK's readers (OBJ, PLY, STL, glTF) pass on what VTK reports,
+/// which may be their start and end only, and a stop takes effect when the reader looks or after it.
+/// Throws LoadCancelled once `progress` returned false, else as loadMesh(path).
 Mesh loadMesh(const std::filesystem::path& path, const LoadProgress& progress);
 
 } // namespace origamic

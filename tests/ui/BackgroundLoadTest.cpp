@@ -223,6 +223,33 @@ private slots:
         QVERIFY(!window->isLoading());
     }
 
+    void aProjectOpensFromTheWorkerAndACancelledOneChangesNothing()
+    {
+        // A project with the big mesh embedded: saved, then the document put back as it was.
+        const std::size_t models = doc->models().size();
+        QVERIFY(window->importModel(big));
+        const QString project = tmp.filePath(QStringLiteral("with-big.oaproj"));
+        QVERIFY(window->saveProjectAs(project));
+        doc->undoStack()->undo();
+        QCOMPARE(doc->models().size(), models);
+        const DocumentState before(*doc);
+        bool cancelled = false;
+        QVERIFY(!whileLoading([&] { return window->openFile(project); }, [&] { cancelled = clickCancel(); }));
+        QVERIFY(cancelled);
+        QCOMPARE(DocumentState(*doc), before);
+
+        QVERIFY(window->openFile(project));
+        QCOMPARE(doc->filePath(), project);
+        QCOMPARE(doc->models().size(), models + 1);
+        QCOMPARE(doc->models().back().mesh.triangles.size(), std::size_t(2 * (bigSide() - 1) * (bigSide() - 1)));
+        QCOMPARE(doc->undoStack()->count(), 0);  // a project opens with a fresh history
+        QVERIFY(!doc->isModified());
+        QVERIFY2(reports.isEmpty(), qPrintable(reports.join(QLatin1Char('\n'))));
+        // Back to the small models the other tests work on.
+        QVERIFY(window->openFile(small));
+        QVERIFY(window->importModel(small));
+    }
+
     void aSecondLoadMeanwhileIsRefused()
     {
         const DocumentState before(*doc);

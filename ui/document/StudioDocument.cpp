@@ -8,13 +8,14 @@
 
 namespace origamic::ui {
 
-ModelEntry loadModelFile(const QString& path)
+ModelEntry loadModelFile(const QString& path, const LoadProgress& progress)
 {
     ModelEntry entry;
     entry.path = path;
     const std::filesystem::path file(path.toStdString());
     entry.file = readMeshFile(file);
-    entry.mesh = loadMesh(file);
+    if (progress && !progress(0)) throw LoadCancelled();
+    entry.mesh = progress ? loadMesh(file, progress) : loadMesh(file);
     return entry;
 }
 
@@ -77,13 +78,15 @@ void StudioDocument::addModel(ModelEntry model)
     emit changed(PipelineStage::Projection);
 }
 
-void StudioDocument::removeLastModel()
+ModelEntry StudioDocument::takeLastModel()
 {
-    if (models_.empty()) return;
+    if (models_.empty()) return {};
+    ModelEntry last = std::move(models_.back());
     models_.pop_back();
     bump(PipelineStage::Projection);
     emit modelsChanged();
     emit changed(PipelineStage::Projection);
+    return last;
 }
 
 void StudioDocument::setPlacement(int model, const Placement& placement)

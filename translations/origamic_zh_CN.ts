@@ -1448,24 +1448,22 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>%1与%2不相邻：只有具有共同边界的图层才能合为一体。</translation>
     </message>
     <message>
-        <location line="+19"/>
-        <location line="+22"/>
-        <location line="+19"/>
+        <location line="+32"/>
         <source>There is no layer %1 in the layer graph.</source>
         <translation>图层图中没有图层 %1。</translation>
     </message>
     <message>
-        <location line="-36"/>
+        <location line="+11"/>
         <source>%1 does not rest on %2: a layer can only stand on the shelf of a layer under its bottom edge.</source>
         <translation>%1 并不依托于 %2：图层只能立于其底边下方图层的台阶上。</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+14"/>
         <source>%1 already stands on the ground: it needs no strip.</source>
         <translation>%1 已立于地板上，不需要支撑条。</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+12"/>
         <source>The program already chooses what holds %1.</source>
         <translation>%1 的支撑已由程序决定。</translation>
     </message>
@@ -1473,7 +1471,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphView</name>
     <message>
-        <location filename="../ui/views/LayerGraphView.cpp" line="+61"/>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+64"/>
         <source>rule 1 · ground and backdrop</source>
         <translation>规则 1 · 地板与背板</translation>
     </message>
@@ -1607,7 +1605,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>适应所选内容</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+100"/>
         <source>%1 → %2: shared border %3 px</source>
         <translation>%1 → %2：共同边界 %3 px</translation>
     </message>
@@ -1704,7 +1702,17 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
 你为它选择了支撑条，但卡片并未以这种方式支撑它。</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+66"/>
+        <source>At rank %1 %2 would stay rigid (judged on the last layout).</source>
+        <translation>在深度等级 %1，%2 将保持刚性（按上一次的版面判断）。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>At rank %1 %2 would move: the refinement would have to repair or merge it.</source>
+        <translation>在深度等级 %1，%2 会移动：细化将不得不修补或合并它。</translation>
+    </message>
+    <message>
+        <location line="+78"/>
         <source>Hold this layer</source>
         <translation>支撑此图层</translation>
     </message>
@@ -1794,7 +1802,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>等级 %1（%2 mm）</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+42"/>
         <source>GROUND</source>
         <translation>地板</translation>
     </message>
@@ -1946,7 +1954,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/MainWindow.cpp" line="+70"/>
+        <location filename="../ui/window/MainWindow.cpp" line="+74"/>
         <source>Origamic projects (*.oaproj)</source>
         <translation>Origamic 项目 (*.oaproj)</translation>
     </message>
@@ -2205,12 +2213,12 @@ Moving patches: %1</source>
     </message>
     <message>
         <location line="+35"/>
-        <location line="+305"/>
+        <location line="+348"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-301"/>
+        <location line="-344"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>刚性卡片：%n 个图层</numerusform>
@@ -2287,17 +2295,47 @@ Moving patches: %1</source>
         <translation>已保存 %1</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+10"/>
+        <source>%1 is still loading. Wait for it or cancel it, then try %2 again.</source>
+        <extracomment>%1 is the file being loaded, %2 the one asked for meanwhile.</extracomment>
+        <translation>%1 仍在加载。请等待加载完成或取消，然后再次尝试%2。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+13"/>
+        <source>Loading %1…</source>
+        <extracomment>%1 is the model or project file, by name in the progress dialog and by path in the status bar.</extracomment>
+        <translation>正在加载 %1…</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Cancelled loading %1; nothing changed</source>
+        <extracomment>%1 is the file name; the document is as it was before the load.</extracomment>
+        <translation>已取消加载 %1；没有任何更改</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: not enough memory to load this model; simplify the mesh or close other programs</source>
+        <extracomment>%1 is the file&apos;s path.</extracomment>
+        <translation>%1：内存不足，无法加载此模型；请简化网格或关闭其他程序</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Could not open</source>
         <translation>无法打开</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+15"/>
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+6"/>
         <source>Could not import</source>
         <translation>无法导入</translation>
     </message>
@@ -2307,13 +2345,15 @@ Moving patches: %1</source>
         <translation>项目与模型 (*.oaproj %1);;%2;;%3</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-40"/>
+        <location line="+42"/>
         <location line="+1"/>
         <source>Open</source>
         <translation>打开</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-22"/>
+        <location line="+32"/>
         <location line="+1"/>
         <source>Import model</source>
         <translation>导入模型</translation>
@@ -2367,7 +2407,7 @@ Moving patches: %1</source>
         <translation>已从 %1 恢复未保存的工作</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location line="+81"/>
         <source>Preferences</source>
         <translation>首选项</translation>
     </message>

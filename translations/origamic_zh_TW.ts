@@ -1448,24 +1448,22 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>%1與%2不相鄰：只有具有共用邊界的圖層才能合而為一。</translation>
     </message>
     <message>
-        <location line="+19"/>
-        <location line="+22"/>
-        <location line="+19"/>
+        <location line="+32"/>
         <source>There is no layer %1 in the layer graph.</source>
         <translation>圖層圖中沒有圖層 %1。</translation>
     </message>
     <message>
-        <location line="-36"/>
+        <location line="+11"/>
         <source>%1 does not rest on %2: a layer can only stand on the shelf of a layer under its bottom edge.</source>
         <translation>%1 並不依託於 %2：圖層只能立於其底邊下方圖層的台階上。</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+14"/>
         <source>%1 already stands on the ground: it needs no strip.</source>
         <translation>%1 已立於地板上，不需要支撐條。</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+12"/>
         <source>The program already chooses what holds %1.</source>
         <translation>%1 的支撐已由程式決定。</translation>
     </message>
@@ -1473,7 +1471,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphView</name>
     <message>
-        <location filename="../ui/views/LayerGraphView.cpp" line="+61"/>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+64"/>
         <source>rule 1 · ground and backdrop</source>
         <translation>規則 1 · 地板與背板</translation>
     </message>
@@ -1607,7 +1605,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>符合所選內容</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+100"/>
         <source>%1 → %2: shared border %3 px</source>
         <translation>%1 → %2：共用邊界 %3 px</translation>
     </message>
@@ -1704,7 +1702,17 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
 你為它選擇了支撐條，但卡片並未以這種方式支撐它。</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+66"/>
+        <source>At rank %1 %2 would stay rigid (judged on the last layout).</source>
+        <translation>在深度等級 %1，%2 將保持剛性（依上一次的版面判斷）。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>At rank %1 %2 would move: the refinement would have to repair or merge it.</source>
+        <translation>在深度等級 %1，%2 會移動：細化將不得不修補或合併它。</translation>
+    </message>
+    <message>
+        <location line="+78"/>
         <source>Hold this layer</source>
         <translation>支撐此圖層</translation>
     </message>
@@ -1794,7 +1802,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>等級 %1（%2 mm）</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+42"/>
         <source>GROUND</source>
         <translation>地板</translation>
     </message>
@@ -1946,7 +1954,7 @@ Moving patches: %1</source>
 <context>
     <name>origamic::ui::MainWindow</name>
     <message>
-        <location filename="../ui/window/MainWindow.cpp" line="+70"/>
+        <location filename="../ui/window/MainWindow.cpp" line="+74"/>
         <source>Origamic projects (*.oaproj)</source>
         <translation>Origamic 專案 (*.oaproj)</translation>
     </message>
@@ -2205,12 +2213,12 @@ Moving patches: %1</source>
     </message>
     <message>
         <location line="+35"/>
-        <location line="+305"/>
+        <location line="+348"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-301"/>
+        <location line="-344"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>剛性卡片：%n 個圖層</numerusform>
@@ -2287,17 +2295,47 @@ Moving patches: %1</source>
         <translation>已儲存 %1</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+10"/>
+        <source>%1 is still loading. Wait for it or cancel it, then try %2 again.</source>
+        <extracomment>%1 is the file being loaded, %2 the one asked for meanwhile.</extracomment>
+        <translation>%1 仍在載入。請等待載入完成或取消，然後再次嘗試%2。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+13"/>
+        <source>Loading %1…</source>
+        <extracomment>%1 is the model or project file, by name in the progress dialog and by path in the status bar.</extracomment>
+        <translation>正在載入 %1…</translation>
+    </message>
+    <message>
+        <location line="-13"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Cancelled loading %1; nothing changed</source>
+        <extracomment>%1 is the file name; the document is as it was before the load.</extracomment>
+        <translation>已取消載入 %1；沒有任何變更</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: not enough memory to load this model; simplify the mesh or close other programs</source>
+        <extracomment>%1 is the file&apos;s path.</extracomment>
+        <translation>%1：記憶體不足，無法載入此模型；請簡化網格或關閉其他程式</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Could not open</source>
         <translation>無法開啟</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+15"/>
         <source>Opened %1</source>
         <translation>已開啟 %1</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+6"/>
         <source>Could not import</source>
         <translation>無法匯入</translation>
     </message>
@@ -2307,13 +2345,15 @@ Moving patches: %1</source>
         <translation>專案與模型 (*.oaproj %1);;%2;;%3</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-40"/>
+        <location line="+42"/>
         <location line="+1"/>
         <source>Open</source>
         <translation>開啟</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="-22"/>
+        <location line="+32"/>
         <location line="+1"/>
         <source>Import model</source>
         <translation>匯入模型</translation>
@@ -2367,7 +2407,7 @@ Moving patches: %1</source>
         <translation>已從 %1 還原未儲存的工作</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location line="+81"/>
         <source>Preferences</source>
         <translation>偏好設定</translation>
     </message>

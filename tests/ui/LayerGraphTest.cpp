@@ -625,6 +625,55 @@ private slots:
         }
     }
 
+    void dragHintsColourEveryRankByRigidity()
+    {
+        // A real card: while a layer is dragged, each rank column is tinted by whether the last
+        // layout, rebuilt with the layer at that rank's distance, keeps it rigid.
+        for (const CardResult* card : {&bunny, &elephant}) {
+            LayerGraphView view;
+            view.resize(1320, 800);
+            view.setCard(std::make_shared<const CardResult>(*card));
+            view.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&view));
+            const LayerGraphModel& model = *view.model();
+            int node = 0, rigidColumn = -1, movingColumn = -1;
+            for (int id = 1; id <= model.layerCount() && !node; ++id) {
+                const std::vector<int> hints = view.rigidityHints(id);
+                QCOMPARE(hints.front(), -1);  // the ground
+                QCOMPARE(hints.back(), -1);   // the backdrop
+                QCOMPARE(hints[static_cast<std::size_t>(model.column(id))], -1);  // where it is
+                int r = -1, m = -1;
+                for (int c = 1; c + 1 < model.columnCount(); ++c) {
+                    if (hints[static_cast<std::size_t>(c)] == 1 && r < 0) r = c;
+                    if (hints[static_cast<std::size_t>(c)] == 0 && m < 0) m = c;
+                }
+                if (r >= 0 && m >= 0) {
+                    node = id;
+                    rigidColumn = r;
+                    movingColumn = m;
+                }
+            }
+            if (!node) continue;  // every layer of this card is rigid at every rank, or at none
+            view.fitToGraph();  // every column in the picture
+            // Off every node, low in each band: how red the two columns are while the drag lasts.
+            double below = 0;
+            for (int id = 1; id <= model.layerCount(); ++id) below = std::max(below, view.nodeRect(id).bottom());
+            const auto bandPoint = [&](int c) { return QPointF(LayerGraphView::columnX(c) + 100, below + 8); };
+            int rigidRed = 0, movingRed = 0;
+            QImage shot;
+            // Released over its own column: a drag that asks for nothing.
+            dragNode(view, node, LayerGraphView::columnX(model.column(node)) + 10, [&] {
+                rigidRed = redness(view, bandPoint(rigidColumn));
+                movingRed = redness(view, bandPoint(movingColumn));
+                if (card == &bunny) shot = view.grab().toImage();
+            });
+            QVERIFY2(movingRed > rigidRed + 10, qPrintable(QString("%1 vs %2").arg(movingRed).arg(rigidRed)));
+            if (!shot.isNull()) saveShot(shot, QStringLiteral("layer-graph-drag-hints.png"));
+            return;
+        }
+        QFAIL("neither card has a layer that is rigid at one rank and moves at another");
+    }
+
     void teachingPanelExplainsRules()
     {
         for (const CardResult* card : {&bunny, &elephant}) {

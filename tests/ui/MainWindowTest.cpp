@@ -313,6 +313,40 @@ private slots:
         QCOMPARE(model->node(node)->request, HoldRequest::Kind::None);
     }
 
+    void aDragHintOfARigidRankMatchesWhatTheRerunFinds()
+    {
+        LayerGraphView* graph = window->layerGraphView();
+        LayerGraphModel* model = graph->model();
+        int node = 0, column = -1, hinted = 0;
+        for (const LayerGraphModel::Node& n : model->nodes()) {
+            if (!model->isLayer(n.id)) continue;
+            const std::vector<int> hints = graph->rigidityHints(n.id);
+            QCOMPARE(static_cast<int>(hints.size()), model->columnCount());
+            for (int c = 0; c < model->columnCount(); ++c) {
+                hinted += hints[static_cast<std::size_t>(c)] >= 0;
+                if (!node && hints[static_cast<std::size_t>(c)] == 1 && model->moveToRank(n.id, c - 1)) {
+                    node = n.id;
+                    column = c;
+                }
+            }
+        }
+        QVERIFY2(hinted > 0, "no layer of the bunny got a hint");
+        QVERIFY2(node, "no rank the graph allows keeps any layer rigid by the hint");
+        const QPointF anchor = model->node(node)->anchorMm;
+        QVERIFY(graph->requestMove(node, column - 1));
+        QVERIFY(waitForRun(*window));
+        // The rerun finds what the hint said: the layer keeps its place in the card, rigid, at that rank.
+        const int after = layerAt(window->shownResult()->initialLayers, {anchor.x(), anchor.y()});
+        QVERIFY(after > 0);
+        const LayerGraphModel::Node* moved = model->node(after);
+        QCOMPARE(moved->rank, column - 1);
+        QCOMPARE(moved->rigidity, LayerGraphModel::Rigidity::Rigid);
+        QVERIFY2(model->nodeOfCardLayer(moved->cardLayer) == after,
+                 qPrintable(QStringLiteral("layer %1 went into card layer %2").arg(after).arg(moved->cardLayer)));
+        doc->undoStack()->undo();
+        QVERIFY(waitForRun(*window));
+    }
+
     void selectingALayerSelectsItInEveryView()
     {
         // The teaching panel is a tab behind the graph: shown, it catches up with the card it skipped.

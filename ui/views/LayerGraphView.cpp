@@ -45,8 +45,8 @@ const QColor kRigid(63, 185, 80);
 const QColor kNotRigid(240, 82, 73);
 const QColor kAllowed(63, 185, 80, 40);
 const QColor kRefused(240, 82, 73, 40);
-const QColor kRigidHint(63, 185, 80, 22);  // a rank where a dragged layer would stay rigid
-const QColor kMovesHint(240, 82, 73, 22);  // one where it would move
+const QColor kRigidHint(63, 185, 80, 30);  // a rank where a dragged layer would stay rigid
+const QColor kMovesHint(240, 82, 73, 30);  // one where it would move
 
 double heightOf(Kind kind) { return kind == Kind::Layer ? kLayerNodeHeight : kEndNodeHeight; }
 

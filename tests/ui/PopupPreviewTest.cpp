@@ -9,6 +9,7 @@
 #include "pipeline/Pipeline.h"
 #include "vtk/VtkOpenGLWidget.h"
 
+#include <algorithm>
 #include <QDoubleSpinBox>
 #include <QImage>
 #include <QPushButton>
@@ -260,6 +261,54 @@ private slots:
         QCOMPARE(view->patchColour(layerPatch), before);
         settle();
         QCOMPARE(countShades(gl->grabScene(), {PopupPreview::motionColour()}).matching, 0);
+    }
+
+    void aSelectedLayerAndWhatHoldsItAreHighlighted()
+    {
+        // A layer the refinement stands on a shelf, if the card has one, else the largest layer.
+        int layer = 0;
+        for (const origamic::LayerHold& h : card.holds)
+            if (h.kind == origamic::HoldKind::Shelf) layer = h.layer;
+        if (!layer) layer = card.holds.front().layer;
+        view->setAngle(90);
+        view->highlightLayer(layer);
+        QCOMPARE(view->highlightedLayer(), layer);
+        std::vector<int> own;
+        for (const origamic::Patch& p : card.layout.patches)
+            if (p.kind == PatchKind::Layer && p.layer == layer) own.push_back(p.id);
+        QCOMPARE(view->highlightedPatches(), own);
+        QVERIFY(!view->holdingPatches().empty());
+        // Every holding patch is horizontal and hinged to one of the layer's panels by a fold.
+        for (int id : view->holdingPatches()) {
+            QVERIFY(!card.layout.patches[std::size_t(id)].vertical());
+            QVERIFY(std::any_of(card.layout.folds.begin(), card.layout.folds.end(), [&](const origamic::Fold& f) {
+                return f.horizontalPatch == id && std::find(own.begin(), own.end(), f.verticalPatch) != own.end();
+            }));
+            QCOMPARE(view->patchColour(id), PopupPreview::holdColour());
+        }
+        for (int id : own) QCOMPARE(view->patchColour(id), PopupPreview::selectionColour());
+        const auto shelf = std::find_if(card.holds.begin(), card.holds.end(), [&](const origamic::LayerHold& h) {
+            return h.layer == layer && h.kind == origamic::HoldKind::Shelf;
+        });
+        if (shelf != card.holds.end()) {  // the shelf it stands on is among what holds it
+            bool found = false;
+            for (int id : view->holdingPatches()) {
+                const origamic::Patch& p = card.layout.patches[std::size_t(id)];
+                found = found || (p.kind == PatchKind::Connection
+                                  && card.layout.connections[std::size_t(p.connection)].source == shelf->onLayer);
+            }
+            QVERIFY2(found, "the shelf's connection is not highlighted");
+        }
+        settle();
+        const QImage shot = gl->grabScene();
+        QVERIFY(countShades(shot, {PopupPreview::selectionColour()}).matching > 200);
+        QVERIFY(countShades(shot, {PopupPreview::holdColour()}).matching > 20);
+        saveShot(shot, "popup-preview-hold.png");
+        view->highlightLayer(0);
+        QVERIFY(view->highlightedPatches().empty());
+        for (int id : own) QVERIFY(view->patchColour(id) != PopupPreview::selectionColour());
+        settle();
+        QCOMPARE(countShades(gl->grabScene(), {PopupPreview::selectionColour()}).matching, 0);
     }
 
     void showMotionFollowsTheLinkageMode()

@@ -140,6 +140,8 @@ struct PopupPreview::Private {
     CardPose pose;
 
     std::vector<int> moving;
+    int highlighted = 0;               // card layer shown highlighted, 0 none
+    std::vector<int> own, holding;     // its patches, and the horizontal ones hinged to them
     std::vector<Mat4> wiggleRate; // per moving patch: displacement per unit of the wiggle, as a matrix − I
     double wigglePhase = 0;
 
@@ -494,6 +496,9 @@ void PopupPreview::setCard(const CardResult& card)
     d->moving.clear();
     d->wiggleRate.clear();
     d->wiggleTimer.stop();
+    d->highlighted = 0;
+    d->own.clear();
+    d->holding.clear();
     d->buildPatches();
     d->fitCamera();
     d->applyPose();
@@ -525,11 +530,60 @@ QColor PopupPreview::motionColour()
     return {226, 58, 40};
 }
 
+QColor PopupPreview::selectionColour()
+{
+    return {255, 170, 60};
+}
+QColor PopupPreview::holdColour()
+{
+    return {70, 200, 110};
+}
+
 QColor PopupPreview::patchColour(int patch) const
 {
     if (patch < 0 || static_cast<std::size_t>(patch) >= d->actors.size()) return paperColour();
-    return d->isMoving(static_cast<std::size_t>(patch)) ? motionColour()
-                                                        : d->actors[static_cast<std::size_t>(patch)].colour;
+    if (d->isMoving(static_cast<std::size_t>(patch))) return motionColour();
+    const auto in = [patch](const std::vector<int>& v) { return std::find(v.begin(), v.end(), patch) != v.end(); };
+    if (in(d->own)) return selectionColour();
+    if (in(d->holding)) return holdColour();
+    return d->actors[static_cast<std::size_t>(patch)].colour;
+}
+
+void PopupPreview::highlightLayer(int layer)
+{
+    std::vector<int> before = d->own;
+    before.insert(before.end(), d->holding.begin(), d->holding.end());
+    d->highlighted = 0;
+    d->own.clear();
+    d->holding.clear();
+    if (layer > 0 && d->hasCard) {
+        for (const Patch& p : d->layout.patches)
+            if (p.kind == PatchKind::Layer && p.layer == layer) d->own.push_back(p.id);
+        if (!d->own.empty()) d->highlighted = layer;
+        for (const Fold& f : d->layout.folds)
+            if (std::find(d->own.begin(), d->own.end(), f.verticalPatch) != d->own.end()
+                && std::find(d->holding.begin(), d->holding.end(), f.horizontalPatch) == d->holding.end())
+                d->holding.push_back(f.horizontalPatch);
+    }
+    for (int id : before)
+        if (id >= 0 && static_cast<std::size_t>(id) < d->actors.size()) d->applyColour(static_cast<std::size_t>(id));
+    for (const std::vector<int>* v : {&d->own, &d->holding})
+        for (int id : *v)
+            if (static_cast<std::size_t>(id) < d->actors.size()) d->applyColour(static_cast<std::size_t>(id));
+    d->applyPose();
+}
+
+int PopupPreview::highlightedLayer() const
+{
+    return d->highlighted;
+}
+std::vector<int> PopupPreview::highlightedPatches() const
+{
+    return d->own;
+}
+std::vector<int> PopupPreview::holdingPatches() const
+{
+    return d->holding;
 }
 
 void PopupPreview::setAngle(double degrees)

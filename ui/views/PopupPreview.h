@@ -36,6 +36,16 @@ public:
     void showMotion(const std::vector<int>& patchIds);
     std::vector<int> motionPatches() const;
 
+    /// Highlights card layer `layer` (ids of card.layout's layers; 0 clears): its own panels in the
+    /// selection colour and the panels that hold it (every horizontal patch hinged to it by a fold:
+    /// its connections, a shelf it stands on, the ground under it) in the hold colour. Kept until
+    /// the next setCard, which clears it.
+    void highlightLayer(int layer);
+    int highlightedLayer() const;
+    /// The patches highlightLayer lit: the layer's own, then those holding it.
+    std::vector<int> highlightedPatches() const;
+    std::vector<int> holdingPatches() const;
+
     VtkOpenGLWidget* vtkWidget() const;
 
     /// Panel colour of a patch before lighting: its layer's depth colour (as in the layout view),
@@ -43,6 +53,8 @@ public:
     QColor patchColour(int patch) const;
     static QColor paperColour();
     static QColor motionColour();
+    static QColor selectionColour();  ///< The highlighted layer's panels.
+    static QColor holdColour();       ///< The panels that hold it.
 
 public slots:
     /// Clamped to [0, 180]; non-finite values are ignored.

@@ -295,6 +295,7 @@ void MainWindow::buildDocks()
                 preview_->setCard(*shown_);
                 previewStale_ = false;
             }
+            if (which == 1) preview_->highlightLayer(selectedCardLayer());
         });
     }
     teachingDock_ = teachingDock;
@@ -562,6 +563,7 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
         }
         if (preview_->isVisible()) {
             preview_->setCard(*result);
+            preview_->highlightLayer(selectedCardLayer());
             previewStale_ = false;
         }
     }
@@ -617,6 +619,13 @@ QString MainWindow::timingText() const
     return text.join(QStringLiteral(" · "));
 }
 
+int MainWindow::selectedCardLayer() const
+{
+    const std::vector<int>& nodes = graph_->selectedNodes();
+    const LayerGraphModel::Node* n = nodes.size() == 1 ? graph_->model()->node(nodes.front()) : nullptr;
+    return n && n->kind == LayerGraphModel::NodeKind::Layer ? n->cardLayer : 0;
+}
+
 void MainWindow::selectLayerEverywhere(int node, QObject* from)
 {
     if (selecting_) return;
@@ -626,6 +635,7 @@ void MainWindow::selectLayerEverywhere(int node, QObject* from)
     if (from != graph_) graph_->selectLayer(node);
     if (from != layout_) layout_->selectLayer(node ? n->cardLayer : 0);
     teaching_->selectLayer(node);
+    if (preview_->isVisible()) preview_->highlightLayer(node ? n->cardLayer : 0);
     if (from != segments_ && shown_) {
         QList<int> labels;
         if (node && node <= static_cast<int>(shown_->initialLayers.layers.size()))

@@ -136,6 +136,8 @@ private:
     void about();
     QString recoveryPath() const;
     /// Selects graph node `node` (initial layer id; 0 clears) in every view but `from`.
+    /// The card layer of the one layer selected in the graph (the 3D preview highlights it), else 0.
+    int selectedCardLayer() const;
     void selectLayerEverywhere(int node, QObject* from);
 
     /// Reads `path` on a worker thread (as a project if `projects` allows and it is one) while the window

@@ -1471,7 +1471,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphView</name>
     <message>
-        <location filename="../ui/views/LayerGraphView.cpp" line="+64"/>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+65"/>
         <source>rule 1 · ground and backdrop</source>
         <translation>规则 1 · 地板与背板</translation>
     </message>
@@ -1530,22 +1530,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>水平，固定</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>vertical, fixed · 0 mm</source>
-        <translation>垂直，固定 · 0 mm</translation>
-    </message>
-    <message>
-        <location line="+19"/>
-        <source>depth %1 mm</source>
-        <translation>深度 %1 mm</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>area %1 mm²</source>
-        <translation>面积 %1 mm²</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+25"/>
         <source>stability not assessed</source>
         <translation>尚未评估稳定性</translation>
     </message>
@@ -1605,7 +1590,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>适应所选内容</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+108"/>
         <source>%1 → %2: shared border %3 px</source>
         <translation>%1 → %2：共同边界 %3 px</translation>
     </message>
@@ -1620,9 +1605,24 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>背板：卡片的上半部，直立；所有图层都在它的前方。</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Layer %1: %2 mm in front of the backdrop (rank %3 of %4), area %5 mm², mean depth %6</source>
-        <translation>图层 %1：位于背板前方 %2 mm（等级 %3，共 %4 级），面积 %5 mm²，平均深度 %6</translation>
+        <location line="-365"/>
+        <source>vertical, fixed · %1</source>
+        <translation>垂直，固定 · %1</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>depth %1</source>
+        <translation>深度 %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>area %1</source>
+        <translation>面积 %1</translation>
+    </message>
+    <message>
+        <location line="+343"/>
+        <source>Layer %1: %2 in front of the backdrop (rank %3 of %4), area %5, mean depth %6</source>
+        <translation>图层 %1：位于背板前方 %2（等级 %3，共 %4 级），面积 %5，平均深度 %6</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1798,8 +1798,8 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
     </message>
     <message>
         <location line="+3"/>
-        <source>rank %1 (%2 mm)</source>
-        <translation>等级 %1（%2 mm）</translation>
+        <source>rank %1 (%2)</source>
+        <translation>等级 %1（%2）</translation>
     </message>
     <message>
         <location line="+42"/>
@@ -1817,19 +1817,9 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>背板</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>0 mm</source>
-        <translation>0 mm</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>RANK %1</source>
         <translation>等级 %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1 mm</source>
-        <translation>%1 mm</translation>
     </message>
 </context>
 <context>
@@ -2054,7 +2044,7 @@ Moving patches: %1</source>
         <translation>教学</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2086,13 +2076,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+437"/>
+        <location line="+447"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-433"/>
+        <location line="-443"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -2212,13 +2202,13 @@ Moving patches: %1</source>
         <translation>没有模型：请使用 文件 › 导入模型</translation>
     </message>
     <message>
-        <location line="+35"/>
-        <location line="+348"/>
+        <location line="+36"/>
+        <location line="+357"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-344"/>
+        <location line="-353"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>刚性卡片：%n 个图层</numerusform>
@@ -2260,7 +2250,7 @@ Moving patches: %1</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+96"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -2601,7 +2591,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::PopupPreview</name>
     <message>
-        <location filename="../ui/views/PopupPreview.cpp" line="+436"/>
+        <location filename="../ui/views/PopupPreview.cpp" line="+438"/>
         <source>Drag to orbit, scroll to zoom.</source>
         <translation>拖动可环绕旋转视角，滚动滚轮可缩放。</translation>
     </message>
@@ -2617,12 +2607,12 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+109"/>
+        <location line="+161"/>
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location line="-106"/>
+        <location line="-158"/>
         <source>Open and close the card</source>
         <translation>反复打开与合上卡片</translation>
     </message>
@@ -2632,7 +2622,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>打开角度：</translation>
     </message>
     <message>
-        <location line="+103"/>
+        <location line="+155"/>
         <source>Pause</source>
         <translation>暂停</translation>
     </message>

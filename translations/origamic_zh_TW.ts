@@ -1471,7 +1471,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphView</name>
     <message>
-        <location filename="../ui/views/LayerGraphView.cpp" line="+64"/>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+65"/>
         <source>rule 1 · ground and backdrop</source>
         <translation>規則 1 · 地板與背板</translation>
     </message>
@@ -1530,22 +1530,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>水平，固定</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>vertical, fixed · 0 mm</source>
-        <translation>垂直，固定 · 0 mm</translation>
-    </message>
-    <message>
-        <location line="+19"/>
-        <source>depth %1 mm</source>
-        <translation>深度 %1 mm</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>area %1 mm²</source>
-        <translation>面積 %1 mm²</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+25"/>
         <source>stability not assessed</source>
         <translation>尚未評估穩定性</translation>
     </message>
@@ -1605,7 +1590,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>符合所選內容</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+108"/>
         <source>%1 → %2: shared border %3 px</source>
         <translation>%1 → %2：共用邊界 %3 px</translation>
     </message>
@@ -1620,9 +1605,24 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>背板：卡片的上半部，直立；所有圖層都在它的前方。</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Layer %1: %2 mm in front of the backdrop (rank %3 of %4), area %5 mm², mean depth %6</source>
-        <translation>圖層 %1：位於背板前方 %2 mm（等級 %3，共 %4 級），面積 %5 mm²，平均深度 %6</translation>
+        <location line="-365"/>
+        <source>vertical, fixed · %1</source>
+        <translation>垂直，固定 · %1</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>depth %1</source>
+        <translation>深度 %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>area %1</source>
+        <translation>面積 %1</translation>
+    </message>
+    <message>
+        <location line="+343"/>
+        <source>Layer %1: %2 in front of the backdrop (rank %3 of %4), area %5, mean depth %6</source>
+        <translation>圖層 %1：位於背板前方 %2（等級 %3，共 %4 級），面積 %5，平均深度 %6</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1798,8 +1798,8 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
     </message>
     <message>
         <location line="+3"/>
-        <source>rank %1 (%2 mm)</source>
-        <translation>等級 %1（%2 mm）</translation>
+        <source>rank %1 (%2)</source>
+        <translation>等級 %1（%2）</translation>
     </message>
     <message>
         <location line="+42"/>
@@ -1817,19 +1817,9 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>背板</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>0 mm</source>
-        <translation>0 mm</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>RANK %1</source>
         <translation>等級 %1</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1 mm</source>
-        <translation>%1 mm</translation>
     </message>
 </context>
 <context>
@@ -2054,7 +2044,7 @@ Moving patches: %1</source>
         <translation>教學</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+42"/>
         <source>&amp;File</source>
         <translation>檔案(&amp;F)</translation>
     </message>
@@ -2086,13 +2076,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+437"/>
+        <location line="+447"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-433"/>
+        <location line="-443"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -2212,13 +2202,13 @@ Moving patches: %1</source>
         <translation>沒有模型：請使用 檔案 › 匯入模型</translation>
     </message>
     <message>
-        <location line="+35"/>
-        <location line="+348"/>
+        <location line="+36"/>
+        <location line="+357"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-344"/>
+        <location line="-353"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>剛性卡片：%n 個圖層</numerusform>
@@ -2260,7 +2250,7 @@ Moving patches: %1</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location line="+87"/>
+        <location line="+96"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -2601,7 +2591,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::PopupPreview</name>
     <message>
-        <location filename="../ui/views/PopupPreview.cpp" line="+436"/>
+        <location filename="../ui/views/PopupPreview.cpp" line="+438"/>
         <source>Drag to orbit, scroll to zoom.</source>
         <translation>拖曳可環繞旋轉視角，捲動滾輪可縮放。</translation>
     </message>
@@ -2617,12 +2607,12 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+109"/>
+        <location line="+161"/>
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location line="-106"/>
+        <location line="-158"/>
         <source>Open and close the card</source>
         <translation>反覆打開與闔上卡片</translation>
     </message>
@@ -2632,7 +2622,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>打開角度：</translation>
     </message>
     <message>
-        <location line="+103"/>
+        <location line="+155"/>
         <source>Pause</source>
         <translation>暫停</translation>
     </message>

@@ -9,6 +9,7 @@
 #include "graph/LayeredLayout.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
+#include "locale/Lengths.h"
 #include "views/LayerGraphView.h"
 #include "locale/HoldTexts.h"
 #include "views/TeachingPanel.h"
@@ -623,6 +624,25 @@ private slots:
             QVERIFY(distinctColours(shot) > 200);
             saveShot(shot, QStringLiteral("layer-graph.png"));
         }
+    }
+
+    void lengthsFollowTheUnitSetting()
+    {
+        LayerGraphView view;
+        view.resize(900, 500);
+        view.setCard(bunny);
+        const auto* n = view.model()->node(1);
+        QVERIFY(n);
+        QVERIFY2(view.nodeToolTip(1).contains(QStringLiteral("%1 mm in front").arg(n->distanceMm, 0, 'f', 1)),
+                 qPrintable(view.nodeToolTip(1)));
+        QVERIFY(view.nodeToolTip(1).contains(QStringLiteral(" mm²")));
+        view.setLengthUnit(origamic::ui::LengthUnit::Inches);
+        const QString tip = view.nodeToolTip(1);
+        QVERIFY2(tip.contains(QStringLiteral("%1 in in front").arg(n->distanceMm / 25.4, 0, 'f', 2)), qPrintable(tip));
+        QVERIFY2(tip.contains(QStringLiteral(" in²")) && !tip.contains(QStringLiteral("mm")), qPrintable(tip));
+        QCOMPARE(origamic::ui::lengthText(25.4, origamic::ui::LengthUnit::Inches), QStringLiteral("1.00 in"));
+        QCOMPARE(origamic::ui::areaText(645.16, origamic::ui::LengthUnit::Inches), QStringLiteral("1.00 in²"));
+        QCOMPARE(origamic::ui::areaText(289.4, origamic::ui::LengthUnit::Millimetres), QStringLiteral("289 mm²"));
     }
 
     void dragHintsColourEveryRankByRigidity()

@@ -30,4 +30,16 @@ double fromMm(double mm, LengthUnit unit) { return unit == LengthUnit::Inches ? 
 
 double toMm(double value, LengthUnit unit) { return unit == LengthUnit::Inches ? value * kMmPerInch : value; }
 
+QString lengthText(double mm, LengthUnit unit)
+{
+    return QString::number(fromMm(mm, unit), 'f', unit == LengthUnit::Inches ? 2 : 1) + QLatin1Char(' ') + unitSymbol(unit);
+}
+
+QString areaText(double mm2, LengthUnit unit)
+{
+    const double perMm = fromMm(1, unit);
+    return QString::number(mm2 * perMm * perMm, 'f', unit == LengthUnit::Inches ? 2 : 0) + QLatin1Char(' ')
+        + unitSymbol(unit) + QChar(0x00B2);
+}
+
 } // namespace origamic::ui

@@ -23,4 +23,9 @@ QString unitSymbol(LengthUnit unit);
 double fromMm(double mm, LengthUnit unit);
 double toMm(double value, LengthUnit unit);
 
+/// A length for the user: "36.0 mm" or "1.42 in" (a tenth of a millimetre, a hundredth of an inch).
+QString lengthText(double mm, LengthUnit unit);
+/// An area: "289 mm²" or "0.45 in²".
+QString areaText(double mm2, LengthUnit unit);
+
 } // namespace origamic::ui

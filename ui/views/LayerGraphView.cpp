@@ -1,5 +1,6 @@
 #include "views/LayerGraphView.h"
 
+#include "locale/Lengths.h"
 #include "locale/Plurals.h"
 #include "refinement/Refinement.h"
 
@@ -191,7 +192,7 @@ public:
                         Qt::AlignLeft | Qt::AlignVCenter,
                         line + QLatin1Char('\n') +
                             (node_.kind == Kind::Ground ? LayerGraphView::tr("horizontal, fixed")
-                                                        : LayerGraphView::tr("vertical, fixed · 0 mm")));
+                                                        : LayerGraphView::tr("vertical, fixed · %1").arg(lengthText(0, view_->lengthUnit()))));
             return;
         }
         // Thumbnail well.
@@ -210,11 +211,11 @@ public:
         p->setPen(kText);
         p->setFont(uiFont(12.5, true));
         p->drawText(QRectF(tx, top + 6, tw, 18), Qt::AlignLeft | Qt::AlignVCenter,
-                    LayerGraphView::tr("depth %1 mm").arg(node_.distanceMm, 0, 'f', 1));
+                    LayerGraphView::tr("depth %1").arg(lengthText(node_.distanceMm, view_->lengthUnit())));
         p->setFont(uiFont(LayerGraphView::kSmallestTextPx));
         p->setPen(kTextDim);
         p->drawText(QRectF(tx, top + 25, tw, 16), Qt::AlignLeft | Qt::AlignVCenter,
-                    LayerGraphView::tr("area %1 mm²").arg(node_.areaMm2, 0, 'f', 0));
+                    LayerGraphView::tr("area %1").arg(areaText(node_.areaMm2, view_->lengthUnit())));
         QString verdict = LayerGraphView::tr("stability not assessed");
         QColor verdictColour = kTextDim;
         if (node_.rigidity == LayerGraphModel::Rigidity::Rigid) {
@@ -425,6 +426,14 @@ LayerGraphView::LayerGraphView(QWidget* parent)
 // The scene dies with the view's children and deselects its items on the way: no slot may see that.
 LayerGraphView::~LayerGraphView() { disconnect(scene_, nullptr, this, nullptr); }
 
+void LayerGraphView::setLengthUnit(LengthUnit unit)
+{
+    if (unit == unit_) return;
+    unit_ = unit;
+    scene_->update();
+    viewport()->update();
+}
+
 void LayerGraphView::setCard(const CardResult& card)
 {
     card_.reset();
@@ -549,12 +558,12 @@ QString LayerGraphView::nodeToolTip(int node) const
         return tr("Ground: the card's lower half, lying flat; layers that reach it stand on it.");
     if (n->kind == Kind::Backdrop)
         return tr("Backdrop: the card's upper half, standing; every layer is in front of it.");
-    QString tip = tr("Layer %1: %2 mm in front of the backdrop (rank %3 of %4), area %5 mm², mean depth %6")
+    QString tip = tr("Layer %1: %2 in front of the backdrop (rank %3 of %4), area %5, mean depth %6")
                       .arg(n->id)
-                      .arg(n->distanceMm, 0, 'f', 1)
+                      .arg(lengthText(n->distanceMm, unit_))
                       .arg(n->rank)
                       .arg(model_->rankCount())
-                      .arg(n->areaMm2, 0, 'f', 0)
+                      .arg(areaText(n->areaMm2, unit_))
                       .arg(n->meanDepth, 0, 'f', 3);
     if (n->rigidity == LayerGraphModel::Rigidity::Unknown) return tip + tr("\nStability not assessed.");
     tip += n->rigidity == LayerGraphModel::Rigidity::Rigid ? tr("\nRigid: %1").arg(n->reason)
@@ -796,7 +805,7 @@ void LayerGraphView::contextMenuEvent(QContextMenuEvent* event)
         QMenu* ranks = menu.addMenu(tr("Move to rank"));
         for (int r = 0; r < model_->rankCount(); ++r) {
             const auto check = model_->moveToRank(node, r);
-            QAction* act = ranks->addAction(tr("rank %1 (%2 mm)").arg(r).arg(model_->distanceOfRank(r), 0, 'f', 1),
+            QAction* act = ranks->addAction(tr("rank %1 (%2)").arg(r).arg(lengthText(model_->distanceOfRank(r), unit_)),
                                             this, [this, node, r] { requestMove(node, r); });
             act->setEnabled(check.accepted);
         }
@@ -842,10 +851,10 @@ void LayerGraphView::drawBackground(QPainter* painter, const QRectF& rect)
             sub = tr("horizontal");
         } else if (c == model_->columnCount() - 1) {
             head = tr("BACKDROP");
-            sub = tr("0 mm");
+            sub = lengthText(0, unit_);
         } else {
             head = tr("RANK %1").arg(c - 1);
-            sub = tr("%1 mm").arg(model_->distanceOfRank(c - 1), 0, 'f', 1);
+            sub = lengthText(model_->distanceOfRank(c - 1), unit_);
         }
         painter->setPen(kText);
         painter->setFont(uiFont(12, true));

@@ -9,6 +9,7 @@
 
 #include "graph/LayerGraphModel.h"
 #include "graph/LayeredLayout.h"
+#include "locale/Lengths.h"
 
 #include <QGraphicsView>
 #include <QString>
@@ -52,6 +53,9 @@ public:
     /// Scene centre of a node as drawn now (a dragged node where it is dragged).
     QPointF nodeCentre(int node) const;
     QRectF nodeRect(int node) const;
+    /// Lengths and areas in the nodes, tooltips and column heads: mm or inches (ui/locale/Lengths.h).
+    void setLengthUnit(LengthUnit unit);
+    LengthUnit lengthUnit() const { return unit_; }
     /// Selected graph nodes in the order the user selected them.
     const std::vector<int>& selectedNodes() const { return selection_; }
     /// The tooltip of a node (its depth, area and stability), for tests and the teaching panel.
@@ -132,6 +136,7 @@ private:
     QAction* fitSelection_ = nullptr;
     int dragColumn_ = -1; ///< Column under a dragged node, −1 when nothing is dragged.
     std::shared_ptr<const CardResult> card_; ///< The card shown, for the drag hints.
+    LengthUnit unit_ = LengthUnit::Millimetres;
     int hintNode_ = -1;                      ///< Node whose hints are cached in hints_.
     std::vector<int> hints_;
     bool dragAllowed_ = false;

@@ -703,6 +703,7 @@ void MainWindow::setLengthUnit(LengthUnit unit)
         offset->setSuffix(QStringLiteral(" ") + unitSymbol(unit));
     }
     params_->setLengthUnit(unit);
+    graph_->setLengthUnit(unit);
     syncModelFields();
 }
 

@@ -305,6 +305,17 @@ private slots:
         const Project saved = loadProject(file.toStdString());
         QCOMPARE(saved.params.edits.size(), std::size_t(1));
         QCOMPARE(saved.params.edits[0].kind, GraphEdit::Kind::HoldStrip);
+        {  // reopened, the project replays the choice: its first run builds the same strip
+            StudioDocument doc2;
+            PipelineRunner runner2;
+            MainWindow other(&doc2, &runner2);
+            QVERIFY(other.openFile(file));
+            QVERIFY(waitForRun(other));
+            const std::string replayed = joined(other.shownResult()->refinementLog);
+            QVERIFY2(replayed.find("strip you chose") != std::string::npos, replayed.c_str());
+            QCOMPARE(other.shownResult()->layout.front.pixels, window->shownResult()->layout.front.pixels);
+            doc2.undoStack()->setClean();
+        }
 
         doc->undoStack()->undo();
         QVERIFY(doc->params().edits.empty());

@@ -42,6 +42,7 @@ add_library(origamic_ui STATIC
   window/Studio.h window/Studio.cpp
   views/LayerGraphView.h views/LayerGraphView.cpp
   views/TeachingPanel.h views/TeachingPanel.cpp
+  views/LinkageDiagram.h views/LinkageDiagram.cpp
   graph/LayerGraphModel.h graph/LayerGraphModel.cpp
   graph/LayeredLayout.h graph/LayeredLayout.cpp
   commands/GraphEditCommand.h commands/GraphEditCommand.cpp

@@ -43,6 +43,8 @@ origamic_add_gui_test(test_first_hour ui.first_hour FirstHourTest.cpp XVFB SCREE
 origamic_add_gui_test(test_preferences ui.preferences PreferencesTest.cpp XVFB SCREEN 1366x768x24 TIMEOUT 120)
 # The layer-graph editor, its undo command and the teaching panel: plain widgets.
 origamic_add_gui_test(test_layer_graph ui.layer_graph LayerGraphTest.cpp OFFSCREEN TIMEOUT 300 DOCS_IMAGES)
+# The teaching panel on what holds a layer (issue 12): the bunny's cards at 5 and 2 px/mm.
+origamic_add_gui_test(test_teaching_hold ui.teaching_hold TeachingHoldTest.cpp XVFB SCREEN 1280x1024x24 TIMEOUT 600 DOCS_IMAGES)
 # The Suggestions dock: a search on the bunny at 2 px/mm, Cancel, apply and undo.
 origamic_add_gui_test(test_suggestions_panel ui.suggestions SuggestionsPanelTest.cpp XVFB SCREEN 1280x1024x24 TIMEOUT 600)
 # The 3D pop-up preview: VTK in a QOpenGLWidget.

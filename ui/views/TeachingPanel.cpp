@@ -190,6 +190,109 @@ QString ruleSentence(int rule)
     return {};
 }
 
+QString lengthText(double mm, LengthUnit unit)
+{
+    return QString::number(fromMm(mm, unit), 'f', unit == LengthUnit::Inches ? 2 : 1) + QLatin1Char(' ') +
+           unitSymbol(unit);
+}
+
+QString areaText(double mm2, LengthUnit unit)
+{
+    const double a = fromMm(fromMm(mm2, unit), unit);
+    return QString::number(a, 'f', unit == LengthUnit::Inches ? 3 : 1) + QLatin1Char(' ') + unitSymbol(unit) +
+           QStringLiteral("²");
+}
+
+// The two-bar chain in words: what its foot and its connection's far end are pinned to.
+QString chainSentence(const SideView& v, LengthUnit unit)
+{
+    const QString foot = v.standsOn == 1 ? TeachingPanel::tr("the fixed ground") : TeachingPanel::tr("the rigid shelf");
+    const QString far = v.reachesLayer == 0 ? TeachingPanel::tr("the fixed backdrop")
+                                            : TeachingPanel::tr("layer %1, which is rigid").arg(v.reachesLayer);
+    return TeachingPanel::tr("Pinned at its foot to %1 and, through its connection at h = %2, to %3, the layer and "
+                             "that connection form a triangle: it is rigid.")
+        .arg(foot, lengthText(v.topMm, unit), far);
+}
+
+// Which repair holds the card layer and why that is rigid (GEOMETRY.md, "What holds a layer").
+QString holdParagraphOf(const LayerHold& h, const SideView& v, LengthUnit unit)
+{
+    QStringList out;
+    const QString d = lengthText(v.distanceMm, unit);
+    switch (h.kind) {
+    case HoldKind::Ground: out << TeachingPanel::tr("Layer %1 stands on the ground where the model does.").arg(h.layer); break;
+    case HoldKind::GroundStrip:
+        out << TeachingPanel::tr("Layer %1 does not reach the ground in the model, so it was given a strip of its own "
+                                 "at its distance d = %2, down to the ground through empty front view: the strip "
+                                 "hides nothing.")
+                   .arg(h.layer)
+                   .arg(d);
+        break;
+    case HoldKind::SupportStrip:
+        out << TeachingPanel::tr("Layer %1 does not reach the ground in the model, so a support strip at its own "
+                                 "distance d = %2 runs down to the ground in front of a deeper layer, hiding %3 of it.")
+                   .arg(h.layer)
+                   .arg(d, areaText(h.hiddenMm2, unit));
+        break;
+    case HoldKind::Shelf: {
+        // Every shelf sentence starts with the layer, the shelf's layer and the shelf's height.
+        const auto shelf = [&](const QString& pattern) {
+            return pattern.arg(h.layer).arg(h.onLayer).arg(lengthText(v.shelfHeightMm, unit));
+        };
+        if (!h.shoulder)
+            out << shelf(TeachingPanel::tr("Layer %1 stands on the shelf of layer %2 at h = %3, but that shelf has no "
+                                           "shoulder: pinned only to layer %2, it swings, and the stack is a two-step "
+                                           "staircase with two degrees of freedom."));
+        else if (v.shoulderDistanceMm >= 0)
+            out << shelf(TeachingPanel::tr("Layer %1 stands on the shelf of layer %2: the top connection of layer %2 "
+                                           "at h = %3, which beside layer %1 also folds into %4, the shoulder. Pinned "
+                                           "to two rigid verticals at different distances (d = %5 and d = %6), the "
+                                           "shelf is rigid, and layer %1 stands on its fold."))
+                       .arg(v.shoulderLayer == 0 ? TeachingPanel::tr("the backdrop")
+                                                 : TeachingPanel::tr("layer %1").arg(v.shoulderLayer),
+                            lengthText(v.shelfDistanceMm, unit), lengthText(v.shoulderDistanceMm, unit));
+        else
+            out << shelf(TeachingPanel::tr("Layer %1 stands on the shelf of layer %2 at h = %3, which beside it also "
+                                           "folds into the backdrop or another layer, the shoulder: pinned to two "
+                                           "rigid verticals at different distances, the shelf is rigid, and layer %1 "
+                                           "stands on its fold."));
+        break;
+    }
+    case HoldKind::Connections:
+        out << TeachingPanel::tr("Layer %1 reaches neither the ground nor a shelf: only its connections to rigid "
+                                 "patches hold it, and the linkage test finds no motion.")
+                   .arg(h.layer);
+        break;
+    case HoldKind::Unheld:
+        out << TeachingPanel::tr("Nothing holds layer %1: it does not reach the ground, stands on no shelf with a "
+                                 "shoulder, and its connections, all horizontal at 90°, let it slide up and down. "
+                                 "The card is not rigid.")
+                   .arg(h.layer);
+        break;
+    case HoldKind::Hidden:
+        out << TeachingPanel::tr("Layer %1 has no patch on the sheet: layers in front took all of its area, so there "
+                                 "is nothing to hold.")
+                   .arg(h.layer);
+        break;
+    }
+    const bool stands = h.kind == HoldKind::Ground || h.kind == HoldKind::GroundStrip ||
+                        h.kind == HoldKind::SupportStrip || (h.kind == HoldKind::Shelf && h.shoulder);
+    if (stands && h.rigid && v.chainFound)
+        out << chainSentence(v, unit);
+    else if (stands && h.rigid)
+        out << TeachingPanel::tr("The linkage test finds no motion: it is rigid.");
+    else if (stands || (h.kind == HoldKind::Shelf && h.rigid))
+        out << (h.rigid ? TeachingPanel::tr("The linkage test finds no motion: it is rigid.")
+                        : TeachingPanel::tr("Yet the linkage test finds that it still moves."));
+    if (h.rank != h.measuredRank)
+        out << TeachingPanel::tr("To stand where it does it was re-ranked from %1 to %2, %3 from its measured depth.")
+                   .arg(h.measuredRank)
+                   .arg(h.rank)
+                   .arg(lengthText(h.depthErrorMm, unit));
+    if (h.chosen) out << TeachingPanel::tr("You chose this.");
+    return out.join(QLatin1Char(' '));
+}
+
 QString patchList(const std::vector<int>& ids)
 {
     QStringList out;
@@ -243,6 +346,29 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent), model_(new Laye
     rigidRow->addWidget(rigidityVerdict_, 1);
     rigidRow->addWidget(showMotion_, 0, Qt::AlignTop);
     lb->addLayout(rigidRow);
+    holdParagraph_ = new QLabel(layerBox);
+    holdParagraph_->setWordWrap(true);
+    holdParagraph_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    lb->addWidget(holdParagraph_);
+    diagram_ = new LinkageDiagram(layerBox);
+    diagram_->setToolTip(tr("The layer seen from the side: bars are patches, circles the folds that hinge them"));
+    lb->addWidget(diagram_);
+    auto* motionRow = new QHBoxLayout();
+    motionBefore_ = new QPushButton(tr("Motion before repair"), layerBox);
+    motionBefore_->setToolTip(tr("Play in the side view how the layer moves without its repair"));
+    motionAfter_ = new QPushButton(tr("Motion after repair"), layerBox);
+    motionAfter_->setToolTip(tr("Play in the side view how the layer moves in the finished card"));
+    for (QPushButton* b : {motionBefore_, motionAfter_}) {
+        b->setCheckable(true);
+        motionRow->addWidget(b);
+    }
+    motionRow->addStretch(1);
+    lb->addLayout(motionRow);
+    motionCaption_ = new QLabel(layerBox);
+    motionCaption_->setWordWrap(true);
+    motionCaption_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    motionCaption_->setMinimumHeight(motionCaption_->fontMetrics().lineSpacing() * 2 + 4);
+    lb->addWidget(motionCaption_);
     root->addWidget(layerBox);
 
     auto* stepBox = new QGroupBox(tr("How the card was made"), this);
@@ -272,6 +398,18 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent), model_(new Laye
 
     connect(back_, &QPushButton::clicked, this, &TeachingPanel::back);
     connect(next_, &QPushButton::clicked, this, &TeachingPanel::next);
+    const auto stopMotion = [this] {
+        diagram_->play(LinkageDiagram::Playing::None);
+        motionCaption_->clear();
+    };
+    connect(motionBefore_, &QPushButton::clicked, this, [this, stopMotion](bool on) {
+        if (on) playMotionBefore();
+        else stopMotion();
+    });
+    connect(motionAfter_, &QPushButton::clicked, this, [this, stopMotion](bool on) {
+        if (on) playMotionAfter();
+        else stopMotion();
+    });
     connect(showMotion_, &QPushButton::clicked, this, [this] {
         if (const auto* n = model_->node(layer_); n && model_->isLayer(layer_))
             emit showMotionRequested(n->movingPatches);
@@ -304,6 +442,16 @@ void TeachingPanel::setCard(const CardResult& card)
     for (const Patch& p : card.layout.patches)
         if (p.kind == PatchKind::Layer && static_cast<std::size_t>(p.id) < patchLayer_.size())
             patchLayer_[static_cast<std::size_t>(p.id)] = p.layer;
+    linkage_ = SheetLayout{};
+    linkage_.card = card.layout.card;
+    linkage_.patches = card.layout.patches;
+    linkage_.folds = card.layout.folds;
+    linkage_.connections = card.layout.connections;
+    spans_ = patchSpans(card.layout);
+    stability_ = card.stability;
+    // The first layout has the graph's layers (ids and all) unless slivers or merges came before it.
+    initial_.clear();
+    if (card.initialStability.layers.size() == card.initialLayers.layers.size()) initial_ = card.initialStability.layers;
     layer_ = 0;
     step_ = 0;
     showLayer();
@@ -362,6 +510,76 @@ QImage TeachingPanel::highlightedStepImage(int step) const
 
 QColor TeachingPanel::highlightColour() { return {205, 40, 190}; } // Magenta: no fold, score or depth colour.
 
+QString TeachingPanel::holdParagraph() const { return holdParagraph_->text(); }
+QString TeachingPanel::motionCaption() const { return motionCaption_->text(); }
+
+void TeachingPanel::setLengthUnit(LengthUnit unit)
+{
+    unit_ = unit;
+    diagram_->setLengthUnit(unit);
+    showLayer();
+}
+
+void TeachingPanel::showHold(const LayerGraphModel::Node& node)
+{
+    for (QPushButton* b : {motionBefore_, motionAfter_}) b->setChecked(false);
+    motionCaption_->clear();
+    const auto hold = std::find_if(holds_.begin(), holds_.end(), [&](const LayerHold& h) { return h.layer == node.cardLayer; });
+    if (hold == holds_.end()) {
+        holdParagraph_->setText(tr("None of its pixels made it into the card, so no layer of the card holds them."));
+        diagram_->clear();
+        motionBefore_->setEnabled(false);
+        motionAfter_->setEnabled(false);
+        return;
+    }
+    // Built once per selection: the side view, the chain and both motions (one linkage analysis).
+    diagram_->setView(sideViewOf(linkage_, spans_, *hold, stability_));
+    holdParagraph_->setText(holdParagraphOf(*hold, diagram_->view(), unit_));
+    const bool drawn = !diagram_->view().bars.empty();
+    motionBefore_->setEnabled(drawn);
+    motionAfter_->setEnabled(drawn);
+}
+
+void TeachingPanel::playMotionBefore()
+{
+    motionAfter_->setChecked(false);
+    motionBefore_->setChecked(true);
+    // The 3D preview knows only the final layout, and the card keeps no first layout whose patch ids
+    // initialStability names, so the motion before the repair plays here, in the side view: the
+    // final linkage with the repair's hinges taken away.
+    diagram_->play(LinkageDiagram::Playing::Before);
+    const SideView& v = diagram_->view();
+    const int freeBars = int(diagram_->movingPatches().size());
+    QString text;
+    if (v.repairPatches.empty())
+        text = v.before.empty() ? tr("It needed no repair: nothing moves, before or after.")
+                                : tr("Nothing was repaired for it, and it moves as drawn: %n bar(s) of this side "
+                                     "view are free.", nullptr, freeBars);
+    else
+        text = v.before.empty() ? tr("Nothing moves without its repair either: other parts of the card hold it.")
+                                : tr("Without its repair it moves as drawn: %n bar(s) of this side view are free.",
+                                     nullptr, freeBars);
+    if (layer_ > 0 && static_cast<std::size_t>(layer_) <= initial_.size() &&
+        initial_[static_cast<std::size_t>(layer_ - 1)].layer == layer_) {
+        const LayerStability& s = initial_[static_cast<std::size_t>(layer_ - 1)];
+        text += QLatin1Char(' ') + (s.rigid ? tr("In the first layout, before any repair, it was rigid.")
+                                            : tr("In the first layout, before any repair, %n of its patch(es) moved.",
+                                                 nullptr, int(s.movingPatches.size())));
+    }
+    motionCaption_->setText(text);
+}
+
+void TeachingPanel::playMotionAfter()
+{
+    motionBefore_->setChecked(false);
+    motionAfter_->setChecked(true);
+    diagram_->play(LinkageDiagram::Playing::After);
+    motionCaption_->setText(diagram_->view().after.empty()
+                                ? tr("Rigid: nothing moves.")
+                                : tr("In the finished card it still moves, as drawn; Show motion plays it in the 3D "
+                                     "preview."));
+}
+
 QString TeachingPanel::ruleVerdict() const { return ruleVerdict_->text(); }
 QString TeachingPanel::rigidityVerdict() const { return rigidityVerdict_->text(); }
 int TeachingPanel::connectionRows() const { return connectionTable_->topLevelItemCount(); }
@@ -387,8 +605,15 @@ void TeachingPanel::showLayer()
         showMotion_->setHidden(true);
         connectionTable_->setVisible(false);
         noConnections_->setVisible(false);
+        holdParagraph_->clear();
+        diagram_->clear();
+        motionBefore_->setEnabled(false);
+        motionAfter_->setEnabled(false);
+        for (QPushButton* b : {motionBefore_, motionAfter_}) b->setChecked(false);
+        motionCaption_->clear();
         return;
     }
+    showHold(*n);
     layerTitle_->setText(
         tr("Layer %1 — %2 mm in front of the backdrop, rank %3").arg(n->id).arg(n->distanceMm, 0, 'f', 1).arg(n->rank));
     const int applied = n->paperStable ? static_cast<int>(n->paperRule) : 0;

@@ -1,11 +1,15 @@
 #pragma once
 // The teaching panel: (a) for the selected layer, which of the thesis' three stability rules holds
 // it (or why none does), the connections that carry it, and whether the physical rigidity test
-// agrees — with a button that asks the 3D preview to show the motion when it does not; (b) the
+// agrees — with a button that asks the 3D preview to show the motion when it does not — and what
+// the refinement made of it: a paragraph on the repair that holds it, its side-view linkage
+// (LinkageDiagram) and that linkage's motion before and after the repair; (b) the
 // pipeline step by step for this card: shading → edges → pieces → segments → layers → layout →
 // connections → stable card, one picture and one sentence per step.
 
 #include "graph/LayerGraphModel.h"
+#include "locale/Lengths.h"
+#include "views/LinkageDiagram.h"
 #include "pipeline/Pipeline.h"
 
 #include <QColor>
@@ -43,6 +47,12 @@ public:
     QString rigidityVerdict() const;
     int connectionRows() const;
     bool motionAvailable() const;
+    /// The paragraph on what holds the selected layer's card layer, and the side view drawn of it.
+    QString holdParagraph() const;
+    const LinkageDiagram* linkageDiagram() const { return diagram_; }
+    /// What the side view says of the motion it plays (before / after the repair).
+    QString motionCaption() const;
+    void setLengthUnit(LengthUnit unit);
 
     int stepCount() const { return StepCount; }
     int currentStep() const { return step_; }
@@ -59,6 +69,9 @@ public slots:
     void setStep(int step);
     void next();
     void back();
+    /// Plays in the side view the layer's motion without its repair, or in the finished card.
+    void playMotionBefore();
+    void playMotionAfter();
 
 signals:
     /// The patches that move with the selected layer, for the 3D preview to animate.
@@ -71,6 +84,7 @@ protected:
 private:
     void showLayer();
     void showStep();
+    void showHold(const LayerGraphModel::Node& node);
 
     LayerGraphModel* model_;
     std::vector<Connection> connections_;
@@ -83,6 +97,11 @@ private:
     LabelMap sheet_;                       ///< Patch ids of the final sheet.
     std::vector<int> patchLayer_;          ///< Card layer per patch (0 = not a layer).
     QRect sheetCrop_;                      ///< Part of the sheet the sheet pictures show.
+    SheetLayout linkage_;               ///< The final layout's patches, folds and connections (no rasters).
+    std::vector<PatchSpan> spans_;      ///< Side-view span of each of its patches.
+    StabilityReport stability_;         ///< Final, with the linkage's modes.
+    std::vector<LayerStability> initial_; ///< First layout's verdict per graph layer id; empty when its ids differ.
+    LengthUnit unit_ = LengthUnit::Millimetres;
     int layer_ = 0;
     int step_ = 0;
 
@@ -93,6 +112,11 @@ private:
     QLabel* noConnections_;
     QLabel* rigidityVerdict_;
     QPushButton* showMotion_;
+    QLabel* holdParagraph_;
+    LinkageDiagram* diagram_;
+    QPushButton* motionBefore_;
+    QPushButton* motionAfter_;
+    QLabel* motionCaption_;
     QLabel* stepTitle_;
     QLabel* stepImage_;
     QLabel* stepText_;

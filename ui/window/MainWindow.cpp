@@ -693,6 +693,7 @@ void MainWindow::setLengthUnit(LengthUnit unit)
         offset->setSuffix(QStringLiteral(" ") + unitSymbol(unit));
     }
     params_->setLengthUnit(unit);
+    if (teaching_) teaching_->setLengthUnit(unit);
     syncModelFields();
 }
 

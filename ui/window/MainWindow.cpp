@@ -704,6 +704,7 @@ void MainWindow::setLengthUnit(LengthUnit unit)
     }
     params_->setLengthUnit(unit);
     graph_->setLengthUnit(unit);
+    if (teaching_) teaching_->setLengthUnit(unit);
     syncModelFields();
 }
 

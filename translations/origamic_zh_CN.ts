@@ -1942,6 +1942,60 @@ Moving patches: %1</source>
     </message>
 </context>
 <context>
+    <name>origamic::ui::LinkageDiagram</name>
+    <message>
+        <location filename="../ui/views/LinkageDiagram.cpp" line="+392"/>
+        <source>This layer has no patch on the sheet: there is no linkage to draw.</source>
+        <translation>此图层在纸面上没有面片：没有可画的铰链机构。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select a layer to see its side view.</source>
+        <translation>选择一个图层以查看其侧视图。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+101"/>
+        <source>h = %1</source>
+        <translation>h = %1</translation>
+    </message>
+    <message>
+        <location line="-82"/>
+        <source>ground</source>
+        <translation>地板</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>backdrop</source>
+        <translation>背板</translation>
+    </message>
+    <message>
+        <location line="+60"/>
+        <source>d = %1</source>
+        <translation>d = %1</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>the chain that holds it</source>
+        <translation>支撑它的链</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>other patches</source>
+        <translation>其他面片</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>added by the repair</source>
+        <translation>修补所加</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>hinge (fold)</source>
+        <translation>铰链（折线）</translation>
+    </message>
+</context>
+<context>
     <name>origamic::ui::MainWindow</name>
     <message>
         <location filename="../ui/window/MainWindow.cpp" line="+74"/>
@@ -2076,13 +2130,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+447"/>
+        <location line="+448"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-443"/>
+        <location line="-444"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -2203,12 +2257,12 @@ Moving patches: %1</source>
     </message>
     <message>
         <location line="+36"/>
-        <location line="+357"/>
+        <location line="+358"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-353"/>
+        <location line="-354"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>刚性卡片：%n 个图层</numerusform>
@@ -2250,7 +2304,7 @@ Moving patches: %1</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location line="+96"/>
+        <location line="+97"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -2742,7 +2796,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>规则 3：至少与两个不同的稳定图层相连。</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+109"/>
         <source>Why this layer stands</source>
         <translation>这个图层为什么能立起来</translation>
     </message>
@@ -2787,7 +2841,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>在 3D 预览中以动画显示仍可活动的面片</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+29"/>
         <source>How the card was made</source>
         <translation>卡片是怎样做成的</translation>
     </message>
@@ -2802,12 +2856,12 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>下一步 ▶</translation>
     </message>
     <message>
-        <location line="+116"/>
+        <location line="+208"/>
         <source>Select a layer in the graph to see what holds it up.</source>
         <translation>在图层图中选择一个图层，即可查看是什么支撑着它。</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+18"/>
         <source>Layer %1 — %2 mm in front of the backdrop, rank %3</source>
         <translation>图层 %1 — 位于背板前方 %2 mm，等级 %3</translation>
     </message>
@@ -2827,12 +2881,14 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>%1 mm</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-397"/>
+        <location line="+398"/>
         <source>the backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-397"/>
+        <location line="+397"/>
         <source>layer %1</source>
         <translation>图层 %1</translation>
     </message>
@@ -2923,7 +2979,174 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>三条规则均不适用：它%1，%2，并且%3。</translation>
     </message>
     <message>
+        <location line="-465"/>
+        <source>the fixed ground</source>
+        <translation>固定的地板</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the rigid shelf</source>
+        <translation>刚性的台阶</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the fixed backdrop</source>
+        <translation>固定的背板</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>layer %1, which is rigid</source>
+        <translation>刚性的图层 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pinned at its foot to %1 and, through its connection at h = %2, to %3, the layer and that connection form a triangle: it is rigid.</source>
+        <translation>它的底部铰接于%1，并通过 h = %2 处的连接铰接于%3，图层与该连接构成三角形：它是刚性的。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Layer %1 stands on the ground where the model does.</source>
+        <translation>图层 %1 在模型着地之处立于地板上。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Layer %1 does not reach the ground in the model, so it was given a strip of its own at its distance d = %2, down to the ground through empty front view: the strip hides nothing.</source>
+        <translation>图层 %1 在模型中不触及地板，因此为它加了一条自身的支撑条，位于其距离 d = %2，穿过空白的正视区域向下直到地板：该支撑条不遮挡任何东西。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Layer %1 does not reach the ground in the model, so a support strip at its own distance d = %2 runs down to the ground in front of a deeper layer, hiding %3 of it.</source>
+        <translation>图层 %1 在模型中不触及地板，因此一条位于其自身距离 d = %2 的支撑条在较深图层的前面向下直到地板，遮住了该图层的 %3。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Layer %1 stands on the shelf of layer %2 at h = %3, but that shelf has no shoulder: pinned only to layer %2, it swings, and the stack is a two-step staircase with two degrees of freedom.</source>
+        <translation>图层 %1 立于图层 %2 在 h = %3 处的台阶上，但该台阶没有肩部：它只铰接于图层 %2，会摆动，这一叠是有两个自由度的两级阶梯。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Layer %1 stands on the shelf of layer %2: the top connection of layer %2 at h = %3, which beside layer %1 also folds into %4, the shoulder. Pinned to two rigid verticals at different distances (d = %5 and d = %6), the shelf is rigid, and layer %1 stands on its fold.</source>
+        <translation>图层 %1 立于图层 %2 的台阶上：即图层 %2 在 h = %3 处的顶部连接，它在图层 %1 旁边还折入%4，即肩部。该台阶铰接于两个距离不同（d = %5 和 d = %6）的刚性竖直面，因此是刚性的，图层 %1 立于其折线上。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Layer %1 stands on the shelf of layer %2 at h = %3, which beside it also folds into the backdrop or another layer, the shoulder: pinned to two rigid verticals at different distances, the shelf is rigid, and layer %1 stands on its fold.</source>
+        <translation>图层 %1 立于图层 %2 在 h = %3 处的台阶上，该台阶在它旁边还折入背板或另一图层，即肩部：铰接于两个距离不同的刚性竖直面，台阶是刚性的，图层 %1 立于其折线上。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Layer %1 reaches neither the ground nor a shelf: only its connections to rigid patches hold it, and the linkage test finds no motion.</source>
+        <translation>图层 %1 既不触及地板也不立于台阶上：只有它与刚性面片的连接支撑它，铰链机构检验没有发现运动。</translation>
+    </message>
+    <message>
         <location line="+5"/>
+        <source>Nothing holds layer %1: it does not reach the ground, stands on no shelf with a shoulder, and its connections, all horizontal at 90°, let it slide up and down. The card is not rigid.</source>
+        <translation>没有东西支撑图层 %1：它不触及地板，也不立于带肩部的台阶上，而它的连接在 90° 时全是水平的，使它可以上下滑动。卡片不是刚性的。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Layer %1 has no patch on the sheet: layers in front took all of its area, so there is nothing to hold.</source>
+        <translation>图层 %1 在纸面上没有面片：前面的图层占去了它的全部面积，因此没有需要支撑的部分。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+2"/>
+        <source>The linkage test finds no motion: it is rigid.</source>
+        <translation>铰链机构检验没有发现运动：它是刚性的。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Yet the linkage test finds that it still moves.</source>
+        <translation>但铰链机构检验发现它仍会移动。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>To stand where it does it was re-ranked from %1 to %2, %3 from its measured depth.</source>
+        <translation>为了立在现在的位置，它的等级从 %1 调整为 %2，与实测深度相差 %3。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>You chose this.</source>
+        <translation>这是你的选择。</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>The layer seen from the side: bars are patches, circles the folds that hinge them</source>
+        <translation>从侧面看此图层：杆是面片，圆圈是铰接它们的折线</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Motion before repair</source>
+        <translation>修补前的运动</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Play in the side view how the layer moves without its repair</source>
+        <translation>在侧视图中播放此图层未经修补时如何运动</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Motion after repair</source>
+        <translation>修补后的运动</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Play in the side view how the layer moves in the finished card</source>
+        <translation>在侧视图中播放此图层在成品卡片中如何运动</translation>
+    </message>
+    <message>
+        <location line="+169"/>
+        <source>None of its pixels made it into the card, so no layer of the card holds them.</source>
+        <translation>它的像素都没有进入卡片，因此卡片中没有图层支撑它们。</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>It needed no repair: nothing moves, before or after.</source>
+        <translation>它不需要修补：修补前后都没有运动。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Nothing was repaired for it, and it moves as drawn: %n bar(s) of this side view are free.</source>
+        <translation>
+            <numerusform>没有为它做任何修补，它按图示运动：此侧视图中有 %n 根杆是自由的。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Nothing moves without its repair either: other parts of the card hold it.</source>
+        <translation>即使没有它的修补也没有运动：卡片的其他部分支撑着它。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Without its repair it moves as drawn: %n bar(s) of this side view are free.</source>
+        <translation>
+            <numerusform>没有它的修补时，它按图示运动：此侧视图中有 %n 根杆是自由的。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>In the first layout, before any repair, it was rigid.</source>
+        <translation>在最初的版面中，任何修补之前，它就是刚性的。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>In the first layout, before any repair, %n of its patch(es) moved.</source>
+        <translation>
+            <numerusform>在最初的版面中，任何修补之前，它有 %n 个面片会移动。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Rigid: nothing moves.</source>
+        <translation>刚性：没有运动。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>In the finished card it still moves, as drawn; Show motion plays it in the 3D preview.</source>
+        <translation>在成品卡片中它仍按图示运动；“显示运动”会在三维预览中播放。</translation>
+    </message>
+    <message>
+        <location line="+100"/>
         <source>The physical test agrees: the hinge linkage holds every patch of it.</source>
         <translation>物理检验的结论一致：铰链机构固定住了它的每一个面片。</translation>
     </message>

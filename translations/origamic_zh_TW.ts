@@ -1942,6 +1942,60 @@ Moving patches: %1</source>
     </message>
 </context>
 <context>
+    <name>origamic::ui::LinkageDiagram</name>
+    <message>
+        <location filename="../ui/views/LinkageDiagram.cpp" line="+392"/>
+        <source>This layer has no patch on the sheet: there is no linkage to draw.</source>
+        <translation>此圖層在紙面上沒有面片：沒有可畫的鉸鏈機構。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Select a layer to see its side view.</source>
+        <translation>選擇一個圖層以檢視其側視圖。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+101"/>
+        <source>h = %1</source>
+        <translation>h = %1</translation>
+    </message>
+    <message>
+        <location line="-82"/>
+        <source>ground</source>
+        <translation>地板</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>backdrop</source>
+        <translation>背板</translation>
+    </message>
+    <message>
+        <location line="+60"/>
+        <source>d = %1</source>
+        <translation>d = %1</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>the chain that holds it</source>
+        <translation>支撐它的鏈</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>other patches</source>
+        <translation>其他面片</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>added by the repair</source>
+        <translation>修補所加</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>hinge (fold)</source>
+        <translation>鉸鏈（摺線）</translation>
+    </message>
+</context>
+<context>
     <name>origamic::ui::MainWindow</name>
     <message>
         <location filename="../ui/window/MainWindow.cpp" line="+74"/>
@@ -2076,13 +2130,13 @@ Moving patches: %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+447"/>
+        <location line="+448"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-443"/>
+        <location line="-444"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -2203,12 +2257,12 @@ Moving patches: %1</source>
     </message>
     <message>
         <location line="+36"/>
-        <location line="+357"/>
+        <location line="+358"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-353"/>
+        <location line="-354"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>剛性卡片：%n 個圖層</numerusform>
@@ -2250,7 +2304,7 @@ Moving patches: %1</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location line="+96"/>
+        <location line="+97"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -2742,7 +2796,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>規則 3：至少與兩個不同的穩定圖層相連。</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+109"/>
         <source>Why this layer stands</source>
         <translation>這個圖層為什麼能立起來</translation>
     </message>
@@ -2787,7 +2841,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>在 3D 預覽中以動畫顯示仍可活動的面片</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+29"/>
         <source>How the card was made</source>
         <translation>卡片是怎麼做成的</translation>
     </message>
@@ -2802,12 +2856,12 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>下一步 ▶</translation>
     </message>
     <message>
-        <location line="+116"/>
+        <location line="+208"/>
         <source>Select a layer in the graph to see what holds it up.</source>
         <translation>在圖層圖中選取一個圖層，即可查看是什麼支撐著它。</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+18"/>
         <source>Layer %1 — %2 mm in front of the backdrop, rank %3</source>
         <translation>圖層 %1 — 位於背板前方 %2 mm，等級 %3</translation>
     </message>
@@ -2827,12 +2881,14 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>%1 mm</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-397"/>
+        <location line="+398"/>
         <source>the backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-397"/>
+        <location line="+397"/>
         <source>layer %1</source>
         <translation>圖層 %1</translation>
     </message>
@@ -2923,7 +2979,174 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>三條規則皆不適用：它%1，%2，並且%3。</translation>
     </message>
     <message>
+        <location line="-465"/>
+        <source>the fixed ground</source>
+        <translation>固定的地板</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the rigid shelf</source>
+        <translation>剛性的台階</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the fixed backdrop</source>
+        <translation>固定的背板</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>layer %1, which is rigid</source>
+        <translation>剛性的圖層 %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pinned at its foot to %1 and, through its connection at h = %2, to %3, the layer and that connection form a triangle: it is rigid.</source>
+        <translation>它的底部鉸接於%1，並透過 h = %2 處的連接鉸接於%3，圖層與該連接構成三角形：它是剛性的。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Layer %1 stands on the ground where the model does.</source>
+        <translation>圖層 %1 在模型著地之處立於地板上。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Layer %1 does not reach the ground in the model, so it was given a strip of its own at its distance d = %2, down to the ground through empty front view: the strip hides nothing.</source>
+        <translation>圖層 %1 在模型中不觸及地板，因此為它加了一條自身的支撐條，位於其距離 d = %2，穿過空白的正視區域向下直到地板：該支撐條不遮擋任何東西。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Layer %1 does not reach the ground in the model, so a support strip at its own distance d = %2 runs down to the ground in front of a deeper layer, hiding %3 of it.</source>
+        <translation>圖層 %1 在模型中不觸及地板，因此一條位於其自身距離 d = %2 的支撐條在較深圖層的前面向下直到地板，遮住了該圖層的 %3。</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Layer %1 stands on the shelf of layer %2 at h = %3, but that shelf has no shoulder: pinned only to layer %2, it swings, and the stack is a two-step staircase with two degrees of freedom.</source>
+        <translation>圖層 %1 立於圖層 %2 在 h = %3 處的台階上，但該台階沒有肩部：它只鉸接於圖層 %2，會擺動，這一疊是有兩個自由度的兩級階梯。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Layer %1 stands on the shelf of layer %2: the top connection of layer %2 at h = %3, which beside layer %1 also folds into %4, the shoulder. Pinned to two rigid verticals at different distances (d = %5 and d = %6), the shelf is rigid, and layer %1 stands on its fold.</source>
+        <translation>圖層 %1 立於圖層 %2 的台階上：即圖層 %2 在 h = %3 處的頂部連接，它在圖層 %1 旁邊還摺入%4，即肩部。該台階鉸接於兩個距離不同（d = %5 和 d = %6）的剛性豎直面，因此是剛性的，圖層 %1 立於其摺線上。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Layer %1 stands on the shelf of layer %2 at h = %3, which beside it also folds into the backdrop or another layer, the shoulder: pinned to two rigid verticals at different distances, the shelf is rigid, and layer %1 stands on its fold.</source>
+        <translation>圖層 %1 立於圖層 %2 在 h = %3 處的台階上，該台階在它旁邊還摺入背板或另一圖層，即肩部：鉸接於兩個距離不同的剛性豎直面，台階是剛性的，圖層 %1 立於其摺線上。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Layer %1 reaches neither the ground nor a shelf: only its connections to rigid patches hold it, and the linkage test finds no motion.</source>
+        <translation>圖層 %1 既不觸及地板也不立於台階上：只有它與剛性面片的連接支撐它，鉸鏈機構檢驗沒有發現運動。</translation>
+    </message>
+    <message>
         <location line="+5"/>
+        <source>Nothing holds layer %1: it does not reach the ground, stands on no shelf with a shoulder, and its connections, all horizontal at 90°, let it slide up and down. The card is not rigid.</source>
+        <translation>沒有東西支撐圖層 %1：它不觸及地板，也不立於帶肩部的台階上，而它的連接在 90° 時全是水平的，使它可以上下滑動。卡片不是剛性的。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Layer %1 has no patch on the sheet: layers in front took all of its area, so there is nothing to hold.</source>
+        <translation>圖層 %1 在紙面上沒有面片：前面的圖層佔去了它的全部面積，因此沒有需要支撐的部分。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+2"/>
+        <source>The linkage test finds no motion: it is rigid.</source>
+        <translation>鉸鏈機構檢驗沒有發現運動：它是剛性的。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Yet the linkage test finds that it still moves.</source>
+        <translation>但鉸鏈機構檢驗發現它仍會移動。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>To stand where it does it was re-ranked from %1 to %2, %3 from its measured depth.</source>
+        <translation>為了立在現在的位置，它的等級從 %1 調整為 %2，與實測深度相差 %3。</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>You chose this.</source>
+        <translation>這是你的選擇。</translation>
+    </message>
+    <message>
+        <location line="+62"/>
+        <source>The layer seen from the side: bars are patches, circles the folds that hinge them</source>
+        <translation>從側面看此圖層：桿是面片，圓圈是铰接它們的摺線</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Motion before repair</source>
+        <translation>修補前的運動</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Play in the side view how the layer moves without its repair</source>
+        <translation>在側視圖中播放此圖層未經修補時如何運動</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Motion after repair</source>
+        <translation>修補後的運動</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Play in the side view how the layer moves in the finished card</source>
+        <translation>在側視圖中播放此圖層在成品卡片中如何運動</translation>
+    </message>
+    <message>
+        <location line="+169"/>
+        <source>None of its pixels made it into the card, so no layer of the card holds them.</source>
+        <translation>它的像素都沒有進入卡片，因此卡片中沒有圖層支撐它們。</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>It needed no repair: nothing moves, before or after.</source>
+        <translation>它不需要修補：修補前後都沒有運動。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Nothing was repaired for it, and it moves as drawn: %n bar(s) of this side view are free.</source>
+        <translation>
+            <numerusform>沒有為它做任何修補，它依圖示運動：此側視圖中有 %n 根桿是自由的。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Nothing moves without its repair either: other parts of the card hold it.</source>
+        <translation>即使沒有它的修補也沒有運動：卡片的其他部分支撐著它。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>Without its repair it moves as drawn: %n bar(s) of this side view are free.</source>
+        <translation>
+            <numerusform>沒有它的修補時，它依圖示運動：此側視圖中有 %n 根桿是自由的。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>In the first layout, before any repair, it was rigid.</source>
+        <translation>在最初的版面中，任何修補之前，它就是剛性的。</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>In the first layout, before any repair, %n of its patch(es) moved.</source>
+        <translation>
+            <numerusform>在最初的版面中，任何修補之前，它有 %n 個面片會移動。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Rigid: nothing moves.</source>
+        <translation>剛性：沒有運動。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>In the finished card it still moves, as drawn; Show motion plays it in the 3D preview.</source>
+        <translation>在成品卡片中它仍依圖示運動；“顯示運動”會在三維預覽中播放。</translation>
+    </message>
+    <message>
+        <location line="+100"/>
         <source>The physical test agrees: the hinge linkage holds every patch of it.</source>
         <translation>物理檢驗的結論一致：鉸鏈機構固定住了它的每一個面片。</translation>
     </message>

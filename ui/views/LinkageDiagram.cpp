@@ -89,12 +89,6 @@ SideView::Motion motionOf(const SideView& view, const std::vector<SideView::Pin>
     return best;
 }
 
-QString lengthText(double mm, LengthUnit unit)
-{
-    return QString::number(fromMm(mm, unit), 'f', unit == LengthUnit::Inches ? 2 : 1) + QLatin1Char(' ') +
-           unitSymbol(unit);
-}
-
 } // namespace
 
 std::vector<PatchSpan> patchSpans(const SheetLayout& layout)

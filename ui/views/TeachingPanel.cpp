@@ -190,19 +190,6 @@ QString ruleSentence(int rule)
     return {};
 }
 
-QString lengthText(double mm, LengthUnit unit)
-{
-    return QString::number(fromMm(mm, unit), 'f', unit == LengthUnit::Inches ? 2 : 1) + QLatin1Char(' ') +
-           unitSymbol(unit);
-}
-
-QString areaText(double mm2, LengthUnit unit)
-{
-    const double a = fromMm(fromMm(mm2, unit), unit);
-    return QString::number(a, 'f', unit == LengthUnit::Inches ? 3 : 1) + QLatin1Char(' ') + unitSymbol(unit) +
-           QStringLiteral("²");
-}
-
 // The two-bar chain in words: what its foot and its connection's far end are pinned to.
 QString chainSentence(const SideView& v, LengthUnit unit)
 {

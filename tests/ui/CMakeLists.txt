@@ -33,6 +33,8 @@ endif()
 origamic_add_gui_test(test_ui ui.ModelLightView ModelLightViewTest.cpp XVFB SCREEN 1280x1024x24 TIMEOUT 180)
 # Plain-QWidget views paint without OpenGL, so they run on the offscreen platform, no X server.
 origamic_add_gui_test(test_views ui.views ViewsTest.cpp OFFSCREEN TIMEOUT 180 DOCS_IMAGES)
+# The layout view's shelves, shoulders and strips on the bunny's cards: where, click, hover, legend.
+origamic_add_gui_test(test_layout_holds ui.layout_holds LayoutHoldsTest.cpp XVFB SCREEN 1280x1024x24 TIMEOUT 300 DOCS_IMAGES)
 # The whole studio window: VTK view included.
 origamic_add_gui_test(test_main_window ui.MainWindow MainWindowTest.cpp XVFB SCREEN 1600x1000x24 TIMEOUT 600)
 # Opening and importing on a worker thread (issues 15 and 16): progress, Cancel, errors, one undo step.

@@ -1,7 +1,8 @@
 #pragma once
 // The layout view: the sheet as it will be printed — layers shaded by depth, connections tinted by
 // their score, cuts solid black, mountain folds red dash-dot, valley folds blue dashed (the SVG
-// export's styles) — with unstable layers hatched red and explained in their tooltips.
+// export's styles) — with unstable layers hatched red and explained in their tooltips, and what
+// holds each layer (CardResult::holds) marked: shelves, their shoulders, ground and support strips.
 
 #include "pipeline/Pipeline.h"
 
@@ -12,9 +13,12 @@
 #include <QString>
 
 #include <map>
+#include <vector>
 
+class QFrame;
 class QGraphicsScene;
 class QGraphicsPathItem;
+class QToolButton;
 
 namespace origamic::ui {
 
@@ -43,6 +47,35 @@ public:
     /// The tooltip of the topmost item with one at a sheet point (empty if none), for tests.
     QString toolTipAt(double xMm, double vMm) const;
 
+    /// What a hold mark shows of CardResult::holds.
+    enum class MarkKind {
+        None,
+        Shelf,         ///< A lower layer's top connection, where the layer it holds stands on it.
+        Shoulder,      ///< The same connection beside the held layer, folding into the backdrop or a deeper layer.
+        GroundStrip,   ///< A strip of the layer's own down to the ground through empty front view.
+        SupportStrip,  ///< A strip down to the ground in front of a deeper layer, hiding part of it.
+    };
+    struct HoldMark {
+        MarkKind kind = MarkKind::None;
+        int heldLayer = 0;       ///< The layer it holds: a click on the mark selects it.
+        int shelfOf = 0;         ///< Shelf, Shoulder: the lower layer whose top connection it is.
+        std::vector<int> into;   ///< Shoulder: what it folds into beside the held layer (0 = the backdrop).
+        std::vector<int> hides;  ///< SupportStrip: the deeper layers whose front view it covers.
+        double hiddenMm2 = 0;    ///< SupportStrip: the front-view area it hides (LayerHold::hiddenMm2).
+        QPainterPath region;     ///< Its outline in scene coordinates.
+    };
+    /// The marks of the card shown, computed once by setCard.
+    const std::vector<HoldMark>& holdMarks() const { return marks_; }
+    /// The mark at a sheet point (kind None off every mark).
+    HoldMark markAt(double xMm, double vMm) const;
+    static QString markName(MarkKind kind);
+    static QColor markColour(MarkKind kind);
+    /// The legend's lines, in order (what each mark and line of the view means).
+    QStringList legendEntries() const;
+    /// The legend box in the view's corner, shown or hidden by its toggle button.
+    QFrame* legend() const { return legend_; }
+    QToolButton* legendButton() const { return legendButton_; }
+
 public slots:
     void fitToSheet();
     /// Outlines a layer's patches (0 or an unknown id clears); does not emit layerSelected.
@@ -59,7 +92,16 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
 
 private:
+    void buildHoldMarks(const CardResult& card, const std::vector<QString>& patchTips);
+    void buildLegend();
+    void placeLegend();
+    /// Index into marks_ of the mark under a scene point, −1 for none.
+    int markIndexAt(QPointF scenePos) const;
+
     QGraphicsScene* scene_;
+    QToolButton* legendButton_ = nullptr;
+    QFrame* legend_ = nullptr;
+    std::vector<HoldMark> marks_;
     QRectF sheetRect_;
     bool userZoomed_ = false;  ///< Once the user zooms, resizing keeps their view.
     std::map<int, QPainterPath> layerShapes_;  ///< Scene outline of each layer's patches.

@@ -1825,7 +1825,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
 <context>
     <name>origamic::ui::LayoutView</name>
     <message>
-        <location filename="../ui/views/LayoutView.cpp" line="+83"/>
+        <location filename="../ui/views/LayoutView.cpp" line="+341"/>
         <source>rule 1 (ground and backdrop)</source>
         <translation>规则 1（地板与背板）</translation>
     </message>
@@ -1845,12 +1845,12 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>三条规则均不满足</translation>
     </message>
     <message>
-        <location line="+72"/>
+        <location line="+155"/>
         <source>Layer %1, %2 mm in front of the backdrop</source>
         <translation>图层 %1，位于背板前方 %2 mm</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+6"/>
         <source>horizontal</source>
         <translation>水平</translation>
     </message>
@@ -1877,17 +1877,125 @@ connects layer %1 to %2</source>
 连接图层 %1 与%2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-277"/>
+        <location line="+279"/>
         <source>the backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-291"/>
+        <location line="+12"/>
+        <location line="+279"/>
         <source>layer %1</source>
         <translation>图层 %1</translation>
     </message>
     <message>
+        <location line="-288"/>
+        <source>layers %1</source>
+        <translation>图层 %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Shelf of layer %1 holding layer %2</source>
+        <translation>图层 %1 的台阶，支撑图层 %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Shoulder of layer %1&apos;s shelf holding layer %2</source>
+        <translation>图层 %1 的台阶的肩部，支撑图层 %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shoulder of layer %1&apos;s shelf holding layer %2: beside it the shelf folds into %3</source>
+        <translation>图层 %1 的台阶的肩部，支撑图层 %2：在它旁边，台阶折入%3</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Ground strip of layer %1, down to the ground through empty front view</source>
+        <translation>图层 %1 的落地条，穿过空白的正视区域直到地板</translation>
+    </message>
+    <message>
         <location line="+2"/>
+        <source>Support strip of layer %1, hides %2 mm² of %3</source>
+        <translation>图层 %1 的支撑条，遮住%3的 %2 mm²</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>a deeper layer</source>
+        <translation>一个较深的图层</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Layer (darker: nearer the front)</source>
+        <translation>图层（颜色越深越靠前）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connection (orange weak, green strong score)</source>
+        <translation>连接（橙色分数低，绿色分数高）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Layer that is not rigid</source>
+        <translation>非刚性的图层</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Selected layer and what holds it</source>
+        <translation>选中的图层及支撑它的部分</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: a lower layer&apos;s top, under the layer it holds</source>
+        <translation>%1：下方图层的顶部，位于它所支撑的图层之下</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: the shelf beside it, folding into the backdrop or a deeper layer</source>
+        <translation>%1：它旁边的台阶，折入背板或较深的图层</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: the layer&apos;s own paper down to the ground</source>
+        <translation>%1：图层自身的纸向下直到地板</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: like a ground strip, hiding part of a deeper layer</source>
+        <translation>%1：与落地条相似，但遮住较深图层的一部分</translation>
+    </message>
+    <message>
+        <location line="+95"/>
+        <source>Legend</source>
+        <translation>图例</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Show or hide what the marks and lines of the layout mean</source>
+        <translation>显示或隐藏版面中各标记和线条的含义</translation>
+    </message>
+    <message>
+        <location line="+54"/>
+        <source>Shelf</source>
+        <translation>台阶</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shoulder</source>
+        <translation>肩部</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ground strip</source>
+        <translation>落地条</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Support strip</source>
+        <translation>支撑条</translation>
+    </message>
+    <message>
+        <location line="+86"/>
         <source>Backdrop</source>
         <translation>背板</translation>
     </message>
@@ -1897,7 +2005,7 @@ connects layer %1 to %2</source>
         <translation>地板</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Layer %1 is not rigid: %2</source>
         <translation>图层 %1 非刚性：%2</translation>
     </message>
@@ -1921,17 +2029,47 @@ Moving patches: %1</source>
         <translation>未列出</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+158"/>
+        <source>
+Click to select layer %1</source>
+        <translation>
+单击以选中图层 %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>ground strip of layer %1</source>
+        <translation>图层 %1 的落地条</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>hides part of a deeper layer</source>
+        <translation>遮住较深图层的一部分</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>hides part of layer %1</source>
+        <translation>遮住图层 %1 的一部分</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>hides part of %1</source>
+        <translation>遮住%1的一部分</translation>
+    </message>
+    <message>
+        <location line="-440"/>
+        <location line="+289"/>
         <source>Cut</source>
         <translation>切割线</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="-288"/>
+        <location line="+296"/>
         <source>Mountain fold</source>
         <translation>山折</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-295"/>
+        <location line="+295"/>
         <source>Valley fold</source>
         <translation>谷折</translation>
     </message>

@@ -1825,7 +1825,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
 <context>
     <name>origamic::ui::LayoutView</name>
     <message>
-        <location filename="../ui/views/LayoutView.cpp" line="+341"/>
+        <location filename="../ui/views/LayoutView.cpp" line="+342"/>
         <source>rule 1 (ground and backdrop)</source>
         <translation>規則 1（地板與背板）</translation>
     </message>
@@ -1845,12 +1845,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>三條規則皆不符合</translation>
     </message>
     <message>
-        <location line="+155"/>
-        <source>Layer %1, %2 mm in front of the backdrop</source>
-        <translation>圖層 %1，位於背板前方 %2 mm</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+161"/>
         <source>horizontal</source>
         <translation>水平</translation>
     </message>
@@ -1860,12 +1855,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>垂直</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>score %1, width %2 mm, %3</source>
-        <translation>%3連接，分數 %1，寬度 %2 mm</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source> (reinforcement)</source>
         <translation>（補強）</translation>
     </message>
@@ -1915,12 +1905,7 @@ connects layer %1 to %2</source>
         <translation>圖層 %1 的落地條，穿過空白的正視區域直到地板</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Support strip of layer %1, hides %2 mm² of %3</source>
-        <translation>圖層 %1 的支撐條，遮住%3的 %2 mm²</translation>
-    </message>
-    <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>a deeper layer</source>
         <translation>一個較深的圖層</translation>
     </message>
@@ -1995,7 +1980,17 @@ connects layer %1 to %2</source>
         <translation>支撐條</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+73"/>
+        <source>Layer %1, %2 in front of the backdrop</source>
+        <translation>圖層 %1，位於背板前方 %2</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>score %1, width %2, %3</source>
+        <translation>%3連接，分數 %1，寬度 %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Backdrop</source>
         <translation>背板</translation>
     </message>
@@ -2029,7 +2024,12 @@ Moving patches: %1</source>
         <translation>未列出</translation>
     </message>
     <message>
-        <location line="+158"/>
+        <location line="+28"/>
+        <source> at v = %1</source>
+        <translation>（位於 v = %1）</translation>
+    </message>
+    <message>
+        <location line="+130"/>
         <source>
 Click to select layer %1</source>
         <translation>
@@ -2062,7 +2062,12 @@ Click to select layer %1</source>
         <translation>切割線</translation>
     </message>
     <message>
-        <location line="-288"/>
+        <location line="-310"/>
+        <source>Support strip of layer %1, hides %2 of %3</source>
+        <translation>圖層 %1 的支撐條，遮住%3的 %2</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <location line="+296"/>
         <source>Mountain fold</source>
         <translation>山摺</translation>
@@ -2072,11 +2077,6 @@ Click to select layer %1</source>
         <location line="+295"/>
         <source>Valley fold</source>
         <translation>谷摺</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source> at v = %1 mm</source>
-        <translation>（位於 v = %1 mm）</translation>
     </message>
 </context>
 <context>
@@ -2268,13 +2268,13 @@ Click to select layer %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+448"/>
+        <location line="+451"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-444"/>
+        <location line="-447"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -2395,12 +2395,12 @@ Click to select layer %1</source>
     </message>
     <message>
         <location line="+36"/>
-        <location line="+358"/>
+        <location line="+361"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-354"/>
+        <location line="-357"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>剛性卡片：%n 個圖層</numerusform>
@@ -2442,7 +2442,7 @@ Click to select layer %1</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+100"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -2822,7 +2822,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::SegmentCanvas</name>
     <message>
-        <location filename="../ui/views/SegmentCanvas.cpp" line="+32"/>
+        <location filename="../ui/views/SegmentCanvas.cpp" line="+34"/>
         <source>Click a segment to select it, shift-click a neighbour to add it, M merges, Esc clears.</source>
         <translation>按一下區塊即可選取，按住 Shift 按一下相鄰區塊可加入選取，按 M 合併，按 Esc 清除選取。</translation>
     </message>
@@ -2843,8 +2843,8 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
     </message>
     <message>
         <location line="+35"/>
-        <source>Segment %1: depth %2, %3 px (%4 mm²)</source>
-        <translation>區塊 %1：深度 %2，%3 px（%4 mm²）</translation>
+        <source>Segment %1: depth %2, %3 px (%4)</source>
+        <translation>區塊 %1：深度 %2，%3 px（%4）</translation>
     </message>
 </context>
 <context>
@@ -2999,12 +2999,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>在圖層圖中選取一個圖層，即可查看是什麼支撐著它。</translation>
     </message>
     <message>
-        <location line="+18"/>
-        <source>Layer %1 — %2 mm in front of the backdrop, rank %3</source>
-        <translation>圖層 %1 — 位於背板前方 %2 mm，等級 %3</translation>
-    </message>
-    <message>
-        <location line="+28"/>
+        <location line="+46"/>
         <source>horizontal</source>
         <translation>水平</translation>
     </message>
@@ -3014,12 +3009,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>垂直</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>%1 mm</source>
-        <translation>%1 mm</translation>
-    </message>
-    <message>
-        <location line="-397"/>
+        <location line="-395"/>
         <location line="+398"/>
         <source>the backdrop</source>
         <translation>背板</translation>
@@ -3284,7 +3274,12 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>在成品卡片中它仍依圖示運動；“顯示運動”會在三維預覽中播放。</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+39"/>
+        <source>Layer %1 — %2 in front of the backdrop, rank %3</source>
+        <translation>圖層 %1 — 位於背板前方 %2，等級 %3</translation>
+    </message>
+    <message>
+        <location line="+61"/>
         <source>The physical test agrees: the hinge linkage holds every patch of it.</source>
         <translation>物理檢驗的結論一致：鉸鏈機構固定住了它的每一個面片。</translation>
     </message>

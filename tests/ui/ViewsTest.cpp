@@ -207,6 +207,15 @@ private slots:
             if (patch.kind != origamic::PatchKind::Connection || !interiorPixel(sheet, patch.id, 2, x, y)) continue;
             const QString tip = view.toolTipAt(card.layout.xOfColumnLeft(x) + 0.5 / p, card.layout.vOfRowTop(y) - 0.5 / p);
             QVERIFY2(tip.startsWith(QStringLiteral("score ")) && tip.contains(QStringLiteral(" mm, ")), qPrintable(tip));
+            // In inches, as the unit setting can say: the same width in inches, no millimetre left.
+            view.setLengthUnit(origamic::ui::LengthUnit::Inches);
+            view.setCard(card);
+            const QString inches = view.toolTipAt(card.layout.xOfColumnLeft(x) + 0.5 / p, card.layout.vOfRowTop(y) - 0.5 / p);
+            const double widthMm = card.layout.connections[std::size_t(patch.connection)].widthMm;
+            QVERIFY2(inches.contains(QStringLiteral("width %1 in, ").arg(widthMm / 25.4, 0, 'f', 2)), qPrintable(inches));
+            QVERIFY2(!inches.contains(QStringLiteral("mm")), qPrintable(inches));
+            view.setLengthUnit(origamic::ui::LengthUnit::Millimetres);
+            view.setCard(card);
             checked = true;
             break;
         }

@@ -35,10 +35,10 @@ QString lengthText(double mm, LengthUnit unit)
     return QString::number(fromMm(mm, unit), 'f', unit == LengthUnit::Inches ? 2 : 1) + QLatin1Char(' ') + unitSymbol(unit);
 }
 
-QString areaText(double mm2, LengthUnit unit)
+QString areaText(double mm2, LengthUnit unit, int mmDecimals)
 {
     const double perMm = fromMm(1, unit);
-    return QString::number(mm2 * perMm * perMm, 'f', unit == LengthUnit::Inches ? 2 : 0) + QLatin1Char(' ')
+    return QString::number(mm2 * perMm * perMm, 'f', unit == LengthUnit::Inches ? mmDecimals + 2 : mmDecimals) + QLatin1Char(' ')
         + unitSymbol(unit) + QChar(0x00B2);
 }
 

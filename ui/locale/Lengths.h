@@ -25,7 +25,7 @@ double toMm(double value, LengthUnit unit);
 
 /// A length for the user: "36.0 mm" or "1.42 in" (a tenth of a millimetre, a hundredth of an inch).
 QString lengthText(double mm, LengthUnit unit);
-/// An area: "289 mm²" or "0.45 in²".
-QString areaText(double mm2, LengthUnit unit);
+/// An area: "289 mm²" or "0.45 in²" (`mmDecimals` places in mm², two more in in²).
+QString areaText(double mm2, LengthUnit unit, int mmDecimals = 0);
 
 } // namespace origamic::ui

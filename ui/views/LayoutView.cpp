@@ -1,5 +1,6 @@
 #include "views/LayoutView.h"
 
+#include "locale/Lengths.h"
 #include "output/CardOutline.h"
 #include "output/ExportCommon.h"
 
@@ -224,7 +225,7 @@ QString layerList(const std::vector<int>& layers)
     return LayoutView::tr("layers %1").arg(ids.join(QStringLiteral(", ")));
 }
 
-QString markTip(const LayoutView::HoldMark& m)
+QString markTip(const LayoutView::HoldMark& m, LengthUnit unit)
 {
     switch (m.kind) {
     case MarkKind::Shelf: return LayoutView::tr("Shelf of layer %1 holding layer %2").arg(m.shelfOf).arg(m.heldLayer);
@@ -240,9 +241,9 @@ QString markTip(const LayoutView::HoldMark& m)
     case MarkKind::GroundStrip:
         return LayoutView::tr("Ground strip of layer %1, down to the ground through empty front view").arg(m.heldLayer);
     case MarkKind::SupportStrip:
-        return LayoutView::tr("Support strip of layer %1, hides %2 mm² of %3")
+        return LayoutView::tr("Support strip of layer %1, hides %2 of %3")
             .arg(m.heldLayer)
-            .arg(m.hiddenMm2, 0, 'f', 1)
+            .arg(areaText(m.hiddenMm2, unit, 1))
             .arg(m.hides.empty() ? LayoutView::tr("a deeper layer") : layerList(m.hides));
     case MarkKind::None: break;
     }
@@ -498,14 +499,14 @@ void LayoutView::setCard(const CardResult& card)
         QString tip;
         if (patch.kind == PatchKind::Layer) {
             layerShapes[patch.layer].addPath(shapes[i]);
-            tip = tr("Layer %1, %2 mm in front of the backdrop").arg(patch.layer).arg(patch.distanceMm, 0, 'f', 1);
+            tip = tr("Layer %1, %2 in front of the backdrop").arg(patch.layer).arg(lengthText(patch.distanceMm, unit_));
         } else if (patch.kind == PatchKind::Connection && patch.connection >= 0 &&
                    static_cast<std::size_t>(patch.connection) < layout.connections.size()) {
             const Connection& c = layout.connections[static_cast<std::size_t>(patch.connection)];
             const double t = sMax > sMin ? (c.score - sMin) / (sMax - sMin) : 1.0;
             fill = paleTint(scoreColour(t));
             const QString kind = c.kind == ConnectionKind::Horizontal ? tr("horizontal") : tr("vertical");
-            tip = tr("score %1, width %2 mm, %3").arg(c.score, 0, 'f', 2).arg(c.widthMm, 0, 'f', 1).arg(kind);
+            tip = tr("score %1, width %2, %3").arg(c.score, 0, 'f', 2).arg(lengthText(c.widthMm, unit_)).arg(kind);
             if (c.reinforcement) tip += tr(" (reinforcement)");
             tip += tr("\nconnects layer %1 to %2")
                        .arg(c.source)
@@ -558,7 +559,7 @@ void LayoutView::setCard(const CardResult& card)
         QPainterPath line(toScene(f.a));
         line.lineTo(toScene(f.b));
         addStroke(scene_, line, pen, 4,
-                  (mountain ? tr("Mountain fold") : tr("Valley fold")) + tr(" at v = %1 mm").arg(f.a.v, 0, 'f', 1));
+                  (mountain ? tr("Mountain fold") : tr("Valley fold")) + tr(" at v = %1").arg(lengthText(f.a.v, unit_)));
     }
 
     auto* border = scene_->addRect(sheetRect_, linePen(toQColor(ex::kOutlineColour), {}), Qt::NoBrush);
@@ -688,7 +689,7 @@ void LayoutView::buildHoldMarks(const CardResult& card, const std::vector<QStrin
     for (std::size_t i = 0; i < marks_.size(); ++i) {
         const HoldMark& m = marks_[i];
         const int under = keptPatch[i];
-        QString tip = markTip(m) + tr("\nClick to select layer %1").arg(m.heldLayer);
+        QString tip = markTip(m, unit_) + tr("\nClick to select layer %1").arg(m.heldLayer);
         if (under >= 0 && static_cast<std::size_t>(under) < patchTips.size() && !patchTips[static_cast<std::size_t>(under)].isEmpty())
             tip += QStringLiteral("\n\n") + patchTips[static_cast<std::size_t>(under)];
         auto* item = new MarkItem(m.region, markColour(m.kind), hatchOf(m.kind));

@@ -4,6 +4,7 @@
 // export's styles) — with unstable layers hatched red and explained in their tooltips, and what
 // holds each layer (CardResult::holds) marked: shelves, their shoulders, ground and support strips.
 
+#include "locale/Lengths.h"
 #include "pipeline/Pipeline.h"
 
 #include <QColor>
@@ -30,6 +31,8 @@ public:
 
     /// Shows the final layout and stability of `card`; fits the sheet into the view.
     void setCard(const CardResult& card);
+    /// Lengths in the tooltips, mm or inches; takes effect at the next setCard.
+    void setLengthUnit(LengthUnit unit) { unit_ = unit; }
 
     static QColor mountainColour();
     static QColor valleyColour();
@@ -99,6 +102,7 @@ private:
     int markIndexAt(QPointF scenePos) const;
 
     QGraphicsScene* scene_;
+    LengthUnit unit_ = LengthUnit::Millimetres;
     QToolButton* legendButton_ = nullptr;
     QFrame* legend_ = nullptr;
     std::vector<HoldMark> marks_;

@@ -1,5 +1,7 @@
 #include "views/SegmentCanvas.h"
 
+#include "locale/Lengths.h"
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -263,11 +265,11 @@ void SegmentCanvas::updateHover(QPointF widgetPos, QPoint globalPos)
     } else {
         const Segment& s = result_.segmentInfo[i];
         const double mm2 = s.pixelCount / (card_.pxPerMm * card_.pxPerMm);
-        hoverText_ = tr("Segment %1: depth %2, %3 px (%4 mm²)")
+        hoverText_ = tr("Segment %1: depth %2, %3 px (%4)")
                          .arg(l)
                          .arg(s.meanDepth, 0, 'f', 3)
                          .arg(s.pixelCount)
-                         .arg(mm2, 0, 'f', 1);
+                         .arg(areaText(mm2, unit_, 1));
         QToolTip::showText(globalPos, hoverText_, this);
     }
     emit statusMessage(hoverText_);

@@ -5,6 +5,7 @@
 
 #include "common/Card.h"
 #include "common/Geometry.h"
+#include "locale/Lengths.h"
 #include "shape/Shape.h"
 
 #include <QColor>
@@ -28,6 +29,8 @@ public:
 
     /// Shows a new shape result; clears the selection and fits the picture into the widget.
     void setResult(const ShapeResult& result, const CardSpec& card);
+    /// Areas in the hover text, mm² or in².
+    void setLengthUnit(LengthUnit unit) { unit_ = unit; }
 
     /// The colour a segment pixel is painted with (lit or dark shading), for tests and legends.
     static QColor segmentColour(int label, bool lit);
@@ -68,6 +71,7 @@ protected:
     void leaveEvent(QEvent* event) override;
 
 private:
+    LengthUnit unit_ = LengthUnit::Millimetres;
     QPointF toPixel(QPointF widgetPos) const;
     bool adjacentToSelection(int label) const;
     void rebuildSelectionOverlay();

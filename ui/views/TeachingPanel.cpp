@@ -602,7 +602,7 @@ void TeachingPanel::showLayer()
     }
     showHold(*n);
     layerTitle_->setText(
-        tr("Layer %1 — %2 mm in front of the backdrop, rank %3").arg(n->id).arg(n->distanceMm, 0, 'f', 1).arg(n->rank));
+        tr("Layer %1 — %2 in front of the backdrop, rank %3").arg(n->id).arg(lengthText(n->distanceMm, unit_)).arg(n->rank));
     const int applied = n->paperStable ? static_cast<int>(n->paperRule) : 0;
     for (int r = 1; r <= 3; ++r) {
         QLabel* label = rules_[static_cast<std::size_t>(r - 1)];
@@ -632,7 +632,7 @@ void TeachingPanel::showLayer()
         row->setText(0, QString::number(i));
         row->setText(1, c.kind == ConnectionKind::Horizontal ? tr("horizontal") : tr("vertical"));
         row->setText(2, QString::number(c.score, 'f', 2));
-        row->setText(3, tr("%1 mm").arg(c.widthMm, 0, 'f', 1));
+        row->setText(3, lengthText(c.widthMm, unit_));
         const QString to = other == 0 ? tr("the backdrop") : tr("layer %1").arg(other);
         row->setText(4, (c.source == card ? tr("to %1") : tr("from %1")).arg(to) +
                             (c.reinforcement ? tr(" (reinforcement)") : QString()));

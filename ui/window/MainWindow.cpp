@@ -705,6 +705,9 @@ void MainWindow::setLengthUnit(LengthUnit unit)
     params_->setLengthUnit(unit);
     graph_->setLengthUnit(unit);
     if (teaching_) teaching_->setLengthUnit(unit);
+    segments_->setLengthUnit(unit);
+    layout_->setLengthUnit(unit);
+    if (shown_ && !shown_->layout.patches.empty()) layout_->setCard(*shown_);  // its tooltips are built with the card
     syncModelFields();
 }
 

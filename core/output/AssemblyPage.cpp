@@ -372,3 +372,34 @@ void drawAssemblyPage(cairo_t* cr, const SheetLayout& layout, const CardOutline&
 }
 
 } // namespace origamic::cairodetail
+
+namespace origamic {
+
+std::vector<std::uint32_t> renderPose(const SheetLayout& layout, const CardOutline& outline, double openingDeg,
+                                      int widthPx, int heightPx)
+{
+    if (widthPx <= 0 || heightPx <= 0 || widthPx > 8192 || heightPx > 8192) return {};
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, widthPx, heightPx);
+    cairo_t* cr = cairo_create(surface);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    // drawPose works in mm; one unit a pixel here, with a pixel's margin.
+    const bool drawn = cairodetail::drawPose(cr, layout, outline, openingDeg, 1, 1, widthPx - 2, heightPx - 2);
+    cairo_destroy(cr);
+    cairo_surface_flush(surface);
+    std::vector<std::uint32_t> pixels;
+    if (drawn) {
+        pixels.resize(static_cast<std::size_t>(widthPx) * static_cast<std::size_t>(heightPx));
+        const unsigned char* data = cairo_image_surface_get_data(surface);
+        const int stride = cairo_image_surface_get_stride(surface);
+        for (int y = 0; y < heightPx; ++y) {
+            const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+            for (int x = 0; x < widthPx; ++x)
+                pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(widthPx) + static_cast<std::size_t>(x)] = row[x] & 0xFFFFFFu;
+        }
+    }
+    cairo_surface_destroy(surface);
+    return pixels;
+}
+
+} // namespace origamic

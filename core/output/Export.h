@@ -72,6 +72,12 @@ void writeDxf(const CardOutline& outline, const std::filesystem::path& path);
 void writePng(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
               const ExportOptions& options = {});
 
+/// The card popped up at `openingDeg` (core/popup's pose, panels in painter's order, as the PDF's
+/// assembly page draws it), fitted into a `widthPx` × `heightPx` picture on white: 0xRRGGBB per
+/// pixel, rows from the top. A 3D preview's thumbnail where no GL is at hand; empty if nothing to draw.
+std::vector<std::uint32_t> renderPose(const SheetLayout& layout, const CardOutline& outline, double openingDeg,
+                                      int widthPx, int heightPx);
+
 /// One card of a contact sheet: its layout, its drawing and the lines written under its thumbnail.
 struct ContactSheetCard {
     const SheetLayout* layout = nullptr;

@@ -47,6 +47,18 @@ private slots:
         QCOMPARE(list->count(), panel.suggestionCount());
         QVERIFY(list->item(0)->text().contains(QStringLiteral("score")));
         QVERIFY(!list->item(0)->icon().isNull());
+        // Each picture: the layout on the left, the card popped up at 90° on the right (core's
+        // pose drawn by cairo), so the right part holds the card's panels, not white paper alone.
+        const QImage picture = panel.picture(0);
+        QCOMPARE(picture.height(), SuggestionsPanel::kPictureHeight);
+        const int poseLeft = picture.width() - SuggestionsPanel::kPictureHeight * 4 / 3;
+        QVERIFY(poseLeft > 20);
+        int inked = 0;
+        for (int y = 0; y < picture.height(); ++y)
+            for (int x = poseLeft; x < picture.width(); ++x) inked += (picture.pixel(x, y) & 0xFFFFFFu) != 0xFFFFFFu;
+        QVERIFY2(inked > picture.height() * 10, qPrintable(QString::number(inked)));
+        if (const QString dir = qEnvironmentVariable("ORIGAMIC_UI_SCREENSHOT_DIR"); !dir.isEmpty())
+            picture.save(dir + QStringLiteral("/suggestion-picture.png"));
         const auto* bar = panel.findChild<QProgressBar*>(QStringLiteral("suggestProgress"));
         QCOMPARE(bar->value(), bar->maximum());
 

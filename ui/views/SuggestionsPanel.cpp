@@ -2,6 +2,8 @@
 
 #include "commands/DocumentCommands.h"
 #include "document/StudioDocument.h"
+#include "output/CardOutline.h"
+#include "output/Export.h"
 
 #include <QHBoxLayout>
 #include <QImage>
@@ -21,7 +23,7 @@ namespace origamic::ui {
 namespace {
 
 /// The card's front view, one colour per layer, `width` pixels wide: the thumbnail of a suggestion.
-QPixmap thumbnail(const CardResult& card, int width)
+QImage thumbnail(const CardResult& card, int width)
 {
     const LabelMap& f = card.layout.front;
     if (f.empty()) return {};
@@ -36,7 +38,28 @@ QPixmap thumbnail(const CardResult& card, int width)
             row[3 * x + 2] = c[2];
         }
     }
-    return QPixmap::fromImage(image.scaledToWidth(width, Qt::SmoothTransformation));
+    return image.scaledToWidth(width, Qt::SmoothTransformation);
+}
+
+/// The layout's thumbnail beside the card popped up at 90° (core's pose, drawn by cairo: no GL
+/// needed), `height` pixels high. QImage only, so a worker thread can make it.
+QImage pictureOf(const CardResult& card, int height)
+{
+    const LabelMap& f = card.layout.front;
+    if (f.empty()) return {};
+    const int layoutW = std::max(1, height * f.width / std::max(1, f.height));
+    const int poseW = height * 4 / 3;
+    const CardOutline outline = card.outline ? *card.outline : outlineOf(card.layout);
+    const std::vector<std::uint32_t> pose = renderPose(card.layout, outline, 90, poseW, height);
+    QImage out(layoutW + 4 + poseW, height, QImage::Format_RGB32);
+    out.fill(Qt::white);
+    const QImage left = thumbnail(card, layoutW);
+    for (int y = 0; y < std::min(height, left.height()); ++y)
+        for (int x = 0; x < left.width(); ++x) out.setPixel(x, y, left.pixel(x, y));
+    for (int y = 0; pose.size() == std::size_t(poseW) * std::size_t(height) && y < height; ++y)
+        for (int x = 0; x < poseW; ++x)
+            out.setPixel(layoutW + 4 + x, y, 0xFF000000u | pose[std::size_t(y) * std::size_t(poseW) + std::size_t(x)]);
+    return out;
 }
 
 QString number(double v) { return QString::number(v, 'g', 3); }
@@ -59,7 +82,7 @@ SuggestionsPanel::SuggestionsPanel(StudioDocument* doc, QWidget* parent)
     progress_->setValue(0);
     list_->setObjectName(QStringLiteral("suggestionList"));
     list_->setViewMode(QListView::IconMode);
-    list_->setIconSize(QSize(140, 95));
+    list_->setIconSize(QSize(2 * kPictureHeight + 60, kPictureHeight));  // the layout and the popped-up card
     list_->setResizeMode(QListView::Adjust);
     list_->setWordWrap(true);
     list_->setToolTip(tr("Click a suggestion to apply its parameters (one undo step)."));
@@ -113,18 +136,24 @@ void SuggestionsPanel::startSearch()
         };
         search.found = [this](const Suggestion& s) {
             auto copy = std::make_shared<const Suggestion>(s);
-            QMetaObject::invokeMethod(this, [this, copy] { addFound(copy); }, Qt::QueuedConnection);
+            QImage picture = pictureOf(copy->card, kPictureHeight);  // here, off the GUI thread
+            QMetaObject::invokeMethod(this, [this, copy, picture] { addFound(copy, picture); }, Qt::QueuedConnection);
         };
         std::vector<std::shared_ptr<const Suggestion>> ranked;
+        std::vector<QImage> pictures;
         bool cancelled = true;
         try {
             SuggestionSet set = suggest(*input.scene, input.params, search);
             cancelled = set.cancelled;
-            for (Suggestion& s : set.suggestions) ranked.push_back(std::make_shared<const Suggestion>(std::move(s)));
+            for (Suggestion& s : set.suggestions) {
+                ranked.push_back(std::make_shared<const Suggestion>(std::move(s)));
+                pictures.push_back(pictureOf(ranked.back()->card, kPictureHeight));
+            }
         } catch (const std::exception&) {
             cancelled = true;  // bad parameters: the document's own run reports them
         }
-        QMetaObject::invokeMethod(this, [this, ranked, cancelled] { showRanked(ranked, cancelled); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(this, [this, ranked, pictures, cancelled] { showRanked(ranked, pictures, cancelled); },
+                                  Qt::QueuedConnection);
     });
 }
 
@@ -133,21 +162,23 @@ void SuggestionsPanel::cancelSearch()
     if (searching_) worker_.request_stop();
 }
 
-void SuggestionsPanel::addFound(std::shared_ptr<const Suggestion> s)
+void SuggestionsPanel::addFound(std::shared_ptr<const Suggestion> s, const QImage& picture)
 {
-    if (searching_) appendItem(std::move(s));  // a late event of a search already shown ranked is dropped
+    if (searching_) appendItem(std::move(s), picture);  // a late event of a search already shown ranked is dropped
 }
 
-void SuggestionsPanel::appendItem(std::shared_ptr<const Suggestion> s)
+void SuggestionsPanel::appendItem(std::shared_ptr<const Suggestion> s, const QImage& picture)
 {
     suggestions_.push_back(s);
-    auto* item = new QListWidgetItem(QIcon(thumbnail(s->card, 140)), tr("score %1").arg(s->score.total, 0, 'f', 2), list_);
+    pictures_.push_back(picture);
+    auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(picture)), tr("score %1").arg(s->score.total, 0, 'f', 2), list_);
     item->setToolTip(tr("light %1,%2,%3, k %4, turn %5°").arg(number(s->candidate.light.x), number(s->candidate.light.y),
                                                              number(s->candidate.light.z), number(s->candidate.k),
                                                              number(s->candidate.turnDeg)));
 }
 
-void SuggestionsPanel::showRanked(std::vector<std::shared_ptr<const Suggestion>> ranked, bool cancelled)
+void SuggestionsPanel::showRanked(std::vector<std::shared_ptr<const Suggestion>> ranked, std::vector<QImage> pictures,
+                                  bool cancelled)
 {
     if (worker_.joinable()) worker_.join();  // it has posted its last event
     searching_ = false;
@@ -156,8 +187,9 @@ void SuggestionsPanel::showRanked(std::vector<std::shared_ptr<const Suggestion>>
     if (!cancelled) {
         // The cards as they came, replaced by the ranked, diverse set.
         suggestions_.clear();
+        pictures_.clear();
         list_->clear();
-        for (auto& s : ranked) appendItem(s);
+        for (std::size_t i = 0; i < ranked.size(); ++i) appendItem(ranked[i], i < pictures.size() ? pictures[i] : QImage());
         progress_->setValue(progress_->maximum());
     }
     status_->setText(cancelled ? tr("Cancelled: %n card(s) found.", nullptr, suggestionCount())
@@ -167,7 +199,7 @@ void SuggestionsPanel::showRanked(std::vector<std::shared_ptr<const Suggestion>>
 
 void SuggestionsPanel::setCurrentCard(const CardResult& card)
 {
-    currentPicture_->setPixmap(thumbnail(card, 100));
+    currentPicture_->setPixmap(QPixmap::fromImage(pictureOf(card, kPictureHeight * 2 / 3)));
     const SuggestionScore score = scoreCard(card);
     currentText_->setText(std::isfinite(score.total)
                               ? tr("Current card: score %1, %n layer(s)", nullptr, score.layers).arg(score.total, 0, 'f', 2)

@@ -5,6 +5,7 @@
 
 #include "suggest/Suggest.h"
 
+#include <QImage>
 #include <QWidget>
 
 #include <memory>
@@ -33,6 +34,9 @@ public:
     bool searching() const { return searching_; }
     int suggestionCount() const { return static_cast<int>(suggestions_.size()); }
     const Suggestion& suggestion(int row) const { return *suggestions_.at(static_cast<std::size_t>(row)); }
+    /// Its picture in the list: the layout's thumbnail beside the card popped up at 90°.
+    const QImage& picture(int row) const { return pictures_.at(static_cast<std::size_t>(row)); }
+    static constexpr int kPictureHeight = 95;
     /// Applies suggestion `row` to the document: one undo step.
     void applySuggestion(int row);
     /// The document's card, shown above the suggestions with its score for comparison.
@@ -42,9 +46,9 @@ signals:
     void searchFinished(bool cancelled);
 
 private:
-    void addFound(std::shared_ptr<const Suggestion> s);
-    void appendItem(std::shared_ptr<const Suggestion> s);
-    void showRanked(std::vector<std::shared_ptr<const Suggestion>> ranked, bool cancelled);
+    void addFound(std::shared_ptr<const Suggestion> s, const QImage& picture);
+    void appendItem(std::shared_ptr<const Suggestion> s, const QImage& picture);
+    void showRanked(std::vector<std::shared_ptr<const Suggestion>> ranked, std::vector<QImage> pictures, bool cancelled);
 
     StudioDocument* doc_;
     QPushButton* suggest_;
@@ -57,6 +61,7 @@ private:
     SuggestionSearch search_;
     bool searching_ = false;
     std::vector<std::shared_ptr<const Suggestion>> suggestions_;
+    std::vector<QImage> pictures_;  ///< One per suggestion, made on the worker thread.
     std::jthread worker_;  ///< Last member: joined first, while the widgets it posts to still exist.
 };
 

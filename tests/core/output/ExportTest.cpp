@@ -327,6 +327,25 @@ int layerShadedPixels(const Rendered& img, int c0, int c1, int r0, int r1)
     return n;
 }
 
+TEST(Popup, RenderPoseDrawsTheCardStandingAtNinetyAndFlatWhenOpen)
+{
+    const SheetLayout l = supportedStaircaseCard();
+    const CardOutline outline = outlineOf(l);
+    const int w = 160, h = 120;
+    const std::vector<std::uint32_t> standing = renderPose(l, outline, 90, w, h);
+    const std::vector<std::uint32_t> flat = renderPose(l, outline, 180, w, h);
+    ASSERT_EQ(standing.size(), std::size_t(w * h));
+    ASSERT_EQ(flat.size(), std::size_t(w * h));
+    const auto inked = [](const std::vector<std::uint32_t>& px) {
+        return std::count_if(px.begin(), px.end(), [](std::uint32_t c) { return c != 0xFFFFFFu; });
+    };
+    EXPECT_GT(inked(standing), w * h / 10) << "the card fills its picture";
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < standing.size(); ++i) differ += standing[i] != flat[i];
+    EXPECT_GT(differ, std::size_t(w * h / 20)) << "a standing card and a flat one look different";
+    EXPECT_TRUE(renderPose(l, outline, 90, 0, h).empty());
+}
+
 TEST(Pdf, AssemblyPageHasStepsSizeAndBothPoses)
 {
     const SheetLayout l = supportedStaircaseCard();

@@ -68,11 +68,11 @@ GraphEdit GenerateCommand::parseEdit(const QString& option, const QString& text)
         const QString kind = parts[1];
         const bool hasArg = parts.size() == 3;
         const bool needsArg = kind == QLatin1String("shelf") || kind == QLatin1String("rank") || kind == QLatin1String("merge");
-        const bool takesArg = needsArg || kind == QLatin1String("strip");
-        if (!needsArg && !takesArg && kind != QLatin1String("auto"))
+        const bool none = kind == QLatin1String("auto");  // strip's argument is optional
+        if (!needsArg && !none && kind != QLatin1String("strip"))
             throw UsageError(GenerateCommand::tr("%1: \"%2\" is not a way to hold a layer (shelf, strip, rank, merge or auto)")
                                  .arg(option, kind));
-        if (hasArg != needsArg && !(kind == QLatin1String("strip")))
+        if ((needsArg && !hasArg) || (none && hasArg))
             throw UsageError(GenerateCommand::tr("%1: expected %2, got \"%3\"").arg(option, form, text));
         if (kind == QLatin1String("shelf")) {
             e.kind = GraphEdit::Kind::HoldShelf;

@@ -680,10 +680,9 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         std::string line = "merged " + describeLayer(layers, unstable) + " into " + describeLayer(layers, into);
         const std::vector<std::string> tried = notesOf(layout, unstable);
         if (!tried.empty()) line += " (" + tried.back() + ")";
-        if (layers.layers[static_cast<std::size_t>(unstable - 1)].hold.kind != HoldRequest::Kind::None)
-            line += std::string("; the ")
-                + (layers.layers[static_cast<std::size_t>(unstable - 1)].hold.kind == HoldRequest::Kind::Shelf ? "shelf" : "strip")
-                + " you chose did not hold it";
+        if (const HoldRequest::Kind chose = layers.layers[static_cast<std::size_t>(unstable - 1)].hold.kind;
+            chose != HoldRequest::Kind::None)
+            line += std::string("; the ") + (chose == HoldRequest::Kind::Shelf ? "shelf" : "strip") + " you chose did not hold it";
         result.log.push_back(line);
         mergeRecords(records, unstable, into, "took in " + describeLayer(layers, unstable) + ", which nothing else held");
         mergeLayers(layers, unstable, into, layerParams);

@@ -4,6 +4,7 @@
 // exactly the edits the core accepts and refuse the rest with a reason, GraphEditCommand undoes
 // and redoes the document's edit list, and the teaching panel explains rules and steps.
 
+#include "SampleScene.h"
 #include "commands/GraphEditCommand.h"
 #include "graph/LayerGraphModel.h"
 #include "graph/LayeredLayout.h"
@@ -161,10 +162,7 @@ private slots:
     void initTestCase()
     {
         qRegisterMetaType<origamic::GraphEdit>();
-        origamic::Scene scene;
-        origamic::SceneModel model{origamic::loadMesh(ORIGAMIC_SAMPLE_MODEL), {}};
-        model.placement.orientation.front = origamic::Axis::PosZ; // the bunny's side view
-        scene.models.push_back(std::move(model));
+        const origamic::Scene scene = origamic::test::bunnySideScene();
         origamic::PipelineParams params;
         params.maxRefinements = 20;
         bunny = origamic::generateCard(scene, params);

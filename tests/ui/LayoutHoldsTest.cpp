@@ -3,6 +3,7 @@
 // own reading of the rasters), a click on one selects the layer it holds, hover names it, and the
 // legend lists every kind.
 
+#include "SampleScene.h"
 #include "ImageChecks.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
@@ -31,10 +32,7 @@ namespace {
 
 CardResult bunnyCard(double pxPerMm)
 {
-    origamic::Scene scene;
-    origamic::SceneModel model{origamic::loadMesh(ORIGAMIC_SAMPLE_MODEL), {}};
-    model.placement.orientation.front = origamic::Axis::PosZ;  // the bunny's side view
-    scene.models.push_back(std::move(model));
+    const origamic::Scene scene = origamic::test::bunnySideScene();
     origamic::PipelineParams params;
     params.card.pxPerMm = pxPerMm;
     return origamic::generateCard(scene, params);

@@ -2,6 +2,7 @@
 // draws paper in the layers' colours, the picture changes as the card opens, the controls and Play
 // drive the angle, a drag orbits, and showMotion wiggles the patches it is given.
 
+#include "SampleScene.h"
 #include "views/PopupPreview.h"
 #include "HandLayouts.h"
 #include "ImageChecks.h"
@@ -89,10 +90,7 @@ class PopupPreviewTest : public QObject {
 private slots:
     void initTestCase()
     {
-        origamic::Scene scene;
-        origamic::SceneModel model{origamic::loadMesh(ORIGAMIC_SAMPLE_MODEL), {}};
-        model.placement.orientation.front = origamic::Axis::PosZ; // the bunny's side view
-        scene.models.push_back(std::move(model));
+        const origamic::Scene scene = origamic::test::bunnySideScene();
         card = origamic::generateCard(scene, origamic::PipelineParams{});
         QVERIFY2(card.rigid(), card.failure.c_str());
         view = new PopupPreview;

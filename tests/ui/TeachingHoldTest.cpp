@@ -3,6 +3,7 @@
 // 2 px/mm (a shelf): the paragraph names the hold, the side-view diagram puts its hinges at the
 // layout's folds (d, h), and the motion before the repair moves while the finished card is still.
 
+#include "SampleScene.h"
 #include "graph/LayerGraphModel.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
@@ -33,10 +34,7 @@ namespace {
 
 CardResult bunnyCard(double pxPerMm)
 {
-    origamic::Scene scene;
-    origamic::SceneModel model{origamic::loadMesh(ORIGAMIC_SAMPLE_MODEL), {}};
-    model.placement.orientation.front = origamic::Axis::PosZ; // the bunny's side view
-    scene.models.push_back(std::move(model));
+    const origamic::Scene scene = origamic::test::bunnySideScene();
     origamic::PipelineParams params;
     params.maxRefinements = 20;
     params.card.pxPerMm = pxPerMm;

@@ -2,6 +2,7 @@
 // offscreen platform: clicks select neighbouring segments and M asks for a merge by card points,
 // hover explains a segment, and both grabbed pictures carry real content (segment and fold colours).
 
+#include "SampleScene.h"
 #include "ImageChecks.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
@@ -71,10 +72,7 @@ class ViewsTest : public QObject {
 private slots:
     void initTestCase()
     {
-        origamic::Scene scene;
-        origamic::SceneModel model{origamic::loadMesh(ORIGAMIC_SAMPLE_MODEL), {}};
-        model.placement.orientation.front = origamic::Axis::PosZ;  // the bunny's side view
-        scene.models.push_back(std::move(model));
+        const origamic::Scene scene = origamic::test::bunnySideScene();
         origamic::PipelineParams params;
         card = origamic::generateCard(scene, params);
         QVERIFY(card.shape.segmentInfo.size() >= 3);

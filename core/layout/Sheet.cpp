@@ -11,12 +11,12 @@ namespace origamic {
 
 namespace {
 
-// A fold is kept only when it is longer than the cut curves fitted at its two ends may stray
-// (outlineOf's default tolerance, 0.25 mm each) plus a pixel: a shorter one would lie on a cut in
-// the drawing (the checker finds it separating no faces), and no hand can crease it anyway.
-constexpr double kCutFitToleranceMm = 0.25;
-
 constexpr double kMinNeckMm = 0.6;  // the narrowest paper bridge a cut card keeps
+
+// A fold must leave the narrowest bridge between the cuts fitted at its ends (outlineOf's 0.25 mm
+// tolerance each): a shorter one no hand can crease, and the drawing's cut strokes cover it.
+constexpr double kCutFitToleranceMm = 0.25;
+constexpr double kMinFoldMm = 2 * kCutFitToleranceMm + kMinNeckMm;
 
 int toPx(double mm, double pxPerMm) { return static_cast<int>(std::lround(mm * pxPerMm)); }
 
@@ -281,13 +281,13 @@ void rebuildSheet(SheetLayout& layout)
         foldRows.push_back(centre - 1);
         std::sort(foldRows.begin(), foldRows.end());
     }
-    const int minFoldPx = static_cast<int>(std::ceil(2 * kCutFitToleranceMm * p - 1e-9)) + 1;
+    const int minFoldPx = static_cast<int>(std::ceil(kMinFoldMm * p - 1e-9));
     for (int r : foldRows) {
         const int boundaryPx = centre - (r + 1);  // v of the boundary in pixels
         Run run;
         auto flush = [&](int end) {
             if (run.above < 0) return;
-            // Too short to draw or crease (kCutFitToleranceMm): a cut, which holds nothing.
+            // Too short to draw or crease (kMinFoldMm): a cut, which holds nothing.
             if (r != centre - 1 && end - run.start < minFoldPx) {
                 run = Run{};
                 return;

@@ -21,6 +21,7 @@ struct Model {
     /// Layers of at least 1 % of the card's front view that the refinement keeps rigid at least, so
     /// the count cannot slip back (docs/results.md; the target is 4).
     std::size_t minLayers = 1;
+    std::string options{};  ///< More options of `generate`.
 };
 
 std::vector<Model> models()
@@ -38,7 +39,9 @@ std::vector<Model> models()
             {"elk", cgalMesh("elk.off"), "+y,+z", 3},
             // An invalid SVG once: a cut met the central fold at a grazing angle and its fitted
             // curve crossed the fold line, joining a layer to the ground the fold parts.
-            {"elkOtherSide", cgalMesh("elk.off"), "+y,+x", 3}};
+            {"elkOtherSide", cgalMesh("elk.off"), "+y,+x", 3},
+            // An invalid SVG reported rigid once: a shelf held by a 0.8 mm fold the checker could not see.
+            {"bunnyBand2", sampleModel(), "+y,+z", 2, "--depth-band 2"}};
 }
 
 /// Names the model in test output instead of dumping its bytes.
@@ -55,7 +58,7 @@ TEST_P(Generate, WritesARigidCardThatTheCheckerAccepts)
     fs::create_directories(dir);
     const fs::path svg = dir / "card.svg", report = dir / "card.json";
     const auto r = runCommand(quoted(cliProgram().string()) + " generate " + quoted(m.path.string()) + " --orient "
-                              + m.orient + " -o " + quoted(svg.string()) + " --pdf " + quoted((dir / "card.pdf").string())
+                              + m.orient + " " + m.options + " -o " + quoted(svg.string()) + " --pdf " + quoted((dir / "card.pdf").string())
                               + " --dxf " + quoted((dir / "card.dxf").string()) + " --png "
                               + quoted((dir / "card.png").string()) + " --report " + quoted(report.string()));
     ASSERT_EQ(r.exitCode, 0) << r.output;

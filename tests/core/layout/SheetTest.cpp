@@ -91,18 +91,23 @@ TEST(Sheet, SlidingLayerHasNoGroundFold)
 
 TEST(Sheet, AFoldTooShortToDrawIsACut)
 {
-    // At 2 px/mm a fold needs 2 px: a layer resting on the ground by one column (0.5 mm) has no
-    // ground fold (the fitted cuts at its ends could cover it), by two columns it has one.
-    for (const auto& [x1, folds] : {std::pair{0.5, 0}, std::pair{1.0, 1}}) {
-        LayoutBuilder b(smallCard());
+    // A fold must leave the narrowest bridge (0.6 mm) between the fitted cuts at its ends (0.25 mm
+    // each): 3 px at 2 px/mm, 6 px at 5 px/mm. A layer resting on the ground by a shorter foot has
+    // no ground fold; 0.8 mm at 5 px/mm once held the bunny's banded shelf, which the checker refused.
+    struct Case {
+        double pxPerMm, footMm;
+        int folds;
+    };
+    for (const Case& c : {Case{2, 0.5, 0}, Case{2, 1.0, 0}, Case{2, 1.5, 1}, Case{5, 0.8, 0}, Case{5, 1.2, 1}}) {
+        LayoutBuilder b(CardSpec{100, 100, c.pxPerMm});
         const int a = b.layer(10, -20, 20, 2, 30);
-        b.paint(a, 0, x1, 0, 2);
+        b.paint(a, 0, c.footMm, 0, 2);
         b.connect(a, 0, 30, -20, 20);
         const SheetLayout l = b.build();
         const int patch = patchOf(l, PatchKind::Layer, a);
         int ground = 0;
         for (const Fold& f : l.folds) ground += f.verticalPatch == patch && f.horizontalPatch == 1 ? 1 : 0;
-        EXPECT_EQ(ground, folds) << "foot up to x = " << x1 << " mm";
+        EXPECT_EQ(ground, c.folds) << "foot of " << c.footMm << " mm at " << c.pxPerMm << " px/mm";
     }
 }
 

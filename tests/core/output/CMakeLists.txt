@@ -6,7 +6,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OUTPUT_TEST_DIME REQUIRED IMPORTED_TARGET dime)
 pkg_check_modules(OUTPUT_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
 target_link_libraries(test_output PRIVATE nlohmann_json::nlohmann_json PkgConfig::OUTPUT_TEST_DIME
-                      PkgConfig::OUTPUT_TEST_CAIRO)
+                      PkgConfig::OUTPUT_TEST_CAIRO origamic_svg_checker)
 
 # Every DXF we write, read back by ezdxf (Debian's python3-ezdxf, so Debian's /usr/bin/python3, not a
 # python3 earlier on PATH): layers, millimetres, each fold of the report and each cut of the SVG.

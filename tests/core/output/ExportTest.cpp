@@ -1,8 +1,10 @@
-// The writers: SVG read back textually, PDF rasterized by poppler, DXF read back by dime, PNG size,
-// and the JSON report against docs/report-format.md.
+// The writers: SVG read back textually (and judged by the independent checker), PDF rasterized by
+// poppler, DXF read back by dime, PNG size, and the JSON report against docs/report-format.md.
 #include "HandLayouts.h"
 #include "RunProcess.h"
+#include "SvgChecker.h"
 #include "output/Export.h"
+#include "stability/Stability.h"
 
 #include <dime/Input.h>
 #include <dime/Model.h>
@@ -610,4 +612,27 @@ TEST(Report, ListsTheLayersBeforeTheRefinement)
     EXPECT_DOUBLE_EQ(j["initial_layers"][1]["anchor"]["x"].get<double>(), 4);
     EXPECT_DOUBLE_EQ(j["initial_layers"][1]["anchor"]["y"].get<double>(), 22);
     EXPECT_DOUBLE_EQ(j["initial_layers"][0]["area_mm2"].get<double>(), a.pixelCount / 4.0);  // 2 px/mm
+}
+
+TEST(Svg, TheCheckerAndTheLinkageAgreeOnANarrowShoulder)
+{
+    // A shelf (GEOMETRY.md) whose shoulder is a column w mm wide between the upper layer and the
+    // lower one rising beside it, at 5 px/mm, as on the bunny's banded card: at 0.8 mm the linkage
+    // once counted the shoulder's fold to the backdrop, which the SVG's cuts at both its ends cover.
+    const double x0 = -23.4;  // the upper layer's left side: the column's ends off the checker's pixels, as there
+    for (const double w : {0.8, 1.2, 3.0}) {
+        LayoutBuilder b(CardSpec{100, 100, 5});
+        const int lower = b.layer(20, x0 - w - 5, 20, 0, 15);
+        b.paint(lower, x0 - w - 5, x0 - w, 15, 40);
+        const int upper = b.layer(10, x0, 20, 15, 30);
+        b.connect(lower, upper, 15, x0 - w, 20);
+        b.connect(upper, 0, 30, x0, 20);
+        const SheetLayout l = b.build();
+        const std::string name = "shoulder-" + std::to_string(static_cast<int>(w * 10)) + ".svg";
+        const auto check = origamic::checker::checkCardSvg(svgText(l, outlineOf(l), name));
+        EXPECT_TRUE(check.valid) << w << " mm\n" << origamic::checker::formatReport(check);
+        const bool rigid = assessStability(l).rigid;
+        EXPECT_EQ(rigid, w > 1) << w << " mm: a shoulder's fold holds from 1.1 mm (0.6 mm clear of the fitted cuts)";
+        EXPECT_EQ(check.rigid, rigid) << w << " mm\n" << origamic::checker::formatReport(check);
+    }
 }

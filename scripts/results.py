@@ -130,7 +130,8 @@ if archive.exists():
                               f"| {s['iou']:.3f} | {fmt_depth(s['depth'])} | {check or 'no SVG (exit 3)'} |")
 
 # Opt-in: depth bands in the shape stage and the measured depth quantization.
-band_configs = [("default", []), ("`--depth-band 4`", ["--depth-band", "4"]), ("`--depth-band 6`", ["--depth-band", "6"]),
+band_configs = [("default (`--depth-band auto`)", []), ("`--depth-band 0`", ["--depth-band", "0"]),
+                ("`--depth-band 4`", ["--depth-band", "4"]), ("`--depth-band 1`", ["--depth-band", "1"]),
                 ("`--depth-band 6 --depth-mode measured`", ["--depth-band", "6", "--depth-mode", "measured"])]
 band_models = list(models)
 if archive.exists():
@@ -180,7 +181,8 @@ doc = ["# Results on real meshes", "",
        "model's silhouette (target ≥ 0.85). *Depth agreement* is the Spearman rank correlation, over the",
        "front view's pixels, of the model's distance in front of the backdrop and the card's (target ≥ 0.5).",
        "*Layers ≥ 1 %* counts the layers of at least 1 % of the card's front view (the issue's target is",
-       "4 at 3 distinct distances).", "",
+       "4 at 3 distinct distances). The default cuts the segments five ways and keeps the best card",
+       "(*Depth bands and measured depth* below).", "",
        f"Machine: {cpu}, {platform.machine()}, 2 cores; load average {os.getloadavg()[0]:.1f} when this ran.", "",
        "**How the refinement keeps layers** (`core/refinement`). Layers that the thesis' §4.2.2 would merge",
        "before any layout are kept. Slivers under `--min-layer-area` (5 mm²) join a neighbour. The loop then",
@@ -221,14 +223,14 @@ if other_rows:
             "model, every parameter at its default. Every one tried is listed, failures included. Six of these",
             "cards were *invalid* SVGs before this change, also with the refinement before it: a fold",
             "0.2–0.6 mm long lay on a cut of the drawing. Folds shorter than the cut fit's tolerance at both",
-            "ends plus a pixel are now cuts (`rebuildSheet`). The elk's `+y,+z` view ended with exit 3 (every",
+            "ends plus the narrowest bridge (0.6 mm) are now cuts (`rebuildSheet`). The elk's `+y,+z` view ended with exit 3 (every",
             "layer rigid, but a connection and a loose piece of backdrop flapped); such a connection is now",
             "taken off the card. The elk's `+y,+x` card was an invalid SVG until a cut that meets a fold at",
             "a grazing angle kept its pixel steps near the fold (its fitted curve had crossed the fold",
             "line, so two folds disagreed on a face's position).", "",
             "| model | orientation | CLI | layers | layers ≥ 1 % | distances | IoU | depth agreement | checker |",
             "|---|---|---|---|---|---|---|---|---|", *other_rows, ""]
-doc += ["## Depth bands and measured depth (options, off by default)", "",
+doc += ["## Depth bands and measured depth", "",
         "A smooth body that no shading or depth edge closes is one segment however deep it is: the cow's",
         "side is one segment holding 97 % of the silhouette. `--depth-band MM` cuts every segment whose",
         "depths (5th to 95th percentile) span more than MM along lines of equal depth MM apart; a band",
@@ -239,10 +241,16 @@ doc += ["## Depth bands and measured depth (options, off by default)", "",
         "silhouette IoU and the depth agreement, each with every other parameter at its default:", "",
         "| model | " + " | ".join(label for label, _ in band_configs) + " |",
         "|---|" + "---|" * len(band_configs), *band_rows, "",
-        "Neither is the default: bands follow the model's depth more closely (before the refinement,",
-        "4 mm bands with `--depth-mode measured` give depth agreements of 0.77–0.89 on the five models),",
-        "but the refinement then merges most bands away, so the finished cards keep no more layers than",
-        "the default on most models, and they lengthen the refinement several times.", ""]
+        "Which cut keeps most layers rigid depends on the model, not on one band: the thesis' segments",
+        "suit the dino, 4–6 mm bands the bunny, 1 mm bands the cow, and a fixed band that helps one model",
+        "flattens another. So the default (`--depth-band auto`, `pipeline/Stages.cpp`) makes the card of",
+        "each cut in turn, the thesis' segments first, then 6, 4, 2 and 1 mm bands, and keeps the best by",
+        "the refinement's own measure (rigid with IoU ≥ 0.85, then layers of at least 1 %, distinct",
+        "distances, and depth agreement before hidden area and depth error). A cut whose refinement",
+        "merges below the layers of the best card so far is abandoned there, and a cut with the same",
+        "segments as an earlier one is not made again. The report's refinement log says what each cut",
+        "gave. The price is time: the bands' refinements are several times the thesis' segments' one",
+        "(the `shape.band-search` time in the report; `docs/performance.md`).", ""]
 doc += ["## The light decides the layers", "",
         "Layers of at least 1 % of the front view with `--light X,Y,Z` (the direction towards the light in",
         "card space) and every other parameter at its default. The studio's light handle is the first thing",

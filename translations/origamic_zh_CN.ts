@@ -181,7 +181,7 @@ Commands:
         <location filename="../app/cli/GenerateCommand.cpp" line="+47"/>
         <location line="+19"/>
         <location line="+10"/>
-        <location line="+216"/>
+        <location line="+217"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：应为 %2，实际为“%3”</translation>
     </message>
@@ -319,12 +319,12 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <translation>刚性</translation>
     </message>
     <message>
-        <location line="-272"/>
+        <location line="-273"/>
         <source>%1: &quot;%2&quot; is not a way to hold a layer (shelf, strip, rank, merge or auto)</source>
         <translation>%1：“%2”不是支撑图层的方式（shelf、strip、rank、merge 或 auto）</translation>
     </message>
     <message>
-        <location line="+107"/>
+        <location line="+108"/>
         <source>%1: cannot read %2</source>
         <translation>%1：无法读取 %2</translation>
     </message>
@@ -615,11 +615,16 @@ repeatable, applied in the order given, before the refinement):
     </message>
     <message>
         <location line="+1"/>
-        <source>Segments deeper than this are cut along lines of equal depth this far apart, so a smooth body no edge closes becomes layers; 0 keeps the thesis&apos; segments.</source>
-        <translation>深度跨度超过此值的区块沿相隔此距离的等深线切开，使没有边缘围住的光滑形体也能分成图层；0 保留学位论文的区块。</translation>
+        <source>Segments deeper than this are cut along lines of equal depth this far apart, so a smooth body no edge closes becomes layers; 0 keeps the thesis&apos; segments. Automatic makes the card of the thesis&apos; segments and of 6, 4, 2 and 1 mm bands and keeps the one with the most layers.</source>
+        <translation>深度跨度超过此值的区块沿相隔此距离的等深线切开，使没有边缘围住的光滑形体也能分成图层；0 保留学位论文的区块。“自动”分别用学位论文的区块和 6、4、2、1 mm 的深度带做卡片，保留图层最多的一张。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
+        <source>Automatic</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <location line="+9"/>
         <source>Layers</source>
         <translation>图层</translation>
@@ -884,50 +889,7 @@ repeatable, applied in the order given, before the refinement):
         <translation>--light：方向不能为零向量</translation>
     </message>
     <message>
-        <location line="+48"/>
-        <source>Model placement:
-  --orient UP,FRONT     signed model axes: UP becomes card up, FRONT faces the viewer (default +y,+z)
-  --rotate X,Y,Z        extra rotations in degrees about card x, y, z (default 0,0,0)
-  --scale S             millimetres per model unit (default: fit the card)
-Card:
-  --card WxH|NAME       flat sheet size in millimetres, or postcard (100x148), a6 (105x148)
-                        or a5 (148x210) (default 150x200)
-  --px-per-mm N         raster resolution (default 5)
-Shape stage (thesis section 4.1):
-  --light X,Y,Z         direction towards the light in card space (default -0.45,0.75,0.5)
-  --k K                 bi-level shading threshold, n.l &gt;= k is lit, 0..1 (default 0.5)
-  --alpha A --beta B    depth remap C&apos;d = clamp(B(A - Cd), 0, 1) (default 1, 1)
-  --canny-high H        Canny high threshold, 0..1 (default 0.25)
-  --canny-low L         Canny low threshold, 0..H (default 0.1)
-  --erode PX            drop pieces thinner than this radius in pixels (default 3)
-  --depth-band MM       cut segments deeper than MM along iso-depth lines MM apart;
-                        0 keeps the thesis&apos; segments (default 0)
-  --merge &quot;X,Y+X,Y&quot;     merge the segments under these card points (mm); repeat or
-                        separate groups with &apos;;&apos;
-</source>
-        <translation>模型摆放：
-  --orient UP,FRONT     带正负号的模型轴：UP 成为卡片的上方，FRONT 朝向观看者（默认 +y,+z）
-  --rotate X,Y,Z        绕卡片 x、y、z 轴的额外旋转，单位为度（默认 0,0,0）
-  --scale S             每个模型单位对应的毫米数（默认：适应卡片大小）
-卡片：
-  --card WxH|NAME       展平纸张的尺寸，单位毫米，或 postcard（100x148）、a6（105x148）
-                        或 a5（148x210）（默认 150x200）
-  --px-per-mm N         栅格分辨率（默认 5）
-形状阶段（学位论文第 4.1 节）：
-  --light X,Y,Z         卡片空间中指向光源的方向（默认 -0.45,0.75,0.5）
-  --k K                 双阶着色阈值，n.l &gt;= k 视为受光，0..1（默认 0.5）
-  --alpha A --beta B    深度重映射 C&apos;d = clamp(B(A - Cd), 0, 1)（默认 1, 1）
-  --canny-high H        Canny 高阈值，0..1（默认 0.25）
-  --canny-low L         Canny 低阈值，0..H（默认 0.1）
-  --erode PX            去除比此半径（像素）更细的碎片（默认 3）
-  --depth-band MM       把深度跨度超过 MM 的区块沿相隔 MM 的等深线切开；
-                        0 保留学位论文的区块（默认 0）
-  --merge &quot;X,Y+X,Y&quot;     合并这些卡片坐标点（mm）所在的区块；可重复指定，
-                        或用 &apos;;&apos; 分隔多组
-</translation>
-    </message>
-    <message>
-        <location line="+24"/>
+        <location line="+81"/>
         <source>Usage: origamic segment [MODEL] [options] -o segments.png [--debug-dir DIR]
 Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette into segments and writes them as an image.
 
@@ -958,7 +920,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
 </translation>
     </message>
     <message>
-        <location line="-64"/>
+        <location line="-66"/>
         <source>unknown option %1</source>
         <translation>未知选项 %1</translation>
     </message>
@@ -968,7 +930,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>只能指定一个 MODEL，“%1”是第二个</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+103"/>
         <source>no MODEL given: using the bundled Stanford bunny (%1)
 </source>
         <translation>未指定 MODEL：使用随附的斯坦福兔子模型（%1）
@@ -980,12 +942,64 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>未指定输出文件（-o segments.png）</translation>
     </message>
     <message>
-        <location line="-98"/>
+        <location line="-100"/>
         <source>--canny-low (%1) must not exceed --canny-high (%2)</source>
         <translation>--canny-low（%1）不得大于 --canny-high（%2）</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="-29"/>
+        <source>%1: &quot;%2&quot; is neither auto nor a depth in mm</source>
+        <translation>%1：“%2”既不是 auto，也不是以毫米为单位的深度</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>Model placement:
+  --orient UP,FRONT     signed model axes: UP becomes card up, FRONT faces the viewer (default +y,+z)
+  --rotate X,Y,Z        extra rotations in degrees about card x, y, z (default 0,0,0)
+  --scale S             millimetres per model unit (default: fit the card)
+Card:
+  --card WxH|NAME       flat sheet size in millimetres, or postcard (100x148), a6 (105x148)
+                        or a5 (148x210) (default 150x200)
+  --px-per-mm N         raster resolution (default 5)
+Shape stage (thesis section 4.1):
+  --light X,Y,Z         direction towards the light in card space (default -0.45,0.75,0.5)
+  --k K                 bi-level shading threshold, n.l &gt;= k is lit, 0..1 (default 0.5)
+  --alpha A --beta B    depth remap C&apos;d = clamp(B(A - Cd), 0, 1) (default 1, 1)
+  --canny-high H        Canny high threshold, 0..1 (default 0.25)
+  --canny-low L         Canny low threshold, 0..H (default 0.1)
+  --erode PX            drop pieces thinner than this radius in pixels (default 3)
+  --depth-band MM|auto  cut segments deeper than MM along iso-depth lines MM apart;
+                        0 keeps the thesis&apos; segments; auto (the default) makes the card
+                        of the thesis&apos; segments and of 6, 4, 2 and 1 mm bands, keeps the
+                        best (segment shows auto as the thesis&apos; segments)
+  --merge &quot;X,Y+X,Y&quot;     merge the segments under these card points (mm); repeat or
+                        separate groups with &apos;;&apos;
+</source>
+        <translation>模型摆放：
+  --orient UP,FRONT     带正负号的模型轴：UP 成为卡片的上方，FRONT 朝向观看者（默认 +y,+z）
+  --rotate X,Y,Z        绕卡片 x、y、z 轴的额外旋转，单位为度（默认 0,0,0）
+  --scale S             每个模型单位对应的毫米数（默认：适应卡片大小）
+卡片：
+  --card WxH|NAME       展平纸张的尺寸，单位毫米，或 postcard（100x148）、a6（105x148）
+                        或 a5（148x210）（默认 150x200）
+  --px-per-mm N         栅格分辨率（默认 5）
+形状阶段（学位论文第 4.1 节）：
+  --light X,Y,Z         卡片空间中指向光源的方向（默认 -0.45,0.75,0.5）
+  --k K                 双阶着色阈值，n.l &gt;= k 视为受光，0..1（默认 0.5）
+  --alpha A --beta B    深度重映射 C&apos;d = clamp(B(A - Cd), 0, 1)（默认 1, 1）
+  --canny-high H        Canny 高阈值，0..1（默认 0.25）
+  --canny-low L         Canny 低阈值，0..H（默认 0.1）
+  --erode PX            去除比此半径（像素）更细的碎片（默认 3）
+  --depth-band MM|auto  把深度跨度超过 MM 的区块沿相隔 MM 的等深线切开；
+                        0 保留学位论文的区块；auto（默认）分别用学位论文的区块
+                        和 6、4、2、1 mm 的深度带做卡片，保留最好的一张
+                        （segment 把 auto 显示为学位论文的区块）
+  --merge &quot;X,Y+X,Y&quot;     合并这些卡片坐标点（mm）所在的区块；可重复指定，
+                        或用 &apos;;&apos; 分隔多组
+</translation>
+    </message>
+    <message>
+        <location line="+45"/>
         <source>error: not enough memory to make this card: use a simplified model, a lower --px-per-mm or a smaller card
 </source>
         <translation>错误：内存不足，无法制作这张卡片：请使用简化的模型、较低的 --px-per-mm 或较小的卡片
@@ -2268,13 +2282,13 @@ Click to select layer %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+451"/>
+        <location line="+452"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-447"/>
+        <location line="-448"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -2395,12 +2409,12 @@ Click to select layer %1</source>
     </message>
     <message>
         <location line="+36"/>
-        <location line="+361"/>
+        <location line="+362"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-357"/>
+        <location line="-358"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>刚性卡片：%n 个图层</numerusform>
@@ -2415,6 +2429,11 @@ Click to select layer %1</source>
         <location line="+23"/>
         <source>projection</source>
         <translation>投影</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>all cuts tried</source>
+        <translation>尝试全部切法</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2757,7 +2776,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::ParametersPanel</name>
     <message>
-        <location filename="../ui/views/ParametersPanel.cpp" line="+132"/>
+        <location filename="../ui/views/ParametersPanel.cpp" line="+133"/>
         <source>Reset to the default, %1</source>
         <translation>重置为默认值 %1</translation>
     </message>
@@ -2775,7 +2794,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::PipelineRunner</name>
     <message>
-        <location filename="../ui/document/PipelineRunner.cpp" line="+129"/>
+        <location filename="../ui/document/PipelineRunner.cpp" line="+145"/>
         <source>not enough memory to make this card: use a simplified model, a lower resolution or a smaller card</source>
         <translation>内存不足，无法制作这张卡片：请使用简化的模型、较低的分辨率或较小的卡片</translation>
     </message>
@@ -2850,7 +2869,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::SuggestionsPanel</name>
     <message>
-        <location filename="../ui/views/SuggestionsPanel.cpp" line="+47"/>
+        <location filename="../ui/views/SuggestionsPanel.cpp" line="+70"/>
         <source>Suggest</source>
         <translation>搜索建议</translation>
     </message>
@@ -2875,7 +2894,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>正在搜索…</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+50"/>
         <source>score %1</source>
         <translation>分数 %1</translation>
     </message>
@@ -2885,7 +2904,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>光源 %1,%2,%3，k %4，转动 %5°</translation>
     </message>
     <message numerus="yes">
-        <location line="+18"/>
+        <location line="+20"/>
         <source>Cancelled: %n card(s) found.</source>
         <translation>
             <numerusform>已取消：找到 %n 张卡片。</numerusform>

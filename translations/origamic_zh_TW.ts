@@ -181,7 +181,7 @@ Commands:
         <location filename="../app/cli/GenerateCommand.cpp" line="+47"/>
         <location line="+19"/>
         <location line="+10"/>
-        <location line="+216"/>
+        <location line="+217"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：應為 %2，實際為「%3」</translation>
     </message>
@@ -319,12 +319,12 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <translation>剛性</translation>
     </message>
     <message>
-        <location line="-272"/>
+        <location line="-273"/>
         <source>%1: &quot;%2&quot; is not a way to hold a layer (shelf, strip, rank, merge or auto)</source>
         <translation>%1：“%2”不是支撐圖層的方式（shelf、strip、rank、merge 或 auto）</translation>
     </message>
     <message>
-        <location line="+107"/>
+        <location line="+108"/>
         <source>%1: cannot read %2</source>
         <translation>%1：無法讀取 %2</translation>
     </message>
@@ -615,11 +615,16 @@ repeatable, applied in the order given, before the refinement):
     </message>
     <message>
         <location line="+1"/>
-        <source>Segments deeper than this are cut along lines of equal depth this far apart, so a smooth body no edge closes becomes layers; 0 keeps the thesis&apos; segments.</source>
-        <translation>深度跨度超過此值的區塊沿相隔此距離的等深線切開，使沒有邊緣圍住的平滑形體也能分成圖層；0 保留學位論文的區塊。</translation>
+        <source>Segments deeper than this are cut along lines of equal depth this far apart, so a smooth body no edge closes becomes layers; 0 keeps the thesis&apos; segments. Automatic makes the card of the thesis&apos; segments and of 6, 4, 2 and 1 mm bands and keeps the one with the most layers.</source>
+        <translation>深度跨度超過此值的區塊沿相隔此距離的等深線切開，使沒有邊緣圍住的平滑形體也能分成圖層；0 保留學位論文的區塊。「自動」分別用學位論文的區塊和 6、4、2、1 mm 的深度帶做卡片，保留圖層最多的一張。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
+        <source>Automatic</source>
+        <translation>自動</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <location line="+9"/>
         <source>Layers</source>
         <translation>圖層</translation>
@@ -884,50 +889,7 @@ repeatable, applied in the order given, before the refinement):
         <translation>--light：方向不能為零向量</translation>
     </message>
     <message>
-        <location line="+48"/>
-        <source>Model placement:
-  --orient UP,FRONT     signed model axes: UP becomes card up, FRONT faces the viewer (default +y,+z)
-  --rotate X,Y,Z        extra rotations in degrees about card x, y, z (default 0,0,0)
-  --scale S             millimetres per model unit (default: fit the card)
-Card:
-  --card WxH|NAME       flat sheet size in millimetres, or postcard (100x148), a6 (105x148)
-                        or a5 (148x210) (default 150x200)
-  --px-per-mm N         raster resolution (default 5)
-Shape stage (thesis section 4.1):
-  --light X,Y,Z         direction towards the light in card space (default -0.45,0.75,0.5)
-  --k K                 bi-level shading threshold, n.l &gt;= k is lit, 0..1 (default 0.5)
-  --alpha A --beta B    depth remap C&apos;d = clamp(B(A - Cd), 0, 1) (default 1, 1)
-  --canny-high H        Canny high threshold, 0..1 (default 0.25)
-  --canny-low L         Canny low threshold, 0..H (default 0.1)
-  --erode PX            drop pieces thinner than this radius in pixels (default 3)
-  --depth-band MM       cut segments deeper than MM along iso-depth lines MM apart;
-                        0 keeps the thesis&apos; segments (default 0)
-  --merge &quot;X,Y+X,Y&quot;     merge the segments under these card points (mm); repeat or
-                        separate groups with &apos;;&apos;
-</source>
-        <translation>模型擺放：
-  --orient UP,FRONT     帶正負號的模型軸：UP 成為卡片的上方，FRONT 朝向觀看者（預設 +y,+z）
-  --rotate X,Y,Z        繞卡片 x、y、z 軸的額外旋轉，單位為度（預設 0,0,0）
-  --scale S             每個模型單位對應的公釐數（預設：配合卡片大小）
-卡片：
-  --card WxH|NAME       攤平紙張的尺寸，單位公釐，或 postcard（100x148）、a6（105x148）
-                        或 a5（148x210）（預設 150x200）
-  --px-per-mm N         點陣解析度（預設 5）
-形狀階段（學位論文第 4.1 節）：
-  --light X,Y,Z         卡片空間中指向光源的方向（預設 -0.45,0.75,0.5）
-  --k K                 雙階著色門檻值，n.l &gt;= k 視為受光，0..1（預設 0.5）
-  --alpha A --beta B    深度重新對應 C&apos;d = clamp(B(A - Cd), 0, 1)（預設 1, 1）
-  --canny-high H        Canny 高門檻值，0..1（預設 0.25）
-  --canny-low L         Canny 低門檻值，0..H（預設 0.1）
-  --erode PX            去除比此半徑（像素）更細的碎片（預設 3）
-  --depth-band MM       把深度跨度超過 MM 的區塊沿相隔 MM 的等深線切開；
-                        0 保留學位論文的區塊（預設 0）
-  --merge &quot;X,Y+X,Y&quot;     合併這些卡片座標點（mm）所在的區塊；可重複指定，
-                        或用 &apos;;&apos; 分隔多組
-</translation>
-    </message>
-    <message>
-        <location line="+24"/>
+        <location line="+81"/>
         <source>Usage: origamic segment [MODEL] [options] -o segments.png [--debug-dir DIR]
 Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette into segments and writes them as an image.
 
@@ -958,7 +920,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
 </translation>
     </message>
     <message>
-        <location line="-64"/>
+        <location line="-66"/>
         <source>unknown option %1</source>
         <translation>未知的選項 %1</translation>
     </message>
@@ -968,7 +930,7 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>只能指定一個 MODEL，「%1」是第二個</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+103"/>
         <source>no MODEL given: using the bundled Stanford bunny (%1)
 </source>
         <translation>未指定 MODEL：使用隨附的史丹佛兔子模型（%1）
@@ -980,12 +942,64 @@ Projects MODEL (default: the bundled bunny) onto the card, cuts its silhouette i
         <translation>未指定輸出檔案（-o segments.png）</translation>
     </message>
     <message>
-        <location line="-98"/>
+        <location line="-100"/>
         <source>--canny-low (%1) must not exceed --canny-high (%2)</source>
         <translation>--canny-low（%1）不得大於 --canny-high（%2）</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="-29"/>
+        <source>%1: &quot;%2&quot; is neither auto nor a depth in mm</source>
+        <translation>%1：「%2」既不是 auto，也不是以公釐為單位的深度</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>Model placement:
+  --orient UP,FRONT     signed model axes: UP becomes card up, FRONT faces the viewer (default +y,+z)
+  --rotate X,Y,Z        extra rotations in degrees about card x, y, z (default 0,0,0)
+  --scale S             millimetres per model unit (default: fit the card)
+Card:
+  --card WxH|NAME       flat sheet size in millimetres, or postcard (100x148), a6 (105x148)
+                        or a5 (148x210) (default 150x200)
+  --px-per-mm N         raster resolution (default 5)
+Shape stage (thesis section 4.1):
+  --light X,Y,Z         direction towards the light in card space (default -0.45,0.75,0.5)
+  --k K                 bi-level shading threshold, n.l &gt;= k is lit, 0..1 (default 0.5)
+  --alpha A --beta B    depth remap C&apos;d = clamp(B(A - Cd), 0, 1) (default 1, 1)
+  --canny-high H        Canny high threshold, 0..1 (default 0.25)
+  --canny-low L         Canny low threshold, 0..H (default 0.1)
+  --erode PX            drop pieces thinner than this radius in pixels (default 3)
+  --depth-band MM|auto  cut segments deeper than MM along iso-depth lines MM apart;
+                        0 keeps the thesis&apos; segments; auto (the default) makes the card
+                        of the thesis&apos; segments and of 6, 4, 2 and 1 mm bands, keeps the
+                        best (segment shows auto as the thesis&apos; segments)
+  --merge &quot;X,Y+X,Y&quot;     merge the segments under these card points (mm); repeat or
+                        separate groups with &apos;;&apos;
+</source>
+        <translation>模型擺放：
+  --orient UP,FRONT     帶正負號的模型軸：UP 成為卡片的上方，FRONT 朝向觀看者（預設 +y,+z）
+  --rotate X,Y,Z        繞卡片 x、y、z 軸的額外旋轉，單位為度（預設 0,0,0）
+  --scale S             每個模型單位對應的公釐數（預設：配合卡片大小）
+卡片：
+  --card WxH|NAME       攤平紙張的尺寸，單位公釐，或 postcard（100x148）、a6（105x148）
+                        或 a5（148x210）（預設 150x200）
+  --px-per-mm N         點陣解析度（預設 5）
+形狀階段（學位論文第 4.1 節）：
+  --light X,Y,Z         卡片空間中指向光源的方向（預設 -0.45,0.75,0.5）
+  --k K                 雙階著色門檻值，n.l &gt;= k 視為受光，0..1（預設 0.5）
+  --alpha A --beta B    深度重新對應 C&apos;d = clamp(B(A - Cd), 0, 1)（預設 1, 1）
+  --canny-high H        Canny 高門檻值，0..1（預設 0.25）
+  --canny-low L         Canny 低門檻值，0..H（預設 0.1）
+  --erode PX            去除比此半徑（像素）更細的碎片（預設 3）
+  --depth-band MM|auto  把深度跨度超過 MM 的區塊沿相隔 MM 的等深線切開；
+                        0 保留學位論文的區塊；auto（預設）分別用學位論文的區塊
+                        和 6、4、2、1 mm 的深度帶做卡片，保留最好的一張
+                        （segment 把 auto 顯示為學位論文的區塊）
+  --merge &quot;X,Y+X,Y&quot;     合併這些卡片座標點（mm）所在的區塊；可重複指定，
+                        或用 &apos;;&apos; 分隔多組
+</translation>
+    </message>
+    <message>
+        <location line="+45"/>
         <source>error: not enough memory to make this card: use a simplified model, a lower --px-per-mm or a smaller card
 </source>
         <translation>錯誤：記憶體不足，無法製作這張卡片：請使用簡化的模型、較低的 --px-per-mm 或較小的卡片
@@ -2268,13 +2282,13 @@ Click to select layer %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+451"/>
+        <location line="+452"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-447"/>
+        <location line="-448"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -2395,12 +2409,12 @@ Click to select layer %1</source>
     </message>
     <message>
         <location line="+36"/>
-        <location line="+361"/>
+        <location line="+362"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-357"/>
+        <location line="-358"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>剛性卡片：%n 個圖層</numerusform>
@@ -2415,6 +2429,11 @@ Click to select layer %1</source>
         <location line="+23"/>
         <source>projection</source>
         <translation>投影</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>all cuts tried</source>
+        <translation>嘗試全部切法</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2757,7 +2776,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::ParametersPanel</name>
     <message>
-        <location filename="../ui/views/ParametersPanel.cpp" line="+132"/>
+        <location filename="../ui/views/ParametersPanel.cpp" line="+133"/>
         <source>Reset to the default, %1</source>
         <translation>重設為預設值 %1</translation>
     </message>
@@ -2775,7 +2794,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::PipelineRunner</name>
     <message>
-        <location filename="../ui/document/PipelineRunner.cpp" line="+129"/>
+        <location filename="../ui/document/PipelineRunner.cpp" line="+145"/>
         <source>not enough memory to make this card: use a simplified model, a lower resolution or a smaller card</source>
         <translation>記憶體不足，無法製作這張卡片：請使用簡化的模型、較低的解析度或較小的卡片</translation>
     </message>
@@ -2850,7 +2869,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::SuggestionsPanel</name>
     <message>
-        <location filename="../ui/views/SuggestionsPanel.cpp" line="+47"/>
+        <location filename="../ui/views/SuggestionsPanel.cpp" line="+70"/>
         <source>Suggest</source>
         <translation>搜尋建議</translation>
     </message>
@@ -2875,7 +2894,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>正在搜尋…</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+50"/>
         <source>score %1</source>
         <translation>分數 %1</translation>
     </message>
@@ -2885,7 +2904,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>光源 %1,%2,%3，k %4，轉動 %5°</translation>
     </message>
     <message numerus="yes">
-        <location line="+18"/>
+        <location line="+20"/>
         <source>Cancelled: %n card(s) found.</source>
         <translation>
             <numerusform>已取消：找到 %n 張卡片。</numerusform>

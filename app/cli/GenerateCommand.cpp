@@ -113,7 +113,7 @@ ReportContext reportContextOf(const CardResult& card, const PipelineParams& para
                           {"canny-high", params.shape.cannyHigh},
                           {"canny-low", params.shape.cannyLow},
                           {"erode", params.shape.erodePx},
-                          {"depth-band", params.shape.depthBandMm},
+                          {"depth-band", card.shape.depthBandMm},
                           {"kappa", params.layers.kappaMm},
                           {"epsilon", params.layout.epsilon},
                           {"min-connection", params.layout.minConnectionMm},
@@ -130,7 +130,8 @@ ReportContext reportContextOf(const CardResult& card, const PipelineParams& para
                           {"card-width", params.card.widthMm},
                           {"card-height", params.card.heightMm},
                           {"px-per-mm", params.card.pxPerMm}};
-    context.textParameters = {{"depth-mode", params.layers.mode == DepthMode::Rank       ? "rank"
+    context.textParameters = {{"depth-band-search", params.shape.searchDepthBands ? "auto" : "off"},
+                              {"depth-mode", params.layers.mode == DepthMode::Rank       ? "rank"
                                              : params.layers.mode == DepthMode::Measured ? "measured"
                                                                                          : "longest-path"},
                               {"light", std::to_string(params.shape.light.x) + "," + std::to_string(params.shape.light.y)
@@ -158,7 +159,7 @@ QStringList generateArguments(const Placement& placement, const PipelineParams& 
     a << QStringLiteral("--alpha") << n(params.shape.alpha) << QStringLiteral("--beta") << n(params.shape.beta);
     a << QStringLiteral("--canny-high") << n(params.shape.cannyHigh) << QStringLiteral("--canny-low") << n(params.shape.cannyLow);
     a << QStringLiteral("--erode") << QString::number(params.shape.erodePx);
-    a << QStringLiteral("--depth-band") << n(params.shape.depthBandMm);
+    a << QStringLiteral("--depth-band") << (params.shape.searchDepthBands ? QStringLiteral("auto") : n(params.shape.depthBandMm));
     a << QStringLiteral("--depth-mode") << QLatin1String(depthModeName(params.layers.mode));
     a << QStringLiteral("--kappa") << n(params.layers.kappaMm);
     a << QStringLiteral("--epsilon") << n(params.layout.epsilon);

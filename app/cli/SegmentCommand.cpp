@@ -42,8 +42,15 @@ bool parseShapeOption(Arguments& args, const QString& option, ShapeOptions& o)
         o.shape.cannyLow = Arguments::parseNumber(option, args.value(option), 0, 1);
     else if (option == QLatin1String("--erode"))
         o.shape.erodePx = Arguments::parseInteger(option, args.value(option), 0, 100);
-    else if (option == QLatin1String("--depth-band"))
-        o.shape.depthBandMm = Arguments::parseNumber(option, args.value(option), 0, 1000);
+    else if (option == QLatin1String("--depth-band")) {
+        const QString v = args.value(option);
+        o.shape.searchDepthBands = v.trimmed() == QLatin1String("auto");
+        bool number = false;
+        v.trimmed().toDouble(&number);
+        if (!o.shape.searchDepthBands && !number)
+            throw UsageError(SegmentCommand::tr("%1: \"%2\" is neither auto nor a depth in mm").arg(option, v));
+        if (!o.shape.searchDepthBands) o.shape.depthBandMm = Arguments::parseNumber(option, v, 0, 1000);
+    }
     else if (option == QLatin1String("--merge")) {
         auto groups = Arguments::parseMerges(option, args.value(option));
         o.merges.insert(o.merges.end(), groups.begin(), groups.end());
@@ -93,8 +100,10 @@ QString shapeOptionsHelp()
         "  --canny-high H        Canny high threshold, 0..1 (default 0.25)\n"
         "  --canny-low L         Canny low threshold, 0..H (default 0.1)\n"
         "  --erode PX            drop pieces thinner than this radius in pixels (default 3)\n"
-        "  --depth-band MM       cut segments deeper than MM along iso-depth lines MM apart;\n"
-        "                        0 keeps the thesis' segments (default 0)\n"
+        "  --depth-band MM|auto  cut segments deeper than MM along iso-depth lines MM apart;\n"
+        "                        0 keeps the thesis' segments; auto (the default) makes the card\n"
+        "                        of the thesis' segments and of 6, 4, 2 and 1 mm bands, keeps the\n"
+        "                        best (segment shows auto as the thesis' segments)\n"
         "  --merge \"X,Y+X,Y\"     merge the segments under these card points (mm); repeat or\n"
         "                        separate groups with ';'\n");
 }

@@ -25,12 +25,12 @@ void PipelineParams::validate() const
     refinement.validate();
 }
 
-void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult& result)
+void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult& result, std::atomic<int>* layersToBeat)
 {
     RefinementParams refinement = params.refinement;
     refinement.maxRounds = params.maxRefinements;
     const std::function<bool()> cancelled = params.cancelled;
-    RefinementResult r = refine(std::move(layers), params.layers, params.layout, refinement, cancelled);
+    RefinementResult r = refine(std::move(layers), params.layers, params.layout, refinement, cancelled, layersToBeat);
     result.cancelled = r.cancelled;
     result.layout = std::move(r.layout);
     result.stability = std::move(r.stability);
@@ -119,9 +119,7 @@ CardResult generateCard(const Scene& scene, const PipelineParams& params)
     if (stopIfCancelled(params, result)) return result;
     runProjectionStage(scene, params, result);
     if (stopIfCancelled(params, result)) return result;
-    runShapeStageOf(params, result);
-    if (stopIfCancelled(params, result)) return result;
-    runLayoutStage(params, result);
+    runShapeAndLayoutStages(params, result);
     return result;
 }
 

@@ -76,7 +76,8 @@ CardResult generateCard(const Scene& scene, const PipelineParams& params);
 
 /// The refinement alone (refinement/Refinement.h): repairs, then merges, until the linkage is
 /// rigid. Fills layout, stability, log, holds and failure of `result`.
-void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult& result);
+void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult& result,
+                      std::atomic<int>* layersToBeat = nullptr);
 
 /// Spearman rank correlation, over the front-view pixels both the model and a layer cover, of the
 /// model's distance in front of the backdrop and the card's (ties ranked by their mean); 0 when

@@ -1,6 +1,9 @@
 #include "pipeline/Stages.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <optional>
+#include <string>
 
 namespace origamic {
 
@@ -37,6 +40,20 @@ void clearLayout(CardResult& result)
     result.outline.reset();
 }
 
+std::string fmtBand(double mm)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g mm", mm);
+    return text;
+}
+
+std::string fmtAgreement(double rho)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", rho);
+    return text;
+}
+
 } // namespace
 
 void runProjectionStage(const Scene& scene, const PipelineParams& params, CardResult& result)
@@ -58,7 +75,7 @@ void runShapeStageOf(const PipelineParams& params, CardResult& result)
     for (const StageTime& t : result.shape.times) result.times.push_back({"shape." + t.stage, t.milliseconds});
 }
 
-void runLayoutStage(const PipelineParams& params, CardResult& result)
+void runLayoutStage(const PipelineParams& params, CardResult& result, std::atomic<int>* layersToBeat)
 {
     dropTimesFrom(result.times, PipelineStage::Layout);
     clearLayout(result);
@@ -70,11 +87,96 @@ void runLayoutStage(const PipelineParams& params, CardResult& result)
         return;
     }
     if (stopIfCancelled(params, result)) return;
-    refineUntilRigid(result.initialLayers, params, result);
+    refineUntilRigid(result.initialLayers, params, result, layersToBeat);
     clock.lap(result.times, "layout+refinement");
     if (result.cancelled) return;
     result.silhouetteIoU = silhouetteIoU(result.layout, result.projection.coverage);
     result.depthAgreement = depthAgreement(result.layout, result.projection);
+}
+
+const std::vector<double>& autoDepthBandsMm()
+{
+    // Thesis segments first (the cheapest, and the bound the others must beat), then bands from
+    // coarse to fine: which cut keeps most layers rigid depends on the model, not on one band.
+    static const std::vector<double> bands{0, 6, 4, 2, 1};
+    return bands;
+}
+
+void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
+                             const std::function<void(const CardResult&)>& improved)
+{
+    if (!params.shape.searchDepthBands) {
+        runShapeStageOf(params, result);
+        if (stopIfCancelled(params, result)) return;
+        runLayoutStage(params, result);
+        return;
+    }
+    Stopwatch clock;
+    // Layer edits name layers of the card made without them: the cut is chosen first, then edited.
+    PipelineParams unedited = params;
+    unedited.edits.clear();
+    std::atomic<int> toBeat{0};
+    std::optional<CardResult> best;
+    CardMerit bestMerit;
+    std::vector<std::string> tried;
+    std::vector<std::pair<std::string, std::vector<std::int32_t>>> cuts;  // each cut made so far, by name
+    for (double band : autoDepthBandsMm()) {
+        PipelineParams p = unedited;
+        p.shape.searchDepthBands = false;
+        p.shape.depthBandMm = band;
+        CardResult card;
+        card.projection = std::move(result.projection);  // each band only reads it; it goes back below
+        card.times = result.times;
+        runShapeStageOf(p, card);
+        const std::string cut = band == 0 ? std::string("the thesis' segments") : fmtBand(band) + " depth bands";
+        // A model no band cuts further (one flat part) gives the same card again: not worth making.
+        const auto same = std::find_if(cuts.begin(), cuts.end(), [&](const auto& c) { return c.second == card.shape.segments.pixels; });
+        if (same != cuts.end()) {
+            result.projection = std::move(card.projection);
+            tried.push_back(cut + ": the same segments as " + same->first);
+            continue;
+        }
+        cuts.emplace_back(cut, card.shape.segments.pixels);
+        if (!stopIfCancelled(p, card)) runLayoutStage(p, card, &toBeat);
+        result.projection = std::move(card.projection);
+        if (card.cancelled) {
+            card.projection = std::move(result.projection);
+            result = std::move(card);
+            return;
+        }
+        CardMerit merit = meritOf(card.layout, card.stability, card.failure, card.holds, result.projection.coverage);
+        merit.agreement = card.depthAgreement;
+        if (merit.rigid)
+            tried.push_back(cut + ": " + std::to_string(merit.layers) + " layers of at least 1 % at "
+                            + std::to_string(merit.distances) + " distances, depth agreement " + fmtAgreement(merit.agreement));
+        else
+            tried.push_back(cut + ": " + (card.failure.rfind("abandoned", 0) == 0 ? "fewer layers than a cut before it"
+                                                                                : "no rigid card that reads as the model"));
+        if (!best || bestMerit < merit) {
+            best = std::move(card);
+            bestMerit = merit;
+            if (improved && params.edits.empty() && band != autoDepthBandsMm().back()) {  // not a card without the user's edits
+                CardResult shown = *best;
+                shown.projection = result.projection;
+                improved(shown);
+            }
+        }
+    }
+    best->projection = std::move(result.projection);
+    result = std::move(*best);
+    const double band = result.shape.depthBandMm;
+    if (!params.edits.empty()) {
+        PipelineParams p = params;
+        p.shape.searchDepthBands = false;
+        p.shape.depthBandMm = band;
+        runLayoutStage(p, result);
+        if (result.cancelled) return;
+    }
+    std::vector<std::string> log{"segments cut " + std::to_string(cuts.size()) + " ways, the best card kept ("
+                                 + (band == 0 ? std::string("the thesis' segments") : fmtBand(band) + " depth bands") + "):"};
+    for (const std::string& t : tried) log.push_back("  " + t);
+    result.refinementLog.insert(result.refinementLog.begin(), log.begin(), log.end());
+    clock.lap(result.times, "shape.band-search");
 }
 
 } // namespace origamic

@@ -14,7 +14,21 @@ void runProjectionStage(const Scene& scene, const PipelineParams& params, CardRe
 void runShapeStageOf(const PipelineParams& params, CardResult& result);
 /// Needs result.shape; fills layers, layout, stability, refinement log, failure and IoU. Stops early,
 /// with `result.cancelled`, when params.cancelled says so (checked before and during the refinement).
-void runLayoutStage(const PipelineParams& params, CardResult& result);
+/// `layersToBeat` (may be null) is shared by the runs of a search (refinement/Refinement.h refine).
+void runLayoutStage(const PipelineParams& params, CardResult& result, std::atomic<int>* layersToBeat = nullptr);
+
+/// The depth bands the automatic search tries, in the order tried: the thesis' segments first.
+const std::vector<double>& autoDepthBandsMm();
+
+/// runShapeStageOf then runLayoutStage. With params.shape.searchDepthBands, the segments are cut at
+/// each of autoDepthBandsMm(), each cut's card is made, and the best (CardMerit, agreement measured)
+/// is kept whole: its shape, layers and layout; the refinement log says what each band gave.
+/// Layer edits (params.edits) name layers of the card made without them, so the band is chosen
+/// without them and the edits are then applied to that band's layers.
+/// `improved` (may be empty) gets each card better than those before it while bands remain, so a
+/// window can show it before the search ends.
+void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
+                             const std::function<void(const CardResult&)>& improved = {});
 
 /// True, with `result` marked cancelled, when the caller's hook asks to abandon the run.
 bool stopIfCancelled(const PipelineParams& params, CardResult& result);

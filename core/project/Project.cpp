@@ -287,6 +287,7 @@ json toJson(const Project& project)
     for (const auto& f : shapeFields) shape[f.key] = p.shape.*f.member;
     shape["erode_px"] = p.shape.erodePx;
     shape["depth_band_mm"] = p.shape.depthBandMm;
+    shape["depth_band_search"] = p.shape.searchDepthBands;
     for (const auto& f : layoutFields) layout[f.key] = p.layout.*f.member;
     json merges = json::array();
     for (const MergeGroup& g : p.merges) {
@@ -556,6 +557,8 @@ PipelineParams readParams(const Reader& r, const json& top)
     p.shape.erodePx = r.integer(shape, at + "/shape", "erode_px");
     if (shape.contains("depth_band_mm"))  // projects saved before depth bands keep the thesis' segments
         p.shape.depthBandMm = r.number(shape, at + "/shape", "depth_band_mm");
+    // Projects saved before the search keep the segments they were made with.
+    p.shape.searchDepthBands = shape.contains("depth_band_search") && r.boolean(shape, at + "/shape", "depth_band_search");
 
     const json& layers = r.object(params, at, "layers");
     const std::string mode = r.string(layers, at + "/layers", "depth_mode");

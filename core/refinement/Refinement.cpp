@@ -498,51 +498,6 @@ const char* startName(Start s)
     return "";
 }
 
-/// How good a finished card is for its users: rigid first, then layers of at least 1 % of the
-/// card's front view, distinct distances among them, the least hidden area, the least depth error.
-struct Score {
-    bool rigid = false;  // rigid, and its front view still the model's (IoU ≥ 0.85)
-    int chosen = 0;      // layers held as the user chose: a choice outranks every other merit
-    int layers = 0, distances = 0;
-    double hiddenMm2 = 0, depthError = 0;
-    bool operator<(const Score& o) const
-    {
-        if (rigid != o.rigid) return !rigid;
-        if (chosen != o.chosen) return chosen < o.chosen;
-        if (layers != o.layers) return layers < o.layers;
-        if (distances != o.distances) return distances < o.distances;
-        // The repairs' order of cost to the picture: a strip hiding a layer costs more than a re-rank.
-        if (hiddenMm2 != o.hiddenMm2) return hiddenMm2 > o.hiddenMm2;
-        return depthError > o.depthError;
-    }
-};
-
-constexpr double kFaithfulIoU = 0.85;  // below it the card no longer reads as the model
-
-Score scoreOf(const RefinementResult& r, const Mask& silhouette)
-{
-    Score s;
-    s.rigid = r.failure.empty() && r.stability.rigid && silhouetteIoU(r.layout, silhouette) >= kFaithfulIoU;
-    long total = 0;
-    for (const Layer& l : r.layout.layers.layers) total += l.pixelCount;
-    std::set<double> distances;
-    std::set<int> onSheet;
-    for (const Patch& p : r.layout.patches)
-        if (p.kind == PatchKind::Layer) onSheet.insert(p.layer);
-    for (const Layer& l : r.layout.layers.layers)
-        if (total > 0 && l.pixelCount * 100 >= total && onSheet.count(l.id)) {
-            ++s.layers;
-            distances.insert(l.distanceMm);
-        }
-    s.distances = static_cast<int>(distances.size());
-    for (const LayerHold& h : r.holds) {
-        s.chosen += h.chosen ? 1 : 0;
-        s.hiddenMm2 += h.hiddenMm2;
-        s.depthError += h.depthErrorMm;
-    }
-    return s;
-}
-
 int largeLayerCount(const LayerSet& set)
 {
     long total = 0;
@@ -734,7 +689,8 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
 } // namespace
 
 RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
-                        const RefinementParams& params, const std::function<bool()>& cancelled)
+                        const RefinementParams& params, const std::function<bool()>& cancelled,
+                        std::atomic<int>* layersToBeat)
 {
     params.validate();
     std::vector<std::string> log;
@@ -766,10 +722,11 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
     // start, the longest, and the strips start run on threads of their own beside the other two.
     Mask silhouette(layers.labels.width, layers.labels.height, 0);
     for (std::size_t i = 0; i < silhouette.pixels.size(); ++i) silhouette.pixels[i] = layers.labels.pixels[i] > 0 ? 1 : 0;
-    std::atomic<int> toBeat{0};  // layers of at least 1 % in the best rigid, faithful card so far
+    std::atomic<int> ownBound{0};
+    std::atomic<int>& toBeat = layersToBeat ? *layersToBeat : ownBound;
     const auto runStart = [&](Start start) {
         RefinementResult r = runLoop(layers, layerParams, layoutParams, params, cancelled, start, toBeat);
-        const Score score = scoreOf(r, silhouette);
+        const CardMerit score = meritOf(r.layout, r.stability, r.failure, r.holds, silhouette);
         for (int seen = toBeat.load(); score.rigid && score.layers > seen && !toBeat.compare_exchange_weak(seen, score.layers);) {
         }
         r.log.insert(r.log.begin(), std::string("started from ") + startName(start));
@@ -777,7 +734,7 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
     };
     auto measured = std::async(std::launch::async, runStart, Start::Measured);
     auto strips = std::async(std::launch::async, runStart, Start::Strips);
-    std::vector<std::pair<RefinementResult, Score>> runs;
+    std::vector<std::pair<RefinementResult, CardMerit>> runs;
     runs.push_back(runStart(Start::PaperMerge));
     runs.push_back(runStart(Start::Lifted));
     runs.push_back(measured.get());
@@ -790,6 +747,43 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
     RefinementResult result = std::move(runs[best].first);
     result.log.insert(result.log.begin(), log.begin(), log.end());
     return result;
+}
+
+bool CardMerit::operator<(const CardMerit& o) const
+{
+    if (rigid != o.rigid) return !rigid;
+    if (chosen != o.chosen) return chosen < o.chosen;
+    if (layers != o.layers) return layers < o.layers;
+    if (distances != o.distances) return distances < o.distances;
+    if (agreement != o.agreement) return agreement < o.agreement;
+    // The repairs' order of cost to the picture: a strip hiding a layer costs more than a re-rank.
+    if (hiddenMm2 != o.hiddenMm2) return hiddenMm2 > o.hiddenMm2;
+    return depthError > o.depthError;
+}
+
+CardMerit meritOf(const SheetLayout& layout, const StabilityReport& stability, const std::string& failure,
+                  const std::vector<LayerHold>& holds, const Mask& silhouette)
+{
+    CardMerit s;
+    s.rigid = failure.empty() && stability.rigid && silhouetteIoU(layout, silhouette) >= kFaithfulIoU;
+    long total = 0;
+    for (const Layer& l : layout.layers.layers) total += l.pixelCount;
+    std::set<double> distances;
+    std::set<int> onSheet;
+    for (const Patch& p : layout.patches)
+        if (p.kind == PatchKind::Layer) onSheet.insert(p.layer);
+    for (const Layer& l : layout.layers.layers)
+        if (total > 0 && l.pixelCount * 100 >= total && onSheet.count(l.id)) {
+            ++s.layers;
+            distances.insert(l.distanceMm);
+        }
+    s.distances = static_cast<int>(distances.size());
+    for (const LayerHold& h : holds) {
+        s.chosen += h.chosen ? 1 : 0;
+        s.hiddenMm2 += h.hiddenMm2;
+        s.depthError += h.depthErrorMm;
+    }
+    return s;
 }
 
 double silhouetteIoU(const SheetLayout& layout, const Mask& silhouette)

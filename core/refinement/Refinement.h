@@ -8,6 +8,7 @@
 #include "layout/Layout.h"
 #include "stability/Stability.h"
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -75,8 +76,30 @@ int restingLayer(const LayerSet& set, int id);
 bool mayLift(const LayerSet& set, int id, const LayerParams& layerParams, const RefinementParams& params);
 
 /// The whole loop. `cancelled` (may be empty) is asked every round; true abandons the run.
+/// `layersToBeat` (may be null) is the count of layers of at least 1 % in the best rigid, faithful
+/// card seen so far, shared by several calls (the depth-band search): a start that merges below it
+/// is abandoned, and a better card raises it.
 RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
-                        const RefinementParams& params, const std::function<bool()>& cancelled = {});
+                        const RefinementParams& params, const std::function<bool()>& cancelled = {},
+                        std::atomic<int>* layersToBeat = nullptr);
+
+/// Below this silhouette IoU the card no longer reads as the model.
+inline constexpr double kFaithfulIoU = 0.85;
+
+/// How good a finished card is for its users, in the order they judge it: rigid and faithful first,
+/// then layers held as the user chose, layers of at least 1 % of the front view, distinct distances
+/// among them, depth agreement (filled by a caller that measured it), the least hidden area and the
+/// least depth error.
+struct CardMerit {
+    bool rigid = false;  ///< Rigid, and its front view still the model's (IoU ≥ kFaithfulIoU).
+    int chosen = 0;      ///< Layers held as the user chose: a choice outranks every other merit.
+    int layers = 0, distances = 0;
+    double agreement = 0;
+    double hiddenMm2 = 0, depthError = 0;
+    bool operator<(const CardMerit& o) const;
+};
+CardMerit meritOf(const SheetLayout& layout, const StabilityReport& stability, const std::string& failure,
+                  const std::vector<LayerHold>& holds, const Mask& silhouette);
 
 /// What holds each layer of `layout`, read from its folds and the linkage.
 std::vector<LayerHold> holdsOf(const SheetLayout& layout, const StabilityReport& stability);

@@ -97,6 +97,7 @@ ShapeResult runSteps(const ProjectionMaps& maps, const ShapeParams& params, cons
     r.shading = bilevelShading(maps, params.light, params.k);
     watch.lap(r.times, "shading");
     r.depth = depthMap(maps);
+    r.depthBandMm = params.depthBandMm;
     r.nearestMm = maps.nearestMm;
     r.farthestMm = maps.farthestMm;
     r.remappedDepth = remapDepth(r.depth, maps.coverage, params.alpha, params.beta);

@@ -24,6 +24,9 @@ struct ShapeParams {
     /// Segments whose depths span more than this (mm) are cut along iso-depth lines this far apart,
     /// so a smooth body that no edge closes still becomes layers; 0 keeps the thesis' segments.
     double depthBandMm = 0.0;
+    /// The pipeline cuts the segments at each band of autoDepthBandsMm() instead, makes each one's
+    /// card and keeps the best (pipeline/Stages.h); runShapeStage itself uses depthBandMm.
+    bool searchDepthBands = true;
 
     /// Throws ParameterError naming the first parameter outside its range.
     void validate() const;
@@ -58,6 +61,7 @@ struct ShapeResult {
     int pieceCount = 0;
     int survivingPieceCount = 0;  ///< Pieces left after erosion.
     LabelMap grownSegments;    ///< Survivors grown to fill the silhouette, before depth bands.
+    double depthBandMm = 0;    ///< The depth band the segments were cut with (0: the thesis' segments).
     LabelMap unmergedSegments; ///< After the depth bands (eroded and grown again), before merges.
     LabelMap segments;         ///< After the user's merges, labels 1..N.
     std::vector<Segment> segmentInfo;  ///< segmentInfo[i].label == i + 1.

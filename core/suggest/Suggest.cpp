@@ -96,9 +96,7 @@ CardResult runCandidate(const ProjectionMaps& projection, PipelineParams params,
     params.cancelled = [stop] { return stop.stop_requested(); };
     CardResult result;
     result.projection = projection;
-    runShapeStageOf(params, result);
-    if (stopIfCancelled(params, result)) return result;
-    runLayoutStage(params, result);
+    runShapeAndLayoutStages(params, result);
     return result;
 }
 
@@ -210,7 +208,9 @@ std::vector<SuggestionCandidate> suggestionCandidates(const PipelineParams& para
 {
     if (!search.explicitCandidates.empty()) return search.explicitCandidates;
     std::vector<SuggestionCandidate> out;
-    out.push_back({params.shape.light, params.shape.k, 0, params.layers.mode, params.layers.kappaMm});
+    // The caller's own band when fixed; with the automatic search, the thesis' segments.
+    const double band = params.shape.searchDepthBands ? 0 : params.shape.depthBandMm;
+    out.push_back({params.shape.light, params.shape.k, 0, params.layers.mode, params.layers.kappaMm, band});
     const double ks[] = {0.3, 0.4, 0.5, 0.6, 0.7};
     const double kappas[] = {4, 6, 8};
     const DepthMode modes[] = {DepthMode::Rank, DepthMode::LongestPath, DepthMode::Measured};
@@ -228,6 +228,7 @@ std::vector<SuggestionCandidate> suggestionCandidates(const PipelineParams& para
         c.turnDeg = turns[static_cast<int>(halton(i, 7) * 5)];
         c.kappaMm = kappas[static_cast<int>(halton(i, 11) * 3)];
         c.mode = modes[static_cast<int>(halton(i, 13) * 3)];
+        c.depthBandMm = band;
         out.push_back(c);
     }
     return out;
@@ -241,6 +242,8 @@ PipelineParams paramsOf(const PipelineParams& params, const SuggestionCandidate&
     p.shape.k = candidate.k;
     p.layers.mode = candidate.mode;
     p.layers.kappaMm = candidate.kappaMm;
+    p.shape.searchDepthBands = false;
+    p.shape.depthBandMm = candidate.depthBandMm;
     return p;
 }
 

@@ -24,6 +24,9 @@ struct SuggestionCandidate {
     double turnDeg = 0;            ///< Turn of the model about the card's vertical axis, added to rotationDeg.y.
     DepthMode mode = DepthMode::Rank;
     double kappaMm = 6;
+    /// One cut of the segments (ShapeParams::depthBandMm): the search makes one card per candidate,
+    /// so it does not run the pipeline's depth-band search inside each.
+    double depthBandMm = 0;
 };
 
 /// What a card is worth. `total` = scoreFormula (printed with the results).

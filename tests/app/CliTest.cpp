@@ -345,11 +345,12 @@ TEST(CliLayerEdits, BadValuesNameTheOption)
 TEST(CliLayerEdits, HoldLayerBuildsAChosenStripOrSaysWhyNot)
 {
     // At the default raster: a layer the program stands on a strip gets the strip the user asks
-    // for, 10 mm to the side; the report marks it chosen.
+    // for, 10 mm to the side; the report marks it chosen. The thesis' segments alone: the strip
+    // layer is the one of that card.
     const fs::path dir = freshDir("hold");
     const auto generate = [&](const std::string& name, const std::string& extra) {
         Generated g;
-        g.run = runCommand(cli() + " generate -o " + quoted((dir / (name + ".svg")).string()) + " --report "
+        g.run = runCommand(cli() + " generate --depth-band 0 -o " + quoted((dir / (name + ".svg")).string()) + " --report "
                            + quoted((dir / (name + ".json")).string()) + " " + extra);
         std::ifstream in(dir / (name + ".json"));
         if (in) g.report = nlohmann::json::parse(in);
@@ -487,4 +488,26 @@ TEST(Cli, BrokenMeshesFailWithTheirErrorNotACrash)
         EXPECT_TRUE(contains(r.output, "error: " + model.string() + ": ")) << r.output;
     }
     EXPECT_GE(files, 23u);
+}
+
+TEST(CliDepthBands, AutoIsTheDefaultAndTheReportSaysWhichCutWasKept)
+{
+    const Generated searched = generateBunny("bands-auto", "");
+    ASSERT_EQ(searched.run.exitCode, 0) << searched.run.output;
+    EXPECT_EQ(searched.report.at("parameters").at("depth-band-search"), "auto");
+    const double kept = searched.report.at("parameters").at("depth-band").get<double>();
+    const auto& log = searched.report.at("refinement");
+    ASSERT_FALSE(log.empty());
+    EXPECT_EQ(log.front().get<std::string>().rfind("segments cut ", 0), 0u) << log.front();
+    EXPECT_TRUE(contains(searched.run.output, "refinement: segments cut ")) << searched.run.output;
+    // The kept band, given by hand, makes the same card.
+    const Generated fixed = generateBunny("bands-fixed", "--depth-band " + std::to_string(kept));
+    ASSERT_EQ(fixed.run.exitCode, 0) << fixed.run.output;
+    EXPECT_EQ(fixed.report.at("parameters").at("depth-band-search"), "off");
+    EXPECT_EQ(fixed.report.at("layers").size(), searched.report.at("layers").size());
+    EXPECT_EQ(fixed.report.at("silhouette_iou"), searched.report.at("silhouette_iou"));
+    expectUsageErrors(cli() + " generate -o " + quoted((freshDir("bands-bad") / "card.svg").string()), {
+        {"--depth-band often", "--depth-band: \"often\" is neither auto nor a depth in mm"},
+        {"--depth-band -2", "--depth-band: -2 is outside [0, 1000]"},
+    });
 }

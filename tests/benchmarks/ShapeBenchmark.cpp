@@ -157,11 +157,13 @@ ORIGAMIC_SHAPE_BENCH(BM_DescribeSegments);
 ORIGAMIC_SHAPE_BENCH(BM_ShapeStage);
 ORIGAMIC_SHAPE_BENCH(BM_Whole);
 
-/// The whole pipeline of `origamic generate` (projection to a rigid layout, no file output).
-void BM_Pipeline(benchmark::State& state, const std::string& which)
+/// The whole pipeline of `origamic generate` (projection to a rigid layout, no file output): with
+/// the default depth-band search, and with the thesis' segments alone (`--depth-band 0`).
+void BM_Pipeline(benchmark::State& state, const std::string& which, bool searchBands)
 {
     PipelineParams params;
     params.card = squareView(static_cast<int>(state.range(0)));
+    params.shape.searchDepthBands = searchBands;
     std::size_t layers = 0;
     bool rigid = false;
     std::map<std::string, double> stageMs;  // summed over iterations; reported as a mean per run
@@ -177,7 +179,8 @@ void BM_Pipeline(benchmark::State& state, const std::string& which)
         state.counters[stage] = benchmark::Counter(ms / static_cast<double>(state.iterations()));
     state.SetLabel(which + ": " + std::to_string(layers) + " layers, " + (rigid ? "rigid" : "not rigid"));
 }
-BENCHMARK_CAPTURE(BM_Pipeline, bunny, std::string("bunny"))->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, bunny, std::string("bunny"), true)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, bunnyOneCut, std::string("bunny"), false)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 } // namespace
 } // namespace origamic

@@ -26,17 +26,17 @@ struct Model {
 
 std::vector<Model> models()
 {
-    return {{"bunny", sampleModel(), "+y,+z", 3},
-            {"cow", cgalMesh("cow.off"), "+y,+z", 1},
-            {"elephant", cgalMesh("elephant.off"), "+y,+z", 2},
+    return {{"bunny", sampleModel(), "+y,+z", 4},
+            {"cow", cgalMesh("cow.off"), "+y,+z", 4},
+            {"elephant", cgalMesh("elephant.off"), "+y,+z", 3},
             {"dino", cgalMesh("dino.off"), "+y,+x", 4},
             {"pig", cgalMesh("pig.off"), "+y,+z", 4},
             // Animals the refinement was not tuned for, which once ended with exit 3 (a piece of one
             // pixel that no fold held): the piece is cut off now (docs/results.md).
-            {"bull", cgalMesh("bull.off"), "+y,+x", 3},
-            {"diplodocus", cgalMesh("diplodocus.off"), "+y,+z", 1},
+            {"bull", cgalMesh("bull.off"), "+y,+x", 7},
+            {"diplodocus", cgalMesh("diplodocus.off"), "+y,+z", 2},
             // Exit 3 once: every layer rigid, but a connection and a loose piece of backdrop flapped.
-            {"elk", cgalMesh("elk.off"), "+y,+z", 3},
+            {"elk", cgalMesh("elk.off"), "+y,+z", 4},
             // An invalid SVG once: a cut met the central fold at a grazing angle and its fitted
             // curve crossed the fold line, joining a layer to the ground the fold parts.
             {"elkOtherSide", cgalMesh("elk.off"), "+y,+x", 3},

@@ -35,6 +35,7 @@ CardResult bunnyCard(double pxPerMm)
     const origamic::Scene scene = origamic::test::bunnySideScene();
     origamic::PipelineParams params;
     params.card.pxPerMm = pxPerMm;
+    params.shape.searchDepthBands = false;  // the thesis' segments alone: these views are checked on that card (DepthBandSearch tests the search)
     return origamic::generateCard(scene, params);
 }
 

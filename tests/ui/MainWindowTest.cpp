@@ -4,6 +4,7 @@
 // exactly, unsaved changes are not lost on close, autosave leaves a recovery copy, export works.
 
 #include "ImageChecks.h"
+#include "document/Parameters.h"
 #include "document/PipelineRunner.h"
 #include "document/StudioDocument.h"
 #include "graph/LayerGraphModel.h"
@@ -34,6 +35,7 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -91,6 +93,9 @@ private slots:
         QSettings().clear();
         QVERIFY(tmp.isValid());
         doc = new StudioDocument;
+        // The thesis' segments alone: these tests are about the window; DepthBandSearch and the
+        // stress session run the search.
+        doc->setParameter(*findParameter(QStringLiteral("depth-band")), 0);
         runner = new PipelineRunner;
         window = new MainWindow(doc, runner);
         window->setPrompt([this](const QString& title, const QString& text, QMessageBox::StandardButtons) {
@@ -122,6 +127,37 @@ private slots:
         const QImage shot = window->grab().toImage();
         QVERIFY(countNear(shot, ModelLightView::litColor(), 6) > 500);  // the VTK view drew the bunny
         saveShot(shot, QStringLiteral("main-window.png"));
+    }
+
+    void automaticDepthBandsShowEachBetterCardWhileTheSearchRuns()
+    {
+        auto* px = qobject_cast<QDoubleSpinBox*>(window->parametersPanel()->editorOf(QStringLiteral("px-per-mm")));
+        auto* band = qobject_cast<QDoubleSpinBox*>(window->parametersPanel()->editorOf(QStringLiteral("depth-band")));
+        QVERIFY(px && band);
+        const int undoBefore = doc->undoStack()->index();
+        px->setValue(2);  // quick: five cuts' cards are made
+        QVERIFY(waitForRun(*window));
+        int layoutsShown = 0;
+        const auto counting = connect(runner, &PipelineRunner::stageReady, this, [&](quint64, PipelineStage stage, const CardResultPtr&) {
+            layoutsShown += stage == PipelineStage::Layout ? 1 : 0;
+        });
+        band->setValue(band->minimum());
+        QCOMPARE(band->text(), QStringLiteral("Automatic"));
+        QVERIFY(doc->params().shape.searchDepthBands);
+        QVERIFY(waitForRun(*window));
+        disconnect(counting);
+        QVERIFY2(layoutsShown >= 2, "the first cut's card is shown before the search ends, then the best");
+        const CardResultPtr shown = window->shownResult();
+        QVERIFY(!shown->refinementLog.empty());
+        QVERIFY2(QString::fromStdString(shown->refinementLog.front()).startsWith(QStringLiteral("segments cut ")),
+                 shown->refinementLog.front().c_str());
+        bool timed = false;
+        for (const QLabel* label : window->statusBar()->findChildren<QLabel*>())
+            timed = timed || label->text().contains(QStringLiteral("all cuts tried"));
+        QVERIFY2(timed, "the status bar names the search's time");
+        while (doc->undoStack()->index() > undoBefore) doc->undoStack()->undo();
+        QVERIFY(!doc->params().shape.searchDepthBands);
+        QVERIFY(waitForRun(*window));
     }
 
     void parameterChangeRerunsAndUpdatesTheLayoutView()

@@ -91,7 +91,9 @@ private slots:
     void initTestCase()
     {
         const origamic::Scene scene = origamic::test::bunnySideScene();
-        card = origamic::generateCard(scene, origamic::PipelineParams{});
+        origamic::PipelineParams params;
+        params.shape.searchDepthBands = false;  // the thesis' segments alone: these views are checked on that card (DepthBandSearch tests the search)
+        card = origamic::generateCard(scene, params);
         QVERIFY2(card.rigid(), card.failure.c_str());
         view = new PopupPreview;
         gl = view->vtkWidget();

@@ -38,6 +38,7 @@ CardResult bunnyCard(double pxPerMm)
     origamic::PipelineParams params;
     params.maxRefinements = 20;
     params.card.pxPerMm = pxPerMm;
+    params.shape.searchDepthBands = false;  // the thesis' segments alone: these views are checked on that card (DepthBandSearch tests the search)
     return origamic::generateCard(scene, params);
 }
 

@@ -74,6 +74,7 @@ private slots:
     {
         const origamic::Scene scene = origamic::test::bunnySideScene();
         origamic::PipelineParams params;
+        params.shape.searchDepthBands = false;  // the thesis' segments alone: these views are checked on that card (DepthBandSearch tests the search)
         card = origamic::generateCard(scene, params);
         QVERIFY(card.shape.segmentInfo.size() >= 3);
         QVERIFY(!card.layout.folds.empty());

@@ -56,9 +56,14 @@ std::vector<ParameterInfo> makeTable()
          [](P& p, double v) { p.shape.erodePx = static_cast<int>(v); }},
         {"depth-band", QT_TRANSLATE_NOOP("Parameters", "Shape"), QT_TRANSLATE_NOOP("Parameters", "Depth bands"), "mm",
          QT_TRANSLATE_NOOP("Parameters",
-                           "Segments deeper than this are cut along lines of equal depth this far apart, so a smooth body no edge closes becomes layers; 0 keeps the thesis' segments."),
-         0, 100, 0.5, 1, S::Shape, [](const P& p) { return p.shape.depthBandMm; },
-         [](P& p, double v) { p.shape.depthBandMm = v; }},
+                           "Segments deeper than this are cut along lines of equal depth this far apart, so a smooth body no edge closes becomes layers; 0 keeps the thesis' segments. Automatic makes the card of the thesis' segments and of 6, 4, 2 and 1 mm bands and keeps the one with the most layers."),
+         -0.5, 100, 0.5, 1, S::Shape,
+         [](const P& p) { return p.shape.searchDepthBands ? -0.5 : p.shape.depthBandMm; },
+         [](P& p, double v) {
+             p.shape.searchDepthBands = v < 0;  // the minimum is "Automatic"
+             if (v >= 0) p.shape.depthBandMm = v;
+         },
+         nullptr, QT_TRANSLATE_NOOP("Parameters", "Automatic")},
         {"depth-mode", QT_TRANSLATE_NOOP("Parameters", "Layers"), QT_TRANSLATE_NOOP("Parameters", "Depth quantization"), "",
          QT_TRANSLATE_NOOP("Parameters",
                            "Rank: D' = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4). Measured depth: the model's own depth in steps of κ, neighbours in one step joined."),
@@ -151,6 +156,11 @@ QStringList translatedChoices(const ParameterInfo& info)
     QStringList choices;
     for (const char* const* c = info.choices; c && *c; ++c) choices << QCoreApplication::translate("Parameters", *c);
     return choices;
+}
+
+QString translatedSpecial(const ParameterInfo& info)
+{
+    return info.special ? QCoreApplication::translate("Parameters", info.special) : QString();
 }
 
 } // namespace origamic::ui

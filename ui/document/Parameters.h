@@ -24,6 +24,7 @@ struct ParameterInfo {
     double (*get)(const PipelineParams&);
     void (*set)(PipelineParams&, double);
     const char* const* choices = nullptr;  ///< Null-terminated source texts: a combo box whose index is the value.
+    const char* special = nullptr;  ///< Source text the spin box shows at the minimum instead of a number.
 };
 
 /// The table, in panel order.
@@ -35,5 +36,6 @@ QString translatedLabel(const ParameterInfo& info);
 QString translatedTooltip(const ParameterInfo& info);
 QString translatedGroup(const ParameterInfo& info);
 QStringList translatedChoices(const ParameterInfo& info);
+QString translatedSpecial(const ParameterInfo& info);  ///< Empty when the parameter has no special value.
 
 } // namespace origamic::ui

@@ -101,20 +101,36 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
             ready(PipelineStage::Projection);
             if (stale(generation)) return;
         }
+        PipelineParams params = input.params;
+        params.cancelled = [this, generation] { return stale(generation); };  // a newer edit stops the refinement
+        bool laidOut = false;
         if (from <= PipelineStage::Shape) {
             cacheShape_.reset();
             cacheLayout_.reset();
             input.params.validate();
-            runShapeStageOf(input.params, cache_);
+            // The depth-band search makes each cut's card to choose the segments: shape and layout at once.
+            laidOut = params.shape.searchDepthBands;
+            if (laidOut)
+                runShapeAndLayoutStages(params, cache_, [&](const CardResult& better) {
+                    // The best card so far is shown while finer cuts are tried: the window never waits for all.
+                    auto shown = std::make_shared<CardResult>(better);
+                    if (!shown->layout.sheet.empty()) shown->outline = std::make_shared<const CardOutline>(outlineOf(shown->layout));
+                    const std::shared_ptr<const CardResult> result = shown;
+                    post([this, generation, result] {
+                        if (generation != requested_.load()) return;
+                        emit stageReady(generation, PipelineStage::Shape, result);
+                        emit stageReady(generation, PipelineStage::Layout, result);
+                    });
+                });
+            else runShapeStageOf(input.params, cache_);
+            if (cache_.cancelled) return;
             cacheShape_ = rev.shape;
             ready(PipelineStage::Shape);
             if (stale(generation)) return;
         }
         cacheLayout_.reset();
         input.params.validate();
-        PipelineParams params = input.params;
-        params.cancelled = [this, generation] { return stale(generation); };  // a newer edit stops the refinement
-        runLayoutStage(params, cache_);
+        if (!laidOut) runLayoutStage(params, cache_);
         if (cache_.cancelled) return;
         // Fitting the cut curves is the largest part of drawing a card: done here, not on the GUI thread.
         if (!cache_.layout.sheet.empty()) {

@@ -80,6 +80,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent)
             row.spin->setKeyboardTracking(false);  // typing "12" is one edit, not "1" then "12"
             row.spin->setAccelerated(true);
             if (*info.unit) row.spin->setSuffix(QStringLiteral(" ") + QString::fromUtf8(info.unit));
+            if (info.special) row.spin->setSpecialValueText(translatedSpecial(info));
             connect(row.spin, &QDoubleSpinBox::valueChanged, this, [this, key = QString::fromLatin1(info.key)](double v) {
                 const Row& r = rows_.at(key);
                 edited(r, v / r.toShown);
@@ -130,8 +131,9 @@ QString ParametersPanel::resetTip(const Row& row) const
     const ParameterInfo& info = *row.info;
     const double value = info.get(PipelineParams{});
     return tr("Reset to the default, %1")
-        .arg(info.choices ? translatedChoices(info).value(static_cast<int>(value))
-                          : QString::number(value * row.toShown, 'g', 6));
+        .arg(info.choices                                  ? translatedChoices(info).value(static_cast<int>(value))
+             : info.special && value <= info.minimum ? translatedSpecial(info)
+                                                     : QString::number(value * row.toShown, 'g', 6));
 }
 
 void ParametersPanel::setLengthUnit(LengthUnit unit)

@@ -218,7 +218,8 @@ void SuggestionsPanel::applySuggestion(int row)
                                      std::pair{"depth-mode", s.candidate.mode == DepthMode::Rank          ? 0.0
                                                              : s.candidate.mode == DepthMode::LongestPath ? 1.0
                                                                                                           : 2.0},
-                                     std::pair{"kappa", s.candidate.kappaMm}}) {
+                                     std::pair{"kappa", s.candidate.kappaMm},
+                                     std::pair{"depth-band", s.candidate.depthBandMm}}) {
         const ParameterInfo* info = findParameter(QLatin1String(key));
         undo->push(new SetParameterCommand(doc_, *info, info->get(doc_->params()), value, 0));
     }

@@ -609,6 +609,7 @@ QString MainWindow::timingText() const
     for (const StageTime& t : shown_->times) {
         const QString stage = QString::fromStdString(t.stage);
         if (stage == QLatin1String("project")) add(tr("projection"), t.milliseconds);
+        else if (stage == QLatin1String("shape.band-search")) add(tr("all cuts tried"), t.milliseconds);
         else if (stage.startsWith(QLatin1String("shape."))) add(tr("shape"), t.milliseconds);
         else if (stage == QLatin1String("layers")) add(tr("layers"), t.milliseconds);
         else if (stage == QLatin1String("outline")) add(tr("cut curves"), t.milliseconds);

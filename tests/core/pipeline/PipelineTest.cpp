@@ -3,6 +3,7 @@
 #include "common/Error.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
+#include "pipeline/Stages.h"
 
 #include <gtest/gtest.h>
 
@@ -133,4 +134,67 @@ TEST(PipelineMemory, GenerateCardRefusesBeforeAllocatingAnything)
     params.card = {2000, 2000, 20};
     if (physicalMemoryBytes() >= pipelineMemoryBytes(params.card)) GTEST_SKIP() << "this machine could hold it";
     EXPECT_THROW(generateCard(Scene{}, params), ParameterError);
+}
+
+TEST(DepthBandSearch, KeepsTheBestOfTheCardsEachBandMakes)
+{
+    const Scene scene = bunny();
+    PipelineParams params = smallCard();
+    ASSERT_TRUE(params.shape.searchDepthBands) << "the search is the default";
+    const CardResult searched = generateCard(scene, params);
+    ASSERT_TRUE(searched.rigid()) << searched.failure;
+    const auto meritOfCard = [](const CardResult& c) {
+        CardMerit m = meritOf(c.layout, c.stability, c.failure, c.holds, c.projection.coverage);
+        m.agreement = c.depthAgreement;
+        return m;
+    };
+    const CardMerit kept = meritOfCard(searched);
+    bool madeByABand = false;
+    for (double band : autoDepthBandsMm()) {
+        PipelineParams fixed = params;
+        fixed.shape.searchDepthBands = false;
+        fixed.shape.depthBandMm = band;
+        const CardResult alone = generateCard(scene, fixed);
+        EXPECT_FALSE(kept < meritOfCard(alone)) << "the " << band << " mm band alone makes a better card";
+        if (band == searched.shape.depthBandMm) {
+            madeByABand = true;
+            EXPECT_EQ(searched.layout.sheet, alone.layout.sheet) << "the kept card is that band's card";
+            EXPECT_EQ(searched.shape.segments.pixels, alone.shape.segments.pixels);
+        }
+    }
+    EXPECT_TRUE(madeByABand) << searched.shape.depthBandMm << " mm is not a band of the search";
+    ASSERT_FALSE(searched.refinementLog.empty());
+    EXPECT_EQ(searched.refinementLog.front().rfind("segments cut ", 0), 0u) << searched.refinementLog.front();
+}
+
+TEST(DepthBandSearch, ShowsEachBetterCardWhileBandsRemain)
+{
+    const Scene scene = bunny();
+    PipelineParams params = smallCard();
+    CardResult result;
+    runProjectionStage(scene, params, result);
+    std::vector<CardMerit> shown;
+    runShapeAndLayoutStages(params, result, [&](const CardResult& better) {
+        EXPECT_FALSE(better.projection.coverage.empty()) << "a card shown has its projection";
+        CardMerit m = meritOf(better.layout, better.stability, better.failure, better.holds, better.projection.coverage);
+        m.agreement = better.depthAgreement;
+        if (!shown.empty()) {
+            EXPECT_TRUE(shown.back() < m) << "each card shown is better than the one before";
+        }
+        shown.push_back(m);
+    });
+    ASSERT_FALSE(shown.empty()) << "the thesis' segments' card comes first, before the bands";
+    CardMerit final = meritOf(result.layout, result.stability, result.failure, result.holds, result.projection.coverage);
+    final.agreement = result.depthAgreement;
+    EXPECT_FALSE(final < shown.back());
+}
+
+TEST(DepthBandSearch, AFixedBandIsNotSearched)
+{
+    PipelineParams params = smallCard();
+    params.shape.searchDepthBands = false;
+    params.shape.depthBandMm = 4;
+    const CardResult r = generateCard(bunny(), params);
+    EXPECT_EQ(r.shape.depthBandMm, 4);
+    for (const std::string& line : r.refinementLog) EXPECT_EQ(line.rfind("segments cut ", 0), std::string::npos) << line;
 }

@@ -94,6 +94,8 @@ void expectSameProject(const Project& a, const Project& b)
     const std::vector<double> pd = doubles(p), qd = doubles(q);
     for (std::size_t i = 0; i < pd.size(); ++i) expectSameBits(pd[i], qd[i], "parameter " + std::to_string(i));
     EXPECT_EQ(p.shape.erodePx, q.shape.erodePx);
+    expectSameBits(p.shape.depthBandMm, q.shape.depthBandMm, "depth band");
+    EXPECT_EQ(p.shape.searchDepthBands, q.shape.searchDepthBands);
     EXPECT_EQ(p.layers.mode, q.layers.mode);
     EXPECT_EQ(p.maxRefinements, q.maxRefinements);
     ASSERT_EQ(p.merges.size(), q.merges.size());
@@ -138,6 +140,8 @@ Project awkwardProject(const TempDir& dir)
     q.shape.cannyHigh = 0.7000000000000001;
     q.shape.cannyLow = 0.1 * 3;
     q.shape.erodePx = 7;
+    q.shape.depthBandMm = 2.5;
+    q.shape.searchDepthBands = false;  // not the default, so a reader that ignored it would show
     q.layers.mode = DepthMode::LongestPath;
     q.layers.kappaMm = 6.000000000000001;
     q.layout = {0.07, 1.1, 0.0, 2.5, 0.6000000000000001, 3.5, 4.25, 1.0 / 3.0};
@@ -212,6 +216,26 @@ std::vector<std::string> folderEntries(const std::filesystem::path& folder)
 }
 
 // ---- Round trip ----
+
+TEST(ProjectRoundTrip, ProjectsSavedBeforeTheBandSearchKeepTheirSegments)
+{
+    TempDir dir;
+    const auto old = editedProject(dir, "old.oaproj", [](json& j) {
+        j["params"]["shape"].erase("depth_band_search");
+        j["params"]["shape"]["depth_band_mm"] = 3;
+    });
+    const Project loaded = loadProject(old);
+    EXPECT_FALSE(loaded.params.shape.searchDepthBands) << "an older file was made with one cut";
+    EXPECT_EQ(loaded.params.shape.depthBandMm, 3);
+    EXPECT_TRUE(PipelineParams{}.shape.searchDepthBands) << "a new project searches";
+    const auto bad = editedProject(dir, "bad.oaproj", [](json& j) { j["params"]["shape"]["depth_band_search"] = "yes"; });
+    try {
+        loadProject(bad);
+        ADD_FAILURE() << "a string is not a boolean";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("/params/shape/depth_band_search"), std::string::npos) << e.what();
+    }
+}
 
 TEST(ProjectRoundTrip, EveryFieldComesBackBitExact)
 {

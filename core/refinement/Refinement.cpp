@@ -516,6 +516,13 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         mergeOrphans(layers, layerParams);
         for (std::size_t i = before; i < layers.notes.size(); ++i) result.log.push_back(layers.notes[i].message);
     }
+    // Merges only lose layers: a start with fewer than another start (or cut) kept cannot win.
+    if (largeLayerCount(layers) < toBeat.load()) {
+        result.layout = layoutCard(layers, layoutParams);
+        result.stability = result.initialStability = assessStability(result.layout);
+        result.failure = "abandoned: fewer layers left than another start kept";
+        return result;
+    }
     std::vector<Record> records(layers.layers.size());
     for (const Layer& l : layers.layers) {
         Record& r = records[static_cast<std::size_t>(l.id - 1)];

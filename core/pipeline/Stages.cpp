@@ -40,11 +40,21 @@ void clearLayout(CardResult& result)
     result.outline.reset();
 }
 
-std::string fmtBand(double mm)
+/// How the refinement log names a cut of the segments.
+std::string cutName(double bandMm)
 {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g mm", mm);
+    if (bandMm == 0) return "the thesis' segments";
+    char text[48];
+    std::snprintf(text, sizeof text, "%g mm depth bands", bandMm);
     return text;
+}
+
+/// `params` with the segments cut once, at `bandMm`.
+PipelineParams oneCut(PipelineParams params, double bandMm)
+{
+    params.shape.searchDepthBands = false;
+    params.shape.depthBandMm = bandMm;
+    return params;
 }
 
 std::string fmtAgreement(double rho)
@@ -121,14 +131,12 @@ void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
     std::vector<std::string> tried;
     std::vector<std::pair<std::string, std::vector<std::int32_t>>> cuts;  // each cut made so far, by name
     for (double band : autoDepthBandsMm()) {
-        PipelineParams p = unedited;
-        p.shape.searchDepthBands = false;
-        p.shape.depthBandMm = band;
+        const PipelineParams p = oneCut(unedited, band);
         CardResult card;
         card.projection = std::move(result.projection);  // each band only reads it; it goes back below
         card.times = result.times;
         runShapeStageOf(p, card);
-        const std::string cut = band == 0 ? std::string("the thesis' segments") : fmtBand(band) + " depth bands";
+        const std::string cut = cutName(band);
         // A model no band cuts further (one flat part) gives the same card again: not worth making.
         const auto same = std::find_if(cuts.begin(), cuts.end(), [&](const auto& c) { return c.second == card.shape.segments.pixels; });
         if (same != cuts.end()) {
@@ -150,7 +158,7 @@ void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
             tried.push_back(cut + ": " + std::to_string(merit.layers) + " layers of at least 1 % at "
                             + std::to_string(merit.distances) + " distances, depth agreement " + fmtAgreement(merit.agreement));
         else
-            tried.push_back(cut + ": " + (card.failure.rfind("abandoned", 0) == 0 ? "fewer layers than a cut before it"
+            tried.push_back(cut + ": " + (card.failure == kAbandonedFailure ? "fewer layers than a cut before it"
                                                                                 : "no rigid card that reads as the model"));
         if (!best || bestMerit < merit) {
             best = std::move(card);
@@ -166,14 +174,11 @@ void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
     result = std::move(*best);
     const double band = result.shape.depthBandMm;
     if (!params.edits.empty()) {
-        PipelineParams p = params;
-        p.shape.searchDepthBands = false;
-        p.shape.depthBandMm = band;
-        runLayoutStage(p, result);
+        runLayoutStage(oneCut(params, band), result);
         if (result.cancelled) return;
     }
     std::vector<std::string> log{"segments cut " + std::to_string(cuts.size()) + " ways, the best card kept ("
-                                 + (band == 0 ? std::string("the thesis' segments") : fmtBand(band) + " depth bands") + "):"};
+                                 + cutName(band) + "):"};
     for (const std::string& t : tried) log.push_back("  " + t);
     result.refinementLog.insert(result.refinementLog.begin(), log.begin(), log.end());
     clock.lap(result.times, "shape.band-search");

@@ -520,7 +520,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
     if (largeLayerCount(layers) < toBeat.load()) {
         result.layout = layoutCard(layers, layoutParams);
         result.stability = result.initialStability = assessStability(result.layout);
-        result.failure = "abandoned: fewer layers left than another start kept";
+        result.failure = kAbandonedFailure;
         return result;
     }
     std::vector<Record> records(layers.layers.size());
@@ -651,7 +651,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         best = Best{};
         // Merges only lose layers: once fewer are left than another start kept, this one cannot win.
         if (largeLayerCount(layers) < toBeat.load()) {
-            result.failure = "abandoned: fewer layers left than another start kept";
+            result.failure = kAbandonedFailure;
             return result;
         }
     }

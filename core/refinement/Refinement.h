@@ -79,6 +79,8 @@ bool mayLift(const LayerSet& set, int id, const LayerParams& layerParams, const 
 /// `layersToBeat` (may be null) is the count of layers of at least 1 % in the best rigid, faithful
 /// card seen so far, shared by several calls (the depth-band search): a start that merges below it
 /// is abandoned, and a better card raises it.
+/// RefinementResult::failure of a run stopped by `layersToBeat`: it could not win.
+inline constexpr char kAbandonedFailure[] = "abandoned: fewer layers left than another start kept";
 RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
                         const RefinementParams& params, const std::function<bool()>& cancelled = {},
                         std::atomic<int>* layersToBeat = nullptr);

@@ -3,6 +3,7 @@
 
 #include "mesh/Mesh.h"
 #include "mesh/Placement.h"
+#include "pipeline/Pipeline.h"
 
 #include <utility>
 
@@ -16,6 +17,15 @@ inline Scene bunnySideScene()
     model.placement.orientation.front = Axis::PosZ;
     scene.models.push_back(std::move(model));
     return scene;
+}
+
+/// Default parameters with the thesis' segments alone (no depth-band search): the views' fixtures
+/// name layers of that card, and the search is tested on its own (DepthBandSearch).
+inline PipelineParams oneCutParams()
+{
+    PipelineParams params;
+    params.shape.searchDepthBands = false;
+    return params;
 }
 
 } // namespace origamic::test

@@ -163,9 +163,8 @@ private slots:
     {
         qRegisterMetaType<origamic::GraphEdit>();
         const origamic::Scene scene = origamic::test::bunnySideScene();
-        origamic::PipelineParams params;
+        origamic::PipelineParams params = origamic::test::oneCutParams();
         params.maxRefinements = 20;
-        params.shape.searchDepthBands = false;  // the thesis' segments alone: these views are checked on that card (DepthBandSearch tests the search)
         bunny = origamic::generateCard(scene, params);
         QVERIFY(bunny.initialLayers.layers.size() >= 3);
         // A richer graph for the pictures: the elephant's first layout, before any refinement,

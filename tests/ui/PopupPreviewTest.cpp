@@ -91,8 +91,7 @@ private slots:
     void initTestCase()
     {
         const origamic::Scene scene = origamic::test::bunnySideScene();
-        origamic::PipelineParams params;
-        params.shape.searchDepthBands = false;  // the thesis' segments alone: these views are checked on that card (DepthBandSearch tests the search)
+        origamic::PipelineParams params = origamic::test::oneCutParams();
         card = origamic::generateCard(scene, params);
         QVERIFY2(card.rigid(), card.failure.c_str());
         view = new PopupPreview;

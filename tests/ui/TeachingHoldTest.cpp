@@ -35,10 +35,9 @@ namespace {
 CardResult bunnyCard(double pxPerMm)
 {
     const origamic::Scene scene = origamic::test::bunnySideScene();
-    origamic::PipelineParams params;
+    origamic::PipelineParams params = origamic::test::oneCutParams();
     params.maxRefinements = 20;
     params.card.pxPerMm = pxPerMm;
-    params.shape.searchDepthBands = false;  // the thesis' segments alone: these views are checked on that card (DepthBandSearch tests the search)
     return origamic::generateCard(scene, params);
 }
 

@@ -73,8 +73,7 @@ private slots:
     void initTestCase()
     {
         const origamic::Scene scene = origamic::test::bunnySideScene();
-        origamic::PipelineParams params;
-        params.shape.searchDepthBands = false;  // the thesis' segments alone: these views are checked on that card (DepthBandSearch tests the search)
+        origamic::PipelineParams params = origamic::test::oneCutParams();
         card = origamic::generateCard(scene, params);
         QVERIFY(card.shape.segmentInfo.size() >= 3);
         QVERIFY(!card.layout.folds.empty());

@@ -12,8 +12,10 @@
 
 #include <algorithm>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QImage>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QTest>
@@ -180,10 +182,16 @@ private slots:
         QVERIFY(play);
         play->click();
         QVERIFY(view->playing());
+        // A failed check below must not leave the card playing into the next test.
+        const auto stop = qScopeGuard([this] { view->setPlaying(false); view->setAngle(90); });
         const double start = view->angle();
+        QElapsedTimer clock;
+        clock.start();
         QTest::qWait(400); // the event loop runs: the timer moves the card meanwhile
-        const double later = view->angle();
-        QVERIFY2(std::abs(later - start) > 5, qPrintable(QStringLiteral("%1 → %2").arg(start).arg(later)));
+        // The speed is per second, not per frame: a loaded machine's few frames still move it.
+        QTRY_VERIFY_WITH_TIMEOUT(std::abs(view->angle() - start) > 5, 5000);
+        QVERIFY2(std::abs(view->angle() - start) <= clock.elapsed() * 0.06 + 15 + 1e-9,
+                 qPrintable(QStringLiteral("%1° → %2° in %3 ms").arg(start).arg(view->angle()).arg(clock.elapsed())));
         play->click();
         QVERIFY(!view->playing());
         const double stopped = view->angle();
@@ -249,10 +257,9 @@ private slots:
         QTest::qWait(120);
         settle();
         const QImage a = gl->grabScene();
-        QTest::qWait(200);
-        const QImage b = gl->grabScene();
         QVERIFY(countShades(a, {PopupPreview::motionColour()}).matching > 200);
-        QVERIFY2(differingPixels(a, b) > 100, "the highlighted patch does not move");
+        // Waited for, not slept on: a loaded machine draws fewer frames, the patch still moves.
+        QTRY_VERIFY2_WITH_TIMEOUT(differingPixels(a, gl->grabScene()) > 100, "the highlighted patch does not move", 5000);
         saveShot(a, "popup-preview-motion.png");
         view->showMotion({});
         QVERIFY(view->motionPatches().empty());
@@ -326,10 +333,8 @@ private slots:
         QTest::qWait(100);
         settle();
         const QImage a = gl->grabScene();
-        QTest::qWait(250);
-        const QImage b = gl->grabScene();
         QVERIFY(countShades(a, {PopupPreview::motionColour()}).matching > 500);
-        QVERIFY2(differingPixels(a, b) > 200, qPrintable(QString::number(differingPixels(a, b))));
+        QTRY_VERIFY2_WITH_TIMEOUT(differingPixels(a, gl->grabScene()) > 200, "the sliding layers do not move", 5000);
         saveShot(a, "popup-preview-sliding.png");
         view->showMotion({});
         view->setCard(card);

@@ -174,8 +174,7 @@ class TeachingHoldTest : public QObject {
                 const auto moving = panel.linkageDiagram()->movingPatches();
                 QVERIFY2(std::find(moving.begin(), moving.end(), v.chainBar) != moving.end(), qPrintable(why));
                 QVERIFY2(panel.motionCaption().contains("Without its repair it moves"), qPrintable(panel.motionCaption()));
-                QTest::qWait(90);
-                QVERIFY(panel.linkageDiagram()->displacementMm() > 0.1);
+                QTRY_VERIFY_WITH_TIMEOUT(panel.linkageDiagram()->displacementMm() > 0.1, 5000);
                 ++motions;
             }
         }

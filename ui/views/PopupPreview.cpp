@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QElapsedTimer>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -50,7 +51,8 @@ namespace ex = exportdetail;
 constexpr double kDegPerPixel = 0.4;     // orbit speed of a left drag
 constexpr double kZoomPerNotch = 1.12;   // one wheel notch
 constexpr int kFrameMs = 33;             // animation timer, ~30 frames a second
-constexpr double kPlayDegPerFrame = 2.0; // 0° → 180° in about three seconds
+constexpr double kPlayDegPerMs = 0.06;   // 0° → 180° in three seconds, however slowly frames come
+constexpr double kPlayMaxStepDeg = 15;   // after a stall the card steps, it does not jump shut
 constexpr double kWiggleRadPerFrame = 0.28;
 constexpr double kWiggleMm = 4;      // largest displacement of a wiggled patch
 constexpr int kSliderSteps = 10;     // slider ticks per degree
@@ -130,6 +132,7 @@ struct PopupPreview::Private {
     QDoubleSpinBox* spin = nullptr;
     QPushButton* play = nullptr;
     QTimer playTimer, wiggleTimer;
+    QElapsedTimer playClock;
 
     SheetLayout layout;
     LinkageResult linkage;
@@ -469,7 +472,8 @@ PopupPreview::PopupPreview(QWidget* parent) : QWidget(parent), d(std::make_uniqu
 
     d->playTimer.setInterval(kFrameMs);
     connect(&d->playTimer, &QTimer::timeout, this, [this] {
-        double next = d->angleDeg + d->playDirection * kPlayDegPerFrame;
+        const double step = std::min(double(d->playClock.restart()) * kPlayDegPerMs, kPlayMaxStepDeg);
+        double next = d->angleDeg + d->playDirection * step;
         if (next >= 180 || next <= 0) {
             next = std::clamp(next, 0.0, 180.0);
             d->playDirection = -d->playDirection;
@@ -603,6 +607,7 @@ void PopupPreview::setPlaying(bool on)
     if (on) {
         if (d->angleDeg >= 180) d->playDirection = -1;
         if (d->angleDeg <= 0) d->playDirection = 1;
+        d->playClock.start();
         d->playTimer.start();
     } else {
         d->playTimer.stop();

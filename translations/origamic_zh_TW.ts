@@ -181,12 +181,17 @@ Commands:
         <location filename="../app/cli/GenerateCommand.cpp" line="+47"/>
         <location line="+19"/>
         <location line="+10"/>
-        <location line="+217"/>
+        <location line="+222"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：應為 %2，實際為「%3」</translation>
     </message>
     <message>
-        <location line="-67"/>
+        <location line="-94"/>
+        <source>--depth-mode: expected auto, rank, longest-path or measured, got &quot;%1&quot;</source>
+        <translation>--depth-mode：應為 auto、rank、longest-path 或 measured，實際收到「%1」</translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>Usage: origamic generate [MODEL] [options] -o card.svg [--pdf F] [--dxf F] [--png F] [--report F.json]
 Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
 
@@ -199,8 +204,9 @@ Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).
     <message>
         <location line="+3"/>
         <source>Layers and layout (thesis sections 4.2 and 5):
-  --depth-mode MODE     rank (thesis eq. 4.4), longest-path (paper eq. 4) or measured
-                        (the model&apos;s own depth in steps of kappa) (default rank)
+  --depth-mode MODE     rank (thesis eq. 4.4), longest-path (paper eq. 4), measured
+                        (the model&apos;s own depth in steps of kappa), or auto: the card is
+                        made in rank and in longest-path and the better kept (default auto)
   --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)
   --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)
   --min-connection MM   narrowest connection width in mm (default 3)
@@ -223,8 +229,9 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 3 no rigid card could be made (nothing but the report is written).
 </source>
         <translation>圖層與展開圖（學位論文第 4.2 節與第 5 節）：
-  --depth-mode MODE     rank（學位論文的式 4.4）、longest-path（論文的式 4）或 measured
-                        （依模型本身的深度，以 kappa 為步長）（預設 rank）
+  --depth-mode MODE     rank（學位論文的式 4.4）、longest-path（論文的式 4）、measured
+                        （依模型本身的深度，以 kappa 為步長），或 auto：分別用 rank 與
+                        longest-path 產生卡片，保留較好的一張（預設 auto）
   --kappa K             相鄰圖層之間的深度間距，單位 mm（kappa，即 delta-d）（預設 6）
   --epsilon E           水平連接的最大侵蝕分數，式 5.5（預設 0.6）
   --min-connection MM   連接的最小寬度，單位 mm（預設 3）
@@ -248,7 +255,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 </translation>
     </message>
     <message>
-        <location line="+75"/>
+        <location line="+76"/>
         <source>no output file given (-o card.svg)</source>
         <translation>未指定輸出檔案（-o card.svg）</translation>
     </message>
@@ -319,12 +326,12 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <translation>剛性</translation>
     </message>
     <message>
-        <location line="-273"/>
+        <location line="-278"/>
         <source>%1: &quot;%2&quot; is not a way to hold a layer (shelf, strip, rank, merge or auto)</source>
         <translation>%1：“%2”不是支撐圖層的方式（shelf、strip、rank、merge 或 auto）</translation>
     </message>
     <message>
-        <location line="+108"/>
+        <location line="+110"/>
         <source>%1: cannot read %2</source>
         <translation>%1：無法讀取 %2</translation>
     </message>
@@ -334,12 +341,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <translation>%1：%2 不是 origamic suggest 寫出的建議</translation>
     </message>
     <message>
-        <location line="+14"/>
-        <source>--depth-mode: expected rank, longest-path or measured, got &quot;%1&quot;</source>
-        <translation>--depth-mode：應為 rank、longest-path 或 measured，實際收到「%1」</translation>
-    </message>
-    <message>
-        <location line="+52"/>
+        <location line="+69"/>
         <source>Layer edits (card points in mm: x right of the centre line, y above the ground;
 repeatable, applied in the order given, before the refinement):
   --move-layer X,Y:RANK       move the layer under X,Y to depth rank RANK (0 = frontmost)
@@ -501,7 +503,7 @@ repeatable, applied in the order given, before the refinement):
         <translation>實測深度</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <location line="+4"/>
         <location line="+5"/>
         <source>Card</source>
@@ -619,28 +621,29 @@ repeatable, applied in the order given, before the refinement):
         <translation>深度跨度超過此值的區塊沿相隔此距離的等深線切開，使沒有邊緣圍住的平滑形體也能分成圖層；0 保留學位論文的區塊。「自動」分別用學位論文的區塊和 6、4、2、1 mm 的深度帶做卡片，保留圖層最多的一張。</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="-46"/>
+        <location line="+54"/>
         <source>Automatic</source>
         <translation>自動</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+9"/>
+        <location line="+13"/>
         <source>Layers</source>
         <translation>圖層</translation>
     </message>
     <message>
-        <location line="-9"/>
+        <location line="-13"/>
         <source>Depth quantization</source>
         <translation>深度量化</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Rank: D&apos; = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4). Measured depth: the model&apos;s own depth in steps of κ, neighbours in one step joined.</source>
-        <translation>排序：D&apos; = D_L0 + κ·i（學位論文的式 4.4）。最長路徑：沿圖層圖計算 D = D_G + kΔd（論文的式 4）。實測深度：依模型本身的深度以 κ 為步長，同一步長內的相鄰圖層合併。</translation>
+        <source>Rank: D&apos; = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4). Measured depth: the model&apos;s own depth in steps of κ, neighbours in one step joined. Automatic makes the card with rank and with longest path and keeps the better one.</source>
+        <translation>排序：D&apos; = D_L0 + κ·i（學位論文的式 4.4）。最長路徑：沿圖層圖計算 D = D_G + kΔd（論文的式 4）。實測深度：依模型本身的深度以 κ 為步長，同一步長內的相鄰圖層合併。自動：分別用排序與最長路徑產生卡片，保留較好的一張。</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+12"/>
         <source>Depth step κ / Δd</source>
         <translation>深度間距 κ / Δd</translation>
     </message>
@@ -2802,7 +2805,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::PopupPreview</name>
     <message>
-        <location filename="../ui/views/PopupPreview.cpp" line="+438"/>
+        <location filename="../ui/views/PopupPreview.cpp" line="+441"/>
         <source>Drag to orbit, scroll to zoom.</source>
         <translation>拖曳可環繞旋轉視角，捲動滾輪可縮放。</translation>
     </message>
@@ -2818,12 +2821,12 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+161"/>
+        <location line="+163"/>
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location line="-158"/>
+        <location line="-160"/>
         <source>Open and close the card</source>
         <translation>反覆打開與闔上卡片</translation>
     </message>
@@ -2833,7 +2836,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>打開角度：</translation>
     </message>
     <message>
-        <location line="+155"/>
+        <location line="+157"/>
         <source>Pause</source>
         <translation>暫停</translation>
     </message>

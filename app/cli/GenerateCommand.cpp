@@ -130,10 +130,11 @@ ReportContext reportContextOf(const CardResult& card, const PipelineParams& para
                           {"card-width", params.card.widthMm},
                           {"card-height", params.card.heightMm},
                           {"px-per-mm", params.card.pxPerMm}};
+    // The quantization the card was made in: the one the search kept, or the one asked for.
+    const DepthMode mode = card.initialLayers.layers.empty() ? params.layers.mode : card.initialLayers.mode;
     context.textParameters = {{"depth-band-search", params.shape.searchDepthBands ? "auto" : "off"},
-                              {"depth-mode", params.layers.mode == DepthMode::Rank       ? "rank"
-                                             : params.layers.mode == DepthMode::Measured ? "measured"
-                                                                                         : "longest-path"},
+                              {"depth-mode", depthModeName(mode)},
+                              {"depth-mode-search", params.layers.searchDepthModes ? "auto" : "off"},
                               {"light", std::to_string(params.shape.light.x) + "," + std::to_string(params.shape.light.y)
                                             + "," + std::to_string(params.shape.light.z)}};
     context.silhouetteIoU = card.silhouetteIoU;
@@ -160,7 +161,8 @@ QStringList generateArguments(const Placement& placement, const PipelineParams& 
     a << QStringLiteral("--canny-high") << n(params.shape.cannyHigh) << QStringLiteral("--canny-low") << n(params.shape.cannyLow);
     a << QStringLiteral("--erode") << QString::number(params.shape.erodePx);
     a << QStringLiteral("--depth-band") << (params.shape.searchDepthBands ? QStringLiteral("auto") : n(params.shape.depthBandMm));
-    a << QStringLiteral("--depth-mode") << QLatin1String(depthModeName(params.layers.mode));
+    a << QStringLiteral("--depth-mode")
+      << (params.layers.searchDepthModes ? QStringLiteral("auto") : QLatin1String(depthModeName(params.layers.mode)));
     a << QStringLiteral("--kappa") << n(params.layers.kappaMm);
     a << QStringLiteral("--epsilon") << n(params.layout.epsilon);
     a << QStringLiteral("--min-connection") << n(params.layout.minConnectionMm);
@@ -194,10 +196,12 @@ bool GenerateCommand::parseLayoutOption(Arguments& args, const QString& t, Pipel
 {
     if (t == QLatin1String("--depth-mode")) {
         const QString v = args.value(t);
-        if (v == QLatin1String("rank")) params.layers.mode = DepthMode::Rank;
+        params.layers.searchDepthModes = v == QLatin1String("auto");
+        if (v == QLatin1String("auto")) params.layers.mode = DepthMode::Rank;
+        else if (v == QLatin1String("rank")) params.layers.mode = DepthMode::Rank;
         else if (v == QLatin1String("longest-path")) params.layers.mode = DepthMode::LongestPath;
         else if (v == QLatin1String("measured")) params.layers.mode = DepthMode::Measured;
-        else throw UsageError(tr("--depth-mode: expected rank, longest-path or measured, got \"%1\"").arg(v));
+        else throw UsageError(tr("--depth-mode: expected auto, rank, longest-path or measured, got \"%1\"").arg(v));
     } else if (t == QLatin1String("--kappa")) params.layers.kappaMm = Arguments::parseNumber(t, args.value(t), 0.5, 100);
     else if (t == QLatin1String("--epsilon")) params.layout.epsilon = Arguments::parseNumber(t, args.value(t), 0, 1000);
     else if (t == QLatin1String("--min-connection"))
@@ -227,8 +231,9 @@ QString GenerateCommand::help()
               "Makes a rigid 90-degree pop-up card from MODEL (default: the bundled bunny).\n\n")
         + shapeOptionsHelp()
         + tr("Layers and layout (thesis sections 4.2 and 5):\n"
-             "  --depth-mode MODE     rank (thesis eq. 4.4), longest-path (paper eq. 4) or measured\n"
-             "                        (the model's own depth in steps of kappa) (default rank)\n"
+             "  --depth-mode MODE     rank (thesis eq. 4.4), longest-path (paper eq. 4), measured\n"
+             "                        (the model's own depth in steps of kappa), or auto: the card is\n"
+             "                        made in rank and in longest-path and the better kept (default auto)\n"
              "  --kappa K             depth step between layers in mm (kappa, or delta-d) (default 6)\n"
              "  --epsilon E           largest erosion score of a horizontal connection, eq. 5.5 (default 0.6)\n"
              "  --min-connection MM   narrowest connection width in mm (default 3)\n"

@@ -19,6 +19,11 @@
 
 namespace origamic {
 
+const char* depthModeName(DepthMode mode)
+{
+    return mode == DepthMode::Rank ? "rank" : mode == DepthMode::Measured ? "measured" : "longest-path";
+}
+
 void LayerParams::validate() const
 {
     if (!std::isfinite(kappaMm) || kappaMm < 0.5 || kappaMm > 100) {

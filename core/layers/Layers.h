@@ -22,6 +22,8 @@ enum class DepthMode {
                   ///< any shallower neighbour so neighbours never share a plane.
 };
 
+const char* depthModeName(DepthMode mode);  ///< "rank", "longest-path", "measured" (the CLI's words).
+
 /// What buildLayers does with a layer that touches no ground and has no shallower neighbour.
 enum class OrphanRule {
     Keep,   ///< Keep it: the refinement (core/refinement) repairs it before it merges anything.
@@ -30,6 +32,9 @@ enum class OrphanRule {
 
 struct LayerParams {
     DepthMode mode = DepthMode::Rank;
+    /// The pipeline makes the card in each of autoDepthModes() and keeps the best (pipeline/Stages.h);
+    /// buildLayers itself uses `mode`.
+    bool searchDepthModes = true;
     double kappaMm = 6;  ///< κ (rank form) or Δd (longest-path form): the step between depth ranks, mm.
     OrphanRule orphans = OrphanRule::Keep;
     void validate() const;  ///< Throws ParameterError ("--kappa").

@@ -57,11 +57,70 @@ PipelineParams oneCut(PipelineParams params, double bandMm)
     return params;
 }
 
+/// `params` with the layers quantized once, in `mode`.
+PipelineParams oneMode(PipelineParams params, DepthMode mode)
+{
+    params.layers.searchDepthModes = false;
+    params.layers.mode = mode;
+    return params;
+}
+
 std::string fmtAgreement(double rho)
 {
     char text[32];
     std::snprintf(text, sizeof text, "%.2f", rho);
     return text;
+}
+
+/// A finished card's merit, its depth agreement filled.
+CardMerit meritOfCard(const CardResult& card, const Mask& coverage)
+{
+    CardMerit merit = meritOf(card.layout, card.stability, card.failure, card.holds, coverage);
+    merit.agreement = card.depthAgreement;
+    return merit;
+}
+
+/// After one try of a search the projection it borrowed goes back to `result`. A cancelled try
+/// becomes the result (true: the search stops); otherwise `merit` is the try's.
+bool takeBack(CardResult& card, CardResult& result, CardMerit& merit)
+{
+    result.projection = std::move(card.projection);
+    if (card.cancelled) {
+        card.projection = std::move(result.projection);
+        result = std::move(card);
+        return true;
+    }
+    merit = meritOfCard(card, result.projection.coverage);
+    return false;
+}
+
+/// What one try of a search gave, for the refinement log.
+std::string whatItGave(const CardMerit& merit, const std::string& failure)
+{
+    if (merit.rigid)
+        return std::to_string(merit.layers) + " layers of at least 1 % at " + std::to_string(merit.distances)
+            + " distances, depth agreement " + fmtAgreement(merit.agreement);
+    return failure == kAbandonedFailure ? "fewer layers than a card before it" : "no rigid card that reads as the model";
+}
+
+/// runLayoutStage in params.layers.mode alone.
+void layOutOnce(const PipelineParams& params, CardResult& result, std::atomic<int>* layersToBeat)
+{
+    dropTimesFrom(result.times, PipelineStage::Layout);
+    clearLayout(result);
+    Stopwatch clock;
+    result.initialLayers = buildLayers(result.shape, params.card, params.layers, params.edits);
+    clock.lap(result.times, "layers");
+    if (result.initialLayers.layers.empty()) {
+        result.failure = "the model is not visible on the card; check its orientation, rotation and scale";
+        return;
+    }
+    if (stopIfCancelled(params, result)) return;
+    refineUntilRigid(result.initialLayers, params, result, layersToBeat);
+    clock.lap(result.times, "layout+refinement");
+    if (result.cancelled) return;
+    result.silhouetteIoU = silhouetteIoU(result.layout, result.projection.coverage);
+    result.depthAgreement = depthAgreement(result.layout, result.projection);
 }
 
 } // namespace
@@ -87,21 +146,50 @@ void runShapeStageOf(const PipelineParams& params, CardResult& result)
 
 void runLayoutStage(const PipelineParams& params, CardResult& result, std::atomic<int>* layersToBeat)
 {
-    dropTimesFrom(result.times, PipelineStage::Layout);
-    clearLayout(result);
-    Stopwatch clock;
-    result.initialLayers = buildLayers(result.shape, params.card, params.layers, params.edits);
-    clock.lap(result.times, "layers");
-    if (result.initialLayers.layers.empty()) {
-        result.failure = "the model is not visible on the card; check its orientation, rotation and scale";
+    if (!params.layers.searchDepthModes) {
+        layOutOnce(params, result, layersToBeat);
         return;
     }
-    if (stopIfCancelled(params, result)) return;
-    refineUntilRigid(result.initialLayers, params, result, layersToBeat);
-    clock.lap(result.times, "layout+refinement");
-    if (result.cancelled) return;
-    result.silhouetteIoU = silhouetteIoU(result.layout, result.projection.coverage);
-    result.depthAgreement = depthAgreement(result.layout, result.projection);
+    // Layer edits name layers of the card made without them: the mode is chosen first, then edited.
+    PipelineParams unedited = params;
+    unedited.edits.clear();
+    std::optional<CardResult> best;
+    CardMerit bestMerit;
+    std::vector<std::string> tried;
+    std::atomic<int> ownBound{0};  // a mode that merges below the other's layers cannot win
+    std::atomic<int>* toBeat = layersToBeat ? layersToBeat : &ownBound;
+    for (DepthMode mode : autoDepthModes()) {
+        CardResult card;
+        card.projection = std::move(result.projection);  // each mode only reads it; it goes back below
+        card.shape = result.shape;
+        card.times = result.times;
+        layOutOnce(oneMode(unedited, mode), card, toBeat);
+        CardMerit merit;
+        if (takeBack(card, result, merit)) return;
+        tried.push_back(std::string("  ") + depthModeName(mode) + ": " + whatItGave(merit, card.failure));
+        if (!best || bestMerit < merit) {
+            best = std::move(card);
+            bestMerit = merit;
+        }
+    }
+    best->projection = std::move(result.projection);
+    result = std::move(*best);
+    const DepthMode mode = result.initialLayers.mode;
+    if (!params.edits.empty()) {
+        layOutOnce(oneMode(params, mode), result, nullptr);
+        if (result.cancelled) return;
+    }
+    tried.insert(tried.begin(), "layers quantized " + std::to_string(autoDepthModes().size()) + " ways, the best card kept ("
+                                    + depthModeName(mode) + "):");
+    result.refinementLog.insert(result.refinementLog.begin(), tried.begin(), tried.end());
+}
+
+const std::vector<DepthMode>& autoDepthModes()
+{
+    // The thesis' ranks first; the paper's longest path can leave on one plane layers the ranks pull
+    // apart, and hold more. Measured depth is the user's choice: a re-rank can turn its order over.
+    static const std::vector<DepthMode> modes{DepthMode::Rank, DepthMode::LongestPath};
+    return modes;
 }
 
 const std::vector<double>& autoDepthBandsMm()
@@ -146,20 +234,10 @@ void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
         }
         cuts.emplace_back(cut, card.shape.segments.pixels);
         if (!stopIfCancelled(p, card)) runLayoutStage(p, card, &toBeat);
-        result.projection = std::move(card.projection);
-        if (card.cancelled) {
-            card.projection = std::move(result.projection);
-            result = std::move(card);
-            return;
-        }
-        CardMerit merit = meritOf(card.layout, card.stability, card.failure, card.holds, result.projection.coverage);
-        merit.agreement = card.depthAgreement;
-        if (merit.rigid)
-            tried.push_back(cut + ": " + std::to_string(merit.layers) + " layers of at least 1 % at "
-                            + std::to_string(merit.distances) + " distances, depth agreement " + fmtAgreement(merit.agreement));
-        else
-            tried.push_back(cut + ": " + (card.failure == kAbandonedFailure ? "fewer layers than a cut before it"
-                                                                                : "no rigid card that reads as the model"));
+        CardMerit merit;
+        if (takeBack(card, result, merit)) return;
+        tried.push_back(cut + (params.layers.searchDepthModes ? ", " + std::string(depthModeName(card.initialLayers.mode)) : "")
+                        + ": " + whatItGave(merit, card.failure));
         if (!best || bestMerit < merit) {
             best = std::move(card);
             bestMerit = merit;
@@ -174,11 +252,13 @@ void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
     result = std::move(*best);
     const double band = result.shape.depthBandMm;
     if (!params.edits.empty()) {
-        runLayoutStage(oneCut(params, band), result);
+        runLayoutStage(oneMode(oneCut(params, band), result.initialLayers.mode), result);
         if (result.cancelled) return;
     }
     std::vector<std::string> log{"segments cut " + std::to_string(cuts.size()) + " ways, the best card kept ("
-                                 + cutName(band) + "):"};
+                                 + cutName(band)
+                                 + (params.layers.searchDepthModes ? ", " + std::string(depthModeName(result.initialLayers.mode)) : "")
+                                 + "):"};
     for (const std::string& t : tried) log.push_back("  " + t);
     result.refinementLog.insert(result.refinementLog.begin(), log.begin(), log.end());
     clock.lap(result.times, "shape.band-search");

@@ -20,9 +20,13 @@ void runLayoutStage(const PipelineParams& params, CardResult& result, std::atomi
 /// The depth bands the automatic search tries, in the order tried: the thesis' segments first.
 const std::vector<double>& autoDepthBandsMm();
 
+/// The depth quantizations the automatic search tries, in the order tried.
+const std::vector<DepthMode>& autoDepthModes();
+
 /// runShapeStageOf then runLayoutStage. With params.shape.searchDepthBands, the segments are cut at
-/// each of autoDepthBandsMm(), each cut's card is made, and the best (CardMerit, agreement measured)
-/// is kept whole: its shape, layers and layout; the refinement log says what each band gave.
+/// each of autoDepthBandsMm(); with params.layers.searchDepthModes, each cut's layers are quantized
+/// in each of autoDepthModes(). Each such card is made, and the best (CardMerit, agreement measured)
+/// is kept whole: its shape, layers and layout; the refinement log says what each try gave.
 /// Layer edits (params.edits) name layers of the card made without them, so the band is chosen
 /// without them and the edits are then applied to that band's layers.
 /// `improved` (may be empty) gets each card better than those before it while bands remain, so a

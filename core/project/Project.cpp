@@ -122,11 +122,6 @@ std::string hex64(std::uint64_t v)
 
 // ---- Names of enumerations in the file ----
 
-const char* depthModeName(DepthMode m)
-{
-    return m == DepthMode::Rank ? "rank" : m == DepthMode::Measured ? "measured" : "longest-path";
-}
-
 const char* editKindName(GraphEdit::Kind k)
 {
     switch (k) {
@@ -304,7 +299,10 @@ json toJson(const Project& project)
                          {"remove_from_card", e.removeFromCard}});
     j["params"] = {{"card", card},
                    {"shape", shape},
-                   {"layers", {{"depth_mode", depthModeName(p.layers.mode)}, {"kappa_mm", p.layers.kappaMm}}},
+                   {"layers",
+                    {{"depth_mode", depthModeName(p.layers.mode)},
+                     {"depth_mode_search", p.layers.searchDepthModes},
+                     {"kappa_mm", p.layers.kappaMm}}},
                    {"layout", layout},
                    {"max_refinements", p.maxRefinements},
                    {"refinement",
@@ -566,6 +564,8 @@ PipelineParams readParams(const Reader& r, const json& top)
     else if (mode == "longest-path") p.layers.mode = DepthMode::LongestPath;
     else if (mode == "measured") p.layers.mode = DepthMode::Measured;
     else r.fail(at + "/layers/depth_mode", "\"" + mode + "\" is not a depth mode (rank, longest-path or measured)");
+    // Projects saved before the search keep the quantization they were made with.
+    p.layers.searchDepthModes = layers.contains("depth_mode_search") && r.boolean(layers, at + "/layers", "depth_mode_search");
     p.layers.kappaMm = r.number(layers, at + "/layers", "kappa_mm");
 
     const json& layout = r.object(params, at, "layout");

@@ -244,6 +244,7 @@ PipelineParams paramsOf(const PipelineParams& params, const SuggestionCandidate&
     p.layers.kappaMm = candidate.kappaMm;
     p.shape.searchDepthBands = false;
     p.shape.depthBandMm = candidate.depthBandMm;
+    p.layers.searchDepthModes = false;  // each candidate names its quantization
     return p;
 }
 
@@ -252,11 +253,6 @@ Placement placementOf(const Placement& placement, const SuggestionCandidate& can
     Placement p = placement;
     p.rotationDeg.y += candidate.turnDeg;
     return p;
-}
-
-const char* depthModeName(DepthMode mode)
-{
-    return mode == DepthMode::Rank ? "rank" : mode == DepthMode::Measured ? "measured" : "longest-path";
 }
 
 SuggestionSet suggest(const Scene& scene, const PipelineParams& params, const SuggestionSearch& search)

@@ -97,6 +97,5 @@ Placement placementOf(const Placement& placement, const SuggestionCandidate& can
 /// parameters. A stopped search returns what was finished, with `cancelled`.
 SuggestionSet suggest(const Scene& scene, const PipelineParams& params, const SuggestionSearch& search);
 
-const char* depthModeName(DepthMode mode);  ///< "rank", "longest-path", "measured" (the CLI's words).
 
 } // namespace origamic

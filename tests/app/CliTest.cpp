@@ -490,6 +490,29 @@ TEST(Cli, BrokenMeshesFailWithTheirErrorNotACrash)
     EXPECT_GE(files, 23u);
 }
 
+TEST(CliDepthModes, AutoIsTheDefaultAndTheReportSaysWhichModeWasKept)
+{
+    const Generated searched = generateBunny("modes-auto", "--depth-band 0");
+    ASSERT_EQ(searched.run.exitCode, 0) << searched.run.output;
+    const auto& parameters = searched.report.at("parameters");
+    EXPECT_EQ(parameters.at("depth-mode-search"), "auto");
+    const std::string kept = parameters.at("depth-mode").get<std::string>();
+    EXPECT_TRUE(kept == "rank" || kept == "longest-path") << kept;
+    const auto& log = searched.report.at("refinement");
+    ASSERT_FALSE(log.empty());
+    EXPECT_EQ(log.front().get<std::string>(), "layers quantized 2 ways, the best card kept (" + kept + "):");
+    // The kept mode, given by hand, makes the same card.
+    const Generated fixed = generateBunny("modes-fixed", "--depth-band 0 --depth-mode " + kept);
+    ASSERT_EQ(fixed.run.exitCode, 0) << fixed.run.output;
+    EXPECT_EQ(fixed.report.at("parameters").at("depth-mode-search"), "off");
+    EXPECT_EQ(fixed.report.at("parameters").at("depth-mode"), kept);
+    EXPECT_EQ(fixed.report.at("layers").size(), searched.report.at("layers").size());
+    EXPECT_EQ(fixed.report.at("silhouette_iou"), searched.report.at("silhouette_iou"));
+    expectUsageErrors(cli() + " generate -o " + quoted((freshDir("modes-bad") / "card.svg").string()), {
+        {"--depth-mode often", "--depth-mode: expected auto, rank, longest-path or measured, got \"often\""},
+    });
+}
+
 TEST(CliDepthBands, AutoIsTheDefaultAndTheReportSaysWhichCutWasKept)
 {
     const Generated searched = generateBunny("bands-auto", "");

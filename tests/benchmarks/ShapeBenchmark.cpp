@@ -164,6 +164,7 @@ void BM_Pipeline(benchmark::State& state, const std::string& which, bool searchB
     PipelineParams params;
     params.card = squareView(static_cast<int>(state.range(0)));
     params.shape.searchDepthBands = searchBands;
+    params.layers.searchDepthModes = searchBands;
     std::size_t layers = 0;
     bool rigid = false;
     std::map<std::string, double> stageMs;  // summed over iterations; reported as a mean per run

@@ -28,7 +28,7 @@ std::vector<Model> models()
 {
     return {{"bunny", sampleModel(), "+y,+z", 4},
             {"cow", cgalMesh("cow.off"), "+y,+z", 4},
-            {"elephant", cgalMesh("elephant.off"), "+y,+z", 3},
+            {"elephant", cgalMesh("elephant.off"), "+y,+z", 4},
             {"dino", cgalMesh("dino.off"), "+y,+x", 4},
             {"pig", cgalMesh("pig.off"), "+y,+z", 4},
             // Animals the refinement was not tuned for, which once ended with exit 3 (a piece of one

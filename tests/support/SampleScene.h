@@ -19,12 +19,13 @@ inline Scene bunnySideScene()
     return scene;
 }
 
-/// Default parameters with the thesis' segments alone (no depth-band search): the views' fixtures
-/// name layers of that card, and the search is tested on its own (DepthBandSearch).
+/// Default parameters with the thesis' segments alone in the thesis' ranks (no search): the views'
+/// fixtures name layers of that card, and the search is tested on its own (DepthBandSearch).
 inline PipelineParams oneCutParams()
 {
     PipelineParams params;
     params.shape.searchDepthBands = false;
+    params.layers.searchDepthModes = false;
     return params;
 }
 

@@ -22,6 +22,7 @@
 #include "window/Studio.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QContextMenuEvent>
 #include <QDockWidget>
 #include <QMenu>
@@ -93,9 +94,10 @@ private slots:
         QSettings().clear();
         QVERIFY(tmp.isValid());
         doc = new StudioDocument;
-        // The thesis' segments alone: these tests are about the window; DepthBandSearch and the
-        // stress session run the search.
+        // The thesis' segments alone, in the thesis' ranks: these tests are about the window;
+        // DepthBandSearch, DepthModeSearch and the stress session run the searches.
         doc->setParameter(*findParameter(QStringLiteral("depth-band")), 0);
+        doc->setParameter(*findParameter(QStringLiteral("depth-mode")), 0);
         runner = new PipelineRunner;
         window = new MainWindow(doc, runner);
         window->setPrompt([this](const QString& title, const QString& text, QMessageBox::StandardButtons) {
@@ -157,6 +159,30 @@ private slots:
         QVERIFY2(timed, "the status bar names the search's time");
         while (doc->undoStack()->index() > undoBefore) doc->undoStack()->undo();
         QVERIFY(!doc->params().shape.searchDepthBands);
+        QVERIFY(waitForRun(*window));
+    }
+
+    void automaticDepthQuantizationKeepsTheBetterModesCard()
+    {
+        auto* mode = qobject_cast<QComboBox*>(window->parametersPanel()->editorOf(QStringLiteral("depth-mode")));
+        QVERIFY(mode);
+        QCOMPARE(mode->count(), 4);
+        QCOMPARE(mode->itemText(3), QStringLiteral("Automatic"));
+        QCOMPARE(mode->currentIndex(), 0);  // init chose Rank; a new document starts at Automatic
+        QVERIFY(PipelineParams{}.layers.searchDepthModes);
+        const int undoBefore = doc->undoStack()->index();
+        mode->setCurrentIndex(3);
+        emit mode->activated(3);  // as a user's pick does
+        QVERIFY(doc->params().layers.searchDepthModes);
+        QVERIFY(waitForRun(*window));
+        const CardResultPtr shown = window->shownResult();
+        QVERIFY(shown && !shown->refinementLog.empty());
+        const QString first = QString::fromStdString(shown->refinementLog.front());
+        QVERIFY2(first.startsWith(QStringLiteral("layers quantized 2 ways, the best card kept (")), qPrintable(first));
+        QVERIFY2(first.contains(QLatin1String(depthModeName(shown->initialLayers.mode))), qPrintable(first));
+        while (doc->undoStack()->index() > undoBefore) doc->undoStack()->undo();
+        QVERIFY(!doc->params().layers.searchDepthModes);
+        QCOMPARE(mode->currentIndex(), 0);
         QVERIFY(waitForRun(*window));
     }
 

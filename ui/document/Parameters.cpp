@@ -9,7 +9,8 @@ namespace {
 // Each choice is its own message, so a translation (or the pseudo locale) cannot merge or split them.
 const char* const depthModeChoices[] = {QT_TRANSLATE_NOOP("Parameters", "Rank"),
                                         QT_TRANSLATE_NOOP("Parameters", "Longest path"),
-                                        QT_TRANSLATE_NOOP("Parameters", "Measured depth"), nullptr};
+                                        QT_TRANSLATE_NOOP("Parameters", "Measured depth"),
+                                        QT_TRANSLATE_NOOP("Parameters", "Automatic"), nullptr};
 
 // Ranges follow the core's validate() functions, narrowed where a wider value makes no sense on paper.
 std::vector<ParameterInfo> makeTable()
@@ -66,11 +67,15 @@ std::vector<ParameterInfo> makeTable()
          nullptr, QT_TRANSLATE_NOOP("Parameters", "Automatic")},
         {"depth-mode", QT_TRANSLATE_NOOP("Parameters", "Layers"), QT_TRANSLATE_NOOP("Parameters", "Depth quantization"), "",
          QT_TRANSLATE_NOOP("Parameters",
-                           "Rank: D' = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4). Measured depth: the model's own depth in steps of κ, neighbours in one step joined."),
-         0, 2, 1, 0, S::Layout,
-         [](const P& p) { return p.layers.mode == DepthMode::Rank ? 0.0 : p.layers.mode == DepthMode::LongestPath ? 1.0 : 2.0; },
+                           "Rank: D' = D_L0 + κ·i (thesis eq. 4.4). Longest path: D = D_G + kΔd along the layer graph (paper eq. 4). Measured depth: the model's own depth in steps of κ, neighbours in one step joined. Automatic makes the card with rank and with longest path and keeps the better one."),
+         0, 3, 1, 0, S::Layout,
+         [](const P& p) {
+             if (p.layers.searchDepthModes) return 3.0;  // the last choice is "Automatic"
+             return p.layers.mode == DepthMode::Rank ? 0.0 : p.layers.mode == DepthMode::LongestPath ? 1.0 : 2.0;
+         },
          [](P& p, double v) {
-             p.layers.mode = v < 0.5 ? DepthMode::Rank : v < 1.5 ? DepthMode::LongestPath : DepthMode::Measured;
+             p.layers.searchDepthModes = v >= 2.5;
+             p.layers.mode = v < 0.5 || v >= 2.5 ? DepthMode::Rank : v < 1.5 ? DepthMode::LongestPath : DepthMode::Measured;
          },
          depthModeChoices},
         {"kappa", QT_TRANSLATE_NOOP("Parameters", "Layers"), QT_TRANSLATE_NOOP("Parameters", "Depth step κ / Δd"), "mm",

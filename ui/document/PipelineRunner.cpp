@@ -108,8 +108,8 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
             cacheShape_.reset();
             cacheLayout_.reset();
             input.params.validate();
-            // The depth-band search makes each cut's card to choose the segments: shape and layout at once.
-            laidOut = params.shape.searchDepthBands;
+            // The search makes each cut's card to choose the segments: shape and layout at once.
+            laidOut = params.shape.searchDepthBands || params.layers.searchDepthModes;
             if (laidOut)
                 runShapeAndLayoutStages(params, cache_, [&](const CardResult& better) {
                     // The best card so far is shown while finer cuts are tried: the window never waits for all.

@@ -136,6 +136,18 @@ TEST(PipelineMemory, GenerateCardRefusesBeforeAllocatingAnything)
     EXPECT_THROW(generateCard(Scene{}, params), ParameterError);
 }
 
+namespace {
+
+/// A card's merit as the searches judge it, its depth agreement filled.
+CardMerit meritOfCard(const CardResult& c)
+{
+    CardMerit m = meritOf(c.layout, c.stability, c.failure, c.holds, c.projection.coverage);
+    m.agreement = c.depthAgreement;
+    return m;
+}
+
+} // namespace
+
 TEST(DepthBandSearch, KeepsTheBestOfTheCardsEachBandMakes)
 {
     const Scene scene = bunny();
@@ -143,11 +155,6 @@ TEST(DepthBandSearch, KeepsTheBestOfTheCardsEachBandMakes)
     ASSERT_TRUE(params.shape.searchDepthBands) << "the search is the default";
     const CardResult searched = generateCard(scene, params);
     ASSERT_TRUE(searched.rigid()) << searched.failure;
-    const auto meritOfCard = [](const CardResult& c) {
-        CardMerit m = meritOf(c.layout, c.stability, c.failure, c.holds, c.projection.coverage);
-        m.agreement = c.depthAgreement;
-        return m;
-    };
     const CardMerit kept = meritOfCard(searched);
     bool madeByABand = false;
     for (double band : autoDepthBandsMm()) {
@@ -176,17 +183,65 @@ TEST(DepthBandSearch, ShowsEachBetterCardWhileBandsRemain)
     std::vector<CardMerit> shown;
     runShapeAndLayoutStages(params, result, [&](const CardResult& better) {
         EXPECT_FALSE(better.projection.coverage.empty()) << "a card shown has its projection";
-        CardMerit m = meritOf(better.layout, better.stability, better.failure, better.holds, better.projection.coverage);
-        m.agreement = better.depthAgreement;
+        const CardMerit m = meritOfCard(better);
         if (!shown.empty()) {
             EXPECT_TRUE(shown.back() < m) << "each card shown is better than the one before";
         }
         shown.push_back(m);
     });
     ASSERT_FALSE(shown.empty()) << "the thesis' segments' card comes first, before the bands";
-    CardMerit final = meritOf(result.layout, result.stability, result.failure, result.holds, result.projection.coverage);
-    final.agreement = result.depthAgreement;
+    const CardMerit final = meritOfCard(result);
     EXPECT_FALSE(final < shown.back());
+}
+
+TEST(DepthModeSearch, KeepsTheBetterOfRankAndLongestPath)
+{
+    const Scene scene = bunny();
+    PipelineParams params = smallCard();
+    params.shape.searchDepthBands = false;
+    ASSERT_TRUE(params.layers.searchDepthModes) << "the search is the default";
+    const CardResult searched = generateCard(scene, params);
+    ASSERT_TRUE(searched.rigid()) << searched.failure;
+    const CardMerit kept = meritOfCard(searched);
+    bool madeByAMode = false;
+    for (DepthMode mode : autoDepthModes()) {
+        PipelineParams fixed = params;
+        fixed.layers.searchDepthModes = false;
+        fixed.layers.mode = mode;
+        const CardResult alone = generateCard(scene, fixed);
+        EXPECT_FALSE(kept < meritOfCard(alone)) << depthModeName(mode) << " alone makes a better card";
+        if (mode == searched.initialLayers.mode) {
+            madeByAMode = true;
+            EXPECT_EQ(searched.layout.sheet, alone.layout.sheet) << "the kept card is that mode's card";
+        }
+    }
+    EXPECT_TRUE(madeByAMode) << depthModeName(searched.initialLayers.mode) << " is not a mode of the search";
+    ASSERT_GE(searched.refinementLog.size(), 3u);
+    EXPECT_EQ(searched.refinementLog.front().rfind("layers quantized 2 ways, the best card kept (", 0), 0u)
+        << searched.refinementLog.front();
+    EXPECT_EQ(searched.refinementLog[1].rfind("  rank: ", 0), 0u) << searched.refinementLog[1];
+    EXPECT_EQ(searched.refinementLog[2].rfind("  longest-path: ", 0), 0u) << searched.refinementLog[2];
+}
+
+TEST(DepthModeSearch, LayerEditsApplyInTheModeChosenWithoutThem)
+{
+    const Scene scene = bunny();
+    PipelineParams params = smallCard();
+    params.shape.searchDepthBands = false;
+    const CardResult plain = generateCard(scene, params);
+    ASSERT_TRUE(plain.rigid()) << plain.failure;
+    ASSERT_GE(plain.initialLayers.layers.size(), 2u);
+    // Deleting the smallest layer: the card is made again in the mode the search kept.
+    const Layer* smallest = &plain.initialLayers.layers.front();
+    for (const Layer& l : plain.initialLayers.layers)
+        if (l.pixelCount < smallest->pixelCount) smallest = &l;
+    GraphEdit del;
+    del.kind = GraphEdit::Kind::Delete;
+    del.anchorMm = smallest->anchorMm;
+    params.edits.push_back(del);
+    const CardResult edited = generateCard(scene, params);
+    EXPECT_EQ(edited.initialLayers.mode, plain.initialLayers.mode);
+    EXPECT_EQ(edited.initialLayers.layers.size() + 1, plain.initialLayers.layers.size());
 }
 
 TEST(DepthBandSearch, AFixedBandIsNotSearched)

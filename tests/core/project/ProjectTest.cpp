@@ -97,6 +97,7 @@ void expectSameProject(const Project& a, const Project& b)
     expectSameBits(p.shape.depthBandMm, q.shape.depthBandMm, "depth band");
     EXPECT_EQ(p.shape.searchDepthBands, q.shape.searchDepthBands);
     EXPECT_EQ(p.layers.mode, q.layers.mode);
+    EXPECT_EQ(p.layers.searchDepthModes, q.layers.searchDepthModes);
     EXPECT_EQ(p.maxRefinements, q.maxRefinements);
     ASSERT_EQ(p.merges.size(), q.merges.size());
     for (std::size_t g = 0; g < p.merges.size(); ++g) {
@@ -143,6 +144,7 @@ Project awkwardProject(const TempDir& dir)
     q.shape.depthBandMm = 2.5;
     q.shape.searchDepthBands = false;  // not the default, so a reader that ignored it would show
     q.layers.mode = DepthMode::LongestPath;
+    q.layers.searchDepthModes = false;  // not the default either
     q.layers.kappaMm = 6.000000000000001;
     q.layout = {0.07, 1.1, 0.0, 2.5, 0.6000000000000001, 3.5, 4.25, 1.0 / 3.0};
     q.maxRefinements = 17;
@@ -234,6 +236,26 @@ TEST(ProjectRoundTrip, ProjectsSavedBeforeTheBandSearchKeepTheirSegments)
         ADD_FAILURE() << "a string is not a boolean";
     } catch (const std::exception& e) {
         EXPECT_NE(std::string(e.what()).find("/params/shape/depth_band_search"), std::string::npos) << e.what();
+    }
+}
+
+TEST(ProjectRoundTrip, ProjectsSavedBeforeTheModeSearchKeepTheirQuantization)
+{
+    TempDir dir;
+    const auto old = editedProject(dir, "old.oaproj", [](json& j) {
+        j["params"]["layers"].erase("depth_mode_search");
+        j["params"]["layers"]["depth_mode"] = "longest-path";
+    });
+    const Project loaded = loadProject(old);
+    EXPECT_FALSE(loaded.params.layers.searchDepthModes) << "an older file was made in one mode";
+    EXPECT_EQ(loaded.params.layers.mode, DepthMode::LongestPath);
+    EXPECT_TRUE(PipelineParams{}.layers.searchDepthModes) << "a new project searches";
+    const auto bad = editedProject(dir, "bad.oaproj", [](json& j) { j["params"]["layers"]["depth_mode_search"] = 1; });
+    try {
+        loadProject(bad);
+        ADD_FAILURE() << "a number is not a boolean";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("/params/layers/depth_mode_search"), std::string::npos) << e.what();
     }
 }
 

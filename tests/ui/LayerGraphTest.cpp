@@ -22,6 +22,9 @@
 #include <QDir>
 #include <QMenu>
 #include <QMouseEvent>
+#include <QPainter>
+#include <QApplication>
+#include <QContextMenuEvent>
 #include <QPushButton>
 #include <QSet>
 #include <QSignalSpy>
@@ -641,6 +644,60 @@ private slots:
         QCOMPARE(origamic::ui::lengthText(25.4, origamic::ui::LengthUnit::Inches), QStringLiteral("1.00 in"));
         QCOMPARE(origamic::ui::areaText(645.16, origamic::ui::LengthUnit::Inches), QStringLiteral("1.00 in²"));
         QCOMPARE(origamic::ui::areaText(289.4, origamic::ui::LengthUnit::Millimetres), QStringLiteral("289 mm²"));
+    }
+
+    void holdMenuPictureShowsTheRepairsOffered()
+    {
+        // The picture of "Hold this layer" open on a real card's node, as a right click shows it.
+        LayerGraphView view;
+        view.resize(1000, 560);
+        view.setCard(bunny);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        view.fitToGraph();
+        const LayerGraphModel& model = *view.model();
+        int node = 0;
+        for (int id = 1; id <= model.layerCount() && !node; ++id)
+            if (!model.node(id)->restsOn.empty() && model.holdByStrip(id)) node = id;
+        QVERIFY2(node, "no layer of the bunny rests on another and could take a strip");
+        view.selectLayer(node);
+        QStringList offered;
+        QImage shot;
+        QTimer::singleShot(0, [&] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu) return;
+            QMenu* hold = nullptr;
+            for (QAction* a : menu->actions())
+                if (a->menu() && a->text() == LayerGraphView::tr("Hold this layer")) {
+                    hold = a->menu();
+                    menu->setActiveAction(a);
+                }
+            if (hold) {
+                hold->popup(menu->geometry().topRight() + QPoint(-4, menu->actionGeometry(menu->activeAction()).top()));
+                QTest::qWait(50);
+                for (QAction* h : hold->actions())
+                    if (!h->isSeparator()) offered << h->text();
+                shot = view.grab().toImage();
+                QPainter p(&shot);
+                // Drawn where a wide screen shows them: the submenu right of its item.
+                const QPoint menuAt = view.mapFromGlobal(menu->geometry().topLeft());
+                p.drawImage(menuAt, menu->grab().toImage());
+                p.drawImage(menuAt + QPoint(menu->width() - 4, menu->actionGeometry(menu->activeAction()).top()),
+                            hold->grab().toImage());
+                hold->close();
+            }
+            menu->close();
+        });
+        const QPoint at = view.mapFromScene(view.nodeCentre(node));
+        QContextMenuEvent ev(QContextMenuEvent::Mouse, at, view.viewport()->mapToGlobal(at));
+        QApplication::sendEvent(view.viewport(), &ev);
+        QVERIFY(!shot.isNull());
+        QVERIFY2(offered.contains(LayerGraphView::tr("Add a support strip here")), qPrintable(offered.join(" | ")));
+        QVERIFY(offered.contains(LayerGraphView::tr("Leave it to the program")));
+        QVERIFY(offered.contains(LayerGraphView::tr("Merge into")));
+        const QString shelf = LayerGraphView::tr("Stand on %1's shelf").arg(model.nodeName(model.node(node)->restsOn.front()));
+        QVERIFY2(offered.contains(shelf), qPrintable(offered.join(" | ")));
+        saveShot(shot, QStringLiteral("layer-graph-hold-menu.png"));
     }
 
     void dragHintsColourEveryRankByRigidity()

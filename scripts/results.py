@@ -130,7 +130,9 @@ if archive.exists():
                               f"| {s['iou']:.3f} | {fmt_depth(s['depth'])} | {check or 'no SVG (exit 3)'} |")
 
 # Opt-in: depth bands in the shape stage and the measured depth quantization.
-band_configs = [("default (`--depth-band auto`)", []), ("`--depth-band 0`", ["--depth-band", "0"]),
+band_configs = [("default (`--depth-band auto --depth-mode auto`)", []),
+                ("`--depth-mode rank` (the default before the mode search)", ["--depth-mode", "rank"]),
+                ("`--depth-band 0`", ["--depth-band", "0"]),
                 ("`--depth-band 4`", ["--depth-band", "4"]), ("`--depth-band 1`", ["--depth-band", "1"]),
                 ("`--depth-band 6 --depth-mode measured`", ["--depth-band", "6", "--depth-mode", "measured"])]
 band_models = list(models)
@@ -181,8 +183,9 @@ doc = ["# Results on real meshes", "",
        "model's silhouette (target ≥ 0.85). *Depth agreement* is the Spearman rank correlation, over the",
        "front view's pixels, of the model's distance in front of the backdrop and the card's (target ≥ 0.5).",
        "*Layers ≥ 1 %* counts the layers of at least 1 % of the card's front view (the issue's target is",
-       "4 at 3 distinct distances). The default cuts the segments five ways and keeps the best card",
-       "(*Depth bands and measured depth* below).", "",
+       "4 at 3 distinct distances). The default cuts the segments five ways, quantizes each cut's layers",
+       "two ways (the thesis' ranks and the paper's longest path) and keeps the best card (*Depth bands",
+       "and measured depth* below).", "",
        f"Machine: {cpu}, {platform.machine()}, 2 cores; load average {os.getloadavg()[0]:.1f} when this ran.", "",
        "**How the refinement keeps layers** (`core/refinement`). Layers that the thesis' §4.2.2 would merge",
        "before any layout are kept. Slivers under `--min-layer-area` (5 mm²) join a neighbour. The loop then",
@@ -249,8 +252,14 @@ doc += ["## Depth bands and measured depth", "",
         "distances, and depth agreement before hidden area and depth error). A cut whose refinement",
         "merges below the layers of the best card so far is abandoned there, and a cut with the same",
         "segments as an earlier one is not made again. The report's refinement log says what each cut",
-        "gave. The price is time: the bands' refinements are several times the thesis' segments' one",
-        "(the `shape.band-search` time in the report; `docs/performance.md`).", ""]
+        "gave. Each cut's layers are also quantized two ways (`--depth-mode auto`): in the thesis' ranks",
+        "(eq. 4.4), which give every layer a distance of its own, and along the paper's longest path",
+        "(eq. 4), which leaves side by side on one plane layers that no path orders; the better card is",
+        "kept by the same measure, rank first. The elephant is the model it changes: 4 layers at 3",
+        "distances and depth agreement 0.54 in the longest path, against 3 layers and 0.22 in ranks.",
+        "The price is time: the bands' refinements are several times the thesis' segments' one, and the",
+        "second quantization about doubles it (the `shape.band-search` time in the report;",
+        "`docs/performance.md`).", ""]
 doc += ["## The light decides the layers", "",
         "Layers of at least 1 % of the front view with `--light X,Y,Z` (the direction towards the light in",
         "card space) and every other parameter at its default. The studio's light handle is the first thing",

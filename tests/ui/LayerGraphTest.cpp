@@ -185,6 +185,7 @@ private slots:
         richParams.shape.cannyHigh = 0.1;
         richParams.shape.cannyLow = 0.04;
         richParams.layers.mode = origamic::DepthMode::LongestPath;
+        richParams.layers.searchDepthModes = false;
         elephant = origamic::generateCard(rich, richParams);
         QVERIFY(elephant.initialLayers.layers.size() >= 5);
     }

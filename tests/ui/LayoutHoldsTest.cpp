@@ -244,6 +244,32 @@ private slots:
             QVERIFY(!box.intersects(view.mapFromScene(m.region.boundingRect()).boundingRect()));
     }
 
+    void inASmallViewTheLegendFoldsAwayUntilAsked()
+    {
+        // A laptop's narrow centre column: the open legend would cover the card's layers.
+        LayoutView small;
+        small.resize(360, 420);
+        small.setCard(card);
+        small.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&small));
+        QVERIFY2(!small.legend()->isVisible(), "the legend covers the card instead of folding to its button");
+        QVERIFY(small.legendButton()->isVisible());
+        QVERIFY(!small.legendButton()->isChecked());
+        // Asked for, it shows, and a resize no longer folds it: the user's choice stands.
+        small.legendButton()->click();
+        QVERIFY(small.legend()->isVisible());
+        small.resize(350, 410);
+        QTest::qWait(20);
+        QVERIFY(small.legend()->isVisible());
+        // In a large view the legend opens by itself, clear of the card.
+        LayoutView large;
+        large.resize(900, 1000);
+        large.setCard(card);
+        large.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&large));
+        QVERIFY(large.legend()->isVisible());
+    }
+
     void screenshot()
     {
         LayoutView& view = *view_;

@@ -5,6 +5,7 @@
 #include "output/ExportCommon.h"
 
 #include <QBrush>
+#include <QScopedValueRollback>
 #include <QFontMetricsF>
 #include <QFrame>
 #include <QGraphicsItem>
@@ -395,6 +396,7 @@ void LayoutView::buildLegend()
         ++row;
     }
     connect(legendButton_, &QToolButton::toggled, this, [this](bool on) {
+        if (!legendFolding_) legendChosen_ = true;
         legend_->setVisible(on);
         placeLegend();
     });
@@ -411,6 +413,15 @@ void LayoutView::placeLegend()
     legend_->move(6, legendButton_->y() - legend_->height() - 3);
     legendButton_->raise();
     legend_->raise();
+    // Until the user says otherwise, the legend shows only where it leaves the card in view: in a
+    // small window it folds to its button instead of hiding half the layers.
+    if (!legendChosen_ && !cardRect_.isEmpty()) {
+        const bool covers = legend_->geometry().intersects(mapFromScene(cardRect_).boundingRect().translated(viewport()->pos()));
+        if (legendButton_->isChecked() == covers) {
+            const QScopedValueRollback<bool> folding(legendFolding_, true);
+            legendButton_->setChecked(!covers);  // toggled() shows or hides it
+        }
+    }
 }
 
 QStringList LayoutView::legendEntries() const
@@ -475,6 +486,11 @@ void LayoutView::setCard(const CardResult& card)
         if (r.patch < 0 || i >= shapes.size()) continue;
         shapes[i].addRect(QRectF(r.c0 / p - W / 2, r.r0 / p - H / 2, (r.c1 - r.c0) / p, (r.r1 - r.r0) / p));
     }
+    cardRect_ = {};
+    for (const Patch& patch : layout.patches)
+        if ((patch.kind == PatchKind::Layer || patch.kind == PatchKind::Connection)
+            && static_cast<std::size_t>(patch.id) < shapes.size())
+            cardRect_ |= shapes[static_cast<std::size_t>(patch.id)].boundingRect();
 
     double sMin = 0, sMax = 0;
     bool anyScore = false;
@@ -567,6 +583,7 @@ void LayoutView::setCard(const CardResult& card)
 
     scene_->setSceneRect(sheetRect_.adjusted(-W * 0.5, -H * 0.5, W * 0.5, H * 0.5));
     fitToSheet();
+    placeLegend();
     const int keep = selectedLayer_;
     selectedLayer_ = 0;
     selectLayer(keep);  // the same layer id after a rerun, if it still exists
@@ -811,8 +828,8 @@ void LayoutView::wheelEvent(QWheelEvent* event)
 void LayoutView::resizeEvent(QResizeEvent* event)
 {
     QGraphicsView::resizeEvent(event);
-    placeLegend();
     if (!userZoomed_) fitToSheet();
+    placeLegend();  // after the fit: whether it covers the card depends on where the card is drawn
 }
 
 } // namespace origamic::ui

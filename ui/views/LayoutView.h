@@ -105,8 +105,11 @@ private:
     LengthUnit unit_ = LengthUnit::Millimetres;
     QToolButton* legendButton_ = nullptr;
     QFrame* legend_ = nullptr;
+    bool legendChosen_ = false;  ///< The user toggled the legend: it stays as they left it.
+    bool legendFolding_ = false; ///< placeLegend itself is toggling it.
     std::vector<HoldMark> marks_;
     QRectF sheetRect_;
+    QRectF cardRect_;  ///< Scene box of the layers and connections: what the legend must not cover.
     bool userZoomed_ = false;  ///< Once the user zooms, resizing keeps their view.
     std::map<int, QPainterPath> layerShapes_;  ///< Scene outline of each layer's patches.
     QGraphicsPathItem* selection_ = nullptr;

@@ -612,15 +612,22 @@ std::vector<double> sheetWidthsMm(const SheetLayout& layout)
         rMin = std::min(rMin, std::max(0, frontRows - hPx));
         rMax = std::max(rMax, std::min(layout.sheet.height - 1, frontRows - hPx - 1 + dSrc));
     }
-    for (int c = cMin; c <= cMax; ++c) {
-        std::fill(present.begin(), present.end(), 0);
-        for (int r = rMin; c < cMax && r <= rMax; ++r) {
-            const int id = layout.sheet.at(c, r);
-            if (id < 0) continue;
+    // Which connections have cells in each column, read row by row (a column walk misses the cache).
+    const std::size_t span = cMax > cMin ? static_cast<std::size_t>(cMax - cMin) : 0;
+    std::vector<char> inColumn(span * n, 0);
+    for (int r = rMin; span > 0 && r <= rMax; ++r) {
+        const std::int32_t* row = layout.sheet.data() + layout.sheet.index(cMin, r);
+        for (std::size_t k = 0; k < span; ++k) {
+            const int id = row[k];
+            if (id <= 1) continue;  // cut away, or the held backdrop and ground (patches 0 and 1)
             const Patch& p = layout.patches[static_cast<std::size_t>(id)];
             if (p.kind == PatchKind::Connection && p.connection >= 0 && static_cast<std::size_t>(p.connection) < n)
-                present[static_cast<std::size_t>(p.connection)] = 1;
+                inColumn[k * n + static_cast<std::size_t>(p.connection)] = 1;
         }
+    }
+    for (int c = cMin; c <= cMax; ++c) {
+        if (c < cMax) std::copy_n(inColumn.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(c - cMin) * n), n, present.begin());
+        else std::fill(present.begin(), present.end(), 0);  // the column after the box ends every run
         for (std::size_t i = 0; i < n; ++i) {
             if (present[i]) ++run[i];
             else if (run[i] > 0) {

@@ -121,11 +121,17 @@ bool alreadyCovered(const Context& ctx, const Candidate& cand)
 template <typename Pred>
 std::map<int, int> topsOf(const LabelMap& f, int source, Pred above)
 {
-    std::map<int, int> tops;
-    for (int y = 1; y < f.height; ++y)
+    std::vector<int> top(static_cast<std::size_t>(f.width), 0);  // 0: none yet (row 0 is never a top)
+    for (int y = 1; y < f.height; ++y) {
+        const std::int32_t* row = f.data() + f.index(0, y);
+        const std::int32_t* up = row - f.width;
         for (int x = 0; x < f.width; ++x)
-            if (f.at(x, y) == source && f.at(x, y - 1) != source && above(f.at(x, y - 1)) && !tops.count(x))
-                tops[x] = y;
+            if (row[x] == source && up[x] != source && !top[static_cast<std::size_t>(x)] && above(up[x]))
+                top[static_cast<std::size_t>(x)] = y;
+    }
+    std::map<int, int> tops;
+    for (int x = 0; x < f.width; ++x)
+        if (top[static_cast<std::size_t>(x)]) tops.emplace_hint(tops.end(), x, top[static_cast<std::size_t>(x)]);
     return tops;
 }
 
@@ -344,10 +350,12 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params)
             // The front neighbour below: most of the layer's bottom pixels rest on it.
             const LabelMap& f = layout.front;
             std::map<int, int> below;
-            for (int y = 0; y + 1 < f.height; ++y)
+            for (int y = 0; y + 1 < f.height; ++y) {
+                const std::int32_t* row = f.data() + f.index(0, y);
+                const std::int32_t* down = row + f.width;
                 for (int x = 0; x < f.width; ++x)
-                    if (f.at(x, y) == layer && f.at(x, y + 1) > 0 && ctx.distance(f.at(x, y + 1)) > dL)
-                        ++below[f.at(x, y + 1)];
+                    if (row[x] == layer && down[x] > 0 && ctx.distance(down[x]) > dL) ++below[down[x]];
+            }
             int front = 0, count = 0;
             for (const auto& [id, n] : below)
                 if (n > count) {

@@ -260,11 +260,15 @@ void rebuildSheet(SheetLayout& layout)
         layout.patches[static_cast<std::size_t>(id)].pixelCount += pixelsOfRoot[i];
     }
     if (layout.sheet.width != cols || layout.sheet.height != rows) layout.sheet = LabelMap(cols, rows, -1);
+    std::vector<int> idOfRun(runs.size());
     for (std::size_t i = 0; i < runs.size(); ++i) {
         const OwnerRun& run = runs[i];
-        const int id = idOfRoot[static_cast<std::size_t>(findRoot(runs, static_cast<int>(i)))];
+        idOfRun[i] = idOfRoot[static_cast<std::size_t>(findRoot(runs, static_cast<int>(i)))];
+        const auto first = layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c0, run.row));
+        // A plain row outside the box is mostly so already (the sheet is rebuilt in place): reading is cheaper.
+        if (run.c0 == 0 && run.c1 == cols && std::all_of(first, first + cols, [&](int v) { return v == idOfRun[i]; })) continue;
         std::fill(layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c0, run.row)),
-                  layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c1, run.row)), id);
+                  layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c1, run.row)), idOfRun[i]);
     }
 
     // Folds: a horizontal pixel boundary between a vertical and a horizontal patch exactly at v = h − d.
@@ -308,8 +312,13 @@ void rebuildSheet(SheetLayout& layout)
         // the central fold) backdrop above ground, which folds all across.
         const bool across = r == centre - 1;
         const int cs = across ? 0 : std::max(0, bx0 - 1), ce = across ? cols : std::min(cols, bx1 + 2);
+        const std::int32_t* rowA = layout.sheet.data() + layout.sheet.index(0, r);
+        const std::int32_t* rowB = rowA + cols;
         for (int c = cs; c < ce; ++c) {
-            const int ia = layout.sheet.at(c, r), ib = layout.sheet.at(c, r + 1);
+            if (run.above < 0 && rowA[c] == rowB[c])  // no fold open: on to where the rows differ
+                c = static_cast<int>(std::mismatch(rowA + c, rowA + ce, rowB + c).first - rowA);
+            if (c >= ce) break;
+            const int ia = rowA[c], ib = rowB[c];
             bool fold = false;
             if (ia >= 0 && ib >= 0 && ia != ib) {
                 const Patch& a = layout.patches[static_cast<std::size_t>(ia)];
@@ -353,11 +362,16 @@ void rebuildSheet(SheetLayout& layout)
         kept.push_back(pt);
         kept.back().id = static_cast<int>(kept.size()) - 1;
     }
-    // Rows outside the box hold only the held patches 0 and 1, which keep their ids.
-    if (kept.size() != layout.patches.size() && anyBox)
-        for (auto v = layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(0, by0));
-             v != layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(0, by1 + 1)); ++v)
-            if (*v >= 0) *v = remap[static_cast<std::size_t>(*v)];
+    // Rows outside the box hold only the held patches 0 and 1, which keep their ids; inside it only
+    // the runs of renumbered or dropped patches are painted again.
+    if (kept.size() != layout.patches.size())
+        for (std::size_t i = 0; i < runs.size(); ++i) {
+            const OwnerRun& run = runs[i];
+            const int id = idOfRun[i];
+            if (id < 0 || remap[static_cast<std::size_t>(id)] == id) continue;
+            std::fill(layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c0, run.row)),
+                      layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c1, run.row)), remap[static_cast<std::size_t>(id)]);
+        }
     std::vector<Fold> keptFolds;
     for (Fold f : layout.folds) {
         f.verticalPatch = remap[static_cast<std::size_t>(f.verticalPatch)];

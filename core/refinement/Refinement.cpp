@@ -213,17 +213,27 @@ struct Snapshot {
     std::vector<std::string> notes;
 };
 
-/// Copies what a strip changes from `from` into `to`'s own buffers, either way between a layout and
-/// a snapshot: after the first strip no fresh pages are needed (they cost here).
-template <typename To, typename From>
-void copyStripFields(To& to, const From& from)
+/// Keeps what a strip is about to change. The sheet is swapped, not copied: rebuildSheet paints
+/// every pixel of it, so the strip's sheet is drawn into the snapshot's old buffer.
+void keepBeforeStrip(Snapshot& kept, SheetLayout& layout)
 {
-    to.front = from.front;
-    to.sheet = from.sheet;
-    to.patches = from.patches;
-    to.folds = from.folds;
-    to.connections = from.connections;
-    to.notes = from.notes;
+    kept.front = layout.front;  // into the snapshot's own buffer: after the first strip no fresh pages
+    std::swap(kept.sheet, layout.sheet);
+    kept.patches = layout.patches;
+    kept.folds = layout.folds;
+    kept.connections = layout.connections;
+    kept.notes = layout.notes;
+}
+
+/// Undoes a refused strip: `layout` gets back what keepBeforeStrip kept.
+void undoStrip(SheetLayout& layout, Snapshot& kept)
+{
+    layout.front = kept.front;
+    std::swap(kept.sheet, layout.sheet);
+    layout.patches = kept.patches;
+    layout.folds = kept.folds;
+    layout.connections = kept.connections;
+    layout.notes = kept.notes;
 }
 
 /// The strips the user chose (HoldRequest::Strip), painted before any other repair and kept
@@ -263,7 +273,7 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
         if (!s.rigid && reinforceLayer(layout, s.layer, params)) changed = true;
     if (changed) result.stability = assessStability(layout);
     enum class Strip { Empty, Hiding, Splitting };
-    Snapshot before;  // what a refused strip is undone from
+    thread_local Snapshot before;  // what a refused strip is undone from; its buffers serve every call
     long heldBefore = heldPixels(layout, result.stability);
     for (Strip kind : {Strip::Empty, Strip::Hiding, Strip::Splitting}) {
         for (std::size_t i = 0; i < result.stability.layers.size() && !result.stability.rigid; ++i) {
@@ -271,7 +281,7 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
             if (s.rigid) continue;
             const std::string name = "layer " + std::to_string(s.layer) + ": ";
             for (int attempt = 0; attempt < 1; ++attempt) {
-                const auto keep = [&] { copyStripFields(before, layout); };  // only when a strip is about to be painted
+                const auto keep = [&] { keepBeforeStrip(before, layout); };  // only when a strip is about to be painted
                 std::string why;
                 const int hidden = kind == Strip::Empty
                                        ? (addGroundStrip(layout, s.layer, params, keep) ? 0 : -1)
@@ -290,7 +300,7 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
                     r.hiddenMm2 = hidden / (layout.card.pxPerMm * layout.card.pxPerMm);
                     break;
                 }
-                copyStripFields(layout, before);
+                undoStrip(layout, before);
                 layout.notes.push_back(name + (kind == Strip::Empty ? "ground strip" : "support strip")
                                        + (kind == Strip::Splitting ? " (one that splits a layer)" : "")
                                        + ": the linkage held no more layers with it");

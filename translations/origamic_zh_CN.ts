@@ -1337,7 +1337,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphModel</name>
     <message>
-        <location filename="../ui/graph/LayerGraphModel.cpp" line="+97"/>
+        <location filename="../ui/graph/LayerGraphModel.cpp" line="+99"/>
         <source>stands on the ground</source>
         <translation>立于地板上</translation>
     </message>
@@ -1372,7 +1372,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>被前方的图层遮住</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+142"/>
         <source>node %1</source>
         <translation>节点 %1</translation>
     </message>
@@ -1488,7 +1488,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphView</name>
     <message>
-        <location filename="../ui/views/LayerGraphView.cpp" line="+65"/>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+66"/>
         <source>rule 1 · ground and backdrop</source>
         <translation>规则 1 · 地板与背板</translation>
     </message>
@@ -1607,7 +1607,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>适应所选内容</translation>
     </message>
     <message>
-        <location line="+108"/>
+        <location line="+141"/>
         <source>%1 → %2: shared border %3 px</source>
         <translation>%1 → %2：共同边界 %3 px</translation>
     </message>
@@ -1622,7 +1622,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>背板：卡片的上半部，直立；所有图层都在它的前方。</translation>
     </message>
     <message>
-        <location line="-365"/>
+        <location line="-398"/>
         <source>vertical, fixed · %1</source>
         <translation>垂直，固定 · %1</translation>
     </message>
@@ -1637,7 +1637,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>面积 %1</translation>
     </message>
     <message>
-        <location line="+343"/>
+        <location line="+376"/>
         <source>Layer %1: %2 in front of the backdrop (rank %3 of %4), area %5, mean depth %6</source>
         <translation>图层 %1：位于背板前方 %2（等级 %3，共 %4 级），面积 %5，平均深度 %6</translation>
     </message>
@@ -1678,6 +1678,37 @@ None of the paper&apos;s three rules makes it stable</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>
+Before the refinement it was not rigid: %1</source>
+        <translation>
+细化之前它不刚性：%1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>standing on %1&apos;s shelf</source>
+        <translation>立于%1的台阶上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a support strip at its own x</source>
+        <translation>在其自身 x 处的支撑条</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Forecast on this card: neither a shelf under it nor a strip would hold it by itself.</source>
+        <translation>
+在此卡片上的预测：它下方的台阶和支撑条都无法单独支撑它。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Forecast on this card, these would hold it: %1</source>
+        <translation>
+在此卡片上的预测，以下修补可以支撑它：%1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>
 The refinement made it part of the card&apos;s layer %1.</source>
         <translation>
@@ -1734,17 +1765,27 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>支撑此图层</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+13"/>
+        <source>%1 (would hold it)</source>
+        <translation>%1（可以支撑它）</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 (would not hold it)</source>
+        <translation>%1（无法支撑它）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Stand on %1&apos;s shelf</source>
         <translation>立于%1的台阶上</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Puts this layer behind %1 and lays out %1&apos;s top connection as a shelf that runs back to the backdrop beside it.</source>
         <translation>把此图层放到%1后方，并把%1的顶部连接排成一个台阶，在其旁边一直延伸到背板。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Stand on a shelf (no layer under it)</source>
         <translation>立于台阶上（其下方没有图层）</translation>
     </message>
@@ -1752,6 +1793,11 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <location line="+3"/>
         <source>Add a support strip here</source>
         <translation>在此添加支撑条</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (no column for it)</source>
+        <translation>%1（没有可用的列）</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1842,7 +1888,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
 <context>
     <name>origamic::ui::LayoutView</name>
     <message>
-        <location filename="../ui/views/LayoutView.cpp" line="+342"/>
+        <location filename="../ui/views/LayoutView.cpp" line="+343"/>
         <source>rule 1 (ground and backdrop)</source>
         <translation>规则 1（地板与背板）</translation>
     </message>
@@ -1862,7 +1908,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>三条规则均不满足</translation>
     </message>
     <message>
-        <location line="+161"/>
+        <location line="+176"/>
         <source>horizontal</source>
         <translation>水平</translation>
     </message>
@@ -1884,20 +1930,20 @@ connects layer %1 to %2</source>
 连接图层 %1 与%2</translation>
     </message>
     <message>
-        <location line="-277"/>
-        <location line="+279"/>
+        <location line="-292"/>
+        <location line="+294"/>
         <source>the backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="-291"/>
+        <location line="-306"/>
         <location line="+12"/>
-        <location line="+279"/>
+        <location line="+294"/>
         <source>layer %1</source>
         <translation>图层 %1</translation>
     </message>
     <message>
-        <location line="-288"/>
+        <location line="-303"/>
         <source>layers %1</source>
         <translation>图层 %1</translation>
     </message>
@@ -1977,7 +2023,7 @@ connects layer %1 to %2</source>
         <translation>显示或隐藏版面中各标记和线条的含义</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+64"/>
         <source>Shelf</source>
         <translation>台阶</translation>
     </message>
@@ -1997,7 +2043,7 @@ connects layer %1 to %2</source>
         <translation>支撑条</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+78"/>
         <source>Layer %1, %2 in front of the backdrop</source>
         <translation>图层 %1，位于背板前方 %2</translation>
     </message>
@@ -2046,7 +2092,7 @@ Moving patches: %1</source>
         <translation>（位于 v = %1）</translation>
     </message>
     <message>
-        <location line="+130"/>
+        <location line="+131"/>
         <source>
 Click to select layer %1</source>
         <translation>
@@ -2073,25 +2119,25 @@ Click to select layer %1</source>
         <translation>遮住%1的一部分</translation>
     </message>
     <message>
-        <location line="-440"/>
-        <location line="+289"/>
+        <location line="-456"/>
+        <location line="+304"/>
         <source>Cut</source>
         <translation>切割线</translation>
     </message>
     <message>
-        <location line="-310"/>
+        <location line="-325"/>
         <source>Support strip of layer %1, hides %2 of %3</source>
         <translation>图层 %1 的支撑条，遮住%3的 %2</translation>
     </message>
     <message>
         <location line="+22"/>
-        <location line="+296"/>
+        <location line="+311"/>
         <source>Mountain fold</source>
         <translation>山折</translation>
     </message>
     <message>
-        <location line="-295"/>
-        <location line="+295"/>
+        <location line="-310"/>
+        <location line="+310"/>
         <source>Valley fold</source>
         <translation>谷折</translation>
     </message>
@@ -2285,13 +2331,13 @@ Click to select layer %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+452"/>
+        <location line="+453"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-448"/>
+        <location line="-449"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -2411,7 +2457,7 @@ Click to select layer %1</source>
         <translation>没有模型：请使用 文件 › 导入模型</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+37"/>
         <location line="+362"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>

@@ -1337,7 +1337,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphModel</name>
     <message>
-        <location filename="../ui/graph/LayerGraphModel.cpp" line="+97"/>
+        <location filename="../ui/graph/LayerGraphModel.cpp" line="+99"/>
         <source>stands on the ground</source>
         <translation>立於地板上</translation>
     </message>
@@ -1372,7 +1372,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>被前方的圖層遮住</translation>
     </message>
     <message>
-        <location line="+136"/>
+        <location line="+142"/>
         <source>node %1</source>
         <translation>節點 %1</translation>
     </message>
@@ -1488,7 +1488,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphView</name>
     <message>
-        <location filename="../ui/views/LayerGraphView.cpp" line="+65"/>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+66"/>
         <source>rule 1 · ground and backdrop</source>
         <translation>規則 1 · 地板與背板</translation>
     </message>
@@ -1607,7 +1607,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>符合所選內容</translation>
     </message>
     <message>
-        <location line="+108"/>
+        <location line="+141"/>
         <source>%1 → %2: shared border %3 px</source>
         <translation>%1 → %2：共用邊界 %3 px</translation>
     </message>
@@ -1622,7 +1622,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>背板：卡片的上半部，直立；所有圖層都在它的前方。</translation>
     </message>
     <message>
-        <location line="-365"/>
+        <location line="-398"/>
         <source>vertical, fixed · %1</source>
         <translation>垂直，固定 · %1</translation>
     </message>
@@ -1637,7 +1637,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>面積 %1</translation>
     </message>
     <message>
-        <location line="+343"/>
+        <location line="+376"/>
         <source>Layer %1: %2 in front of the backdrop (rank %3 of %4), area %5, mean depth %6</source>
         <translation>圖層 %1：位於背板前方 %2（等級 %3，共 %4 級），面積 %5，平均深度 %6</translation>
     </message>
@@ -1678,6 +1678,37 @@ None of the paper&apos;s three rules makes it stable</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>
+Before the refinement it was not rigid: %1</source>
+        <translation>
+細化之前它不剛性：%1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>standing on %1&apos;s shelf</source>
+        <translation>立於%1的台階上</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>a support strip at its own x</source>
+        <translation>在其自身 x 處的支撐條</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Forecast on this card: neither a shelf under it nor a strip would hold it by itself.</source>
+        <translation>
+在此卡片上的預測：它下方的台階與支撐條都無法單獨支撐它。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>
+Forecast on this card, these would hold it: %1</source>
+        <translation>
+在此卡片上的預測，以下修補可以支撐它：%1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>
 The refinement made it part of the card&apos;s layer %1.</source>
         <translation>
@@ -1734,17 +1765,27 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>支撐此圖層</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+13"/>
+        <source>%1 (would hold it)</source>
+        <translation>%1（可以支撐它）</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 (would not hold it)</source>
+        <translation>%1（無法支撐它）</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Stand on %1&apos;s shelf</source>
         <translation>立於%1的台階上</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Puts this layer behind %1 and lays out %1&apos;s top connection as a shelf that runs back to the backdrop beside it.</source>
         <translation>把此圖層放到%1後方，並把%1的頂部連接排成一個台階，在其旁邊一直延伸到背板。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Stand on a shelf (no layer under it)</source>
         <translation>立於台階上（其下方沒有圖層）</translation>
     </message>
@@ -1752,6 +1793,11 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <location line="+3"/>
         <source>Add a support strip here</source>
         <translation>在此新增支撐條</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (no column for it)</source>
+        <translation>%1（沒有可用的欄）</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1842,7 +1888,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
 <context>
     <name>origamic::ui::LayoutView</name>
     <message>
-        <location filename="../ui/views/LayoutView.cpp" line="+342"/>
+        <location filename="../ui/views/LayoutView.cpp" line="+343"/>
         <source>rule 1 (ground and backdrop)</source>
         <translation>規則 1（地板與背板）</translation>
     </message>
@@ -1862,7 +1908,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>三條規則皆不符合</translation>
     </message>
     <message>
-        <location line="+161"/>
+        <location line="+176"/>
         <source>horizontal</source>
         <translation>水平</translation>
     </message>
@@ -1884,20 +1930,20 @@ connects layer %1 to %2</source>
 連接圖層 %1 與%2</translation>
     </message>
     <message>
-        <location line="-277"/>
-        <location line="+279"/>
+        <location line="-292"/>
+        <location line="+294"/>
         <source>the backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="-291"/>
+        <location line="-306"/>
         <location line="+12"/>
-        <location line="+279"/>
+        <location line="+294"/>
         <source>layer %1</source>
         <translation>圖層 %1</translation>
     </message>
     <message>
-        <location line="-288"/>
+        <location line="-303"/>
         <source>layers %1</source>
         <translation>圖層 %1</translation>
     </message>
@@ -1977,7 +2023,7 @@ connects layer %1 to %2</source>
         <translation>顯示或隱藏版面中各標記和線條的含義</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+64"/>
         <source>Shelf</source>
         <translation>台階</translation>
     </message>
@@ -1997,7 +2043,7 @@ connects layer %1 to %2</source>
         <translation>支撐條</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+78"/>
         <source>Layer %1, %2 in front of the backdrop</source>
         <translation>圖層 %1，位於背板前方 %2</translation>
     </message>
@@ -2046,7 +2092,7 @@ Moving patches: %1</source>
         <translation>（位於 v = %1）</translation>
     </message>
     <message>
-        <location line="+130"/>
+        <location line="+131"/>
         <source>
 Click to select layer %1</source>
         <translation>
@@ -2073,25 +2119,25 @@ Click to select layer %1</source>
         <translation>遮住%1的一部分</translation>
     </message>
     <message>
-        <location line="-440"/>
-        <location line="+289"/>
+        <location line="-456"/>
+        <location line="+304"/>
         <source>Cut</source>
         <translation>切割線</translation>
     </message>
     <message>
-        <location line="-310"/>
+        <location line="-325"/>
         <source>Support strip of layer %1, hides %2 of %3</source>
         <translation>圖層 %1 的支撐條，遮住%3的 %2</translation>
     </message>
     <message>
         <location line="+22"/>
-        <location line="+296"/>
+        <location line="+311"/>
         <source>Mountain fold</source>
         <translation>山摺</translation>
     </message>
     <message>
-        <location line="-295"/>
-        <location line="+295"/>
+        <location line="-310"/>
+        <location line="+310"/>
         <source>Valley fold</source>
         <translation>谷摺</translation>
     </message>
@@ -2285,13 +2331,13 @@ Click to select layer %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+452"/>
+        <location line="+453"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-448"/>
+        <location line="-449"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -2411,7 +2457,7 @@ Click to select layer %1</source>
         <translation>沒有模型：請使用 檔案 › 匯入模型</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location line="+37"/>
         <location line="+362"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>

@@ -887,6 +887,62 @@ std::vector<char> rigidAtDistances(const SheetLayout& layout, int layer, const s
     return rigid;
 }
 
+HoldForecast forecastHolds(const SheetLayout& layout, int layer, const std::vector<int>& shelves,
+                           const LayoutParams& params)
+{
+    HoldForecast out;
+    out.onShelf.assign(shelves.size(), 0);
+    const auto& layers = layout.layers.layers;
+    const auto valid = [&](int id) { return id >= 1 && static_cast<std::size_t>(id) <= layers.size(); };
+    if (!valid(layer)) return out;
+    const double own = layers[static_cast<std::size_t>(layer - 1)].distanceMm;
+    for (std::size_t i = 0; i < shelves.size(); ++i) {
+        if (!valid(shelves[i]) || shelves[i] == layer) continue;
+        // A shelf holds what stands behind it: the layer goes one κ behind the layer under it, or,
+        // with no plane left there before the backdrop, that layer and all in front of it come one κ
+        // forward (a re-rank does the same). reinforceLayer gives the moved layer its shelf with
+        // shoulders, in the card with its other repairs (they hold the layer under it) or laid out afresh.
+        const double under = layers[static_cast<std::size_t>(shelves[i] - 1)].distanceMm, kappa = layout.layers.kappaMm;
+        SheetLayout moved = layout;
+        std::vector<Layer>& ml = moved.layers.layers;
+        if (own >= under && under - kappa > 0) {
+            ml[static_cast<std::size_t>(layer - 1)].distanceMm = under - kappa;
+        } else if (own >= under) {
+            for (Layer& l : ml)
+                if (l.id != layer && l.distanceMm >= under) l.distanceMm += kappa;
+            ml[static_cast<std::size_t>(layer - 1)].distanceMm = under;
+        }
+        const auto standsIn = [&](SheetLayout& card) {
+            reinforceLayer(card, layer, params);
+            updateConnectionWidths(card);
+            for (const LayerStability& s : assessStability(card).layers)
+                if (s.layer == layer) return s.rigid;
+            return false;
+        };
+        rebuildSheet(moved);  // every patch where its distance puts it (GEOMETRY.md, v = y − d)
+        if (standsIn(moved)) {
+            out.onShelf[i] = 1;
+            continue;
+        }
+        // The rerun lays a re-ranked card out afresh too: its connections follow the new order.
+        SheetLayout relaid = layoutCard(moved.layers, params);
+        out.onShelf[i] = standsIn(relaid);
+    }
+
+    // The strip the graph's "Add a support strip here" asks for (at the layer's own x), then the
+    // connections the refinement's repairs would give it.
+    SheetLayout strip = layout;
+    std::string why;
+    out.stripFits = addStripAt(strip, layer, params, layers[static_cast<std::size_t>(layer - 1)].anchorMm.x, why) >= 0;
+    if (out.stripFits) {
+        reinforceLayer(strip, layer, params);
+        updateConnectionWidths(strip);
+        for (const LayerStability& s : assessStability(strip).layers)
+            if (s.layer == layer) out.byStrip = s.rigid;
+    }
+    return out;
+}
+
 const char* holdKindName(HoldKind kind)
 {
     switch (kind) {

@@ -108,6 +108,20 @@ std::vector<LayerHold> holdsOf(const SheetLayout& layout, const StabilityReport&
 
 const char* holdKindName(HoldKind kind);
 
+/// What would hold `layer` of a `layout`, forecast without a rerun (the layer graph's menu): standing
+/// on each layer of `shelves` (moved one κ behind it unless already behind, as a re-rank would, and
+/// given its shelf with shoulders by reinforceLayer, in the card with its other repairs or laid out
+/// afresh in the new order, as the rerun's starts do), or
+/// a strip down to the ground nearest its own x (addStripAt) with the connections reinforceLayer
+/// gives it, added to the layout as it is. The rerun's refinement decides in the end.
+struct HoldForecast {
+    std::vector<char> onShelf;  ///< Per entry of `shelves`: rigid there.
+    bool stripFits = false;     ///< Some column takes a strip from it down to the ground.
+    bool byStrip = false;       ///< Rigid with that strip.
+};
+HoldForecast forecastHolds(const SheetLayout& layout, int layer, const std::vector<int>& shelves,
+                           const LayoutParams& params);
+
 /// Whether `layer` of a finished `layout` would still be rigid at each of `distancesMm`, with its
 /// connections and strips kept: the sheet is rebuilt and the linkage asked, without a rerun (the
 /// layer graph's hints while a node is dragged to another rank).

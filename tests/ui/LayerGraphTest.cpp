@@ -42,6 +42,9 @@
 
 using origamic::CardResult;
 using origamic::GraphEdit;
+using origamic::HoldForecast;
+using origamic::HoldKind;
+using origamic::LayerHold;
 using origamic::LayerGraph;
 using origamic::LayerSet;
 using origamic::ui::LayerGraphModel;
@@ -151,6 +154,43 @@ int crossingsOf(const origamic::ui::LayeredLayout& lay)
         for (std::size_t j = i + 1; j < segs.size(); ++j)
             if (segs[i].column == segs[j].column) n += (segs[i].a - segs[j].a) * (segs[i].b - segs[j].b) < 0;
     return n;
+}
+
+/// Opens the node's context menu as a right click does and hands `look` the menu and its "Hold this
+/// layer" submenu (popped up beside its item, the item active), then closes both.
+void withHoldMenu(LayerGraphView& view, int node, const std::function<void(QMenu&, QMenu&)>& look)
+{
+    QTimer::singleShot(0, [&] {
+        auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+        if (!menu) return;
+        QMenu* hold = nullptr;
+        for (QAction* a : menu->actions())
+            if (a->menu() && a->text() == LayerGraphView::tr("Hold this layer")) {
+                hold = a->menu();
+                menu->setActiveAction(a);
+            }
+        if (hold) {
+            hold->popup(menu->geometry().topRight() + QPoint(-4, menu->actionGeometry(menu->activeAction()).top()));
+            QTest::qWait(50);
+            look(*menu, *hold);
+            hold->close();
+        }
+        menu->close();
+    });
+    const QPoint at = view.mapFromScene(view.nodeCentre(node));
+    QContextMenuEvent ev(QContextMenuEvent::Mouse, at, view.viewport()->mapToGlobal(at));
+    QApplication::sendEvent(view.viewport(), &ev);
+}
+
+/// The texts of "Hold this layer" in the node's context menu.
+QStringList holdMenuTexts(LayerGraphView& view, int node)
+{
+    QStringList offered;
+    withHoldMenu(view, node, [&](QMenu&, QMenu& hold) {
+        for (QAction* h : hold.actions())
+            if (!h->isSeparator()) offered << h->text();
+    });
+    return offered;
 }
 
 } // namespace
@@ -649,56 +689,105 @@ private slots:
 
     void holdMenuPictureShowsTheRepairsOffered()
     {
-        // The picture of "Hold this layer" open on a real card's node, as a right click shows it.
+        // The picture of "Hold this layer" open on a real card's node, as a right click shows it,
+        // each repair marked with the forecast on that card.
         LayerGraphView view;
         view.resize(1000, 560);
-        view.setCard(bunny);
+        view.setCard(std::make_shared<const CardResult>(bunny));
         view.show();
         QVERIFY(QTest::qWaitForWindowExposed(&view));
         view.fitToGraph();
         const LayerGraphModel& model = *view.model();
         int node = 0;
         for (int id = 1; id <= model.layerCount() && !node; ++id)
-            if (!model.node(id)->restsOn.empty() && model.holdByStrip(id)) node = id;
-        QVERIFY2(node, "no layer of the bunny rests on another and could take a strip");
+            if (!model.node(id)->restsOn.empty() && model.holdByStrip(id) && view.hasForecast(id)) node = id;
+        QVERIFY2(node, "no layer of the bunny is a card layer of its own, rests on another and could take a strip");
         view.selectLayer(node);
-        QStringList offered;
+        const QStringList offered = holdMenuTexts(view, node);
         QImage shot;
-        QTimer::singleShot(0, [&] {
-            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
-            if (!menu) return;
-            QMenu* hold = nullptr;
-            for (QAction* a : menu->actions())
-                if (a->menu() && a->text() == LayerGraphView::tr("Hold this layer")) {
-                    hold = a->menu();
-                    menu->setActiveAction(a);
-                }
-            if (hold) {
-                hold->popup(menu->geometry().topRight() + QPoint(-4, menu->actionGeometry(menu->activeAction()).top()));
-                QTest::qWait(50);
-                for (QAction* h : hold->actions())
-                    if (!h->isSeparator()) offered << h->text();
-                shot = view.grab().toImage();
-                QPainter p(&shot);
-                // Drawn where a wide screen shows them: the submenu right of its item.
-                const QPoint menuAt = view.mapFromGlobal(menu->geometry().topLeft());
-                p.drawImage(menuAt, menu->grab().toImage());
-                p.drawImage(menuAt + QPoint(menu->width() - 4, menu->actionGeometry(menu->activeAction()).top()),
-                            hold->grab().toImage());
-                hold->close();
-            }
-            menu->close();
+        withHoldMenu(view, node, [&](QMenu& menu, QMenu& hold) {
+            const QImage graph = view.grab().toImage();
+            // Drawn where a wide screen shows them: the submenu right of its item, on a canvas wide
+            // enough for its longest entry.
+            const QPoint menuAt = view.mapFromGlobal(menu.geometry().topLeft());
+            const QPoint holdAt = menuAt + QPoint(menu.width() - 4, menu.actionGeometry(menu.activeAction()).top());
+            const QImage holdShot = hold.grab().toImage();
+            shot = QImage(std::max(graph.width(), holdAt.x() + holdShot.width() + 8), graph.height(), graph.format());
+            shot.fill(graph.pixel(0, 0));
+            QPainter p(&shot);
+            p.drawImage(0, 0, graph);
+            p.drawImage(menuAt, menu.grab().toImage());
+            p.drawImage(holdAt, holdShot);
         });
-        const QPoint at = view.mapFromScene(view.nodeCentre(node));
-        QContextMenuEvent ev(QContextMenuEvent::Mouse, at, view.viewport()->mapToGlobal(at));
-        QApplication::sendEvent(view.viewport(), &ev);
         QVERIFY(!shot.isNull());
-        QVERIFY2(offered.contains(LayerGraphView::tr("Add a support strip here")), qPrintable(offered.join(" | ")));
+        const auto offers = [&](const QString& repair) {
+            return std::any_of(offered.begin(), offered.end(), [&](const QString& t) { return t.startsWith(repair + " ("); });
+        };
+        QVERIFY2(offers(LayerGraphView::tr("Add a support strip here")), qPrintable(offered.join(" | ")));
         QVERIFY(offered.contains(LayerGraphView::tr("Leave it to the program")));
         QVERIFY(offered.contains(LayerGraphView::tr("Merge into")));
         const QString shelf = LayerGraphView::tr("Stand on %1's shelf").arg(model.nodeName(model.node(node)->restsOn.front()));
-        QVERIFY2(offered.contains(shelf), qPrintable(offered.join(" | ")));
+        QVERIFY2(offers(shelf), qPrintable(offered.join(" | ")));
         saveShot(shot, QStringLiteral("layer-graph-hold-menu.png"));
+    }
+
+    void holdMenuMarksWhatTheForecastHolds()
+    {
+        // Each repair of "Hold this layer" says whether it would hold the layer, forecast on the card
+        // shown (core's forecastHolds), and the tooltip of a layer unstable before the refinement
+        // names those that would; a strip the forecast says holds does hold it when chosen and rerun.
+        LayerGraphView view;
+        view.resize(1000, 560);
+        view.setCard(std::make_shared<const CardResult>(bunny));
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view));
+        const LayerGraphModel& model = *view.model();
+        const auto shelvesOf = [&](int id) {
+            std::vector<int> shelves;
+            for (int lower : model.node(id)->restsOn) shelves.push_back(model.node(lower)->cardLayer);
+            return shelves;
+        };
+        int node = 0;
+        HoldForecast expected;
+        for (int id = 1; id <= model.layerCount() && !node; ++id) {
+            const LayerGraphModel::Node* n = model.node(id);
+            if (!view.hasForecast(id) || n->restsOn.empty() || n->initialRigidity != LayerGraphModel::Rigidity::NotRigid
+                || !model.holdByStrip(id))
+                continue;
+            expected = origamic::forecastHolds(bunny.layout, n->cardLayer, shelvesOf(id), origamic::LayoutParams{});
+            if (expected.byStrip) node = id;
+        }
+        QVERIFY2(node, "no layer of the bunny was unstable at first, rests on another and would stand on a strip");
+        QVERIFY(!view.hasForecast(0) && !view.hasForecast(model.layerCount() + 1));  // the ground and the backdrop
+        const LayerGraphModel::Node* n = model.node(node);
+
+        const QStringList offered = holdMenuTexts(view, node);
+        const auto marked = [](const QString& text, bool holds) {
+            return (holds ? LayerGraphView::tr("%1 (would hold it)") : LayerGraphView::tr("%1 (would not hold it)")).arg(text);
+        };
+        for (std::size_t i = 0; i < n->restsOn.size(); ++i) {
+            const QString shelf = marked(LayerGraphView::tr("Stand on %1's shelf").arg(model.nodeName(n->restsOn[i])),
+                                         expected.onShelf[i]);
+            QVERIFY2(offered.contains(shelf), qPrintable(shelf + " not in " + offered.join(" | ")));
+        }
+        QVERIFY2(offered.contains(marked(LayerGraphView::tr("Add a support strip here"), true)), qPrintable(offered.join(" | ")));
+        QVERIFY(offered.contains(LayerGraphView::tr("Leave it to the program")));  // not a repair: no mark
+
+        const QString tip = view.nodeToolTip(node);
+        QVERIFY2(tip.contains(LayerGraphView::tr("\nBefore the refinement it was not rigid: %1").arg(n->initialReason)), qPrintable(tip));
+        QVERIFY2(tip.contains(LayerGraphView::tr("a support strip at its own x")), qPrintable(tip));
+
+        // The rerun with that strip chosen: the layer stands on it, and the card is rigid.
+        origamic::PipelineParams params = origamic::test::oneCutParams();
+        params.maxRefinements = 20;
+        params.edits = {model.holdByStrip(node).edit};
+        const CardResult rerun = origamic::generateCard(origamic::test::bunnySideScene(), params);
+        QVERIFY2(rerun.rigid(), rerun.failure.c_str());
+        const int layer = origamic::layerAt(rerun.layout.layers, {n->anchorMm.x(), n->anchorMm.y()});
+        const auto h = std::find_if(rerun.holds.begin(), rerun.holds.end(), [&](const LayerHold& x) { return x.layer == layer; });
+        QVERIFY(h != rerun.holds.end());
+        QVERIFY2(h->chosen && h->rigid, h->describe().c_str());
+        QVERIFY(h->kind == HoldKind::GroundStrip || h->kind == HoldKind::SupportStrip);
     }
 
     void dragHintsColourEveryRankByRigidity()

@@ -88,7 +88,9 @@ void LayerGraphModel::clear()
 
 void LayerGraphModel::setCard(const CardResult& card)
 {
-    build(card.initialLayers, &card.stability, &card.layout.layers, &card.holds);
+    // The first layout has the graph's layers (ids and all) unless slivers were absorbed before it.
+    const bool sameIds = card.initialStability.layers.size() == card.initialLayers.layers.size();
+    build(card.initialLayers, &card.stability, &card.layout.layers, &card.holds, sameIds ? &card.initialStability : nullptr);
 }
 
 QString LayerGraphModel::holdSummary(const LayerHold& hold)
@@ -111,7 +113,7 @@ void LayerGraphModel::setLayers(const LayerSet& set, const StabilityReport* stab
 }
 
 void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers,
-                            const std::vector<LayerHold>* holds)
+                            const std::vector<LayerHold>* holds, const StabilityReport* initial)
 {
     nodes_.clear();
     edges_.clear();
@@ -163,6 +165,12 @@ void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stabilit
             node.reason = QString::fromStdString(s.reason);
             node.movingPatches = s.movingPatches;
         }
+        if (initial)
+            for (const LayerStability& s : initial->layers)
+                if (s.layer == l.id) {
+                    node.initialRigidity = s.rigid ? Rigidity::Rigid : Rigidity::NotRigid;
+                    node.initialReason = QString::fromStdString(s.reason);
+                }
         if (holds)
             for (const LayerHold& h : *holds)
                 if (h.layer == node.cardLayer) {

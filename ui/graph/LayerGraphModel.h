@@ -57,6 +57,8 @@ public:
         HoldRequest::Kind request = HoldRequest::Kind::None; ///< The user's hold choice, if any.
         bool rankChosen = false;        ///< The user moved it to its rank (a move-to-rank edit).
         std::vector<int> restsOn;       ///< Layers directly under its bottom edge, most contact first: shelves it could stand on.
+        Rigidity initialRigidity = Rigidity::Unknown; ///< In the first layout, before any repair (Unknown: ids moved).
+        QString initialReason;          ///< The first layout's stability sentence for it.
         QImage thumbnail;               ///< The silhouette in grey with this layer's pixels in colour.
     };
 
@@ -130,7 +132,7 @@ private:
     /// The layer node `node`, or null with check.reason set.
     const Node* layerNode(int node, EditCheck& check) const;
     void build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers,
-               const std::vector<LayerHold>* holds = nullptr);
+               const std::vector<LayerHold>* holds = nullptr, const StabilityReport* initial = nullptr);
 
     std::vector<Node> nodes_;
     std::vector<Edge> edges_;

@@ -10,6 +10,7 @@
 #include <QGraphicsScene>
 #include <QGraphicsSceneMouseEvent>
 #include <QKeyEvent>
+#include <QLocale>
 #include <QMenu>
 #include <QPainter>
 #include <QPainterPathStroker>
@@ -439,6 +440,7 @@ void LayerGraphView::setCard(const CardResult& card)
     card_.reset();
     hintNode_ = -1;
     model_->setCard(card);
+    forecastNode_ = -1;
 }
 
 void LayerGraphView::setCard(std::shared_ptr<const CardResult> card)
@@ -447,6 +449,38 @@ void LayerGraphView::setCard(std::shared_ptr<const CardResult> card)
     model_->setCard(*card);
     card_ = std::move(card);
     hintNode_ = -1;
+    forecastNode_ = -1;
+}
+
+void LayerGraphView::setLayoutParams(const LayoutParams& params)
+{
+    layoutParams_ = params;
+    forecastNode_ = -1;
+}
+
+bool LayerGraphView::hasForecast(int node) const
+{
+    const LayerGraphModel::Node* nd = model_->node(node);
+    // Only a layer that is a card layer of its own: a merged one has no patches of its own to hold.
+    return card_ && nd && model_->isLayer(node) && nd->cardLayer > 0 && model_->nodeOfCardLayer(nd->cardLayer) == node;
+}
+
+HoldForecast LayerGraphView::holdForecast(int node) const
+{
+    if (node == forecastNode_) return forecast_;
+    HoldForecast f;
+    const LayerGraphModel::Node* nd = model_->node(node);
+    if (hasForecast(node)) {
+        std::vector<int> shelves;  // the card layers under it, in restsOn order
+        for (int lower : nd->restsOn) {
+            const LayerGraphModel::Node* under = model_->node(lower);
+            shelves.push_back(under ? under->cardLayer : 0);
+        }
+        f = forecastHolds(card_->layout, nd->cardLayer, shelves, layoutParams_);
+    }
+    forecastNode_ = node;
+    forecast_ = f;
+    return f;
 }
 
 std::vector<int> LayerGraphView::rigidityHints(int node)
@@ -570,6 +604,18 @@ QString LayerGraphView::nodeToolTip(int node) const
                                                            : tr("\nNot rigid: %1").arg(n->reason);
     tip += n->paperStable ? tr("\nStable by the paper's %1").arg(ruleText(n->paperRule))
                           : tr("\nNone of the paper's three rules makes it stable");
+    if (n->initialRigidity == LayerGraphModel::Rigidity::NotRigid)
+        tip += tr("\nBefore the refinement it was not rigid: %1").arg(n->initialReason);
+    if ((n->initialRigidity == LayerGraphModel::Rigidity::NotRigid || n->rigidity == LayerGraphModel::Rigidity::NotRigid)
+        && hasForecast(node)) {
+        const HoldForecast f = holdForecast(node);
+        QStringList would;
+        for (std::size_t i = 0; i < n->restsOn.size() && i < f.onShelf.size(); ++i)
+            if (f.onShelf[i]) would << tr("standing on %1's shelf").arg(model_->nodeName(n->restsOn[i]));
+        if (f.byStrip) would << tr("a support strip at its own x");
+        tip += would.isEmpty() ? tr("\nForecast on this card: neither a shelf under it nor a strip would hold it by itself.")
+                               : tr("\nForecast on this card, these would hold it: %1").arg(QLocale().createSeparatedList(would));
+    }
     if (n->cardLayer != n->id && n->cardLayer > 0)
         tip += tr("\nThe refinement made it part of the card's layer %1.").arg(n->cardLayer);
     if (!n->holdText.isEmpty()) tip += tr("\nHeld in the card: %1").arg(n->holdText);
@@ -732,16 +778,26 @@ void LayerGraphView::addHoldMenu(QMenu& menu, int node)
         a->setToolTip(check.accepted ? tip : check.reason);
         return a;
     };
-    for (int lower : nd->restsOn)
-        add(hold, tr("Stand on %1's shelf").arg(model_->nodeName(lower)), model_->holdOnShelf(node, lower),
+    // Each repair marked with what it would do, forecast on the last card (no rerun).
+    const bool forecast = hasForecast(node);
+    const HoldForecast f = holdForecast(node);
+    const auto marked = [&](const QString& text, bool holds) {
+        return forecast ? (holds ? tr("%1 (would hold it)") : tr("%1 (would not hold it)")).arg(text) : text;
+    };
+    for (std::size_t i = 0; i < nd->restsOn.size(); ++i) {
+        const int lower = nd->restsOn[i];
+        add(hold, marked(tr("Stand on %1's shelf").arg(model_->nodeName(lower)), i < f.onShelf.size() && f.onShelf[i]),
+            model_->holdOnShelf(node, lower),
             tr("Puts this layer behind %1 and lays out %1's top connection as a shelf that runs back to the "
                "backdrop beside it.")
                 .arg(model_->nodeName(lower)));
+    }
     if (nd->restsOn.empty()) {
         QAction* none = hold->addAction(tr("Stand on a shelf (no layer under it)"));
         none->setEnabled(false);
     }
-    add(hold, tr("Add a support strip here"), model_->holdByStrip(node),
+    const QString strip = tr("Add a support strip here");
+    add(hold, forecast && !f.stripFits ? tr("%1 (no column for it)").arg(strip) : marked(strip, f.byStrip), model_->holdByStrip(node),
         tr("A narrow strip at this layer's distance from its bottom edge down to the ground, in front of "
            "whatever is deeper."));
     QMenu* merge = hold->addMenu(tr("Merge into"));

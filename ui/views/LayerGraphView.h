@@ -43,6 +43,13 @@ public:
     /// layout with its connections and strips kept (no rerun): 1 rigid, 0 it would move, −1 unknown
     /// (the ground and backdrop columns, its own column, a layer merged into another, no card).
     std::vector<int> rigidityHints(int node);
+    /// What would hold the node's layer, forecast on the last card without a rerun (forecastHolds):
+    /// per entry of its restsOn, standing on that layer's shelf, and a support strip at its own x.
+    /// Empty onShelf and no strip for a layer merged into another, the ground, the backdrop, no card.
+    HoldForecast holdForecast(int node) const;
+    bool hasForecast(int node) const;
+    /// The connection parameters the forecast's strip and layouts use (the document's).
+    void setLayoutParams(const LayoutParams& params);
     void setLayers(const LayerSet& set, const StabilityReport* stability = nullptr);
 
     /// The drawing: per node its column and centre along it, per edge its route.
@@ -139,6 +146,9 @@ private:
     LengthUnit unit_ = LengthUnit::Millimetres;
     int hintNode_ = -1;                      ///< Node whose hints are cached in hints_.
     std::vector<int> hints_;
+    LayoutParams layoutParams_;
+    mutable int forecastNode_ = -1;          ///< Node whose forecast is cached in forecast_.
+    mutable HoldForecast forecast_;
     bool dragAllowed_ = false;
 };
 

@@ -554,6 +554,7 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
         segments_->setResult(result->shape, result->projection.card);
     if (stage == PipelineStage::Layout) {
         layout_->setCard(*result);
+        graph_->setLayoutParams(doc_->params().layout);  // for the menu's forecasts of repairs
         graph_->setCard(result);
         suggestions_->setCurrentCard(*result);
         teachingStale_ = previewStale_ = true;

@@ -178,6 +178,34 @@ TEST(Refinement, RigidAtDistancesTellsWhereADraggedLayerStillStands)
     EXPECT_TRUE(rigidAtDistances(r.layout, 7, {dB}).size() == 1 && !rigidAtDistances(r.layout, 7, {dB})[0]);
 }
 
+TEST(Refinement, ForecastHoldsTellsWhichRepairWouldHoldAnUnstableLayer)
+{
+    // The first layout of the pile measured beyond the reach: B floats in front of A. Behind A it
+    // would stand on A's shelf, and a strip down through A would stand it on the ground; the
+    // forecast says both without a rerun, and leaves the layout alone.
+    const LayerSet set = pile(30, 40);
+    const SheetLayout first = layoutCard(set, LayoutParams{});
+    const StabilityReport before = assessStability(first);
+    ASSERT_EQ(before.layers.size(), 2u);
+    ASSERT_FALSE(before.layers[1].rigid) << "B floats before any repair";
+    const HoldForecast f = forecastHolds(first, 2, {1}, LayoutParams{});
+    ASSERT_EQ(f.onShelf.size(), 1u);
+    EXPECT_TRUE(f.onShelf[0]) << "behind A, on A's shelf";
+    EXPECT_TRUE(f.stripFits);
+    EXPECT_TRUE(f.byStrip) << "a support strip through A";
+    EXPECT_EQ(first.patches.size(), layoutCard(set, LayoutParams{}).patches.size()) << "the layout is left alone";
+    EXPECT_FALSE(assessStability(first).layers[1].rigid);
+
+    // A strip wider than the card finds no column, and a layer cannot stand on itself or on no layer.
+    LayoutParams wide;
+    wide.minConnectionMm = 150;
+    const HoldForecast none = forecastHolds(first, 2, {2, 9}, wide);
+    EXPECT_FALSE(none.stripFits);
+    EXPECT_FALSE(none.byStrip);
+    EXPECT_EQ(none.onShelf, std::vector<char>({0, 0}));
+    EXPECT_TRUE(forecastHolds(first, 7, {1}, LayoutParams{}).onShelf == std::vector<char>{0});
+}
+
 TEST(Refinement, AShelfChoiceOnALayerThatDoesNotTouchIsRefusedWithANote)
 {
     SegmentPainter p(smallCard());

@@ -303,9 +303,19 @@ int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, floa
     std::vector<std::int32_t> root(static_cast<std::size_t>(next) + 1);
     std::iota(root.begin(), root.end(), 0);
     const auto find = [&](std::int32_t a) {
-        while (root[static_cast<std::size_t>(a)] != a) a = root[static_cast<std::size_t>(a)];
+        while (root[static_cast<std::size_t>(a)] != a) {
+            root[static_cast<std::size_t>(a)] = root[static_cast<std::size_t>(root[static_cast<std::size_t>(a)])];
+            a = root[static_cast<std::size_t>(a)];
+        }
         return a;
     };
+    // Per piece, its border with each neighbouring piece, kept up as pieces rejoin: the borders are
+    // read once, not once per piece (bands thinner than a pixel make a piece of every pixel).
+    std::vector<std::map<std::int32_t, long>> adjacent(static_cast<std::size_t>(next) + 1);
+    for (const auto& [pair, n] : border) {
+        adjacent[static_cast<std::size_t>(pair.first)][pair.second] += n;
+        adjacent[static_cast<std::size_t>(pair.second)][pair.first] += n;
+    }
     const long minPiece = std::max(1L, silhouette / 100);
     std::vector<std::int32_t> order(static_cast<std::size_t>(next));
     std::iota(order.begin(), order.end(), 1);
@@ -315,23 +325,31 @@ int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, floa
     for (std::int32_t p : order) {
         const std::int32_t r = find(p);
         if (r != p) continue;
-        std::map<std::int32_t, long> around;
-        for (const auto& [pair, n] : border) {
-            const std::int32_t a = find(pair.first), b = find(pair.second);
-            if (a == b) continue;
-            if (a == r) around[b] += n;
-            else if (b == r) around[a] += n;
-        }
+        std::map<std::int32_t, long>& around = adjacent[static_cast<std::size_t>(r)];
         std::int32_t best = 0;
+        long shared = 0;
         for (const auto& [q, n] : around)
-            if (best == 0 || n > around[best]) best = q;
+            if (best == 0 || n > shared) {
+                best = q;
+                shared = n;
+            }
         if (best == 0) continue;
-        const bool ring = around[best] > maxShare * perimeter[static_cast<std::size_t>(r)];
+        const bool ring = shared > maxShare * perimeter[static_cast<std::size_t>(r)];
         if (!ring && size[static_cast<std::size_t>(r)] >= minPiece && radius[static_cast<std::size_t>(r)] >= minRadius) continue;
-        perimeter[static_cast<std::size_t>(best)] += perimeter[static_cast<std::size_t>(r)] - 2 * around[best];
+        perimeter[static_cast<std::size_t>(best)] += perimeter[static_cast<std::size_t>(r)] - 2 * shared;
         root[static_cast<std::size_t>(r)] = best;
         size[static_cast<std::size_t>(best)] += size[static_cast<std::size_t>(r)];
         radius[static_cast<std::size_t>(best)] = std::max(radius[static_cast<std::size_t>(best)], radius[static_cast<std::size_t>(r)]);
+        std::map<std::int32_t, long>& into = adjacent[static_cast<std::size_t>(best)];
+        into.erase(r);
+        for (const auto& [q, n] : around) {
+            if (q == best) continue;
+            into[q] += n;
+            std::map<std::int32_t, long>& other = adjacent[static_cast<std::size_t>(q)];
+            other.erase(r);
+            other[best] += n;
+        }
+        around.clear();
     }
     for (std::int32_t& l : pieces.pixels)
         if (l > 0) l = find(l);

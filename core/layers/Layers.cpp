@@ -391,6 +391,8 @@ int layerAt(const LayerSet& set, const Vec2& pointMm, double snapMm)
 {
     const LabelMap& L = set.labels;
     const Vec2 p = set.card.cardToPixel(pointMm.x, pointMm.y);
+    const double reach = std::max(0.0, snapMm) * set.card.pxPerMm + 1;  // farther off the raster: no layer
+    if (!(p.x >= -reach && p.x <= L.width + reach && p.y >= -reach && p.y <= L.height + reach)) return 0;
     const long cx = std::lround(p.x), cy = std::lround(p.y);
     if (cx >= 0 && cy >= 0 && cx < L.width && cy < L.height && L.at(static_cast<int>(cx), static_cast<int>(cy)) > 0)
         return L.at(static_cast<int>(cx), static_cast<int>(cy));

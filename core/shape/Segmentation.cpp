@@ -413,7 +413,10 @@ int applyMerges(const LabelMap& segments, const std::vector<MergeGroup>& groups,
     const int snapPx = static_cast<int>(std::ceil(2.0 * card.pxPerMm));
     auto labelAt = [&](const Vec2& p) -> int {
         const Vec2 f = card.cardToPixel(p.x, p.y);
-        if (!std::isfinite(f.x) || !std::isfinite(f.y)) return 0;
+        // Farther off the raster than the snap reaches (or not a number): no segment, and no
+        // pixel arithmetic on a coordinate that would overflow.
+        const auto off = [&](double v, int size) { return !(v >= -snapPx - 1.0 && v <= size + snapPx + 1.0); };
+        if (off(f.x, W) || off(f.y, H)) return 0;
         const long cx = std::lround(f.x), cy = std::lround(f.y);
         if (cx >= 0 && cy >= 0 && cx < W && cy < H && segments.at(int(cx), int(cy)) != 0)
             return segments.at(int(cx), int(cy));

@@ -2,6 +2,7 @@
 
 #include "common/Error.h"
 #include "mesh/Placement.h"
+#include "pipeline/Stages.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -54,6 +55,17 @@ void exerciseScene(const Scene& scene, PipelineParams params)
     // every stage runs, and an input takes milliseconds, not the seconds a real card may take.
     params.card.pxPerMm = std::clamp(75 / params.card.widthMm, 0.5, 1.0);
     params.maxRefinements = std::min(params.maxRefinements, 10);
+    // One cut in one quantization, not the default searches' ten cards (a sanitized input would take
+    // seconds): which cut and mode follows the input's size, so the inputs between them reach every
+    // one; the searches' own loops are the normal suite's (DepthBandSearch, DepthModeSearch).
+    if (params.shape.searchDepthBands) {
+        params.shape.searchDepthBands = false;
+        params.shape.depthBandMm = autoDepthBandsMm()[triangles % autoDepthBandsMm().size()];
+    }
+    if (params.layers.searchDepthModes) {
+        params.layers.searchDepthModes = false;
+        params.layers.mode = autoDepthModes()[(triangles / autoDepthBandsMm().size()) % autoDepthModes().size()];
+    }
     const CardResult card = generateCard(scene, params);
     // A card either is rigid or says why not (Pipeline.h); both are fine, silence about it is not.
     if (!card.stability.rigid && card.failure.empty())

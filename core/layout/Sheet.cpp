@@ -265,10 +265,10 @@ void rebuildSheet(SheetLayout& layout)
         const OwnerRun& run = runs[i];
         idOfRun[i] = idOfRoot[static_cast<std::size_t>(findRoot(runs, static_cast<int>(i)))];
         const auto first = layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c0, run.row));
+        const auto last = first + (run.c1 - run.c0);
         // A plain row outside the box is mostly so already (the sheet is rebuilt in place): reading is cheaper.
-        if (run.c0 == 0 && run.c1 == cols && std::all_of(first, first + cols, [&](int v) { return v == idOfRun[i]; })) continue;
-        std::fill(layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c0, run.row)),
-                  layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c1, run.row)), idOfRun[i]);
+        if (run.c0 == 0 && run.c1 == cols && std::all_of(first, last, [&](int v) { return v == idOfRun[i]; })) continue;
+        std::fill(first, last, idOfRun[i]);
     }
 
     // Folds: a horizontal pixel boundary between a vertical and a horizontal patch exactly at v = h − d.

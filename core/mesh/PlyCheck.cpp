@@ -309,6 +309,13 @@ void checkPly(const std::string& bytes, const std::string& file)
     const std::size_t bodyStart = std::min(pos, bytes.size());
     if (!haveFormat) throw InputError(file, "header", "no 'format' line");
 
+    // An element of entries without properties has nothing to read: vtkPLYReader frees memory it
+    // never allocated on closing such a file (found by fuzz_ply).
+    for (const Element& e : elements)
+        if (e.properties.empty() && e.count > 0)
+            throw InputError(file, at(e.line), "element '" + e.name + "' declares " + counted(e.count, "entry", "entries") +
+                                                   " but no properties: there is nothing of it to read");
+
     // ---- What vtkPLYReader can read: one vertex element, then at most one face element ----
     const Element* vertex = nullptr;
     const Element* face = nullptr;

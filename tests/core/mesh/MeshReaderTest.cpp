@@ -415,6 +415,17 @@ TEST(MeshReaderErrors, UnknownFormatAndGarbage)
     test::expectInputError(dir.write("garbage.glb", "glTF\x02\0\0\0garbage"), {"header"});
 }
 
+TEST(MeshReaderErrors, APlyElementWithoutPropertiesIsRefused)
+{
+    // fuzz_ply: VTK's PLY reader frees memory it never allocated when it closes a file with such an
+    // element (crashes/ply/ keeps the binary input that found it).
+    TempDir dir;
+    test::expectInputError(dir.write("bare.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                                 "property float y\nproperty float z\nelement Face 2\nend_header\n"
+                                                 "0 0 0\n1 0 0\n0 1 0\n"),
+                           {"line 7", "element 'Face'", "2 entries", "no properties"});
+}
+
 TEST(MeshReaderErrors, TruncatedBinary)
 {
     TempDir dir;

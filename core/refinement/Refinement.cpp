@@ -896,6 +896,14 @@ HoldForecast forecastHolds(const SheetLayout& layout, int layer, const std::vect
     const auto valid = [&](int id) { return id >= 1 && static_cast<std::size_t>(id) <= layers.size(); };
     if (!valid(layer)) return out;
     const double own = layers[static_cast<std::size_t>(layer - 1)].distanceMm;
+    // A repaired card with the connections the refinement's first repair would give the layer: rigid?
+    const auto standsIn = [&](SheetLayout& card) {
+        reinforceLayer(card, layer, params);
+        updateConnectionWidths(card);
+        for (const LayerStability& s : assessStability(card).layers)
+            if (s.layer == layer) return s.rigid;
+        return false;
+    };
     for (std::size_t i = 0; i < shelves.size(); ++i) {
         if (!valid(shelves[i]) || shelves[i] == layer) continue;
         // A shelf holds what stands behind it: the layer goes one κ behind the layer under it, or,
@@ -912,13 +920,6 @@ HoldForecast forecastHolds(const SheetLayout& layout, int layer, const std::vect
                 if (l.id != layer && l.distanceMm >= under) l.distanceMm += kappa;
             ml[static_cast<std::size_t>(layer - 1)].distanceMm = under;
         }
-        const auto standsIn = [&](SheetLayout& card) {
-            reinforceLayer(card, layer, params);
-            updateConnectionWidths(card);
-            for (const LayerStability& s : assessStability(card).layers)
-                if (s.layer == layer) return s.rigid;
-            return false;
-        };
         rebuildSheet(moved);  // every patch where its distance puts it (GEOMETRY.md, v = y − d)
         if (standsIn(moved)) {
             out.onShelf[i] = 1;
@@ -929,17 +930,11 @@ HoldForecast forecastHolds(const SheetLayout& layout, int layer, const std::vect
         out.onShelf[i] = standsIn(relaid);
     }
 
-    // The strip the graph's "Add a support strip here" asks for (at the layer's own x), then the
-    // connections the refinement's repairs would give it.
+    // The strip the graph's "Add a support strip here" asks for (at the layer's own x).
     SheetLayout strip = layout;
     std::string why;
     out.stripFits = addStripAt(strip, layer, params, layers[static_cast<std::size_t>(layer - 1)].anchorMm.x, why) >= 0;
-    if (out.stripFits) {
-        reinforceLayer(strip, layer, params);
-        updateConnectionWidths(strip);
-        for (const LayerStability& s : assessStability(strip).layers)
-            if (s.layer == layer) out.byStrip = s.rigid;
-    }
+    out.byStrip = out.stripFits && standsIn(strip);
     return out;
 }
 

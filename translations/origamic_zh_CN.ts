@@ -2331,13 +2331,13 @@ Click to select layer %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+453"/>
+        <location line="+455"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-449"/>
+        <location line="-451"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -2458,12 +2458,12 @@ Click to select layer %1</source>
     </message>
     <message>
         <location line="+37"/>
-        <location line="+362"/>
+        <location line="+365"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-358"/>
+        <location line="-361"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>刚性卡片：%n 个图层</numerusform>
@@ -2510,7 +2510,7 @@ Click to select layer %1</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+102"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -2590,20 +2590,20 @@ Click to select layer %1</source>
         <translation>无法导入</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>Projects and models (*.oaproj %1);;%2;;%3</source>
         <translation>项目与模型 (*.oaproj %1);;%2;;%3</translation>
     </message>
     <message>
-        <location line="-40"/>
-        <location line="+42"/>
+        <location line="-41"/>
+        <location line="+43"/>
         <location line="+1"/>
         <source>Open</source>
         <translation>打开</translation>
     </message>
     <message>
-        <location line="-22"/>
-        <location line="+32"/>
+        <location line="-23"/>
+        <location line="+33"/>
         <location line="+1"/>
         <source>Import model</source>
         <translation>导入模型</translation>
@@ -2741,7 +2741,7 @@ Click to select layer %1</source>
 <context>
     <name>origamic::ui::ModelLightView</name>
     <message>
-        <location filename="../ui/views/ModelLightView.cpp" line="+570"/>
+        <location filename="../ui/views/ModelLightView.cpp" line="+596"/>
         <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
         <translation>拖动可旋转模型。按住 Shift 拖动，或拖动太阳图标，可移动光源。</translation>
     </message>
@@ -2820,6 +2820,11 @@ Shift+drag or drag the sun: move the light</source>
 右键拖动：移动模型
 滚轮：把模型移近或移远（按住 Shift：更精细）
 Shift+拖动或拖动太阳图标：移动光源</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Drawn simplified: %1 of its %2 triangles. The card is made from all of them.</source>
+        <translation>简化显示：共 %2 个三角形，显示其中 %1 个。卡片用全部三角形制作。</translation>
     </message>
 </context>
 <context>

@@ -323,7 +323,7 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
         Scene scene;
         scene.models.push_back({loadMesh(o.model), o.placement});
         const double loadMs = clock.elapsedMs();
-        const Mesh& mesh = scene.models.front().mesh;
+        const Mesh& mesh = *scene.models.front().mesh;
         out << tr("read %1: %2, %3 (%4 degenerate skipped) in %5 ms\n")
                    .arg(q(o.model), tr("%n vert(ex|ices)", nullptr, int(mesh.positions.size())),
                         tr("%n triangle(s)", nullptr, int(mesh.triangles.size())))

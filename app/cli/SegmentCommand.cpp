@@ -185,7 +185,7 @@ int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
         Stopwatch clock;
         Scene scene;
         scene.models.push_back({loadMesh(o.model), o.placement});
-        const Mesh& mesh = scene.models.front().mesh;
+        const Mesh& mesh = *scene.models.front().mesh;
         const double loadMs = clock.elapsedMs();
         out << tr("read %1: %2, %3 (%4, %5 degenerate skipped) in %6 ms\n")
                    .arg(QString::fromStdString(o.model.string()), tr("%n vert(ex|ices)", nullptr, int(mesh.positions.size())),

@@ -17,6 +17,8 @@ struct CardSpec {
     double heightMm = 200;  ///< Sheet height, both halves (backdrop + ground).
     double pxPerMm = 5;     ///< Resolution of every raster stage.
 
+    bool operator==(const CardSpec&) const = default;
+
     double backdropHeightMm() const { return heightMm / 2; }
     int viewWidthPx() const { return static_cast<int>(std::lround(widthMm * pxPerMm)); }
     int viewHeightPx() const { return static_cast<int>(std::lround(backdropHeightMm() * pxPerMm)); }

@@ -37,6 +37,7 @@ struct Mat4 {
     std::array<double, 16> m{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 
     static Mat4 identity() { return {}; }
+    bool operator==(const Mat4&) const = default;
     double& operator()(int r, int c) { return m[static_cast<std::size_t>(r * 4 + c)]; }
     double operator()(int r, int c) const { return m[static_cast<std::size_t>(r * 4 + c)]; }
 

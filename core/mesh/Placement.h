@@ -6,6 +6,7 @@
 #include "common/Geometry.h"
 #include "mesh/Mesh.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@ struct Orientation {
     Axis up = Axis::PosY;     ///< This model axis becomes card +y (up).
     Axis front = Axis::PosZ;  ///< This model axis becomes card +z (towards the viewer).
     bool valid() const;       ///< up and front are perpendicular.
+    bool operator==(const Orientation&) const = default;
 };
 
 struct Placement {
@@ -31,10 +33,17 @@ struct Placement {
     double scale = 0;          ///< Millimetres per model unit; 0 = fit to the card (see fitFraction).
     double fitFraction = 0.8;  ///< With scale 0: the model's height or width fills this share of the backdrop.
     Vec3 offsetMm;             ///< Added after the model is centred in x, stood on the ground and put against the backdrop.
+    bool operator==(const Placement&) const = default;
 };
 
+/// The mesh is shared and read-only: a studio hands the same millions of triangles to its views and to
+/// every pipeline run, and a copy of them costs more than a run.
 struct SceneModel {
-    Mesh mesh;
+    SceneModel() = default;
+    SceneModel(Mesh m, Placement p) : mesh(std::make_shared<const Mesh>(std::move(m))), placement(p) {}
+    SceneModel(std::shared_ptr<const Mesh> m, Placement p) : mesh(std::move(m)), placement(p) {}
+
+    std::shared_ptr<const Mesh> mesh;  ///< Never null in a scene given to the pipeline.
     Placement placement;
 };
 

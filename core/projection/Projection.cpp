@@ -98,7 +98,7 @@ ProjectionMaps project(const Scene& scene, const CardSpec& card)
     std::vector<std::vector<Vec3>> cardPositions(scene.models.size());
 
     for (std::size_t mi = 0; mi < scene.models.size(); ++mi) {
-        const Mesh& mesh = scene.models[mi].mesh;
+        const Mesh& mesh = *scene.models[mi].mesh;
         const Mat4 m = modelToCard(mesh, scene.models[mi].placement, card);
         maps.modelToCard.push_back(m);
 
@@ -212,7 +212,7 @@ ProjectionMaps project(const Scene& scene, const CardSpec& card)
                 continue;
             }
             const auto model = static_cast<std::size_t>(ownerModel[idx]);
-            const Mesh& mesh = scene.models[model].mesh;
+            const Mesh& mesh = *scene.models[model].mesh;
             const auto& tri = mesh.triangles[owner[idx]];
             const auto& cp = cardPositions[model];
             const Vec3 p0 = cp[tri[0]], p1 = cp[tri[1]], p2 = cp[tri[2]];

@@ -1,5 +1,6 @@
 // Projection and shape-stage timings on real meshes at 512², 1024² and 2048² (docs/performance.md).
 
+#include "mesh/Clustering.h"
 #include "mesh/Mesh.h"
 #include "projection/Projection.h"
 #include "shape/Shape.h"
@@ -34,10 +35,10 @@ const Scene& scene(const std::string& which)
     auto& slot = cache[which];
     if (!slot) {
         slot = std::make_unique<Scene>();
-        SceneModel model{which == "sphere100k" ? test::makeSphere({0, 0, 0}, 1, 224, 224)
-                                               : loadMesh(which == "bunny" ? test::sampleModel() : test::cgalMesh("bunny00.off")),
-                         {}};
-        model.mesh.updateClosed();
+        Mesh mesh = which == "sphere100k" ? test::makeSphere({0, 0, 0}, 1, 224, 224)
+                                          : loadMesh(which == "bunny" ? test::sampleModel() : test::cgalMesh("bunny00.off"));
+        mesh.updateClosed();
+        SceneModel model{std::move(mesh), {}};
         model.placement.orientation.front = Axis::PosZ;  // Side view for both bunnies.
         slot->models.push_back(std::move(model));
     }
@@ -66,7 +67,7 @@ void label(benchmark::State& state, const std::string& which)
 {
     const auto& p = prepared(which, static_cast<int>(state.range(0)));
     std::size_t triangles = 0;
-    for (const auto& m : scene(which).models) triangles += m.mesh.triangles.size();
+    for (const auto& m : scene(which).models) triangles += m.mesh->triangles.size();
     state.SetLabel(which + " " + std::to_string(triangles) + " tris, " + std::to_string(p.result.segmentInfo.size()) +
                    " segments");
 }
@@ -182,6 +183,18 @@ void BM_Pipeline(benchmark::State& state, const std::string& which, bool searchB
 }
 BENCHMARK_CAPTURE(BM_Pipeline, bunny, std::string("bunny"), true)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Pipeline, bunnyOneCut, std::string("bunny"), false)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// The studio's drawn copy of a big mesh (ui's previewOf), made on the loading thread: a sphere of
+// 2 x 1730² triangles, the size of the issue-15 model, clustered to 200,000.
+void BM_ClusterVertices(benchmark::State& state)
+{
+    static const Mesh big = test::makeSphere({0, 0, 0}, 1, 1730, 1730);
+    std::size_t kept = 0;
+    for (auto _ : state) kept = clusterVertices(big, static_cast<std::size_t>(state.range(0))).triangles.size();
+    state.counters["triangles_in"] = static_cast<double>(big.triangles.size());
+    state.counters["triangles_kept"] = static_cast<double>(kept);
+}
+BENCHMARK(BM_ClusterVertices)->Arg(200000)->Unit(benchmark::kMillisecond);
 
 } // namespace
 } // namespace origamic

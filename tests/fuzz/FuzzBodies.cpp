@@ -46,9 +46,9 @@ void exerciseScene(const Scene& scene, PipelineParams params)
 {
     std::size_t triangles = 0;
     for (const SceneModel& m : scene.models) {
-        const Mat4 toCard = modelToCard(m.mesh, m.placement, params.card);
+        const Mat4 toCard = modelToCard(*m.mesh, m.placement, params.card);
         (void)toCard;
-        triangles += m.mesh.triangles.size();
+        triangles += m.mesh->triangles.size();
     }
     if (scene.models.empty() || triangles > pipelineTriangleLimit) return;
     // A coarse raster (at most about 75 x 50 pixels for the default card) and a few refinement rounds:

@@ -65,7 +65,7 @@ private slots:
     {
         ModelLightView view;
         ModelLightScene scene;
-        scene.mesh = origamic::loadMesh(ORIGAMIC_SAMPLE_MODEL);
+        scene.mesh = std::make_shared<const origamic::Mesh>(origamic::loadMesh(ORIGAMIC_SAMPLE_MODEL));
         view.setScene(scene);
         view.resize(640, 480);
         view.show();

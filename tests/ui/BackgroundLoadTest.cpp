@@ -10,6 +10,8 @@
 
 #include <QElapsedTimer>
 #include <QFile>
+#include <QLabel>
+#include <QLocale>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
@@ -165,7 +167,7 @@ private slots:
         QVERIFY(window->importModel(small));
         QVERIFY(!window->isLoading());
         QCOMPARE(doc->models().size(), models + 1);
-        QCOMPARE(doc->models().back().mesh.triangles.size(), std::size_t{4});
+        QCOMPARE(doc->models().back().mesh->triangles.size(), std::size_t{4});
         QCOMPARE(doc->undoStack()->count(), steps + 1);
         QCOMPARE(doc->undoStack()->text(steps), QStringLiteral("Import tetra.off"));
         doc->undoStack()->undo();
@@ -241,7 +243,7 @@ private slots:
         QVERIFY(window->openFile(project));
         QCOMPARE(doc->filePath(), project);
         QCOMPARE(doc->models().size(), models + 1);
-        QCOMPARE(doc->models().back().mesh.triangles.size(), std::size_t(2 * (bigSide() - 1) * (bigSide() - 1)));
+        QCOMPARE(doc->models().back().mesh->triangles.size(), std::size_t(2 * (bigSide() - 1) * (bigSide() - 1)));
         QCOMPARE(doc->undoStack()->count(), 0);  // a project opens with a fresh history
         QVERIFY(!doc->isModified());
         QVERIFY2(reports.isEmpty(), qPrintable(reports.join(QLatin1Char('\n'))));
@@ -306,23 +308,49 @@ private slots:
         window->layoutView()->installEventFilter(&counter);
         tick.start();
         const bool imported = window->importModel(big);
-        tick.stop();
+        const qint64 inDocument = clock.elapsed();
         window->layoutView()->removeEventFilter(&counter);
+        // Then its first frames and the run it starts, to its end: how long the window stops for the new picture.
+        qint64 afterGap = 0, afterTick = inDocument;
+        QTimer after;
+        after.setInterval(10);
+        connect(&after, &QTimer::timeout, this, [&] {
+            afterGap = std::max(afterGap, clock.elapsed() - afterTick);
+            afterTick = clock.elapsed();
+        });
+        after.start();
+        QTest::qWait(200);
+        QTRY_VERIFY_WITH_TIMEOUT(!runner->isBusy(), 120000);
+        QTest::qWait(200);
+        after.stop();
+        tick.stop();
         QVERIFY(imported);
         const int triangles = 2 * (bigSide() - 1) * (bigSide() - 1);
         qInfo("loaded %d triangles in %lld ms: %d timer ticks (at most %lld ms apart), %d paints of the layout view; "
-              "%lld ms from the last tick to the model in the document",
-              triangles, static_cast<long long>(clock.elapsed()), ticks, static_cast<long long>(longestGap), paints,
-              static_cast<long long>(clock.elapsed() - lastTick));
+              "%lld ms from the last tick to the model in the document; until its run ended, ticks at most %lld ms apart",
+              triangles, static_cast<long long>(inDocument), ticks, static_cast<long long>(longestGap), paints,
+              static_cast<long long>(inDocument - lastTick), static_cast<long long>(afterGap));
         QVERIFY2(ticks >= 3, "the timer did not fire while the mesh loaded");
         QVERIFY(paints >= 1);
         QVERIFY2(label.contains(QLatin1String("big.off")), qPrintable(label));
         QVERIFY2(determinate, "the OFF reader's progress did not reach the dialog");
         QCOMPARE(doc->models().size(), models + 1);
-        QCOMPARE(doc->models().back().mesh.triangles.size(), static_cast<std::size_t>(triangles));
+        QCOMPARE(doc->models().back().mesh->triangles.size(), static_cast<std::size_t>(triangles));
         QCOMPARE(doc->undoStack()->count(), steps + 1);
+        // Over the view's cap, the model is drawn from its clustered copy and the view says so; the
+        // pipeline is given the full mesh itself, not a copy.
+        const ModelEntry& added = doc->models().back();
+        QVERIFY(added.preview);
+        QVERIFY2(added.preview->triangles.size() <= kPreviewTriangles && added.preview->triangles.size() >= kPreviewTriangles / 4,
+                 qPrintable(QString::number(added.preview->triangles.size())));
+        QCOMPARE(doc->input().scene->models.back().mesh.get(), added.mesh.get());
+        const auto* note = window->findChild<QLabel*>(QStringLiteral("drawnSimplified"));
+        QVERIFY(note);
+        QVERIFY(note->isVisibleTo(window));
+        QVERIFY2(note->text().contains(QLocale().toString(qulonglong(triangles))), qPrintable(note->text()));
         doc->undoStack()->undo();  // the pipeline need not work on it
         QCOMPARE(doc->models().size(), models);
+        QVERIFY(!note->isVisibleTo(window));  // the model shown now is drawn whole
     }
 
     void cleanupTestCase()

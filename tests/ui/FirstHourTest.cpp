@@ -245,13 +245,13 @@ private slots:
         QVERIFY(window->acceptDrops());
         QVERIFY(drop({QUrl::fromLocalFile(tetra)}));
         QCOMPARE(doc->models().size(), std::size_t(1));
-        QCOMPARE(doc->models().front().mesh.triangles.size(), std::size_t(4));
+        QCOMPARE(doc->models().front().mesh->triangles.size(), std::size_t(4));
         QVERIFY2(reports.isEmpty(), qPrintable(reports.join(QLatin1Char('\n'))));
         // A broken model is reported by name, as File › Open reports it, and the open model stays.
         QVERIFY(drop({QUrl::fromLocalFile(broken)}));
         QCOMPARE(reports.size(), 1);
         QVERIFY2(reports.first().contains(QLatin1String("broken.obj")), qPrintable(reports.first()));
-        QCOMPARE(doc->models().front().mesh.triangles.size(), std::size_t(4));
+        QCOMPARE(doc->models().front().mesh->triangles.size(), std::size_t(4));
         // Not a model, two files at once, or no local file: the window does not take the drag.
         QVERIFY(!drop({QUrl::fromLocalFile(notes)}));
         QVERIFY(!drop({QUrl::fromLocalFile(tetra), QUrl::fromLocalFile(tetra)}));

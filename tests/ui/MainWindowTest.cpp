@@ -464,7 +464,7 @@ private slots:
         QCOMPARE(doc2.params().merges.size(), doc->params().merges.size());
         QCOMPARE(doc2.models().size(), doc->models().size());
         QCOMPARE(doc2.models()[0].file.bytes, doc->models()[0].file.bytes);
-        QCOMPARE(doc2.models()[0].mesh.triangles.size(), doc->models()[0].mesh.triangles.size());
+        QCOMPARE(doc2.models()[0].mesh->triangles.size(), doc->models()[0].mesh->triangles.size());
         const QString second = tmp.filePath(QStringLiteral("again.oaproj"));
         QVERIFY(other.saveProjectAs(second));
         QCOMPARE(fileBytes(second), fileBytes(first));  // nothing lost or changed on the way

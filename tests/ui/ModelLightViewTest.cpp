@@ -82,7 +82,7 @@ private slots:
         view = new ModelLightView;
         gl = view->vtkWidget();
         ModelLightScene scene;
-        scene.mesh = bunny;
+        scene.mesh = std::make_shared<const origamic::Mesh>(bunny);
         view->setScene(scene);
         view->resize(640, 480);
         view->show();
@@ -228,11 +228,11 @@ private slots:
         const ShadeStats alone = shadeStats(gl->grabScene());
         // A second bunny at 40 % size beside the first, standing on the ground (scaled about y = 0).
         ModelLightScene scene;
-        scene.mesh = bunny;
+        scene.mesh = std::make_shared<const origamic::Mesh>(bunny);
         origamic::Mat4 shrink;
         shrink(0, 0) = shrink(1, 1) = shrink(2, 2) = 0.4;
         shrink(0, 3) = 55;
-        scene.context.push_back({bunny, shrink * origamic::modelToCard(bunny, scene.placement, scene.card)});
+        scene.context.push_back({std::make_shared<const origamic::Mesh>(bunny), shrink * origamic::modelToCard(bunny, scene.placement, scene.card)});
         view->setScene(scene);
         settle();
         const ShadeStats both = shadeStats(gl->grabScene());
@@ -241,7 +241,7 @@ private slots:
         QVERIFY2(both.dark > alone.dark + alone.dark / 20, qPrintable(QStringLiteral("%1 vs %2").arg(both.dark).arg(alone.dark)));
         saveShot(view->grab().toImage(), "model-light-view-two-models.png");
         ModelLightScene back;
-        back.mesh = bunny;
+        back.mesh = std::make_shared<const origamic::Mesh>(bunny);
         view->setScene(back);
         settle();
     }

@@ -98,7 +98,7 @@ QString stateOf(const StudioDocument& doc)
         const Placement& p = m.placement;
         lines << QStringLiteral("model %1 (%2 triangles) rotation %3 %4 %5 offset %6 %7 %8 scale %9")
                      .arg(QFileInfo(m.path).fileName())
-                     .arg(m.mesh.triangles.size())
+                     .arg(m.mesh->triangles.size())
                      .arg(number(p.rotationDeg.x), number(p.rotationDeg.y), number(p.rotationDeg.z))
                      .arg(number(p.offsetMm.x), number(p.offsetMm.y), number(p.offsetMm.z), number(p.scale));
     }

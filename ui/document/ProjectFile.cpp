@@ -22,8 +22,9 @@ ProjectContents readProject(const QString& path)
     ProjectContents contents;
     for (std::size_t i = 0; i < project.models.size(); ++i) {
         ProjectModel& pm = project.models[i];
+        std::shared_ptr<const Mesh> preview = previewOf(*scene.models[i].mesh);
         contents.models.push_back({QString::fromStdString(pm.path.string()), std::move(pm.file),
-                                   std::move(scene.models[i].mesh), pm.placement});
+                                   std::move(scene.models[i].mesh), pm.placement, std::move(preview)});
     }
     contents.params = std::move(project.params);
     contents.uiState = std::move(project.uiState);

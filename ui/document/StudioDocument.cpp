@@ -1,6 +1,7 @@
 #include "document/StudioDocument.h"
 
 #include "common/Error.h"
+#include "mesh/Clustering.h"
 
 #include <QUndoStack>
 
@@ -15,8 +16,15 @@ ModelEntry loadModelFile(const QString& path, const LoadProgress& progress)
     const std::filesystem::path file(path.toStdString());
     entry.file = readMeshFile(file);
     if (progress && !progress(0)) throw LoadCancelled();
-    entry.mesh = progress ? loadMesh(file, progress) : loadMesh(file);
+    entry.mesh = std::make_shared<const Mesh>(progress ? loadMesh(file, progress) : loadMesh(file));
+    entry.preview = previewOf(*entry.mesh);
     return entry;
+}
+
+std::shared_ptr<const Mesh> previewOf(const Mesh& mesh)
+{
+    if (mesh.triangles.size() <= kPreviewTriangles) return nullptr;
+    return std::make_shared<const Mesh>(clusterVertices(mesh, kPreviewTriangles));
 }
 
 StudioDocument::StudioDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this))

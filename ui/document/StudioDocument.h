@@ -21,9 +21,18 @@ namespace origamic::ui {
 struct ModelEntry {
     QString path;   ///< Where it was loaded from (may no longer exist for a project's model).
     MeshFile file;  ///< The original file (and a glTF's companions), embedded in projects.
-    Mesh mesh;
+    std::shared_ptr<const Mesh> mesh;  ///< Shared with the views and the pipeline's runs, never copied.
     Placement placement;
+    /// What the model view draws instead of `mesh` when set: a clustered copy of a mesh too big to draw
+    /// at the speed of a drag (previewOf), made where the file is read.
+    std::shared_ptr<const Mesh> preview;
 };
+
+/// Triangles the model view draws at most; a bigger mesh is drawn from a clustered copy.
+inline constexpr std::size_t kPreviewTriangles = 200000;
+
+/// The clustered copy of a mesh over kPreviewTriangles, or null when the mesh itself is light enough.
+std::shared_ptr<const Mesh> previewOf(const Mesh& mesh);
 
 /// Reads and parses a model file. Throws InputError naming the file and what is wrong; with a
 /// `progress`, throws LoadCancelled once it returned false (see mesh/LoadProgress.h). Touches no document,

@@ -9,6 +9,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QSignalBlocker>
 #include <QVBoxLayout>
 
@@ -20,6 +21,7 @@
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
+#include <vtkIdTypeArray.h>
 #include <vtkInteractorStyle.h>
 #include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
@@ -155,6 +157,7 @@ struct ModelLightView::Private {
     VtkOpenGLWidget* gl = nullptr;
 
     ModelLightScene scene;
+    std::shared_ptr<const Mesh> drawn;  ///< scene.drawn or else scene.mesh, given normals where it had none.
     Vec3 rotationDeg;
     Vec3 lightDir = normalized(Vec3{-0.45, 0.75, 0.5});  // the shape stage's default light
     double k = 0.5;
@@ -189,6 +192,7 @@ struct ModelLightView::Private {
     QDoubleSpinBox* lightSpin[3] = {};
     QDoubleSpinBox* kSpin = nullptr;
     QCheckBox* lightModeBox = nullptr;
+    QLabel* simplified = nullptr;  ///< Says when the drawn mesh is a lighter copy of the card's.
 
     explicit Private(ModelLightView* owner) : q(owner) {}
 
@@ -339,18 +343,18 @@ struct ModelLightView::Private {
         if (!scene.modelToCard) {
             Placement p = scene.placement;
             p.rotationDeg = rotationDeg;
-            return origamic::modelToCard(scene.mesh, p, scene.card);
+            return origamic::modelToCard(*scene.mesh, p, scene.card);
         }
         const Mat4& base = *scene.modelToCard;
         Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
                 std::numeric_limits<double>::infinity()};
         Vec3 hi = -lo;
-        for (const Vec3& v : scene.mesh.positions) {
+        for (const Vec3& v : scene.mesh->positions) {
             const Vec3 c = base.transformPoint(v);
             lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
             hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
         }
-        if (scene.mesh.positions.empty()) return base;
+        if (scene.mesh->positions.empty()) return base;
         const Vec3 mid = (lo + hi) * 0.5;
         return translation(mid) * rotationMatrix() * translation(-mid) * base;
     }
@@ -359,25 +363,29 @@ struct ModelLightView::Private {
     // one, because the pipeline shades the whole scene with the one light.
     void rebuildContext()
     {
-        vtkNew<vtkPoints> points;
-        vtkNew<vtkCellArray> cells;
-        vtkNew<vtkFloatArray> normals;
-        normals->SetNumberOfComponents(3);
-        normals->SetName("Normals");
+        std::size_t n = 0, triangles = 0;
         for (const auto& [mesh, toCard] : scene.context) {
-            const vtkIdType base = points->GetNumberOfPoints();
-            for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-                const Vec3 c = toCard.transformPoint(mesh.positions[i]);
-                points->InsertNextPoint(c.x, c.y, c.z);
-                const Vec3 n = i < mesh.normals.size() ? normalized(toCard.transformVector(mesh.normals[i])) : Vec3{};
-                const float nf[3] = {float(n.x), float(n.y), float(n.z)};
-                normals->InsertNextTypedTuple(nf);
-            }
-            for (const auto& t : mesh.triangles) {
-                const vtkIdType ids[3] = {base + t[0], base + t[1], base + t[2]};
-                cells->InsertNextCell(3, ids);
-            }
+            n += mesh->positions.size();
+            triangles += mesh->triangles.size();
         }
+        vtkNew<vtkFloatArray> xyz, normals;
+        sized(xyz, n);
+        sized(normals, n);
+        normals->SetName("Normals");
+        vtkNew<vtkIdTypeArray> corners;
+        corners->SetNumberOfValues(static_cast<vtkIdType>(3 * triangles));
+        std::size_t base = 0, next = 0;
+        for (const auto& [mesh, toCard] : scene.context) {
+            toCardArrays(*mesh, toCard, xyz->GetPointer(static_cast<vtkIdType>(3 * base)),
+                         normals->GetPointer(static_cast<vtkIdType>(3 * base)));
+            for (const auto& t : mesh->triangles)
+                for (std::uint32_t corner : t) corners->SetValue(static_cast<vtkIdType>(next++), static_cast<vtkIdType>(base + corner));
+            base += mesh->positions.size();
+        }
+        vtkNew<vtkPoints> points;
+        points->SetData(xyz);
+        vtkNew<vtkCellArray> cells;
+        cells->SetData(3, corners);
         context->SetPoints(points);
         context->SetPolys(cells);
         context->GetPointData()->SetNormals(normals);
@@ -385,40 +393,58 @@ struct ModelLightView::Private {
         updateShading();
     }
 
+    static void sized(vtkFloatArray* a, std::size_t tuples)
+    {
+        a->SetNumberOfComponents(3);
+        a->SetNumberOfTuples(static_cast<vtkIdType>(tuples));
+    }
+
+    // Card-space positions and unit normals as floats, in place: per-point VTK calls take a second
+    // on a mesh of millions. Returns the bounds {lo, hi}. Meshes without normals get zero ones.
+    static std::array<Vec3, 2> toCardArrays(const Mesh& mesh, const Mat4& toCard, float* xyz, float* normal)
+    {
+        Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                std::numeric_limits<double>::infinity()};
+        Vec3 hi = -lo;
+        const bool hasNormals = mesh.normals.size() == mesh.positions.size();
+        for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+            const Vec3 c = toCard.transformPoint(mesh.positions[i]);
+            xyz[3 * i] = float(c.x);
+            xyz[3 * i + 1] = float(c.y);
+            xyz[3 * i + 2] = float(c.z);
+            lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+            hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
+            // The placement is a rotation times a uniform scale, so normals just rotate.
+            const Vec3 n = hasNormals ? normalized(toCard.transformVector(mesh.normals[i])) : Vec3{};
+            normal[3 * i] = float(n.x);
+            normal[3 * i + 1] = float(n.y);
+            normal[3 * i + 2] = float(n.z);
+        }
+        return {lo, hi};
+    }
+
     void rebuildModel()
     {
         if (!hasModel) return;
         modelToCard = computeModelToCard();
-        const Mesh& mesh = scene.mesh;
-        vtkNew<vtkPoints> points;
-        points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.positions.size()));
-        vtkNew<vtkFloatArray> normals;
-        normals->SetNumberOfComponents(3);
-        normals->SetNumberOfTuples(static_cast<vtkIdType>(mesh.positions.size()));
+        const Mesh& mesh = *drawn;
+        vtkNew<vtkFloatArray> xyz, normals;
+        sized(xyz, mesh.positions.size());
+        sized(normals, mesh.positions.size());
         normals->SetName("Normals");
-        Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                std::numeric_limits<double>::infinity()};
-        Vec3 hi = -lo;
-        for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-            const Vec3 c = modelToCard.transformPoint(mesh.positions[i]);
-            points->SetPoint(static_cast<vtkIdType>(i), c.x, c.y, c.z);
-            lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
-            hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
-            // The placement is a rotation times a uniform scale, so normals just rotate.
-            const Vec3 n = normalized(modelToCard.transformVector(mesh.normals[i]));
-            const float nf[3] = {float(n.x), float(n.y), float(n.z)};
-            normals->SetTypedTuple(static_cast<vtkIdType>(i), nf);
-        }
+        const auto [lo, hi] = toCardArrays(mesh, modelToCard, xyz->GetPointer(0), normals->GetPointer(0));
+        vtkNew<vtkPoints> points;
+        points->SetData(xyz);
         model->SetPoints(points);
         model->GetPointData()->SetNormals(normals);
         if (!model->GetPolys() || model->GetPolys()->GetNumberOfCells() != vtkIdType(mesh.triangles.size())) {
+            vtkNew<vtkIdTypeArray> corners;
+            corners->SetNumberOfValues(static_cast<vtkIdType>(3 * mesh.triangles.size()));
+            vtkIdType* out = corners->GetPointer(0);
+            for (const auto& t : mesh.triangles)
+                for (std::uint32_t corner : t) *out++ = corner;
             vtkNew<vtkCellArray> cells;
-            cells->AllocateExact(static_cast<vtkIdType>(mesh.triangles.size()),
-                                 static_cast<vtkIdType>(mesh.triangles.size() * 3));
-            for (const auto& t : mesh.triangles) {
-                const vtkIdType ids[3] = {t[0], t[1], t[2]};
-                cells->InsertNextCell(3, ids);
-            }
+            cells->SetData(3, corners);
             model->SetPolys(cells);
         }
         centre = (lo + hi) * 0.5;
@@ -621,8 +647,16 @@ ModelLightView::ModelLightView(QWidget* parent) : QWidget(parent), d(std::make_u
     panelLayout->addStretch(1);
 
     panelScroll->setWidget(panel);
+    d->simplified = new QLabel(this);
+    d->simplified->setObjectName(QStringLiteral("drawnSimplified"));
+    d->simplified->setWordWrap(true);
+    d->simplified->setEnabled(false);  // greyed, like the hint: it explains, it is not a control
+    d->simplified->hide();
     auto* layout = new QHBoxLayout(this);
-    layout->addWidget(d->gl, 1);
+    auto* viewColumn = new QVBoxLayout;
+    viewColumn->addWidget(d->gl, 1);
+    viewColumn->addWidget(d->simplified, 0);  // under the picture it speaks of
+    layout->addLayout(viewColumn, 1);
     layout->addWidget(panelScroll, 0);
 
     d->buildPipeline();
@@ -636,16 +670,33 @@ ModelLightView::~ModelLightView() = default;
 
 void ModelLightView::setScene(const ModelLightScene& scene)
 {
+    const Vec3 r = scene.modelToCard ? Vec3{} : scene.placement.rotationDeg;
+    // Every placement and card edit sets the scene again: what did not change is not rebuilt.
+    if (scene == d->scene && r == d->rotationDeg) return;
+    const bool newMesh = scene.mesh != d->scene.mesh || scene.drawn != d->scene.drawn;
+    const bool newContext = scene.context != d->scene.context;
     d->scene = scene;
-    if (d->scene.mesh.normals.size() != d->scene.mesh.positions.size()) d->scene.mesh.computeNormals();
-    d->hasModel = !d->scene.mesh.positions.empty() && !d->scene.mesh.triangles.empty();
-    d->model->SetPolys(nullptr);  // triangles of a previous mesh must not survive
-    const Vec3 r = d->scene.modelToCard ? Vec3{} : d->scene.placement.rotationDeg;
+    if (newMesh) {
+        d->drawn = scene.drawn ? scene.drawn : scene.mesh;
+        if (d->drawn && d->drawn->normals.size() != d->drawn->positions.size()) {
+            auto withNormals = std::make_shared<Mesh>(*d->drawn);
+            withNormals->computeNormals();
+            d->drawn = std::move(withNormals);
+        }
+        d->model->SetPolys(nullptr);  // triangles of a previous mesh must not survive
+    }
+    d->hasModel = scene.mesh && d->drawn && !d->drawn->positions.empty() && !d->drawn->triangles.empty();
+    const bool lighter = d->hasModel && scene.drawn && scene.drawn != scene.mesh;
+    if (lighter)
+        d->simplified->setText(tr("Drawn simplified: %1 of its %2 triangles. The card is made from all of them.")
+                                   .arg(QLocale().toString(qulonglong(scene.drawn->triangles.size())),
+                                        QLocale().toString(qulonglong(scene.mesh->triangles.size()))));
+    d->simplified->setVisible(lighter);
     const bool rotated = !(r == d->rotationDeg);
     d->rotationDeg = r;
     d->layoutCard();
     d->rebuildModel();
-    d->rebuildContext();
+    if (newContext) d->rebuildContext();
     d->syncFields();
     d->gl->requestRender();
     if (rotated) emit rotationChanged(r.x, r.y, r.z);

@@ -22,7 +22,11 @@ class VtkOpenGLWidget;
 
 /// What the view shows: a mesh in model units and where it sits on the card.
 struct ModelLightScene {
-    Mesh mesh;  ///< Positions, triangles and per-vertex normals (recomputed when missing).
+    /// Positions, triangles and per-vertex normals (computed on a copy when missing). Shared, not
+    /// copied: a scene set again with the same mesh keeps the picture's triangles.
+    std::shared_ptr<const Mesh> mesh;
+    /// Drawn instead of `mesh` when set (a lighter copy of it); the placement is still computed from `mesh`.
+    std::shared_ptr<const Mesh> drawn;
     CardSpec card;
     /// Used when modelToCard is empty: the view re-places the model with core's modelToCard on every
     /// rotation, exactly as the pipeline does. Its rotationDeg is the view's starting rotation.
@@ -30,8 +34,10 @@ struct ModelLightScene {
     /// A fixed row-major model-to-card matrix instead of `placement`; the view's rotation then turns
     /// the model about its own centre on top of it.
     std::optional<Mat4> modelToCard;
-    /// The scene's other models, already placed (mesh, model-to-card), shaded by the same light and k.
-    std::vector<std::pair<Mesh, Mat4>> context;
+    /// The scene's other models, already placed (mesh or its lighter copy, model-to-card), shaded by the same light and k.
+    std::vector<std::pair<std::shared_ptr<const Mesh>, Mat4>> context;
+
+    bool operator==(const ModelLightScene&) const = default;
 };
 
 class ModelLightView : public QWidget {

@@ -662,13 +662,15 @@ void MainWindow::syncModelView()
     const ModelEntry& m = doc_->models()[static_cast<std::size_t>(currentModel_)];
     ModelLightScene scene;
     scene.mesh = m.mesh;
+    scene.drawn = m.preview;
     scene.card = doc_->params().card;
     scene.placement = m.placement;
     for (std::size_t i = 0; i < doc_->models().size(); ++i) {
         if (static_cast<int>(i) == currentModel_) continue;
         const ModelEntry& other = doc_->models()[i];
         try {
-            scene.context.emplace_back(other.mesh, modelToCard(other.mesh, other.placement, scene.card));
+            scene.context.emplace_back(other.preview ? other.preview : other.mesh,
+                                       modelToCard(*other.mesh, other.placement, scene.card));
         } catch (const std::exception&) {
             // An invalid placement is reported by the pipeline run; the view just leaves the model out.
         }
@@ -882,8 +884,9 @@ bool MainWindow::importModel(const QString& path)
 {
     std::optional<ProjectContents> loaded = loadInBackground(path, false, tr("Import model"), tr("Could not import"));
     if (!loaded) return false;
+    // The new model is the one shown from the start: the view builds its picture of it once.
+    currentModel_ = static_cast<int>(doc_->models().size());
     doc_->undoStack()->push(new ImportModelCommand(doc_, std::move(loaded->models.front())));
-    currentModel_ = static_cast<int>(doc_->models().size()) - 1;
     syncModelView();
     return true;
 }

@@ -342,7 +342,7 @@ TEST(ProjectRoundTrip, DocumentedExampleLoadsAndHasTheWrittenShape)
     ASSERT_EQ(p.params.edits.size(), 1u);
     EXPECT_EQ(p.params.edits[0].kind, GraphEdit::Kind::MoveToRank);
     EXPECT_EQ(p.uiState.at("camera"), R"({"azimuth": 30, "elevation": 10})");
-    EXPECT_EQ(sceneOf(p).models.at(0).mesh.triangles.size(), 1u);
+    EXPECT_EQ(sceneOf(p).models.at(0).mesh->triangles.size(), 1u);
 
     // What saveProject writes has exactly the keys the documentation shows.
     std::set<std::string> documented, written;
@@ -372,7 +372,7 @@ TEST(ProjectModels, MovedModelStillLoadsFromTheEmbeddedCopy)
     EXPECT_EQ(modelFileState(loaded.models[0]), ModelFileState::Missing);
     const Scene scene = sceneOf(loaded, "cube.oaproj");
     ASSERT_EQ(scene.models.size(), 1u);
-    const Mesh& mesh = scene.models[0].mesh;
+    const Mesh& mesh = *scene.models[0].mesh;
     EXPECT_EQ(mesh.name, "cube");
     EXPECT_EQ(mesh.triangles, original.triangles);
     ASSERT_EQ(mesh.positions.size(), original.positions.size());
@@ -390,7 +390,7 @@ TEST(ProjectModels, ChangedFileOnDiskIsReportedButTheCopyWins)
     dir.write("cube.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     const Project loaded = loadProject(dir.path() / "cube.oaproj");
     EXPECT_EQ(modelFileState(loaded.models[0]), ModelFileState::Changed);
-    EXPECT_EQ(sceneOf(loaded).models[0].mesh.triangles.size(), 12u);
+    EXPECT_EQ(sceneOf(loaded).models[0].mesh->triangles.size(), 12u);
 }
 
 TEST(ProjectModels, SampleBunnyGeneratesTheSameSceneAfterARoundTrip)
@@ -402,9 +402,9 @@ TEST(ProjectModels, SampleBunnyGeneratesTheSameSceneAfterARoundTrip)
     const Scene scene = sceneOf(loadProject(dir.path() / "bunny.oaproj"));
     const Mesh direct = loadMesh(test::sampleModel());
     ASSERT_EQ(scene.models.size(), 1u);
-    EXPECT_EQ(scene.models[0].mesh.triangles, direct.triangles);
-    EXPECT_EQ(scene.models[0].mesh.positions.size(), direct.positions.size());
-    EXPECT_EQ(scene.models[0].mesh.report.format, "obj");
+    EXPECT_EQ(scene.models[0].mesh->triangles, direct.triangles);
+    EXPECT_EQ(scene.models[0].mesh->positions.size(), direct.positions.size());
+    EXPECT_EQ(scene.models[0].mesh->report.format, "obj");
 }
 
 TEST(ProjectModels, GltfExternalBufferIsEmbeddedToo)
@@ -428,7 +428,7 @@ TEST(ProjectModels, GltfExternalBufferIsEmbeddedToo)
     std::filesystem::remove(gltf);
     std::filesystem::remove(dir.path() / "tri.bin");
     const Scene scene = sceneOf(loadProject(dir.path() / "tri.oaproj"));
-    EXPECT_EQ(scene.models.at(0).mesh.triangles.size(), 1u);
+    EXPECT_EQ(scene.models.at(0).mesh->triangles.size(), 1u);
 
     // A buffer outside the model's folder could not be recreated beside the copy: refused up front.
     const std::string outside = R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"../tri.bin"}]})";

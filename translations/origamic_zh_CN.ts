@@ -1276,7 +1276,39 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>%1，kappa %2 mm，一致度 %3，IoU %4</translation>
     </message>
     <message>
+        <location line="+10"/>
+        <source>layers against your own parameters, each as one cut of the segments in the coarse pass (generate tries several cuts and may keep more):
+</source>
+        <translation>与你自己的参数比较图层数，双方均为粗略阶段中对区块的一次切分（generate 会尝试多种切分，可能保留更多图层）：
+</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>  the best candidate keeps %n layer(s), %1 more than your parameters (%2)
+</source>
+        <translation>
+            <numerusform>  最佳候选保留 %n 个图层，比你的参数（%2）多 %1 个
+</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>  none keeps %1 more than your parameters (%2): %n candidate(s) had %3 or more layers at first, but the refinement merged layers to make each card rigid (at most %4 kept)
+</source>
+        <translation>
+            <numerusform>  没有候选比你的参数（%2）多 %1 个图层：%n 个候选起初有 %3 个或更多图层，但细化为使每张卡片刚性而合并了图层（最多保留 %4 个）
+</numerusform>
+        </translation>
+    </message>
+    <message>
         <location line="+8"/>
+        <source>  none keeps %1 more than your parameters (%2): no candidate&apos;s segments give more than %3 layers at first (of at least 1 % of the card), so no refinement could keep more
+</source>
+        <translation>  没有候选比你的参数（%2）多 %1 个图层：没有候选的区块起初给出超过 %3 个图层（每个至少占卡片的 1 %），因此任何细化都无法保留更多
+</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>wrote %1 and %2
 </source>
         <translation>已写出 %1 和 %2

@@ -1276,7 +1276,39 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>%1，kappa %2 mm，一致度 %3，IoU %4</translation>
     </message>
     <message>
+        <location line="+10"/>
+        <source>layers against your own parameters, each as one cut of the segments in the coarse pass (generate tries several cuts and may keep more):
+</source>
+        <translation>與你自己的參數比較圖層數，雙方均為粗略階段中對區塊的一次切分（generate 會嘗試多種切分，可能保留更多圖層）：
+</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>  the best candidate keeps %n layer(s), %1 more than your parameters (%2)
+</source>
+        <translation>
+            <numerusform>  最佳候選保留 %n 個圖層，比你的參數（%2）多 %1 個
+</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location line="+4"/>
+        <source>  none keeps %1 more than your parameters (%2): %n candidate(s) had %3 or more layers at first, but the refinement merged layers to make each card rigid (at most %4 kept)
+</source>
+        <translation>
+            <numerusform>  沒有候選比你的參數（%2）多 %1 個圖層：%n 個候選起初有 %3 個或更多圖層，但細化為使每張卡片剛性而合併了圖層（最多保留 %4 個）
+</numerusform>
+        </translation>
+    </message>
+    <message>
         <location line="+8"/>
+        <source>  none keeps %1 more than your parameters (%2): no candidate&apos;s segments give more than %3 layers at first (of at least 1 % of the card), so no refinement could keep more
+</source>
+        <translation>  沒有候選比你的參數（%2）多 %1 個圖層：沒有候選的區塊起初給出超過 %3 個圖層（每個至少佔卡片的 1 %），因此任何細化都無法保留更多
+</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>wrote %1 and %2
 </source>
         <translation>已寫出 %1 和 %2

@@ -200,6 +200,29 @@ int SuggestCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
                                        .toStdString());
             sheet.push_back(std::move(card));
         }
+        // The search's test: 2 more layers than the user's own parameters, or why not. Both sides are
+        // one cut of the segments at the coarse resolution; generate tries several cuts and may keep more.
+        const LayerGain gain = layerGainOf(set);
+        out << tr("layers against your own parameters, each as one cut of the segments in the coarse pass "
+                  "(generate tries several cuts and may keep more):\n");
+        if (gain.gained())
+            out << tr("  the best candidate keeps %n layer(s), %1 more than your parameters (%2)\n", nullptr, gain.best)
+                       .arg(gain.best - gain.own)
+                       .arg(gain.own);
+        else if (gain.lostInRefinement())
+            out << tr("  none keeps %1 more than your parameters (%2): %n candidate(s) had %3 or more layers at first, "
+                      "but the refinement merged layers to make each card rigid (at most %4 kept)\n",
+                      nullptr, gain.enoughAtFirst)
+                       .arg(gain.gain)
+                       .arg(gain.own)
+                       .arg(gain.own + gain.gain)
+                       .arg(gain.best);
+        else
+            out << tr("  none keeps %1 more than your parameters (%2): no candidate's segments give more than %3 layers "
+                      "at first (of at least 1 % of the card), so no refinement could keep more\n")
+                       .arg(gain.gain)
+                       .arg(gain.own)
+                       .arg(gain.mostAtFirst);
         writeContactSheet(sheet, dir / "contact-sheet.png");
         out << tr("wrote %1 and %2\n").arg(q(dir / "1"), q(dir / "contact-sheet.png"));
         return 0;

@@ -152,6 +152,10 @@ SuggestionScore scoreCard(const CardResult& card)
 {
     SuggestionScore s;
     s.total = -std::numeric_limits<double>::infinity();
+    long long areaAtFirst = 0;
+    for (const Layer& l : card.initialLayers.layers) areaAtFirst += l.pixelCount;
+    for (const Layer& l : card.initialLayers.layers)
+        if (l.pixelCount >= 0.01 * static_cast<double>(areaAtFirst)) ++s.layersAtFirst;
     if (!card.rigid() || card.cancelled) return s;
     const auto& layers = card.layout.layers.layers;
     long long area = 0;
@@ -180,6 +184,20 @@ SuggestionScore scoreCard(const CardResult& card)
     s.total = s.layers + 0.5 * s.distances + 2 * s.agreement + 2 * s.iou + 0.5 * std::min(s.narrowestMm, 3.0) / 3.0
             - 0.25 * s.cutMm / 1000;
     return s;
+}
+
+LayerGain layerGainOf(const SuggestionSet& set, int gain)
+{
+    LayerGain g;
+    g.gain = gain;
+    if (set.coarse.empty()) return g;
+    g.own = set.coarse.front().layers;
+    for (const SuggestionScore& s : set.coarse) {
+        g.best = std::max(g.best, s.layers);
+        g.mostAtFirst = std::max(g.mostAtFirst, s.layersAtFirst);
+        if (s.layersAtFirst >= g.own + gain) ++g.enoughAtFirst;
+    }
+    return g;
 }
 
 double candidateDistance(const SuggestionCandidate& a, const SuggestionCandidate& b)

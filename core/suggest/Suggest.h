@@ -38,6 +38,9 @@ struct SuggestionScore {
     double narrowestMm = 0;      ///< w: the narrowest connection's width, mm.
     double cutMm = 0;            ///< C: total length of the cut lines, mm.
     double total = 0;
+    /// Layers of at least 1 % of the layer area before the refinement, rigid card or not: what the
+    /// segments offered, against L, what the refinement kept.
+    int layersAtFirst = 0;
 };
 
 /// The score's formula in words and symbols, as printed by `origamic suggest`.
@@ -76,6 +79,22 @@ struct SuggestionSearch {
     std::stop_token stop;         ///< Stops the search between and inside runs.
     void validate() const;        ///< Throws ParameterError ("-n", "--candidates", …).
 };
+
+/// Whether the search found more layers than the caller's own parameters (candidate 0), and if not why,
+/// from the coarse pass, where every candidate ran at the same resolution.
+struct LayerGain {
+    int own = 0;            ///< L of candidate 0 (0 when its card is not rigid).
+    int best = 0;           ///< The most L of any candidate.
+    int mostAtFirst = 0;    ///< The most layers at first of any candidate.
+    int enoughAtFirst = 0;  ///< Candidates with at least own + gain layers at first.
+    int gain = 2;
+    bool gained() const { return best >= own + gain; }
+    /// Not gained although some candidate's segments offered enough: the refinement merged them.
+    bool lostInRefinement() const { return !gained() && enoughAtFirst > 0; }
+};
+
+struct SuggestionSet;
+LayerGain layerGainOf(const SuggestionSet& set, int gain = 2);
 
 struct SuggestionSet {
     std::vector<Suggestion> suggestions;   ///< Best first, pairwise at least minDistance apart.

@@ -35,6 +35,8 @@ const fs::path& suggestedDir()
         EXPECT_EQ(r.exitCode, 0) << r.output;
         EXPECT_NE(r.output.find("score = L + 0.5*D"), std::string::npos) << r.output;  // the formula is printed
         EXPECT_NE(r.output.find("rank  score  layers"), std::string::npos) << r.output;
+        // Whether the search gained 2 layers over the bunny's own parameters, or why it did not.
+        EXPECT_NE(r.output.find(" than your parameters ("), std::string::npos) << r.output;
         EXPECT_EQ(r.output.find("] 11/11"), std::string::npos) << "no progress bar when stdout is not a terminal";
         return d;
     }();

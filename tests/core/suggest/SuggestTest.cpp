@@ -74,6 +74,19 @@ TEST(Suggest, TheSideLightThatSplitsTheRoofRanksFirst)
         EXPECT_LT(set.suggestions[i].score.total, best.score.total);
         EXPECT_EQ(set.suggestions[i].score.layers, 1) << i;
     }
+    // Against the first candidate (from the front, one layer): one layer gained, not two, and that is
+    // because no candidate's segments offered three layers, not because the refinement merged them.
+    EXPECT_EQ(set.coarse[0].layersAtFirst, 1);
+    EXPECT_EQ(set.coarse[2].layersAtFirst, 2);
+    const LayerGain one = layerGainOf(set, 1);
+    EXPECT_EQ(one.own, 1);
+    EXPECT_EQ(one.best, 2);
+    EXPECT_TRUE(one.gained());
+    const LayerGain two = layerGainOf(set, 2);
+    EXPECT_FALSE(two.gained());
+    EXPECT_EQ(two.mostAtFirst, 2);
+    EXPECT_EQ(two.enoughAtFirst, 0);
+    EXPECT_FALSE(two.lostInRefinement());
     // The result carries the parameters that made it.
     EXPECT_EQ(best.params.shape.light.x, fromTheLeft.x);
     EXPECT_EQ(best.params.shape.k, 0.5);
@@ -215,4 +228,36 @@ TEST(Suggest, BadSearchParametersNameTheOption)
     search = {};
     search.maxTurnDeg = 45;
     EXPECT_THROW(suggest(roof(), roofCard(), search), ParameterError);
+}
+
+TEST(Suggest, LayersAtFirstCountEvenWhenTheCardIsNotRigid)
+{
+    // Three layers at first, one under 1 % of their area; the card failed, so it keeps none.
+    CardResult card;
+    for (const int pixels : {900, 95, 5}) {
+        Layer l;
+        l.id = static_cast<int>(card.initialLayers.layers.size()) + 1;
+        l.pixelCount = pixels;
+        card.initialLayers.layers.push_back(l);
+    }
+    card.failure = "no fold holds layer 2";
+    const SuggestionScore score = scoreCard(card);
+    EXPECT_EQ(score.layers, 0);
+    EXPECT_EQ(score.layersAtFirst, 2);
+
+    // A search whose candidates had enough layers at first but kept them merged says so.
+    SuggestionSet set;
+    set.coarse.resize(3);
+    set.coarse[0].layers = 2;
+    set.coarse[0].layersAtFirst = 3;
+    set.coarse[1].layers = 3;
+    set.coarse[1].layersAtFirst = 5;
+    set.coarse[2].layersAtFirst = 4;  // not rigid: layers stays 0
+    const LayerGain gain = layerGainOf(set);
+    EXPECT_EQ(gain.own, 2);
+    EXPECT_EQ(gain.best, 3);
+    EXPECT_EQ(gain.mostAtFirst, 5);
+    EXPECT_EQ(gain.enoughAtFirst, 2);
+    EXPECT_FALSE(gain.gained());
+    EXPECT_TRUE(gain.lostInRefinement());
 }

@@ -185,7 +185,7 @@ BENCHMARK_CAPTURE(BM_Pipeline, bunny, std::string("bunny"), true)->Arg(512)->Arg
 BENCHMARK_CAPTURE(BM_Pipeline, bunnyOneCut, std::string("bunny"), false)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 // The studio's drawn copy of a big mesh (ui's previewOf), made on the loading thread: a sphere of
-// 2 x 1730² triangles, the size of the issue-15 model, clustered to 200,000.
+// 2 x 1730² triangles, the size of the issue-15 model, clustered to 100,000 (ui's kPreviewTriangles).
 void BM_ClusterVertices(benchmark::State& state)
 {
     static const Mesh big = test::makeSphere({0, 0, 0}, 1, 1730, 1730);
@@ -194,7 +194,7 @@ void BM_ClusterVertices(benchmark::State& state)
     state.counters["triangles_in"] = static_cast<double>(big.triangles.size());
     state.counters["triangles_kept"] = static_cast<double>(kept);
 }
-BENCHMARK(BM_ClusterVertices)->Arg(200000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClusterVertices)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 } // namespace
 } // namespace origamic

@@ -29,7 +29,7 @@ struct ModelEntry {
 };
 
 /// Triangles the model view draws at most; a bigger mesh is drawn from a clustered copy.
-inline constexpr std::size_t kPreviewTriangles = 200000;
+inline constexpr std::size_t kPreviewTriangles = 100000;
 
 /// The clustered copy of a mesh over kPreviewTriangles, or null when the mesh itself is light enough.
 std::shared_ptr<const Mesh> previewOf(const Mesh& mesh);

@@ -548,6 +548,37 @@ private slots:
         QVERIFY(!refit.cuts.empty());
     }
 
+    void aLightDragQueuesNoRuns()
+    {
+        // Issue 14: a drag sends a light every frame, and the worker runs only the newest request (a run
+        // made stale stops at its next stage boundary). Nothing queues: once the drag ends at most one
+        // more run starts, and the card shown is the newest request's.
+        QVERIFY(waitForRun(*window));
+        QSignalSpy started(runner, &PipelineRunner::started);
+        QSignalSpy finished(runner, &PipelineRunner::finished);
+        constexpr int frames = 30;
+        for (int i = 0; i < frames; ++i) {
+            const double a = 0.3 + 0.02 * i;  // the light swings across the viewer's hemisphere, 60 frames a second
+            window->modelLightView()->setLight(-std::cos(a) * 0.6, 0.7, 0.3 + std::sin(a) * 0.4);
+            QTest::qWait(16);
+        }
+        const int duringDrag = static_cast<int>(started.size());
+        QVERIFY(waitForRun(*window));
+        QTest::qWait(200);  // anything still queued would start now
+        const int afterDrag = static_cast<int>(started.size()) - duringDrag;
+        qInfo("%d light changes: %d runs started during the drag, %d after it, %d finished", frames, duringDrag,
+              afterDrag, static_cast<int>(finished.size()));
+        QVERIFY2(afterDrag <= 1, qPrintable(QString::number(afterDrag)));
+        QVERIFY(!finished.isEmpty());
+        const quint64 newest = started.last().first().toULongLong();
+        QCOMPARE(finished.last().first().toULongLong(), newest);
+        QCOMPARE(runner->lastFinished(), newest);
+        QCOMPARE(window->shownResult(), runner->latest());
+        const Vec3 light = doc->params().shape.light;
+        const Vec3 shownLight = window->modelLightView()->light();
+        QVERIFY(std::abs(light.x - shownLight.x) < 1e-9 && std::abs(light.z - shownLight.z) < 1e-9);
+    }
+
     void importAddsAModelAndUndoRemovesIt()
     {
         const QString cow = QStringLiteral(ORIGAMIC_TEST_MESH_DIR) + QStringLiteral("/cow.off");

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
 #include <utility>
 
 namespace origamic {
@@ -72,6 +71,7 @@ Mesh clusterVertices(const Mesh& mesh, std::size_t maxTriangles)
         grid.cell = extent / grid.cells * (1 + 1e-9);  // the far corner falls inside the last cell
     };
     std::vector<std::uint32_t> cluster;
+    std::size_t count = 0;
     std::vector<std::array<std::uint32_t, 3>> triangles;
     // A surface's occupied cells grow with the square of the grid's resolution, and its triangles are
     // about twice its vertices: guess from a trial grid, then coarsen until the count fits.
@@ -80,13 +80,12 @@ Mesh clusterVertices(const Mesh& mesh, std::size_t maxTriangles)
     double cells = 256 * std::sqrt(0.5 * static_cast<double>(maxTriangles) / static_cast<double>(std::max<std::size_t>(trial, 1)));
     for (int attempt = 0; attempt < 8; ++attempt) {
         withCells(static_cast<int>(cells));
-        clusterOf(mesh, grid, cluster);
+        count = clusterOf(mesh, grid, cluster);
         triangles = clusteredTriangles(mesh, cluster);
         if (triangles.size() <= maxTriangles || grid.cells == 1) break;
         cells = grid.cells * 0.95 * std::sqrt(static_cast<double>(maxTriangles) / static_cast<double>(triangles.size()));
     }
 
-    const std::size_t count = cluster.empty() ? 0 : *std::max_element(cluster.begin(), cluster.end()) + 1;
     Mesh out;
     out.name = mesh.name;
     out.report = mesh.report;

@@ -93,9 +93,6 @@ struct LayerGain {
     bool lostInRefinement() const { return !gained() && enoughAtFirst > 0; }
 };
 
-struct SuggestionSet;
-LayerGain layerGainOf(const SuggestionSet& set, int gain = 2);
-
 struct SuggestionSet {
     std::vector<Suggestion> suggestions;   ///< Best first, pairwise at least minDistance apart.
     std::vector<SuggestionScore> coarse;   ///< Coarse score of every candidate, by index.
@@ -103,6 +100,8 @@ struct SuggestionSet {
     bool cancelled = false;
     double milliseconds = 0;
 };
+
+LayerGain layerGainOf(const SuggestionSet& set, int gain = 2);
 
 /// The candidates a search of `search.candidates` runs: the caller's own parameters first, then lights
 /// spread over the viewer's hemisphere (a Halton sequence), k, turns, depth modes and κ; deterministic.

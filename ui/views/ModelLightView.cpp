@@ -374,12 +374,12 @@ struct ModelLightView::Private {
         normals->SetName("Normals");
         vtkNew<vtkIdTypeArray> corners;
         corners->SetNumberOfValues(static_cast<vtkIdType>(3 * triangles));
-        std::size_t base = 0, next = 0;
+        vtkIdType* out = corners->GetPointer(0);
+        std::size_t base = 0;
         for (const auto& [mesh, toCard] : scene.context) {
             toCardArrays(*mesh, toCard, xyz->GetPointer(static_cast<vtkIdType>(3 * base)),
                          normals->GetPointer(static_cast<vtkIdType>(3 * base)));
-            for (const auto& t : mesh->triangles)
-                for (std::uint32_t corner : t) corners->SetValue(static_cast<vtkIdType>(next++), static_cast<vtkIdType>(base + corner));
+            out = writeCorners(*mesh, static_cast<vtkIdType>(base), out);
             base += mesh->positions.size();
         }
         vtkNew<vtkPoints> points;
@@ -391,6 +391,14 @@ struct ModelLightView::Private {
         context->GetPointData()->SetNormals(normals);
         contextActor->SetVisibility(!scene.context.empty());
         updateShading();
+    }
+
+    // The triangles' corners, numbered from `base`, as one connectivity array of fixed-size cells.
+    static vtkIdType* writeCorners(const Mesh& mesh, vtkIdType base, vtkIdType* out)
+    {
+        for (const auto& t : mesh.triangles)
+            for (std::uint32_t corner : t) *out++ = base + corner;
+        return out;
     }
 
     static void sized(vtkFloatArray* a, std::size_t tuples)
@@ -440,9 +448,7 @@ struct ModelLightView::Private {
         if (!model->GetPolys() || model->GetPolys()->GetNumberOfCells() != vtkIdType(mesh.triangles.size())) {
             vtkNew<vtkIdTypeArray> corners;
             corners->SetNumberOfValues(static_cast<vtkIdType>(3 * mesh.triangles.size()));
-            vtkIdType* out = corners->GetPointer(0);
-            for (const auto& t : mesh.triangles)
-                for (std::uint32_t corner : t) *out++ = corner;
+            writeCorners(mesh, 0, corners->GetPointer(0));
             vtkNew<vtkCellArray> cells;
             cells->SetData(3, corners);
             model->SetPolys(cells);

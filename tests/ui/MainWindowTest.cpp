@@ -13,6 +13,7 @@
 #include "views/LayerGraphView.h"
 #include "views/LayoutView.h"
 #include "views/ModelLightView.h"
+#include "vtk/VtkOpenGLWidget.h"
 #include "views/ParametersPanel.h"
 #include "views/PopupPreview.h"
 #include "views/SegmentCanvas.h"
@@ -524,12 +525,15 @@ private slots:
         QFile::remove(orphan);
     }
 
-    void aNewerRequestCancelsTheStaleRun()
+    void aNewerRequestStopsTheStaleRunOnceTheEditsSettle()
     {
         PipelineRunner solo;
         QSignalSpy finished(&solo, &PipelineRunner::finished);
         PipelineInput first = doc->input();
-        PipelineInput second = first;
+        first.params.card.pxPerMm = 6;  // seconds of work with the cuts searched: it cannot end before the edits settle
+        first.params.shape.searchDepthBands = true;
+        first.revisions.scene += 1000;
+        PipelineInput second = doc->input();
         second.params.layers.kappaMm = 9;
         second.revisions.layout += 1000;  // a different layout input
         const quint64 stale = solo.request(first);
@@ -548,20 +552,61 @@ private slots:
         QVERIFY(!refit.cuts.empty());
     }
 
+    void editsFasterThanTheWorkerLetItsRunFinish()
+    {
+        // Issue 14: coalesce, do not queue. While edits keep coming (a drag's steps, one a frame) the run
+        // going on is finished and shown, only the newest edit waits, and it runs next.
+        PipelineRunner solo;
+        QSignalSpy started(&solo, &PipelineRunner::started);
+        QSignalSpy finished(&solo, &PipelineRunner::finished);
+        PipelineInput input = doc->input();
+        input.revisions.scene += 2000;
+        const quint64 first = solo.request(input);
+        QElapsedTimer clock;
+        clock.start();
+        int edits = 0;
+        while (finished.isEmpty() && clock.elapsed() < runTimeoutMs) {
+            QTest::qWait(16);
+            input.params.layers.kappaMm = 5 + 0.01 * (++edits % 100);
+            ++input.revisions.layout;
+            solo.request(input);
+        }
+        QVERIFY2(!finished.isEmpty(), "edits that kept coming starved the run going on");
+        QCOMPARE(finished.first().first().toULongLong(), first);
+        QVERIFY2(edits >= 2, qPrintable(QString::number(edits)));
+        const quint64 newest = solo.request(input);
+        QTRY_VERIFY_WITH_TIMEOUT(!solo.isBusy(), runTimeoutMs);
+        QTest::qWait(200);
+        qInfo("%d edits while the first run went on: %d runs started, %d finished", edits,
+              static_cast<int>(started.size()), static_cast<int>(finished.size()));
+        QCOMPARE(finished.last().first().toULongLong(), newest);
+        QVERIFY2(started.size() <= 3, qPrintable(QString::number(started.size())));  // the first, the newest at its end, the last
+        QVERIFY2(started.size() - finished.size() <= 1, "more than one run was started and stopped");
+    }
+
     void aLightDragQueuesNoRuns()
     {
-        // Issue 14: a drag sends a light every frame, and the worker runs only the newest request (a run
-        // made stale stops at its next stage boundary). Nothing queues: once the drag ends at most one
-        // more run starts, and the card shown is the newest request's.
+        // Issue 14: a drag sends a light every frame. The run going on is finished while the drag goes
+        // on and only the newest light waits; once the drag stops a run of an older light is stopped
+        // for it. So no run but the last in flight is started and dropped, at most one more starts
+        // after the drag, and the card shown is the newest request's.
         QVERIFY(waitForRun(*window));
         QSignalSpy started(runner, &PipelineRunner::started);
         QSignalSpy finished(runner, &PipelineRunner::finished);
         constexpr int frames = 30;
+        QWidget* gl = window->modelLightView()->vtkWidget();
+        const QPoint from(gl->width() / 3, gl->height() / 2);
+        QTest::mousePress(gl, Qt::LeftButton, Qt::ShiftModifier, from);  // Shift+drag moves the light
+        const Vec3 lightBefore = doc->params().shape.light;
+        QPoint at = from;
         for (int i = 0; i < frames; ++i) {
-            const double a = 0.3 + 0.02 * i;  // the light swings across the viewer's hemisphere, 60 frames a second
-            window->modelLightView()->setLight(-std::cos(a) * 0.6, 0.7, 0.3 + std::sin(a) * 0.4);
+            at += QPoint(4, (i % 10) - 4);  // the light swings across the viewer's hemisphere, 60 frames a second
+            QTest::mouseMove(gl, at);
             QTest::qWait(16);
         }
+        QTest::mouseRelease(gl, Qt::LeftButton, Qt::ShiftModifier, at);
+        QVERIFY2(doc->params().shape.light.x != lightBefore.x || doc->params().shape.light.y != lightBefore.y,
+                 "the drag did not move the light");
         const int duringDrag = static_cast<int>(started.size());
         QVERIFY(waitForRun(*window));
         QTest::qWait(200);  // anything still queued would start now
@@ -569,6 +614,8 @@ private slots:
         qInfo("%d light changes: %d runs started during the drag, %d after it, %d finished", frames, duringDrag,
               afterDrag, static_cast<int>(finished.size()));
         QVERIFY2(afterDrag <= 1, qPrintable(QString::number(afterDrag)));
+        QVERIFY2(started.size() - finished.size() <= 1,
+                 qPrintable(QStringLiteral("%1 runs started, %2 finished").arg(started.size()).arg(finished.size())));
         QVERIFY(!finished.isEmpty());
         const quint64 newest = started.last().first().toULongLong();
         QCOMPARE(finished.last().first().toULongLong(), newest);

@@ -19,6 +19,9 @@ namespace origamic::ui {
 
 PipelineRunner::PipelineRunner(QObject* parent) : QObject(parent)
 {
+    settle_.setSingleShot(true);
+    settle_.setInterval(settleMs);
+    connect(&settle_, &QTimer::timeout, this, &PipelineRunner::settle);
     worker_ = std::thread([this] { loop(); });
 }
 
@@ -29,7 +32,7 @@ PipelineRunner::~PipelineRunner()
         stop_ = true;
         pending_.reset();
     }
-    ++requested_;  // a running stage sees itself stale and the loop ends after it
+    kept_ = 0;  // a running stage sees itself stale and the loop ends after it
     wake_.notify_all();
     worker_.join();
 }
@@ -41,10 +44,26 @@ quint64 PipelineRunner::request(PipelineInput input)
         std::lock_guard lock(mutex_);
         generation = ++requested_;
         pending_ = std::move(input);
+        pendingGeneration_ = generation;
     }
+    // Idle, the worker takes it at once; busy, the run going on is kept while edits keep coming.
+    if (busy_ && !dragging_) settle_.start();
     busy_ = true;
     wake_.notify_all();
     return generation;
+}
+
+void PipelineRunner::setDragging(bool dragging)
+{
+    dragging_ = dragging;
+    if (dragging) settle_.stop();
+    else settle();
+}
+
+void PipelineRunner::settle()
+{
+    std::lock_guard lock(mutex_);
+    if (pending_) kept_ = pendingGeneration_;
 }
 
 void PipelineRunner::post(std::function<void()> onGuiThread)
@@ -67,7 +86,8 @@ void PipelineRunner::loop()
             if (stop_) return;
             input = std::move(*pending_);
             pending_.reset();
-            generation = requested_.load();
+            generation = pendingGeneration_;
+            kept_ = generation;
         }
         run(input, generation);
     }
@@ -87,9 +107,7 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
 
     auto ready = [this, generation](PipelineStage stage) {
         auto result = std::make_shared<const CardResult>(cache_);
-        post([this, generation, stage, result] {
-            if (generation == requested_.load()) emit stageReady(generation, stage, result);
-        });
+        post([this, generation, stage, result] { emit stageReady(generation, stage, result); });
     };
     try {
         if (from == PipelineStage::Projection) {
@@ -117,7 +135,6 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
                     if (!shown->layout.sheet.empty()) shown->outline = std::make_shared<const CardOutline>(outlineOf(shown->layout));
                     const std::shared_ptr<const CardResult> result = shown;
                     post([this, generation, result] {
-                        if (generation != requested_.load()) return;
                         emit stageReady(generation, PipelineStage::Shape, result);
                         emit stageReady(generation, PipelineStage::Layout, result);
                     });
@@ -145,7 +162,7 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
             ? tr("not enough memory to make this card: use a simplified model, a lower resolution or a smaller card")
             : QString::fromStdString(e.what());
         post([this, generation, message] {
-            if (generation != requested_.load()) return;
+            if (generation != requested_.load()) return;  // the newer request runs next and answers
             busy_ = false;
             lastFinished_ = generation;
             emit failed(generation, message);
@@ -159,8 +176,8 @@ void PipelineRunner::finish(quint64 generation, bool layoutChanged)
 {
     auto result = std::make_shared<const CardResult>(cache_);
     post([this, generation, result, layoutChanged] {
-        if (generation != requested_.load()) return;
-        busy_ = false;
+        // A run finished while newer edits waited is shown too: during a drag it is all there is to see.
+        busy_ = generation != requested_.load();
         lastFinished_ = generation;
         latest_ = result;
         if (layoutChanged) emit stageReady(generation, PipelineStage::Layout, result);

@@ -1,12 +1,15 @@
 #pragma once
 // Runs the pipeline in a worker thread. Each request starts from the first stage whose inputs
-// changed (by the document's revisions) and keeps earlier stages; a newer request cancels a stale
-// run at the next stage boundary. Results arrive on the GUI thread, stage by stage.
+// changed (by the document's revisions) and keeps earlier stages. Requests coalesce: while a run is
+// going only the newest request waits, and the running one is finished and shown while a drag lasts
+// or edits keep coming; once the drag ends or the edits stop (settleMs) it stops at its next stage
+// boundary for the newest. Results arrive on the GUI thread, stage by stage.
 
 #include "document/StudioDocument.h"
 
 #include <QObject>
 #include <QString>
+#include <QTimer>
 
 #include <atomic>
 #include <condition_variable>
@@ -31,8 +34,15 @@ public:
     /// The worker's kernel thread id (Linux; 0 until it has started), so a test can see it end with the runner.
     long workerThreadId() const { return workerTid_.load(); }
 
+    /// A stream of edits (a drag's steps) quiet this long has ended: a run of an older value is then
+    /// stopped for the newest instead of finished.
+    static constexpr int settleMs = 150;
+
     /// Queues a run; returns its generation. Only the newest queued request runs.
     quint64 request(PipelineInput input);
+    /// While a mouse drag lasts the run going on is finished however long it takes (the user sees it);
+    /// when the drag ends a run of an older value stops for the newest.
+    void setDragging(bool dragging);
     bool isBusy() const { return busy_; }
     quint64 lastFinished() const { return lastFinished_; }
     /// The newest complete result, null before the first run finishes.
@@ -49,7 +59,9 @@ signals:
 private:
     void loop();
     void run(const PipelineInput& input, quint64 generation);
-    bool stale(quint64 generation) const { return requested_.load() != generation; }
+    bool stale(quint64 generation) const { return kept_.load() != generation; }
+    /// The edits have settled: a run older than the newest request stops.
+    void settle();
     void post(std::function<void()> onGuiThread);
     /// Hands the cache to the GUI thread as the run's result; `layoutChanged` also reports the stage.
     void finish(quint64 generation, bool layoutChanged);
@@ -57,8 +69,10 @@ private:
     std::mutex mutex_;
     std::condition_variable wake_;
     std::optional<PipelineInput> pending_;
+    quint64 pendingGeneration_ = 0;
     bool stop_ = false;
-    std::atomic<quint64> requested_{0};
+    std::atomic<quint64> requested_{0};  ///< The newest request.
+    std::atomic<quint64> kept_{0};       ///< The run the worker goes on with; any other stops.
     std::atomic<long> workerTid_{0};
     std::thread worker_;
 
@@ -67,6 +81,8 @@ private:
     std::optional<quint64> cacheScene_, cacheShape_, cacheLayout_;
 
     // GUI-thread state.
+    QTimer settle_;
+    bool dragging_ = false;
     bool busy_ = false;
     quint64 lastFinished_ = 0;
     CardResultPtr latest_;

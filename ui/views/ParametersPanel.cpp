@@ -104,8 +104,14 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent)
             row.slider = new QSlider(Qt::Horizontal, box);
             row.slider->setRange(0, sliderSteps);
             row.slider->setToolTip(tip);
-            connect(row.slider, &QSlider::sliderPressed, this, [this] { gesture_ = nextGestureId(); });
-            connect(row.slider, &QSlider::sliderReleased, this, [this] { gesture_ = 0; });
+            connect(row.slider, &QSlider::sliderPressed, this, [this] {
+                gesture_ = nextGestureId();
+                emit sliderDragging(true);
+            });
+            connect(row.slider, &QSlider::sliderReleased, this, [this] {
+                gesture_ = 0;
+                emit sliderDragging(false);
+            });
             connect(row.slider, &QSlider::valueChanged, this, [this, key = QString::fromLatin1(info.key)](int pos) {
                 const Row& r = rows_.at(key);
                 const double t = static_cast<double>(pos) / sliderSteps;

@@ -33,6 +33,8 @@ public:
 signals:
     /// The user changed a parameter. `gesture` is non-zero while a slider is being dragged.
     void parameterEdited(const origamic::ui::ParameterInfo* info, double value, quint64 gesture);
+    /// A slider's drag began (true) or ended (false).
+    void sliderDragging(bool dragging);
 
 public slots:
     void resetAll();

@@ -131,6 +131,7 @@ MainWindow::MainWindow(StudioDocument* document, PipelineRunner* runner, QWidget
 
 MainWindow::~MainWindow()
 {
+    runner_->setDragging(false);  // a window rebuilt mid-drag (a language switch) leaves no drag behind
     if (recoveryLock_) {
         recoveryLock_->unlock();
         delete recoveryLock_;
@@ -443,6 +444,7 @@ void MainWindow::connectDocument()
         statusBar()->showMessage(message, 10000);
     });
 
+    connect(params_, &ParametersPanel::sliderDragging, runner_, &PipelineRunner::setDragging);
     connect(params_, &ParametersPanel::parameterEdited, this,
             [this](const ParameterInfo* info, double value, quint64 gesture) {
                 if (syncing_) return;
@@ -522,8 +524,14 @@ void MainWindow::restoreArrangement()
 bool MainWindow::eventFilter(QObject* watched, QEvent* event)
 {
     if (watched == modelView_->vtkWidget()) {
-        if (event->type() == QEvent::MouseButtonPress) gesture_ = nextGestureId();
-        if (event->type() == QEvent::MouseButtonRelease) gesture_ = 0;
+        if (event->type() == QEvent::MouseButtonPress) {
+            gesture_ = nextGestureId();
+            runner_->setDragging(true);
+        }
+        if (event->type() == QEvent::MouseButtonRelease) {
+            gesture_ = 0;
+            runner_->setDragging(false);
+        }
     }
     return QMainWindow::eventFilter(watched, event);
 }
@@ -574,7 +582,7 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
 
 void MainWindow::runFinished(quint64, const CardResultPtr& result)
 {
-    progress_->setVisible(false);
+    progress_->setVisible(runner_->isBusy());  // a drag's newest value may run next
     shown_ = result;
     const bool rigid = result->rigid();
     for (QAction* a : exportActions_) {

@@ -270,6 +270,30 @@ private slots:
         QCOMPARE(DocumentState(*doc), before);
     }
 
+    void aHugeMeshsDrawnCopyIsTheBarsLastPartAndCancellable()
+    {
+        // Reading fills the bar up to its read share, the clustered copy the rest; Cancel while the copy
+        // is made still stops the load (for six million triangles it takes about a second).
+        std::vector<double> seen;
+        const ModelEntry entry = loadModelFile(big, [&seen](double done) {
+            seen.push_back(done);
+            return true;
+        });
+        QVERIFY(entry.preview != nullptr);
+        QVERIFY(seen.size() >= 3);
+        QCOMPARE(seen.back(), 1.0);
+        QCOMPARE(seen[seen.size() - 2], kReadShareOfLoad);
+        for (std::size_t i = 0; i + 2 < seen.size(); ++i) QVERIFY2(seen[i] <= kReadShareOfLoad, qPrintable(QString::number(seen[i])));
+        for (std::size_t i = 1; i < seen.size(); ++i) QVERIFY(seen[i] >= seen[i - 1]);
+        bool stopped = false;
+        try {
+            loadModelFile(big, [](double done) { return done <= kReadShareOfLoad; });
+        } catch (const LoadCancelled&) {
+            stopped = true;
+        }
+        QVERIFY2(stopped, "a Cancel while the drawn copy was made did not stop the load");
+    }
+
     void theWindowKeepsRunningWhileABigMeshLoads()
     {
         // The pipeline's stages arrive on the GUI thread too: let the last edit's run end so the ticks time the load.

@@ -88,3 +88,6 @@ qt_add_resources(test_main_window "test_main_window_translations" PREFIX /i18n B
                  FILES ${origamic_qm_files})
 qt_add_resources(test_stress_session "test_stress_session_translations" PREFIX /i18n BASE ${PROJECT_BINARY_DIR}/app
                  FILES ${origamic_qm_files})
+# The .qm files are made by app/'s lrelease target: without it a test built on its own finds no rule for them.
+add_dependencies(test_main_window origamic_lrelease)
+add_dependencies(test_stress_session origamic_lrelease)

@@ -16,8 +16,18 @@ ModelEntry loadModelFile(const QString& path, const LoadProgress& progress)
     const std::filesystem::path file(path.toStdString());
     entry.file = readMeshFile(file);
     if (progress && !progress(0)) throw LoadCancelled();
-    entry.mesh = std::make_shared<const Mesh>(progress ? loadMesh(file, progress) : loadMesh(file));
+    if (!progress) {
+        entry.mesh = std::make_shared<const Mesh>(loadMesh(file));
+        entry.preview = previewOf(*entry.mesh);
+        return entry;
+    }
+    // The drawn copy of a huge mesh takes about a second (six million triangles): the bar's last part,
+    // and Cancel still answers until it is made.
+    const LoadProgress reading = [&progress](double done) { return progress(kReadShareOfLoad * done); };
+    entry.mesh = std::make_shared<const Mesh>(loadMesh(file, reading));
+    if (!progress(kReadShareOfLoad)) throw LoadCancelled();
     entry.preview = previewOf(*entry.mesh);
+    if (!progress(1)) throw LoadCancelled();
     return entry;
 }
 

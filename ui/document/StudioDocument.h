@@ -38,6 +38,8 @@ std::shared_ptr<const Mesh> previewOf(const Mesh& mesh);
 /// `progress`, throws LoadCancelled once it returned false (see mesh/LoadProgress.h). Touches no document,
 /// so it may run on a worker thread.
 ModelEntry loadModelFile(const QString& path, const LoadProgress& progress = {});
+/// The share of loadModelFile's progress that reading the file takes; the drawn copy is the rest.
+inline constexpr double kReadShareOfLoad = 0.8;
 
 /// Which inputs of each stage changed: a stage's result can be kept while its revision is equal.
 struct Revisions {

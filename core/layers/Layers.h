@@ -38,6 +38,7 @@ struct LayerParams {
     double kappaMm = 6;  ///< κ (rank form) or Δd (longest-path form): the step between depth ranks, mm.
     OrphanRule orphans = OrphanRule::Keep;
     void validate() const;  ///< Throws ParameterError ("--kappa").
+    bool operator==(const LayerParams&) const = default;
 };
 
 /// A user's choice of what holds a layer (GraphEdit::Kind::HoldShelf, HoldStrip): the refinement

@@ -17,6 +17,7 @@ struct LayoutParams {
     double verticalWidthMm = 4;  ///< W_C of §5.3 / eq. 5.6, mm.
     double nu = 1.0;             ///< ν of eq. 5.7, weighs horizontal against vertical scores.
     void validate() const;       ///< Throws ParameterError naming the option.
+    bool operator==(const LayoutParams&) const = default;
 };
 
 /// Puts `layers` on the sheet (front layers claim first), generates and places connections,

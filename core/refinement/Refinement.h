@@ -21,6 +21,7 @@ struct RefinementParams {
     int maxLayers = 0;            ///< At most this many layers in the card (a teacher's first card); 0 = no limit.
     int maxRounds = 60;           ///< Repair-or-merge rounds before giving up.
     void validate() const;        ///< Throws ParameterError naming the option.
+    bool operator==(const RefinementParams&) const = default;
 };
 
 /// What holds a layer in the finished card, read from its folds.

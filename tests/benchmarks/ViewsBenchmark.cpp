@@ -31,6 +31,10 @@ const CardResult& card(int n)
         params.card.widthMm = 100;
         params.card.heightMm = 200;
         params.card.pxPerMm = n / 100.0;
+        // One cut in one quantization: what a view's update costs hardly depends on the cut a search
+        // keeps, and the searches' ten cards would take minutes at 2048 pixels.
+        params.shape.searchDepthBands = false;
+        params.layers.searchDepthModes = false;
         slot = std::make_unique<CardResult>(generateCard(scene, params));
         slot->outline = std::make_shared<const CardOutline>(outlineOf(slot->layout));  // as the studio's worker does
     }

@@ -584,6 +584,34 @@ private slots:
         QVERIFY2(started.size() - finished.size() <= 1, "more than one run was started and stopped");
     }
 
+    void aLayoutChangeUnderTheCutSearchGivesTheCardAFreshRunGives()
+    {
+        // The cut search chooses the segments by each cut's card, so κ may choose another cut: after a
+        // layout-only edit the card must be the one a fresh run of the same input makes, not one laid
+        // out on the cut chosen under the old κ (a saved and reopened project would show another card).
+        PipelineInput before = doc->input();
+        before.params.shape.searchDepthBands = true;
+        before.params.card.pxPerMm = 2;
+        before.revisions.scene += 3000;
+        PipelineRunner solo;
+        solo.request(before);
+        QTRY_VERIFY_WITH_TIMEOUT(!solo.isBusy(), runTimeoutMs);
+        PipelineInput after = before;
+        after.params.layers.kappaMm = 9;
+        ++after.revisions.layout;
+        solo.request(after);
+        QTRY_VERIFY_WITH_TIMEOUT(!solo.isBusy(), runTimeoutMs);
+        PipelineRunner fresh;
+        fresh.request(after);
+        QTRY_VERIFY_WITH_TIMEOUT(!fresh.isBusy(), runTimeoutMs);
+        const CardResult& edited = *solo.latest();
+        const CardResult& made = *fresh.latest();
+        QVERIFY(!made.refinementLog.empty() && !edited.refinementLog.empty());
+        QCOMPARE(QString::fromStdString(edited.refinementLog.front()), QString::fromStdString(made.refinementLog.front()));
+        QVERIFY2(edited.layout.sheet.pixels == made.layout.sheet.pixels, "the edited card's sheet is not the fresh run's");
+        QCOMPARE(edited.layout.layers.layers.size(), made.layout.layers.layers.size());
+    }
+
     void aLightDragQueuesNoRuns()
     {
         // Issue 14: a drag sends a light every frame. The run going on is finished while the drag goes

@@ -17,6 +17,17 @@
 
 namespace origamic::ui {
 
+namespace {
+
+/// The inputs of the layers and layout stages by which a search judges its cards; the layer edits
+/// are not among them (a cut is chosen without them, then edited).
+bool sameCardInputs(const PipelineParams& a, const PipelineParams& b)
+{
+    return a.layers == b.layers && a.layout == b.layout && a.refinement == b.refinement && a.maxRefinements == b.maxRefinements;
+}
+
+} // namespace
+
 PipelineRunner::PipelineRunner(QObject* parent) : QObject(parent)
 {
     settle_.setSingleShot(true);
@@ -99,6 +110,9 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
     PipelineStage from = PipelineStage::Layout;
     if (cacheScene_ != rev.scene) from = PipelineStage::Projection;
     else if (cacheShape_ != rev.shape) from = PipelineStage::Shape;
+    // The cut search chose its segments by each cut's card: under other layout parameters it may
+    // choose another, and the card must be the one a fresh run of this document makes.
+    else if (input.params.shape.searchDepthBands && !sameCardInputs(cacheCutChosenUnder_, input.params)) from = PipelineStage::Shape;
     else if (cacheLayout_ == rev.layout) {
         finish(generation, false);
         return;
@@ -142,6 +156,7 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
             else runShapeStageOf(input.params, cache_);
             if (cache_.cancelled) return;
             cacheShape_ = rev.shape;
+            cacheCutChosenUnder_ = input.params;
             ready(PipelineStage::Shape);
             if (stale(generation)) return;
         }

@@ -79,6 +79,8 @@ private:
     // Worker-thread cache: the stages kept between runs and the revisions they were made from.
     CardResult cache_;
     std::optional<quint64> cacheScene_, cacheShape_, cacheLayout_;
+    /// The parameters the cached shape stage's cut search judged its cuts' cards by.
+    PipelineParams cacheCutChosenUnder_;
 
     // GUI-thread state.
     QTimer settle_;

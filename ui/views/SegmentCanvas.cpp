@@ -44,31 +44,48 @@ QColor SegmentCanvas::segmentColour(int label, bool lit)
 
 void SegmentCanvas::setResult(const ShapeResult& result, const CardSpec& card)
 {
-    result_ = result;
+    // Only what the canvas draws and picks from: the shape stage's other maps are many times its size.
+    segments_ = result.segments;
+    segmentInfo_ = result.segmentInfo;
     card_ = card;
     selected_.clear();
     neighbours_.clear();
     hoverLabel_ = -1;
     hoverText_.clear();
 
-    const LabelMap& seg = result_.segments;
+    const LabelMap& seg = segments_;
+    int labels = static_cast<int>(segmentInfo_.size());
+    for (std::int32_t l : seg.pixels) labels = std::max(labels, static_cast<int>(l));
+    std::vector<QRgb> lit(static_cast<std::size_t>(labels) + 1), dark(lit.size());  // one colour mix per segment, not per pixel
+    for (int l = 1; l <= labels; ++l) {
+        lit[static_cast<std::size_t>(l)] = segmentColour(l, true).rgb();
+        dark[static_cast<std::size_t>(l)] = segmentColour(l, false).rgb();
+    }
     picture_ = QImage(seg.width, seg.height, QImage::Format_RGB32);
-    picture_.fill(backgroundColour());
-    const bool haveShading = result_.shading.width == seg.width && result_.shading.height == seg.height;
+    const QRgb background = backgroundColour().rgb();
+    const bool haveShading = result.shading.width == seg.width && result.shading.height == seg.height;
+    std::pair<int, int> lastPair{0, 0};
+    const auto touch = [&](int a, int b) {
+        const std::pair<int, int> pair = a < b ? std::pair{a, b} : std::pair{b, a};
+        if (pair == lastPair) return;  // a border runs on: the same pair again and again
+        lastPair = pair;
+        neighbours_.insert(pair);
+    };
     for (int y = 0; y < seg.height; ++y) {
         auto* row = reinterpret_cast<QRgb*>(picture_.scanLine(y));
+        const std::int32_t* labelRow = &seg.pixels[seg.index(0, y)];
+        const std::int32_t* below = y + 1 < seg.height ? &seg.pixels[seg.index(0, y + 1)] : nullptr;
+        const std::uint8_t* shadeRow = haveShading ? &result.shading.pixels[result.shading.index(0, y)] : nullptr;
         for (int x = 0; x < seg.width; ++x) {
-            const int l = seg.at(x, y);
-            if (l > 0) row[x] = segmentColour(l, !haveShading || result_.shading.at(x, y)).rgb();
+            const int l = labelRow[x];
+            if (l <= 0) {
+                row[x] = background;
+                continue;
+            }
+            row[x] = (!shadeRow || shadeRow[x]) ? lit[static_cast<std::size_t>(l)] : dark[static_cast<std::size_t>(l)];
             // Neighbours by 4-adjacency: only segments that share an edge can merge into one piece.
-            if (x + 1 < seg.width) {
-                const int r = seg.at(x + 1, y);
-                if (l > 0 && r > 0 && l != r) neighbours_.insert(std::minmax(l, r));
-            }
-            if (y + 1 < seg.height) {
-                const int d = seg.at(x, y + 1);
-                if (l > 0 && d > 0 && l != d) neighbours_.insert(std::minmax(l, d));
-            }
+            if (x + 1 < seg.width && labelRow[x + 1] > 0 && labelRow[x + 1] != l) touch(l, labelRow[x + 1]);
+            if (below && below[x] > 0 && below[x] != l) touch(l, below[x]);
         }
     }
     rebuildSelectionOverlay();
@@ -101,7 +118,7 @@ int SegmentCanvas::labelAt(QPointF widgetPos) const
 {
     const QPointF p = toPixel(widgetPos);
     const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
-    return result_.segments.contains(x, y) ? result_.segments.at(x, y) : 0;
+    return segments_.contains(x, y) ? segments_.at(x, y) : 0;
 }
 
 QList<int> SegmentCanvas::selectedLabels() const
@@ -119,7 +136,7 @@ bool SegmentCanvas::adjacentToSelection(int label) const
 
 void SegmentCanvas::rebuildSelectionOverlay()
 {
-    const LabelMap& seg = result_.segments;
+    const LabelMap& seg = segments_;
     overlay_ = QImage(seg.width, seg.height, QImage::Format_ARGB32_Premultiplied);
     overlay_.fill(Qt::transparent);
     if (selected_.isEmpty()) return;
@@ -150,7 +167,7 @@ void SegmentCanvas::mergeSelected()
     MergeGroup group;
     for (int l : selectedLabels()) {
         const auto i = static_cast<std::size_t>(l - 1);
-        if (i < result_.segmentInfo.size()) group.push_back(result_.segmentInfo[i].anchorMm);
+        if (i < segmentInfo_.size()) group.push_back(segmentInfo_[i].anchorMm);
     }
     clearSelection();
     emit mergeRequested(group);
@@ -160,7 +177,7 @@ void SegmentCanvas::selectSegments(const QList<int>& labels)
 {
     QSet<int> wanted;
     for (int label : labels)
-        if (label > 0 && label <= static_cast<int>(result_.segmentInfo.size())) wanted.insert(label);
+        if (label > 0 && label <= static_cast<int>(segmentInfo_.size())) wanted.insert(label);
     if (wanted == selected_) return;
     selected_ = wanted;
     rebuildSelectionOverlay();
@@ -259,11 +276,11 @@ void SegmentCanvas::updateHover(QPointF widgetPos, QPoint globalPos)
     if (l == hoverLabel_) return;
     hoverLabel_ = l;
     const auto i = static_cast<std::size_t>(l - 1);
-    if (l <= 0 || i >= result_.segmentInfo.size()) {
+    if (l <= 0 || i >= segmentInfo_.size()) {
         hoverText_.clear();
         QToolTip::hideText();
     } else {
-        const Segment& s = result_.segmentInfo[i];
+        const Segment& s = segmentInfo_[i];
         const double mm2 = s.pixelCount / (card_.pxPerMm * card_.pxPerMm);
         hoverText_ = tr("Segment %1: depth %2, %3 px (%4)")
                          .arg(l)

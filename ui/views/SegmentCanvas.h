@@ -77,7 +77,8 @@ private:
     void rebuildSelectionOverlay();
     void updateHover(QPointF widgetPos, QPoint globalPos);
 
-    ShapeResult result_;
+    LabelMap segments_;
+    std::vector<Segment> segmentInfo_;
     CardSpec card_;
     QImage picture_;  ///< One image pixel per front-view pixel, segments over shading.
     QImage overlay_;  ///< Selection outline, same size as picture_.

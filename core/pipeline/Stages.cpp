@@ -184,6 +184,12 @@ void runLayoutStage(const PipelineParams& params, CardResult& result, std::atomi
     result.refinementLog.insert(result.refinementLog.begin(), tried.begin(), tried.end());
 }
 
+bool sameCutChoice(const PipelineParams& chosenUnder, const PipelineParams& now)
+{
+    return chosenUnder.layers == now.layers && chosenUnder.layout == now.layout && chosenUnder.refinement == now.refinement
+        && chosenUnder.maxRefinements == now.maxRefinements;
+}
+
 const std::vector<DepthMode>& autoDepthModes()
 {
     // The thesis' ranks first; the paper's longest path can leave on one plane layers the ranks pull

@@ -34,6 +34,11 @@ const std::vector<DepthMode>& autoDepthModes();
 void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
                              const std::function<void(const CardResult&)>& improved = {});
 
+/// True when a cut chosen by runShapeAndLayoutStages under `chosenUnder` is the one it chooses under
+/// `now`: the layer, connection and refinement parameters by which it judges each cut's card are the
+/// same. Layer edits are not among them (a cut is chosen without them, then edited).
+bool sameCutChoice(const PipelineParams& chosenUnder, const PipelineParams& now);
+
 /// True, with `result` marked cancelled, when the caller's hook asks to abandon the run.
 bool stopIfCancelled(const PipelineParams& params, CardResult& result);
 

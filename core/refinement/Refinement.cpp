@@ -508,12 +508,15 @@ const char* startName(Start s)
     return "";
 }
 
-int largeLayerCount(const LayerSet& set)
+// True when this start can no longer beat a rigid card another start or cut kept with `toBeat`
+// layers of at least 1 %. Merges and cuts never add a layer, but two layers under 1 % merged can
+// reach it, so every layer left counts: the bound holds whichever start finishes first, and the card
+// chosen does not depend on the threads' timing. A user's chosen hold outranks layers (CardMerit).
+bool cannotWin(const LayerSet& set, const std::atomic<int>& toBeat)
 {
-    long total = 0;
-    for (const Layer& l : set.layers) total += l.pixelCount;
-    return static_cast<int>(std::count_if(set.layers.begin(), set.layers.end(),
-                                          [&](const Layer& l) { return total > 0 && l.pixelCount * 100 >= total; }));
+    const bool holdChosen = std::any_of(set.layers.begin(), set.layers.end(),
+                                        [](const Layer& l) { return l.hold.kind != HoldRequest::Kind::None; });
+    return !holdChosen && static_cast<int>(set.layers.size()) < toBeat.load();
 }
 
 RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
@@ -526,8 +529,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         mergeOrphans(layers, layerParams);
         for (std::size_t i = before; i < layers.notes.size(); ++i) result.log.push_back(layers.notes[i].message);
     }
-    // Merges only lose layers: a start with fewer than another start (or cut) kept cannot win.
-    if (largeLayerCount(layers) < toBeat.load()) {
+    if (cannotWin(layers, toBeat)) {
         result.layout = layoutCard(layers, layoutParams);
         result.stability = result.initialStability = assessStability(result.layout);
         result.failure = kAbandonedFailure;
@@ -659,8 +661,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         mergeRecords(records, unstable, into, "took in " + describeLayer(layers, unstable) + ", which nothing else held");
         mergeLayers(layers, unstable, into, layerParams);
         best = Best{};
-        // Merges only lose layers: once fewer are left than another start kept, this one cannot win.
-        if (largeLayerCount(layers) < toBeat.load()) {
+        if (cannotWin(layers, toBeat)) {
             result.failure = kAbandonedFailure;
             return result;
         }

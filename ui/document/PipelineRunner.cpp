@@ -17,17 +17,6 @@
 
 namespace origamic::ui {
 
-namespace {
-
-/// The inputs of the layers and layout stages by which a search judges its cards; the layer edits
-/// are not among them (a cut is chosen without them, then edited).
-bool sameCardInputs(const PipelineParams& a, const PipelineParams& b)
-{
-    return a.layers == b.layers && a.layout == b.layout && a.refinement == b.refinement && a.maxRefinements == b.maxRefinements;
-}
-
-} // namespace
-
 PipelineRunner::PipelineRunner(QObject* parent) : QObject(parent)
 {
     settle_.setSingleShot(true);
@@ -112,7 +101,7 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
     else if (cacheShape_ != rev.shape) from = PipelineStage::Shape;
     // The cut search chose its segments by each cut's card: under other layout parameters it may
     // choose another, and the card must be the one a fresh run of this document makes.
-    else if (input.params.shape.searchDepthBands && !sameCardInputs(cacheCutChosenUnder_, input.params)) from = PipelineStage::Shape;
+    else if (input.params.shape.searchDepthBands && !sameCutChoice(cacheCutChosenUnder_, input.params)) from = PipelineStage::Shape;
     else if (cacheLayout_ == rev.layout) {
         finish(generation, false);
         return;

@@ -253,3 +253,24 @@ TEST(DepthBandSearch, AFixedBandIsNotSearched)
     EXPECT_EQ(r.shape.depthBandMm, 4);
     for (const std::string& line : r.refinementLog) EXPECT_EQ(line.rfind("segments cut ", 0), std::string::npos) << line;
 }
+
+TEST(DepthBandSearch, TheCutChosenStandsUnlessWhatJudgesItsCardsChanged)
+{
+    const PipelineParams chosenUnder = smallCard();
+    PipelineParams now = chosenUnder;
+    now.edits.push_back(GraphEdit{GraphEdit::Kind::Delete, {1, 2}, {}, 0, false});
+    now.shape.k += 0.1;  // a shape input reruns the search anyway; it does not judge the cards
+    EXPECT_TRUE(sameCutChoice(chosenUnder, now)) << "cuts are chosen without the layer edits";
+    now = chosenUnder;
+    now.layout.minConnectionMm += 1;
+    EXPECT_FALSE(sameCutChoice(chosenUnder, now));
+    now = chosenUnder;
+    now.layers.kappaMm += 1;
+    EXPECT_FALSE(sameCutChoice(chosenUnder, now));
+    now = chosenUnder;
+    now.refinement.minLayerAreaMm2 += 1;
+    EXPECT_FALSE(sameCutChoice(chosenUnder, now));
+    now = chosenUnder;
+    now.maxRefinements += 1;
+    EXPECT_FALSE(sameCutChoice(chosenUnder, now));
+}

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 using namespace origamic;
@@ -303,6 +304,32 @@ TEST(Refinement, AStripThatStandsALayersLargerPieceIsKeptWhileASmallerPieceHangs
     const int floating = r.layout.layers.layers[0].touchesGround ? 2 : 1;
     EXPECT_EQ(holdOf(r, floating).kind, HoldKind::GroundStrip) << holdOf(r, floating).describe();
     EXPECT_NE(allLines(r).find("cut off 9 px"), std::string::npos) << allLines(r);
+}
+
+TEST(Refinement, ABoundAnotherCutSetDoesNotStopAStartWhoseSmallLayersMergeToReachIt)
+{
+    // B (0.7 % of the silhouette) rests on A and C (0.7 %) on B, each nearer than what it rests on.
+    // The measured start merges C into B: one layer of 1.5 %, held by a support strip, a card of two
+    // layers of at least 1 %. An earlier cut that kept two such layers must not stop that start while
+    // it has one: the card chosen would then depend on the other cut (or on which thread finished first).
+    SegmentPainter p(smallCard());
+    p.add(20, 60, 180, 100, 0.5);  // A
+    p.add(90, 52, 96, 60, 0.3);    // B
+    p.add(90, 44, 96, 52, 0.2);    // C
+    const LayerSet set = buildLayers(p.result(), smallCard(), LayerParams{});
+    ASSERT_EQ(set.layers.size(), 3u);
+    const RefinementResult alone = refine(set, LayerParams{}, LayoutParams{}, RefinementParams{});
+    ASSERT_TRUE(alone.failure.empty()) << alone.failure << "\n" << allLines(alone);
+    ASSERT_TRUE(alone.stability.rigid) << allLines(alone);
+    ASSERT_EQ(alone.layout.layers.layers.size(), 2u) << allLines(alone);
+    const long total = alone.layout.layers.layers[0].pixelCount + alone.layout.layers.layers[1].pixelCount;
+    for (const Layer& l : alone.layout.layers.layers) ASSERT_GE(l.pixelCount * 100, total) << "both at least 1 %";
+
+    std::atomic<int> keptElsewhere{2};
+    const RefinementResult bounded = refine(set, LayerParams{}, LayoutParams{}, RefinementParams{}, {}, &keptElsewhere);
+    EXPECT_TRUE(bounded.failure.empty()) << bounded.failure;
+    EXPECT_EQ(bounded.layout.layers.labels.pixels, alone.layout.layers.labels.pixels) << allLines(bounded);
+    EXPECT_EQ(bounded.log, alone.log);
 }
 
 TEST(Refinement, MaxLayersMakesASimplerCard)

@@ -2241,7 +2241,7 @@ Click to select layer %1</source>
         <translation>3D 模型 (%1)</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+74"/>
         <source>&lt;b&gt;Welcome to Origamic Studio.&lt;/b&gt; The card made from the model is in the middle. Change a parameter on the right, or drag in the model view, and the card follows. Open your own model with File › Open, or drop it on the window. Once the status bar says the card is rigid, File › Export writes it for printing, cutting and folding.</source>
         <translation>&lt;b&gt;欢迎使用 Origamic Studio。&lt;/b&gt;中间是由模型生成的卡片。在右侧修改参数，或在模型视图中拖动，卡片会随之更新。用“文件 › 打开”打开自己的模型，或把模型拖到窗口上。状态栏显示卡片为刚性后，“文件 › 导出”即可写出用于打印、切割和折叠的文件。</translation>
     </message>
@@ -2363,13 +2363,13 @@ Click to select layer %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+455"/>
+        <location line="+475"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-451"/>
+        <location line="-471"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -2484,18 +2484,28 @@ Click to select layer %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+112"/>
         <source>No model: use File › Import Model</source>
         <translation>没有模型：请使用 文件 › 导入模型</translation>
     </message>
     <message>
-        <location line="+37"/>
-        <location line="+365"/>
+        <location line="+13"/>
+        <source>Making the card…</source>
+        <translation>正在制作卡片…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (updating…)</source>
+        <translation>%1（正在更新…）</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <location line="+366"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-361"/>
+        <location line="-362"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>刚性卡片：%n 个图层</numerusform>
@@ -2507,7 +2517,7 @@ Click to select layer %1</source>
         <translation>非刚性：%1</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>projection</source>
         <translation>投影</translation>
     </message>
@@ -2627,7 +2637,12 @@ Click to select layer %1</source>
         <translation>项目与模型 (*.oaproj %1);;%2;;%3</translation>
     </message>
     <message>
-        <location line="-41"/>
+        <location line="+38"/>
+        <source>The card is still being made; export it once the status bar no longer says it is updating.</source>
+        <translation>卡片仍在制作中；请等状态栏不再显示“正在更新”后再导出。</translation>
+    </message>
+    <message>
+        <location line="-79"/>
         <location line="+43"/>
         <location line="+1"/>
         <source>Open</source>
@@ -2659,12 +2674,7 @@ Click to select layer %1</source>
         <translation>无法导出</translation>
     </message>
     <message>
-        <location line="-23"/>
-        <source>The card is still being made; export it once the status bar says it is ready.</source>
-        <translation>卡片仍在生成中；请等状态栏显示完成后再导出。</translation>
-    </message>
-    <message>
-        <location line="+19"/>
+        <location line="-4"/>
         <source>%1: unknown export type; use .svg, .pdf, .dxf or .png</source>
         <translation>%1：未知的导出类型；请使用 .svg、.pdf、.dxf 或 .png</translation>
     </message>
@@ -2773,7 +2783,7 @@ Click to select layer %1</source>
 <context>
     <name>origamic::ui::ModelLightView</name>
     <message>
-        <location filename="../ui/views/ModelLightView.cpp" line="+596"/>
+        <location filename="../ui/views/ModelLightView.cpp" line="+602"/>
         <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
         <translation>拖动可旋转模型。按住 Shift 拖动，或拖动太阳图标，可移动光源。</translation>
     </message>
@@ -2862,7 +2872,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::ParametersPanel</name>
     <message>
-        <location filename="../ui/views/ParametersPanel.cpp" line="+133"/>
+        <location filename="../ui/views/ParametersPanel.cpp" line="+139"/>
         <source>Reset to the default, %1</source>
         <translation>重置为默认值 %1</translation>
     </message>
@@ -2880,7 +2890,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::PipelineRunner</name>
     <message>
-        <location filename="../ui/document/PipelineRunner.cpp" line="+145"/>
+        <location filename="../ui/document/PipelineRunner.cpp" line="+166"/>
         <source>not enough memory to make this card: use a simplified model, a lower resolution or a smaller card</source>
         <translation>内存不足，无法制作这张卡片：请使用简化的模型、较低的分辨率或较小的卡片</translation>
     </message>
@@ -2932,7 +2942,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>单击区块可将其选中，按住 Shift 单击相邻区块可加入选择，按 M 合并，按 Esc 清除选择。</translation>
     </message>
     <message>
-        <location line="+113"/>
+        <location line="+130"/>
         <source>Select at least two neighbouring segments to merge.</source>
         <translation>请至少选择两个相邻的区块再合并。</translation>
     </message>

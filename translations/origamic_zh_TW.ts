@@ -2241,7 +2241,7 @@ Click to select layer %1</source>
         <translation>3D 模型 (%1)</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+74"/>
         <source>&lt;b&gt;Welcome to Origamic Studio.&lt;/b&gt; The card made from the model is in the middle. Change a parameter on the right, or drag in the model view, and the card follows. Open your own model with File › Open, or drop it on the window. Once the status bar says the card is rigid, File › Export writes it for printing, cutting and folding.</source>
         <translation>&lt;b&gt;歡迎使用 Origamic Studio。&lt;/b&gt;中間是由模型產生的卡片。在右側修改參數，或在模型視圖中拖曳，卡片會隨之更新。以「檔案 › 開啟」開啟自己的模型，或把模型拖到視窗上。狀態列顯示卡片為剛性後，「檔案 › 匯出」即可寫出用於列印、切割和摺疊的檔案。</translation>
     </message>
@@ -2363,13 +2363,13 @@ Click to select layer %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+455"/>
+        <location line="+475"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-451"/>
+        <location line="-471"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -2484,18 +2484,28 @@ Click to select layer %1</source>
         <translation>已停止：%1</translation>
     </message>
     <message>
-        <location line="+104"/>
+        <location line="+112"/>
         <source>No model: use File › Import Model</source>
         <translation>沒有模型：請使用 檔案 › 匯入模型</translation>
     </message>
     <message>
-        <location line="+37"/>
-        <location line="+365"/>
+        <location line="+13"/>
+        <source>Making the card…</source>
+        <translation>正在製作卡片…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (updating…)</source>
+        <translation>%1（正在更新…）</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <location line="+366"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-361"/>
+        <location line="-362"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>剛性卡片：%n 個圖層</numerusform>
@@ -2507,7 +2517,7 @@ Click to select layer %1</source>
         <translation>非剛性：%1</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+24"/>
         <source>projection</source>
         <translation>投影</translation>
     </message>
@@ -2627,7 +2637,12 @@ Click to select layer %1</source>
         <translation>專案與模型 (*.oaproj %1);;%2;;%3</translation>
     </message>
     <message>
-        <location line="-41"/>
+        <location line="+38"/>
+        <source>The card is still being made; export it once the status bar no longer says it is updating.</source>
+        <translation>卡片仍在製作中；請等狀態列不再顯示「正在更新」後再匯出。</translation>
+    </message>
+    <message>
+        <location line="-79"/>
         <location line="+43"/>
         <location line="+1"/>
         <source>Open</source>
@@ -2659,12 +2674,7 @@ Click to select layer %1</source>
         <translation>無法匯出</translation>
     </message>
     <message>
-        <location line="-23"/>
-        <source>The card is still being made; export it once the status bar says it is ready.</source>
-        <translation>卡片仍在產生中；請等狀態列顯示完成後再匯出。</translation>
-    </message>
-    <message>
-        <location line="+19"/>
+        <location line="-4"/>
         <source>%1: unknown export type; use .svg, .pdf, .dxf or .png</source>
         <translation>%1：未知的匯出類型；請使用 .svg、.pdf、.dxf 或 .png</translation>
     </message>
@@ -2773,7 +2783,7 @@ Click to select layer %1</source>
 <context>
     <name>origamic::ui::ModelLightView</name>
     <message>
-        <location filename="../ui/views/ModelLightView.cpp" line="+596"/>
+        <location filename="../ui/views/ModelLightView.cpp" line="+602"/>
         <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
         <translation>拖曳可旋轉模型。按住 Shift 拖曳，或拖曳太陽圖示，可移動光源。</translation>
     </message>
@@ -2862,7 +2872,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::ParametersPanel</name>
     <message>
-        <location filename="../ui/views/ParametersPanel.cpp" line="+133"/>
+        <location filename="../ui/views/ParametersPanel.cpp" line="+139"/>
         <source>Reset to the default, %1</source>
         <translation>重設為預設值 %1</translation>
     </message>
@@ -2880,7 +2890,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
 <context>
     <name>origamic::ui::PipelineRunner</name>
     <message>
-        <location filename="../ui/document/PipelineRunner.cpp" line="+145"/>
+        <location filename="../ui/document/PipelineRunner.cpp" line="+166"/>
         <source>not enough memory to make this card: use a simplified model, a lower resolution or a smaller card</source>
         <translation>記憶體不足，無法製作這張卡片：請使用簡化的模型、較低的解析度或較小的卡片</translation>
     </message>
@@ -2932,7 +2942,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>按一下區塊即可選取，按住 Shift 按一下相鄰區塊可加入選取，按 M 合併，按 Esc 清除選取。</translation>
     </message>
     <message>
-        <location line="+113"/>
+        <location line="+130"/>
         <source>Select at least two neighbouring segments to merge.</source>
         <translation>請至少選取兩個相鄰的區塊再合併。</translation>
     </message>

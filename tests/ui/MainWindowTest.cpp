@@ -621,6 +621,13 @@ private slots:
         QVERIFY(waitForRun(*window));
         QSignalSpy started(runner, &PipelineRunner::started);
         QSignalSpy finished(runner, &PipelineRunner::finished);
+        // The verdict of each card shown, and whether a newer request was waiting when it came.
+        const auto* verdict = window->findChild<QLabel*>(QStringLiteral("cardState"));
+        QVERIFY(verdict);
+        QList<QPair<bool, QString>> verdicts;
+        const QMetaObject::Connection seen = connect(runner, &PipelineRunner::finished, this, [&] {
+            verdicts.append({runner->isBusy(), verdict->text()});
+        });
         constexpr int frames = 30;
         QWidget* gl = window->modelLightView()->vtkWidget();
         const QPoint from(gl->width() / 3, gl->height() / 2);
@@ -630,6 +637,9 @@ private slots:
         for (int i = 0; i < frames; ++i) {
             at += QPoint(4, (i % 10) - 4);  // the light swings across the viewer's hemisphere, 60 frames a second
             QTest::mouseMove(gl, at);
+            if (i == 0)
+                QVERIFY2(verdict->text().endsWith(QStringLiteral("(updating…)")),
+                         qPrintable(verdict->text() + QStringLiteral(": the card shown is no longer the document's")));
             QTest::qWait(16);
         }
         QTest::mouseRelease(gl, Qt::LeftButton, Qt::ShiftModifier, at);
@@ -645,6 +655,11 @@ private slots:
         QVERIFY2(started.size() - finished.size() <= 1,
                  qPrintable(QStringLiteral("%1 runs started, %2 finished").arg(started.size()).arg(finished.size())));
         QVERIFY(!finished.isEmpty());
+        disconnect(seen);
+        QCOMPARE(verdicts.size(), static_cast<int>(finished.size()));
+        for (const auto& [busy, text] : verdicts)
+            QVERIFY2(text.endsWith(QStringLiteral("(updating…)")) == busy, qPrintable(text));
+        QVERIFY2(!verdicts.last().first && verdict->text().startsWith(QStringLiteral("Rigid card")), qPrintable(verdict->text()));
         const quint64 newest = started.last().first().toULongLong();
         QCOMPARE(finished.last().first().toULongLong(), newest);
         QCOMPARE(runner->lastFinished(), newest);

@@ -439,8 +439,9 @@ void MainWindow::connectDocument()
             [this](quint64 g, const CardResultPtr& r) { runFinished(g, r); });
     connect(runner_, &PipelineRunner::failed, this, [this](quint64, const QString& message) {
         progress_->setVisible(false);
-        cardState_->setText(tr("Stopped: %1").arg(message));
+        verdict_ = tr("Stopped: %1").arg(message);
         cardState_->setStyleSheet(QStringLiteral("color: #b3261e"));
+        showVerdict();
         statusBar()->showMessage(message, 10000);
     });
 
@@ -550,10 +551,21 @@ void MainWindow::editPlacement(const std::function<void(Placement&)>& change, qu
 void MainWindow::rerun()
 {
     if (doc_->models().empty()) {
-        cardState_->setText(tr("No model: use File › Import Model"));
+        verdict_ = tr("No model: use File › Import Model");
+        cardState_->setStyleSheet({});
+        showVerdict();
         return;
     }
     runner_->request(doc_->input());
+    showVerdict();
+}
+
+void MainWindow::showVerdict()
+{
+    // A card finished while newer edits wait (a drag) is not yet the document's: export waits for it.
+    if (!runner_->isBusy()) cardState_->setText(verdict_);
+    else if (verdict_.isEmpty()) cardState_->setText(tr("Making the card…"));
+    else cardState_->setText(tr("%1 (updating…)").arg(verdict_));
 }
 
 void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& result)
@@ -591,12 +603,13 @@ void MainWindow::runFinished(quint64, const CardResultPtr& result)
     }
     if (rigid) {
         const int layers = static_cast<int>(result->layout.layers.layers.size());
-        cardState_->setText(tr("Rigid card: %n layer(s)", nullptr, layers));
+        verdict_ = tr("Rigid card: %n layer(s)", nullptr, layers);
         cardState_->setStyleSheet(QStringLiteral("color: #1e7b34"));
     } else {
-        cardState_->setText(tr("Not rigid: %1").arg(QString::fromStdString(result->failure)));
+        verdict_ = tr("Not rigid: %1").arg(QString::fromStdString(result->failure));
         cardState_->setStyleSheet(QStringLiteral("color: #b3261e"));
     }
+    showVerdict();
     timing_->setText(timingText());
 }
 
@@ -948,7 +961,7 @@ bool MainWindow::exportCard(const QString& path)
     // The newest finished card: a rerun in progress may have shown only its first stages so far.
     const CardResultPtr card = runner_->latest();
     if (runner_->isBusy()) {
-        report(tr("Could not export"), tr("The card is still being made; export it once the status bar says it is ready."));
+        report(tr("Could not export"), tr("The card is still being made; export it once the status bar no longer says it is updating."));
         return false;
     }
     if (!card || !card->rigid()) {

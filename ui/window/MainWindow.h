@@ -119,6 +119,7 @@ private:
     void rerun();
     void showStage(quint64 generation, PipelineStage stage, const CardResultPtr& result);
     void runFinished(quint64 generation, const CardResultPtr& result);
+    void showVerdict();
     void syncModelView();
     /// One undo step (merged by `gesture`) that changes the edited model's placement.
     void editPlacement(const std::function<void(Placement&)>& change, quint64 gesture);
@@ -180,6 +181,7 @@ private:
     QProgressBar* progress_ = nullptr;
     QLabel* timing_ = nullptr;
     QLabel* cardState_ = nullptr;
+    QString verdict_;  ///< What the last finished run gave; cardState_ adds that a newer one is coming.
     QTimer* autosave_ = nullptr;
     QTimer* tour_ = nullptr;
     bool touring_ = false;  ///< The tour itself is changing the step.

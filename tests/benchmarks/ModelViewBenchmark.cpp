@@ -1,13 +1,16 @@
 // What a light drag costs the model view, frame by frame: a new light direction, the shading's n·l
-// scalars recomputed and the VTK frame drawn (issue 14: at least 30 frames per second). Needs GL, so
+// scalars recomputed and the VTK frame drawn (issue 14: at least 30 frames per second); and what a
+// finished run costs the GUI thread in the 3D preview (its VTK panels rebuilt and drawn). Needs GL, so
 // an X server: `xvfb-run -a -s "-screen 0 1600x1000x24" bench_model_view`. Mesa's software renderer
 // under Xvfb draws on the CPU: a GPU draws faster, the scalars and VTK's arrays cost the same.
 
+#include "BunnyCard.h"
 #include "SyntheticScenes.h"
 #include "document/StudioDocument.h"
 #include "mesh/Clustering.h"
 #include "mesh/Mesh.h"
 #include "views/ModelLightView.h"
+#include "views/PopupPreview.h"
 #include "vtk/VtkOpenGLWidget.h"
 
 #include <QApplication>
@@ -63,6 +66,25 @@ void BM_LightDragFrame(benchmark::State& state, const std::string& which, bool p
     state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+/// A finished run as the studio shows it with the 3D preview's tab raised: the card's panels rebuilt,
+/// posed and drawn once (MainWindow::showStage).
+void BM_PopupPreviewSetCard(benchmark::State& state)
+{
+    const CardResult& card = bench::bunnyCard(static_cast<int>(state.range(0)));
+    const std::shared_ptr<const CardResult> shared(std::shared_ptr<const CardResult>(), &card);  // as the runner hands it over
+    ui::PopupPreview view;
+    view.resize(900, 700);
+    view.show();
+    QCoreApplication::processEvents();
+    for (auto _ : state) {
+        view.setCard(shared);
+        view.vtkWidget()->repaint();
+        QCoreApplication::processEvents();
+    }
+    state.SetLabel(std::to_string(card.layout.patches.size()) + " patches");
+}
+
+BENCHMARK(BM_PopupPreviewSetCard)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_LightDragFrame, bunny, std::string("bunny"), false)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_LightDragFrame, sphere6M_drawnWhole, std::string("sphere6M"), false)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);

@@ -1,9 +1,8 @@
 // What one pipeline run costs the studio's GUI thread: each view's update from a finished card of the
 // bundled bunny (the worker thread does the pipeline; these run on the GUI thread and are what could
-// make the window stutter). Offscreen platform; the VTK views are not measured here.
+// make the window stutter). Offscreen platform; the VTK views are in bench_model_view (GL).
 
-#include "output/CardOutline.h"
-#include "pipeline/Pipeline.h"
+#include "BunnyCard.h"
 #include "views/LayerGraphView.h"
 #include "views/LayoutView.h"
 #include "views/SegmentCanvas.h"
@@ -13,38 +12,15 @@
 
 #include <benchmark/benchmark.h>
 
-#include <map>
-#include <memory>
-
 namespace origamic {
 namespace {
 
-/// The bunny's card with a front view of n × n/2 pixels (card 100 × 200 mm, as bench_shape's).
-const CardResult& card(int n)
-{
-    static std::map<int, std::unique_ptr<CardResult>> cache;
-    auto& slot = cache[n];
-    if (!slot) {
-        Scene scene;
-        scene.models.push_back({loadMesh(ORIGAMIC_SAMPLE_MODEL), {}});
-        PipelineParams params;
-        params.card.widthMm = 100;
-        params.card.heightMm = 200;
-        params.card.pxPerMm = n / 100.0;
-        // One cut in one quantization: what a view's update costs hardly depends on the cut a search
-        // keeps, and the searches' ten cards would take minutes at 2048 pixels.
-        params.shape.searchDepthBands = false;
-        params.layers.searchDepthModes = false;
-        slot = std::make_unique<CardResult>(generateCard(scene, params));
-        slot->outline = std::make_shared<const CardOutline>(outlineOf(slot->layout));  // as the studio's worker does
-    }
-    return *slot;
-}
+using bench::bunnyCard;
 
 template <class View, class Update>
 void viewBenchmark(benchmark::State& state, Update update)
 {
-    const CardResult& c = card(static_cast<int>(state.range(0)));
+    const CardResult& c = bunnyCard(static_cast<int>(state.range(0)));
     View view;
     view.resize(900, 700);
     for (auto _ : state) {
@@ -57,7 +33,7 @@ void viewBenchmark(benchmark::State& state, Update update)
 /// The worker thread's share of drawing a card: fitting its cut curves (output/CardOutline.h).
 void BM_OutlineOfInTheWorker(benchmark::State& state)
 {
-    const CardResult& c = card(static_cast<int>(state.range(0)));
+    const CardResult& c = bunnyCard(static_cast<int>(state.range(0)));
     for (auto _ : state) benchmark::DoNotOptimize(outlineOf(c.layout));
 }
 

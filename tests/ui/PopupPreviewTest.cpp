@@ -317,6 +317,24 @@ private slots:
         QCOMPARE(countShades(gl->grabScene(), {PopupPreview::selectionColour()}).matching, 0);
     }
 
+    void aSharedCardIsHeldNotCopiedAndDrawnTheSame()
+    {
+        // The studio hands the preview the runner's finished card; the preview keeps it, not a copy.
+        settle();
+        const QImage copied = gl->grabScene();
+        auto shared = std::make_shared<const origamic::CardResult>(card);
+        view->setCard(shared);
+        QCOMPARE(shared.use_count(), 2L);
+        settle();
+        QCOMPARE(differingPixels(copied, gl->grabScene()), 0);
+        view->setCard(std::shared_ptr<const origamic::CardResult>());
+        QCOMPARE(shared.use_count(), 1L);
+        view->highlightLayer(card.holds.front().layer);
+        QVERIFY2(view->highlightedPatches().empty(), "a cleared preview still has the card's patches");
+        view->setCard(card);
+        settle();
+    }
+
     void showMotionFollowsTheLinkageMode()
     {
         // A layer held only by connections to the backdrop slides up and down (GEOMETRY.md): its

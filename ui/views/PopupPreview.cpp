@@ -35,11 +35,11 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <numbers>
-#include <set>
-#include <tuple>
 #include <utility>
 
 namespace origamic::ui {
@@ -134,8 +134,9 @@ struct PopupPreview::Private {
     QTimer playTimer, wiggleTimer;
     QElapsedTimer playClock;
 
-    SheetLayout layout;
-    LinkageResult linkage;
+    std::shared_ptr<const CardResult> card = std::make_shared<const CardResult>();  // shared, not copied
+    const SheetLayout& layout() const { return card->layout; }
+    const LinkageResult& linkage() const { return card->stability.linkage; }
     bool hasCard = false;
     double angleDeg = 90;
     double playDirection = 1;
@@ -199,8 +200,8 @@ struct PopupPreview::Private {
             renderer()->RemoveActor(a.edges);
             renderer()->RemoveActor(a.folds);
         }
-        actors.assign(layout.patches.size(), {});
-        const auto n = layout.patches.size();
+        actors.assign(layout().patches.size(), {});
+        const auto n = layout().patches.size();
         std::vector<vtkSmartPointer<vtkPoints>> points(n);
         std::vector<vtkSmartPointer<vtkCellArray>> quads(n), cutLines(n), foldLines(n);
         std::vector<vtkSmartPointer<vtkUnsignedCharArray>> foldColours(n);
@@ -217,18 +218,18 @@ struct PopupPreview::Private {
             const vtkIdType ids[2] = {point(patch, x0, v0), point(patch, x1, v1)};
             cells->InsertNextCell(2, ids);
         };
-        for (const ex::PixelRect& rect : ex::patchRects(layout.sheet)) {
+        for (const ex::PixelRect& rect : ex::patchRects(layout().sheet)) {
             if (rect.patch < 0 || static_cast<std::size_t>(rect.patch) >= n) continue;
             const auto i = static_cast<std::size_t>(rect.patch);
             // Rectangles overlap by a hair: where they meet in T-junctions rasterisation would
             // otherwise leave pinholes in the paper.
-            const double x0 = layout.xOfColumnLeft(rect.c0) - kSeamMm, x1 = layout.xOfColumnLeft(rect.c1) + kSeamMm;
-            const double v0 = layout.vOfRowTop(rect.r1) - kSeamMm, v1 = layout.vOfRowTop(rect.r0) + kSeamMm;
+            const double x0 = layout().xOfColumnLeft(rect.c0) - kSeamMm, x1 = layout().xOfColumnLeft(rect.c1) + kSeamMm;
+            const double v0 = layout().vOfRowTop(rect.r1) - kSeamMm, v1 = layout().vOfRowTop(rect.r0) + kSeamMm;
             const vtkIdType ids[4] = {point(i, x0, v0), point(i, x1, v0), point(i, x1, v1), point(i, x0, v1)};
             quads[i]->InsertNextCell(4, ids);
         }
         addCutEdges(line, cutLines);
-        for (const Fold& f : layout.folds) {
+        for (const Fold& f : layout().folds) {
             const auto i = static_cast<std::size_t>(f.verticalPatch);
             if (i >= n) continue;
             line(foldLines[i], i, f.x0Mm, f.vMm, f.x1Mm, f.vMm);
@@ -236,7 +237,7 @@ struct PopupPreview::Private {
             foldColours[i]->InsertNextTuple3(c.red(), c.green(), c.blue());
         }
 
-        const auto shades = ex::patchShades(layout);
+        const auto shades = ex::patchShades(layout());
         for (std::size_t i = 0; i < n; ++i) {
             PatchActors& a = actors[i];
             a.colour = i < shades.size() && shades[i] ? toQColor(*shades[i]) : paperColour();
@@ -274,56 +275,64 @@ struct PopupPreview::Private {
         }
     }
 
-    // Boundaries of each patch's pixels that are cuts (not folds), merged along rows and columns.
+    // Boundaries of each patch's pixels that are cuts (not folds), merged along rows and columns: each
+    // drawn on both sides' patches. One pass in the map's row order; most pixels are inside a patch
+    // and cost two comparisons.
     template <typename Line> void addCutEdges(Line&& line, std::vector<vtkSmartPointer<vtkCellArray>>& cells)
     {
-        const LabelMap& s = layout.sheet;
-        std::set<std::tuple<int, int, int>> foldRows; // (lower id, higher id, boundary row)
-        for (const Fold& f : layout.folds) {
-            const int row = static_cast<int>(std::lround((layout.card.heightMm / 2 - f.vMm) * layout.card.pxPerMm));
-            foldRows.insert(
-                {std::min(f.verticalPatch, f.horizontalPatch), std::max(f.verticalPatch, f.horizontalPatch), row});
-        }
-        auto label = [&](int c, int r) { return s.contains(c, r) ? s.at(c, r) : -1; };
+        const LabelMap& s = layout().sheet;
+        const int w = s.width, h = s.height;
         const auto n = static_cast<int>(cells.size());
-        // Horizontal boundaries: between rows r − 1 and r, drawn on both sides' patches.
-        for (int r = 0; r <= s.height; ++r)
-            for (int side = 0; side < 2; ++side) {
-                int start = -1, owner = -1;
-                for (int c = 0; c <= s.width; ++c) {
-                    const int self = c < s.width ? label(c, side == 0 ? r - 1 : r) : -1;
-                    const int other = c < s.width ? label(c, side == 0 ? r : r - 1) : -1;
-                    const bool cut = self >= 0 && self < n && self != other &&
-                                     !foldRows.count({std::min(self, other), std::max(self, other), r});
-                    const int id = cut ? self : -1;
-                    if (id != owner) {
-                        if (owner >= 0)
-                            line(cells[static_cast<std::size_t>(owner)], static_cast<std::size_t>(owner),
-                                 layout.xOfColumnLeft(start), layout.vOfRowTop(r), layout.xOfColumnLeft(c),
-                                 layout.vOfRowTop(r));
-                        owner = id;
-                        start = c;
-                    }
-                }
+        std::vector<std::vector<std::pair<int, int>>> foldsAt(static_cast<std::size_t>(h) + 1);  // (lower, higher id) by boundary row
+        for (const Fold& f : layout().folds) {
+            const long row = std::lround((layout().card.heightMm / 2 - f.vMm) * layout().card.pxPerMm);
+            if (row >= 0 && row <= h)
+                foldsAt[static_cast<std::size_t>(row)].push_back(
+                    {std::min(f.verticalPatch, f.horizontalPatch), std::max(f.verticalPatch, f.horizontalPatch)});
+        }
+        const auto patch = [n](int id) { return id >= 0 && id < n ? id : -1; };
+        struct Run {
+            int owner = -1, start = -1;
+        };
+        // A run on one side of a boundary goes on while the same patch owns it; a change ends it.
+        const auto step = [&](Run& run, int id, int at, auto&& draw) {
+            if (id == run.owner) return;
+            if (run.owner >= 0) draw(run.owner, run.start, at);
+            run.owner = id;
+            run.start = at;
+        };
+        std::vector<std::array<Run, 2>> across(static_cast<std::size_t>(w) + 1);  // boundary columns, by side
+        for (int r = 0; r <= h; ++r) {
+            const std::int32_t* up = r > 0 ? s.data() + s.index(0, r - 1) : nullptr;
+            const std::int32_t* row = r < h ? s.data() + s.index(0, r) : nullptr;
+            const auto& folds = foldsAt[static_cast<std::size_t>(r)];
+            const auto cut = [&](int self, int other) {
+                if (patch(self) < 0 || self == other) return -1;
+                const std::pair<int, int> pair{std::min(self, other), std::max(self, other)};
+                return std::find(folds.begin(), folds.end(), pair) == folds.end() ? self : -1;
+            };
+            const auto alongRow = [&](int id, int from, int to) {
+                line(cells[static_cast<std::size_t>(id)], static_cast<std::size_t>(id), layout().xOfColumnLeft(from),
+                     layout().vOfRowTop(r), layout().xOfColumnLeft(to), layout().vOfRowTop(r));
+            };
+            std::array<Run, 2> along;  // the boundary between rows r − 1 and r, by side
+            for (int c = 0; c <= w; ++c) {
+                const int above = up && c < w ? up[c] : -1, here = row && c < w ? row[c] : -1;
+                const bool same = above == here;
+                step(along[0], same ? -1 : cut(above, here), c, alongRow);
+                step(along[1], same ? -1 : cut(here, above), c, alongRow);
+                // Between columns c − 1 and c every boundary is a cut.
+                const int left = row && c > 0 ? row[c - 1] : -1;
+                const bool inside = left == here;
+                const auto down = [&](int id, int from, int to) {
+                    line(cells[static_cast<std::size_t>(id)], static_cast<std::size_t>(id), layout().xOfColumnLeft(c),
+                         layout().vOfRowTop(from), layout().xOfColumnLeft(c), layout().vOfRowTop(to));
+                };
+                std::array<Run, 2>& column = across[static_cast<std::size_t>(c)];
+                step(column[0], inside ? -1 : patch(left), r, down);
+                step(column[1], inside ? -1 : patch(here), r, down);
             }
-        // Vertical boundaries: between columns c − 1 and c; every one is a cut.
-        for (int c = 0; c <= s.width; ++c)
-            for (int side = 0; side < 2; ++side) {
-                int start = -1, owner = -1;
-                for (int r = 0; r <= s.height; ++r) {
-                    const int self = r < s.height ? label(side == 0 ? c - 1 : c, r) : -1;
-                    const int other = r < s.height ? label(side == 0 ? c : c - 1, r) : -1;
-                    const int id = self >= 0 && self < n && self != other ? self : -1;
-                    if (id != owner) {
-                        if (owner >= 0)
-                            line(cells[static_cast<std::size_t>(owner)], static_cast<std::size_t>(owner),
-                                 layout.xOfColumnLeft(c), layout.vOfRowTop(start), layout.xOfColumnLeft(c),
-                                 layout.vOfRowTop(r));
-                        owner = id;
-                        start = r;
-                    }
-                }
-            }
+        }
     }
 
     bool isMoving(std::size_t patch) const
@@ -339,7 +348,7 @@ struct PopupPreview::Private {
 
     void fitCamera()
     {
-        const double w = layout.card.widthMm, h = layout.card.heightMm / 2;
+        const double w = layout().card.widthMm, h = layout().card.heightMm / 2;
         vtkCamera* cam = renderer()->GetActiveCamera();
         cam->ParallelProjectionOff();
         cam->SetViewAngle(30);
@@ -356,14 +365,14 @@ struct PopupPreview::Private {
     void applyPose()
     {
         if (!hasCard) return;
-        pose = poseAt(layout, angleDeg);
+        pose = poseAt(layout(), angleDeg);
         const double wiggle = std::sin(wigglePhase);
         // Near 0° every patch lies in z = 0: stack them as the paper does (backdrop, pop-ups,
         // ground on top), a hair apart, so the picture shows the closed card and not depth fighting.
         const double gap = kSheetGapMm * std::max(0.0, std::cos(angleDeg * std::numbers::pi / 180));
         for (std::size_t i = 0; i < actors.size(); ++i) {
             Mat4 m = pose.patches[i].sheetToCard;
-            const PatchKind kind = layout.patches[i].kind;
+            const PatchKind kind = layout().patches[i].kind;
             m(2, 3) += kind == PatchKind::Backdrop ? 0.0 : kind == PatchKind::Ground ? 2 * gap : gap;
             const auto it = std::find(moving.begin(), moving.end(), static_cast<int>(i));
             if (it != moving.end()) {
@@ -389,12 +398,12 @@ struct PopupPreview::Private {
         rate.m.fill(0);
         const auto i = static_cast<std::size_t>(patch);
         const std::array<double, 3>* motion = nullptr;
-        for (const auto& mode : linkage.modes)
+        for (const auto& mode : linkage().modes)
             if (i < mode.size() && std::abs(mode[i][0]) + std::abs(mode[i][1]) + std::abs(mode[i][2]) > 1e-9) {
                 motion = &mode[i];
                 break;
             }
-        const CardPose working = poseAt(layout, 90);
+        const CardPose working = poseAt(layout(), 90);
         double dz = 0, dy = 0, dtheta = 0;
         if (motion) {
             dz = (*motion)[0];
@@ -411,11 +420,11 @@ struct PopupPreview::Private {
         rate(2, 3) = dz;
         // Largest displacement over the patch's corners, at the working pose.
         double largest = 0;
-        for (const ex::PixelRect& r : ex::patchRects(layout.sheet)) {
+        for (const ex::PixelRect& r : ex::patchRects(layout().sheet)) {
             if (r.patch != patch) continue;
             for (int corner = 0; corner < 4; ++corner) {
-                const double x = layout.xOfColumnLeft(corner % 2 ? r.c1 : r.c0);
-                const double v = layout.vOfRowTop(corner / 2 ? r.r1 : r.r0);
+                const double x = layout().xOfColumnLeft(corner % 2 ? r.c1 : r.c0);
+                const double v = layout().vOfRowTop(corner / 2 ? r.r1 : r.r0);
                 const Vec3 p = working.patches[i].map(x, v);
                 largest = std::max(largest, std::hypot(dy + dtheta * p.z, dz - dtheta * p.y));
             }
@@ -494,9 +503,13 @@ PopupPreview::~PopupPreview() = default;
 
 void PopupPreview::setCard(const CardResult& card)
 {
-    d->layout = card.layout;
-    d->linkage = card.stability.linkage;
-    d->hasCard = d->layout.patches.size() >= 2;
+    setCard(std::make_shared<const CardResult>(card));
+}
+
+void PopupPreview::setCard(std::shared_ptr<const CardResult> card)
+{
+    d->card = card ? std::move(card) : std::make_shared<const CardResult>();
+    d->hasCard = d->layout().patches.size() >= 2;
     d->moving.clear();
     d->wiggleRate.clear();
     d->wiggleTimer.stop();
@@ -561,10 +574,10 @@ void PopupPreview::highlightLayer(int layer)
     d->own.clear();
     d->holding.clear();
     if (layer > 0 && d->hasCard) {
-        for (const Patch& p : d->layout.patches)
+        for (const Patch& p : d->layout().patches)
             if (p.kind == PatchKind::Layer && p.layer == layer) d->own.push_back(p.id);
         if (!d->own.empty()) d->highlighted = layer;
-        for (const Fold& f : d->layout.folds)
+        for (const Fold& f : d->layout().folds)
             if (std::find(d->own.begin(), d->own.end(), f.verticalPatch) != d->own.end()
                 && std::find(d->holding.begin(), d->holding.end(), f.horizontalPatch) == d->holding.end())
                 d->holding.push_back(f.horizontalPatch);

@@ -26,6 +26,8 @@ public:
 
     /// Shows `card.layout`; `card.stability` supplies the motions showMotion animates.
     void setCard(const CardResult& card);
+    /// The same without copying the card: the studio's finished runs are shared (null clears).
+    void setCard(std::shared_ptr<const CardResult> card);
 
     double angle() const; ///< Opening angle in degrees, [0, 180].
     bool playing() const;

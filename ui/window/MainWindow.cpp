@@ -293,7 +293,7 @@ void MainWindow::buildDocks()
                 teachingStale_ = false;
             }
             if (which == 1 && previewStale_) {
-                preview_->setCard(*shown_);
+                preview_->setCard(shown_);
                 previewStale_ = false;
             }
             if (which == 1) preview_->highlightLayer(selectedCardLayer());
@@ -502,7 +502,7 @@ void MainWindow::connectDocument()
         previewDock_->show();
         previewDock_->raise();
         if (previewStale_ && shown_) {
-            preview_->setCard(*shown_);
+            preview_->setCard(shown_);
             previewStale_ = false;
         }
         preview_->showMotion(patches);
@@ -583,7 +583,7 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
             teachingStale_ = false;
         }
         if (preview_->isVisible()) {
-            preview_->setCard(*result);
+            preview_->setCard(result);
             preview_->highlightLayer(selectedCardLayer());
             previewStale_ = false;
         }

@@ -317,6 +317,13 @@ struct PopupPreview::Private {
             };
             std::array<Run, 2> along;  // the boundary between rows r − 1 and r, by side
             for (int c = 0; c <= w; ++c) {
+                // Where this row repeats the one above (pixels c − 1 and c alike), no run starts or
+                // ends: skip to the next pixel that differs.
+                if (up && row && c > 0 && along[0].owner < 0 && along[1].owner < 0 && up[c - 1] == row[c - 1]) {
+                    int next = c;
+                    while (next < w && up[next] == row[next]) ++next;
+                    c = next;
+                }
                 const int above = up && c < w ? up[c] : -1, here = row && c < w ? row[c] : -1;
                 const bool same = above == here;
                 step(along[0], same ? -1 : cut(above, here), c, alongRow);

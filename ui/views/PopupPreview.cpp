@@ -137,7 +137,7 @@ struct PopupPreview::Private {
     std::shared_ptr<const CardResult> card = std::make_shared<const CardResult>();  // shared, not copied
     const SheetLayout& layout() const { return card->layout; }
     const LinkageResult& linkage() const { return card->stability.linkage; }
-    bool hasCard = false;
+    bool hasCard() const { return layout().patches.size() >= 2; }
     double angleDeg = 90;
     double playDirection = 1;
     std::vector<PatchActors> actors;
@@ -276,8 +276,8 @@ struct PopupPreview::Private {
     }
 
     // Boundaries of each patch's pixels that are cuts (not folds), merged along rows and columns: each
-    // drawn on both sides' patches. One pass in the map's row order; most pixels are inside a patch
-    // and cost two comparisons.
+    // drawn on both sides' patches. One pass in the map's row order; a pixel that repeats the row above
+    // costs one comparison.
     template <typename Line> void addCutEdges(Line&& line, std::vector<vtkSmartPointer<vtkCellArray>>& cells)
     {
         const LabelMap& s = layout().sheet;
@@ -371,7 +371,7 @@ struct PopupPreview::Private {
 
     void applyPose()
     {
-        if (!hasCard) return;
+        if (!hasCard()) return;
         pose = poseAt(layout(), angleDeg);
         const double wiggle = std::sin(wigglePhase);
         // Near 0° every patch lies in z = 0: stack them as the paper does (backdrop, pop-ups,
@@ -516,7 +516,6 @@ void PopupPreview::setCard(const CardResult& card)
 void PopupPreview::setCard(std::shared_ptr<const CardResult> card)
 {
     d->card = card ? std::move(card) : std::make_shared<const CardResult>();
-    d->hasCard = d->layout().patches.size() >= 2;
     d->moving.clear();
     d->wiggleRate.clear();
     d->wiggleTimer.stop();
@@ -580,7 +579,7 @@ void PopupPreview::highlightLayer(int layer)
     d->highlighted = 0;
     d->own.clear();
     d->holding.clear();
-    if (layer > 0 && d->hasCard) {
+    if (layer > 0 && d->hasCard()) {
         for (const Patch& p : d->layout().patches)
             if (p.kind == PatchKind::Layer && p.layer == layer) d->own.push_back(p.id);
         if (!d->own.empty()) d->highlighted = layer;

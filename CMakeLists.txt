@@ -22,6 +22,11 @@ set(ORIGAMIC_TEST_MESH_DIR "${CMAKE_BINARY_DIR}/test-meshes" CACHE PATH
 # One place for warning and sanitizer flags, applied to every project target.
 add_library(origamic_options INTERFACE)
 target_compile_options(origamic_options INTERFACE -Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 at -O3 in C++20 reports overlapping memcpy in std::string's operator+ (a known false
+  # positive of its -Wrestrict on "(" + s): with -Werror it would stop the build, not find a bug.
+  target_compile_options(origamic_options INTERFACE -Wno-restrict)
+endif()
 if(ORIGAMIC_WERROR)
   target_compile_options(origamic_options INTERFACE -Werror)
 endif()

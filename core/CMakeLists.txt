@@ -8,6 +8,9 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(DIME REQUIRED IMPORTED_TARGET dime)
+# Debian's dime.pc carries its own build's flags (-g -O2 …): they came after the build type's -O3
+# and compiled the whole core at -O2, unvectorised. Only its include path is wanted.
+set_property(TARGET PkgConfig::DIME PROPERTY INTERFACE_COMPILE_OPTIONS "")
 
 add_library(origamic_core STATIC)
 target_include_directories(origamic_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -35,6 +35,44 @@ struct Raster {
     bool operator==(const Raster&) const = default;
 };
 
+/// One past the last of the pixels equal to row[c] from c on, before `end`: the layout's scans
+/// walk runs of one label, mostly long empty ones, so 16 pixels are compared at once (the compiler
+/// vectorises the fixed block) before the last few one by one.
+template <typename T>
+int runEnd(const T* row, int c, int end)
+{
+    const T v = row[c];
+    for (++c; c + 16 <= end; c += 16) {
+        T diff = 0;
+        for (int k = 0; k < 16; ++k) diff |= static_cast<T>(row[c + k] ^ v);
+        if (diff != 0) break;
+    }
+    while (c < end && row[c] == v) ++c;
+    return c;
+}
+
+/// The first column from c on, before `end`, where rows a and b differ (end if none), 16 at a time
+/// as runEnd.
+template <typename T>
+int firstDifference(const T* a, const T* b, int c, int end)
+{
+    for (; c + 16 <= end; c += 16) {
+        T diff = 0;
+        for (int k = 0; k < 16; ++k) diff |= static_cast<T>(a[c + k] ^ b[c + k]);
+        if (diff != 0) break;
+    }
+    while (c < end && a[c] == b[c]) ++c;
+    return c;
+}
+
+/// Sets n pixels from p to v. An indexed loop, which the compiler vectorises where std::fill inside
+/// the sheet's rebuild stayed one pixel per step.
+template <typename T>
+void fillRun(T* p, std::ptrdiff_t n, T v)
+{
+    for (std::ptrdiff_t i = 0; i < n; ++i) p[i] = v;
+}
+
 using Mask = Raster<std::uint8_t>;      ///< 0 or 1 (or 0/255 when written as an image).
 using LabelMap = Raster<std::int32_t>;  ///< 0 = background, 1..N = a piece, segment or layer.
 using FloatMap = Raster<float>;

@@ -75,13 +75,12 @@ LayerGraph::LayerGraph(const LayerSet& set, Order order) : impl_(std::make_uniqu
         const std::int32_t* below = y + 1 < L.height ? row + L.width : nullptr;
         for (int x = 0; x < L.width;) {  // by runs of one label: one border to the right per run
             const std::int32_t l = row[x];
-            int e = x + 1;
-            while (e < L.width && row[e] == l) ++e;
+            const int e = runEnd(row, x, L.width);
             const int a = vertexOf(l);
             if (e < L.width) count(a, vertexOf(row[e]));
             if (below == nullptr) {
                 if (a != backdropV) groundPx[static_cast<std::size_t>(a)] += e - x;  // Last row stands on y = 0.
-            } else {
+            } else if (below[x] != l || runEnd(below, x, e) < e) {  // a run over the same label borders nothing below
                 for (int i = x; i < e; ++i)
                     if (below[i] != l) count(a, vertexOf(below[i]));
             }

@@ -110,8 +110,7 @@ void normalize(LayerSet& set, int from = 0, int into = 0)
         std::int32_t* row = L.data() + L.index(0, y);
         for (int x = 0; x < L.width;) {
             std::int32_t l = row[x];
-            int e = x + 1;
-            while (e < L.width && row[e] == l) ++e;
+            const int e = runEnd(row, x, L.width);
             if (l < 0 || l > n) throw std::logic_error("layer map holds a label without a layer");
             if (l != 0) {
                 if (l == from) std::fill(row + x, row + e, l = into);

@@ -149,8 +149,7 @@ const std::array<int, 4>& boxOf(const Context& ctx, int id)
             const std::int32_t* row = f.data() + f.index(0, y);
             for (int x = 0; x < f.width;) {  // by runs of one label: a run's ends are all a box needs
                 const int l = row[x];
-                int e = x + 1;
-                while (e < f.width && row[e] == l) ++e;
+                const int e = runEnd(row, x, f.width);
                 if (l > 0 && static_cast<std::size_t>(l) < ctx.boxes.size()) {
                     grow(ctx.boxes[static_cast<std::size_t>(l)], x, y);
                     grow(ctx.boxes[static_cast<std::size_t>(l)], e - 1, y);
@@ -186,12 +185,11 @@ int countPieces(const LabelMap& f, int label, const std::array<int, 4>& box)
         const std::int32_t* row = f.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(f.width);
         std::size_t k = above;
         for (int x = x0; x <= x1;) {
+            const int e = runEnd(row, x, x1 + 1);
             if (row[x] != label) {
-                ++x;
+                x = e;
                 continue;
             }
-            int e = x + 1;
-            while (e <= x1 && row[e] == label) ++e;
             const int self = static_cast<int>(runs.size());
             runs.push_back({x, e, self});
             ++pieces;
@@ -617,12 +615,13 @@ std::vector<double> sheetWidthsMm(const SheetLayout& layout)
     std::vector<char> inColumn(span * n, 0);
     for (int r = rMin; span > 0 && r <= rMax; ++r) {
         const std::int32_t* row = layout.sheet.data() + layout.sheet.index(cMin, r);
-        for (std::size_t k = 0; k < span; ++k) {
+        for (int k = 0; k < static_cast<int>(span);) {  // by runs of one patch: most are layers or plain
             const int id = row[k];
-            if (id <= 1) continue;  // cut away, or the held backdrop and ground (patches 0 and 1)
-            const Patch& p = layout.patches[static_cast<std::size_t>(id)];
-            if (p.kind == PatchKind::Connection && p.connection >= 0 && static_cast<std::size_t>(p.connection) < n)
-                inColumn[k * n + static_cast<std::size_t>(p.connection)] = 1;
+            const int e = runEnd(row, k, static_cast<int>(span));
+            const Patch* p = id > 1 ? &layout.patches[static_cast<std::size_t>(id)] : nullptr;  // ≤ 1: cut away, held backdrop, ground
+            if (p && p->kind == PatchKind::Connection && p->connection >= 0 && static_cast<std::size_t>(p->connection) < n)
+                for (int c = k; c < e; ++c) inColumn[static_cast<std::size_t>(c) * n + static_cast<std::size_t>(p->connection)] = 1;
+            k = e;
         }
     }
     for (int c = cMin; c <= cMax; ++c) {

@@ -405,16 +405,35 @@ void stripColumns(const SheetLayout& layout, int layer, bool mayHide, std::vecto
     const double dL = layers[static_cast<std::size_t>(layer - 1)].distanceMm;
     need.assign(static_cast<std::size_t>(f.width), -1);
     hidden.assign(static_cast<std::size_t>(f.width), 0);
+    // Only the layer's own columns, up to its top row, can be settled at one of its pixels: one pass
+    // by runs (long ones, compared 16 at a time) finds them.
+    int x0 = f.width, x1 = -1, y0 = f.height;
+    for (int y = 0; y < f.height; ++y) {
+        const std::int32_t* row = f.data() + f.index(0, y);
+        for (int x = 0; x < f.width;) {
+            const int e = runEnd(row, x, f.width);
+            if (row[x] == layer) {
+                x0 = std::min(x0, x);
+                x1 = std::max(x1, e - 1);
+                y0 = std::min(y0, y);
+            }
+            x = e;
+        }
+    }
     // Row by row from the ground up (a column walk would miss the cache on every pixel): a column
     // is settled at its lowest pixel of the layer, or blocked by what may not lie under a strip.
     std::vector<char> settled(static_cast<std::size_t>(f.width), 0);
     std::vector<int> behind(static_cast<std::size_t>(f.width), 0);
-    int open = f.width;
-    for (int y = f.height - 1; y >= 0 && open > 0; --y) {
+    int open = x1 - x0 + 1;
+    for (int y = f.height - 1; y >= y0 && open > 0; --y) {
         const std::int32_t* row = f.data() + f.index(0, y);
-        for (int x = 0; x < f.width; ++x) {
+        for (int x = x0; x <= x1; ++x) {
+            if (row[x] == 0) {  // empty view settles nothing: skip its run at once
+                x = runEnd(row, x, x1 + 1) - 1;
+                continue;
+            }
             const auto ux = static_cast<std::size_t>(x);
-            if (settled[ux] || row[x] == 0) continue;
+            if (settled[ux]) continue;
             if (row[x] != layer && mayHide && layers[static_cast<std::size_t>(row[x] - 1)].distanceMm < dL) {
                 ++behind[ux];  // a deeper layer: the strip passes in front of it
                 continue;

@@ -89,8 +89,7 @@ void rebuildSheet(SheetLayout& layout)
             const std::int32_t* frontRow = layout.front.data() + static_cast<std::size_t>(rf) * static_cast<std::size_t>(cols);
             for (int c = 0; c < cols;) {  // by runs of one label: a run's ends are all a box needs
                 const int id = frontRow[c];
-                int e = c + 1;
-                while (e < cols && frontRow[e] == id) ++e;
+                const int e = runEnd(frontRow, c, cols);
                 if (id > 0 && static_cast<std::size_t>(id) <= layerCount) {
                     std::array<int, 4>& bb = boxes[static_cast<std::size_t>(id)];
                     bb = {std::min(bb[0], c), std::min(bb[1], rf), std::max(bb[2], e - 1), std::max(bb[3], rf)};
@@ -114,7 +113,7 @@ void rebuildSheet(SheetLayout& layout)
     thread_local std::vector<std::uint32_t> owners;
     owners.resize(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh));
     for (int r = by0; r <= by1; ++r)
-        std::fill_n(owners.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(r - by0) * static_cast<std::size_t>(bw)), bw, plain(r));
+        fillRun(owners.data() + static_cast<std::size_t>(r - by0) * static_cast<std::size_t>(bw), bw, plain(r));
     const auto ownerAt = [&](int c, int r) -> std::uint32_t& {
         return owners[static_cast<std::size_t>(r - by0) * static_cast<std::size_t>(bw) + static_cast<std::size_t>(c - bx0)];
     };
@@ -131,14 +130,18 @@ void rebuildSheet(SheetLayout& layout)
     for (std::size_t i = 0; i < order.size(); ++i) priority[static_cast<std::size_t>(order[i])] = static_cast<int>(i);
     for (int rf = 0; rf < frontRows; ++rf) {
         const std::int32_t* frontRow = layout.front.data() + static_cast<std::size_t>(rf) * static_cast<std::size_t>(cols);
-        for (int c = 0; c < cols; ++c) {
+        for (int c = 0; c < cols;) {  // by runs of one label: a run lands on one sheet row
             const int id = frontRow[c];
-            if (id <= 0 || static_cast<std::size_t>(id) > layerCount) continue;
-            const int rs = rf + dpx[static_cast<std::size_t>(id)];  // v = y − d
-            if (rs >= rows) continue;
-            std::uint32_t& o = ownerAt(c, rs);
-            if (kindOf(o) == LayerOwner && priority[static_cast<std::size_t>(indexOf(o))] < priority[static_cast<std::size_t>(id)]) continue;
-            o = owner(LayerOwner, id);
+            const int e = runEnd(frontRow, c, cols);
+            const int rs = id > 0 ? rf + dpx[static_cast<std::size_t>(id)] : rows;  // v = y − d
+            if (static_cast<std::size_t>(id) > layerCount || rs >= rows) {
+                c = e;
+                continue;
+            }
+            for (std::uint32_t* o = &ownerAt(c, rs); c < e; ++c, ++o) {
+                if (kindOf(*o) == LayerOwner && priority[static_cast<std::size_t>(indexOf(*o))] < priority[static_cast<std::size_t>(id)]) continue;
+                *o = owner(LayerOwner, id);
+            }
         }
     }
 
@@ -194,8 +197,7 @@ void rebuildSheet(SheetLayout& layout)
             if (bx0 > 0) addRun(r, 0, bx0, plain(r), rowStart);
             const std::uint32_t* row = &ownerAt(bx0, r);
             for (int c = 0; c < bw;) {
-                int e = c + 1;
-                while (e < bw && row[e] == row[c]) ++e;
+                const int e = runEnd(row, c, bw);
                 addRun(r, bx0 + c, bx0 + e, row[c], rowStart);
                 c = e;
             }
@@ -264,11 +266,11 @@ void rebuildSheet(SheetLayout& layout)
     for (std::size_t i = 0; i < runs.size(); ++i) {
         const OwnerRun& run = runs[i];
         idOfRun[i] = idOfRoot[static_cast<std::size_t>(findRoot(runs, static_cast<int>(i)))];
-        const auto first = layout.sheet.pixels.begin() + static_cast<std::ptrdiff_t>(at(run.c0, run.row));
-        const auto last = first + (run.c1 - run.c0);
+        std::int32_t* first = layout.sheet.data() + at(run.c0, run.row);
+        const int n = run.c1 - run.c0;
         // A plain row outside the box is mostly so already (the sheet is rebuilt in place): reading is cheaper.
-        if (run.c0 == 0 && run.c1 == cols && std::all_of(first, last, [&](int v) { return v == idOfRun[i]; })) continue;
-        std::fill(first, last, idOfRun[i]);
+        if (n == cols && first[0] == idOfRun[i] && runEnd(first, 0, n) == n) continue;
+        fillRun(first, n, idOfRun[i]);
     }
 
     // Folds: a horizontal pixel boundary between a vertical and a horizontal patch exactly at v = h − d.
@@ -316,7 +318,7 @@ void rebuildSheet(SheetLayout& layout)
         const std::int32_t* rowB = rowA + cols;
         for (int c = cs; c < ce; ++c) {
             if (run.above < 0 && rowA[c] == rowB[c])  // no fold open: on to where the rows differ
-                c = static_cast<int>(std::mismatch(rowA + c, rowA + ce, rowB + c).first - rowA);
+                c = firstDifference(rowA, rowB, c, ce);
             if (c >= ce) break;
             const int ia = rowA[c], ib = rowB[c];
             bool fold = false;

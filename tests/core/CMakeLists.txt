@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(mesh)
 add_subdirectory(projection)
 add_subdirectory(shape)

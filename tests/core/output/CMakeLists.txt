@@ -4,6 +4,7 @@ origamic_add_test(test_output OutlineTest.cpp ExportTest.cpp InkscapeTest.cpp)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OUTPUT_TEST_DIME REQUIRED IMPORTED_TARGET dime)
+set_property(TARGET PkgConfig::OUTPUT_TEST_DIME PROPERTY INTERFACE_COMPILE_OPTIONS "")  # as in core/CMakeLists.txt
 pkg_check_modules(OUTPUT_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
 target_link_libraries(test_output PRIVATE nlohmann_json::nlohmann_json PkgConfig::OUTPUT_TEST_DIME
                       PkgConfig::OUTPUT_TEST_CAIRO origamic_svg_checker)

@@ -1,0 +1,1 @@
+origamic_add_test(test_common RasterTest.cpp)

@@ -1,0 +1,86 @@
+// The raster helpers the layout's scans run on, against the one-pixel-at-a-time loops they replaced.
+#include "common/Raster.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+using namespace origamic;
+
+namespace {
+
+template <typename T>
+int naiveRunEnd(const std::vector<T>& row, int c, int end)
+{
+    int e = c + 1;
+    while (e < end && row[static_cast<std::size_t>(e)] == row[static_cast<std::size_t>(c)]) ++e;
+    return e;
+}
+
+/// A row of runs 1 to 40 pixels long, so that runs end inside, at and across the 16-pixel blocks.
+template <typename T>
+std::vector<T> runsRow(std::mt19937& rng, int width)
+{
+    std::vector<T> row;
+    std::uniform_int_distribution<int> length(1, 40), label(0, 3);
+    while (static_cast<int>(row.size()) < width) {
+        const T v = static_cast<T>(label(rng));
+        for (int k = length(rng); k > 0 && static_cast<int>(row.size()) < width; --k) row.push_back(v);
+    }
+    return row;
+}
+
+} // namespace
+
+TEST(Raster, RunEndFindsWhereEveryRunEndsAsThePixelLoopDoes)
+{
+    std::mt19937 rng(7);
+    for (int trial = 0; trial < 200; ++trial) {
+        const int width = 1 + trial * 3;
+        const std::vector<std::int32_t> row = runsRow<std::int32_t>(rng, width);
+        const std::vector<std::uint32_t> unsignedRow(row.begin(), row.end());
+        for (int end : {width, width / 2 + 1})
+            for (int c = 0; c < end; ++c) {
+                ASSERT_EQ(runEnd(row.data(), c, end), naiveRunEnd(row, c, end)) << "width " << width << ", c " << c << ", end " << end;
+                ASSERT_EQ(runEnd(unsignedRow.data(), c, end), naiveRunEnd(unsignedRow, c, end));
+            }
+    }
+}
+
+TEST(Raster, RunEndStopsAtTheEndGivenEvenWhenThePixelsBeyondIt)
+{
+    // A run of one label across the whole row: `end` cuts it, whatever lies after.
+    const std::vector<std::int32_t> row(100, 5);
+    EXPECT_EQ(runEnd(row.data(), 0, 100), 100);
+    EXPECT_EQ(runEnd(row.data(), 0, 37), 37);
+    EXPECT_EQ(runEnd(row.data(), 20, 21), 21);
+    EXPECT_EQ(runEnd(row.data(), 3, 19), 19);
+}
+
+TEST(Raster, FillRunSetsExactlyTheRunItIsGiven)
+{
+    for (int n : {0, 1, 3, 4, 15, 16, 17, 63, 100}) {
+        std::vector<std::uint32_t> row(130, 9u);
+        fillRun(row.data() + 5, n, 2u);
+        for (int i = 0; i < 130; ++i) ASSERT_EQ(row[static_cast<std::size_t>(i)], (i >= 5 && i < 5 + n) ? 2u : 9u) << "n " << n << ", i " << i;
+    }
+}
+
+TEST(Raster, FirstDifferenceFindsTheColumnStdMismatchFinds)
+{
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 200; ++trial) {
+        const int width = 1 + trial * 2;
+        std::vector<std::int32_t> a = runsRow<std::int32_t>(rng, width), b = a;
+        // A few differences, some of them in the same 16-pixel block.
+        std::uniform_int_distribution<int> at(0, width - 1);
+        for (int k = trial % 4; k > 0; --k) b[static_cast<std::size_t>(at(rng))] += 1;
+        for (int c = 0; c < width; ++c) {
+            const int expected = static_cast<int>(std::mismatch(a.begin() + c, a.end(), b.begin() + c).first - a.begin());
+            ASSERT_EQ(firstDifference(a.data(), b.data(), c, width), expected) << "width " << width << ", c " << c;
+        }
+    }
+}

@@ -67,7 +67,7 @@ void BM_LightDragFrame(benchmark::State& state, const std::string& which, bool p
 }
 
 /// A finished run as the studio shows it with the 3D preview's tab raised: the card's panels rebuilt,
-/// posed and drawn once (MainWindow::showStage).
+/// posed and drawn once (MainWindow::showStage). Argument 0: the studio's default card (BunnyCard.h).
 void BM_PopupPreviewSetCard(benchmark::State& state)
 {
     const CardResult& card = bench::bunnyCard(static_cast<int>(state.range(0)));
@@ -84,7 +84,7 @@ void BM_PopupPreviewSetCard(benchmark::State& state)
     state.SetLabel(std::to_string(card.layout.patches.size()) + " patches");
 }
 
-BENCHMARK(BM_PopupPreviewSetCard)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PopupPreviewSetCard)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_LightDragFrame, bunny, std::string("bunny"), false)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_LightDragFrame, sphere6M_drawnWhole, std::string("sphere6M"), false)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);

@@ -1,6 +1,7 @@
 // What one pipeline run costs the studio's GUI thread: each view's update from a finished card of the
 // bundled bunny (the worker thread does the pipeline; these run on the GUI thread and are what could
 // make the window stutter). Offscreen platform; the VTK views are in bench_model_view (GL).
+// Argument N: the front view's pixels across (BunnyCard.h); 0: the studio's default card.
 
 #include "BunnyCard.h"
 #include "views/LayerGraphView.h"
@@ -27,7 +28,7 @@ void viewBenchmark(benchmark::State& state, Update update)
         update(view, c);
         QCoreApplication::processEvents();
     }
-    state.SetLabel(std::to_string(c.layout.layers.layers.size()) + " layers");
+    state.SetLabel(std::to_string(c.layout.layers.layers.size()) + " layers, " + std::to_string(c.layout.patches.size()) + " patches");
 }
 
 /// The worker thread's share of drawing a card: fitting its cut curves (output/CardOutline.h).
@@ -54,11 +55,11 @@ void BM_TeachingPanelSetCard(benchmark::State& state)
 {
     viewBenchmark<ui::TeachingPanel>(state, [](ui::TeachingPanel& v, const CardResult& c) { v.setCard(c); });
 }
-BENCHMARK(BM_OutlineOfInTheWorker)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LayoutViewSetCard)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SegmentCanvasSetResult)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LayerGraphViewSetCard)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TeachingPanelSetCard)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OutlineOfInTheWorker)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LayoutViewSetCard)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SegmentCanvasSetResult)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LayerGraphViewSetCard)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TeachingPanelSetCard)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond);
 
 } // namespace
 } // namespace origamic

@@ -19,6 +19,9 @@ target_link_libraries(origamic_core
   PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS} Boost::graph Eigen3::Eigen nlohmann_json::nlohmann_json
           PkgConfig::CAIRO PkgConfig::DIME)
 target_compile_definitions(origamic_core PUBLIC ORIGAMIC_VERSION="${PROJECT_VERSION}")
+# A Debug build (the dev preset) keeps the core at the -O2 its test suite has always run at: dime's
+# flags gave it that until they were dropped above.
+target_compile_options(origamic_core PRIVATE $<$<CONFIG:Debug>:-O2>)
 
 # Stages in the order data flows.
 add_subdirectory(common)

@@ -40,14 +40,19 @@ QImage blank(int w, int h)
     return img;
 }
 
+/// Row y of an RGB32 image as pixels: the pictures are written a row at a time (QImage::setPixel
+/// checks and detaches on every call, which made these pictures most of a card's update).
+QRgb* pixelsOf(QImage& img, int y) { return reinterpret_cast<QRgb*>(img.scanLine(y)); }
+
 QImage shadingImage(const ShapeResult& s)
 {
     QImage img = blank(s.segments.width, s.segments.height);
     if (s.shading.empty() || s.segments.empty()) return img;
-    for (int y = 0; y < s.segments.height; ++y)
+    for (int y = 0; y < s.segments.height; ++y) {
+        QRgb* out = pixelsOf(img, y);
         for (int x = 0; x < s.segments.width; ++x)
-            if (s.segments.at(x, y) > 0)
-                img.setPixel(x, y, s.shading.at(x, y) ? qRgb(250, 226, 170) : qRgb(70, 62, 88));
+            if (s.segments.at(x, y) > 0) out[x] = s.shading.at(x, y) ? qRgb(250, 226, 170) : qRgb(70, 62, 88);
+    }
     return img;
 }
 
@@ -55,27 +60,39 @@ QImage edgesImage(const ShapeResult& s)
 {
     QImage img = blank(s.segments.width, s.segments.height);
     if (s.segments.empty()) return img;
-    for (int y = 0; y < s.segments.height; ++y)
+    for (int y = 0; y < s.segments.height; ++y) {
+        QRgb* out = pixelsOf(img, y);
         for (int x = 0; x < s.segments.width; ++x) {
             if (s.segments.at(x, y) == 0) continue;
             const bool sh = !s.shadingEdges.empty() && s.shadingEdges.at(x, y);
             const bool de = !s.depthEdges.empty() && s.depthEdges.at(x, y);
             // Shading edges orange, depth edges blue, both dark violet, silhouette light grey.
-            img.setPixel(x, y,
-                         sh && de ? qRgb(90, 30, 120)
-                         : sh     ? qRgb(225, 110, 20)
-                         : de     ? qRgb(20, 90, 210)
-                                  : qRgb(214, 217, 222));
+            out[x] = sh && de ? qRgb(90, 30, 120)
+                     : sh     ? qRgb(225, 110, 20)
+                     : de     ? qRgb(20, 90, 210)
+                              : qRgb(214, 217, 222);
         }
+    }
     return img;
 }
 
 QImage labelImage(const LabelMap& labels)
 {
     QImage img = blank(labels.width, labels.height);
-    for (int y = 0; y < labels.height; ++y)
-        for (int x = 0; x < labels.width; ++x)
-            if (const int l = labels.at(x, y); l > 0) img.setPixel(x, y, fromLabel(l));
+    std::vector<QRgb> colour;  // by label, made once each (labelColour hashes the label)
+    for (int y = 0; y < labels.height; ++y) {
+        QRgb* out = pixelsOf(img, y);
+        for (int x = 0; x < labels.width; ++x) {
+            const int l = labels.at(x, y);
+            if (l <= 0) continue;
+            if (static_cast<std::size_t>(l) >= colour.size()) {
+                const std::size_t from = colour.size();
+                colour.resize(static_cast<std::size_t>(l) + 1);
+                for (std::size_t k = from; k < colour.size(); ++k) colour[k] = fromLabel(static_cast<int>(k));
+            }
+            out[x] = colour[static_cast<std::size_t>(l)];
+        }
+    }
     return img;
 }
 
@@ -86,16 +103,18 @@ QImage layersImage(const LayerSet& set)
     std::vector<QRgb> colour(set.layers.size() + 1, kOutside);
     for (const Layer& l : set.layers)
         colour[static_cast<std::size_t>(l.id)] = LayerGraphModel::depthColour(l.rank, set.rankCount).rgb();
-    for (int y = 0; y < L.height; ++y)
+    std::vector<QRgb> dark(colour.size());
+    for (std::size_t i = 0; i < colour.size(); ++i) dark[i] = QColor(colour[i]).darker(160).rgb();
+    for (int y = 0; y < L.height; ++y) {
+        QRgb* out = pixelsOf(img, y);
         for (int x = 0; x < L.width; ++x) {
             const int l = L.at(x, y);
             if (l <= 0 || static_cast<std::size_t>(l) >= colour.size()) continue;
             // Borders between layers darkened, so neighbours of close colour still part.
             const bool border = (x + 1 < L.width && L.at(x + 1, y) != l) || (y + 1 < L.height && L.at(x, y + 1) != l);
-            img.setPixel(x, y,
-                         border ? QColor(colour[static_cast<std::size_t>(l)]).darker(160).rgb()
-                                : colour[static_cast<std::size_t>(l)]);
+            out[x] = border ? dark[static_cast<std::size_t>(l)] : colour[static_cast<std::size_t>(l)];
         }
+    }
     return img;
 }
 
@@ -142,18 +161,22 @@ QImage sheetImage(const CardResult& card, SheetTint tint, QRect& crop)
         }
         fill[i] = c.rgb();
     }
-    for (int y = 0; y < S.height; ++y)
+    for (int y = 0; y < S.height; ++y) {
+        QRgb* out = pixelsOf(img, y);
+        const std::int32_t* row = S.data() + S.index(0, y);
+        const std::int32_t* below = y + 1 < S.height ? row + S.width : nullptr;
         for (int x = 0; x < S.width; ++x) {
-            const int p = S.at(x, y);
+            const int p = row[x];
             if (p < 0) {
-                img.setPixel(x, y, kCutAway);
+                out[x] = kCutAway;
                 continue;
             }
-            const bool border = (x + 1 < S.width && S.at(x + 1, y) != p) || (y + 1 < S.height && S.at(x, y + 1) != p);
+            const bool border = (x + 1 < S.width && row[x + 1] != p) || (below && below[x] != p);
             const QRgb f =
                 static_cast<std::size_t>(p) < fill.size() ? fill[static_cast<std::size_t>(p)] : qRgb(255, 255, 255);
-            img.setPixel(x, y, border ? qRgb(40, 40, 44) : f);
+            out[x] = border ? qRgb(40, 40, 44) : f;
         }
+    }
     QPainter painter(&img);
     painter.setRenderHint(QPainter::Antialiasing, true);
     const double ppm = lay.card.pxPerMm;

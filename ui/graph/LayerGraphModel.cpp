@@ -25,12 +25,19 @@ std::vector<QImage> thumbnails(const LayerSet& set)
         }
     };
     std::vector<Box> box(static_cast<std::size_t>(n) + 1); // [0] the silhouette
-    for (int y = 0; y < L.height; ++y)
-        for (int x = 0; x < L.width; ++x)
-            if (const int l = L.at(x, y); l > 0 && l <= n) {
-                box[0].add(x, y);
-                box[static_cast<std::size_t>(l)].add(x, y);
-            }
+    for (int y = 0; y < L.height; ++y) {
+        const std::int32_t* row = L.data() + L.index(0, y);
+        for (int x = 0; x < L.width;) {  // by runs of one label: a run's ends are all a box needs
+            const int l = row[x];
+            const int e = runEnd(row, x, L.width);
+            if (l > 0 && l <= n)
+                for (Box* b : {&box[0], &box[static_cast<std::size_t>(l)]}) {
+                    b->add(x, y);
+                    b->add(e - 1, y);
+                }
+            x = e;
+        }
+    }
     std::vector<QImage> out(static_cast<std::size_t>(n));
     if (box[0].x1 < 0) return out;
     const double minSide = std::max(box[0].x1 - box[0].x0, box[0].y1 - box[0].y0) / 3.0;

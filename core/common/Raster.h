@@ -65,14 +65,6 @@ int firstDifference(const T* a, const T* b, int c, int end)
     return c;
 }
 
-/// Sets n pixels from p to v. An indexed loop, which the compiler vectorises where std::fill inside
-/// the sheet's rebuild stayed one pixel per step.
-template <typename T>
-void fillRun(T* p, std::ptrdiff_t n, T v)
-{
-    for (std::ptrdiff_t i = 0; i < n; ++i) p[i] = v;
-}
-
 using Mask = Raster<std::uint8_t>;      ///< 0 or 1 (or 0/255 when written as an image).
 using LabelMap = Raster<std::int32_t>;  ///< 0 = background, 1..N = a piece, segment or layer.
 using FloatMap = Raster<float>;

@@ -40,6 +40,24 @@ Context makeContext(SheetLayout& layout, const LayoutParams& params)
     return ctx;
 }
 
+std::vector<std::array<int, 4>> labelBoxes(const LabelMap& f, std::size_t labels)
+{
+    std::vector<std::array<int, 4>> boxes(labels + 1, {f.width, f.height, -1, -1});
+    for (int y = 0; y < f.height; ++y) {
+        const std::int32_t* row = f.data() + f.index(0, y);
+        for (int x = 0; x < f.width;) {
+            const int l = row[x];
+            const int e = runEnd(row, x, f.width);
+            if (l > 0 && static_cast<std::size_t>(l) <= labels) {
+                std::array<int, 4>& b = boxes[static_cast<std::size_t>(l)];
+                b = {std::min(b[0], x), std::min(b[1], y), std::max(b[2], e - 1), std::max(b[3], y)};
+            }
+            x = e;
+        }
+    }
+    return boxes;
+}
+
 bool straightenColumn(const Context& ctx, int c, int source, int hPx, int band, bool backdropOnly,
                       std::vector<PixelEdit>& edits, int& eaten, int& farEnd)
 {
@@ -142,22 +160,7 @@ void grow(std::array<int, 4>& box, int x, int y)
 /// The box of layer `id` (see Context::boxes), computed for every layer in one scan on first use.
 const std::array<int, 4>& boxOf(const Context& ctx, int id)
 {
-    const LabelMap& f = ctx.layout->front;
-    if (ctx.boxes.empty()) {
-        ctx.boxes.assign(ctx.dpx.size(), {f.width, f.height, -1, -1});
-        for (int y = 0; y < f.height; ++y) {
-            const std::int32_t* row = f.data() + f.index(0, y);
-            for (int x = 0; x < f.width;) {  // by runs of one label: a run's ends are all a box needs
-                const int l = row[x];
-                const int e = runEnd(row, x, f.width);
-                if (l > 0 && static_cast<std::size_t>(l) < ctx.boxes.size()) {
-                    grow(ctx.boxes[static_cast<std::size_t>(l)], x, y);
-                    grow(ctx.boxes[static_cast<std::size_t>(l)], e - 1, y);
-                }
-                x = e;
-            }
-        }
-    }
+    if (ctx.boxes.empty()) ctx.boxes = labelBoxes(ctx.layout->front, ctx.dpx.size() - 1);
     return ctx.boxes[static_cast<std::size_t>(id)];
 }
 

@@ -405,21 +405,9 @@ void stripColumns(const SheetLayout& layout, int layer, bool mayHide, std::vecto
     const double dL = layers[static_cast<std::size_t>(layer - 1)].distanceMm;
     need.assign(static_cast<std::size_t>(f.width), -1);
     hidden.assign(static_cast<std::size_t>(f.width), 0);
-    // Only the layer's own columns, up to its top row, can be settled at one of its pixels: one pass
-    // by runs (long ones, compared 16 at a time) finds them.
-    int x0 = f.width, x1 = -1, y0 = f.height;
-    for (int y = 0; y < f.height; ++y) {
-        const std::int32_t* row = f.data() + f.index(0, y);
-        for (int x = 0; x < f.width;) {
-            const int e = runEnd(row, x, f.width);
-            if (row[x] == layer) {
-                x0 = std::min(x0, x);
-                x1 = std::max(x1, e - 1);
-                y0 = std::min(y0, y);
-            }
-            x = e;
-        }
-    }
+    // Only the layer's own columns, up to its top row, can be settled at one of its pixels.
+    const std::array<int, 4> box = labelBoxes(f, layers.size())[static_cast<std::size_t>(layer)];
+    const int x0 = box[0], y0 = box[1], x1 = box[2];
     // Row by row from the ground up (a column walk would miss the cache on every pixel): a column
     // is settled at its lowest pixel of the layer, or blocked by what may not lie under a strip.
     std::vector<char> settled(static_cast<std::size_t>(f.width), 0);

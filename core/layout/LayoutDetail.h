@@ -73,6 +73,10 @@ struct Context {
 
 Context makeContext(SheetLayout& layout, const LayoutParams& params);
 
+/// Per label 1..labels of `f`, the box (x0, y0, x1, y1 inclusive) of its pixels, {width, height, −1, −1}
+/// where it has none; [0] unused. One pass by runs of one label (a run's ends are all a box needs).
+std::vector<std::array<int, 4>> labelBoxes(const LabelMap& f, std::size_t labels);
+
 /// Straightens the source/far-end boundary of column `c` at height hPx (§5.2): finds the source's
 /// top within ±band rows of h, appends the edits, returns false when the column cannot be made.
 /// `eaten` grows by the source pixels removed; `farEnd` gets the label just above h afterwards.

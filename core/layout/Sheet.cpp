@@ -1,5 +1,6 @@
 // From the front view and the connections to the sheet: claims, patches and folds (GEOMETRY.md).
 #include "layout/Layout.h"
+#include "layout/LayoutDetail.h"
 
 #include <algorithm>
 #include <array>
@@ -84,19 +85,7 @@ void rebuildSheet(SheetLayout& layout)
         by1 = std::max(by1, r1);
     };
     {
-        std::vector<std::array<int, 4>> boxes(layerCount + 1, {cols, frontRows, -1, -1});
-        for (int rf = 0; rf < frontRows; ++rf) {
-            const std::int32_t* frontRow = layout.front.data() + static_cast<std::size_t>(rf) * static_cast<std::size_t>(cols);
-            for (int c = 0; c < cols;) {  // by runs of one label: a run's ends are all a box needs
-                const int id = frontRow[c];
-                const int e = runEnd(frontRow, c, cols);
-                if (id > 0 && static_cast<std::size_t>(id) <= layerCount) {
-                    std::array<int, 4>& bb = boxes[static_cast<std::size_t>(id)];
-                    bb = {std::min(bb[0], c), std::min(bb[1], rf), std::max(bb[2], e - 1), std::max(bb[3], rf)};
-                }
-                c = e;
-            }
-        }
+        const std::vector<std::array<int, 4>> boxes = layout_detail::labelBoxes(layout.front, layerCount);
         for (std::size_t id = 1; id <= layerCount; ++id)
             include(boxes[id][0], boxes[id][2], boxes[id][1] + dpx[id], boxes[id][3] + dpx[id]);
     }
@@ -113,7 +102,7 @@ void rebuildSheet(SheetLayout& layout)
     thread_local std::vector<std::uint32_t> owners;
     owners.resize(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh));
     for (int r = by0; r <= by1; ++r)
-        fillRun(owners.data() + static_cast<std::size_t>(r - by0) * static_cast<std::size_t>(bw), bw, plain(r));
+        std::fill_n(owners.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(r - by0) * static_cast<std::size_t>(bw)), bw, plain(r));
     const auto ownerAt = [&](int c, int r) -> std::uint32_t& {
         return owners[static_cast<std::size_t>(r - by0) * static_cast<std::size_t>(bw) + static_cast<std::size_t>(c - bx0)];
     };
@@ -270,7 +259,7 @@ void rebuildSheet(SheetLayout& layout)
         const int n = run.c1 - run.c0;
         // A plain row outside the box is mostly so already (the sheet is rebuilt in place): reading is cheaper.
         if (n == cols && first[0] == idOfRun[i] && runEnd(first, 0, n) == n) continue;
-        fillRun(first, n, idOfRun[i]);
+        std::fill(first, first + n, idOfRun[i]);
     }
 
     // Folds: a horizontal pixel boundary between a vertical and a horizontal patch exactly at v = h − d.

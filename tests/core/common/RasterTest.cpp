@@ -60,15 +60,6 @@ TEST(Raster, RunEndStopsAtTheEndGivenEvenWhenThePixelsBeyondIt)
     EXPECT_EQ(runEnd(row.data(), 3, 19), 19);
 }
 
-TEST(Raster, FillRunSetsExactlyTheRunItIsGiven)
-{
-    for (int n : {0, 1, 3, 4, 15, 16, 17, 63, 100}) {
-        std::vector<std::uint32_t> row(130, 9u);
-        fillRun(row.data() + 5, n, 2u);
-        for (int i = 0; i < 130; ++i) ASSERT_EQ(row[static_cast<std::size_t>(i)], (i >= 5 && i < 5 + n) ? 2u : 9u) << "n " << n << ", i " << i;
-    }
-}
-
 TEST(Raster, FirstDifferenceFindsTheColumnStdMismatchFinds)
 {
     std::mt19937 rng(11);

@@ -8,6 +8,8 @@ namespace origamic {
 
 struct Vec2 {
     double x = 0, y = 0;
+
+    bool operator==(const Vec2&) const = default;
 };
 
 struct Vec3 {

@@ -48,6 +48,8 @@ struct HoldRequest {
     Kind kind = Kind::None;
     Vec2 onMm;            ///< Shelf: a point inside the lower layer whose top connection it stands on.
     double stripXmm = 0;  ///< Strip: card x (mm) the strip runs down at, or the nearest column that can take it.
+
+    bool operator==(const HoldRequest&) const = default;
 };
 
 struct Layer {
@@ -62,6 +64,8 @@ struct Layer {
     std::vector<int> segments;  ///< Shape-stage segment labels that make it up.
     int rankOverride = -1;      ///< MoveToRank: a rank that wins over quantization; -1 = none.
     HoldRequest hold;           ///< HoldShelf / HoldStrip: what the user chose to hold it.
+
+    bool operator==(const Layer&) const = default;
 };
 
 /// A user edit on the graph. Layers are found by a card point, so an edit survives upstream reruns.
@@ -79,6 +83,8 @@ struct GraphEdit {
 
 struct LayerNote {
     std::string message;  ///< What an automatic merge or a refused edit did, for the user.
+
+    bool operator==(const LayerNote&) const = default;
 };
 
 struct LayerSet {

@@ -6,13 +6,16 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <future>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <numeric>
 #include <set>
+#include <unordered_map>
 
 namespace origamic {
 
@@ -519,9 +522,201 @@ bool cannotWin(const LayerSet& set, const std::atomic<int>& toBeat)
     return !holdChosen && static_cast<int>(set.layers.size()) < toBeat.load();
 }
 
+/// The starts often lay out the very layers another start already laid out (10 % of the bunny's
+/// repair time, 21 % of the cow's, 25 % of the dino's were such rounds again): a round's layout and
+/// repairs are a function of its layers, so one refinement keeps its rounds by those layers and its
+/// starts share them; a start wanting a round another is making waits for it. Rasters are kept as
+/// runs, and the memo stops growing past kMemoBytes.
+class RoundMemo {
+public:
+    explicit RoundMemo(bool enabled) : enabled_(enabled) {}
+
+    /// What a round reads of its layers: the front view, each layer's distance, size and chosen
+    /// hold, and κ (layoutCard, the repairs and the linkage read no other field; the others, which
+    /// merges in another order can leave different, are the current set's on recall).
+    struct LayerKey {
+        double distanceMm = 0;
+        int pixelCount = 0;
+        HoldRequest hold;
+        bool operator==(const LayerKey&) const = default;
+    };
+    struct Key {
+        CardSpec card;
+        int width = 0, height = 0;
+        std::vector<std::pair<std::int32_t, std::int32_t>> labels;  // runs: label, length
+        std::vector<LayerKey> layers;
+        double kappaMm = 0;
+        bool eager = false;  // Start::Strips keeps strips that lose nothing
+        bool operator==(const Key&) const = default;
+    };
+
+    static Key keyOf(const LayerSet& set, bool eager)
+    {
+        Key key{set.card, set.labels.width, set.labels.height, pack(set.labels), {}, set.kappaMm, eager};
+        for (const Layer& l : set.layers) key.layers.push_back({l.distanceMm, l.pixelCount, l.hold});
+        return key;
+    }
+
+    /// True, with the round's outcome filled in, when a round of these layers was kept. False: the
+    /// caller makes the round and must keep() it, or release() it if it gives up.
+    bool recall(const Key& key, const LayerSet& set, RefinementResult& result, std::vector<Record>& records,
+                StabilityReport& laidOut)
+    {
+        if (!enabled_) return false;
+        const std::uint64_t hash = hashOf(key);
+        std::unique_lock lock(mutex_);
+        std::shared_ptr<const Round> found;
+        for (;;) {
+            found = find(hash, key);
+            if (found || !making(hash, key)) break;
+            made_.wait(lock);
+        }
+        if (!found) {
+            making_.emplace(hash, key);
+            return false;
+        }
+        ++shared_;
+        lock.unlock();
+        const Round& round = *found;
+        result.layout = round.layout;
+        result.layout.layers = set;  // as layoutCard copies them: no round changes them
+        unpack(round.front, result.layout.front);
+        unpack(round.sheet, result.layout.sheet);
+        // The motions are most of a report's size: made again from the layout, as the round made them.
+        result.stability = round.moved ? assessStability(result.layout) : round.stability;
+        laidOut = round.laidOut;
+        for (std::size_t i = 0; i < records.size(); ++i) {
+            records[i].strip = round.records[i].strip;
+            records[i].hiddenMm2 = round.records[i].hiddenMm2;
+            if (key.layers[i].hold.kind == HoldRequest::Kind::Strip) records[i].chosen = round.records[i].chosen;
+        }
+        return true;
+    }
+
+    void keep(Key key, RefinementResult& result, const std::vector<Record>& records, const StabilityReport& laidOut)
+    {
+        if (!enabled_) return;
+        auto round = std::make_shared<Round>();
+        round->key = std::move(key);
+        // The shell only (its rasters and layers moved aside meanwhile): copies of the rasters freed
+        // again would leave holes in the heap that the next rasters cannot use.
+        SheetLayout& l = result.layout;
+        round->front = pack(l.front);
+        round->sheet = pack(l.sheet);
+        LabelMap front = std::move(l.front), sheet = std::move(l.sheet);
+        LayerSet layers = std::move(l.layers);
+        round->layout = l;  // the rasters' sizes without their pixels
+        l.front = std::move(front);
+        l.sheet = std::move(sheet);
+        l.layers = std::move(layers);
+        round->stability = result.stability;
+        round->moved = !round->stability.linkage.modes.empty();
+        round->stability.linkage.modes.clear();
+        round->laidOut = laidOut;
+        for (const Record& r : records) round->records.push_back({r.strip, r.hiddenMm2, r.chosen});
+        const std::size_t bytes = sizeof(round->front[0]) * (round->key.labels.size() + round->front.size() + round->sheet.size())
+            + sizeof(ContourPoint) * round->layout.contour.size();
+        const std::uint64_t hash = hashOf(round->key);
+        {
+            std::lock_guard lock(mutex_);
+            erase(hash, round->key);
+            if (bytes_ + bytes <= kMemoBytes && !find(hash, round->key)) {
+                bytes_ += bytes;
+                rounds_.emplace(hash, std::move(round));
+            }
+        }
+        made_.notify_all();
+    }
+
+    int shared() const { return shared_; }
+
+    void release(const Key& key)
+    {
+        {
+            std::lock_guard lock(mutex_);
+            erase(hashOf(key), key);
+        }
+        made_.notify_all();
+    }
+
+private:
+    using Runs = std::vector<std::pair<std::int32_t, std::int32_t>>;
+    static constexpr std::size_t kMemoBytes = std::size_t{256} << 20;
+    struct RecordOut {  // what a round writes to a record
+        HoldKind strip = HoldKind::Unheld;
+        double hiddenMm2 = 0;
+        std::string chosen;
+    };
+    struct Round {
+        Key key;
+        SheetLayout layout;  // without its layers, and its rasters kept as runs
+        Runs front, sheet;
+        StabilityReport stability, laidOut;  // after the repairs (without motions), and before them
+        bool moved = false;                  // the report after the repairs had motions
+        std::vector<RecordOut> records;
+    };
+
+    bool making(std::uint64_t hash, const Key& key) const
+    {
+        const auto [from, to] = making_.equal_range(hash);
+        return std::any_of(from, to, [&](const auto& e) { return e.second == key; });
+    }
+    void erase(std::uint64_t hash, const Key& key)
+    {
+        const auto [from, to] = making_.equal_range(hash);
+        const auto it = std::find_if(from, to, [&](const auto& e) { return e.second == key; });
+        if (it != to) making_.erase(it);
+    }
+    std::shared_ptr<const Round> find(std::uint64_t hash, const Key& key) const
+    {
+        const auto [from, to] = rounds_.equal_range(hash);
+        const auto it = std::find_if(from, to, [&](const auto& e) { return e.second->key == key; });
+        return it == to ? nullptr : it->second;
+    }
+    static Runs pack(const LabelMap& m)
+    {
+        // Counted first: vectors grown by doubling would leave holes between the rasters' blocks.
+        const int n = static_cast<int>(m.pixels.size());
+        std::size_t count = 0;
+        for (int i = 0; i < n; i = runEnd(m.data(), i, n)) ++count;
+        Runs runs;
+        runs.reserve(count);
+        for (int i = 0; i < n;) {
+            const int e = runEnd(m.data(), i, n);
+            runs.push_back({m.pixels[static_cast<std::size_t>(i)], e - i});
+            i = e;
+        }
+        return runs;
+    }
+    static void unpack(const Runs& runs, LabelMap& m)
+    {
+        m.pixels.resize(static_cast<std::size_t>(m.width) * static_cast<std::size_t>(m.height));
+        auto out = m.pixels.begin();
+        for (const auto& [label, length] : runs) out = std::fill_n(out, length, label);
+    }
+    static std::uint64_t hashOf(const Key& key)
+    {
+        std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the runs and the layers' distances
+        const auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 1099511628211ull; };
+        for (const auto& [label, length] : key.labels)
+            mix((static_cast<std::uint64_t>(static_cast<std::uint32_t>(label)) << 32) | static_cast<std::uint32_t>(length));
+        for (const LayerKey& l : key.layers) mix(static_cast<std::uint64_t>(std::llround(l.distanceMm * 1000)));
+        mix(key.eager);
+        return h;
+    }
+
+    std::mutex mutex_;
+    std::condition_variable made_;
+    std::unordered_multimap<std::uint64_t, std::shared_ptr<const Round>> rounds_;  // kept
+    std::unordered_multimap<std::uint64_t, Key> making_;  // being made by a start
+    std::size_t bytes_ = 0;
+    int shared_ = 0;
+    const bool enabled_;
+};
+
 RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
                          const RefinementParams& params, const std::function<bool()>& cancelled, Start start,
-                         const std::atomic<int>& toBeat)
+                         const std::atomic<int>& toBeat, RoundMemo& memo)
 {
     RefinementResult result;
     if (start == Start::PaperMerge) {
@@ -562,17 +757,30 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
             r.strip = HoldKind::Unheld;
             r.hiddenMm2 = 0;
         }
-        result.layout = layoutCard(layers, layoutParams);
-        result.stability = assessStability(result.layout);
-        if (round == 0) result.initialStability = result.stability;
-        if (!result.stability.rigid && cancelled && cancelled()) {  // a stale run stops before its repairs
-            result.cancelled = true;
-            result.failure = "cancelled";
-            result.log.clear();  // the caller drops a cancelled card; its first layout is all it keeps
-            return result;
+        RoundMemo::Key key = RoundMemo::keyOf(layers, start == Start::Strips);
+        StabilityReport laidOut;
+        const bool stale = cancelled && cancelled();
+        if (stale || !memo.recall(key, layers, result, records, laidOut)) {
+            try {
+                result.layout = layoutCard(layers, layoutParams);
+                result.stability = laidOut = assessStability(result.layout);
+                laidOut.linkage.modes.clear();  // kept for its verdicts (initialStability), not its motions
+                if (!laidOut.rigid && stale) {  // a stale run stops before its repairs
+                    if (round == 0) result.initialStability = laidOut;
+                    result.cancelled = true;
+                    result.failure = "cancelled";
+                    result.log.clear();  // the caller drops a cancelled card; its first layout is all it keeps
+                    return result;
+                }
+                buildChosenStrips(result, records, layoutParams);
+                repairLayout(result, records, layoutParams, start == Start::Strips);
+            } catch (...) {
+                memo.release(key);  // the starts waiting for this round make it themselves
+                throw;
+            }
+            memo.keep(std::move(key), result, records, laidOut);
         }
-        buildChosenStrips(result, records, layoutParams);
-        repairLayout(result, records, layoutParams, start == Start::Strips);
+        if (round == 0) result.initialStability = laidOut;
         if (result.stability.rigid) break;
 
         // A lift that held no more layers than the card before it is undone, and not tried again.
@@ -741,9 +949,10 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
     Mask silhouette(layers.labels.width, layers.labels.height, 0);
     for (std::size_t i = 0; i < silhouette.pixels.size(); ++i) silhouette.pixels[i] = layers.labels.pixels[i] > 0 ? 1 : 0;
     std::atomic<int> ownBound{0};
+    RoundMemo memo(params.shareRounds);
     std::atomic<int>& toBeat = layersToBeat ? *layersToBeat : ownBound;
     const auto runStart = [&](Start start) {
-        RefinementResult r = runLoop(layers, layerParams, layoutParams, params, cancelled, start, toBeat);
+        RefinementResult r = runLoop(layers, layerParams, layoutParams, params, cancelled, start, toBeat, memo);
         const CardMerit score = meritOf(r.layout, r.stability, r.failure, r.holds, silhouette);
         for (int seen = toBeat.load(); score.rigid && score.layers > seen && !toBeat.compare_exchange_weak(seen, score.layers);) {
         }
@@ -763,6 +972,8 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
         if (runs[best].second < runs[i].second) best = i;  // ties keep the earlier start
     }
     RefinementResult result = std::move(runs[best].first);
+    result.initialStability.linkage.modes.clear();
+    result.sharedRounds = memo.shared();
     result.log.insert(result.log.begin(), log.begin(), log.end());
     return result;
 }

@@ -20,6 +20,7 @@ struct RefinementParams {
     double reRankSteps = 1;       ///< Re-ranking may reorder two layers whose measured distances differ by at most this many κ.
     int maxLayers = 0;            ///< At most this many layers in the card (a teacher's first card); 0 = no limit.
     int maxRounds = 60;           ///< Repair-or-merge rounds before giving up.
+    bool shareRounds = true;      ///< The starts share the rounds they lay out alike (off only to show it changes no card).
     void validate() const;        ///< Throws ParameterError naming the option.
     bool operator==(const RefinementParams&) const = default;
 };
@@ -53,11 +54,12 @@ struct LayerHold {
 struct RefinementResult {
     SheetLayout layout;                ///< The final layout.
     StabilityReport stability;         ///< Of the final layout.
-    StabilityReport initialStability;  ///< Of the first layout, before any repair (for teaching).
+    StabilityReport initialStability;  ///< Of the first layout, before any repair: its verdicts (for teaching), no motions.
     std::vector<std::string> log;      ///< One line per repair, re-rank or merge.
     std::vector<LayerHold> holds;      ///< One per layer of the final layout, ascending ids.
     std::string failure;               ///< Empty when rigid; else why the card could not be made rigid.
     bool cancelled = false;
+    int sharedRounds = 0;              ///< Rounds a start took from another start instead of making them again.
 };
 
 /// Absorbs layers smaller than minLayerAreaMm2 into the neighbour with the longest shared border

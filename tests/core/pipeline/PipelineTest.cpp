@@ -274,3 +274,40 @@ TEST(DepthBandSearch, TheCutChosenStandsUnlessWhatJudgesItsCardsChanged)
     now.maxRefinements += 1;
     EXPECT_FALSE(sameCutChoice(chosenUnder, now));
 }
+
+TEST(RoundSharing, TheStartsShareRoundsAndMakeTheCardsTheyMakeAlone)
+{
+    // The refinement's starts take rounds from each other (RoundMemo): on every cut and in both
+    // quantizations the card, its notes and its log must be the ones made with every round laid out.
+    const Scene scene = bunny();
+    int shared = 0;
+    for (double band : {0.0, 6.0, 4.0, 2.0})
+        for (DepthMode mode : {DepthMode::Rank, DepthMode::LongestPath}) {
+            SCOPED_TRACE(std::to_string(band) + " mm bands, " + depthModeName(mode));
+            PipelineParams params = smallCard();
+            params.shape.searchDepthBands = false;
+            params.shape.depthBandMm = band;
+            params.layers.searchDepthModes = false;
+            params.layers.mode = mode;
+            const CardResult card = generateCard(scene, params);
+            ASSERT_FALSE(card.initialLayers.layers.empty()) << card.failure;
+            RefinementParams alone = params.refinement;
+            alone.shareRounds = false;
+            const RefinementResult with = refine(card.initialLayers, params.layers, params.layout, params.refinement);
+            const RefinementResult without = refine(card.initialLayers, params.layers, params.layout, alone);
+            shared += with.sharedRounds;
+            EXPECT_EQ(without.sharedRounds, 0);
+            EXPECT_EQ(with.failure, without.failure);
+            EXPECT_EQ(with.stability.rigid, without.stability.rigid);
+            EXPECT_TRUE(with.layout.front == without.layout.front) << "the front views differ";
+            EXPECT_TRUE(with.layout.sheet == without.layout.sheet) << "the sheets differ";
+            EXPECT_TRUE(with.layout.layers.layers == without.layout.layers.layers) << "the layers differ";
+            EXPECT_EQ(with.layout.notes, without.layout.notes);
+            EXPECT_EQ(with.log, without.log);
+            ASSERT_EQ(with.holds.size(), without.holds.size());
+            for (std::size_t i = 0; i < without.holds.size(); ++i) EXPECT_EQ(with.holds[i].describe(), without.holds[i].describe());
+            EXPECT_EQ(with.initialStability.layers.size(), without.initialStability.layers.size());
+            EXPECT_EQ(with.stability.linkage.modes.size(), without.stability.linkage.modes.size());
+        }
+    EXPECT_GT(shared, 0) << "no round was shared: the test shows nothing";
+}

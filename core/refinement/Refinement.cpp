@@ -374,6 +374,35 @@ bool cutUnheldPieces(const RefinementResult& result, LayerSet& layers, const Lay
 
 } // namespace
 
+/// The last repair of a layer nothing else can hold: the pieces of its sheet area that no fold holds
+/// but that its own pixels could not cut (cutUnheldPieces), made by a connection's or strip's edit of
+/// the front view, are cut from the card as it is. True, with `result` rigid, when that holds it.
+bool cutUnheldEdits(RefinementResult& result, int layer, std::vector<std::string>& log)
+{
+    SheetLayout layout = result.layout;
+    const std::vector<char> moves = movingPatches(layout, result.stability);
+    const int d = static_cast<int>(std::lround(layout.layers.layers[static_cast<std::size_t>(layer - 1)].distanceMm * layout.card.pxPerMm));
+    int cut = 0;
+    for (int y = 0; y < layout.front.height && y + d < layout.sheet.height; ++y)
+        for (int x = 0; x < layout.front.width; ++x) {
+            if (layout.front.at(x, y) != layer) continue;
+            const int piece = layout.sheet.at(x, y + d);  // v = y − d (GEOMETRY.md)
+            if (piece < 0 || !moves[static_cast<std::size_t>(piece)]) continue;
+            layout.front.at(x, y) = 0;
+            ++cut;
+        }
+    if (cut == 0) return false;
+    rebuildSheet(layout);
+    updateConnectionWidths(layout);
+    StabilityReport stability = assessStability(layout);
+    if (!stability.rigid) return false;
+    log.push_back("cut off " + std::to_string(cut) + " px of " + describeLayer(layout.layers, layer)
+                  + " that a connection or strip left with no fold holding them");
+    result.layout = std::move(layout);
+    result.stability = std::move(stability);
+    return true;
+}
+
 void absorbSlivers(LayerSet& set, const LayerParams& layerParams, const RefinementParams& params,
                    std::vector<std::string>& log)
 {
@@ -854,6 +883,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
             continue;
         }
         const int into = mergeTarget(layers, unstable);
+        if (into == 0 && cutUnheldEdits(result, unstable, result.log)) break;
         if (into == 0) {
             result.failure = describeLayer(layers, unstable) + " is not rigid and has no neighbouring layer to merge into: "
                 + result.stability.layers[static_cast<std::size_t>(unstable - 1)].reason;

@@ -35,11 +35,14 @@ const Scene& scene(const std::string& which)
     auto& slot = cache[which];
     if (!slot) {
         slot = std::make_unique<Scene>();
+        // The five models of docs/results.md by name (the dino seen from +x, as there), CGAL's bunny.
         Mesh mesh = which == "sphere100k" ? test::makeSphere({0, 0, 0}, 1, 224, 224)
-                                          : loadMesh(which == "bunny" ? test::sampleModel() : test::cgalMesh("bunny00.off"));
+            : which == "bunny"            ? loadMesh(test::sampleModel())
+            : which == "bunny00"          ? loadMesh(test::cgalMesh("bunny00.off"))
+                                          : loadMesh(test::cgalMesh(which + ".off"));
         mesh.updateClosed();
         SceneModel model{std::move(mesh), {}};
-        model.placement.orientation.front = Axis::PosZ;  // Side view for both bunnies.
+        model.placement.orientation.front = which == "dino" ? Axis::PosX : Axis::PosZ;  // side views
         slot->models.push_back(std::move(model));
     }
     return *slot;
@@ -183,6 +186,15 @@ void BM_Pipeline(benchmark::State& state, const std::string& which, bool searchB
 }
 BENCHMARK_CAPTURE(BM_Pipeline, bunny, std::string("bunny"), true)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Pipeline, bunnyOneCut, std::string("bunny"), false)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
+// The other four models of docs/results.md at 1024² (issue 14: a benchmark per model).
+BENCHMARK_CAPTURE(BM_Pipeline, cow, std::string("cow"), true)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, cowOneCut, std::string("cow"), false)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, elephant, std::string("elephant"), true)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, elephantOneCut, std::string("elephant"), false)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, dino, std::string("dino"), true)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, dinoOneCut, std::string("dino"), false)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, pig, std::string("pig"), true)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, pigOneCut, std::string("pig"), false)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 // The studio's drawn copy of a big mesh (ui's previewOf), made on the loading thread: a sphere of
 // 2 x 1730² triangles, the size of the issue-15 model, clustered to 100,000 (ui's kPreviewTriangles).

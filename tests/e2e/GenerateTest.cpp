@@ -41,7 +41,10 @@ std::vector<Model> models()
             // curve crossed the fold line, joining a layer to the ground the fold parts.
             {"elkOtherSide", cgalMesh("elk.off"), "+y,+x", 3},
             // An invalid SVG reported rigid once: a shelf held by a 0.8 mm fold the checker could not see.
-            {"bunnyBand2", sampleModel(), "+y,+z", 2, "--depth-band 2"}};
+            {"bunnyBand2", sampleModel(), "+y,+z", 2, "--depth-band 2"},
+            // Exit 3 once: at this resolution a connection's edit left 5 px beside the last layer's
+            // neck that no fold held and that the layer's own pixels could not cut.
+            {"pigFine", cgalMesh("pig.off"), "+y,+z", 1, "--card 100x200 --px-per-mm 10.24"}};
 }
 
 /// Names the model in test output instead of dumping its bytes.

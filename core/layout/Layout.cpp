@@ -398,7 +398,8 @@ int stripWidthPx(const SheetLayout& layout, const LayoutParams& params)
 /// Per column, the rows a strip from `layer`'s lowest pixel down to the ground needs (−1: none can
 /// pass there) and the pixels of deeper layers it would hide (0 through empty front view). A layer
 /// in front of the strip or the strip's own layer lower down blocks the column.
-void stripColumns(const SheetLayout& layout, int layer, bool mayHide, std::vector<int>& need, std::vector<int>& hidden)
+void stripColumns(const SheetLayout& layout, int layer, bool mayHide, std::vector<int>& need, std::vector<int>& hidden,
+                  const LayerBoxes* boxes)
 {
     const LabelMap& f = layout.front;
     const auto& layers = layout.layers.layers;
@@ -406,7 +407,7 @@ void stripColumns(const SheetLayout& layout, int layer, bool mayHide, std::vecto
     need.assign(static_cast<std::size_t>(f.width), -1);
     hidden.assign(static_cast<std::size_t>(f.width), 0);
     // Only the layer's own columns, up to its top row, can be settled at one of its pixels.
-    const std::array<int, 4> box = labelBoxes(f, layers.size())[static_cast<std::size_t>(layer)];
+    const std::array<int, 4> box = (boxes ? *boxes : labelBoxes(f, layers.size()))[static_cast<std::size_t>(layer)];
     const int x0 = box[0], y0 = box[1], x1 = box[2];
     // Row by row from the ground up (a column walk would miss the cache on every pixel): a column
     // is settled at its lowest pixel of the layer, or blocked by what may not lie under a strip.
@@ -440,13 +441,14 @@ void stripColumns(const SheetLayout& layout, int layer, bool mayHide, std::vecto
 /// shortest window wins (the least paper added); in front of deeper layers the one hiding least,
 /// and only where the strip leaves every layer it crosses in one piece.
 int stripColumn(const SheetLayout& layout, int layer, const LayoutParams& params, bool mayHide,
-                std::vector<int>& need, int* hiddenPx = nullptr, int splitIndex = -1, int preferX = -1)
+                std::vector<int>& need, int* hiddenPx = nullptr, int splitIndex = -1, int preferX = -1,
+                const LayerBoxes* boxes = nullptr)
 {
     if (layer < 1 || static_cast<std::size_t>(layer) > layout.layers.layers.size()) return -1;
     const LabelMap& f = layout.front;
     const int w = stripWidthPx(layout, params);
     std::vector<int> hidden;
-    stripColumns(layout, layer, mayHide, need, hidden);
+    stripColumns(layout, layer, mayHide, need, hidden, boxes);
     struct Option {
         long cost;
         int x0;
@@ -480,6 +482,7 @@ int stripColumn(const SheetLayout& layout, int layer, const LayoutParams& params
     // breaksALayer paints the edits and restores every pixel before it returns; one context keeps
     // the layers' boxes it finds.
     Context ctx = makeContext(const_cast<SheetLayout&>(layout), params);
+    if (boxes) ctx.boxes = *boxes;
     for (std::size_t i = 0; i < options.size() && tests < 24; ++i) {
         const int x0 = options[i].x0;
         int covered = 0;
@@ -528,11 +531,14 @@ bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& p
     return stripColumn(layout, layer, params, false, need) >= 0;
 }
 
-bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params, const std::function<void()>& beforeChange)
+LayerBoxes frontBoxes(const SheetLayout& layout) { return labelBoxes(layout.front, layout.layers.layers.size()); }
+
+bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params, const std::function<void()>& beforeChange,
+                    const LayerBoxes* boxes)
 {
     params.validate();
     std::vector<int> need;
-    const int best = stripColumn(layout, layer, params, false, need);
+    const int best = stripColumn(layout, layer, params, false, need, nullptr, -1, -1, boxes);
     if (best < 0) {
         layout.notes.push_back(layerName(layer) + ": no empty column " + std::to_string(params.minConnectionMm)
                                + " mm wide below it down to the ground for a supporting strip");
@@ -543,12 +549,12 @@ bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params, 
 }
 
 int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex,
-                    const std::function<void()>& beforeChange)
+                    const std::function<void()>& beforeChange, const LayerBoxes* boxes)
 {
     params.validate();
     std::vector<int> need;
     int hidden = 0;
-    const int best = stripColumn(layout, layer, params, true, need, &hidden, splitIndex);
+    const int best = stripColumn(layout, layer, params, true, need, &hidden, splitIndex, -1, boxes);
     if (best < 0) {
         char width[32];
         std::snprintf(width, sizeof width, "%.1f", params.minConnectionMm);

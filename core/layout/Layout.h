@@ -5,6 +5,7 @@
 
 #include "layout/SheetLayout.h"
 
+#include <array>
 #include <functional>
 
 namespace origamic {
@@ -33,8 +34,13 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params);
 /// view, where the strip is shortest. A layer on the ground with a connection back to the backdrop
 /// is rigid (GEOMETRY.md). True when it changed the layout (rigidity is checked apart); connection
 /// widths are not updated (updateConnectionWidths).
+/// Each layer's box in the front view (x0, y0, x1, y1 by layer id; [0] unused): a caller trying
+/// several strips on one front view finds it once and passes it to each (`boxes` below).
+using LayerBoxes = std::vector<std::array<int, 4>>;
+LayerBoxes frontBoxes(const SheetLayout& layout);
+
 bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params,
-                    const std::function<void()>& beforeChange = {});
+                    const std::function<void()>& beforeChange = {}, const LayerBoxes* boxes = nullptr);
 /// True when addGroundStrip would find room for the strip (it changes nothing).
 bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& params);
 
@@ -46,7 +52,7 @@ bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& p
 /// (nothing changed).
 /// `beforeChange`, when given, is called just before the layout changes (for a caller's undo).
 int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex = -1,
-                    const std::function<void()>& beforeChange = {});
+                    const std::function<void()>& beforeChange = {}, const LayerBoxes* boxes = nullptr);
 
 /// A strip the user chose (GEOMETRY.md's support strip): the column nearest card x `xMm` that can
 /// run from `layer` down to the ground, in front of deeper layers or through empty view; it may

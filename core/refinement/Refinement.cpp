@@ -278,6 +278,7 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
     enum class Strip { Empty, Hiding, Splitting };
     thread_local Snapshot before;  // what a refused strip is undone from; its buffers serve every call
     long heldBefore = heldPixels(layout, result.stability);
+    LayerBoxes boxes = frontBoxes(layout);  // the front view changes only when a strip is kept
     for (Strip kind : {Strip::Empty, Strip::Hiding, Strip::Splitting}) {
         for (std::size_t i = 0; i < result.stability.layers.size() && !result.stability.rigid; ++i) {
             const LayerStability s = result.stability.layers[i];  // the report is replaced below
@@ -287,8 +288,8 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
                 const auto keep = [&] { keepBeforeStrip(before, layout); };  // only when a strip is about to be painted
                 std::string why;
                 const int hidden = kind == Strip::Empty
-                                       ? (addGroundStrip(layout, s.layer, params, keep) ? 0 : -1)
-                                       : addSupportStrip(layout, s.layer, params, why, kind == Strip::Splitting ? attempt : -1, keep);
+                                       ? (addGroundStrip(layout, s.layer, params, keep, &boxes) ? 0 : -1)
+                                       : addSupportStrip(layout, s.layer, params, why, kind == Strip::Splitting ? attempt : -1, keep, &boxes);
                 if (hidden < 0) {
                     if (kind == Strip::Hiding) layout.notes.push_back(name + "support strip: " + why);
                     break;
@@ -301,9 +302,10 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
                     Record& r = records[static_cast<std::size_t>(s.layer - 1)];
                     r.strip = hidden > 0 ? HoldKind::SupportStrip : HoldKind::GroundStrip;
                     r.hiddenMm2 = hidden / (layout.card.pxPerMm * layout.card.pxPerMm);
+                    boxes = frontBoxes(layout);
                     break;
                 }
-                undoStrip(layout, before);
+                undoStrip(layout, before);  // the front view as it was, so `boxes` still holds
                 layout.notes.push_back(name + (kind == Strip::Empty ? "ground strip" : "support strip")
                                        + (kind == Strip::Splitting ? " (one that splits a layer)" : "")
                                        + ": the linkage held no more layers with it");

@@ -83,8 +83,6 @@ struct GraphEdit {
 
 struct LayerNote {
     std::string message;  ///< What an automatic merge or a refused edit did, for the user.
-
-    bool operator==(const LayerNote&) const = default;
 };
 
 struct LayerSet {

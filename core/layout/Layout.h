@@ -29,16 +29,16 @@ SheetLayout layoutCard(const LayerSet& layers, const LayoutParams& params);
 /// from a rigid front layer that also reaches the backdrop); true when it changed the layout.
 bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params);
 
-/// Stands floating layer `layer` on the ground: a strip of the layer (at its own distance), at
-/// least --min-connection wide, from its bottom straight down to the ground through empty front
-/// view, where the strip is shortest. A layer on the ground with a connection back to the backdrop
-/// is rigid (GEOMETRY.md). True when it changed the layout (rigidity is checked apart); connection
-/// widths are not updated (updateConnectionWidths).
 /// Each layer's box in the front view (x0, y0, x1, y1 by layer id; [0] unused): a caller trying
 /// several strips on one front view finds it once and passes it to each (`boxes` below).
 using LayerBoxes = std::vector<std::array<int, 4>>;
 LayerBoxes frontBoxes(const SheetLayout& layout);
 
+/// Stands floating layer `layer` on the ground: a strip of the layer (at its own distance), at
+/// least --min-connection wide, from its bottom straight down to the ground through empty front
+/// view, where the strip is shortest. A layer on the ground with a connection back to the backdrop
+/// is rigid (GEOMETRY.md). True when it changed the layout (rigidity is checked apart); connection
+/// widths are not updated (updateConnectionWidths).
 bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params,
                     const std::function<void()>& beforeChange = {}, const LayerBoxes* boxes = nullptr);
 /// True when addGroundStrip would find room for the strip (it changes nothing).

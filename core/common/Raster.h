@@ -1,9 +1,11 @@
 #pragma once
 // A dense row-major image, the currency between stages. Row 0 is the top of the picture.
 
+#include <algorithm>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace origamic {
@@ -68,5 +70,33 @@ int firstDifference(const T* a, const T* b, int c, int end)
 using Mask = Raster<std::uint8_t>;      ///< 0 or 1 (or 0/255 when written as an image).
 using LabelMap = Raster<std::int32_t>;  ///< 0 = background, 1..N = a piece, segment or layer.
 using FloatMap = Raster<float>;
+
+/// A label map's pixels in row-major order as runs of one label (label, length): what is kept of a
+/// raster that waits, at a small part of its memory (a 2048² view's labels are 16 MB as pixels).
+using LabelRuns = std::vector<std::pair<std::int32_t, std::int32_t>>;
+
+inline LabelRuns packRuns(const LabelMap& m)
+{
+    // Counted first: a vector grown by doubling would leave holes between the rasters' blocks.
+    const int n = static_cast<int>(m.pixels.size());
+    std::size_t count = 0;
+    for (int i = 0; i < n; i = runEnd(m.data(), i, n)) ++count;
+    LabelRuns runs;
+    runs.reserve(count);
+    for (int i = 0; i < n;) {
+        const int e = runEnd(m.data(), i, n);
+        runs.emplace_back(m.pixels[static_cast<std::size_t>(i)], e - i);
+        i = e;
+    }
+    return runs;
+}
+
+/// The pixels of `m` (its width and height already set) from packRuns's runs.
+inline void unpackRuns(const LabelRuns& runs, LabelMap& m)
+{
+    m.pixels.resize(static_cast<std::size_t>(m.width) * static_cast<std::size_t>(m.height));
+    auto out = m.pixels.begin();
+    for (const auto& [label, length] : runs) out = std::fill_n(out, length, label);
+}
 
 } // namespace origamic

@@ -1,9 +1,12 @@
 #include "pipeline/Stages.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace origamic {
 
@@ -56,6 +59,36 @@ PipelineParams oneCut(PipelineParams params, double bandMm)
     params.shape.depthBandMm = bandMm;
     return params;
 }
+
+/// The label rasters of a search's best card so far, as runs while the other tries run (at 2048²
+/// its layout's front view, sheet and labels and its first layers' labels are 84 MB as pixels).
+class WaitingRasters {
+public:
+    void wait(CardResult& card)
+    {
+        runs_ = {packRuns(card.layout.front), packRuns(card.layout.sheet), packRuns(card.layout.layers.labels),
+                 packRuns(card.initialLayers.labels)};
+        for (LabelMap* m : rasters(card)) std::vector<std::int32_t>().swap(m->pixels);  // sizes stay
+        waiting_ = true;
+    }
+    /// The pixels back into `card`, if they wait.
+    void resume(CardResult& card)
+    {
+        if (!waiting_) return;
+        const std::array<LabelMap*, 4> to = rasters(card);
+        for (std::size_t i = 0; i < to.size(); ++i) unpackRuns(runs_[i], *to[i]);
+        runs_ = {};
+        waiting_ = false;
+    }
+
+private:
+    static std::array<LabelMap*, 4> rasters(CardResult& c)
+    {
+        return {&c.layout.front, &c.layout.sheet, &c.layout.layers.labels, &c.initialLayers.labels};
+    }
+    std::array<LabelRuns, 4> runs_;
+    bool waiting_ = false;
+};
 
 /// `params` with the layers quantized once, in `mode`.
 PipelineParams oneMode(PipelineParams params, DepthMode mode)
@@ -156,23 +189,31 @@ void runLayoutStage(const PipelineParams& params, CardResult& result, std::atomi
     std::optional<CardResult> best;
     CardMerit bestMerit;
     std::vector<std::string> tried;
+    WaitingRasters bestWaits;
     std::atomic<int> ownBound{0};  // a mode that merges below the other's layers cannot win
     std::atomic<int>* toBeat = layersToBeat ? layersToBeat : &ownBound;
     for (DepthMode mode : autoDepthModes()) {
         CardResult card;
-        card.projection = std::move(result.projection);  // each mode only reads it; it goes back below
-        card.shape = result.shape;
+        // Each mode only reads the projection and the shape (at 2048² the shape alone is 110 MB): they
+        // go back below.
+        card.projection = std::move(result.projection);
+        card.shape = std::move(result.shape);
         card.times = result.times;
         layOutOnce(oneMode(unedited, mode), card, toBeat);
         CardMerit merit;
         if (takeBack(card, result, merit)) return;
+        result.shape = std::move(card.shape);
         tried.push_back(std::string("  ") + depthModeName(mode) + ": " + whatItGave(merit, card.failure));
         if (!best || bestMerit < merit) {
             best = std::move(card);
             bestMerit = merit;
+            bestWaits = WaitingRasters{};
+            if (mode != autoDepthModes().back()) bestWaits.wait(*best);
         }
     }
+    bestWaits.resume(*best);
     best->projection = std::move(result.projection);
+    best->shape = std::move(result.shape);
     result = std::move(*best);
     const DepthMode mode = result.initialLayers.mode;
     if (!params.edits.empty()) {
@@ -223,7 +264,10 @@ void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
     std::optional<CardResult> best;
     CardMerit bestMerit;
     std::vector<std::string> tried;
-    std::vector<std::pair<std::string, std::vector<std::int32_t>>> cuts;  // each cut made so far, by name
+    std::vector<std::pair<std::string, LabelRuns>> cuts;  // each cut made so far, by name
+    std::optional<double> bestBand;                        // set while the kept card's shape waits
+    WaitingRasters bestWaits;
+    std::vector<StageTime> bestShapeTimes;
     for (double band : autoDepthBandsMm()) {
         const PipelineParams p = oneCut(unedited, band);
         CardResult card;
@@ -232,13 +276,14 @@ void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
         runShapeStageOf(p, card);
         const std::string cut = cutName(band);
         // A model no band cuts further (one flat part) gives the same card again: not worth making.
-        const auto same = std::find_if(cuts.begin(), cuts.end(), [&](const auto& c) { return c.second == card.shape.segments.pixels; });
+        LabelRuns segments = packRuns(card.shape.segments);  // the cuts compared at a part of their memory
+        const auto same = std::find_if(cuts.begin(), cuts.end(), [&](const auto& c) { return c.second == segments; });
         if (same != cuts.end()) {
             result.projection = std::move(card.projection);
             tried.push_back(cut + ": the same segments as " + same->first);
             continue;
         }
-        cuts.emplace_back(cut, card.shape.segments.pixels);
+        cuts.emplace_back(cut, std::move(segments));
         if (!stopIfCancelled(p, card)) runLayoutStage(p, card, &toBeat);
         CardMerit merit;
         if (takeBack(card, result, merit)) return;
@@ -252,10 +297,24 @@ void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
                 shown.projection = result.projection;
                 improved(shown);
             }
+            // While the other cuts run, the kept card's shape waits as its cut alone (its rasters are
+            // 110 MB at 2048²): made again from the cut at the end, the same.
+            bestWaits = WaitingRasters{};
+            if (band != autoDepthBandsMm().back()) {
+                bestShapeTimes = std::move(best->shape.times);
+                best->shape = {};
+                bestBand = band;
+                bestWaits.wait(*best);
+            }
         }
     }
+    bestWaits.resume(*best);
     best->projection = std::move(result.projection);
     result = std::move(*best);
+    if (bestBand && result.shape.segments.empty()) {
+        result.shape = runShapeStage(result.projection, oneCut(unedited, *bestBand).shape, unedited.merges);
+        result.shape.times = std::move(bestShapeTimes);
+    }
     const double band = result.shape.depthBandMm;
     if (!params.edits.empty()) {
         runLayoutStage(oneMode(oneCut(params, band), result.initialLayers.mode), result);

@@ -583,7 +583,7 @@ public:
 
     static Key keyOf(const LayerSet& set, bool eager)
     {
-        Key key{set.card, set.labels.width, set.labels.height, pack(set.labels), {}, set.kappaMm, eager};
+        Key key{set.card, set.labels.width, set.labels.height, packRuns(set.labels), {}, set.kappaMm, eager};
         for (const Layer& l : set.layers) key.layers.push_back({l.distanceMm, l.pixelCount, l.hold});
         return key;
     }
@@ -611,8 +611,8 @@ public:
         const Round& round = *found;
         result.layout = round.layout;
         result.layout.layers = set;  // as layoutCard copies them: no round changes them
-        unpack(round.front, result.layout.front);
-        unpack(round.sheet, result.layout.sheet);
+        unpackRuns(round.front, result.layout.front);
+        unpackRuns(round.sheet, result.layout.sheet);
         // The motions are most of a report's size: made again from the layout, as the round made them.
         result.stability = round.moved ? assessStability(result.layout) : round.stability;
         laidOut = round.laidOut;
@@ -632,8 +632,8 @@ public:
         // The shell only (its rasters and layers moved aside meanwhile): copies of the rasters freed
         // again would leave holes in the heap that the next rasters cannot use.
         SheetLayout& l = result.layout;
-        round->front = pack(l.front);
-        round->sheet = pack(l.sheet);
+        round->front = packRuns(l.front);
+        round->sheet = packRuns(l.sheet);
         LabelMap front = std::move(l.front), sheet = std::move(l.sheet);
         LayerSet layers = std::move(l.layers);
         round->layout = l;  // the rasters' sizes without their pixels
@@ -671,7 +671,7 @@ public:
     }
 
 private:
-    using Runs = std::vector<std::pair<std::int32_t, std::int32_t>>;
+    using Runs = LabelRuns;
     static constexpr std::size_t kMemoBytes = std::size_t{256} << 20;
     struct RecordOut {  // what a round writes to a record
         HoldKind strip = HoldKind::Unheld;
@@ -703,27 +703,6 @@ private:
         const auto [from, to] = rounds_.equal_range(hash);
         const auto it = std::find_if(from, to, [&](const auto& e) { return e.second->key == key; });
         return it == to ? nullptr : it->second;
-    }
-    static Runs pack(const LabelMap& m)
-    {
-        // Counted first: vectors grown by doubling would leave holes between the rasters' blocks.
-        const int n = static_cast<int>(m.pixels.size());
-        std::size_t count = 0;
-        for (int i = 0; i < n; i = runEnd(m.data(), i, n)) ++count;
-        Runs runs;
-        runs.reserve(count);
-        for (int i = 0; i < n;) {
-            const int e = runEnd(m.data(), i, n);
-            runs.push_back({m.pixels[static_cast<std::size_t>(i)], e - i});
-            i = e;
-        }
-        return runs;
-    }
-    static void unpack(const Runs& runs, LabelMap& m)
-    {
-        m.pixels.resize(static_cast<std::size_t>(m.width) * static_cast<std::size_t>(m.height));
-        auto out = m.pixels.begin();
-        for (const auto& [label, length] : runs) out = std::fill_n(out, length, label);
     }
     static std::uint64_t hashOf(const Key& key)
     {
@@ -769,11 +748,32 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         if (l.hold.kind == HoldRequest::Kind::Shelf) r.lifted = r.liftTried = true;  // rankForSupport stands it on its shelf
     }
     // The best card of the rounds since the last merge: a lift that held fewer layers is undone.
+    // Its rasters wait as runs (at 2048² they are 67 MB per start as pixels, and seldom read again).
     struct Best {
         int rigid = -1;
         long held = 0;
-        RefinementResult result;
+        RefinementResult result;  // without the pixels of its rasters
+        LabelRuns front, sheet, labels;
         std::vector<Record> records;
+        void keep(RefinementResult& r)
+        {
+            SheetLayout& l = r.layout;
+            front = packRuns(l.front);
+            sheet = packRuns(l.sheet);
+            labels = packRuns(l.layers.labels);
+            LabelMap f = std::move(l.front), s = std::move(l.sheet), b = std::move(l.layers.labels);
+            result = r;  // the rasters' sizes without their pixels
+            l.front = std::move(f);
+            l.sheet = std::move(s);
+            l.layers.labels = std::move(b);
+        }
+        void restore(RefinementResult& r) const
+        {
+            r = result;
+            unpackRuns(front, r.layout.front);
+            unpackRuns(sheet, r.layout.sheet);
+            unpackRuns(labels, r.layout.layers.labels);
+        }
     };
     Best best;
     for (int round = 0;; ++round) {
@@ -821,13 +821,13 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
             std::vector<Record> kept = best.records;
             for (std::size_t i = 0; i < kept.size(); ++i) kept[i].liftTried = kept[i].liftTried || records[i].liftTried;
             const StabilityReport initial = result.initialStability;
-            result = best.result;
+            best.restore(result);
             result.initialStability = initial;
             records = std::move(kept);
         } else {
             best.rigid = rigid;
             best.held = held;
-            best.result = result;
+            best.keep(result);
             best.records = records;
         }
 

@@ -75,3 +75,28 @@ TEST(Raster, FirstDifferenceFindsTheColumnStdMismatchFinds)
         }
     }
 }
+
+TEST(Raster, PackedRunsGiveBackEveryPixelAndNoMoreRunsThanLabelChanges)
+{
+    std::mt19937 rng(13);
+    for (int trial = 0; trial < 50; ++trial) {
+        const int width = 1 + trial * 7, height = 1 + trial % 9;
+        LabelMap m(width, height);
+        // Rows of runs, so that runs also go on from one row's end into the next row.
+        for (int y = 0; y < height; ++y) {
+            const std::vector<std::int32_t> row = runsRow<std::int32_t>(rng, width);
+            std::copy(row.begin(), row.end(), m.pixels.begin() + static_cast<std::ptrdiff_t>(m.index(0, y)));
+        }
+        const LabelRuns runs = packRuns(m);
+        std::size_t changes = 1;
+        for (std::size_t i = 1; i < m.pixels.size(); ++i) changes += m.pixels[i] != m.pixels[i - 1];
+        EXPECT_EQ(runs.size(), changes) << "one run per stretch of one label, rows joined";
+        LabelMap back;
+        back.width = width;
+        back.height = height;
+        unpackRuns(runs, back);
+        ASSERT_EQ(back, m) << "width " << width << ", height " << height;
+    }
+    LabelMap empty;
+    EXPECT_TRUE(packRuns(empty).empty());
+}

@@ -167,6 +167,13 @@ TEST(DepthBandSearch, KeepsTheBestOfTheCardsEachBandMakes)
             madeByABand = true;
             EXPECT_EQ(searched.layout.sheet, alone.layout.sheet) << "the kept card is that band's card";
             EXPECT_EQ(searched.shape.segments.pixels, alone.shape.segments.pixels);
+            // The search makes the kept cut's shape again at its end: all of it, as that cut made it.
+            EXPECT_EQ(searched.shape.shading, alone.shape.shading);
+            EXPECT_EQ(searched.shape.depthEdges, alone.shape.depthEdges);
+            EXPECT_EQ(searched.shape.pieces, alone.shape.pieces);
+            EXPECT_EQ(searched.shape.unmergedSegments, alone.shape.unmergedSegments);
+            EXPECT_EQ(searched.shape.segmentInfo.size(), alone.shape.segmentInfo.size());
+            EXPECT_FALSE(searched.shape.times.empty()) << "the kept cut's shape times stay";
         }
     }
     EXPECT_TRUE(madeByABand) << searched.shape.depthBandMm << " mm is not a band of the search";

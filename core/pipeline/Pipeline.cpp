@@ -30,7 +30,9 @@ void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult&
     RefinementParams refinement = params.refinement;
     refinement.maxRounds = params.maxRefinements;
     const std::function<bool()> cancelled = params.cancelled;
-    RefinementResult r = refine(std::move(layers), params.layers, params.layout, refinement, cancelled, layersToBeat);
+    const ModelDepth model{&result.projection.distanceMm, &result.projection.coverage};
+    RefinementResult r = refine(std::move(layers), params.layers, params.layout, refinement, cancelled, layersToBeat,
+                                result.projection.distanceMm.empty() || !refinement.byModelDepth ? ModelDepth{} : model);
     result.cancelled = r.cancelled;
     result.layout = std::move(r.layout);
     result.stability = std::move(r.stability);
@@ -42,43 +44,7 @@ void refineUntilRigid(LayerSet layers, const PipelineParams& params, CardResult&
 
 double depthAgreement(const SheetLayout& layout, const ProjectionMaps& projection)
 {
-    const LabelMap& f = layout.front;
-    if (f.empty() || projection.distanceMm.width != f.width || projection.distanceMm.height != f.height) return 0;
-    std::vector<double> model, card;
-    // Every pixel up to 1024² views; beyond, a regular subsample of about a million keeps it cheap.
-    const int stride = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(f.pixels.size()) / 1.0e6)));
-    for (int y = 0; y < f.height; y += stride)
-        for (int x = 0; x < f.width; x += stride) {
-            const int id = f.at(x, y);
-            if (id <= 0 || !projection.coverage.at(x, y)) continue;
-            model.push_back(projection.distanceMm.at(x, y));
-            card.push_back(layout.layers.layers[static_cast<std::size_t>(id - 1)].distanceMm);
-        }
-    const auto ranks = [](const std::vector<double>& v) {
-        std::vector<std::size_t> idx(v.size());
-        std::iota(idx.begin(), idx.end(), 0);
-        std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
-        std::vector<double> r(v.size());
-        for (std::size_t i = 0; i < idx.size();) {
-            std::size_t j = i;
-            while (j < idx.size() && v[idx[j]] == v[idx[i]]) ++j;
-            const double mean = (static_cast<double>(i) + static_cast<double>(j - 1)) / 2;  // ties share their mean rank
-            for (std::size_t k = i; k < j; ++k) r[idx[k]] = mean;
-            i = j;
-        }
-        return r;
-    };
-    const std::vector<double> a = ranks(model), b = ranks(card);
-    const double n = static_cast<double>(a.size());
-    if (n < 2) return 0;
-    const double mean = (n - 1) / 2;
-    double sab = 0, saa = 0, sbb = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        sab += (a[i] - mean) * (b[i] - mean);
-        saa += (a[i] - mean) * (a[i] - mean);
-        sbb += (b[i] - mean) * (b[i] - mean);
-    }
-    return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0;
+    return depthAgreementOf(layout, projection.distanceMm, projection.coverage);
 }
 
 std::uint64_t pipelineMemoryBytes(const CardSpec& card)

@@ -14,6 +14,7 @@
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <unordered_map>
 
@@ -171,6 +172,118 @@ int mergeTarget(const LayerSet& set, int layer)
         const double gap = std::abs(set.layers[static_cast<std::size_t>(b - 1)].meanDepth - depth);
         if (gap < bestGap || (gap == bestGap && border > bestBorder)) {
             bestGap = gap;
+            bestBorder = border;
+            best = b;
+        }
+    }
+    return best;
+}
+
+/// The model's distance ranked once over the silhouette (ties share their mean rank), so that the
+/// depth agreement of a layer set is a sum over its layers: Spearman's ρ is Pearson's r of the
+/// ranks, and a layer is one value of the card. The ranks of the whole silhouette stand in for
+/// those of the pixels a card keeps (they differ by the few pixels strips and cuts change).
+class DepthRanks {
+public:
+    struct Sums {
+        double n = 0, a = 0, aa = 0;  // pixels, Σ rank, Σ rank²
+    };
+
+    explicit DepthRanks(const ModelDepth& model)
+    {
+        const FloatMap& d = *model.distanceMm;
+        const Mask& seen = *model.coverage;
+        rank_.assign(d.pixels.size(), -1.0f);
+        if (seen.width != d.width || seen.height != d.height) return;
+        std::vector<std::size_t> idx;
+        for (std::size_t i = 0; i < d.pixels.size(); ++i)
+            if (seen.pixels[i]) idx.push_back(i);
+        std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return d.pixels[a] < d.pixels[b]; });
+        for (std::size_t i = 0; i < idx.size();) {
+            std::size_t j = i;
+            while (j < idx.size() && d.pixels[idx[j]] == d.pixels[idx[i]]) ++j;
+            const float mean = static_cast<float>((static_cast<double>(i) + static_cast<double>(j - 1)) / 2);
+            for (std::size_t k = i; k < j; ++k) rank_[idx[k]] = mean;
+            i = j;
+        }
+        width_ = d.width;
+        height_ = d.height;
+    }
+
+    /// Per layer id ([0] unused), its pixels' count and sums of model ranks.
+    std::vector<Sums> sumsOf(const LayerSet& set) const
+    {
+        std::vector<Sums> sums(set.layers.size() + 1);
+        const LabelMap& L = set.labels;
+        if (L.width != width_ || L.height != height_) return sums;
+        for (std::size_t i = 0; i < L.pixels.size(); ++i) {
+            const std::int32_t id = L.pixels[i];
+            if (id <= 0 || rank_[i] < 0 || static_cast<std::size_t>(id) >= sums.size()) continue;
+            Sums& s = sums[static_cast<std::size_t>(id)];
+            s.n += 1;
+            s.a += rank_[i];
+            s.aa += static_cast<double>(rank_[i]) * rank_[i];
+        }
+        return sums;
+    }
+
+    /// ρ of the layers' pixels with each layer at `value[id]` (ties share their mean rank).
+    static double agreement(const std::vector<Sums>& sums, const std::vector<double>& value)
+    {
+        std::vector<std::size_t> ids;
+        for (std::size_t id = 1; id < sums.size(); ++id)
+            if (sums[id].n > 0) ids.push_back(id);
+        std::stable_sort(ids.begin(), ids.end(), [&](std::size_t a, std::size_t b) { return value[a] < value[b]; });
+        double N = 0, Sa = 0, Saa = 0, Sb = 0, Sbb = 0, Sab = 0, before = 0;
+        for (std::size_t i = 0; i < ids.size();) {
+            std::size_t j = i;
+            double group = 0;
+            while (j < ids.size() && value[ids[j]] == value[ids[i]]) group += sums[ids[j++]].n;
+            const double b = before + (group - 1) / 2;  // the tie group's mean rank
+            for (std::size_t k = i; k < j; ++k) {
+                const Sums& s = sums[ids[k]];
+                N += s.n;
+                Sa += s.a;
+                Saa += s.aa;
+                Sb += s.n * b;
+                Sbb += s.n * b * b;
+                Sab += s.a * b;
+            }
+            before += group;
+            i = j;
+        }
+        if (N < 2) return 0;
+        const double cov = Sab - Sa * Sb / N, va = Saa - Sa * Sa / N, vb = Sbb - Sb * Sb / N;
+        return va > 0 && vb > 0 ? cov / std::sqrt(va * vb) : 0;
+    }
+
+private:
+    std::vector<float> rank_;
+    int width_ = 0, height_ = 0;
+};
+
+/// mergeTarget for a card judged by its depths: of `layer`'s neighbours, the one whose distance,
+/// given to `layer`'s pixels, keeps the card's depth agreement highest (ties: the longer border).
+int faithfulMergeTarget(const LayerSet& set, int layer, const DepthRanks& ranks)
+{
+    const auto around = layerNeighbours(set, layer);
+    if (around.empty()) return 0;
+    const std::vector<DepthRanks::Sums> sums = ranks.sumsOf(set);
+    std::vector<double> value(set.layers.size() + 1, 0);
+    for (const Layer& l : set.layers) value[static_cast<std::size_t>(l.id)] = l.distanceMm;
+    int best = 0, bestBorder = 0;
+    double bestRho = -2;
+    for (const auto& [b, border] : around) {
+        std::vector<DepthRanks::Sums> merged = sums;
+        DepthRanks::Sums& into = merged[static_cast<std::size_t>(b)];
+        DepthRanks::Sums& from = merged[static_cast<std::size_t>(layer)];
+        into.n += from.n;
+        into.a += from.a;
+        into.aa += from.aa;
+        from = {};
+        const double rho = DepthRanks::agreement(merged, value);
+        if (rho > bestRho + 1e-12 || (std::abs(rho - bestRho) <= 1e-12 && border > bestBorder)) {
+            bestRho = rho;
             bestBorder = border;
             best = b;
         }
@@ -405,6 +518,47 @@ bool cutUnheldEdits(RefinementResult& result, int layer, std::vector<std::string
     return true;
 }
 
+double depthAgreementOf(const SheetLayout& layout, const FloatMap& distanceMm, const Mask& coverage)
+{
+    const LabelMap& f = layout.front;
+    if (f.empty() || distanceMm.width != f.width || distanceMm.height != f.height) return 0;
+    std::vector<double> model, card;
+    // Every pixel up to 1024² views; beyond, a regular subsample of about a million keeps it cheap.
+    const int stride = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(f.pixels.size()) / 1.0e6)));
+    for (int y = 0; y < f.height; y += stride)
+        for (int x = 0; x < f.width; x += stride) {
+            const int id = f.at(x, y);
+            if (id <= 0 || !coverage.at(x, y)) continue;
+            model.push_back(distanceMm.at(x, y));
+            card.push_back(layout.layers.layers[static_cast<std::size_t>(id - 1)].distanceMm);
+        }
+    const auto ranks = [](const std::vector<double>& v) {
+        std::vector<std::size_t> idx(v.size());
+        std::iota(idx.begin(), idx.end(), 0);
+        std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+        std::vector<double> r(v.size());
+        for (std::size_t i = 0; i < idx.size();) {
+            std::size_t j = i;
+            while (j < idx.size() && v[idx[j]] == v[idx[i]]) ++j;
+            const double mean = (static_cast<double>(i) + static_cast<double>(j - 1)) / 2;  // ties share their mean rank
+            for (std::size_t k = i; k < j; ++k) r[idx[k]] = mean;
+            i = j;
+        }
+        return r;
+    };
+    const std::vector<double> a = ranks(model), b = ranks(card);
+    const double n = static_cast<double>(a.size());
+    if (n < 2) return 0;
+    const double mean = (n - 1) / 2;
+    double sab = 0, saa = 0, sbb = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        sab += (a[i] - mean) * (b[i] - mean);
+        saa += (a[i] - mean) * (a[i] - mean);
+        sbb += (b[i] - mean) * (b[i] - mean);
+    }
+    return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : 0;
+}
+
 void absorbSlivers(LayerSet& set, const LayerParams& layerParams, const RefinementParams& params,
                    std::vector<std::string>& log)
 {
@@ -529,6 +683,8 @@ enum class Start {
     Lifted,     ///< Every layer that may be lifted stands behind what it rests on.
     PaperMerge, ///< Thesis §4.2.2 first: layers no ground and no shallower neighbour holds are merged.
     Strips,     ///< The measured order, every strip kept that loses nothing (held together, not one by one).
+    Faithful,   ///< As Lifted, but a layer nothing holds joins the neighbour that keeps the card's depths truest
+                ///< to the model's (only with the model's depth, ModelDepth).
 };
 
 const char* startName(Start s)
@@ -538,6 +694,7 @@ const char* startName(Start s)
     case Start::Lifted: return "every layer behind what it rests on";
     case Start::PaperMerge: return "the thesis' §4.2.2 merges";
     case Start::Strips: return "strips for every floating layer";
+    case Start::Faithful: return "every layer behind what it rests on, merged to keep the model's depths";
     }
     return "";
 }
@@ -726,8 +883,11 @@ private:
 
 RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
                          const RefinementParams& params, const std::function<bool()>& cancelled, Start start,
-                         const std::atomic<int>& toBeat, RoundMemo& memo)
+                         const std::atomic<int>& toBeat, RoundMemo& memo, const DepthRanks* ranks)
 {
+    const auto targetOf = [&](int layer) {
+        return start == Start::Faithful && ranks ? faithfulMergeTarget(layers, layer, *ranks) : mergeTarget(layers, layer);
+    };
     RefinementResult result;
     if (start == Start::PaperMerge) {
         const std::size_t before = layers.notes.size();
@@ -743,7 +903,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
     std::vector<Record> records(layers.layers.size());
     for (const Layer& l : layers.layers) {
         Record& r = records[static_cast<std::size_t>(l.id - 1)];
-        r.lifted = start == Start::Lifted && mayLift(layers, l.id, layerParams, params);
+        r.lifted = (start == Start::Lifted || start == Start::Faithful) && mayLift(layers, l.id, layerParams, params);
         r.liftTried = r.lifted || start == Start::PaperMerge;
         if (l.hold.kind == HoldRequest::Kind::Shelf) r.lifted = r.liftTried = true;  // rankForSupport stands it on its shelf
     }
@@ -879,12 +1039,12 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
             u.repairs.push_back("re-ranking: its measured depth lies more than --rerank-steps behind the layer it rests on");
         u.liftTried = true;
         // Repair 5: cut off the unheld pieces of a layer whose other pieces stand.
-        if (cutUnheldPieces(result, layers, layerParams, unstable, mergeTarget(layers, unstable) == 0, result.log)) {
+        if (cutUnheldPieces(result, layers, layerParams, unstable, targetOf(unstable) == 0, result.log)) {
             records.assign(layers.layers.size(), Record{});  // pieces cut, layers renumbered: start the records afresh
             best = Best{};
             continue;
         }
-        const int into = mergeTarget(layers, unstable);
+        const int into = targetOf(unstable);
         if (into == 0 && cutUnheldEdits(result, unstable, result.log)) break;
         if (into == 0) {
             result.failure = describeLayer(layers, unstable) + " is not rigid and has no neighbouring layer to merge into: "
@@ -948,7 +1108,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
 
 RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
                         const RefinementParams& params, const std::function<bool()>& cancelled,
-                        std::atomic<int>* layersToBeat)
+                        std::atomic<int>* layersToBeat, ModelDepth model)
 {
     params.validate();
     std::vector<std::string> log;
@@ -976,16 +1136,22 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
         r.failure = "cancelled";
         return r;
     }
-    // Four starts of the same loop; the card its users would choose wins (scoreOf). The measured
-    // start, the longest, and the strips start run on threads of their own beside the other two.
+    // Four starts of the same loop, five with the model's depth; the card its users would choose
+    // wins (CardMerit, with the depth agreement measured when the model's depth is known). The
+    // measured start, the longest, the strips start and the faithful one run on threads of their own
+    // beside the other two (the faithful one shares the lifted start's rounds until their merges part).
     Mask silhouette(layers.labels.width, layers.labels.height, 0);
     for (std::size_t i = 0; i < silhouette.pixels.size(); ++i) silhouette.pixels[i] = layers.labels.pixels[i] > 0 ? 1 : 0;
     std::atomic<int> ownBound{0};
     RoundMemo memo(params.shareRounds);
     std::atomic<int>& toBeat = layersToBeat ? *layersToBeat : ownBound;
+    std::optional<DepthRanks> ranks;
+    if (model) ranks.emplace(model);
     const auto runStart = [&](Start start) {
-        RefinementResult r = runLoop(layers, layerParams, layoutParams, params, cancelled, start, toBeat, memo);
-        const CardMerit score = meritOf(r.layout, r.stability, r.failure, r.holds, silhouette);
+        RefinementResult r = runLoop(layers, layerParams, layoutParams, params, cancelled, start, toBeat, memo,
+                                     ranks ? &*ranks : nullptr);
+        CardMerit score = meritOf(r.layout, r.stability, r.failure, r.holds, silhouette);
+        if (model && score.rigid) score.agreement = depthAgreementOf(r.layout, *model.distanceMm, *model.coverage);
         for (int seen = toBeat.load(); score.rigid && score.layers > seen && !toBeat.compare_exchange_weak(seen, score.layers);) {
         }
         r.log.insert(r.log.begin(), std::string("started from ") + startName(start));
@@ -993,9 +1159,12 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
     };
     auto measured = std::async(std::launch::async, runStart, Start::Measured);
     auto strips = std::async(std::launch::async, runStart, Start::Strips);
+    std::future<std::pair<RefinementResult, CardMerit>> faithful;
+    if (ranks) faithful = std::async(std::launch::async, runStart, Start::Faithful);
     std::vector<std::pair<RefinementResult, CardMerit>> runs;
     runs.push_back(runStart(Start::PaperMerge));
     runs.push_back(runStart(Start::Lifted));
+    if (ranks) runs.push_back(faithful.get());
     runs.push_back(measured.get());
     runs.push_back(strips.get());
     std::size_t best = 0;

@@ -21,6 +21,9 @@ struct RefinementParams {
     int maxLayers = 0;            ///< At most this many layers in the card (a teacher's first card); 0 = no limit.
     int maxRounds = 60;           ///< Repair-or-merge rounds before giving up.
     bool shareRounds = true;      ///< The starts share the rounds they lay out alike (off only to show it changes no card).
+    /// The model's depth, when the pipeline has it, judges the starts and runs the faithful start
+    /// (ModelDepth); off for the suggestion search's coarse pass, which only ranks its candidates.
+    bool byModelDepth = true;
     void validate() const;        ///< Throws ParameterError naming the option.
     bool operator==(const RefinementParams&) const = default;
 };
@@ -84,17 +87,31 @@ bool mayLift(const LayerSet& set, int id, const LayerParams& layerParams, const 
 /// is abandoned, and a better card raises it.
 /// RefinementResult::failure of a run stopped by `layersToBeat`: it could not win.
 inline constexpr char kAbandonedFailure[] = "abandoned: fewer layers left than another start kept";
+
+/// The model's distance in front of the backdrop per front-view pixel, when the caller measured it
+/// (the pipeline's projection): the starts are then compared by depth agreement too, and one start
+/// merges a layer nothing holds into the neighbour that keeps the card's depths nearest the model's.
+struct ModelDepth {
+    const FloatMap* distanceMm = nullptr;
+    const Mask* coverage = nullptr;
+    explicit operator bool() const { return distanceMm && coverage; }
+};
+
 RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
                         const RefinementParams& params, const std::function<bool()>& cancelled = {},
-                        std::atomic<int>* layersToBeat = nullptr);
+                        std::atomic<int>* layersToBeat = nullptr, ModelDepth model = {});
+
+/// Spearman rank correlation, over the front view's pixels where the model is seen, of the model's
+/// distance in front of the backdrop and the distance of the card's layer there (0 when undefined).
+double depthAgreementOf(const SheetLayout& layout, const FloatMap& distanceMm, const Mask& coverage);
 
 /// Below this silhouette IoU the card no longer reads as the model.
 inline constexpr double kFaithfulIoU = 0.85;
 
 /// How good a finished card is for its users, in the order they judge it: rigid and faithful first,
 /// then layers held as the user chose, layers of at least 1 % of the front view, distinct distances
-/// among them, depth agreement (filled by a caller that measured it), the least hidden area and the
-/// least depth error.
+/// among them, depth agreement (filled by refine when given the model's depth, or by a caller that
+/// measured it), the least hidden area and the least depth error.
 struct CardMerit {
     bool rigid = false;  ///< Rigid, and its front view still the model's (IoU ≥ kFaithfulIoU).
     int chosen = 0;      ///< Layers held as the user chose: a choice outranks every other merit.

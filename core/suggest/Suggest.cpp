@@ -293,6 +293,7 @@ SuggestionSet suggest(const Scene& scene, const PipelineParams& params, const Su
     coarse.card.pxPerMm = std::max(0.5, params.card.pxPerMm * search.coarseScale);
     const double scale = coarse.card.pxPerMm / params.card.pxPerMm;
     if (params.shape.erodePx > 0) coarse.shape.erodePx = std::max(1, static_cast<int>(std::lround(params.shape.erodePx * scale)));
+    coarse.refinement.byModelDepth = false;  // a fifth start for a ranking only: the survivors get it at full resolution
 
     // One projection per turn, shared by every light, k, mode and κ of that turn.
     const auto projectTurns = [&](const std::vector<int>& which, const CardSpec& card) {

@@ -22,15 +22,18 @@ struct Model {
     /// the count cannot slip back (docs/results.md; the target is 4).
     std::size_t minLayers = 1;
     std::string options{};  ///< More options of `generate`.
+    /// Depth agreement the card keeps at least (the target is 0.5; -1: no bound).
+    double minAgreement = -1;
 };
 
 std::vector<Model> models()
 {
-    return {{"bunny", sampleModel(), "+y,+z", 4},
-            {"cow", cgalMesh("cow.off"), "+y,+z", 4},
-            {"elephant", cgalMesh("elephant.off"), "+y,+z", 4},
-            {"dino", cgalMesh("dino.off"), "+y,+x", 4},
-            {"pig", cgalMesh("pig.off"), "+y,+z", 4},
+    return {{"bunny", sampleModel(), "+y,+z", 4, "", 0.5},
+            {"cow", cgalMesh("cow.off"), "+y,+z", 4, "", 0.5},
+            {"elephant", cgalMesh("elephant.off"), "+y,+z", 4, "", 0.5},
+            {"dino", cgalMesh("dino.off"), "+y,+x", 4, "", 0.5},
+            // A face seen from the front: one dome of 95 % of the view (docs/results.md), under the target.
+            {"pig", cgalMesh("pig.off"), "+y,+z", 4, "", 0.35},
             // Animals the refinement was not tuned for, which once ended with exit 3 (a piece of one
             // pixel that no fold held): the piece is cut off now (docs/results.md).
             {"bull", cgalMesh("bull.off"), "+y,+x", 7},
@@ -93,6 +96,7 @@ TEST_P(Generate, WritesARigidCardThatTheCheckerAccepts)
     EXPECT_GE(large, m.minLayers) << "layers of at least 1 % of the front view";
     const double agreement = json.at("depth_agreement").get<double>();
     EXPECT_TRUE(agreement >= -1 && agreement <= 1) << agreement;
+    EXPECT_GE(agreement, m.minAgreement) << "the card's depths against the model's";
     EXPECT_GE(json.at("silhouette_iou").get<double>(), 0.85) << "the issue's target";
     for (const fs::path& p : {dir / "card.pdf", dir / "card.dxf", dir / "card.png"}) EXPECT_GT(fs::file_size(p), 100u) << p;
 }

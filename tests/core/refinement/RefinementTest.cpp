@@ -96,6 +96,29 @@ TEST(Refinement, ALayerBeyondTheReachIsNotReRankedAndStandsOnASupportStrip)
     EXPECT_TRUE(holdOf(r, 1).rigid);
 }
 
+TEST(Refinement, TheModelsDepthJudgesTheStartsAndLeavesAHeldCardAsItWas)
+{
+    // The pile of the previous case with the model's distance per pixel: B in front of A, as the
+    // card has them. Nothing needs a merge, so the card is the one made without the model's depth,
+    // and its depth agreement is what the pipeline measures of it.
+    const LayerSet set = pile(30, 40);
+    FloatMap distance(set.labels.width, set.labels.height, 0.0f);
+    Mask coverage(set.labels.width, set.labels.height, 0);
+    for (std::size_t i = 0; i < set.labels.pixels.size(); ++i) {
+        if (set.labels.pixels[i] <= 0) continue;
+        coverage.pixels[i] = 1;
+        distance.pixels[i] = set.labels.pixels[i] == 1 ? 30.0f : 40.0f;
+    }
+    const RefinementResult without = refine(set, LayerParams{}, LayoutParams{}, RefinementParams{});
+    const RefinementResult with = refine(set, LayerParams{}, LayoutParams{}, RefinementParams{}, {}, nullptr,
+                                         ModelDepth{&distance, &coverage});
+    ASSERT_TRUE(with.stability.rigid) << with.failure << "\n" << allLines(with);
+    ASSERT_EQ(with.layout.layers.layers.size(), without.layout.layers.layers.size()) << allLines(with);
+    EXPECT_EQ(with.layout.front.pixels, without.layout.front.pixels);
+    EXPECT_EQ(holdOf(with, 2).kind, holdOf(without, 2).kind);
+    EXPECT_GT(depthAgreementOf(with.layout, distance, coverage), 0.5) << "B in front where the model is nearer";
+}
+
 TEST(Refinement, AWiderReachLetsTheSamePileStandOnAShelf)
 {
     RefinementParams wide;

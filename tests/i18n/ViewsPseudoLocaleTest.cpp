@@ -11,6 +11,8 @@
 #include "document/PipelineRunner.h"
 #include "window/MainWindow.h"
 
+#include <algorithm>
+
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -81,7 +83,11 @@ private slots:
         view.setCard(card);
         view.show();
         QVERIFY(QTest::qWaitForWindowExposed(&view));
-        QVERIFY(!view.toolTipAt(0, 1).isNull());
+        // A point of the frontmost layer's sheet patch (GEOMETRY.md, v = y − d), which no layer claims before it.
+        const auto front = std::max_element(card.layout.layers.layers.begin(), card.layout.layers.layers.end(),
+                                            [](const auto& a, const auto& b) { return a.distanceMm < b.distanceMm; });
+        QVERIFY(front != card.layout.layers.layers.end());
+        QVERIFY(!view.toolTipAt(front->anchorMm.x, front->anchorMm.y - front->distanceMm).isNull());
         const QStringList bad = unmarkedTexts(&view);
         QVERIFY2(bad.isEmpty(), listed(bad).constData());
     }

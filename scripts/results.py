@@ -221,6 +221,7 @@ doc += ["## Vertical connections (§5.3)", "",
         "because its near-vertical border is shorter than the connection needs: the connecting part must",
         "be |D| high (the depth step between the two layers, 30 px for one κ at 5 px/mm) plus the ensuring",
         "part below it (|D|/2) and one row of eroding part, and the borders between layers here run 4–51 px.",
+        "", *['The thesis does not give the ensuring part\'s height (§5.3: "eliminate the bottom side of the', 'connecting segment to ensure that the space of source layer is under the connection"); |D|/2 is this', "project's choice. Tried with 1 mm instead (5 px; a build by hand, not kept): still no vertical", "connection on any of the five models (bunny: 9 of its 10 candidates still too short, the tenth's sheet", "area taken), the other four cards the same in layers, connections, IoU and depth agreement, and the dino's card changed to", '8 layers with a depth agreement of −0.15 (from 4 and 0.52). So the borders are short because |D|', 'itself, one κ step of 6 mm, is 30 px: a side connection must be as tall as the depth it bridges, and', "an animal's borders between layers of different depth are rarely that long and near vertical."],
         "", "| model | placed | why the others were not (count) |", "|---|---|---|", *vertical_rows, ""]
 if other_rows:
     doc += ["## Animals the method was not tuned for", "",
@@ -234,7 +235,11 @@ if other_rows:
             "a grazing angle kept its pixel steps near the fold (its fitted curve had crossed the fold",
             "line, so two folds disagreed on a face's position).", "",
             "| model | orientation | CLI | layers | layers ≥ 1 % | distances | IoU | depth agreement | checker |",
-            "|---|---|---|---|---|---|---|---|---|", *other_rows, ""]
+            "|---|---|---|---|---|---|---|---|---|", *other_rows, "", "With the refinement's fifth start (22 December 2026, commit 1441f8f) five of these cards changed: camel `+y,+x` 3 → 4 layers of at least 1 % (depth agreement 0.32 → 0.42), diplodocus `+y,+z` 2 → 3 (0.66 → 0.35, IoU 0.971 → 0.867), armadillo `+y,+z` 5 → 6 (0.61 → 0.69), lion `+y,+z` 3 as before (0.71 → 0.78), bear `+y,+x` and camel `+y,+z` 2 as before with a lower IoU (0.964 → 0.882, 0.931 → 0.887) and a higher agreement (0.30 → 0.34, 0.16 → 0.25); armadillo `+y,+x` the same but its IoU 0.859 → 0.852. No card lost a layer of at least 1 %.", ""]
+# The card sizes and resolutions were measured by hand (22 December 2026); that section stays as it was.
+kept_sizes = re.search(r"^## Other card sizes and resolutions\n.*?(?=^## )", previous, re.S | re.M)
+if kept_sizes:
+    doc += [kept_sizes.group(0).rstrip("\n"), ""]
 doc += ["## Depth bands and measured depth", "",
         "A smooth body that no shading or depth edge closes is one segment however deep it is: the cow's",
         "side is one segment holding 97 % of the silhouette. `--depth-band MM` cuts every segment whose",

@@ -1182,6 +1182,7 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
 bool CardMerit::operator<(const CardMerit& o) const
 {
     if (rigid != o.rigid) return !rigid;
+    if (stands != o.stands) return !stands;
     if (chosen != o.chosen) return chosen < o.chosen;
     if (layers != o.layers) return layers < o.layers;
     if (distances != o.distances) return distances < o.distances;
@@ -1195,7 +1196,8 @@ CardMerit meritOf(const SheetLayout& layout, const StabilityReport& stability, c
                   const std::vector<LayerHold>& holds, const Mask& silhouette)
 {
     CardMerit s;
-    s.rigid = failure.empty() && stability.rigid && silhouetteIoU(layout, silhouette) >= kFaithfulIoU;
+    s.stands = failure.empty() && stability.rigid;
+    s.rigid = s.stands && silhouetteIoU(layout, silhouette) >= kFaithfulIoU;
     long total = 0;
     for (const Layer& l : layout.layers.layers) total += l.pixelCount;
     std::set<double> distances;

@@ -114,6 +114,7 @@ inline constexpr double kFaithfulIoU = 0.85;
 /// measured it), the least hidden area and the least depth error.
 struct CardMerit {
     bool rigid = false;  ///< Rigid, and its front view still the model's (IoU ≥ kFaithfulIoU).
+    bool stands = false; ///< Rigid with no failure, whatever its IoU: a card that stands beats one that does not.
     int chosen = 0;      ///< Layers held as the user chose: a choice outranks every other merit.
     int layers = 0, distances = 0;
     double agreement = 0;

@@ -37,7 +37,7 @@ std::vector<Model> models()
             // Animals the refinement was not tuned for, which once ended with exit 3 (a piece of one
             // pixel that no fold held): the piece is cut off now (docs/results.md).
             {"bull", cgalMesh("bull.off"), "+y,+x", 7},
-            {"diplodocus", cgalMesh("diplodocus.off"), "+y,+z", 2},
+            {"diplodocus", cgalMesh("diplodocus.off"), "+y,+z", 3},
             // Exit 3 once: every layer rigid, but a connection and a loose piece of backdrop flapped.
             {"elk", cgalMesh("elk.off"), "+y,+z", 4},
             // An invalid SVG once: a cut met the central fold at a grazing angle and its fitted

@@ -411,3 +411,22 @@ TEST(DepthAgreement, FollowsTheModelsOrderAndItsReverse)
     EXPECT_NEAR(depthAgreement(layout, maps), std::sqrt(3.0) / 2, 0.01);
     EXPECT_EQ(depthAgreement(SheetLayout{}, maps), 0.0);
 }
+
+TEST(Refinement, ACardThatStandsBeatsOneThatFallsApartWhenNeitherReadsAsTheModel)
+{
+    // Neither is faithful (IoU under kFaithfulIoU): the one whose linkage holds, with no failure,
+    // wins over one with more layers that a loose piece still moves.
+    CardMerit fallsApart;
+    fallsApart.layers = 5;
+    fallsApart.distances = 5;
+    CardMerit stands;
+    stands.stands = true;
+    stands.layers = 3;
+    stands.distances = 3;
+    EXPECT_TRUE(fallsApart < stands);
+    EXPECT_FALSE(stands < fallsApart);
+    CardMerit faithful;
+    faithful.rigid = faithful.stands = true;
+    faithful.layers = 1;
+    EXPECT_TRUE(stands < faithful) << "a faithful rigid card still comes first";
+}

@@ -1038,13 +1038,14 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         if (!u.lifted && !u.liftTried && restingLayer(layers, unstable) != 0)
             u.repairs.push_back("re-ranking: its measured depth lies more than --rerank-steps behind the layer it rests on");
         u.liftTried = true;
-        // Repair 5: cut off the unheld pieces of a layer whose other pieces stand.
-        if (cutUnheldPieces(result, layers, layerParams, unstable, targetOf(unstable) == 0, result.log)) {
+        // Repair 5: cut off the unheld pieces of a layer whose other pieces stand (the layers change
+        // only when it cuts, so the merge target found first stands otherwise).
+        const int into = targetOf(unstable);
+        if (cutUnheldPieces(result, layers, layerParams, unstable, into == 0, result.log)) {
             records.assign(layers.layers.size(), Record{});  // pieces cut, layers renumbered: start the records afresh
             best = Best{};
             continue;
         }
-        const int into = targetOf(unstable);
         if (into == 0 && cutUnheldEdits(result, unstable, result.log)) break;
         if (into == 0) {
             result.failure = describeLayer(layers, unstable) + " is not rigid and has no neighbouring layer to merge into: "

@@ -77,6 +77,7 @@ def fmt_depth(v):
 
 
 rows, before_rows, hold_sections, sections, vertical_rows = [], [], [], [], []
+vertical_placed = []  # (model, count) of the cards that keep a vertical connection
 for name, path, orient in models:
     r, rep, check = run(cli, path, orient, name, ["--png", str(images / f"{name}.png")])
     if rep is None:
@@ -99,6 +100,8 @@ for name, path, orient in models:
     for n in rep["notes"]:
         if n.startswith("vertical connection"):
             reasons[re.sub(r"\d+(\.\d+)?", "N", n.split(": ", 1)[1])] += 1
+    if s['vertical']:
+        vertical_placed.append((name, s['vertical']))
     vertical_rows.append(f"| {name} | {s['vertical']} | " + "; ".join(f"{k} ({v}×)" for k, v in reasons.most_common()) + " |")
 
 # Other animals.
@@ -201,6 +204,13 @@ doc = ["# Results on real meshes", "",
        "neighbour that keeps the card's depth agreement with the model highest, not into the layer it rests",
        "on) and keeps the rigid card with IoU ≥ 0.85 that has the most layers of at least 1 %, then the most",
        "distinct distances, the highest depth agreement, the least hidden area and the least depth error.",
+       "A layer merged while the layers around it still moved gets a second chance once that card stands:",
+       "each layer of at least 1 % it took in is split out of it again, those whose own depth would raise",
+       "the depth agreement most first (two tries in each of at most three passes), the loop runs again",
+       "from there in the measured order, and the new card is kept when it is better by the same measure",
+       "(the pig's snout stands on a support strip in front of its face only once the face stands). The",
+       "depth bands keep a *cap*, a band in front of every band around it of at least 5 % of the",
+       "silhouette, as a part of its own instead of rejoining it to the ring around it as before.",
        "Sheet pieces joined only through a neck narrower than 0.6 mm count as apart (a knife, and the",
        "SVG's fitted cuts, sever such a neck): with it the dino keeps 4 layers instead of 2 and the elk's",
        "`+y,+x` side 3 instead of 1, and a banded bunny the checker had found not rigid is now honest.", "",
@@ -217,7 +227,10 @@ if before_rows:
             "| model | layers at first | layers | layers ≥ 1 % | distances | IoU | depth agreement | ms |",
             "|---|---|---|---|---|---|---|---|", *before_rows, ""]
 doc += ["## Vertical connections (§5.3)", "",
-        "No vertical connection is placed on these models. Every candidate is refused before placement",
+        ("No vertical connection is placed on these models. Every candidate is refused before placement"
+         if not vertical_placed else
+         "Vertical connections kept: " + ", ".join(f"{n} {c}" for n, c in vertical_placed) + " (placed where the linkage"
+         " gains from them, and kept by the card that wins). Every other candidate is refused before placement"),
         "because its near-vertical border is shorter than the connection needs: the connecting part must",
         "be |D| high (the depth step between the two layers, 30 px for one κ at 5 px/mm) plus the ensuring",
         "part below it (|D|/2) and one row of eroding part, and the borders between layers here run 4–51 px.",
@@ -235,7 +248,7 @@ if other_rows:
             "a grazing angle kept its pixel steps near the fold (its fitted curve had crossed the fold",
             "line, so two folds disagreed on a face's position).", "",
             "| model | orientation | CLI | layers | layers ≥ 1 % | distances | IoU | depth agreement | checker |",
-            "|---|---|---|---|---|---|---|---|---|", *other_rows, "", "With the refinement's fifth start (22 December 2026, commit 1441f8f) five of these cards changed: camel `+y,+x` 3 → 4 layers of at least 1 % (depth agreement 0.32 → 0.42), diplodocus `+y,+z` 2 → 3 (0.66 → 0.35, IoU 0.971 → 0.867), armadillo `+y,+z` 5 → 6 (0.61 → 0.69), lion `+y,+z` 3 as before (0.71 → 0.78), bear `+y,+x` and camel `+y,+z` 2 as before with a lower IoU (0.964 → 0.882, 0.931 → 0.887) and a higher agreement (0.30 → 0.34, 0.16 → 0.25); armadillo `+y,+x` the same but its IoU 0.859 → 0.852. No card lost a layer of at least 1 %.", ""]
+            "|---|---|---|---|---|---|---|---|---|", *other_rows, "", "With the refinement's fifth start (22 December 2026, commit 1441f8f) five of these cards changed: camel `+y,+x` 3 → 4 layers of at least 1 % (depth agreement 0.32 → 0.42), diplodocus `+y,+z` 2 → 3 (0.66 → 0.35, IoU 0.971 → 0.867), armadillo `+y,+z` 5 → 6 (0.61 → 0.69), lion `+y,+z` 3 as before (0.71 → 0.78), bear `+y,+x` and camel `+y,+z` 2 as before with a lower IoU (0.964 → 0.882, 0.931 → 0.887) and a higher agreement (0.30 → 0.34, 0.16 → 0.25); armadillo `+y,+x` the same but its IoU 0.859 → 0.852. No card lost a layer of at least 1 %.", "", "With the depth bands' caps and the second chance for merged layers (22 December 2026, after commit 041d6d3) eleven of these cards changed: bear `+y,+z` 3 → 5 layers of at least 1 % (depth agreement 0.28 → 0.60, IoU 0.982 → 0.922), elk `+y,+x` 3 → 5 (0.72 → 0.64), bull `+y,+z` 4 → 5 (0.21 → 0.24, IoU 0.931 → 0.883), triceratops `+y,+x` 2 → 3 (0.50 → 0.53), bear `+y,+x` 2 as before (0.34 → 0.40), diplodocus `+y,+x` 3 as before (0.36 → 0.52, IoU 0.934 → 0.893), lion `+y,+x` 3 as before at 3 distances instead of 2 (0.54 → 0.50), lion `+y,+z` 3 as before (0.78 → 0.49); three lost a layer: **diplodocus `+y,+z` 3 → 2** (0.35 → 0.66, IoU 0.867 → 0.971: the card it had before the fifth start), **camel `+y,+x` 4 → 3** (0.42 → 0.62) and **armadillo `+y,+z` 6 → 5** (at 5 distances instead of 3, 0.69 → 0.61). All sixteen: 57 → 60 layers of at least 1 %, mean depth agreement 0.47 → 0.51.", ""]
 # The card sizes and resolutions were measured by hand (22 December 2026); that section stays as it was.
 kept_sizes = re.search(r"^## Other card sizes and resolutions\n.*?(?=^## )", previous, re.S | re.M)
 if kept_sizes:
@@ -252,7 +265,7 @@ doc += ["## Depth bands and measured depth", "",
         "| model | " + " | ".join(label for label, _ in band_configs) + " |",
         "|---|" + "---|" * len(band_configs), *band_rows, "",
         "Which cut keeps most layers rigid depends on the model, not on one band: the thesis' segments",
-        "suit the dino, 4–6 mm bands the bunny, 1 mm bands the cow, and a fixed band that helps one model",
+        "suit the dino and the elephant, 1 mm bands the bunny, 2 mm bands the cow and the pig, and a fixed band that helps one model",
         "flattens another. So the default (`--depth-band auto`, `pipeline/Stages.cpp`) makes the card of",
         "each cut in turn, the thesis' segments first, then 6, 4, 2 and 1 mm bands, and keeps the best by",
         "the refinement's own measure (rigid with IoU ≥ 0.85, then layers of at least 1 %, distinct",

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -513,6 +514,42 @@ void clearPixels(LayerSet& set, const std::vector<std::size_t>& indices, const L
         if (i < set.labels.pixels.size()) set.labels.pixels[i] = 0;
     normalize(set);
     quantizeDepths(set, params);
+}
+
+int splitLayer(LayerSet& set, int id, const std::vector<std::size_t>& indices, const Layer& like, const LayerParams& params)
+{
+    const int n = static_cast<int>(set.layers.size());
+    if (id < 1 || id > n) throw std::invalid_argument("splitLayer: layer id must be in 1.." + std::to_string(n));
+    const auto newId = static_cast<std::int32_t>(n + 1);
+    int moved = 0;
+    for (std::size_t i : indices)
+        if (i < set.labels.pixels.size() && set.labels.pixels[i] == id) {
+            set.labels.pixels[i] = newId;
+            ++moved;
+        }
+    Layer& from = layer(set, id);
+    if (moved == 0 || moved >= from.pixelCount) {  // nothing to split off, or all of it: leave the set as it was
+        for (std::int32_t& l : set.labels.pixels)
+            if (l == newId) l = id;
+        return 0;
+    }
+    // Eq. 4.3 over what is left: the union's pixel-weighted mean less the part split off.
+    const double left = static_cast<double>(from.pixelCount - moved);
+    from.meanDepth = (from.meanDepth * from.pixelCount - like.meanDepth * moved) / left;
+    from.measuredMm = (from.measuredMm * from.pixelCount - like.measuredMm * moved) / left;
+    std::vector<int> rest;
+    std::set_difference(from.segments.begin(), from.segments.end(), like.segments.begin(), like.segments.end(),
+                        std::back_inserter(rest));
+    from.segments = rest;
+    Layer part;
+    part.id = newId;
+    part.meanDepth = like.meanDepth;
+    part.measuredMm = like.measuredMm;
+    part.segments = like.segments;
+    set.layers.push_back(std::move(part));
+    normalize(set);
+    quantizeDepths(set, params);
+    return moved;
 }
 
 void removeLayer(LayerSet& set, int id, const LayerParams& params)

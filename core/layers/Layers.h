@@ -160,6 +160,11 @@ void mergeOrphans(LayerSet& set, const LayerParams& params);
 /// Takes the front-view pixels at `indices` (into labels.pixels) off the card, renumbers, requantizes.
 void clearPixels(LayerSet& set, const std::vector<std::size_t>& indices, const LayerParams& params);
 
+/// Gives the pixels of layer `id` at `indices` (into labels.pixels) back to a layer of their own with
+/// `like`'s depths and segments (a layer a merge took in, split out again), taking them out of `id`'s
+/// mean depths and segments; requantizes. Returns the pixels moved (0: nothing changed).
+int splitLayer(LayerSet& set, int id, const std::vector<std::size_t>& indices, const Layer& like, const LayerParams& params);
+
 /// Removes layer `id`'s pixels from the card (they become background) and renumbers the rest.
 void removeLayer(LayerSet& set, int id, const LayerParams& params);
 

@@ -227,6 +227,19 @@ public:
         return sums;
     }
 
+    /// The count and sums of model ranks over the front-view pixels at `indices`.
+    Sums sumsOver(const std::vector<std::size_t>& indices) const
+    {
+        Sums s;
+        for (std::size_t i : indices)
+            if (i < rank_.size() && rank_[i] >= 0) {
+                s.n += 1;
+                s.a += rank_[i];
+                s.aa += static_cast<double>(rank_[i]) * rank_[i];
+            }
+        return s;
+    }
+
     /// ρ of the layers' pixels with each layer at `value[id]` (ties share their mean rank).
     static double agreement(const std::vector<Sums>& sums, const std::vector<double>& value)
     {
@@ -1105,6 +1118,107 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
     return result;
 }
 
+/// A layer merged while the layers around it still moved may stand once the card around it is
+/// rigid (a snout in front of a face needs the face on the ground before a strip can pass in
+/// front of it): each layer of at least 1 % that the finished card took in is split out of it
+/// again, those whose own depth would raise the depth agreement most first, and the loop is run
+/// again from there; the new card is kept when it is better by CardMerit.
+void reviveMerged(RefinementResult& result, CardMerit& merit, const LayerSet& initial, const LayerParams& layerParams,
+                  const LayoutParams& layoutParams, const RefinementParams& params, const std::function<bool()>& cancelled,
+                  RoundMemo& memo, const DepthRanks& ranks, const ModelDepth& model, const Mask& silhouette)
+{
+    constexpr int kRevivals = 3, kTriesPerPass = 2;  // each try is a run of the loop: a bound on their cost
+    constexpr double kMinGain = 0.02;                 // a revival must be worth a rerun of the loop
+    std::set<std::vector<int>> tried;
+    const long minPixels = std::max<long>(1, static_cast<long>(std::count_if(silhouette.pixels.begin(), silhouette.pixels.end(),
+                                                                              [](std::uint8_t v) { return v != 0; }))
+                                                 / 100);
+    for (int pass = 0; pass < kRevivals; ++pass) {
+        const LayerSet& card = result.layout.layers;
+        if (card.labels.pixels.size() != initial.labels.pixels.size()) return;
+        // Each initial layer's pixels, and the card's layer that holds most of them.
+        std::vector<std::vector<std::size_t>> pixelsOf(initial.layers.size() + 1);
+        for (std::size_t i = 0; i < initial.labels.pixels.size(); ++i)
+            if (initial.labels.pixels[i] > 0) pixelsOf[static_cast<std::size_t>(initial.labels.pixels[i])].push_back(i);
+        const std::vector<DepthRanks::Sums> sums = ranks.sumsOf(card);
+        std::vector<double> value(card.layers.size() + 2, 0);
+        for (const Layer& l : card.layers) value[static_cast<std::size_t>(l.id)] = l.distanceMm;
+        const double base = DepthRanks::agreement(sums, value);
+        struct Candidate {
+            double gain;
+            int into, from;
+            std::vector<std::size_t> pixels;
+        };
+        std::vector<Candidate> candidates;
+        for (const Layer& l : initial.layers) {
+            if (l.pixelCount < minPixels || tried.count(l.segments)) continue;
+            std::map<int, std::vector<std::size_t>> byCard;
+            for (std::size_t i : pixelsOf[static_cast<std::size_t>(l.id)])
+                if (card.labels.pixels[i] > 0) byCard[card.labels.pixels[i]].push_back(i);
+            auto most = std::max_element(byCard.begin(), byCard.end(),
+                                         [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
+            if (most == byCard.end() || static_cast<long>(most->second.size()) < minPixels) continue;
+            const Layer& into = card.layers[static_cast<std::size_t>(most->first - 1)];
+            if (into.segments == l.segments || into.pixelCount <= static_cast<int>(most->second.size())) continue;
+            // Its depth half a step in front of or behind the layer that took it in, as a requantization would.
+            std::vector<DepthRanks::Sums> split = sums;
+            split.push_back(ranks.sumsOver(most->second));
+            DepthRanks::Sums& rest = split[static_cast<std::size_t>(into.id)];
+            rest.n -= split.back().n;
+            rest.a -= split.back().a;
+            rest.aa -= split.back().aa;
+            value.back() = into.distanceMm + (l.measuredMm > into.measuredMm ? 0.5 : -0.5) * card.kappaMm;
+            const double gain = DepthRanks::agreement(split, value) - base;
+            if (gain > kMinGain) candidates.push_back({gain, into.id, l.id, std::move(most->second)});
+        }
+        std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.gain > b.gain; });
+        // The pass's tries run side by side (the starts' threads are done); the best card of them wins.
+        struct Try {
+            std::string name, into;
+            RefinementResult result;
+            CardMerit merit;
+        };
+        const auto attempt = [&](const Candidate& c) {
+            const Layer& like = initial.layers[static_cast<std::size_t>(c.from - 1)];
+            Try t{describeLayer(initial, like.id), describeLayer(card, c.into), {}, {}};
+            LayerSet set = card;
+            if (splitLayer(set, c.into, c.pixels, like, layerParams) == 0) return t;
+            std::atomic<int> none{0};
+            t.result = runLoop(std::move(set), layerParams, layoutParams, params, cancelled, Start::Measured, none, memo, &ranks);
+            t.merit = meritOf(t.result.layout, t.result.stability, t.result.failure, t.result.holds, silhouette);
+            if (t.merit.rigid) t.merit.agreement = depthAgreementOf(t.result.layout, *model.distanceMm, *model.coverage);
+            return t;
+        };
+        const std::size_t n = std::min(candidates.size(), static_cast<std::size_t>(kTriesPerPass));
+        for (std::size_t c = 0; c < n; ++c) tried.insert(initial.layers[static_cast<std::size_t>(candidates[c].from - 1)].segments);
+        std::vector<std::future<Try>> later;
+        for (std::size_t c = 1; c < n; ++c) later.push_back(std::async(std::launch::async, attempt, std::cref(candidates[c])));
+        std::vector<Try> tries;
+        if (n > 0) tries.push_back(attempt(candidates[0]));
+        for (auto& f : later) tries.push_back(f.get());
+        Try* best = nullptr;
+        for (Try& t : tries) {
+            if (t.result.cancelled) return;
+            if (merit < t.merit && (!best || best->merit < t.merit)) best = &t;  // ties keep the likelier try
+        }
+        const bool better = best != nullptr;
+        if (better) {
+            std::vector<std::string> log = std::move(result.log);
+            char rho[64];
+            std::snprintf(rho, sizeof rho, "%.2f → %.2f", merit.agreement, best->merit.agreement);
+            log.push_back("split " + best->name + " out of " + best->into + " again once the card stood (depth agreement "
+                          + rho + "), and refined from there:");
+            for (std::string& line : best->result.log) log.push_back("  " + line);
+            best->result.log = std::move(log);
+            best->result.initialStability = std::move(result.initialStability);
+            best->result.sharedRounds = result.sharedRounds;
+            result = std::move(best->result);
+            merit = best->merit;
+        }
+        if (!better) return;
+    }
+}
+
 } // namespace
 
 RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
@@ -1174,6 +1288,8 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
         if (runs[best].second < runs[i].second) best = i;  // ties keep the earlier start
     }
     RefinementResult result = std::move(runs[best].first);
+    if (ranks && runs[best].second.rigid && !(cancelled && cancelled()))
+        reviveMerged(result, runs[best].second, layers, layerParams, layoutParams, params, cancelled, memo, *ranks, model, silhouette);
     result.initialStability.linkage.modes.clear();
     result.sharedRounds = memo.shared();
     result.log.insert(result.log.begin(), log.begin(), log.end());

@@ -238,10 +238,12 @@ int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, floa
     };
     std::int32_t next = 0;
     std::vector<std::int32_t> stack;
+    std::vector<std::int64_t> bandOf(1, 0);  // per piece, its key: the band it was cut from
     for (std::size_t start = 0; start < segments.pixels.size(); ++start) {
         if (segments.pixels[start] <= 0 || pieces.pixels[start] != 0) continue;
         const std::int64_t k = key(start);
         pieces.pixels[start] = ++next;
+        bandOf.push_back(k);
         stack.assign(1, static_cast<std::int32_t>(start));
         while (!stack.empty()) {
             const std::int32_t i = stack.back();
@@ -260,7 +262,8 @@ int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, floa
     // A band piece too small to be a layer of its own (1 % of the silhouette), thinner than a band
     // (a rim where the surface turns more than 45° from the view), or a ring around a neighbouring
     // band, rejoins the neighbouring band with the longest shared border: bands are to keep parts at
-    // their depths (a head behind a body), not to add slivers or contour rings that need strips.
+    // their depths (a head behind a body, a snout in front of a face), not to add slivers or contour
+    // rings that need strips.
     std::vector<float> radius(static_cast<std::size_t>(next) + 1, 0.0f);
     {
         const InteriorDistance dist = labelInteriorDistance(pieces);
@@ -317,6 +320,7 @@ int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, floa
         adjacent[static_cast<std::size_t>(pair.second)][pair.first] += n;
     }
     const long minPiece = std::max(1L, silhouette / 100);
+    const long minCap = std::max(1L, silhouette / 20);
     std::vector<std::int32_t> order(static_cast<std::size_t>(next));
     std::iota(order.begin(), order.end(), 1);
     std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
@@ -334,7 +338,11 @@ int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, floa
                 shared = n;
             }
         if (best == 0) continue;
-        const bool ring = shared > maxShare * perimeter[static_cast<std::size_t>(r)];
+        // A cap, in front of every band around it and big enough to read as a part (a snout, a
+        // cheek), is a part of its own, not a ring: a strip can hold it once its neighbours stand.
+        bool cap = size[static_cast<std::size_t>(r)] >= minCap;
+        for (const auto& [q, n] : around) cap = cap && bandOf[static_cast<std::size_t>(q)] < bandOf[static_cast<std::size_t>(r)];
+        const bool ring = !cap && shared > maxShare * perimeter[static_cast<std::size_t>(r)];
         if (!ring && size[static_cast<std::size_t>(r)] >= minPiece && radius[static_cast<std::size_t>(r)] >= minRadius) continue;
         perimeter[static_cast<std::size_t>(best)] += perimeter[static_cast<std::size_t>(r)] - 2 * shared;
         root[static_cast<std::size_t>(r)] = best;

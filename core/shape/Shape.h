@@ -84,7 +84,8 @@ int erodeAndGrow(const LabelMap& pieces, const Mask& coverage, int radiusPx, Lab
 /// Cuts each segment whose depths (5th to 95th percentile) span more than `bandMm` into its
 /// connected parts within bands of `bandMm`, counted from the farthest point. A piece under 1 % of
 /// the silhouette, thinner than half a band, or a ring (more than 45 % of its outline on one
-/// neighbouring band) rejoins that neighbour. Returns the piece count.
+/// neighbouring band) rejoins that neighbour; a cap (in front of every band around it) of at least
+/// 5 % of the silhouette is no ring. Returns the piece count.
 int splitByDepthBands(const LabelMap& segments, const FloatMap& distanceMm, float farthestMm, double bandMm,
                       double pxPerMm, LabelMap& pieces);
 /// Merges the segments under each group's points; relabels 1..N. Notes say what could not be done.

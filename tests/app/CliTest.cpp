@@ -380,17 +380,26 @@ TEST(CliLayerEdits, HoldLayerBuildsAChosenStripOrSaysWhyNot)
     EXPECT_NE(readFile(dir / "chosen.svg"), readFile(dir / "plain.svg")) << "the choice changed the card";
 
     // A strip that would pass behind a layer in front cannot be built: the output says so, and
-    // the card is the program's own. The bunny's head stands behind its body on the body's shelf.
+    // the card is the program's own. The bunny's ears stand behind its head on the head's shelf,
+    // with the head below them; a shelf layer with a column below it gets the strip instead.
     const Generated coarse = generateBunny("hold-plain", "");
     ASSERT_EQ(coarse.run.exitCode, 0) << coarse.run.output;
-    const nlohmann::json* shelf = nullptr;
-    for (const auto& l : coarse.report.at("layers"))
-        if (l.at("held_by").at("kind") == "shelf") shelf = &l;
-    ASSERT_NE(shelf, nullptr) << coarse.run.output;
-    const Generated refused = generateBunny("hold-refused", "--hold-layer " + point(*shelf) + ":strip");
-    ASSERT_EQ(refused.run.exitCode, 0) << refused.run.output;
-    EXPECT_TRUE(contains(refused.run.output, "could not be built")) << refused.run.output;
-    EXPECT_EQ(refused.report.at("layers").size(), coarse.report.at("layers").size()) << refused.run.output;
+    bool refusedOne = false;
+    int shelves = 0;
+    for (const auto& l : coarse.report.at("layers")) {
+        if (l.at("held_by").at("kind") != "shelf") continue;
+        ++shelves;
+        const Generated r = generateBunny("hold-refused", "--hold-layer " + point(l) + ":strip");
+        ASSERT_EQ(r.run.exitCode, 0) << r.run.output;
+        if (contains(r.run.output, "could not be built")) {
+            refusedOne = true;
+            EXPECT_EQ(r.report.at("layers").size(), coarse.report.at("layers").size()) << r.run.output;
+        } else {
+            EXPECT_TRUE(contains(r.run.output, "a strip you chose")) << r.run.output;
+        }
+    }
+    ASSERT_GT(shelves, 0) << coarse.run.output;
+    EXPECT_TRUE(refusedOne) << "every shelf layer of the bunny had a column for a strip:\n" << coarse.run.output;
 }
 
 TEST(CliLayerEdits, DeleteAndRemoveLeaveOneLayerFewer)

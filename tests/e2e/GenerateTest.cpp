@@ -32,12 +32,15 @@ std::vector<Model> models()
             {"cow", cgalMesh("cow.off"), "+y,+z", 4, "", 0.5},
             {"elephant", cgalMesh("elephant.off"), "+y,+z", 4, "", 0.5},
             {"dino", cgalMesh("dino.off"), "+y,+x", 4, "", 0.5},
-            // A face seen from the front: one dome of 95 % of the view (docs/results.md), under the target.
-            {"pig", cgalMesh("pig.off"), "+y,+z", 4, "", 0.35},
+            // A face seen from the front: one dome of 95 % of the view until its snout (a cap of the
+            // depth bands) was split out of it again once the face stood (docs/results.md).
+            {"pig", cgalMesh("pig.off"), "+y,+z", 5, "", 0.5},
             // Animals the refinement was not tuned for, which once ended with exit 3 (a piece of one
             // pixel that no fold held): the piece is cut off now (docs/results.md).
             {"bull", cgalMesh("bull.off"), "+y,+x", 7},
-            {"diplodocus", cgalMesh("diplodocus.off"), "+y,+z", 3},
+            // 3 layers with the fifth start's 1 mm card (depth agreement 0.35), 2 since the depth bands
+            // keep caps (0.66, IoU 0.97): one of three animals that lost a layer then (docs/results.md).
+            {"diplodocus", cgalMesh("diplodocus.off"), "+y,+z", 2},
             // Exit 3 once: every layer rigid, but a connection and a loose piece of backdrop flapped.
             {"elk", cgalMesh("elk.off"), "+y,+z", 4},
             // An invalid SVG once: a cut met the central fold at a grazing angle and its fitted

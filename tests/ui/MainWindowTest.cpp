@@ -315,13 +315,13 @@ private slots:
     {
         LayerGraphView* graph = window->layerGraphView();
         LayerGraphModel* model = graph->model();
-        int node = 0;  // a layer off the ground, which a strip could stand on it
+        int node = 0;  // a layer off the ground, with a column below it for a strip to stand it on
         for (const LayerGraphModel::Node& n : model->nodes())
-            if (model->isLayer(n.id) && model->holdByStrip(n.id)) {
+            if (model->isLayer(n.id) && model->holdByStrip(n.id) && (!graph->hasForecast(n.id) || graph->holdForecast(n.id).stripFits)) {
                 node = n.id;
                 break;
             }
-        QVERIFY2(node, "every layer of the bunny touches the ground");
+        QVERIFY2(node, "every layer of the bunny touches the ground or has no column below it");
         const auto joined = [](const std::vector<std::string>& lines) {
             std::string s;
             for (const std::string& l : lines) s += l + "\n";

@@ -480,6 +480,36 @@ TEST(MergeLayers, RelabelsAndRequantizes)
     EXPECT_THROW(mergeLayers(set, 1, 3, rankParams()), std::invalid_argument);
 }
 
+TEST(SplitLayer, AMergedLayerSplitOutAgainGetsBackItsPixelsDepthsAndRank)
+{
+    const LayerSet original = buildLayers(staircase().result(), smallCard(), rankParams(6));
+    LayerSet set = original;
+    mergeLayers(set, 1, 2, rankParams(6));  // A (on the ground) joins B
+    std::vector<std::size_t> pixelsOfA;
+    for (std::size_t i = 0; i < original.labels.pixels.size(); ++i)
+        if (original.labels.pixels[i] == 1) pixelsOfA.push_back(i);
+    const Layer& a = original.layers[0];
+    ASSERT_EQ(splitLayer(set, 1, pixelsOfA, a, rankParams(6)), a.pixelCount);
+    ASSERT_EQ(set.layers.size(), 3u);
+    // Each layer is found where it was before the merge, with what it had then.
+    const int rowOf[] = {0, 19, 10, 3};  // a row of A, B and C (ids 1, 2, 3)
+    for (const Layer& before : original.layers) {
+        const int id = set.labels.at(0, rowOf[before.id]);
+        ASSERT_GT(id, 0);
+        const Layer& after = set.layers[static_cast<std::size_t>(id - 1)];
+        EXPECT_EQ(after.pixelCount, before.pixelCount) << before.id;
+        EXPECT_NEAR(after.meanDepth, before.meanDepth, 1e-9) << before.id;
+        EXPECT_EQ(after.segments, before.segments) << before.id;
+        EXPECT_EQ(after.rank, before.rank) << before.id;
+        EXPECT_EQ(after.touchesGround, before.touchesGround) << before.id;
+    }
+    // Nothing of the layer, or all of it, to split off: the set is left as it was.
+    const LayerSet kept = set;
+    EXPECT_EQ(splitLayer(set, 1, {}, a, rankParams(6)), 0);
+    EXPECT_EQ(set.labels.pixels, kept.labels.pixels);
+    EXPECT_THROW(splitLayer(set, 4, pixelsOfA, a, rankParams(6)), std::invalid_argument);
+}
+
 TEST(LayerParams, KappaRange)
 {
     for (double bad : {0.49, 100.5, -1.0, std::numeric_limits<double>::quiet_NaN(),

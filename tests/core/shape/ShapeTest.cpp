@@ -296,11 +296,12 @@ TEST(Segments, ComponentWithoutSurvivorKeepsItsLargestPiece)
     EXPECT_EQ(segments.at(40, 11), segments.at(56, 11));  // The whole bar is one segment.
 }
 
-TEST(Segments, DepthBandsLeaveASmoothDomeWhole)
+TEST(Segments, DepthBandsKeepADomesCapButNotItsRings)
 {
     // A sphere lit from the viewer (k = 0 lights all of it): no edge inside, one segment, though its
     // surface spans 30 mm of depth. Its bands are rings, each around the one in front: no ring is a
-    // part of its own (it would stand only on strips), so the dome stays one segment.
+    // part of its own (it would stand only on strips), but the cap in front of them all is (a snout
+    // on a face), so the dome becomes the cap and the rest.
     const CardSpec card = cardWithView(160, 120);
     const ProjectionMaps maps = project(sceneInCardCoordinates(makeSphere({0, 60, 0}, 30)), card);
     ShapeParams params;
@@ -310,8 +311,15 @@ TEST(Segments, DepthBandsLeaveASmoothDomeWhole)
     ASSERT_EQ(plain.segmentInfo.size(), 1u);
     params.depthBandMm = 6;
     const ShapeResult banded = runShapeStage(maps, params);
-    EXPECT_EQ(banded.segmentInfo.size(), 1u);
+    ASSERT_EQ(banded.segmentInfo.size(), 2u);
     expectPartition(banded.segments, maps.coverage, static_cast<int>(banded.segmentInfo.size()));
+    const int cap = labelAt(banded.segments, card, {0, 60}), rim = labelAt(banded.segments, card, {0, 32});
+    const int side = labelAt(banded.segments, card, {-27, 60});
+    EXPECT_NE(cap, rim);
+    EXPECT_EQ(rim, side);  // the rings rejoined one another, all round
+    double capDepth = 0, rimDepth = 0;
+    for (const Segment& s : banded.segmentInfo) (s.label == cap ? capDepth : rimDepth) = s.meanDepth;
+    EXPECT_LT(capDepth, rimDepth);  // eq. 4.3: the cap is the shallower
 }
 
 namespace {
@@ -349,13 +357,21 @@ TEST(Segments, DepthBandsCutAPartAtItsOwnDepthButNotARing)
     EXPECT_EQ(splitByDepthBands(segments, distance, 0.0f, 6.0, 1.0, pieces), 2);
     EXPECT_NE(pieces.at(30, 30), pieces.at(75, 15));  // the head is a part of its own
 
-    // A frame around the body at 10 mm: a ring around it, more than 45 % of its outline on the body.
+    // A frame around the body at 10 mm, joining the head: the body has all of its outline on the
+    // frame, but it stands in front of everything around it, a cap and not a ring, so it stays.
     for (int y = 4; y < 56; ++y)
         for (int x = 0; x < 90; ++x)
             if (segments.at(x, y) == 0) {
                 segments.at(x, y) = 1;
                 distance.at(x, y) = 10.0f;
             }
+    EXPECT_EQ(splitByDepthBands(segments, distance, 0.0f, 6.0, 1.0, pieces), 2);
+    EXPECT_NE(pieces.at(30, 30), pieces.at(2, 30));
+    EXPECT_EQ(pieces.at(75, 15), pieces.at(2, 30));  // the head, at the frame's depth, is one with it
+    // The same frame in front of the body (at 50 mm): now the body is the hole of a ring, and rejoins it.
+    for (int y = 4; y < 56; ++y)
+        for (int x = 0; x < 90; ++x)
+            if (distance.at(x, y) == 10.0f) distance.at(x, y) = 50.0f;
     EXPECT_EQ(splitByDepthBands(segments, distance, 0.0f, 6.0, 1.0, pieces), 1);
 }
 

@@ -218,11 +218,7 @@ public:
         if (L.width != width_ || L.height != height_) return sums;
         for (std::size_t i = 0; i < L.pixels.size(); ++i) {
             const std::int32_t id = L.pixels[i];
-            if (id <= 0 || rank_[i] < 0 || static_cast<std::size_t>(id) >= sums.size()) continue;
-            Sums& s = sums[static_cast<std::size_t>(id)];
-            s.n += 1;
-            s.a += rank_[i];
-            s.aa += static_cast<double>(rank_[i]) * rank_[i];
+            if (id > 0 && static_cast<std::size_t>(id) < sums.size()) add(sums[static_cast<std::size_t>(id)], i);
         }
         return sums;
     }
@@ -232,11 +228,7 @@ public:
     {
         Sums s;
         for (std::size_t i : indices)
-            if (i < rank_.size() && rank_[i] >= 0) {
-                s.n += 1;
-                s.a += rank_[i];
-                s.aa += static_cast<double>(rank_[i]) * rank_[i];
-            }
+            if (i < rank_.size()) add(s, i);
         return s;
     }
 
@@ -271,6 +263,13 @@ public:
     }
 
 private:
+    void add(Sums& s, std::size_t i) const  // pixel i into s, where the model is seen
+    {
+        if (rank_[i] < 0) return;
+        s.n += 1;
+        s.a += rank_[i];
+        s.aa += static_cast<double>(rank_[i]) * rank_[i];
+    }
     std::vector<float> rank_;
     int width_ = 0, height_ = 0;
 };
@@ -1130,16 +1129,16 @@ void reviveMerged(RefinementResult& result, CardMerit& merit, const LayerSet& in
     constexpr int kRevivals = 3, kTriesPerPass = 2;  // each try is a run of the loop: a bound on their cost
     constexpr double kMinGain = 0.02;                 // a revival must be worth a rerun of the loop
     std::set<std::vector<int>> tried;
-    const long minPixels = std::max<long>(1, static_cast<long>(std::count_if(silhouette.pixels.begin(), silhouette.pixels.end(),
-                                                                              [](std::uint8_t v) { return v != 0; }))
-                                                 / 100);
+    long area = 0;
+    for (const Layer& l : initial.layers) area += l.pixelCount;
+    const long minPixels = std::max(1L, area / 100);
+    // Each initial layer's pixels; per pass, the card's layer that holds most of them.
+    std::vector<std::vector<std::size_t>> pixelsOf(initial.layers.size() + 1);
+    for (std::size_t i = 0; i < initial.labels.pixels.size(); ++i)
+        if (initial.labels.pixels[i] > 0) pixelsOf[static_cast<std::size_t>(initial.labels.pixels[i])].push_back(i);
     for (int pass = 0; pass < kRevivals; ++pass) {
         const LayerSet& card = result.layout.layers;
         if (card.labels.pixels.size() != initial.labels.pixels.size()) return;
-        // Each initial layer's pixels, and the card's layer that holds most of them.
-        std::vector<std::vector<std::size_t>> pixelsOf(initial.layers.size() + 1);
-        for (std::size_t i = 0; i < initial.labels.pixels.size(); ++i)
-            if (initial.labels.pixels[i] > 0) pixelsOf[static_cast<std::size_t>(initial.labels.pixels[i])].push_back(i);
         const std::vector<DepthRanks::Sums> sums = ranks.sumsOf(card);
         std::vector<double> value(card.layers.size() + 2, 0);
         for (const Layer& l : card.layers) value[static_cast<std::size_t>(l.id)] = l.distanceMm;

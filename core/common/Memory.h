@@ -4,8 +4,8 @@
 
 namespace origamic {
 
-/// Makes glibc keep large freed blocks for reuse instead of returning them to the system, in one heap
-/// for every thread, with transparent huge pages asked for on its first 384 MiB. Safe to call often;
+/// Makes glibc keep large freed blocks for reuse instead of returning them to the system, in two heaps
+/// that every thread shares, with transparent huge pages asked for on its first 384 MiB. Safe to call often;
 /// does its work once per process, and a program calls it before it starts threads. A no-op on
 /// other C libraries.
 void retainLargeAllocations();

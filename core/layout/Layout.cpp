@@ -507,11 +507,11 @@ int stripColumn(const SheetLayout& layout, int layer, const LayoutParams& params
 /// Paints the strip found by stripColumn (columns from x0, `need` rows up from the ground) into
 /// the front view as `layer` and rebuilds the sheet; connection widths are the caller's.
 void paintStrip(SheetLayout& layout, int layer, int x0, const std::vector<int>& need, const LayoutParams& params,
-                const std::function<void()>& beforeChange)
+                const BeforeStrip& beforeChange)
 {
-    if (beforeChange) beforeChange();
     LabelMap& f = layout.front;
     const int w = stripWidthPx(layout, params);
+    if (beforeChange) beforeChange({x0, x0 + w, &need});
     for (int x = x0; x < x0 + w; ++x)
         for (int y = f.height - need[static_cast<std::size_t>(x)]; y < f.height; ++y) f.at(x, y) = layer;
     rebuild(layout);
@@ -533,7 +533,7 @@ bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& p
 
 LayerBoxes frontBoxes(const SheetLayout& layout) { return labelBoxes(layout.front, layout.layers.layers.size()); }
 
-bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params, const std::function<void()>& beforeChange,
+bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params, const BeforeStrip& beforeChange,
                     const LayerBoxes* boxes)
 {
     params.validate();
@@ -549,7 +549,7 @@ bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params, 
 }
 
 int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex,
-                    const std::function<void()>& beforeChange, const LayerBoxes* boxes)
+                    const BeforeStrip& beforeChange, const LayerBoxes* boxes)
 {
     params.validate();
     std::vector<int> need;
@@ -567,7 +567,7 @@ int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, 
 }
 
 int addStripAt(SheetLayout& layout, int layer, const LayoutParams& params, double xMm, std::string& why,
-               const std::function<void()>& beforeChange)
+               const BeforeStrip& beforeChange)
 {
     params.validate();
     std::vector<int> need;

@@ -34,13 +34,21 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params);
 using LayerBoxes = std::vector<std::array<int, 4>>;
 LayerBoxes frontBoxes(const SheetLayout& layout);
 
+/// The front-view pixels a strip is about to paint: in each column x of [x0, x1), its bottom need[x] rows.
+struct StripArea {
+    int x0 = 0, x1 = 0;
+    const std::vector<int>* need = nullptr;
+};
+/// Called just before a strip paints the front view, for a caller's undo (only those pixels change).
+using BeforeStrip = std::function<void(const StripArea&)>;
+
 /// Stands floating layer `layer` on the ground: a strip of the layer (at its own distance), at
 /// least --min-connection wide, from its bottom straight down to the ground through empty front
 /// view, where the strip is shortest. A layer on the ground with a connection back to the backdrop
 /// is rigid (GEOMETRY.md). True when it changed the layout (rigidity is checked apart); connection
 /// widths are not updated (updateConnectionWidths).
 bool addGroundStrip(SheetLayout& layout, int layer, const LayoutParams& params,
-                    const std::function<void()>& beforeChange = {}, const LayerBoxes* boxes = nullptr);
+                    const BeforeStrip& beforeChange = {}, const LayerBoxes* boxes = nullptr);
 /// True when addGroundStrip would find room for the strip (it changes nothing).
 bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& params);
 
@@ -52,13 +60,13 @@ bool groundStripFits(const SheetLayout& layout, int layer, const LayoutParams& p
 /// (nothing changed).
 /// `beforeChange`, when given, is called just before the layout changes (for a caller's undo).
 int addSupportStrip(SheetLayout& layout, int layer, const LayoutParams& params, std::string& why, int splitIndex = -1,
-                    const std::function<void()>& beforeChange = {}, const LayerBoxes* boxes = nullptr);
+                    const BeforeStrip& beforeChange = {}, const LayerBoxes* boxes = nullptr);
 
 /// A strip the user chose (GEOMETRY.md's support strip): the column nearest card x `xMm` that can
 /// run from `layer` down to the ground, in front of deeper layers or through empty view; it may
 /// split a layer (the linkage judges). Returns the pixels hidden, or −1 with `why` (nothing changed).
 int addStripAt(SheetLayout& layout, int layer, const LayoutParams& params, double xMm, std::string& why,
-               const std::function<void()>& beforeChange = {});
+               const BeforeStrip& beforeChange = {});
 
 /// Sets each connection's widthMm to its narrowest run of columns on the sheet (§5.4 rule 1); the
 /// strips above leave that to their caller, which may try several before it keeps one.

@@ -15,7 +15,9 @@
 #include <mutex>
 #include <numeric>
 #include <optional>
+#include <semaphore>
 #include <set>
+#include <thread>
 #include <unordered_map>
 
 namespace origamic {
@@ -332,20 +334,30 @@ std::vector<std::string> notesOf(const SheetLayout& layout, int layer)
 }
 
 /// What a strip changes of a layout (its layer set stays), to undo a strip the linkage refused
-/// without copying the layers' label map each time.
+/// without copying the front view or the layers' label map each time.
 struct Snapshot {
-    LabelMap front, sheet;
+    std::vector<std::int32_t> strip;  // the front pixels the strip painted, as they were, column by column
+    int x0 = 0, x1 = 0;
+    std::vector<int> need;            // per column of [x0, x1): the bottom rows painted
+    LabelMap sheet;
     std::vector<Patch> patches;
     std::vector<Fold> folds;
     std::vector<Connection> connections;
     std::vector<std::string> notes;
 };
 
-/// Keeps what a strip is about to change. The sheet is swapped, not copied: rebuildSheet paints
-/// every pixel of it, so the strip's sheet is drawn into the snapshot's old buffer.
-void keepBeforeStrip(Snapshot& kept, SheetLayout& layout)
+/// Keeps what a strip is about to change: the pixels of `area` and the sheet's patches. The sheet is
+/// swapped, not copied: rebuildSheet paints every pixel of it, so the strip's sheet is drawn into the
+/// snapshot's old buffer.
+void keepBeforeStrip(Snapshot& kept, SheetLayout& layout, const StripArea& area)
 {
-    kept.front = layout.front;  // into the snapshot's own buffer: after the first strip no fresh pages
+    const LabelMap& f = layout.front;
+    kept.x0 = area.x0;
+    kept.x1 = area.x1;
+    kept.need.assign(area.need->begin() + area.x0, area.need->begin() + area.x1);
+    kept.strip.clear();
+    for (int x = area.x0; x < area.x1; ++x)
+        for (int y = f.height - kept.need[static_cast<std::size_t>(x - area.x0)]; y < f.height; ++y) kept.strip.push_back(f.at(x, y));
     std::swap(kept.sheet, layout.sheet);
     kept.patches = layout.patches;
     kept.folds = layout.folds;
@@ -356,7 +368,10 @@ void keepBeforeStrip(Snapshot& kept, SheetLayout& layout)
 /// Undoes a refused strip: `layout` gets back what keepBeforeStrip kept.
 void undoStrip(SheetLayout& layout, Snapshot& kept)
 {
-    layout.front = kept.front;
+    LabelMap& f = layout.front;
+    std::size_t i = 0;
+    for (int x = kept.x0; x < kept.x1; ++x)
+        for (int y = f.height - kept.need[static_cast<std::size_t>(x - kept.x0)]; y < f.height; ++y) f.at(x, y) = kept.strip[i++];
     std::swap(kept.sheet, layout.sheet);
     layout.patches = kept.patches;
     layout.folds = kept.folds;
@@ -410,7 +425,7 @@ void repairLayout(RefinementResult& result, std::vector<Record>& records, const 
             if (s.rigid) continue;
             const std::string name = "layer " + std::to_string(s.layer) + ": ";
             for (int attempt = 0; attempt < 1; ++attempt) {
-                const auto keep = [&] { keepBeforeStrip(before, layout); };  // only when a strip is about to be painted
+                const auto keep = [&](const StripArea& area) { keepBeforeStrip(before, layout, area); };  // only when a strip is about to be painted
                 std::string why;
                 const int hidden = kind == Strip::Empty
                                        ? (addGroundStrip(layout, s.layer, params, keep, &boxes) ? 0 : -1)
@@ -759,8 +774,9 @@ public:
 
     /// True, with the round's outcome filled in, when a round of these layers was kept. False: the
     /// caller makes the round and must keep() it, or release() it if it gives up.
+    /// A start that holds one of `slot`'s places gives it up while it waits.
     bool recall(const Key& key, const LayerSet& set, RefinementResult& result, std::vector<Record>& records,
-                StabilityReport& laidOut)
+                StabilityReport& laidOut, std::counting_semaphore<>* slot)
     {
         if (!enabled_) return false;
         const std::uint64_t hash = hashOf(key);
@@ -769,7 +785,13 @@ public:
         for (;;) {
             found = find(hash, key);
             if (found || !making(hash, key)) break;
+            if (slot) slot->release();
             made_.wait(lock);
+            if (slot) {  // the memo's lock is not held while a place is awaited: its holders may need it
+                lock.unlock();
+                slot->acquire();
+                lock.lock();
+            }
         }
         if (!found) {
             making_.emplace(hash, key);
@@ -893,9 +915,65 @@ private:
     const bool enabled_;
 };
 
+/// The rasters the refinement's starts may hold at once before they take turns.
+constexpr std::size_t kStartsBytes = std::size_t{256} << 20;
+
+/// A result whose front view, sheet and layer labels wait as runs (at 2048² they are 67 MB as
+/// pixels) while it waits to be compared or restored.
+struct PackedResult {
+    RefinementResult shell;  // the rasters' sizes without their pixels
+    LabelRuns front, sheet, labels;
+
+    /// Keeps a copy of `r`, which is left as it was.
+    void keep(RefinementResult& r)
+    {
+        SheetLayout& l = r.layout;
+        pack(l);
+        LabelMap f = std::move(l.front), s = std::move(l.sheet), b = std::move(l.layers.labels);
+        shell = r;
+        l.front = std::move(f);
+        l.sheet = std::move(s);
+        l.layers.labels = std::move(b);
+    }
+    /// Keeps `r` itself.
+    void park(RefinementResult&& r)
+    {
+        pack(r.layout);
+        shell = std::move(r);
+        for (LabelMap* m : {&shell.layout.front, &shell.layout.sheet, &shell.layout.layers.labels})
+            std::vector<std::int32_t>().swap(m->pixels);  // its width and height stay
+    }
+    void restore(RefinementResult& r) const
+    {
+        r = shell;
+        unpack(r.layout);
+    }
+    RefinementResult take()
+    {
+        RefinementResult r = std::move(shell);
+        unpack(r.layout);
+        return r;
+    }
+
+private:
+    void pack(const SheetLayout& l)
+    {
+        front = packRuns(l.front);
+        sheet = packRuns(l.sheet);
+        labels = packRuns(l.layers.labels);
+    }
+    void unpack(SheetLayout& l) const
+    {
+        unpackRuns(front, l.front);
+        unpackRuns(sheet, l.sheet);
+        unpackRuns(labels, l.layers.labels);
+    }
+};
+
 RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
                          const RefinementParams& params, const std::function<bool()>& cancelled, Start start,
-                         const std::atomic<int>& toBeat, RoundMemo& memo, const DepthRanks* ranks)
+                         const std::atomic<int>& toBeat, RoundMemo& memo, const DepthRanks* ranks,
+                         std::counting_semaphore<>* slot = nullptr)
 {
     const auto targetOf = [&](int layer) {
         return start == Start::Faithful && ranks ? faithfulMergeTarget(layers, layer, *ranks) : mergeTarget(layers, layer);
@@ -924,28 +1002,8 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
     struct Best {
         int rigid = -1;
         long held = 0;
-        RefinementResult result;  // without the pixels of its rasters
-        LabelRuns front, sheet, labels;
+        PackedResult kept;
         std::vector<Record> records;
-        void keep(RefinementResult& r)
-        {
-            SheetLayout& l = r.layout;
-            front = packRuns(l.front);
-            sheet = packRuns(l.sheet);
-            labels = packRuns(l.layers.labels);
-            LabelMap f = std::move(l.front), s = std::move(l.sheet), b = std::move(l.layers.labels);
-            result = r;  // the rasters' sizes without their pixels
-            l.front = std::move(f);
-            l.sheet = std::move(s);
-            l.layers.labels = std::move(b);
-        }
-        void restore(RefinementResult& r) const
-        {
-            r = result;
-            unpackRuns(front, r.layout.front);
-            unpackRuns(sheet, r.layout.sheet);
-            unpackRuns(labels, r.layout.layers.labels);
-        }
     };
     Best best;
     for (int round = 0;; ++round) {
@@ -963,7 +1021,7 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         RoundMemo::Key key = RoundMemo::keyOf(layers, start == Start::Strips);
         StabilityReport laidOut;
         const bool stale = cancelled && cancelled();
-        if (stale || !memo.recall(key, layers, result, records, laidOut)) {
+        if (stale || !memo.recall(key, layers, result, records, laidOut, slot)) {
             try {
                 result.layout = layoutCard(layers, layoutParams);
                 result.stability = laidOut = assessStability(result.layout);
@@ -993,13 +1051,13 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
             std::vector<Record> kept = best.records;
             for (std::size_t i = 0; i < kept.size(); ++i) kept[i].liftTried = kept[i].liftTried || records[i].liftTried;
             const StabilityReport initial = result.initialStability;
-            best.restore(result);
+            best.kept.restore(result);
             result.initialStability = initial;
             records = std::move(kept);
         } else {
             best.rigid = rigid;
             best.held = held;
-            best.keep(result);
+            best.kept.keep(result);
             best.records = records;
         }
 
@@ -1251,9 +1309,9 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
         return r;
     }
     // Four starts of the same loop, five with the model's depth; the card its users would choose
-    // wins (CardMerit, with the depth agreement measured when the model's depth is known). The
-    // measured start, the longest, the strips start and the faithful one run on threads of their own
-    // beside the other two (the faithful one shares the lifted start's rounds until their merges part).
+    // wins (CardMerit, with the depth agreement measured when the model's depth is known). Each
+    // start has a thread of its own, as many running as there are cores (the faithful one shares the
+    // lifted start's rounds until their merges part).
     Mask silhouette(layers.labels.width, layers.labels.height, 0);
     for (std::size_t i = 0; i < silhouette.pixels.size(); ++i) silhouette.pixels[i] = layers.labels.pixels[i] > 0 ? 1 : 0;
     std::atomic<int> ownBound{0};
@@ -1261,32 +1319,47 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
     std::atomic<int>& toBeat = layersToBeat ? *layersToBeat : ownBound;
     std::optional<DepthRanks> ranks;
     if (model) ranks.emplace(model);
+    // Every start runs at once unless their rasters (about ten of the front view's size each: layers,
+    // layout, a strip's undo, the sheet's owners) would pass kStartsBytes; then as many as there are
+    // cores. Which start runs first changes no card: a start is abandoned only once it cannot win.
+    const std::size_t perStart = 10 * sizeof(std::int32_t) * std::max<std::size_t>(1, layers.labels.pixels.size());
+    const std::ptrdiff_t starts = 5, cores = std::clamp<std::ptrdiff_t>(std::thread::hardware_concurrency(), 2, starts);
+    std::counting_semaphore<> slots(std::clamp(static_cast<std::ptrdiff_t>(kStartsBytes / perStart), cores, starts));
     const auto runStart = [&](Start start) {
+        slots.acquire();
+        struct Release {
+            std::counting_semaphore<>& slots;
+            ~Release() { slots.release(); }
+        } release{slots};
         RefinementResult r = runLoop(layers, layerParams, layoutParams, params, cancelled, start, toBeat, memo,
-                                     ranks ? &*ranks : nullptr);
+                                     ranks ? &*ranks : nullptr, &slots);
         CardMerit score = meritOf(r.layout, r.stability, r.failure, r.holds, silhouette);
         if (model && score.rigid) score.agreement = depthAgreementOf(r.layout, *model.distanceMm, *model.coverage);
         for (int seen = toBeat.load(); score.rigid && score.layers > seen && !toBeat.compare_exchange_weak(seen, score.layers);) {
         }
         r.log.insert(r.log.begin(), std::string("started from ") + startName(start));
-        return std::make_pair(std::move(r), score);
+        PackedResult parked;  // its rasters wait as runs while the other starts run
+        parked.park(std::move(r));
+        return std::make_pair(std::move(parked), score);
     };
     auto measured = std::async(std::launch::async, runStart, Start::Measured);
     auto strips = std::async(std::launch::async, runStart, Start::Strips);
-    std::future<std::pair<RefinementResult, CardMerit>> faithful;
+    std::future<std::pair<PackedResult, CardMerit>> faithful;
     if (ranks) faithful = std::async(std::launch::async, runStart, Start::Faithful);
-    std::vector<std::pair<RefinementResult, CardMerit>> runs;
-    runs.push_back(runStart(Start::PaperMerge));
-    runs.push_back(runStart(Start::Lifted));
+    auto paper = std::async(std::launch::async, runStart, Start::PaperMerge);
+    auto lifted = runStart(Start::Lifted);
+    std::vector<std::pair<PackedResult, CardMerit>> runs;
+    runs.push_back(paper.get());
+    runs.push_back(std::move(lifted));
     if (ranks) runs.push_back(faithful.get());
     runs.push_back(measured.get());
     runs.push_back(strips.get());
     std::size_t best = 0;
     for (std::size_t i = 0; i < runs.size(); ++i) {
-        if (runs[i].first.cancelled) return std::move(runs[i].first);
+        if (runs[i].first.shell.cancelled) return runs[i].first.take();
         if (runs[best].second < runs[i].second) best = i;  // ties keep the earlier start
     }
-    RefinementResult result = std::move(runs[best].first);
+    RefinementResult result = runs[best].first.take();
     if (ranks && runs[best].second.rigid && !(cancelled && cancelled()))
         reviveMerged(result, runs[best].second, layers, layerParams, layoutParams, params, cancelled, memo, *ranks, model, silhouette);
     result.initialStability.linkage.modes.clear();

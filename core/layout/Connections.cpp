@@ -284,7 +284,12 @@ bool breaksALayer(const Context& ctx, const std::vector<PixelEdit>& edits, int* 
     if (losing.empty()) return false;
     LabelMap& f = ctx.layout->front;
     std::vector<int> before;
-    for (int id : losing) before.push_back(countPieces(f, id, boxOf(ctx, id)));
+    if (ctx.pieces.empty()) ctx.pieces.assign(ctx.dpx.size(), -1);
+    for (int id : losing) {
+        int& known = ctx.pieces[static_cast<std::size_t>(id)];
+        if (known < 0) known = countPieces(f, id, boxOf(ctx, id));
+        before.push_back(known);
+    }
     for (const PixelEdit& e : edits) f.at(e.x, e.y) = e.label;
     int hit = 0;
     std::size_t i = 0;
@@ -306,6 +311,10 @@ void commit(Context& ctx, const Candidate& cand)
         for (const PixelEdit& e : cand.edits)
             if (e.label > 0) grow(ctx.boxes[static_cast<std::size_t>(e.label)], e.x, e.y);
     for (const PixelEdit& e : cand.edits) ctx.layout->front.at(e.x, e.y) = e.label;
+    if (!ctx.pieces.empty())
+        for (const PixelEdit& e : cand.edits)
+            for (int id : {e.label, e.previous})
+                if (id > 0) ctx.pieces[static_cast<std::size_t>(id)] = -1;
     if (cand.extendIndex >= 0) {
         Connection& con = ctx.layout->connections[static_cast<std::size_t>(cand.extendIndex)];
         con.x0Mm = std::min(con.x0Mm, cand.con.x0Mm);

@@ -66,6 +66,9 @@ struct Context {
     /// Per layer id, a box (x0, y0, x1, y1 inclusive) holding all its front pixels, filled on first
     /// use and grown by commit(): a superset, so flood fills need not scan the whole front view.
     mutable std::vector<std::array<int, 4>> boxes;
+    /// Per layer id, its pieces by countPieces (−1: not counted yet), kept until commit() changes
+    /// one of its pixels: most candidates are tried and refused against the same front view.
+    mutable std::vector<int> pieces;
     int distance(int id) const { return id <= 0 ? 0 : dpx[static_cast<std::size_t>(id)]; }
     int toPx(double mm) const;
     double toMm(int px) const { return px / pxPerMm; }

@@ -395,3 +395,32 @@ TEST(GroundStrip, NoEmptyColumnBelowMeansNoStrip)
     EXPECT_TRUE(std::any_of(l.notes.begin(), l.notes.end(),
                             [](const std::string& n) { return n.find("supporting strip") != std::string::npos; }));
 }
+
+TEST(Layout, BreaksALayerCountsAgainAfterACommit)
+{
+    // breaksALayer keeps each layer's pieces until commit changes its pixels: after a commit that
+    // cuts the block in two, an edit that takes one more pixel from it breaks nothing more.
+    LayoutBuilder b(smallCard());
+    const int block = b.layer(10, -20, 20, 0, 30);
+    SheetLayout layout = b.build();
+    const LayoutParams params;
+    ld::Context ctx = ld::makeContext(layout, params);
+    const auto column = [&](int c) {
+        std::vector<ld::PixelEdit> edits;
+        for (int r = 0; r < layout.front.height; ++r)
+            if (layout.front.at(c, r) == block) edits.push_back({c, r, 0, block});
+        return edits;
+    };
+    const std::vector<ld::PixelEdit> cut = column(100);  // x = 0: the block's middle column
+    ASSERT_FALSE(cut.empty());
+    EXPECT_TRUE(ld::breaksALayer(ctx, cut));  // counted once here: one piece
+    ld::Candidate cand;
+    cand.con.source = block;
+    cand.edits = cut;
+    ld::commit(ctx, cand);
+    ASSERT_EQ(layout.front.at(100, 80), 0);
+    const std::vector<ld::PixelEdit> corner{{61, 99, 0, block}};  // one pixel at the left half's corner
+    ASSERT_EQ(layout.front.at(61, 99), block);
+    EXPECT_FALSE(ld::breaksALayer(ctx, corner)) << "two pieces before and after";
+    EXPECT_TRUE(ld::breaksALayer(ctx, column(80))) << "a third piece";
+}

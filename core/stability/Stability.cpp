@@ -19,11 +19,13 @@ constexpr int kBackdrop = 0;
 constexpr int kGround = 1;
 constexpr double kModeTolerance = 1e-7;  // same threshold as "moving" on unit-norm modes
 
-/// Rank of a block of mode components (entries are O(1) or rounding noise).
+/// Rank of a block of mode components (entries are O(1) or rounding noise). Jacobi, not BDCSVD:
+/// Eigen 3.4's divide and conquer once took the studio's worker down here (SIGSEGV inside
+/// computeSVDofM, ui.MainWindow under CI), and these blocks are only a few modes wide.
 int modeRank(const Eigen::MatrixXd& m)
 {
     if (m.size() == 0) return 0;
-    const Eigen::BDCSVD<Eigen::MatrixXd> svd(m);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m);
     const Eigen::VectorXd& s = svd.singularValues();
     int r = 0;
     for (Eigen::Index i = 0; i < s.size(); ++i)

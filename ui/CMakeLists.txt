@@ -27,6 +27,7 @@ target_compile_definitions(origamic_locale PRIVATE ORIGAMIC_SAMPLE_MODEL="${ORIG
 add_library(origamic_ui STATIC
   vtk/VtkOpenGLWidget.h vtk/VtkOpenGLWidget.cpp
   views/ModelLightView.h views/ModelLightView.cpp
+  views/CardPictures.h views/CardPictures.cpp
   views/SegmentCanvas.h views/SegmentCanvas.cpp
   views/LayoutView.h views/LayoutView.cpp
   views/ParametersPanel.h views/ParametersPanel.cpp

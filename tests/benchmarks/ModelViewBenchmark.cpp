@@ -7,13 +7,19 @@
 #include "BunnyCard.h"
 #include "SyntheticScenes.h"
 #include "document/StudioDocument.h"
+#include "views/SuggestionsPanel.h"
 #include "mesh/Clustering.h"
 #include "mesh/Mesh.h"
+#include "views/CardPictures.h"
+#include "views/LayerGraphView.h"
+#include "views/LayoutView.h"
 #include "views/ModelLightView.h"
 #include "views/PopupPreview.h"
+#include "views/SegmentCanvas.h"
 #include "vtk/VtkOpenGLWidget.h"
 
 #include <QApplication>
+#include <QGridLayout>
 
 #include <benchmark/benchmark.h>
 
@@ -84,6 +90,105 @@ void BM_PopupPreviewSetCard(benchmark::State& state)
     state.SetLabel(std::to_string(card.layout.patches.size()) + " patches");
 }
 
+/// The preview's share when its panels come made (the worker's previewPictureOf): actors and the frame.
+void BM_PopupPreviewSwapIn(benchmark::State& state)
+{
+    const CardResult& card = bench::bunnyCard(static_cast<int>(state.range(0)));
+    const std::shared_ptr<const CardResult> shared(std::shared_ptr<const CardResult>(), &card);
+    const auto picture = ui::previewPictureOf(card.layout);
+    ui::PopupPreview view;
+    view.resize(900, 700);
+    view.show();
+    QCoreApplication::processEvents();
+    for (auto _ : state) {
+        view.setCard(shared, picture);
+        view.vtkWidget()->repaint();
+        QCoreApplication::processEvents();
+    }
+    state.SetLabel(std::to_string(card.layout.patches.size()) + " patches");
+}
+
+/// What a finished run costs the GUI thread in the default arrangement with the 3D preview shown
+/// (issue 14: at most 16 ms at 1024²): the segment canvas, layout view, layer graph and preview in one
+/// window, updated as MainWindow::showStage does and drawn (the preview's frame repainted, the rest
+/// painted by the event loop), and the Suggestions dock's current card (tabbed behind Parameters: not drawn). Second argument 1: the pictures come made by the worker (picturesOf) and
+/// are only swapped in; 0: the views make them on the GUI thread, as before issue 14's change.
+void BM_FinishedRunOnTheGuiThread(benchmark::State& state)
+{
+    const CardResult& card = bench::bunnyCard(static_cast<int>(state.range(0)));
+    const bool made = state.range(1) != 0;
+    const std::shared_ptr<const CardResult> shared(std::shared_ptr<const CardResult>(), &card);
+    const LayoutParams params;
+    const ui::CardPicturesPtr pictures = ui::picturesOf(card, &params);
+    QWidget window;
+    auto* grid = new QGridLayout(&window);
+    auto* canvas = new ui::SegmentCanvas(&window);
+    auto* layout = new ui::LayoutView(&window);
+    auto* graph = new ui::LayerGraphView(&window);
+    auto* preview = new ui::PopupPreview(&window);
+    grid->addWidget(canvas, 0, 0);
+    grid->addWidget(layout, 0, 1);
+    grid->addWidget(graph, 1, 0);
+    grid->addWidget(preview, 1, 1);
+    ui::StudioDocument doc;
+    ui::SuggestionsPanel suggestions(&doc);
+    window.resize(1600, 1000);
+    window.show();
+    QCoreApplication::processEvents();
+    for (auto _ : state) {
+        if (made) {
+            canvas->setPicture(pictures->segments);
+            layout->setCard(card, pictures->layout);
+            graph->setLayoutParams(params);
+            graph->setCard(shared, pictures->graph);
+            preview->setCard(shared, pictures->preview);
+            suggestions.setCurrentCard(*pictures->current);
+        } else {
+            canvas->setResult(card.shape, card.layout.card);
+            layout->setCard(card);
+            graph->setLayoutParams(params);
+            graph->setCard(shared);
+            preview->setCard(shared);
+            suggestions.setCurrentCard(card);
+        }
+        preview->vtkWidget()->repaint();
+        QCoreApplication::processEvents();
+    }
+    state.SetLabel(std::to_string(card.layout.layers.layers.size()) + " layers, " + std::to_string(card.layout.patches.size())
+                   + " patches" + (made ? ", pictures made in the worker" : ", pictures made here"));
+}
+
+/// One plain view of BM_FinishedRunOnTheGuiThread alone, shown: its picture swapped in and the view
+/// painted at once (repaint, its children too). First argument: 0 the segment canvas, 1 the layout view, 2 the layer graph.
+void BM_SwapInAndPaint(benchmark::State& state)
+{
+    const CardResult& card = bench::bunnyCard(static_cast<int>(state.range(1)));
+    const std::shared_ptr<const CardResult> shared(std::shared_ptr<const CardResult>(), &card);
+    const LayoutParams params;
+    const ui::CardPicturesPtr pictures = ui::picturesOf(card, &params);
+    ui::SegmentCanvas canvas;
+    ui::LayoutView layout;
+    ui::LayerGraphView graph;
+    QWidget* const views[] = {&canvas, &layout, &graph};
+    QWidget* view = views[state.range(0)];
+    view->resize(800, 500);
+    view->show();
+    QCoreApplication::processEvents();
+    for (auto _ : state) {
+        if (view == &canvas) canvas.setPicture(pictures->segments);
+        if (view == &layout) layout.setCard(card, pictures->layout);
+        if (view == &graph) {
+            graph.setLayoutParams(params);
+            graph.setCard(shared, pictures->graph);
+        }
+        view->repaint();
+        QCoreApplication::processEvents();
+    }
+}
+
+BENCHMARK(BM_SwapInAndPaint)->ArgsProduct({{0, 1, 2}, {1024, 0}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FinishedRunOnTheGuiThread)->Args({1024, 1})->Args({0, 1})->Args({1024, 0})->Args({0, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PopupPreviewSwapIn)->Arg(1024)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PopupPreviewSetCard)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_LightDragFrame, bunny, std::string("bunny"), false)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_LightDragFrame, sphere6M_drawnWhole, std::string("sphere6M"), false)

@@ -17,6 +17,7 @@
 #include "views/ParametersPanel.h"
 #include "views/PopupPreview.h"
 #include "views/SegmentCanvas.h"
+#include "views/SuggestionsPanel.h"
 #include "views/TeachingPanel.h"
 #include "window/MainWindow.h"
 #include "window/SettingsKeys.h"
@@ -44,6 +45,7 @@
 
 #include <cstring>
 #include <memory>
+#include <thread>
 #include <new>
 #include <type_traits>
 
@@ -550,6 +552,67 @@ private slots:
         QCOMPARE(solo.latest()->outline->cuts.size(), refit.cuts.size());
         QCOMPARE(solo.latest()->outline->folds.size(), refit.folds.size());
         QVERIFY(!refit.cuts.empty());
+    }
+
+    void theWorkerMakesThePicturesTheViewsSwapIn()
+    {
+        // Issue 14: a finished run comes with the views' pictures made on the worker thread; swapped in
+        // they draw what the views draw when they make the pictures themselves, tooltips and forecasts too.
+        PipelineRunner solo;
+        QSignalSpy finished(&solo, &PipelineRunner::finished);
+        PipelineInput input = doc->input();
+        input.revisions.scene += 3000;
+        solo.request(input);
+        QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty(), runTimeoutMs);
+        const CardResultPtr card = solo.latest();
+        const CardPicturesPtr pictures = solo.latestPictures();
+        QVERIFY(card && pictures && !card->layout.patches.empty());
+        QVERIFY(pictures->segments && pictures->layout && pictures->graph && pictures->preview && pictures->current);
+        QVERIFY2(pictures->madeOn != std::this_thread::get_id(), "the pictures were made on the GUI thread");
+
+        SegmentCanvas swappedCanvas, ownCanvas;
+        for (SegmentCanvas* c : {&swappedCanvas, &ownCanvas}) c->resize(700, 500);
+        swappedCanvas.setPicture(pictures->segments);
+        ownCanvas.setResult(card->shape, card->projection.card);
+        QCOMPARE(differingPixels(swappedCanvas.grab().toImage(), ownCanvas.grab().toImage()), 0);
+
+        LayoutView swappedLayout, ownLayout;
+        for (LayoutView* v : {&swappedLayout, &ownLayout}) v->resize(700, 800);
+        swappedLayout.setCard(*card, pictures->layout);
+        ownLayout.setCard(*card);
+        QCOMPARE(differingPixels(swappedLayout.grab().toImage(), ownLayout.grab().toImage()), 0);
+
+        LayerGraphView swappedGraph, ownGraph;
+        for (LayerGraphView* g : {&swappedGraph, &ownGraph}) {
+            g->resize(1000, 500);
+            g->setLayoutParams(input.params.layout);
+        }
+        swappedGraph.setCard(card, pictures->graph);
+        ownGraph.setCard(card);  // its forecasts re-laid out here, on the GUI thread
+        QCOMPARE(differingPixels(swappedGraph.grab().toImage(), ownGraph.grab().toImage()), 0);
+        QCOMPARE(swappedGraph.model()->layerCount(), ownGraph.model()->layerCount());
+        for (int n = 0; n <= swappedGraph.model()->backdrop(); ++n) QCOMPARE(swappedGraph.nodeToolTip(n), ownGraph.nodeToolTip(n));
+
+        StudioDocument spare;
+        SuggestionsPanel swappedPanel(&spare), ownPanel(&spare);
+        swappedPanel.setCurrentCard(*pictures->current);
+        ownPanel.setCurrentCard(*card);
+        const auto current = [](SuggestionsPanel& p) { return p.findChild<QLabel*>(QStringLiteral("currentCardPicture"))->pixmap().toImage(); };
+        QVERIFY(!current(ownPanel).isNull());
+        QCOMPARE(differingPixels(current(swappedPanel), current(ownPanel)), 0);
+
+        PopupPreview swappedPreview, ownPreview;
+        for (PopupPreview* p : {&swappedPreview, &ownPreview}) {
+            p->resize(700, 600);
+            p->show();
+            QVERIFY(QTest::qWaitForWindowExposed(p));
+        }
+        swappedPreview.setCard(card, pictures->preview);
+        ownPreview.setCard(card);
+        QCoreApplication::processEvents();
+        const QImage a = swappedPreview.vtkWidget()->grabScene(), b = ownPreview.vtkWidget()->grabScene();
+        QVERIFY(!a.isNull() && distinctColours(a) > 20);
+        QCOMPARE(differingPixels(a, b), 0);
     }
 
     void editsFasterThanTheWorkerLetItsRunFinish()

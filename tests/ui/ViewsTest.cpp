@@ -6,6 +6,7 @@
 #include "ImageChecks.h"
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
+#include "views/CardPictures.h"
 #include "views/LayoutView.h"
 #include "views/SegmentCanvas.h"
 
@@ -20,6 +21,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <thread>
 
 using origamic::CardResult;
 using origamic::MergeGroup;
@@ -218,6 +220,61 @@ private slots:
             break;
         }
         QVERIFY(checked);
+    }
+
+    void picturesMadeOnAnotherThreadDrawTheSame()
+    {
+        // Issue 14: the runner's worker makes the views' pictures; swapped in on the GUI thread they must
+        // draw exactly what the views draw when they make the pictures themselves (setResult, setCard).
+        std::shared_ptr<const origamic::ui::SegmentPicture> segments;
+        std::shared_ptr<const origamic::ui::LayoutPicture> layout;
+        std::thread::id madeOn;
+        std::thread worker([&] {
+            segments = origamic::ui::segmentPictureOf(card.shape, card.layout.card);
+            layout = origamic::ui::layoutPictureOf(card);
+            madeOn = std::this_thread::get_id();
+        });
+        worker.join();
+        QVERIFY(segments && layout && madeOn != std::this_thread::get_id());
+
+        SegmentCanvas swapped, made;
+        for (SegmentCanvas* c : {&swapped, &made}) c->resize(900, 620);
+        swapped.setPicture(segments);
+        made.setResult(card.shape, card.layout.card);
+        QCOMPARE(swapped.zoom(), made.zoom());
+        const QImage a = swapped.grab().toImage(), b = made.grab().toImage();
+        QVERIFY(countNear(a, SegmentCanvas::segmentColour(1, true), 0) + countNear(a, SegmentCanvas::segmentColour(1, false), 0) > 100);
+        QCOMPARE(differingPixels(a, b), 0);
+        const QPoint at = made.widgetPointOf(card.shape.segmentInfo.front().anchorMm);
+        QCOMPARE(swapped.labelAt(at), made.labelAt(at));
+        QVERIFY(made.labelAt(at) > 0);
+
+        LayoutView shown, own;
+        for (LayoutView* v : {&shown, &own}) v->resize(800, 1000);
+        shown.setCard(card, layout);
+        own.setCard(card);
+        const QImage c = shown.grab().toImage(), d = own.grab().toImage();
+        QVERIFY(countNear(c, LayoutView::mountainColour(), 30) + countNear(c, LayoutView::valleyColour(), 30) > 30);
+        QCOMPARE(differingPixels(c, d), 0);
+        QCOMPARE(shown.holdMarks().size(), own.holdMarks().size());
+        // The tooltips are made on the GUI thread, in the unit asked for: a picture made before keeps up.
+        for (LayoutView* v : {&shown, &own}) {
+            v->setLengthUnit(origamic::ui::LengthUnit::Inches);
+        }
+        shown.setCard(card, layout);
+        own.setCard(card);
+        bool compared = false;
+        for (const auto& patch : card.layout.patches) {
+            int x = 0, y = 0;
+            if (patch.kind != origamic::PatchKind::Layer || !interiorPixel(card.layout.sheet, patch.id, 2, x, y)) continue;
+            const double p = card.layout.card.pxPerMm;
+            const double xMm = card.layout.xOfColumnLeft(x) + 0.5 / p, vMm = card.layout.vOfRowTop(y) - 0.5 / p;
+            QVERIFY2(shown.toolTipAt(xMm, vMm).contains(QStringLiteral(" in in front")), qPrintable(shown.toolTipAt(xMm, vMm)));
+            QCOMPARE(shown.toolTipAt(xMm, vMm), own.toolTipAt(xMm, vMm));
+            compared = true;
+            break;
+        }
+        QVERIFY(compared);
     }
 
     void layoutViewMarksUnstableLayers()

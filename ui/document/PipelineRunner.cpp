@@ -9,6 +9,7 @@
 
 #include <exception>
 #include <new>
+#include <thread>
 
 #ifdef __linux__
 #include <pthread.h>
@@ -110,13 +111,22 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
 
     auto ready = [this, generation](PipelineStage stage) {
         auto result = std::make_shared<const CardResult>(cache_);
-        post([this, generation, stage, result] { emit stageReady(generation, stage, result); });
+        CardPicturesPtr pictures;
+        if (stage == PipelineStage::Shape) {  // the canvas's alone: the layout in the cache is not this shape's yet
+            cacheSegments_ = segmentPictureOf(cache_.shape, cache_.projection.card);
+            auto shape = std::make_shared<CardPictures>();
+            shape->segments = cacheSegments_;
+            shape->madeOn = std::this_thread::get_id();
+            pictures = shape;
+        }
+        post([this, generation, stage, result, pictures] { emit stageReady(generation, stage, result, pictures); });
     };
     try {
         if (from == PipelineStage::Projection) {
             cacheScene_.reset();
             cacheShape_.reset();
             cacheLayout_.reset();
+            cacheSegments_.reset();
             runProjectionStage(*input.scene, input.params, cache_);
             cacheScene_ = rev.scene;
             ready(PipelineStage::Projection);
@@ -128,6 +138,7 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
         if (from <= PipelineStage::Shape) {
             cacheShape_.reset();
             cacheLayout_.reset();
+            cacheSegments_.reset();
             input.params.validate();
             // The search makes each cut's card to choose the segments: shape and layout at once.
             laidOut = params.shape.searchDepthBands || params.layers.searchDepthModes;
@@ -136,10 +147,11 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
                     // The best card so far is shown while finer cuts are tried: the window never waits for all.
                     auto shown = std::make_shared<CardResult>(better);
                     if (!shown->layout.sheet.empty()) shown->outline = std::make_shared<const CardOutline>(outlineOf(shown->layout));
+                    const CardPicturesPtr pictures = picturesOf(*shown, &input.params.layout);
                     const std::shared_ptr<const CardResult> result = shown;
-                    post([this, generation, result] {
-                        emit stageReady(generation, PipelineStage::Shape, result);
-                        emit stageReady(generation, PipelineStage::Layout, result);
+                    post([this, generation, result, pictures] {
+                        emit stageReady(generation, PipelineStage::Shape, result, pictures);
+                        emit stageReady(generation, PipelineStage::Layout, result, pictures);
                     });
                 });
             else runShapeStageOf(input.params, cache_);
@@ -159,6 +171,8 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
             cache_.outline = std::make_shared<const CardOutline>(outlineOf(cache_.layout));
             clock.lap(cache_.times, "outline");
         }
+        // The views' pictures too: the GUI thread only swaps them in.
+        cachePictures_ = picturesOf(cache_, &input.params.layout, cacheSegments_);
         cacheLayout_ = rev.layout;
     } catch (const std::exception& e) {
         // The worker's allocation failing says nothing to a user as "std::bad_alloc"; what to lower does.
@@ -179,13 +193,15 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
 void PipelineRunner::finish(quint64 generation, bool layoutChanged)
 {
     auto result = std::make_shared<const CardResult>(cache_);
-    post([this, generation, result, layoutChanged] {
+    const CardPicturesPtr pictures = cachePictures_;
+    post([this, generation, result, pictures, layoutChanged] {
         // A run finished while newer edits waited is shown too: during a drag it is all there is to see.
         busy_ = generation != requested_.load();
         lastFinished_ = generation;
         latest_ = result;
-        if (layoutChanged) emit stageReady(generation, PipelineStage::Layout, result);
-        emit finished(generation, result);
+        latestPictures_ = pictures;
+        if (layoutChanged) emit stageReady(generation, PipelineStage::Layout, result, pictures);
+        emit finished(generation, result, pictures);
     });
 }
 

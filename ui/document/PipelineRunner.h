@@ -3,9 +3,11 @@
 // changed (by the document's revisions) and keeps earlier stages. Requests coalesce: while a run is
 // going only the newest request waits, and the running one is finished and shown while a drag lasts
 // or edits keep coming; once the drag ends or the edits stop (settleMs) it stops at its next stage
-// boundary for the newest. Results arrive on the GUI thread, stage by stage.
+// boundary for the newest. Results arrive on the GUI thread, stage by stage, each with the views'
+// pictures of it made in the worker (views/CardPictures.h): the GUI thread only swaps them in.
 
 #include "document/StudioDocument.h"
+#include "views/CardPictures.h"
 
 #include <QObject>
 #include <QString>
@@ -47,12 +49,17 @@ public:
     quint64 lastFinished() const { return lastFinished_; }
     /// The newest complete result, null before the first run finishes.
     CardResultPtr latest() const { return latest_; }
+    /// Its pictures, made in the worker with it.
+    CardPicturesPtr latestPictures() const { return latestPictures_; }
 
 signals:
     void started(quint64 generation, origamic::PipelineStage from);
-    /// `stage` and all before it are final in `result`; later stages are still empty.
-    void stageReady(quint64 generation, origamic::PipelineStage stage, origamic::ui::CardResultPtr result);
-    void finished(quint64 generation, origamic::ui::CardResultPtr result);
+    /// `stage` and all before it are final in `result`; later stages are still empty. `pictures` are the
+    /// views' pictures of it made in the worker: the segments' from the shape stage on, all from the layout
+    /// stage on; null for the projection stage.
+    void stageReady(quint64 generation, origamic::PipelineStage stage, origamic::ui::CardResultPtr result,
+                    origamic::ui::CardPicturesPtr pictures);
+    void finished(quint64 generation, origamic::ui::CardResultPtr result, origamic::ui::CardPicturesPtr pictures);
     /// A parameter or input error stopped the run; `message` says which and why.
     void failed(quint64 generation, const QString& message);
 
@@ -81,6 +88,8 @@ private:
     std::optional<quint64> cacheScene_, cacheShape_, cacheLayout_;
     /// The parameters the cached shape stage's cut search judged its cuts' cards by.
     PipelineParams cacheCutChosenUnder_;
+    std::shared_ptr<const SegmentPicture> cacheSegments_;  ///< The canvas's picture of the cached shape stage.
+    CardPicturesPtr cachePictures_;                         ///< The pictures of the cached layout stage.
 
     // GUI-thread state.
     QTimer settle_;
@@ -88,6 +97,7 @@ private:
     bool busy_ = false;
     quint64 lastFinished_ = 0;
     CardResultPtr latest_;
+    CardPicturesPtr latestPictures_;
 };
 
 } // namespace origamic::ui

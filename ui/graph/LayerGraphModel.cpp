@@ -93,11 +93,33 @@ void LayerGraphModel::clear()
     emit graphReset();
 }
 
-void LayerGraphModel::setCard(const CardResult& card)
+LayerGraphModel::Graph LayerGraphModel::graphOf(const CardResult& card)
 {
     // The first layout has the graph's layers (ids and all) unless slivers were absorbed before it.
     const bool sameIds = card.initialStability.layers.size() == card.initialLayers.layers.size();
-    build(card.initialLayers, &card.stability, &card.layout.layers, &card.holds, sameIds ? &card.initialStability : nullptr);
+    return build(card.initialLayers, &card.stability, &card.layout.layers, &card.holds, sameIds ? &card.initialStability : nullptr);
+}
+
+void LayerGraphModel::setCard(const CardResult& card)
+{
+    setGraph(graphOf(card), &card.holds);
+}
+
+void LayerGraphModel::setGraph(Graph graph, const std::vector<LayerHold>* holds)
+{
+    nodes_ = std::move(graph.nodes);
+    edges_ = std::move(graph.edges);
+    parents_ = std::move(graph.parents);
+    children_ = std::move(graph.children);
+    rankCount_ = graph.rankCount;
+    kappaMm_ = graph.kappaMm;
+    // Translated here, on the GUI thread: the language may have changed since the graph was made.
+    if (holds)
+        for (Node& node : nodes_)
+            if (node.kind == NodeKind::Layer)
+                for (const LayerHold& h : *holds)
+                    if (h.layer == node.cardLayer) node.holdText = holdSummary(h);
+    emit graphReset();
 }
 
 QString LayerGraphModel::holdSummary(const LayerHold& hold)
@@ -116,16 +138,17 @@ QString LayerGraphModel::holdSummary(const LayerHold& hold)
 
 void LayerGraphModel::setLayers(const LayerSet& set, const StabilityReport* stability)
 {
-    build(set, stability, nullptr);
+    setGraph(build(set, stability, nullptr), nullptr);
 }
 
-void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers,
-                            const std::vector<LayerHold>* holds, const StabilityReport* initial)
+LayerGraphModel::Graph LayerGraphModel::build(const LayerSet& set, const StabilityReport* stability,
+                                              const LayerSet* cardLayers, const std::vector<LayerHold>* holds,
+                                              const StabilityReport* initial)
 {
-    nodes_.clear();
-    edges_.clear();
-    rankCount_ = set.rankCount;
-    kappaMm_ = set.kappaMm;
+    Graph out;
+    std::vector<Node>& nodes = out.nodes;
+    out.rankCount = set.rankCount;
+    out.kappaMm = set.kappaMm;
     const LayerGraph graph(set);
     const int n = graph.layerCount();
     const double pxArea = set.card.pxPerMm > 0 ? 1.0 / (set.card.pxPerMm * set.card.pxPerMm) : 0.0;
@@ -146,7 +169,7 @@ void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stabilit
     groundNode.kind = NodeKind::Ground;
     groundNode.rank = -1;
     groundNode.rigidity = Rigidity::Rigid;
-    nodes_.push_back(groundNode);
+    nodes.push_back(groundNode);
     for (const Layer& l : set.layers) {
         Node node;
         node.id = l.id;
@@ -182,26 +205,25 @@ void LayerGraphModel::build(const LayerSet& set, const StabilityReport* stabilit
             for (const LayerHold& h : *holds)
                 if (h.layer == node.cardLayer) {
                     node.hold = h.kind;
-                    node.holdText = holdSummary(h);
                     node.holdChosen = h.chosen;
                 }
-        nodes_.push_back(std::move(node));
+        nodes.push_back(std::move(node));
     }
     Node backdropNode;
     backdropNode.id = n + 1;
     backdropNode.kind = NodeKind::Backdrop;
-    backdropNode.rank = rankCount_;
+    backdropNode.rank = out.rankCount;
     backdropNode.rigidity = Rigidity::Rigid;
-    nodes_.push_back(backdropNode);
+    nodes.push_back(backdropNode);
 
-    parents_.assign(nodes_.size(), {});
-    children_.assign(nodes_.size(), {});
+    out.parents.assign(nodes.size(), {});
+    out.children.assign(nodes.size(), {});
     for (const auto& [a, b] : graph.edges()) {
-        edges_.push_back({a, b, graph.sharedBorder(a, b)});
-        children_[static_cast<std::size_t>(a)].push_back(b);
-        parents_[static_cast<std::size_t>(b)].push_back(a);
+        out.edges.push_back({a, b, graph.sharedBorder(a, b)});
+        out.children[static_cast<std::size_t>(a)].push_back(b);
+        out.parents[static_cast<std::size_t>(b)].push_back(a);
     }
-    emit graphReset();
+    return out;
 }
 
 const LayerGraphModel::Node* LayerGraphModel::node(int id) const
@@ -238,9 +260,14 @@ int LayerGraphModel::column(int node) const
 
 int LayerGraphModel::nodeOfCardLayer(int cardLayer) const
 {
+    return nodeOfCardLayer(nodes_, cardLayer);
+}
+
+int LayerGraphModel::nodeOfCardLayer(const std::vector<Node>& nodes, int cardLayer)
+{
     int best = 0;
     double area = -1;
-    for (const Node& nd : nodes_)
+    for (const Node& nd : nodes)
         if (nd.kind == NodeKind::Layer && nd.cardLayer == cardLayer && nd.areaMm2 > area) {
             best = nd.id;
             area = nd.areaMm2;

@@ -75,10 +75,25 @@ public:
         explicit operator bool() const { return accepted; }
     };
 
+    /// The graph as data: what setCard builds, made apart from the model (on any thread) and swapped in by setGraph.
+    struct Graph {
+        std::vector<Node> nodes;  ///< Their holdText still empty: setGraph translates it.
+        std::vector<Edge> edges;
+        std::vector<std::vector<int>> parents, children;
+        int rankCount = 0;
+        double kappaMm = 0;
+    };
+    /// The graph of the card's layers (see above) and its stability report; thread-safe, no translated text.
+    static Graph graphOf(const CardResult& card);
+    /// The layer among `nodes` holding most of card layer `cardLayer`'s pixels (nodeOfCardLayer), or 0.
+    static int nodeOfCardLayer(const std::vector<Node>& nodes, int cardLayer);
+
     explicit LayerGraphModel(QObject* parent = nullptr);
 
     /// Rebuilds the graph from the card's layers (see above) and its stability report.
     void setCard(const CardResult& card);
+    /// Shows a graph made beforehand (graphOf), its nodes' hold texts translated from `holds` (the card's).
+    void setGraph(Graph graph, const std::vector<LayerHold>* holds);
     /// Rebuilds from a layer set alone (e.g. hand-made); `stability` (ids of `set`) may be null.
     void setLayers(const LayerSet& set, const StabilityReport* stability = nullptr);
     void clear();
@@ -131,8 +146,8 @@ signals:
 private:
     /// The layer node `node`, or null with check.reason set.
     const Node* layerNode(int node, EditCheck& check) const;
-    void build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers,
-               const std::vector<LayerHold>* holds = nullptr, const StabilityReport* initial = nullptr);
+    static Graph build(const LayerSet& set, const StabilityReport* stability, const LayerSet* cardLayers,
+                       const std::vector<LayerHold>* holds = nullptr, const StabilityReport* initial = nullptr);
 
     std::vector<Node> nodes_;
     std::vector<Edge> edges_;

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 namespace origamic::ui {
 
@@ -435,21 +436,89 @@ void LayerGraphView::setLengthUnit(LengthUnit unit)
     viewport()->update();
 }
 
+struct GraphPicture {
+    LayerGraphModel::Graph graph;
+    LayeredLayout drawing;  ///< Of graph's nodes, as LayerGraphView::rebuild lays them out.
+    /// Per node, when forecastsMade: the hold forecast its tooltip and menu show (made for the layers
+    /// that were not rigid, first or last, and hold their card layer's pixels).
+    std::vector<std::optional<HoldForecast>> forecasts;
+    bool forecastsMade = false;
+    LayoutParams forecastParams;  ///< The connection parameters they were made with.
+};
+
+namespace {
+
+LayeredLayout drawingOf(const std::vector<LayerGraphModel::Node>& nodes, const std::vector<LayerGraphModel::Edge>& graphEdges)
+{
+    std::vector<int> column;
+    std::vector<double> height;
+    for (const LayerGraphModel::Node& n : nodes) {
+        column.push_back(n.rank + 1);  // LayerGraphModel::column
+        height.push_back(heightOf(n.kind));
+    }
+    std::vector<std::pair<int, int>> edges;
+    for (const auto& e : graphEdges) edges.emplace_back(e.from, e.to);
+    return layoutLayered(column, edges, height, kDummyHeight, kNodeGap);
+}
+
+// The card layers under a node, in its restsOn order: the shelves a forecast tries.
+std::vector<int> shelvesOf(const LayerGraphModel::Node& nd, const std::vector<LayerGraphModel::Node>& nodes)
+{
+    std::vector<int> shelves;
+    for (int lower : nd.restsOn)
+        shelves.push_back(lower >= 0 && static_cast<std::size_t>(lower) < nodes.size() ? nodes[static_cast<std::size_t>(lower)].cardLayer : 0);
+    return shelves;
+}
+
+} // namespace
+
+std::shared_ptr<const GraphPicture> graphPictureOf(const CardResult& card, const LayoutParams* forecastParams)
+{
+    auto out = std::make_shared<GraphPicture>();
+    out->graph = LayerGraphModel::graphOf(card);
+    out->drawing = drawingOf(out->graph.nodes, out->graph.edges);
+    if (forecastParams) {
+        // The nodes whose tooltips carry a forecast (nodeToolTip): each re-lays the card out, far too slow for the GUI thread.
+        const std::vector<LayerGraphModel::Node>& nodes = out->graph.nodes;
+        out->forecasts.resize(nodes.size());
+        for (const LayerGraphModel::Node& nd : nodes) {
+            if (nd.kind != Kind::Layer || nd.cardLayer <= 0 || LayerGraphModel::nodeOfCardLayer(nodes, nd.cardLayer) != nd.id) continue;
+            if (nd.initialRigidity != LayerGraphModel::Rigidity::NotRigid && nd.rigidity != LayerGraphModel::Rigidity::NotRigid) continue;
+            out->forecasts[static_cast<std::size_t>(nd.id)] = forecastHolds(card.layout, nd.cardLayer, shelvesOf(nd, nodes), *forecastParams);
+        }
+        out->forecastsMade = true;
+        out->forecastParams = *forecastParams;
+    }
+    return out;
+}
+
 void LayerGraphView::setCard(const CardResult& card)
 {
     card_.reset();
+    picture_.reset();
     hintNode_ = -1;
-    model_->setCard(card);
     forecastNode_ = -1;
+    model_->setCard(card);
 }
 
 void LayerGraphView::setCard(std::shared_ptr<const CardResult> card)
 {
     if (!card) return;
-    model_->setCard(*card);
+    setCard(card, graphPictureOf(*card));
+}
+
+void LayerGraphView::setCard(std::shared_ptr<const CardResult> card, std::shared_ptr<const GraphPicture> picture)
+{
+    if (!card) return;
+    if (!picture) picture = graphPictureOf(*card);
+    // The card first: the tooltips made while the graph is rebuilt forecast on it, not on the last one.
     card_ = std::move(card);
+    picture_ = std::move(picture);
     hintNode_ = -1;
     forecastNode_ = -1;
+    givenDrawing_ = &picture_->drawing;
+    model_->setGraph(picture_->graph, &card_->holds);  // graphReset: rebuild draws the picture's drawing
+    givenDrawing_ = nullptr;
 }
 
 void LayerGraphView::setLayoutParams(const LayoutParams& params)
@@ -468,16 +537,13 @@ bool LayerGraphView::hasForecast(int node) const
 HoldForecast LayerGraphView::holdForecast(int node) const
 {
     if (node == forecastNode_) return forecast_;
+    // Made with the picture under the same parameters: the worker re-laid the card out, not the GUI thread.
+    if (picture_ && picture_->forecastsMade && picture_->forecastParams == layoutParams_ && node >= 0
+        && static_cast<std::size_t>(node) < picture_->forecasts.size() && picture_->forecasts[static_cast<std::size_t>(node)])
+        return *picture_->forecasts[static_cast<std::size_t>(node)];
     HoldForecast f;
     const LayerGraphModel::Node* nd = model_->node(node);
-    if (hasForecast(node)) {
-        std::vector<int> shelves;  // the card layers under it, in restsOn order
-        for (int lower : nd->restsOn) {
-            const LayerGraphModel::Node* under = model_->node(lower);
-            shelves.push_back(under ? under->cardLayer : 0);
-        }
-        f = forecastHolds(card_->layout, nd->cardLayer, shelves, layoutParams_);
-    }
+    if (hasForecast(node)) f = forecastHolds(card_->layout, nd->cardLayer, shelvesOf(*nd, model_->nodes()), layoutParams_);
     forecastNode_ = node;
     forecast_ = f;
     return f;
@@ -507,6 +573,7 @@ std::vector<int> LayerGraphView::rigidityHints(int node)
 
 void LayerGraphView::setLayers(const LayerSet& set, const StabilityReport* stability)
 {
+    picture_.reset();
     model_->setLayers(set, stability);
 }
 
@@ -528,15 +595,8 @@ void LayerGraphView::rebuild()
     syncing_ = false;
     framing_ = Framing::Readable;
     const auto& nodes = model_->nodes();
-    std::vector<int> column;
-    std::vector<double> height;
-    for (const auto& n : nodes) {
-        column.push_back(model_->column(n.id));
-        height.push_back(heightOf(n.kind));
-    }
-    std::vector<std::pair<int, int>> edges;
-    for (const auto& e : model_->edges()) edges.emplace_back(e.from, e.to);
-    layout_ = layoutLayered(column, edges, height, kDummyHeight, kNodeGap);
+    // A picture's graph comes with its drawing; any other graph of the model is laid out here.
+    layout_ = givenDrawing_ ? *givenDrawing_ : drawingOf(nodes, model_->edges());
 
     for (const auto& n : nodes) {
         auto* item = new LayerGraphNodeItem(this, n, model_->rankCount());

@@ -10,6 +10,7 @@
 #include "graph/LayerGraphModel.h"
 #include "graph/LayeredLayout.h"
 #include "locale/Lengths.h"
+#include "views/CardPictures.h"
 
 #include <QGraphicsView>
 #include <QString>
@@ -39,6 +40,9 @@ public:
     void setCard(const CardResult& card);
     /// The same, keeping the card for the drag hints (rigidityHints).
     void setCard(std::shared_ptr<const CardResult> card);
+    /// The same from its picture made beforehand (graphPictureOf(*card), on any thread): swaps it in
+    /// (null makes it here). Its forecasts serve holdForecast while setLayoutParams has their parameters.
+    void setCard(std::shared_ptr<const CardResult> card, std::shared_ptr<const GraphPicture> picture);
     /// Per column, whether the node's layer would stay rigid at that rank, judged on the last card's
     /// layout with its connections and strips kept (no rerun): 1 rigid, 0 it would move, −1 unknown
     /// (the ground and backdrop columns, its own column, a layer merged into another, no card).
@@ -143,6 +147,8 @@ private:
     QAction* fitSelection_ = nullptr;
     int dragColumn_ = -1; ///< Column under a dragged node, −1 when nothing is dragged.
     std::shared_ptr<const CardResult> card_; ///< The card shown, for the drag hints.
+    std::shared_ptr<const GraphPicture> picture_; ///< Its picture, null when the graph was made here from a plain card.
+    const LayeredLayout* givenDrawing_ = nullptr; ///< The picture's drawing while its graph is swapped in.
     LengthUnit unit_ = LengthUnit::Millimetres;
     int hintNode_ = -1;                      ///< Node whose hints are cached in hints_.
     std::vector<int> hints_;

@@ -350,7 +350,8 @@ QString ruleName(PaperRule rule)
 
 } // namespace
 
-LayoutView::LayoutView(QWidget* parent) : QGraphicsView(parent), scene_(new QGraphicsScene(this))
+LayoutView::LayoutView(QWidget* parent)
+    : QGraphicsView(parent), scene_(new QGraphicsScene(this)), picture_(std::make_shared<const LayoutPicture>())
 {
     setScene(scene_);
     setRenderHint(QPainter::Antialiasing, true);
@@ -468,130 +469,34 @@ QColor LayoutView::scoreColour(double t)
     return QColor::fromHsvF(float(hue / 360.0), 0.75f, 0.95f);
 }
 
-void LayoutView::setCard(const CardResult& card)
-{
-    scene_->clear();
-    userZoomed_ = false;
-    const SheetLayout& layout = card.layout;
-    const double W = layout.card.widthMm, H = layout.card.heightMm, p = layout.card.pxPerMm;
-    sheetRect_ = QRectF(-W / 2, -H / 2, W, H);
-
-    auto* paper = scene_->addRect(sheetRect_, QPen(Qt::NoPen), QBrush(Qt::white));
-    paper->setZValue(0);
-
-    // Patch shapes from the sheet raster, pixel rectangles merged per patch.
-    std::vector<QPainterPath> shapes(layout.patches.size());
-    for (const ex::PixelRect& r : ex::patchRects(layout.sheet)) {
-        const auto i = static_cast<std::size_t>(r.patch);
-        if (r.patch < 0 || i >= shapes.size()) continue;
-        shapes[i].addRect(QRectF(r.c0 / p - W / 2, r.r0 / p - H / 2, (r.c1 - r.c0) / p, (r.r1 - r.r0) / p));
-    }
-    cardRect_ = {};
-    for (const Patch& patch : layout.patches)
-        if ((patch.kind == PatchKind::Layer || patch.kind == PatchKind::Connection)
-            && static_cast<std::size_t>(patch.id) < shapes.size())
-            cardRect_ |= shapes[static_cast<std::size_t>(patch.id)].boundingRect();
-
-    double sMin = 0, sMax = 0;
-    bool anyScore = false;
-    for (const Connection& c : layout.connections) {
-        sMin = anyScore ? std::min(sMin, c.score) : c.score;
-        sMax = anyScore ? std::max(sMax, c.score) : c.score;
-        anyScore = true;
-    }
-
-    std::map<int, const LayerStability*> stabilityOf;
-    for (const LayerStability& s : card.stability.layers) stabilityOf[s.layer] = &s;
-
-    const auto shades = ex::patchShades(layout);
-    std::vector<QString> patchTips(layout.patches.size());
-    std::map<int, QPainterPath>& layerShapes = layerShapes_;
-    layerShapes.clear();
-    selection_ = nullptr;
-    for (const Patch& patch : layout.patches) {
-        const auto i = static_cast<std::size_t>(patch.id);
-        if (i >= shapes.size() || shapes[i].isEmpty()) continue;
-        QColor fill = i < shades.size() && shades[i] ? toQColor(*shades[i]) : QColor(Qt::white);
-        QString tip;
-        if (patch.kind == PatchKind::Layer) {
-            layerShapes[patch.layer].addPath(shapes[i]);
-            tip = tr("Layer %1, %2 in front of the backdrop").arg(patch.layer).arg(lengthText(patch.distanceMm, unit_));
-        } else if (patch.kind == PatchKind::Connection && patch.connection >= 0 &&
-                   static_cast<std::size_t>(patch.connection) < layout.connections.size()) {
-            const Connection& c = layout.connections[static_cast<std::size_t>(patch.connection)];
-            const double t = sMax > sMin ? (c.score - sMin) / (sMax - sMin) : 1.0;
-            fill = paleTint(scoreColour(t));
-            const QString kind = c.kind == ConnectionKind::Horizontal ? tr("horizontal") : tr("vertical");
-            tip = tr("score %1, width %2, %3").arg(c.score, 0, 'f', 2).arg(lengthText(c.widthMm, unit_)).arg(kind);
-            if (c.reinforcement) tip += tr(" (reinforcement)");
-            tip += tr("\nconnects layer %1 to %2")
-                       .arg(c.source)
-                       .arg(c.target == 0 ? tr("the backdrop") : tr("layer %1").arg(c.target));
-        } else if (patch.kind == PatchKind::Backdrop) {
-            tip = tr("Backdrop");
-        } else if (patch.kind == PatchKind::Ground) {
-            tip = tr("Ground");
-        }
-        auto* item = scene_->addPath(shapes[i], QPen(Qt::NoPen), QBrush(fill));
-        item->setZValue(1);
-        item->setToolTip(tip);
-        patchTips[i] = tip;
-    }
-
-    // Unstable layers: a red hatch and outline on top, the stability verdict in the tooltip.
-    for (const auto& [layer, path] : layerShapes) {
-        const auto it = stabilityOf.find(layer);
-        if (it == stabilityOf.end() || it->second->rigid) continue;
-        const LayerStability& s = *it->second;
-        QStringList moving;
-        for (int m : s.movingPatches) moving << QString::number(m);
-        QString tip = tr("Layer %1 is not rigid: %2").arg(layer).arg(QString::fromStdString(s.reason));
-        tip += tr("\nPaper rules: %1").arg(s.paperStable ? ruleName(s.paperRule) : ruleName(PaperRule::None));
-        tip += tr("\nMoving patches: %1").arg(moving.isEmpty() ? tr("none listed") : moving.join(QStringLiteral(", ")));
-        QPen outline(unstableColour(), 2.0);
-        outline.setCosmetic(true);
-        QBrush hatch(unstableColour(), Qt::BDiagPattern);
-        auto* item = scene_->addPath(path.simplified(), outline, hatch);
-        item->setZValue(2);
-        item->setToolTip(tip);
-    }
-
-    buildHoldMarks(card, patchTips);
-
-    const std::shared_ptr<const CardOutline> fitted = card.outline ? card.outline : std::make_shared<const CardOutline>(outlineOf(layout));
-    const CardOutline& outline = *fitted;
+struct LayoutPicture {
+    QRectF sheetRect;
+    QRectF cardRect;  ///< Scene box of the layers and connections.
+    struct PatchShape {
+        int patch = -1;      ///< Index into the layout's patches.
+        QPainterPath path;   ///< Its pixel rectangles in scene coordinates.
+        QColor fill;
+    };
+    std::vector<PatchShape> patches;  ///< In the layout's patch order, the empty ones left out.
+    std::map<int, QPainterPath> layerShapes;      ///< Scene outline of each layer's patches.
+    std::map<int, QPainterPath> simplifiedLayers; ///< The same simplified: the unstable hatch and the selection draw it.
+    std::vector<LayoutView::HoldMark> marks;
+    std::vector<int> markPatch;  ///< Per mark, a patch it lies on (its tooltip's second part), −1 for none.
     QPainterPath cuts;
-    for (const CutPath& c : outline.cuts) {
-        if (c.segments.empty()) continue;
-        cuts.moveTo(toScene(c.segments.front().p0));
-        for (const CubicSegment& s : c.segments) cuts.cubicTo(toScene(s.c0), toScene(s.c1), toScene(s.p1));
-        if (c.closed) cuts.closeSubpath();
-    }
-    addStroke(scene_, cuts, linePen(toQColor(ex::kCutColour), {}), 3, tr("Cut"));
+    struct FoldStroke {
+        QPainterPath line;
+        bool mountain = false;
+        double vMm = 0;
+    };
+    std::vector<FoldStroke> folds;
+};
 
-    for (const FoldLine& f : outline.folds) {
-        const bool mountain = f.kind == FoldKind::Mountain;
-        const QPen pen = mountain ? linePen(mountainColour(), ex::kMountainDash) : linePen(valleyColour(), ex::kValleyDash);
-        QPainterPath line(toScene(f.a));
-        line.lineTo(toScene(f.b));
-        addStroke(scene_, line, pen, 4,
-                  (mountain ? tr("Mountain fold") : tr("Valley fold")) + tr(" at v = %1").arg(lengthText(f.a.v, unit_)));
-    }
+namespace {
 
-    auto* border = scene_->addRect(sheetRect_, linePen(toQColor(ex::kOutlineColour), {}), Qt::NoBrush);
-    border->setZValue(5);
-
-    scene_->setSceneRect(sheetRect_.adjusted(-W * 0.5, -H * 0.5, W * 0.5, H * 0.5));
-    fitToSheet();
-    placeLegend();
-    const int keep = selectedLayer_;
-    selectedLayer_ = 0;
-    selectLayer(keep);  // the same layer id after a rerun, if it still exists
-}
-
-void LayoutView::buildHoldMarks(const CardResult& card, const std::vector<QString>& patchTips)
+// The marks' regions of CardResult::holds, with the patch each lies on.
+void holdMarksOf(const CardResult& card, LayoutPicture& out)
 {
-    marks_.clear();
+    std::vector<LayoutView::HoldMark>& marks = out.marks;
     const SheetLayout& layout = card.layout;
     const LabelMap& sheet = layout.sheet;
     const LabelMap& front = layout.front;
@@ -633,24 +538,24 @@ void LayoutView::buildHoldMarks(const CardResult& card, const std::vector<QStrin
             if (v->kind == PatchKind::Backdrop) into.insert(0);
             else if (v->kind == PatchKind::Layer && v->layer != h.layer && v->layer != h.onLayer) into.insert(v->layer);
         }
-        HoldMark shelf;
+        LayoutView::HoldMark shelf;
         shelf.kind = MarkKind::Shelf;
         shelf.heldLayer = h.layer;
         shelf.shelfOf = h.onLayer;
-        HoldMark shoulder = shelf;
+        LayoutView::HoldMark shoulder = shelf;
         shoulder.kind = MarkKind::Shoulder;
         shoulder.into.assign(into.begin(), into.end());
-        const int at = static_cast<int>(marks_.size());
-        marks_.push_back(shelf);
-        marks_.push_back(shoulder);
-        markPatch.resize(marks_.size(), -1);
+        const int at = static_cast<int>(marks.size());
+        marks.push_back(shelf);
+        marks.push_back(shoulder);
+        markPatch.resize(marks.size(), -1);
         for (int id : patches) {
             const Connection& c = layout.connections[static_cast<std::size_t>(layout.patches[static_cast<std::size_t>(id)].connection)];
             rowAbove[static_cast<std::size_t>(id)] = front.height - static_cast<int>(std::lround(c.heightMm * p)) - 1;
             shelfUses[static_cast<std::size_t>(id)].push_back({h.layer, at, at + 1});
         }
     }
-    if (!marks_.empty())
+    if (!marks.empty())
         for (int r = 0; r < sheet.height; ++r)
             for (int c = 0; c < sheet.width; ++c) {
                 const int id = sheet.at(c, r);
@@ -669,12 +574,12 @@ void LayoutView::buildHoldMarks(const CardResult& card, const std::vector<QStrin
         if ((h.kind != HoldKind::GroundStrip && h.kind != HoldKind::SupportStrip) || !haveOwn) continue;
         if (h.layer < 1 || static_cast<std::size_t>(h.layer) > layout.layers.layers.size()) continue;
         const int dpx = static_cast<int>(std::lround(layout.layers.layers[static_cast<std::size_t>(h.layer - 1)].distanceMm * p));
-        HoldMark strip;
+        LayoutView::HoldMark strip;
         strip.kind = h.kind == HoldKind::SupportStrip ? MarkKind::SupportStrip : MarkKind::GroundStrip;
         strip.heldLayer = h.layer;
         strip.hiddenMm2 = h.hiddenMm2;
-        const int at = static_cast<int>(marks_.size());
-        marks_.push_back(strip);
+        const int at = static_cast<int>(marks.size());
+        marks.push_back(strip);
         markPatch.push_back(-1);
         std::set<int> hides;
         for (int c = 0; c < front.width; ++c)
@@ -684,28 +589,183 @@ void LayoutView::buildHoldMarks(const CardResult& card, const std::vector<QStrin
                 const Patch* patch = r < sheet.height ? patchAt(sheet.at(c, r)) : nullptr;
                 if (patch && patch->kind == PatchKind::Layer && patch->layer == h.layer) claim(c, r, at);
             }
-        marks_.back().hides.assign(hides.begin(), hides.end());
+        marks.back().hides.assign(hides.begin(), hides.end());
     }
-    if (marks_.empty()) return;
+    if (marks.empty()) return;
 
     const double W = layout.card.widthMm, H = layout.card.heightMm;
     for (const ex::PixelRect& r : ex::patchRects(raster))
         if (r.patch >= 0)
-            marks_[static_cast<std::size_t>(r.patch)].region.addRect(
+            marks[static_cast<std::size_t>(r.patch)].region.addRect(
                 QRectF(r.c0 / p - W / 2, r.r0 / p - H / 2, (r.c1 - r.c0) / p, (r.r1 - r.r0) / p));
-    std::vector<HoldMark> kept;
-    std::vector<int> keptPatch;
-    for (std::size_t i = 0; i < marks_.size(); ++i) {
-        if (marks_[i].region.isEmpty()) continue;  // a shelf without a shoulder, a strip the sheet lost
-        marks_[i].region = marks_[i].region.simplified();
-        kept.push_back(std::move(marks_[i]));
-        keptPatch.push_back(markPatch[i]);
+    std::vector<LayoutView::HoldMark> kept;
+    for (std::size_t i = 0; i < marks.size(); ++i) {
+        if (marks[i].region.isEmpty()) continue;  // a shelf without a shoulder, a strip the sheet lost
+        marks[i].region = marks[i].region.simplified();
+        kept.push_back(std::move(marks[i]));
+        out.markPatch.push_back(markPatch[i]);
     }
-    marks_ = std::move(kept);
+    marks = std::move(kept);
+}
 
+} // namespace
+
+std::shared_ptr<const LayoutPicture> layoutPictureOf(const CardResult& card)
+{
+    auto out = std::make_shared<LayoutPicture>();
+    const SheetLayout& layout = card.layout;
+    const double W = layout.card.widthMm, H = layout.card.heightMm, p = layout.card.pxPerMm;
+    out->sheetRect = QRectF(-W / 2, -H / 2, W, H);
+
+    // Patch shapes from the sheet raster, pixel rectangles merged per patch.
+    std::vector<QPainterPath> shapes(layout.patches.size());
+    for (const ex::PixelRect& r : ex::patchRects(layout.sheet)) {
+        const auto i = static_cast<std::size_t>(r.patch);
+        if (r.patch < 0 || i >= shapes.size()) continue;
+        shapes[i].addRect(QRectF(r.c0 / p - W / 2, r.r0 / p - H / 2, (r.c1 - r.c0) / p, (r.r1 - r.r0) / p));
+    }
+    for (const Patch& patch : layout.patches)
+        if ((patch.kind == PatchKind::Layer || patch.kind == PatchKind::Connection)
+            && static_cast<std::size_t>(patch.id) < shapes.size())
+            out->cardRect |= shapes[static_cast<std::size_t>(patch.id)].boundingRect();
+
+    double sMin = 0, sMax = 0;
+    bool anyScore = false;
+    for (const Connection& c : layout.connections) {
+        sMin = anyScore ? std::min(sMin, c.score) : c.score;
+        sMax = anyScore ? std::max(sMax, c.score) : c.score;
+        anyScore = true;
+    }
+
+    const auto shades = ex::patchShades(layout);
+    for (const Patch& patch : layout.patches) {
+        const auto i = static_cast<std::size_t>(patch.id);
+        if (i >= shapes.size() || shapes[i].isEmpty()) continue;
+        QColor fill = i < shades.size() && shades[i] ? toQColor(*shades[i]) : QColor(Qt::white);
+        if (patch.kind == PatchKind::Layer) {
+            out->layerShapes[patch.layer].addPath(shapes[i]);
+        } else if (patch.kind == PatchKind::Connection && patch.connection >= 0 &&
+                   static_cast<std::size_t>(patch.connection) < layout.connections.size()) {
+            const Connection& c = layout.connections[static_cast<std::size_t>(patch.connection)];
+            const double t = sMax > sMin ? (c.score - sMin) / (sMax - sMin) : 1.0;
+            fill = paleTint(LayoutView::scoreColour(t));
+        }
+        out->patches.push_back({patch.id, shapes[i], fill});
+    }
+    for (const auto& [layer, path] : out->layerShapes) out->simplifiedLayers[layer] = path.simplified();
+
+    holdMarksOf(card, *out);
+
+    const std::shared_ptr<const CardOutline> fitted = card.outline ? card.outline : std::make_shared<const CardOutline>(outlineOf(layout));
+    const CardOutline& outline = *fitted;
+    for (const CutPath& c : outline.cuts) {
+        if (c.segments.empty()) continue;
+        out->cuts.moveTo(toScene(c.segments.front().p0));
+        for (const CubicSegment& s : c.segments) out->cuts.cubicTo(toScene(s.c0), toScene(s.c1), toScene(s.p1));
+        if (c.closed) out->cuts.closeSubpath();
+    }
+    for (const FoldLine& f : outline.folds) {
+        QPainterPath line(toScene(f.a));
+        line.lineTo(toScene(f.b));
+        out->folds.push_back({line, f.kind == FoldKind::Mountain, f.a.v});
+    }
+    return out;
+}
+
+void LayoutView::setCard(const CardResult& card)
+{
+    setCard(card, layoutPictureOf(card));
+}
+
+void LayoutView::setCard(const CardResult& card, std::shared_ptr<const LayoutPicture> picture)
+{
+    scene_->clear();
+    selection_ = nullptr;
+    userZoomed_ = false;
+    picture_ = picture ? std::move(picture) : layoutPictureOf(card);
+    const LayoutPicture& pic = *picture_;
+    const SheetLayout& layout = card.layout;
+    const double W = layout.card.widthMm, H = layout.card.heightMm;
+    sheetRect_ = pic.sheetRect;
+    cardRect_ = pic.cardRect;
+    marks_ = pic.marks;
+
+    auto* paper = scene_->addRect(sheetRect_, QPen(Qt::NoPen), QBrush(Qt::white));
+    paper->setZValue(0);
+
+    // The tooltips are made here, not with the picture: they follow the language and the length unit.
+    std::vector<QString> patchTips(layout.patches.size());
+    for (const LayoutPicture::PatchShape& shape : pic.patches) {
+        const Patch& patch = layout.patches[static_cast<std::size_t>(shape.patch)];
+        QString tip;
+        if (patch.kind == PatchKind::Layer) {
+            tip = tr("Layer %1, %2 in front of the backdrop").arg(patch.layer).arg(lengthText(patch.distanceMm, unit_));
+        } else if (patch.kind == PatchKind::Connection && patch.connection >= 0 &&
+                   static_cast<std::size_t>(patch.connection) < layout.connections.size()) {
+            const Connection& c = layout.connections[static_cast<std::size_t>(patch.connection)];
+            const QString kind = c.kind == ConnectionKind::Horizontal ? tr("horizontal") : tr("vertical");
+            tip = tr("score %1, width %2, %3").arg(c.score, 0, 'f', 2).arg(lengthText(c.widthMm, unit_)).arg(kind);
+            if (c.reinforcement) tip += tr(" (reinforcement)");
+            tip += tr("\nconnects layer %1 to %2")
+                       .arg(c.source)
+                       .arg(c.target == 0 ? tr("the backdrop") : tr("layer %1").arg(c.target));
+        } else if (patch.kind == PatchKind::Backdrop) {
+            tip = tr("Backdrop");
+        } else if (patch.kind == PatchKind::Ground) {
+            tip = tr("Ground");
+        }
+        auto* item = scene_->addPath(shape.path, QPen(Qt::NoPen), QBrush(shape.fill));
+        item->setZValue(1);
+        item->setToolTip(tip);
+        patchTips[static_cast<std::size_t>(shape.patch)] = tip;
+    }
+
+    // Unstable layers: a red hatch and outline on top, the stability verdict in the tooltip.
+    std::map<int, const LayerStability*> stabilityOf;
+    for (const LayerStability& s : card.stability.layers) stabilityOf[s.layer] = &s;
+    for (const auto& [layer, path] : pic.simplifiedLayers) {
+        const auto it = stabilityOf.find(layer);
+        if (it == stabilityOf.end() || it->second->rigid) continue;
+        const LayerStability& s = *it->second;
+        QStringList moving;
+        for (int m : s.movingPatches) moving << QString::number(m);
+        QString tip = tr("Layer %1 is not rigid: %2").arg(layer).arg(QString::fromStdString(s.reason));
+        tip += tr("\nPaper rules: %1").arg(s.paperStable ? ruleName(s.paperRule) : ruleName(PaperRule::None));
+        tip += tr("\nMoving patches: %1").arg(moving.isEmpty() ? tr("none listed") : moving.join(QStringLiteral(", ")));
+        QPen outline(unstableColour(), 2.0);
+        outline.setCosmetic(true);
+        QBrush hatch(unstableColour(), Qt::BDiagPattern);
+        auto* item = scene_->addPath(path, outline, hatch);
+        item->setZValue(2);
+        item->setToolTip(tip);
+    }
+
+    addHoldMarks(patchTips);
+
+    addStroke(scene_, pic.cuts, linePen(toQColor(ex::kCutColour), {}), 3, tr("Cut"));
+    for (const LayoutPicture::FoldStroke& f : pic.folds) {
+        const QPen pen = f.mountain ? linePen(mountainColour(), ex::kMountainDash) : linePen(valleyColour(), ex::kValleyDash);
+        addStroke(scene_, f.line, pen, 4,
+                  (f.mountain ? tr("Mountain fold") : tr("Valley fold")) + tr(" at v = %1").arg(lengthText(f.vMm, unit_)));
+    }
+
+    auto* border = scene_->addRect(sheetRect_, linePen(toQColor(ex::kOutlineColour), {}), Qt::NoBrush);
+    border->setZValue(5);
+
+    scene_->setSceneRect(sheetRect_.adjusted(-W * 0.5, -H * 0.5, W * 0.5, H * 0.5));
+    fitToSheet();
+    placeLegend();
+    const int keep = selectedLayer_;
+    selectedLayer_ = 0;
+    selectLayer(keep);  // the same layer id after a rerun, if it still exists
+}
+
+void LayoutView::addHoldMarks(const std::vector<QString>& patchTips)
+{
+    const std::vector<int>& markPatch = picture_->markPatch;
     for (std::size_t i = 0; i < marks_.size(); ++i) {
         const HoldMark& m = marks_[i];
-        const int under = keptPatch[i];
+        const int under = markPatch[i];
         QString tip = markTip(m, unit_) + tr("\nClick to select layer %1").arg(m.heldLayer);
         if (under >= 0 && static_cast<std::size_t>(under) < patchTips.size() && !patchTips[static_cast<std::size_t>(under)].isEmpty())
             tip += QStringLiteral("\n\n") + patchTips[static_cast<std::size_t>(under)];
@@ -752,14 +812,15 @@ void LayoutView::selectLayer(int layer)
         delete selection_;
         selection_ = nullptr;
     }
-    const auto it = layerShapes_.find(layer);
-    selectedLayer_ = it == layerShapes_.end() ? 0 : layer;
+    const std::map<int, QPainterPath>& shapes = picture_->simplifiedLayers;
+    const auto it = shapes.find(layer);
+    selectedLayer_ = it == shapes.end() ? 0 : layer;
     if (!selectedLayer_) return;
     QPen pen(selectionColour(), 3.0);
     pen.setCosmetic(true);
     QColor fill = selectionColour();
     fill.setAlphaF(0.22f);
-    selection_ = scene_->addPath(it->second.simplified(), pen, QBrush(fill));
+    selection_ = scene_->addPath(it->second, pen, QBrush(fill));
     selection_->setZValue(6);
     selection_->setAcceptedMouseButtons(Qt::NoButton);
     QPainterPath holding;  // the shelf or strip that holds it: outlined, its hatch left readable
@@ -774,7 +835,7 @@ void LayoutView::selectLayer(int layer)
 
 int LayoutView::layerAt(QPointF scenePos) const
 {
-    for (const auto& [layer, path] : layerShapes_)
+    for (const auto& [layer, path] : picture_->layerShapes)
         if (path.contains(scenePos)) return layer;
     return 0;
 }

@@ -6,6 +6,7 @@
 
 #include "locale/Lengths.h"
 #include "pipeline/Pipeline.h"
+#include "views/CardPictures.h"
 
 #include <QColor>
 #include <QGraphicsView>
@@ -14,6 +15,7 @@
 #include <QString>
 
 #include <map>
+#include <memory>
 #include <vector>
 
 class QFrame;
@@ -31,6 +33,9 @@ public:
 
     /// Shows the final layout and stability of `card`; fits the sheet into the view.
     void setCard(const CardResult& card);
+    /// The same from its picture made beforehand (layoutPictureOf(card), on any thread): swaps it in
+    /// and adds the tooltips; null makes it here.
+    void setCard(const CardResult& card, std::shared_ptr<const LayoutPicture> picture);
     /// Lengths in the tooltips, mm or inches; takes effect at the next setCard.
     void setLengthUnit(LengthUnit unit) { unit_ = unit; }
 
@@ -67,7 +72,7 @@ public:
         double hiddenMm2 = 0;    ///< SupportStrip: the front-view area it hides (LayerHold::hiddenMm2).
         QPainterPath region;     ///< Its outline in scene coordinates.
     };
-    /// The marks of the card shown, computed once by setCard.
+    /// The marks of the card shown, made with its picture.
     const std::vector<HoldMark>& holdMarks() const { return marks_; }
     /// The mark at a sheet point (kind None off every mark).
     HoldMark markAt(double xMm, double vMm) const;
@@ -95,7 +100,8 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
 
 private:
-    void buildHoldMarks(const CardResult& card, const std::vector<QString>& patchTips);
+    /// The picture's hold marks as items, their tooltips ending in the tip of the patch under them.
+    void addHoldMarks(const std::vector<QString>& patchTips);
     void buildLegend();
     void placeLegend();
     /// Index into marks_ of the mark under a scene point, −1 for none.
@@ -111,7 +117,7 @@ private:
     QRectF sheetRect_;
     QRectF cardRect_;  ///< Scene box of the layers and connections: what the legend must not cover.
     bool userZoomed_ = false;  ///< Once the user zooms, resizing keeps their view.
-    std::map<int, QPainterPath> layerShapes_;  ///< Scene outline of each layer's patches.
+    std::shared_ptr<const LayoutPicture> picture_;  ///< The card's shapes shown (never null).
     QGraphicsPathItem* selection_ = nullptr;
     int selectedLayer_ = 0;
     QPointF pressPos_;

@@ -125,6 +125,146 @@ struct PatchActors {
 
 } // namespace
 
+struct PreviewPicture {
+    struct Panel {
+        // The three share the patch's points, in sheet coordinates (x, v, 0).
+        vtkSmartPointer<vtkPolyData> panel, edges, folds;  ///< Its rectangles; its cut edges; its folds, coloured per cell.
+        QColor colour;  ///< Before lighting and highlights (PopupPreview::patchColour).
+    };
+    std::vector<Panel> patches;  ///< Per patch of the layout.
+};
+
+namespace {
+
+// Boundaries of each patch's pixels that are cuts (not folds), merged along rows and columns: each
+// drawn on both sides' patches. One pass in the map's row order; a pixel that repeats the row above
+// costs one comparison.
+template <typename Line> void addCutEdges(const SheetLayout& layout, Line&& line, std::vector<vtkSmartPointer<vtkCellArray>>& cells)
+{
+    const LabelMap& s = layout.sheet;
+    const int w = s.width, h = s.height;
+    const auto n = static_cast<int>(cells.size());
+    std::vector<std::vector<std::pair<int, int>>> foldsAt(static_cast<std::size_t>(h) + 1);  // (lower, higher id) by boundary row
+    for (const Fold& f : layout.folds) {
+        const long row = std::lround((layout.card.heightMm / 2 - f.vMm) * layout.card.pxPerMm);
+        if (row >= 0 && row <= h)
+            foldsAt[static_cast<std::size_t>(row)].push_back(
+                {std::min(f.verticalPatch, f.horizontalPatch), std::max(f.verticalPatch, f.horizontalPatch)});
+    }
+    const auto patch = [n](int id) { return id >= 0 && id < n ? id : -1; };
+    struct Run {
+        int owner = -1, start = -1;
+    };
+    // A run on one side of a boundary goes on while the same patch owns it; a change ends it.
+    const auto step = [&](Run& run, int id, int at, auto&& draw) {
+        if (id == run.owner) return;
+        if (run.owner >= 0) draw(run.owner, run.start, at);
+        run.owner = id;
+        run.start = at;
+    };
+    std::vector<std::array<Run, 2>> across(static_cast<std::size_t>(w) + 1);  // boundary columns, by side
+    for (int r = 0; r <= h; ++r) {
+        const std::int32_t* up = r > 0 ? s.data() + s.index(0, r - 1) : nullptr;
+        const std::int32_t* row = r < h ? s.data() + s.index(0, r) : nullptr;
+        const auto& folds = foldsAt[static_cast<std::size_t>(r)];
+        const auto cut = [&](int self, int other) {
+            if (patch(self) < 0 || self == other) return -1;
+            const std::pair<int, int> pair{std::min(self, other), std::max(self, other)};
+            return std::find(folds.begin(), folds.end(), pair) == folds.end() ? self : -1;
+        };
+        const auto alongRow = [&](int id, int from, int to) {
+            line(cells[static_cast<std::size_t>(id)], static_cast<std::size_t>(id), layout.xOfColumnLeft(from),
+                 layout.vOfRowTop(r), layout.xOfColumnLeft(to), layout.vOfRowTop(r));
+        };
+        std::array<Run, 2> along;  // the boundary between rows r − 1 and r, by side
+        for (int c = 0; c <= w; ++c) {
+            // Where this row repeats the one above (pixels c − 1 and c alike), no run starts or
+            // ends: skip to the next pixel that differs.
+            if (up && row && c > 0 && along[0].owner < 0 && along[1].owner < 0 && up[c - 1] == row[c - 1]) {
+                int next = c;
+                while (next < w && up[next] == row[next]) ++next;
+                c = next;
+            }
+            const int above = up && c < w ? up[c] : -1, here = row && c < w ? row[c] : -1;
+            const bool same = above == here;
+            step(along[0], same ? -1 : cut(above, here), c, alongRow);
+            step(along[1], same ? -1 : cut(here, above), c, alongRow);
+            // Between columns c − 1 and c every boundary is a cut.
+            const int left = row && c > 0 ? row[c - 1] : -1;
+            const bool inside = left == here;
+            const auto down = [&](int id, int from, int to) {
+                line(cells[static_cast<std::size_t>(id)], static_cast<std::size_t>(id), layout.xOfColumnLeft(c),
+                     layout.vOfRowTop(from), layout.xOfColumnLeft(c), layout.vOfRowTop(to));
+            };
+            std::array<Run, 2>& column = across[static_cast<std::size_t>(c)];
+            step(column[0], inside ? -1 : patch(left), r, down);
+            step(column[1], inside ? -1 : patch(here), r, down);
+        }
+    }
+}
+
+} // namespace
+
+// Panels from the sheet raster, pixel rectangles merged per patch (as the layout view draws them).
+std::shared_ptr<const PreviewPicture> previewPictureOf(const SheetLayout& layout)
+{
+    const auto n = layout.patches.size();
+    std::vector<vtkSmartPointer<vtkPoints>> points(n);
+    std::vector<vtkSmartPointer<vtkCellArray>> quads(n), cutLines(n), foldLines(n);
+    std::vector<vtkSmartPointer<vtkUnsignedCharArray>> foldColours(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        points[i] = vtkSmartPointer<vtkPoints>::New();
+        quads[i] = vtkSmartPointer<vtkCellArray>::New();
+        cutLines[i] = vtkSmartPointer<vtkCellArray>::New();
+        foldLines[i] = vtkSmartPointer<vtkCellArray>::New();
+        foldColours[i] = vtkSmartPointer<vtkUnsignedCharArray>::New();
+        foldColours[i]->SetNumberOfComponents(3);
+    }
+    auto point = [&](std::size_t patch, double x, double v) { return points[patch]->InsertNextPoint(x, v, 0); };
+    auto line = [&](vtkCellArray* cells, std::size_t patch, double x0, double v0, double x1, double v1) {
+        const vtkIdType ids[2] = {point(patch, x0, v0), point(patch, x1, v1)};
+        cells->InsertNextCell(2, ids);
+    };
+    for (const ex::PixelRect& rect : ex::patchRects(layout.sheet)) {
+        if (rect.patch < 0 || static_cast<std::size_t>(rect.patch) >= n) continue;
+        const auto i = static_cast<std::size_t>(rect.patch);
+        // Rectangles overlap by a hair: where they meet in T-junctions rasterisation would
+        // otherwise leave pinholes in the paper.
+        const double x0 = layout.xOfColumnLeft(rect.c0) - kSeamMm, x1 = layout.xOfColumnLeft(rect.c1) + kSeamMm;
+        const double v0 = layout.vOfRowTop(rect.r1) - kSeamMm, v1 = layout.vOfRowTop(rect.r0) + kSeamMm;
+        const vtkIdType ids[4] = {point(i, x0, v0), point(i, x1, v0), point(i, x1, v1), point(i, x0, v1)};
+        quads[i]->InsertNextCell(4, ids);
+    }
+    addCutEdges(layout, line, cutLines);
+    for (const Fold& f : layout.folds) {
+        const auto i = static_cast<std::size_t>(f.verticalPatch);
+        if (i >= n) continue;
+        line(foldLines[i], i, f.x0Mm, f.vMm, f.x1Mm, f.vMm);
+        const QColor c = toQColor(f.kind == FoldKind::Mountain ? ex::kMountainColour : ex::kValleyColour);
+        foldColours[i]->InsertNextTuple3(c.red(), c.green(), c.blue());
+    }
+
+    const auto shades = ex::patchShades(layout);
+    auto out = std::make_shared<PreviewPicture>();
+    out->patches.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        PreviewPicture::Panel& panel = out->patches[i];
+        panel.colour = i < shades.size() && shades[i] ? toQColor(*shades[i]) : PopupPreview::paperColour();
+        auto makeData = [&](vtkCellArray* polys, vtkCellArray* lines) {
+            auto data = vtkSmartPointer<vtkPolyData>::New();
+            data->SetPoints(points[i]);
+            if (polys) data->SetPolys(polys);
+            if (lines) data->SetLines(lines);
+            return data;
+        };
+        panel.panel = makeData(quads[i], nullptr);
+        panel.edges = makeData(nullptr, cutLines[i]);
+        panel.folds = makeData(nullptr, foldLines[i]);
+        panel.folds->GetCellData()->SetScalars(foldColours[i]);
+    }
+    return out;
+}
+
 struct PopupPreview::Private {
     PopupPreview* q;
     VtkOpenGLWidget* gl = nullptr;
@@ -135,6 +275,7 @@ struct PopupPreview::Private {
     QElapsedTimer playClock;
 
     std::shared_ptr<const CardResult> card = std::make_shared<const CardResult>();  // shared, not copied
+    std::shared_ptr<const PreviewPicture> picture = std::make_shared<const PreviewPicture>();  // of card's layout
     const SheetLayout& layout() const { return card->layout; }
     const LinkageResult& linkage() const { return card->stability.linkage; }
     bool hasCard() const { return layout().patches.size() >= 2; }
@@ -192,7 +333,7 @@ struct PopupPreview::Private {
         gl->interactor()->SetInteractorStyle(style);
     }
 
-    // Panels from the sheet raster, pixel rectangles merged per patch (as the layout view draws them).
+    // The picture's panels as actors: only mappers, actors and colours are made here, on the GUI thread.
     void buildPatches()
     {
         for (const PatchActors& a : actors) {
@@ -200,145 +341,37 @@ struct PopupPreview::Private {
             renderer()->RemoveActor(a.edges);
             renderer()->RemoveActor(a.folds);
         }
-        actors.assign(layout().patches.size(), {});
-        const auto n = layout().patches.size();
-        std::vector<vtkSmartPointer<vtkPoints>> points(n);
-        std::vector<vtkSmartPointer<vtkCellArray>> quads(n), cutLines(n), foldLines(n);
-        std::vector<vtkSmartPointer<vtkUnsignedCharArray>> foldColours(n);
+        const auto n = picture->patches.size();
+        actors.assign(n, {});
         for (std::size_t i = 0; i < n; ++i) {
-            points[i] = vtkSmartPointer<vtkPoints>::New();
-            quads[i] = vtkSmartPointer<vtkCellArray>::New();
-            cutLines[i] = vtkSmartPointer<vtkCellArray>::New();
-            foldLines[i] = vtkSmartPointer<vtkCellArray>::New();
-            foldColours[i] = vtkSmartPointer<vtkUnsignedCharArray>::New();
-            foldColours[i]->SetNumberOfComponents(3);
-        }
-        auto point = [&](std::size_t patch, double x, double v) { return points[patch]->InsertNextPoint(x, v, 0); };
-        auto line = [&](vtkCellArray* cells, std::size_t patch, double x0, double v0, double x1, double v1) {
-            const vtkIdType ids[2] = {point(patch, x0, v0), point(patch, x1, v1)};
-            cells->InsertNextCell(2, ids);
-        };
-        for (const ex::PixelRect& rect : ex::patchRects(layout().sheet)) {
-            if (rect.patch < 0 || static_cast<std::size_t>(rect.patch) >= n) continue;
-            const auto i = static_cast<std::size_t>(rect.patch);
-            // Rectangles overlap by a hair: where they meet in T-junctions rasterisation would
-            // otherwise leave pinholes in the paper.
-            const double x0 = layout().xOfColumnLeft(rect.c0) - kSeamMm, x1 = layout().xOfColumnLeft(rect.c1) + kSeamMm;
-            const double v0 = layout().vOfRowTop(rect.r1) - kSeamMm, v1 = layout().vOfRowTop(rect.r0) + kSeamMm;
-            const vtkIdType ids[4] = {point(i, x0, v0), point(i, x1, v0), point(i, x1, v1), point(i, x0, v1)};
-            quads[i]->InsertNextCell(4, ids);
-        }
-        addCutEdges(line, cutLines);
-        for (const Fold& f : layout().folds) {
-            const auto i = static_cast<std::size_t>(f.verticalPatch);
-            if (i >= n) continue;
-            line(foldLines[i], i, f.x0Mm, f.vMm, f.x1Mm, f.vMm);
-            const QColor c = toQColor(f.kind == FoldKind::Mountain ? ex::kMountainColour : ex::kValleyColour);
-            foldColours[i]->InsertNextTuple3(c.red(), c.green(), c.blue());
-        }
-
-        const auto shades = ex::patchShades(layout());
-        for (std::size_t i = 0; i < n; ++i) {
+            const PreviewPicture::Panel& panel = picture->patches[i];
             PatchActors& a = actors[i];
-            a.colour = i < shades.size() && shades[i] ? toQColor(*shades[i]) : paperColour();
-            auto makeActor = [&](vtkCellArray* polys, vtkCellArray* lines) {
-                vtkNew<vtkPolyData> data;
-                data->SetPoints(points[i]);
-                if (polys) data->SetPolys(polys);
-                if (lines) data->SetLines(lines);
+            a.colour = panel.colour;
+            auto makeActor = [&](vtkPolyData* data) {
                 vtkNew<vtkPolyDataMapper> mapper;
                 mapper->SetInputData(data);
                 auto actor = vtkSmartPointer<vtkActor>::New();
                 actor->SetMapper(mapper);
                 renderer()->AddActor(actor);
-                return std::pair{actor, static_cast<vtkPolyData*>(data)};
+                return actor;
             };
-            a.panel = makeActor(quads[i], nullptr).first;
+            a.panel = makeActor(panel.panel);
             a.panel->GetMapper()->ScalarVisibilityOff();
             vtkProperty* p = a.panel->GetProperty();
             // Matte paper: ambient + diffuse ≤ 1 keeps the lit colour a multiple of the base colour.
             p->SetAmbient(0.45);
             p->SetDiffuse(0.55);
             p->SetSpecular(0.0);
-            a.edges = makeActor(nullptr, cutLines[i]).first;
+            a.edges = makeActor(panel.edges);
             a.edges->GetMapper()->ScalarVisibilityOff();
             a.edges->GetProperty()->SetColor(0.18, 0.18, 0.2);
             a.edges->GetProperty()->SetLineWidth(1.2f);
             a.edges->GetProperty()->LightingOff();
-            auto [folds, foldData] = makeActor(nullptr, foldLines[i]);
-            foldData->GetCellData()->SetScalars(foldColours[i]);
-            a.folds = folds;
+            a.folds = makeActor(panel.folds);
             a.folds->GetMapper()->SetScalarModeToUseCellData();
             a.folds->GetProperty()->SetLineWidth(2.0f);
             a.folds->GetProperty()->LightingOff();
             applyColour(i);
-        }
-    }
-
-    // Boundaries of each patch's pixels that are cuts (not folds), merged along rows and columns: each
-    // drawn on both sides' patches. One pass in the map's row order; a pixel that repeats the row above
-    // costs one comparison.
-    template <typename Line> void addCutEdges(Line&& line, std::vector<vtkSmartPointer<vtkCellArray>>& cells)
-    {
-        const LabelMap& s = layout().sheet;
-        const int w = s.width, h = s.height;
-        const auto n = static_cast<int>(cells.size());
-        std::vector<std::vector<std::pair<int, int>>> foldsAt(static_cast<std::size_t>(h) + 1);  // (lower, higher id) by boundary row
-        for (const Fold& f : layout().folds) {
-            const long row = std::lround((layout().card.heightMm / 2 - f.vMm) * layout().card.pxPerMm);
-            if (row >= 0 && row <= h)
-                foldsAt[static_cast<std::size_t>(row)].push_back(
-                    {std::min(f.verticalPatch, f.horizontalPatch), std::max(f.verticalPatch, f.horizontalPatch)});
-        }
-        const auto patch = [n](int id) { return id >= 0 && id < n ? id : -1; };
-        struct Run {
-            int owner = -1, start = -1;
-        };
-        // A run on one side of a boundary goes on while the same patch owns it; a change ends it.
-        const auto step = [&](Run& run, int id, int at, auto&& draw) {
-            if (id == run.owner) return;
-            if (run.owner >= 0) draw(run.owner, run.start, at);
-            run.owner = id;
-            run.start = at;
-        };
-        std::vector<std::array<Run, 2>> across(static_cast<std::size_t>(w) + 1);  // boundary columns, by side
-        for (int r = 0; r <= h; ++r) {
-            const std::int32_t* up = r > 0 ? s.data() + s.index(0, r - 1) : nullptr;
-            const std::int32_t* row = r < h ? s.data() + s.index(0, r) : nullptr;
-            const auto& folds = foldsAt[static_cast<std::size_t>(r)];
-            const auto cut = [&](int self, int other) {
-                if (patch(self) < 0 || self == other) return -1;
-                const std::pair<int, int> pair{std::min(self, other), std::max(self, other)};
-                return std::find(folds.begin(), folds.end(), pair) == folds.end() ? self : -1;
-            };
-            const auto alongRow = [&](int id, int from, int to) {
-                line(cells[static_cast<std::size_t>(id)], static_cast<std::size_t>(id), layout().xOfColumnLeft(from),
-                     layout().vOfRowTop(r), layout().xOfColumnLeft(to), layout().vOfRowTop(r));
-            };
-            std::array<Run, 2> along;  // the boundary between rows r − 1 and r, by side
-            for (int c = 0; c <= w; ++c) {
-                // Where this row repeats the one above (pixels c − 1 and c alike), no run starts or
-                // ends: skip to the next pixel that differs.
-                if (up && row && c > 0 && along[0].owner < 0 && along[1].owner < 0 && up[c - 1] == row[c - 1]) {
-                    int next = c;
-                    while (next < w && up[next] == row[next]) ++next;
-                    c = next;
-                }
-                const int above = up && c < w ? up[c] : -1, here = row && c < w ? row[c] : -1;
-                const bool same = above == here;
-                step(along[0], same ? -1 : cut(above, here), c, alongRow);
-                step(along[1], same ? -1 : cut(here, above), c, alongRow);
-                // Between columns c − 1 and c every boundary is a cut.
-                const int left = row && c > 0 ? row[c - 1] : -1;
-                const bool inside = left == here;
-                const auto down = [&](int id, int from, int to) {
-                    line(cells[static_cast<std::size_t>(id)], static_cast<std::size_t>(id), layout().xOfColumnLeft(c),
-                         layout().vOfRowTop(from), layout().xOfColumnLeft(c), layout().vOfRowTop(to));
-                };
-                std::array<Run, 2>& column = across[static_cast<std::size_t>(c)];
-                step(column[0], inside ? -1 : patch(left), r, down);
-                step(column[1], inside ? -1 : patch(here), r, down);
-            }
         }
     }
 
@@ -515,7 +548,13 @@ void PopupPreview::setCard(const CardResult& card)
 
 void PopupPreview::setCard(std::shared_ptr<const CardResult> card)
 {
+    setCard(std::move(card), nullptr);
+}
+
+void PopupPreview::setCard(std::shared_ptr<const CardResult> card, std::shared_ptr<const PreviewPicture> picture)
+{
     d->card = card ? std::move(card) : std::make_shared<const CardResult>();
+    d->picture = picture ? std::move(picture) : previewPictureOf(d->card->layout);
     d->moving.clear();
     d->wiggleRate.clear();
     d->wiggleTimer.stop();

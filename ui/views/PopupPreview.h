@@ -6,6 +6,7 @@
 // patches a linkage mode moves can be wiggled and highlighted.
 
 #include "pipeline/Pipeline.h"
+#include "views/CardPictures.h"
 
 #include <QColor>
 #include <QWidget>
@@ -28,6 +29,9 @@ public:
     void setCard(const CardResult& card);
     /// The same without copying the card: the studio's finished runs are shared (null clears).
     void setCard(std::shared_ptr<const CardResult> card);
+    /// The same from its panels made beforehand (previewPictureOf(card->layout), on any thread): only
+    /// the actors are made here (null makes the panels too).
+    void setCard(std::shared_ptr<const CardResult> card, std::shared_ptr<const PreviewPicture> picture);
 
     double angle() const; ///< Opening angle in degrees, [0, 180].
     bool playing() const;

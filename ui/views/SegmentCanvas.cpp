@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <utility>
 
 namespace origamic::ui {
 
@@ -26,7 +28,7 @@ QColor mix(const QColor& a, const QColor& b, double t)
 
 } // namespace
 
-SegmentCanvas::SegmentCanvas(QWidget* parent) : QWidget(parent)
+SegmentCanvas::SegmentCanvas(QWidget* parent) : QWidget(parent), picture_(std::make_shared<const SegmentPicture>())
 {
     setMouseTracking(true);
     setFocusPolicy(Qt::StrongFocus);
@@ -42,37 +44,43 @@ QColor SegmentCanvas::segmentColour(int label, bool lit)
     return lit ? mix(base, QColor(255, 255, 255), 0.25) : mix(base, QColor(40, 40, 40), 0.45);
 }
 
-void SegmentCanvas::setResult(const ShapeResult& result, const CardSpec& card)
+struct SegmentPicture {
+    LabelMap segments;
+    std::vector<Segment> segmentInfo;
+    CardSpec card;
+    QImage image;  ///< One image pixel per front-view pixel, segments over shading.
+    std::set<std::pair<int, int>> neighbours;  ///< Label pairs (smaller first) that share an edge.
+};
+
+std::shared_ptr<const SegmentPicture> segmentPictureOf(const ShapeResult& result, const CardSpec& card)
 {
     // Only what the canvas draws and picks from: the shape stage's other maps are many times its size.
-    segments_ = result.segments;
-    segmentInfo_ = result.segmentInfo;
-    card_ = card;
-    selected_.clear();
-    neighbours_.clear();
-    hoverLabel_ = -1;
-    hoverText_.clear();
+    auto out = std::make_shared<SegmentPicture>();
+    out->segments = result.segments;
+    out->segmentInfo = result.segmentInfo;
+    out->card = card;
 
-    const LabelMap& seg = segments_;
-    int labels = static_cast<int>(segmentInfo_.size());
+    const LabelMap& seg = out->segments;
+    int labels = static_cast<int>(out->segmentInfo.size());
     for (std::int32_t l : seg.pixels) labels = std::max(labels, static_cast<int>(l));
     std::vector<QRgb> lit(static_cast<std::size_t>(labels) + 1), dark(lit.size());  // one colour mix per segment, not per pixel
     for (int l = 1; l <= labels; ++l) {
-        lit[static_cast<std::size_t>(l)] = segmentColour(l, true).rgb();
-        dark[static_cast<std::size_t>(l)] = segmentColour(l, false).rgb();
+        lit[static_cast<std::size_t>(l)] = SegmentCanvas::segmentColour(l, true).rgb();
+        dark[static_cast<std::size_t>(l)] = SegmentCanvas::segmentColour(l, false).rgb();
     }
-    picture_ = QImage(seg.width, seg.height, QImage::Format_RGB32);
-    const QRgb background = backgroundColour().rgb();
+    QImage& picture = out->image;
+    picture = QImage(seg.width, seg.height, QImage::Format_RGB32);
+    const QRgb background = SegmentCanvas::backgroundColour().rgb();
     const bool haveShading = result.shading.width == seg.width && result.shading.height == seg.height;
     std::pair<int, int> lastPair{0, 0};
     const auto touch = [&](int a, int b) {
         const std::pair<int, int> pair = a < b ? std::pair{a, b} : std::pair{b, a};
         if (pair == lastPair) return;  // a border runs on: the same pair again and again
         lastPair = pair;
-        neighbours_.insert(pair);
+        out->neighbours.insert(pair);
     };
     for (int y = 0; y < seg.height; ++y) {
-        auto* row = reinterpret_cast<QRgb*>(picture_.scanLine(y));
+        auto* row = reinterpret_cast<QRgb*>(picture.scanLine(y));
         const std::int32_t* labelRow = &seg.pixels[seg.index(0, y)];
         const std::int32_t* below = y + 1 < seg.height ? &seg.pixels[seg.index(0, y + 1)] : nullptr;
         const std::uint8_t* shadeRow = haveShading ? &result.shading.pixels[result.shading.index(0, y)] : nullptr;
@@ -88,6 +96,20 @@ void SegmentCanvas::setResult(const ShapeResult& result, const CardSpec& card)
             if (below && below[x] > 0 && below[x] != l) touch(l, below[x]);
         }
     }
+    return out;
+}
+
+void SegmentCanvas::setResult(const ShapeResult& result, const CardSpec& card)
+{
+    setPicture(segmentPictureOf(result, card));
+}
+
+void SegmentCanvas::setPicture(std::shared_ptr<const SegmentPicture> picture)
+{
+    picture_ = picture ? std::move(picture) : std::make_shared<const SegmentPicture>();
+    selected_.clear();
+    hoverLabel_ = -1;
+    hoverText_.clear();
     rebuildSelectionOverlay();
     fit();
     emit selectionChanged();
@@ -95,9 +117,10 @@ void SegmentCanvas::setResult(const ShapeResult& result, const CardSpec& card)
 
 void SegmentCanvas::fit()
 {
-    if (picture_.isNull() || picture_.width() == 0 || picture_.height() == 0) return;
-    zoom_ = std::min(double(width()) / picture_.width(), double(height()) / picture_.height());
-    offset_ = QPointF((width() - zoom_ * picture_.width()) / 2, (height() - zoom_ * picture_.height()) / 2);
+    const QImage& picture = picture_->image;
+    if (picture.isNull() || picture.width() == 0 || picture.height() == 0) return;
+    zoom_ = std::min(double(width()) / picture.width(), double(height()) / picture.height());
+    offset_ = QPointF((width() - zoom_ * picture.width()) / 2, (height() - zoom_ * picture.height()) / 2);
     update();
 }
 
@@ -109,7 +132,7 @@ QPointF SegmentCanvas::toPixel(QPointF widgetPos) const
 QPoint SegmentCanvas::widgetPointOf(Vec2 cardMm) const
 {
     // cardToPixel gives the pixel centre as (col, row); the picture's pixel col spans [col, col + 1).
-    const Vec2 px = card_.cardToPixel(cardMm.x, cardMm.y);
+    const Vec2 px = picture_->card.cardToPixel(cardMm.x, cardMm.y);
     const QPointF w = offset_ + QPointF(px.x + 0.5, px.y + 0.5) * zoom_;
     return QPoint(static_cast<int>(std::floor(w.x())), static_cast<int>(std::floor(w.y())));
 }
@@ -118,7 +141,8 @@ int SegmentCanvas::labelAt(QPointF widgetPos) const
 {
     const QPointF p = toPixel(widgetPos);
     const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
-    return segments_.contains(x, y) ? segments_.at(x, y) : 0;
+    const LabelMap& seg = picture_->segments;
+    return seg.contains(x, y) ? seg.at(x, y) : 0;
 }
 
 QList<int> SegmentCanvas::selectedLabels() const
@@ -131,15 +155,18 @@ QList<int> SegmentCanvas::selectedLabels() const
 bool SegmentCanvas::adjacentToSelection(int label) const
 {
     return std::any_of(selected_.begin(), selected_.end(),
-                       [&](int s) { return neighbours_.count(std::minmax(s, label)) > 0; });
+                       [&](int s) { return picture_->neighbours.count(std::minmax(s, label)) > 0; });
 }
 
 void SegmentCanvas::rebuildSelectionOverlay()
 {
-    const LabelMap& seg = segments_;
+    const LabelMap& seg = picture_->segments;
+    if (selected_.isEmpty()) {  // never drawn so: a full-size image is not filled for nothing at every rerun
+        overlay_ = QImage();
+        return;
+    }
     overlay_ = QImage(seg.width, seg.height, QImage::Format_ARGB32_Premultiplied);
     overlay_.fill(Qt::transparent);
-    if (selected_.isEmpty()) return;
     const QRgb border = qRgba(20, 20, 20, 255), tint = qPremultiply(qRgba(255, 255, 255, 110));
     constexpr int kRimPx = 2;
     for (int y = 0; y < seg.height; ++y) {
@@ -167,7 +194,7 @@ void SegmentCanvas::mergeSelected()
     MergeGroup group;
     for (int l : selectedLabels()) {
         const auto i = static_cast<std::size_t>(l - 1);
-        if (i < segmentInfo_.size()) group.push_back(segmentInfo_[i].anchorMm);
+        if (i < picture_->segmentInfo.size()) group.push_back(picture_->segmentInfo[i].anchorMm);
     }
     clearSelection();
     emit mergeRequested(group);
@@ -177,7 +204,7 @@ void SegmentCanvas::selectSegments(const QList<int>& labels)
 {
     QSet<int> wanted;
     for (int label : labels)
-        if (label > 0 && label <= static_cast<int>(segmentInfo_.size())) wanted.insert(label);
+        if (label > 0 && label <= static_cast<int>(picture_->segmentInfo.size())) wanted.insert(label);
     if (wanted == selected_) return;
     selected_ = wanted;
     rebuildSelectionOverlay();
@@ -198,14 +225,15 @@ void SegmentCanvas::paintEvent(QPaintEvent*)
 {
     QPainter p(this);
     p.fillRect(rect(), palette().window());
-    if (picture_.isNull()) {
+    const QImage& picture = picture_->image;
+    if (picture.isNull()) {
         p.drawText(rect(), Qt::AlignCenter, tr("No segments yet: generate a card first."));
         return;
     }
     // Nearest-neighbour scaling: segment borders stay crisp and colours exact when zoomed in.
     p.setRenderHint(QPainter::SmoothPixmapTransform, false);
-    const QRectF target(offset_, QSizeF(picture_.width() * zoom_, picture_.height() * zoom_));
-    p.drawImage(target, picture_);
+    const QRectF target(offset_, QSizeF(picture.width() * zoom_, picture.height() * zoom_));
+    p.drawImage(target, picture);
     if (!selected_.isEmpty()) p.drawImage(target, overlay_);
 }
 
@@ -216,8 +244,9 @@ void SegmentCanvas::resizeEvent(QResizeEvent*)
 
 void SegmentCanvas::wheelEvent(QWheelEvent* event)
 {
-    if (picture_.isNull()) return;
-    const double fitted = std::min(double(width()) / picture_.width(), double(height()) / picture_.height());
+    const QImage& picture = picture_->image;
+    if (picture.isNull()) return;
+    const double fitted = std::min(double(width()) / picture.width(), double(height()) / picture.height());
     const double factor = std::pow(1.0015, event->angleDelta().y());
     const double z = std::clamp(zoom_ * factor, fitted * kMinZoomShare, kMaxZoom);
     // Zoom about the cursor: the picture point under it stays put.
@@ -276,12 +305,13 @@ void SegmentCanvas::updateHover(QPointF widgetPos, QPoint globalPos)
     if (l == hoverLabel_) return;
     hoverLabel_ = l;
     const auto i = static_cast<std::size_t>(l - 1);
-    if (l <= 0 || i >= segmentInfo_.size()) {
+    if (l <= 0 || i >= picture_->segmentInfo.size()) {
         hoverText_.clear();
         QToolTip::hideText();
     } else {
-        const Segment& s = segmentInfo_[i];
-        const double mm2 = s.pixelCount / (card_.pxPerMm * card_.pxPerMm);
+        const Segment& s = picture_->segmentInfo[i];
+        const CardSpec& card = picture_->card;
+        const double mm2 = s.pixelCount / (card.pxPerMm * card.pxPerMm);
         hoverText_ = tr("Segment %1: depth %2, %3 px (%4)")
                          .arg(l)
                          .arg(s.meanDepth, 0, 'f', 3)

@@ -7,6 +7,7 @@
 #include "common/Geometry.h"
 #include "locale/Lengths.h"
 #include "shape/Shape.h"
+#include "views/CardPictures.h"
 
 #include <QColor>
 #include <QImage>
@@ -16,8 +17,7 @@
 #include <QString>
 #include <QWidget>
 
-#include <set>
-#include <utility>
+#include <memory>
 
 namespace origamic::ui {
 
@@ -29,6 +29,8 @@ public:
 
     /// Shows a new shape result; clears the selection and fits the picture into the widget.
     void setResult(const ShapeResult& result, const CardSpec& card);
+    /// The same from its picture made beforehand (segmentPictureOf, on any thread): only swaps it in.
+    void setPicture(std::shared_ptr<const SegmentPicture> picture);
     /// Areas in the hover text, mm² or in².
     void setLengthUnit(LengthUnit unit) { unit_ = unit; }
 
@@ -77,12 +79,9 @@ private:
     void rebuildSelectionOverlay();
     void updateHover(QPointF widgetPos, QPoint globalPos);
 
-    LabelMap segments_;
-    std::vector<Segment> segmentInfo_;
-    CardSpec card_;
-    QImage picture_;  ///< One image pixel per front-view pixel, segments over shading.
-    QImage overlay_;  ///< Selection outline, same size as picture_.
-    std::set<std::pair<int, int>> neighbours_;  ///< Label pairs (smaller first) that share an edge.
+    /// The segments, their table, the card and the image drawn (never null).
+    std::shared_ptr<const SegmentPicture> picture_;
+    QImage overlay_;  ///< Selection outline, the picture's size; null while nothing is selected.
     QSet<int> selected_;
     QString hoverText_;
     int hoverLabel_ = -1;

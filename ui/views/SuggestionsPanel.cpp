@@ -197,10 +197,28 @@ void SuggestionsPanel::showRanked(std::vector<std::shared_ptr<const Suggestion>>
     emit searchFinished(cancelled);
 }
 
+struct CurrentCardPicture {
+    QImage picture;
+    SuggestionScore score;
+};
+
+std::shared_ptr<const CurrentCardPicture> currentCardPictureOf(const CardResult& card)
+{
+    auto out = std::make_shared<CurrentCardPicture>();
+    out->picture = pictureOf(card, SuggestionsPanel::kPictureHeight * 2 / 3);
+    out->score = scoreCard(card);
+    return out;
+}
+
 void SuggestionsPanel::setCurrentCard(const CardResult& card)
 {
-    currentPicture_->setPixmap(QPixmap::fromImage(pictureOf(card, kPictureHeight * 2 / 3)));
-    const SuggestionScore score = scoreCard(card);
+    setCurrentCard(*currentCardPictureOf(card));
+}
+
+void SuggestionsPanel::setCurrentCard(const CurrentCardPicture& picture)
+{
+    currentPicture_->setPixmap(QPixmap::fromImage(picture.picture));
+    const SuggestionScore& score = picture.score;
     currentText_->setText(std::isfinite(score.total)
                               ? tr("Current card: score %1, %n layer(s)", nullptr, score.layers).arg(score.total, 0, 'f', 2)
                               : tr("Current card: not rigid"));

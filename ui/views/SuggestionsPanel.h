@@ -4,6 +4,7 @@
 // clicking one applies its light, k, turn, depth mode and κ to the document as one undo step.
 
 #include "suggest/Suggest.h"
+#include "views/CardPictures.h"
 
 #include <QImage>
 #include <QWidget>
@@ -41,6 +42,8 @@ public:
     void applySuggestion(int row);
     /// The document's card, shown above the suggestions with its score for comparison.
     void setCurrentCard(const CardResult& card);
+    /// The same from its picture and score made beforehand (currentCardPictureOf, on any thread).
+    void setCurrentCard(const CurrentCardPicture& picture);
 
 signals:
     void searchFinished(bool cancelled);

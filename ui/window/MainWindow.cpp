@@ -122,8 +122,8 @@ MainWindow::MainWindow(StudioDocument* document, PipelineRunner* runner, QWidget
     if (runner_->latest()) {
         // A rebuilt window (language switch) shows the last result at once.
         const CardResultPtr last = runner_->latest();
-        showStage(runner_->lastFinished(), PipelineStage::Layout, last);
-        runFinished(runner_->lastFinished(), last);  // the verdict, the export actions and the times too
+        showStage(runner_->lastFinished(), PipelineStage::Layout, last, runner_->latestPictures());
+        runFinished(runner_->lastFinished(), last, runner_->latestPictures());  // the verdict, the export actions and the times too
     } else {
         rerun();
     }
@@ -293,7 +293,7 @@ void MainWindow::buildDocks()
                 teachingStale_ = false;
             }
             if (which == 1 && previewStale_) {
-                preview_->setCard(shown_);
+                preview_->setCard(shown_, shownPictures_ ? shownPictures_->preview : nullptr);
                 previewStale_ = false;
             }
             if (which == 1) preview_->highlightLayer(selectedCardLayer());
@@ -434,9 +434,9 @@ void MainWindow::connectDocument()
 
     connect(runner_, &PipelineRunner::started, this, [this] { progress_->setVisible(true); });
     connect(runner_, &PipelineRunner::stageReady, this,
-            [this](quint64 g, PipelineStage s, const CardResultPtr& r) { showStage(g, s, r); });
+            [this](quint64 g, PipelineStage s, const CardResultPtr& r, const CardPicturesPtr& p) { showStage(g, s, r, p); });
     connect(runner_, &PipelineRunner::finished, this,
-            [this](quint64 g, const CardResultPtr& r) { runFinished(g, r); });
+            [this](quint64 g, const CardResultPtr& r, const CardPicturesPtr& p) { runFinished(g, r, p); });
     connect(runner_, &PipelineRunner::failed, this, [this](quint64, const QString& message) {
         progress_->setVisible(false);
         verdict_ = tr("Stopped: %1").arg(message);
@@ -502,7 +502,7 @@ void MainWindow::connectDocument()
         previewDock_->show();
         previewDock_->raise();
         if (previewStale_ && shown_) {
-            preview_->setCard(shown_);
+            preview_->setCard(shown_, shownPictures_ ? shownPictures_->preview : nullptr);
             previewStale_ = false;
         }
         preview_->showMotion(patches);
@@ -568,34 +568,42 @@ void MainWindow::showVerdict()
     else cardState_->setText(tr("%1 (updating…)").arg(verdict_));
 }
 
-void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& result)
+void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& result, const CardPicturesPtr& pictures)
 {
-    if (stage == PipelineStage::Shape || (stage == PipelineStage::Layout && !shown_))
-        segments_->setResult(result->shape, result->projection.card);
+    // The runner's worker made the pictures: the views only swap them in (a missing one they make themselves).
+    const CardPictures none;
+    const CardPictures& made = pictures ? *pictures : none;
+    if (stage == PipelineStage::Shape || (stage == PipelineStage::Layout && !shown_)) {
+        if (made.segments) segments_->setPicture(made.segments);
+        else segments_->setResult(result->shape, result->projection.card);
+    }
     if (stage == PipelineStage::Layout) {
-        layout_->setCard(*result);
+        layout_->setCard(*result, made.layout);
         graph_->setLayoutParams(doc_->params().layout);  // for the menu's forecasts of repairs
-        graph_->setCard(result);
-        suggestions_->setCurrentCard(*result);
+        graph_->setCard(result, made.graph);
+        if (made.current) suggestions_->setCurrentCard(*made.current);
+        else suggestions_->setCurrentCard(*result);
         teachingStale_ = previewStale_ = true;
         if (teaching_->isVisible()) {
             teaching_->setCard(*result);
             teachingStale_ = false;
         }
         if (preview_->isVisible()) {
-            preview_->setCard(result);
+            preview_->setCard(result, made.preview);
             preview_->highlightLayer(selectedCardLayer());
             previewStale_ = false;
         }
     }
     shown_ = result;
+    shownPictures_ = pictures;
     timing_->setText(timingText());
 }
 
-void MainWindow::runFinished(quint64, const CardResultPtr& result)
+void MainWindow::runFinished(quint64, const CardResultPtr& result, const CardPicturesPtr& pictures)
 {
     progress_->setVisible(runner_->isBusy());  // a drag's newest value may run next
     shown_ = result;
+    shownPictures_ = pictures;
     const bool rigid = result->rigid();
     for (QAction* a : exportActions_) {
         a->setEnabled(rigid);
@@ -732,7 +740,8 @@ void MainWindow::setLengthUnit(LengthUnit unit)
     if (teaching_) teaching_->setLengthUnit(unit);
     segments_->setLengthUnit(unit);
     layout_->setLengthUnit(unit);
-    if (shown_ && !shown_->layout.patches.empty()) layout_->setCard(*shown_);  // its tooltips are built with the card
+    // Its tooltips are made with the card: the picture is kept, the words made again.
+    if (shown_ && !shown_->layout.patches.empty()) layout_->setCard(*shown_, shownPictures_ ? shownPictures_->layout : nullptr);
     syncModelFields();
 }
 
@@ -895,6 +904,7 @@ bool MainWindow::openFile(const QString& path)
     }
     currentModel_ = 0;
     shown_.reset();
+    shownPictures_.reset();
     syncModelView();
     addRecent(path);
     statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
@@ -917,6 +927,7 @@ void MainWindow::newProject()
     if (!maybeSave()) return;
     doc_->reset({}, PipelineParams{}, QString());
     shown_.reset();
+    shownPictures_.reset();
     rerun();
 }
 

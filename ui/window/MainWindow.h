@@ -117,8 +117,8 @@ private:
     void restoreArrangement();
 
     void rerun();
-    void showStage(quint64 generation, PipelineStage stage, const CardResultPtr& result);
-    void runFinished(quint64 generation, const CardResultPtr& result);
+    void showStage(quint64 generation, PipelineStage stage, const CardResultPtr& result, const CardPicturesPtr& pictures);
+    void runFinished(quint64 generation, const CardResultPtr& result, const CardPicturesPtr& pictures);
     void showVerdict();
     void syncModelView();
     /// One undo step (merged by `gesture`) that changes the edited model's placement.
@@ -189,6 +189,7 @@ private:
     FileLoad* load_ = nullptr;  ///< The file being read, while loadInBackground waits for it.
 
     CardResultPtr shown_;
+    CardPicturesPtr shownPictures_;  ///< The pictures of shown_ the runner made (null parts: the views make them).
     quint64 gesture_ = 0;   ///< Non-zero while a mouse drag in the model view lasts.
     quint64 wheelGesture_ = 0;  ///< The wheel's current burst in the model view.
     QElapsedTimer wheelClock_;  ///< Since the last wheel notch.

@@ -108,6 +108,23 @@ void BM_PopupPreviewSwapIn(benchmark::State& state)
     state.SetLabel(std::to_string(card.layout.patches.size()) + " patches");
 }
 
+/// The preview's frame alone, the card unchanged: what of BM_PopupPreviewSwapIn is drawing.
+void BM_PopupPreviewFrame(benchmark::State& state)
+{
+    const CardResult& card = bench::bunnyCard(static_cast<int>(state.range(0)));
+    const std::shared_ptr<const CardResult> shared(std::shared_ptr<const CardResult>(), &card);
+    ui::PopupPreview view;
+    view.resize(900, 700);
+    view.show();
+    view.setCard(shared);
+    QCoreApplication::processEvents();
+    view.vtkWidget()->repaint();  // the first frame builds the GPU arrays
+    for (auto _ : state) {
+        view.vtkWidget()->repaint();
+        QCoreApplication::processEvents();
+    }
+}
+
 /// What a finished run costs the GUI thread in the default arrangement with the 3D preview shown
 /// (issue 14: at most 16 ms at 1024²): the segment canvas, layout view, layer graph and preview in one
 /// window, updated as MainWindow::showStage does and drawn (the preview's frame repainted, the rest
@@ -188,6 +205,7 @@ void BM_SwapInAndPaint(benchmark::State& state)
 
 BENCHMARK(BM_SwapInAndPaint)->ArgsProduct({{0, 1, 2}, {1024, 0}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FinishedRunOnTheGuiThread)->Args({1024, 1})->Args({0, 1})->Args({1024, 0})->Args({0, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PopupPreviewFrame)->Arg(1024)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PopupPreviewSwapIn)->Arg(1024)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PopupPreviewSetCard)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_LightDragFrame, bunny, std::string("bunny"), false)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -2,6 +2,7 @@
 // A dense row-major image, the currency between stages. Row 0 is the top of the picture.
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
@@ -98,5 +99,33 @@ inline void unpackRuns(const LabelRuns& runs, LabelMap& m)
     auto out = m.pixels.begin();
     for (const auto& [label, length] : runs) out = std::fill_n(out, length, label);
 }
+
+/// N label maps waiting as runs while their pixels are not read: a copy (keep) or the maps' own pixels
+/// released (park: their width and height stay), unpacked into the same maps when needed again.
+template <std::size_t N> struct PackedMaps {
+    std::array<LabelRuns, N> runs;
+
+    void keep(const std::array<const LabelMap*, N>& maps)
+    {
+        for (std::size_t i = 0; i < N; ++i) runs[i] = packRuns(*maps[i]);
+    }
+    void park(const std::array<LabelMap*, N>& maps)
+    {
+        for (std::size_t i = 0; i < N; ++i) {
+            runs[i] = packRuns(*maps[i]);
+            std::vector<std::int32_t>().swap(maps[i]->pixels);  // freed, not just emptied
+        }
+    }
+    void unpack(const std::array<LabelMap*, N>& maps) const
+    {
+        for (std::size_t i = 0; i < N; ++i) unpackRuns(runs[i], *maps[i]);
+    }
+    std::size_t runCount() const
+    {
+        std::size_t n = 0;
+        for (const LabelRuns& r : runs) n += r.size();
+        return n;
+    }
+};
 
 } // namespace origamic

@@ -66,17 +66,14 @@ class WaitingRasters {
 public:
     void wait(CardResult& card)
     {
-        runs_ = {packRuns(card.layout.front), packRuns(card.layout.sheet), packRuns(card.layout.layers.labels),
-                 packRuns(card.initialLayers.labels)};
-        for (LabelMap* m : rasters(card)) std::vector<std::int32_t>().swap(m->pixels);  // sizes stay
+        runs_.park(rasters(card));
         waiting_ = true;
     }
     /// The pixels back into `card`, if they wait.
     void resume(CardResult& card)
     {
         if (!waiting_) return;
-        const std::array<LabelMap*, 4> to = rasters(card);
-        for (std::size_t i = 0; i < to.size(); ++i) unpackRuns(runs_[i], *to[i]);
+        runs_.unpack(rasters(card));
         runs_ = {};
         waiting_ = false;
     }
@@ -86,7 +83,7 @@ private:
     {
         return {&c.layout.front, &c.layout.sheet, &c.layout.layers.labels, &c.initialLayers.labels};
     }
-    std::array<LabelRuns, 4> runs_;
+    PackedMaps<4> runs_;
     bool waiting_ = false;
 };
 
@@ -149,7 +146,18 @@ void layOutOnce(const PipelineParams& params, CardResult& result, std::atomic<in
         return;
     }
     if (stopIfCancelled(params, result)) return;
-    refineUntilRigid(result.initialLayers, params, result, layersToBeat);
+    {
+        // The refinement reads the layers, not the shape stage: its label maps wait as runs meanwhile (64 MB at 2048²).
+        ShapeResult& s = result.shape;
+        const std::array<LabelMap*, 4> maps{&s.pieces, &s.grownSegments, &s.unmergedSegments, &s.segments};
+        struct Waiting {
+            const std::array<LabelMap*, 4>& maps;
+            PackedMaps<4> runs;
+            ~Waiting() { runs.unpack(maps); }
+        } waiting{maps, {}};
+        waiting.runs.park(maps);
+        refineUntilRigid(result.initialLayers, params, result, layersToBeat);
+    }
     clock.lap(result.times, "layout+refinement");
     if (result.cancelled) return;
     result.silhouetteIoU = silhouetteIoU(result.layout, result.projection.coverage);

@@ -802,8 +802,7 @@ public:
         const Round& round = *found;
         result.layout = round.layout;
         result.layout.layers = set;  // as layoutCard copies them: no round changes them
-        unpackRuns(round.front, result.layout.front);
-        unpackRuns(round.sheet, result.layout.sheet);
+        round.rasters.unpack({&result.layout.front, &result.layout.sheet});
         // The motions are most of a report's size: made again from the layout, as the round made them.
         result.stability = round.moved ? assessStability(result.layout) : round.stability;
         laidOut = round.laidOut;
@@ -823,8 +822,7 @@ public:
         // The shell only (its rasters and layers moved aside meanwhile): copies of the rasters freed
         // again would leave holes in the heap that the next rasters cannot use.
         SheetLayout& l = result.layout;
-        round->front = packRuns(l.front);
-        round->sheet = packRuns(l.sheet);
+        round->rasters.keep({&l.front, &l.sheet});
         LabelMap front = std::move(l.front), sheet = std::move(l.sheet);
         LayerSet layers = std::move(l.layers);
         round->layout = l;  // the rasters' sizes without their pixels
@@ -836,7 +834,7 @@ public:
         round->stability.linkage.modes.clear();
         round->laidOut = laidOut;
         for (const Record& r : records) round->records.push_back({r.strip, r.hiddenMm2, r.chosen});
-        const std::size_t bytes = sizeof(round->front[0]) * (round->key.labels.size() + round->front.size() + round->sheet.size())
+        const std::size_t bytes = sizeof(LabelRuns::value_type) * (round->key.labels.size() + round->rasters.runCount())
             + sizeof(ContourPoint) * round->layout.contour.size();
         const std::uint64_t hash = hashOf(round->key);
         {
@@ -862,7 +860,6 @@ public:
     }
 
 private:
-    using Runs = LabelRuns;
     static constexpr std::size_t kMemoBytes = std::size_t{256} << 20;
     struct RecordOut {  // what a round writes to a record
         HoldKind strip = HoldKind::Unheld;
@@ -872,7 +869,7 @@ private:
     struct Round {
         Key key;
         SheetLayout layout;  // without its layers, and its rasters kept as runs
-        Runs front, sheet;
+        PackedMaps<2> rasters;  // front, sheet
         StabilityReport stability, laidOut;  // after the repairs (without motions), and before them
         bool moved = false;                  // the report after the repairs had motions
         std::vector<RecordOut> records;
@@ -922,13 +919,13 @@ constexpr std::size_t kStartsBytes = std::size_t{256} << 20;
 /// pixels) while it waits to be compared or restored.
 struct PackedResult {
     RefinementResult shell;  // the rasters' sizes without their pixels
-    LabelRuns front, sheet, labels;
+    PackedMaps<3> rasters;   // front view, sheet, layer labels
 
     /// Keeps a copy of `r`, which is left as it was.
     void keep(RefinementResult& r)
     {
         SheetLayout& l = r.layout;
-        pack(l);
+        rasters.keep({&l.front, &l.sheet, &l.layers.labels});
         LabelMap f = std::move(l.front), s = std::move(l.sheet), b = std::move(l.layers.labels);
         shell = r;
         l.front = std::move(f);
@@ -938,36 +935,23 @@ struct PackedResult {
     /// Keeps `r` itself.
     void park(RefinementResult&& r)
     {
-        pack(r.layout);
         shell = std::move(r);
-        for (LabelMap* m : {&shell.layout.front, &shell.layout.sheet, &shell.layout.layers.labels})
-            std::vector<std::int32_t>().swap(m->pixels);  // its width and height stay
+        rasters.park(mapsOf(shell.layout));
     }
     void restore(RefinementResult& r) const
     {
         r = shell;
-        unpack(r.layout);
+        rasters.unpack(mapsOf(r.layout));
     }
     RefinementResult take()
     {
         RefinementResult r = std::move(shell);
-        unpack(r.layout);
+        rasters.unpack(mapsOf(r.layout));
         return r;
     }
 
 private:
-    void pack(const SheetLayout& l)
-    {
-        front = packRuns(l.front);
-        sheet = packRuns(l.sheet);
-        labels = packRuns(l.layers.labels);
-    }
-    void unpack(SheetLayout& l) const
-    {
-        unpackRuns(front, l.front);
-        unpackRuns(sheet, l.sheet);
-        unpackRuns(labels, l.layers.labels);
-    }
+    static std::array<LabelMap*, 3> mapsOf(SheetLayout& l) { return {&l.front, &l.sheet, &l.layers.labels}; }
 };
 
 RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const LayoutParams& layoutParams,
@@ -1021,6 +1005,9 @@ RefinementResult runLoop(LayerSet layers, const LayerParams& layerParams, const 
         RoundMemo::Key key = RoundMemo::keyOf(layers, start == Start::Strips);
         StabilityReport laidOut;
         const bool stale = cancelled && cancelled();
+        // The last round's rasters go before the memo's or a new layout's come, and before a wait for
+        // another start's round: 64 MB a start at 2048².
+        result.layout = {};
         if (stale || !memo.recall(key, layers, result, records, laidOut, slot)) {
             try {
                 result.layout = layoutCard(layers, layoutParams);
@@ -1247,7 +1234,18 @@ void reviveMerged(RefinementResult& result, CardMerit& merit, const LayerSet& in
             return t;
         };
         const std::size_t n = std::min(candidates.size(), static_cast<std::size_t>(kTriesPerPass));
+        if (n == 0) return;
         for (std::size_t c = 0; c < n; ++c) tried.insert(initial.layers[static_cast<std::size_t>(candidates[c].from - 1)].segments);
+        // The tries read only the card's layers: its front view and sheet wait as runs meanwhile (48 MB at 2048²).
+        struct Parked {
+            SheetLayout* layout;
+            PackedMaps<2> rasters;
+            ~Parked()
+            {
+                if (layout) rasters.unpack({&layout->front, &layout->sheet});
+            }
+        } parked{&result.layout, {}};
+        parked.rasters.park({&result.layout.front, &result.layout.sheet});
         std::vector<std::future<Try>> later;
         for (std::size_t c = 1; c < n; ++c) later.push_back(std::async(std::launch::async, attempt, std::cref(candidates[c])));
         std::vector<Try> tries;
@@ -1269,6 +1267,7 @@ void reviveMerged(RefinementResult& result, CardMerit& merit, const LayerSet& in
             best->result.log = std::move(log);
             best->result.initialStability = std::move(result.initialStability);
             best->result.sharedRounds = result.sharedRounds;
+            parked.layout = nullptr;  // replaced whole
             result = std::move(best->result);
             merit = best->merit;
         }

@@ -9,6 +9,7 @@
 #include "TestPaths.h"
 
 #include "pipeline/Pipeline.h"
+#include "pipeline/Stages.h"
 
 #include <benchmark/benchmark.h>
 
@@ -195,6 +196,32 @@ BENCHMARK_CAPTURE(BM_Pipeline, dino, std::string("dino"), true)->Arg(1024)->Unit
 BENCHMARK_CAPTURE(BM_Pipeline, dinoOneCut, std::string("dino"), false)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Pipeline, pig, std::string("pig"), true)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Pipeline, pigOneCut, std::string("pig"), false)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+/// A layout-only rerun as the studio makes it (`PipelineRunner`: a graph edit keeps the projection and
+/// the chosen cut, issue 14): the layers, layout and refinement again on the kept shape stage.
+void BM_LayoutRerun(benchmark::State& state, const std::string& which, bool searchBands)
+{
+    PipelineParams params;
+    params.card = squareView(static_cast<int>(state.range(0)));
+    params.shape.searchDepthBands = searchBands;
+    params.layers.searchDepthModes = searchBands;
+    CardResult kept;
+    runProjectionStage(scene(which), params, kept);
+    runShapeAndLayoutStages(params, kept);
+    std::size_t layers = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        CardResult r = kept;  // the runner's cache, copied so every iteration starts from the same stage
+        state.ResumeTiming();
+        runLayoutStage(params, r);
+        layers = r.layout.layers.layers.size();
+        benchmark::DoNotOptimize(layers);
+    }
+    state.SetLabel(which + ": " + std::to_string(layers) + " layers");
+}
+// The refinement runs its starts on threads: CPU time counts them all.
+BENCHMARK_CAPTURE(BM_LayoutRerun, bunny, std::string("bunny"), true)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LayoutRerun, bunnyOneCut, std::string("bunny"), false)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // The studio's drawn copy of a big mesh (ui's previewOf), made on the loading thread: a sphere of
 // 2 x 1730² triangles, the size of the issue-15 model, clustered to 100,000 (ui's kPreviewTriangles).

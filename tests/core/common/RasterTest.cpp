@@ -100,3 +100,35 @@ TEST(Raster, PackedRunsGiveBackEveryPixelAndNoMoreRunsThanLabelChanges)
     LabelMap empty;
     EXPECT_TRUE(packRuns(empty).empty());
 }
+
+TEST(Raster, PackedMapsParkFreesThePixelsAndUnpackGivesThemBack)
+{
+    std::mt19937 rng(11);
+    LabelMap a(37, 23, 0), b(5, 200, 0);
+    for (LabelMap* m : {&a, &b})
+        for (int y = 0; y < m->height; ++y) {
+            const std::vector<std::int32_t> row = runsRow<std::int32_t>(rng, m->width);
+            std::copy(row.begin(), row.end(), m->pixels.begin() + static_cast<std::ptrdiff_t>(m->index(0, y)));
+        }
+    const LabelMap a0 = a, b0 = b;
+
+    PackedMaps<2> copy;
+    copy.keep({&a, &b});
+    EXPECT_EQ(a, a0);  // keep leaves the maps as they were
+
+    PackedMaps<2> parked;
+    parked.park({&a, &b});
+    EXPECT_EQ(a.pixels.capacity(), 0u);  // freed, not only emptied
+    EXPECT_EQ(b.pixels.capacity(), 0u);
+    EXPECT_EQ(a.width, 37);
+    EXPECT_EQ(b.height, 200);
+    EXPECT_EQ(parked.runCount(), copy.runCount());
+    parked.unpack({&a, &b});
+    EXPECT_EQ(a, a0);
+    EXPECT_EQ(b, b0);
+
+    LabelMap c(37, 23, -1), d(5, 200, -1);  // the copy unpacks into other maps of the same sizes
+    copy.unpack({&c, &d});
+    EXPECT_EQ(c, a0);
+    EXPECT_EQ(d, b0);
+}

@@ -318,3 +318,31 @@ TEST(RoundSharing, TheStartsShareRoundsAndMakeTheCardsTheyMakeAlone)
         }
     EXPECT_GT(shared, 0) << "no round was shared: the test shows nothing";
 }
+
+TEST(Pipeline, TheLayoutStageGivesTheShapeStagesMapsBack)
+{
+    // The refinement parks the shape stage's label maps as runs: finished or cancelled, they come back.
+    const Scene scene = bunny();
+    PipelineParams params = smallCard();
+    params.shape.searchDepthBands = false;
+    params.layers.searchDepthModes = false;
+    CardResult r;
+    runProjectionStage(scene, params, r);
+    runShapeStageOf(params, r);
+    const ShapeResult before = r.shape;
+    ASSERT_FALSE(before.segments.pixels.empty());
+    runLayoutStage(params, r);
+    ASSERT_FALSE(r.cancelled);
+    ASSERT_FALSE(r.layout.sheet.empty());
+    EXPECT_EQ(r.shape.pieces, before.pieces);
+    EXPECT_EQ(r.shape.grownSegments, before.grownSegments);
+    EXPECT_EQ(r.shape.unmergedSegments, before.unmergedSegments);
+    EXPECT_EQ(r.shape.segments, before.segments);
+
+    int calls = 0;
+    params.cancelled = [&] { return ++calls >= 2; };  // inside the refinement
+    runLayoutStage(params, r);
+    EXPECT_TRUE(r.cancelled);
+    EXPECT_EQ(r.shape.segments, before.segments);
+    EXPECT_EQ(r.shape.pieces, before.pieces);
+}

@@ -75,4 +75,18 @@ void updateConnectionWidths(SheetLayout& layout);
 /// Rebuilds sheet, patches and folds from layout.front and layout.connections.
 void rebuildSheet(SheetLayout& layout);
 
+/// A vertical face too thin to draw between two folds: in some sheet column a run of one vertical
+/// patch with a fold above and a fold below, shorter than kCutFitToleranceMm (a cut fitted beside it
+/// may stray across its whole height, and no hand creases two folds that close).
+struct ThinFace {
+    int patch = 0;                 ///< The vertical patch.
+    int above = 0, below = 0;      ///< The horizontal patches folded to it above and below on the sheet.
+    double heightMm = 0;
+    double xMm = 0;                ///< The left edge of its first such column.
+};
+/// One per pair of such folds, in the folds' order.
+std::vector<ThinFace> thinFaces(const SheetLayout& layout);
+/// "layer 5's face between connections 2 and 0 is 0.1 mm tall: too thin to fold".
+std::string describeThinFace(const SheetLayout& layout, const ThinFace& face);
+
 } // namespace origamic

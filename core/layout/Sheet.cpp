@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
+#include <string>
 
 namespace origamic {
 
@@ -16,7 +18,6 @@ constexpr double kMinNeckMm = 0.6;  // the narrowest paper bridge a cut card kee
 
 // A fold must leave the narrowest bridge between the cuts fitted at its ends (outlineOf's 0.25 mm
 // tolerance each): a shorter one no hand can crease, and the drawing's cut strokes cover it.
-constexpr double kCutFitToleranceMm = 0.25;
 constexpr double kMinFoldMm = 2 * kCutFitToleranceMm + kMinNeckMm;
 
 int toPx(double mm, double pxPerMm) { return static_cast<int>(std::lround(mm * pxPerMm)); }
@@ -371,6 +372,53 @@ void rebuildSheet(SheetLayout& layout)
     }
     layout.folds = std::move(keptFolds);
     layout.patches = std::move(kept);
+}
+
+std::vector<ThinFace> thinFaces(const SheetLayout& layout)
+{
+    std::vector<ThinFace> faces;
+    const double p = layout.card.pxPerMm;
+    const int frontRows = layout.front.height > 0 ? layout.front.height : layout.sheet.height / 2;
+    const auto boundaryOf = [&](const Fold& f) { return frontRows - toPx(f.vMm, p); };  // rows below it start here
+    const auto columnOf = [&](double xMm) { return toPx(xMm + layout.card.widthMm / 2, p); };
+    const double fitPx = kCutFitToleranceMm * p;
+    for (const Fold& above : layout.folds) {
+        if (above.kind != FoldKind::Mountain) continue;  // its vertical patch lies below it
+        for (const Fold& below : layout.folds) {
+            if (below.kind != FoldKind::Valley || below.verticalPatch != above.verticalPatch) continue;
+            const int top = boundaryOf(above), bottom = boundaryOf(below);
+            if (bottom <= top || bottom - top >= fitPx - 1e-9 || top < 0 || bottom > layout.sheet.height) continue;
+            const int c0 = std::max(0, columnOf(std::max(above.x0Mm, below.x0Mm)));
+            const int c1 = std::min(layout.sheet.width, columnOf(std::min(above.x1Mm, below.x1Mm)));
+            for (int c = c0; c < c1; ++c) {
+                bool run = true;
+                for (int r = top; r < bottom && run; ++r)
+                    run = layout.sheet.at(c, r) == above.verticalPatch;
+                if (!run) continue;
+                faces.push_back({above.verticalPatch, above.horizontalPatch, below.horizontalPatch, (bottom - top) / p,
+                                 layout.xOfColumnLeft(c)});
+                break;
+            }
+        }
+    }
+    return faces;
+}
+
+std::string describeThinFace(const SheetLayout& layout, const ThinFace& face)
+{
+    const auto patch = [&](int id) -> const Patch& { return layout.patches.at(static_cast<std::size_t>(id)); };
+    const Patch& v = patch(face.patch);
+    const Patch &a = patch(face.above), &b = patch(face.below);
+    const auto name = [&](const Patch& h) {
+        return h.kind == PatchKind::Connection ? "connection " + std::to_string(h.connection) : std::string("the ground");
+    };
+    std::string between = name(a) + " and " + name(b);
+    if (a.kind == PatchKind::Connection && b.kind == PatchKind::Connection)
+        between = "connections " + std::to_string(a.connection) + " and " + std::to_string(b.connection);
+    char height[32];
+    std::snprintf(height, sizeof height, "%.1f", face.heightMm);
+    return (v.kind == PatchKind::Layer ? "layer " + std::to_string(v.layer) + "'s face" : std::string("the backdrop"))
+        + " between " + between + " is " + height + " mm tall: too thin to fold";
 }
 
 } // namespace origamic

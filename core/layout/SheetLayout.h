@@ -17,6 +17,9 @@
 
 namespace origamic {
 
+/// The largest distance of the drawing's fitted cuts from the pixel contour (outlineOf's default).
+inline constexpr double kCutFitToleranceMm = 0.25;
+
 enum class PatchKind { Backdrop, Ground, Layer, Connection };
 enum class FoldKind { Mountain, Valley };
 enum class ConnectionKind { Horizontal, Vertical };  ///< By the slope of the contour it sits on (§5.1).

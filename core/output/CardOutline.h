@@ -50,6 +50,6 @@ struct CardOutline {
 
 /// Traces the boundaries between patches (and cut-away areas) that are not folds, fits curves.
 /// `toleranceMm`: the largest distance of a fitted curve from the pixel contour.
-CardOutline outlineOf(const SheetLayout& layout, double toleranceMm = 0.25);
+CardOutline outlineOf(const SheetLayout& layout, double toleranceMm = kCutFitToleranceMm);
 
 } // namespace origamic

@@ -130,6 +130,9 @@ bool takeBack(CardResult& card, CardResult& result, CardMerit& merit)
 /// What one try of a search gave, for the refinement log.
 std::string whatItGave(const CardMerit& merit, const std::string& failure)
 {
+    // An abandoned try lost on its layers before its card was finished, drawable or not.
+    if (!merit.undrawable.empty() && failure != kAbandonedFailure)
+        return "no card the drawing keeps (" + merit.undrawable + ")";
     if (merit.rigid)
         return std::to_string(merit.layers) + " layers of at least 1 % at " + std::to_string(merit.distances)
             + " distances, depth agreement " + fmtAgreement(merit.agreement);

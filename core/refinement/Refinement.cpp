@@ -1360,6 +1360,8 @@ RefinementResult refine(LayerSet layers, const LayerParams& layerParams, const L
         if (runs[best].second < runs[i].second) best = i;  // ties keep the earlier start
     }
     RefinementResult result = runs[best].first.take();
+    if (!runs[best].second.undrawable.empty())
+        result.log.push_back("no start gave a card the drawing keeps: " + runs[best].second.undrawable);
     if (ranks && runs[best].second.rigid && !(cancelled && cancelled()))
         reviveMerged(result, runs[best].second, layers, layerParams, layoutParams, params, cancelled, memo, *ranks, model, silhouette);
     result.initialStability.linkage.modes.clear();
@@ -1385,7 +1387,10 @@ CardMerit meritOf(const SheetLayout& layout, const StabilityReport& stability, c
                   const std::vector<LayerHold>& holds, const Mask& silhouette)
 {
     CardMerit s;
-    s.stands = failure.empty() && stability.rigid;
+    // A face the drawing cannot keep joins two horizontal faces at its folds: that card falls apart.
+    const std::vector<ThinFace> thin = thinFaces(layout);
+    if (!thin.empty()) s.undrawable = describeThinFace(layout, thin.front());
+    s.stands = failure.empty() && stability.rigid && thin.empty();
     s.rigid = s.stands && silhouetteIoU(layout, silhouette) >= kFaithfulIoU;
     long total = 0;
     for (const Layer& l : layout.layers.layers) total += l.pixelCount;

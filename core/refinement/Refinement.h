@@ -119,6 +119,7 @@ struct CardMerit {
     int layers = 0, distances = 0;
     double agreement = 0;
     double hiddenMm2 = 0, depthError = 0;
+    std::string undrawable;  ///< Why the drawing cannot keep the card (thinFaces), which then neither stands nor is rigid.
     bool operator<(const CardMerit& o) const;
 };
 CardMerit meritOf(const SheetLayout& layout, const StabilityReport& stability, const std::string& failure,

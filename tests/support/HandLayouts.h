@@ -105,6 +105,19 @@ inline SheetLayout supportedStaircaseCard()
     return b.build();
 }
 
+/// The supported staircase at 10 px/mm with B from y = 15 to `bTopMm`: B rests on A's strip at h = 15
+/// and its own strip leaves at bTopMm, so on the sheet B lies between a valley and a mountain fold
+/// bTopMm − 15 apart (a pixel at 15.1: the cow's layer at 150 x 200 mm, 10.24 px/mm).
+inline SheetLayout thinFaceCard(double bTopMm)
+{
+    LayoutBuilder b(CardSpec{100, 100, 10});
+    const int a = b.layer(20, -35, 35, 0, 15);
+    const int bb = b.layer(10, -20, 20, 15, bTopMm);
+    b.connect(a, bb, 15, -35, 35);
+    b.connect(bb, 0, bTopMm, -20, 20);
+    return b.build();
+}
+
 /// A layer that does not reach the ground, held by two connections to the backdrop: it slides.
 inline SheetLayout slidingCard()
 {

@@ -206,3 +206,24 @@ TEST(Sheet, ANeckTooNarrowToCutJoinsNothing)
         EXPECT_EQ(blocks, pieces) << "neck " << widthMm << " mm wide";
     }
 }
+
+TEST(Sheet, AFaceTooThinToDrawBetweenTwoFoldsIsFound)
+{
+    // B one and two pixels tall between its two folds is shorter than the cut fit's 0.25 mm; three
+    // pixels and 2 mm are drawn (a pixel at 4 px/mm, 0.25 mm, the checker finds drawn on the cow).
+    for (const double topMm : {15.1, 15.2, 15.3, 17.0}) {
+        const SheetLayout l = thinFaceCard(topMm);
+        const std::vector<ThinFace> thin = thinFaces(l);
+        if (topMm > 15.25) {
+            EXPECT_TRUE(thin.empty()) << describeThinFace(l, thin.front());
+            continue;
+        }
+        ASSERT_EQ(thin.size(), 1u) << "B " << topMm - 15 << " mm tall";
+        EXPECT_EQ(thin[0].patch, patchOf(l, PatchKind::Layer, 2));
+        EXPECT_EQ(thin[0].above, patchOf(l, PatchKind::Connection, 1));
+        EXPECT_EQ(thin[0].below, patchOf(l, PatchKind::Connection, 0));
+        EXPECT_NEAR(thin[0].heightMm, topMm - 15, 1e-9);
+        EXPECT_EQ(describeThinFace(l, thin[0]), std::string("layer 2's face between connections 1 and 0 is ")
+                                                    + (topMm < 15.15 ? "0.1" : "0.2") + " mm tall: too thin to fold");
+    }
+}

@@ -430,3 +430,27 @@ TEST(Refinement, ACardThatStandsBeatsOneThatFallsApartWhenNeitherReadsAsTheModel
     faithful.layers = 1;
     EXPECT_TRUE(stands < faithful) << "a faithful rigid card still comes first";
 }
+
+TEST(Refinement, ACardWithAFaceTooThinToDrawNeitherStandsNorWins)
+{
+    // B 0.1 mm tall on the sheet between two folds (the cow at 150 x 200 mm, 10.24 px/mm): its
+    // linkage holds, but the drawing's cuts cannot keep that face, so in the SVG two horizontal
+    // faces meet at a fold. It must lose to the same card with B 2 mm tall.
+    const auto meritOfCard = [](const SheetLayout& l) {
+        const StabilityReport s = assessStability(l);
+        Mask silhouette(l.front.width, l.front.height, 0);
+        for (std::size_t i = 0; i < silhouette.pixels.size(); ++i) silhouette.pixels[i] = l.front.pixels[i] > 0 ? 1 : 0;
+        return std::make_pair(s.rigid, meritOf(l, s, "", holdsOf(l, s), silhouette));
+    };
+    const auto [thinHolds, thin] = meritOfCard(thinFaceCard(15.1));
+    const auto [drawnHolds, drawn] = meritOfCard(thinFaceCard(17));
+    ASSERT_TRUE(thinHolds) << "the linkage alone holds the thin card";
+    ASSERT_TRUE(drawnHolds);
+    EXPECT_TRUE(drawn.rigid);
+    EXPECT_TRUE(drawn.undrawable.empty()) << drawn.undrawable;
+    EXPECT_FALSE(thin.stands);
+    EXPECT_FALSE(thin.rigid);
+    EXPECT_EQ(thin.undrawable, "layer 2's face between connections 1 and 0 is 0.1 mm tall: too thin to fold");
+    EXPECT_TRUE(thin < drawn);
+    EXPECT_FALSE(drawn < thin);
+}

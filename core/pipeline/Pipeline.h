@@ -36,6 +36,15 @@ struct PipelineParams {
     void validate() const;    ///< Throws ParameterError naming the first bad parameter.
 };
 
+/// What a search (runShapeAndLayoutStages, runLayoutStage) chose for the card without the layer
+/// edits: an edit's rerun under the same parameters lays out the edited card alone (pipeline/Stages.h).
+struct SearchChoice {
+    PipelineParams chosenUnder;         ///< Without edits; sameCutChoice says whether it still holds.
+    DepthMode mode = DepthMode::Rank;   ///< The quantization kept.
+    std::vector<std::string> editedLog;    ///< The lines the search puts before an edited card's own log.
+    std::vector<std::string> uneditedLog;  ///< … and before the unedited card's.
+};
+
 struct CardResult {
     ProjectionMaps projection;
     ShapeResult shape;
@@ -53,6 +62,8 @@ struct CardResult {
     /// The cut curves and folds of `layout` (output/CardOutline.h) when a caller fitted them: the
     /// studio's worker thread does, so the window only draws them; generateCard leaves it empty.
     std::shared_ptr<const CardOutline> outline;
+    /// Set by a search, cleared with the layout it chose for; shared, since the studio copies results.
+    std::shared_ptr<const SearchChoice> choice;
     bool rigid() const { return failure.empty() && stability.rigid; }
 };
 

@@ -41,6 +41,7 @@ void clearLayout(CardResult& result)
     result.depthAgreement = 0;
     result.holds.clear();
     result.outline.reset();
+    result.choice.reset();
 }
 
 /// How the refinement log names a cut of the segments.
@@ -188,8 +189,29 @@ void runShapeStageOf(const PipelineParams& params, CardResult& result)
     for (const StageTime& t : result.shape.times) result.times.push_back({"shape." + t.stage, t.milliseconds});
 }
 
+/// What a search chose, to be kept with its card (the caller's cancel hook is not kept).
+std::shared_ptr<const SearchChoice> choiceOf(PipelineParams unedited, DepthMode mode, std::vector<std::string> editedLog,
+                                             std::vector<std::string> uneditedLog)
+{
+    unedited.cancelled = nullptr;
+    return std::make_shared<const SearchChoice>(
+        SearchChoice{std::move(unedited), mode, std::move(editedLog), std::move(uneditedLog)});
+}
+
 void runLayoutStage(const PipelineParams& params, CardResult& result, std::atomic<int>* layersToBeat)
 {
+    // A graph edit under the parameters the search chose by keeps its choice: only the card in the kept
+    // mode is laid out, as a fresh run makes it after its search, not the search's tries again.
+    const bool searches = params.shape.searchDepthBands || params.layers.searchDepthModes;
+    if (searches && result.choice && sameCutChoice(result.choice->chosenUnder, params)) {
+        const std::shared_ptr<const SearchChoice> choice = result.choice;
+        layOutOnce(oneMode(params, choice->mode), result, layersToBeat);
+        result.choice = choice;
+        if (result.cancelled) return;
+        const std::vector<std::string>& before = params.edits.empty() ? choice->uneditedLog : choice->editedLog;
+        result.refinementLog.insert(result.refinementLog.begin(), before.begin(), before.end());
+        return;
+    }
     if (!params.layers.searchDepthModes) {
         layOutOnce(params, result, layersToBeat);
         return;
@@ -234,6 +256,7 @@ void runLayoutStage(const PipelineParams& params, CardResult& result, std::atomi
     tried.insert(tried.begin(), "layers quantized " + std::to_string(autoDepthModes().size()) + " ways, the best card kept ("
                                     + depthModeName(mode) + "):");
     result.refinementLog.insert(result.refinementLog.begin(), tried.begin(), tried.end());
+    result.choice = choiceOf(unedited, mode, tried, tried);
 }
 
 bool sameCutChoice(const PipelineParams& chosenUnder, const PipelineParams& now)
@@ -327,6 +350,9 @@ void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
         result.shape.times = std::move(bestShapeTimes);
     }
     const double band = result.shape.depthBandMm;
+    // The unedited card's log begins with its quantizations' lines, when they were searched.
+    std::vector<std::string> modesLog;
+    if (result.choice) modesLog = result.choice->uneditedLog;
     if (!params.edits.empty()) {
         runLayoutStage(oneMode(oneCut(params, band), result.initialLayers.mode), result);
         if (result.cancelled) return;
@@ -337,6 +363,9 @@ void runShapeAndLayoutStages(const PipelineParams& params, CardResult& result,
                                  + "):"};
     for (const std::string& t : tried) log.push_back("  " + t);
     result.refinementLog.insert(result.refinementLog.begin(), log.begin(), log.end());
+    std::vector<std::string> uneditedLog = log;
+    uneditedLog.insert(uneditedLog.end(), modesLog.begin(), modesLog.end());
+    result.choice = choiceOf(unedited, result.initialLayers.mode, log, std::move(uneditedLog));
     clock.lap(result.times, "shape.band-search");
 }
 

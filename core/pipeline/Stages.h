@@ -15,6 +15,8 @@ void runShapeStageOf(const PipelineParams& params, CardResult& result);
 /// Needs result.shape; fills layers, layout, stability, refinement log, failure and IoU. Stops early,
 /// with `result.cancelled`, when params.cancelled says so (checked before and during the refinement).
 /// `layersToBeat` (may be null) is shared by the runs of a search (refinement/Refinement.h refine).
+/// With a search on and `result.choice` made under parameters sameCutChoice accepts (a rerun for other
+/// layer edits), the card is laid out once in the chosen mode and the search's log lines kept.
 void runLayoutStage(const PipelineParams& params, CardResult& result, std::atomic<int>* layersToBeat = nullptr);
 
 /// The depth bands the automatic search tries, in the order tried: the thesis' segments first.

@@ -13,6 +13,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <string>
@@ -198,8 +199,10 @@ BENCHMARK_CAPTURE(BM_Pipeline, pig, std::string("pig"), true)->Arg(1024)->Unit(b
 BENCHMARK_CAPTURE(BM_Pipeline, pigOneCut, std::string("pig"), false)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 /// A layout-only rerun as the studio makes it (`PipelineRunner`: a graph edit keeps the projection and
-/// the chosen cut, issue 14): the layers, layout and refinement again on the kept shape stage.
-void BM_LayoutRerun(benchmark::State& state, const std::string& which, bool searchBands)
+/// the chosen cut, issue 14): the layers, layout and refinement again on the kept shape stage. With
+/// `edit`, the smallest first layer deleted; without `keepChoice`, the search's choice is forgotten and
+/// the modes are searched again before the edited card is made (the rerun before the choice was kept).
+void BM_LayoutRerun(benchmark::State& state, const std::string& which, bool searchBands, bool edit, bool keepChoice)
 {
     PipelineParams params;
     params.card = squareView(static_cast<int>(state.range(0)));
@@ -208,6 +211,12 @@ void BM_LayoutRerun(benchmark::State& state, const std::string& which, bool sear
     CardResult kept;
     runProjectionStage(scene(which), params, kept);
     runShapeAndLayoutStages(params, kept);
+    if (edit && !kept.initialLayers.layers.empty()) {
+        const auto smallest = std::min_element(kept.initialLayers.layers.begin(), kept.initialLayers.layers.end(),
+                                               [](const Layer& a, const Layer& b) { return a.pixelCount < b.pixelCount; });
+        params.edits.push_back(GraphEdit{GraphEdit::Kind::Delete, smallest->anchorMm, {}, 0, false});
+    }
+    if (!keepChoice) kept.choice.reset();
     std::size_t layers = 0;
     for (auto _ : state) {
         state.PauseTiming();
@@ -220,8 +229,12 @@ void BM_LayoutRerun(benchmark::State& state, const std::string& which, bool sear
     state.SetLabel(which + ": " + std::to_string(layers) + " layers");
 }
 // The refinement runs its starts on threads: CPU time counts them all.
-BENCHMARK_CAPTURE(BM_LayoutRerun, bunny, std::string("bunny"), true)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_LayoutRerun, bunnyOneCut, std::string("bunny"), false)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+#define ORIGAMIC_RERUN(name, ...) \
+    BENCHMARK_CAPTURE(BM_LayoutRerun, name, std::string("bunny"), __VA_ARGS__)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond)
+ORIGAMIC_RERUN(bunny, true, false, true);
+ORIGAMIC_RERUN(bunnyOneCut, false, false, true);
+ORIGAMIC_RERUN(bunnyEdited, true, true, true);
+ORIGAMIC_RERUN(bunnyEditedSearchingAgain, true, true, false);
 
 // The studio's drawn copy of a big mesh (ui's previewOf), made on the loading thread: a sphere of
 // 2 x 1730² triangles, the size of the issue-15 model, clustered to 100,000 (ui's kPreviewTriangles).

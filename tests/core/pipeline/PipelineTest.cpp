@@ -25,6 +25,30 @@ PipelineParams smallCard()
     return params;
 }
 
+/// A delete of `card`'s smallest first layer: a graph edit the studio reruns the layout stage for.
+GraphEdit deleteSmallestLayer(const CardResult& card)
+{
+    const Layer* smallest = &card.initialLayers.layers.front();
+    for (const Layer& l : card.initialLayers.layers)
+        if (l.pixelCount < smallest->pixelCount) smallest = &l;
+    GraphEdit del;
+    del.kind = GraphEdit::Kind::Delete;
+    del.anchorMm = smallest->anchorMm;
+    return del;
+}
+
+/// The cancel hook's calls (one per refinement round and stage) while `run` runs: the work it did.
+int hookCalls(PipelineParams params, const std::function<void(const PipelineParams&)>& run)
+{
+    int calls = 0;
+    params.cancelled = [&] {
+        ++calls;
+        return false;
+    };
+    run(params);
+    return calls;
+}
+
 } // namespace
 
 TEST(Pipeline, HookThatNeverCancelsChangesNothing)
@@ -239,13 +263,7 @@ TEST(DepthModeSearch, LayerEditsApplyInTheModeChosenWithoutThem)
     ASSERT_TRUE(plain.rigid()) << plain.failure;
     ASSERT_GE(plain.initialLayers.layers.size(), 2u);
     // Deleting the smallest layer: the card is made again in the mode the search kept.
-    const Layer* smallest = &plain.initialLayers.layers.front();
-    for (const Layer& l : plain.initialLayers.layers)
-        if (l.pixelCount < smallest->pixelCount) smallest = &l;
-    GraphEdit del;
-    del.kind = GraphEdit::Kind::Delete;
-    del.anchorMm = smallest->anchorMm;
-    params.edits.push_back(del);
+    params.edits.push_back(deleteSmallestLayer(plain));
     const CardResult edited = generateCard(scene, params);
     EXPECT_EQ(edited.initialLayers.mode, plain.initialLayers.mode);
     EXPECT_EQ(edited.initialLayers.layers.size() + 1, plain.initialLayers.layers.size());
@@ -345,4 +363,61 @@ TEST(Pipeline, TheLayoutStageGivesTheShapeStagesMapsBack)
     EXPECT_TRUE(r.cancelled);
     EXPECT_EQ(r.shape.segments, before.segments);
     EXPECT_EQ(r.shape.pieces, before.pieces);
+}
+
+TEST(SearchChoice, AnEditsRerunLaysOutTheEditedCardAloneAsAFreshRunMakesIt)
+{
+    // The studio's graph edit reruns the layout stage on the kept cut: the search's choice, made
+    // without edits, stands, so only the edited card is made, and it is the fresh run's card and log.
+    const Scene scene = bunny();
+    for (const bool bands : {true, false}) {
+        SCOPED_TRACE(bands ? "cut and mode searched" : "mode searched");
+        PipelineParams params = smallCard();
+        params.shape.searchDepthBands = bands;
+        CardResult kept;
+        runProjectionStage(scene, params, kept);
+        runShapeAndLayoutStages(params, kept);
+        ASSERT_TRUE(kept.rigid()) << kept.failure;
+        ASSERT_TRUE(kept.choice);
+        EXPECT_EQ(kept.choice->mode, kept.initialLayers.mode);
+        EXPECT_TRUE(kept.choice->chosenUnder.edits.empty());
+        EXPECT_FALSE(kept.choice->chosenUnder.cancelled) << "the caller's hook is not kept";
+
+        PipelineParams edited = params;
+        edited.edits.push_back(deleteSmallestLayer(kept));
+        CardResult rerun = kept;
+        const int rerunCalls = hookCalls(edited, [&](const PipelineParams& p) { runLayoutStage(p, rerun); });
+        const CardResult fresh = generateCard(scene, edited);
+        ASSERT_FALSE(rerun.cancelled);
+        EXPECT_EQ(rerun.layout.sheet, fresh.layout.sheet);
+        EXPECT_EQ(rerun.refinementLog, fresh.refinementLog);
+        EXPECT_EQ(rerun.initialLayers.layers.size() + 1, kept.initialLayers.layers.size());
+        ASSERT_TRUE(rerun.choice) << "the choice stays for the next edit";
+        EXPECT_EQ(rerun.choice.get(), kept.choice.get()) << "the same choice, not made again";
+
+        // The same work as laying out that one card in the chosen mode, not the modes' search again.
+        PipelineParams oneMode = edited;
+        oneMode.shape.searchDepthBands = false;
+        oneMode.layers.searchDepthModes = false;
+        oneMode.layers.mode = kept.choice->mode;
+        CardResult alone = kept;
+        const int aloneCalls = hookCalls(oneMode, [&](const PipelineParams& p) { runLayoutStage(p, alone); });
+        EXPECT_EQ(rerunCalls, aloneCalls);
+        EXPECT_EQ(alone.layout.sheet, rerun.layout.sheet);
+
+        if (!bands) continue;
+        // The edit undone: the unedited card and its whole log, as the search made them.
+        CardResult undone = rerun;
+        runLayoutStage(params, undone);
+        EXPECT_EQ(undone.layout.sheet, kept.layout.sheet);
+        EXPECT_EQ(undone.refinementLog, kept.refinementLog);
+
+        // Another κ judges the cards otherwise: the choice does not stand and the modes are searched.
+        PipelineParams otherKappa = edited;
+        otherKappa.layers.kappaMm += 1;
+        CardResult other = kept;
+        runLayoutStage(otherKappa, other);
+        ASSERT_FALSE(other.refinementLog.empty());
+        EXPECT_EQ(other.refinementLog.front().rfind("layers quantized ", 0), 0u) << other.refinementLog.front();
+    }
 }

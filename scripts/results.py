@@ -34,7 +34,8 @@ models = [
     ("pig", meshes / "pig.off", "+y,+z"),
 ]
 # Animals the method was not tuned for (libcgal-demo), each in both side-view orientations.
-others = ["bear", "bull", "camel", "diplodocus", "elk", "lion", "triceratops", "armadillo"]
+others = ["bear", "bull", "camel", "diplodocus", "elk", "lion", "triceratops", "armadillo", "bear_bis",
+          "ChineseDragon-10kv"]
 
 
 def run(binary, path, orient, stem, extra=()):
@@ -249,6 +250,10 @@ if other_rows:
             "line, so two folds disagreed on a face's position).", "",
             "| model | orientation | CLI | layers | layers ≥ 1 % | distances | IoU | depth agreement | checker |",
             "|---|---|---|---|---|---|---|---|---|", *other_rows, "", "With the refinement's fifth start (22 December 2026, commit 1441f8f) five of these cards changed: camel `+y,+x` 3 → 4 layers of at least 1 % (depth agreement 0.32 → 0.42), diplodocus `+y,+z` 2 → 3 (0.66 → 0.35, IoU 0.971 → 0.867), armadillo `+y,+z` 5 → 6 (0.61 → 0.69), lion `+y,+z` 3 as before (0.71 → 0.78), bear `+y,+x` and camel `+y,+z` 2 as before with a lower IoU (0.964 → 0.882, 0.931 → 0.887) and a higher agreement (0.30 → 0.34, 0.16 → 0.25); armadillo `+y,+x` the same but its IoU 0.859 → 0.852. No card lost a layer of at least 1 %.", "", "With the depth bands' caps and the second chance for merged layers (22 December 2026, after commit 041d6d3) eleven of these cards changed: bear `+y,+z` 3 → 5 layers of at least 1 % (depth agreement 0.28 → 0.60, IoU 0.982 → 0.922), elk `+y,+x` 3 → 5 (0.72 → 0.64), bull `+y,+z` 4 → 5 (0.21 → 0.24, IoU 0.931 → 0.883), triceratops `+y,+x` 2 → 3 (0.50 → 0.53), bear `+y,+x` 2 as before (0.34 → 0.40), diplodocus `+y,+x` 3 as before (0.36 → 0.52, IoU 0.934 → 0.893), lion `+y,+x` 3 as before at 3 distances instead of 2 (0.54 → 0.50), lion `+y,+z` 3 as before (0.78 → 0.49); three lost a layer: **diplodocus `+y,+z` 3 → 2** (0.35 → 0.66, IoU 0.867 → 0.971: the card it had before the fifth start), **camel `+y,+x` 4 → 3** (0.42 → 0.62) and **armadillo `+y,+z` 6 → 5** (at 5 distances instead of 3, 0.69 → 0.61). All sixteen: 57 → 60 layers of at least 1 %, mean depth agreement 0.47 → 0.51.", "", "Measured again on 25 December 2026 (commit 07bdc23, every card of this table run again with the checker): the same as above but for **bear `+y,+z`, 4 layers of at least 1 %, not 5** (depth agreement 0.46, not 0.60; IoU 0.947; the same bytes in two runs). Its row had not been measured again after some change since the caps; which one was not looked for. All sixteen: 59 layers of at least 1 %, mean depth agreement 0.50.", ""]
+# The notes on single cards of the table, written by hand after it (25 December 2026), stay as they were.
+kept_other_notes = re.search(r"^The last four rows were added.*?(?=^## )", previous, re.S | re.M)
+if other_rows and kept_other_notes:
+    doc += [kept_other_notes.group(0).rstrip("\n"), ""]
 # The card sizes and resolutions were measured by hand (22 December 2026); that section stays as it was.
 kept_sizes = re.search(r"^## Other card sizes and resolutions\n.*?(?=^## )", previous, re.S | re.M)
 if kept_sizes:

@@ -129,14 +129,18 @@ void BM_PopupPreviewFrame(benchmark::State& state)
 /// (issue 14: at most 16 ms at 1024²): the segment canvas, layout view, layer graph and preview in one
 /// window, updated as MainWindow::showStage does and drawn (the preview's frame repainted, the rest
 /// painted by the event loop), and the Suggestions dock's current card (tabbed behind Parameters: not drawn). Second argument 1: the pictures come made by the worker (picturesOf) and
-/// are only swapped in; 0: the views make them on the GUI thread, as before issue 14's change.
+/// are only swapped in; 0: the views make them on the GUI thread, as before issue 14's change; 2: as 1,
+/// but each run brings pictures of their own (two sets of the card's, made apart, taken in turn), as a
+/// rerun does: nothing the views keep from the last card (the preview's GPU arrays) fits the new one.
 void BM_FinishedRunOnTheGuiThread(benchmark::State& state)
 {
     const CardResult& card = bench::bunnyCard(static_cast<int>(state.range(0)));
     const bool made = state.range(1) != 0;
     const std::shared_ptr<const CardResult> shared(std::shared_ptr<const CardResult>(), &card);
     const LayoutParams params;
-    const ui::CardPicturesPtr pictures = ui::picturesOf(card, &params);
+    const ui::CardPicturesPtr sets[2] = {ui::picturesOf(card, &params),
+                                         state.range(1) == 2 ? ui::picturesOf(card, &params) : nullptr};
+    int run = 0;
     QWidget window;
     auto* grid = new QGridLayout(&window);
     auto* canvas = new ui::SegmentCanvas(&window);
@@ -153,6 +157,7 @@ void BM_FinishedRunOnTheGuiThread(benchmark::State& state)
     window.show();
     QCoreApplication::processEvents();
     for (auto _ : state) {
+        const ui::CardPicturesPtr& pictures = sets[sets[1] ? run++ % 2 : 0];
         if (made) {
             canvas->setPicture(pictures->segments);
             layout->setCard(card, pictures->layout);
@@ -204,7 +209,8 @@ void BM_SwapInAndPaint(benchmark::State& state)
 }
 
 BENCHMARK(BM_SwapInAndPaint)->ArgsProduct({{0, 1, 2}, {1024, 0}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FinishedRunOnTheGuiThread)->Args({1024, 1})->Args({0, 1})->Args({1024, 0})->Args({0, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FinishedRunOnTheGuiThread)->Args({1024, 1})->Args({0, 1})->Args({1024, 2})->Args({0, 2})->Args({1024, 0})->Args({0, 0})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PopupPreviewFrame)->Arg(1024)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PopupPreviewSwapIn)->Arg(1024)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PopupPreviewSetCard)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -7,6 +7,7 @@
 #include "mesh/Mesh.h"
 #include "pipeline/Pipeline.h"
 #include "views/CardPictures.h"
+#include "views/LayerGraphView.h"
 #include "views/LayoutView.h"
 #include "views/SegmentCanvas.h"
 
@@ -63,6 +64,20 @@ bool interiorPixel(const origamic::LabelMap& sheet, int patch, int r, int& cx, i
         }
     return false;
 }
+
+// Counts the paint events a widget gets.
+class PaintCounter : public QObject {
+public:
+    explicit PaintCounter(QWidget* widget) { widget->installEventFilter(this); }
+    int count = 0;
+
+protected:
+    bool eventFilter(QObject*, QEvent* event) override
+    {
+        if (event->type() == QEvent::Paint) ++count;
+        return false;
+    }
+};
 
 } // namespace
 
@@ -306,6 +321,38 @@ private slots:
         const double p = shaky.layout.card.pxPerMm;
         const QString tip = view.toolTipAt(shaky.layout.xOfColumnLeft(x) + 0.5 / p, shaky.layout.vOfRowTop(y) - 0.5 / p);
         QVERIFY2(tip.contains(QStringLiteral("swing")) && tip.contains(QStringLiteral("42")), qPrintable(tip));
+    }
+
+    // A new card is painted once even when a paint comes before the scene's queued repaints (a
+    // repaint() elsewhere in the window flushes every dirty widget): those repaints are handed over
+    // at once, so nothing is left for them to draw again.
+    void aNewCardIsPaintedOnce()
+    {
+        const auto shared = std::make_shared<const CardResult>(card);
+        const auto pictures = origamic::ui::picturesOf(card);
+        LayoutView layout;
+        origamic::ui::LayerGraphView graph;
+        for (QWidget* view : {static_cast<QWidget*>(&layout), static_cast<QWidget*>(&graph)}) {
+            view->resize(700, 500);
+            view->show();
+        }
+        QVERIFY(QTest::qWaitForWindowExposed(&layout));
+        QVERIFY(QTest::qWaitForWindowExposed(&graph));
+        PaintCounter layoutPaints(layout.viewport()), graphPaints(graph.viewport());
+        // The first card may bring the graph's scroll bars, and with them a smaller viewport to paint again.
+        for (int run = 0; run < 3; ++run) {
+            QCoreApplication::processEvents();
+            layoutPaints.count = graphPaints.count = 0;
+            layout.setCard(card, pictures->layout);
+            graph.setCard(shared, pictures->graph);
+            layout.repaint();
+            graph.repaint();
+            QCoreApplication::processEvents();
+            QCoreApplication::processEvents();
+            if (run == 0) continue;
+            QCOMPARE(layoutPaints.count, 1);
+            QCOMPARE(graphPaints.count, 1);
+        }
     }
 };
 

@@ -3,6 +3,7 @@
 #include "locale/Lengths.h"
 #include "locale/Plurals.h"
 #include "refinement/Refinement.h"
+#include "views/SceneUpdates.h"
 
 #include <QAction>
 #include <QContextMenuEvent>
@@ -353,13 +354,19 @@ public:
             path_.cubicTo(p + QPointF(dx, 0), q - QPointF(dx, 0), q);
         }
         tip_ = b;
-        QPainterPathStroker stroker;
-        stroker.setWidth(8);
-        hit_ = stroker.createStroke(path_);
+        hit_ = QPainterPath();  // stroked when first asked for (a hover, a click): not for every new edge
         bounds_ = path_.boundingRect().united(QRectF(b - QPointF(12, 7), QSizeF(14, 14))).adjusted(-4, -4, 4, 4);
     }
     QRectF boundingRect() const override { return bounds_; }
-    QPainterPath shape() const override { return hit_; }
+    QPainterPath shape() const override
+    {
+        if (hit_.isEmpty()) {
+            QPainterPathStroker stroker;
+            stroker.setWidth(8);
+            hit_ = stroker.createStroke(path_);
+        }
+        return hit_;
+    }
     void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override
     {
         QColor c = highlighted_ ? kHighlight : kEdge;
@@ -380,7 +387,8 @@ private:
     const LayerGraphNodeItem* from_;
     const LayerGraphNodeItem* to_;
     std::vector<QPointF> via_;
-    QPainterPath path_, hit_;
+    QPainterPath path_;
+    mutable QPainterPath hit_;
     QPointF tip_;
     QRectF bounds_;
     bool highlighted_ = false;
@@ -587,47 +595,50 @@ int LayerGraphView::columnAt(double sceneX) const
 
 void LayerGraphView::rebuild()
 {
-    syncing_ = true;
-    scene_->clear();
-    nodeItems_.clear();
-    edgeItems_.clear();
-    selection_.clear();
-    syncing_ = false;
-    framing_ = Framing::Readable;
-    const auto& nodes = model_->nodes();
-    // A picture's graph comes with its drawing; any other graph of the model is laid out here.
-    layout_ = givenDrawing_ ? *givenDrawing_ : drawingOf(nodes, model_->edges());
+    // Off its scene while the items are replaced: the view is then drawn once with them (SceneUpdates.h).
+    replaceSceneItems(this, [&] {
+        syncing_ = true;
+        scene_->clear();
+        nodeItems_.clear();
+        edgeItems_.clear();
+        selection_.clear();
+        syncing_ = false;
+        framing_ = Framing::Readable;
+        const auto& nodes = model_->nodes();
+        // A picture's graph comes with its drawing; any other graph of the model is laid out here.
+        layout_ = givenDrawing_ ? *givenDrawing_ : drawingOf(nodes, model_->edges());
 
-    for (const auto& n : nodes) {
-        auto* item = new LayerGraphNodeItem(this, n, model_->rankCount());
-        const double x = columnX(layout_.column[static_cast<std::size_t>(n.id)]);
-        item->homeX = x;
-        item->setPos(x, layout_.position[static_cast<std::size_t>(n.id)]);
-        item->setToolTip(nodeToolTip(n.id));
-        scene_->addItem(item);
-        nodeItems_.push_back(item);
-    }
-    for (const LayeredLayout::Route& r : layout_.routes) {
-        std::vector<QPointF> via;
-        const int c0 = layout_.column[static_cast<std::size_t>(r.from)];
-        for (std::size_t i = 0; i < r.positions.size(); ++i) via.emplace_back(columnX(c0 + 1 + int(i)), r.positions[i]);
-        auto* edge = new LayerGraphEdgeItem(nodeItems_[static_cast<std::size_t>(r.from)],
-                                            nodeItems_[static_cast<std::size_t>(r.to)], std::move(via));
-        const int border = [&] {
-            for (const auto& e : model_->edges())
-                if (e.from == r.from && e.to == r.to) return e.sharedBorderPx;
-            return 0;
-        }();
-        edge->setToolTip(
-            tr("%1 → %2: shared border %3 px").arg(model_->nodeName(r.from), model_->nodeName(r.to)).arg(border));
-        scene_->addItem(edge);
-        edgeItems_.push_back(edge);
-    }
-    graphRect_ = scene_->itemsBoundingRect();
-    if (graphRect_.isEmpty()) graphRect_ = QRectF(-100, -100, 200, 200);
-    graphRect_ = graphRect_.adjusted(0, -56, 0, 0);  // room above for the column headings
-    // Scroll bars span the graph and no more: they show only when the readable zoom needs them.
-    scene_->setSceneRect(framedRect());
+        for (const auto& n : nodes) {
+            auto* item = new LayerGraphNodeItem(this, n, model_->rankCount());
+            const double x = columnX(layout_.column[static_cast<std::size_t>(n.id)]);
+            item->homeX = x;
+            item->setPos(x, layout_.position[static_cast<std::size_t>(n.id)]);
+            item->setToolTip(nodeToolTip(n.id));
+            scene_->addItem(item);
+            nodeItems_.push_back(item);
+        }
+        for (const LayeredLayout::Route& r : layout_.routes) {
+            std::vector<QPointF> via;
+            const int c0 = layout_.column[static_cast<std::size_t>(r.from)];
+            for (std::size_t i = 0; i < r.positions.size(); ++i) via.emplace_back(columnX(c0 + 1 + int(i)), r.positions[i]);
+            auto* edge = new LayerGraphEdgeItem(nodeItems_[static_cast<std::size_t>(r.from)],
+                                                nodeItems_[static_cast<std::size_t>(r.to)], std::move(via));
+            const int border = [&] {
+                for (const auto& e : model_->edges())
+                    if (e.from == r.from && e.to == r.to) return e.sharedBorderPx;
+                return 0;
+            }();
+            edge->setToolTip(
+                tr("%1 → %2: shared border %3 px").arg(model_->nodeName(r.from), model_->nodeName(r.to)).arg(border));
+            scene_->addItem(edge);
+            edgeItems_.push_back(edge);
+        }
+        graphRect_ = scene_->itemsBoundingRect();
+        if (graphRect_.isEmpty()) graphRect_ = QRectF(-100, -100, 200, 200);
+        graphRect_ = graphRect_.adjusted(0, -56, 0, 0);  // room above for the column headings
+        // Scroll bars span the graph and no more: they show only when the readable zoom needs them.
+        scene_->setSceneRect(framedRect());
+    });
     frameReadably();
 }
 

@@ -3,6 +3,7 @@
 #include "locale/Lengths.h"
 #include "output/CardOutline.h"
 #include "output/ExportCommon.h"
+#include "views/SceneUpdates.h"
 
 #include <QBrush>
 #include <QScopedValueRollback>
@@ -71,6 +72,27 @@ public:
         QPainterPathStroker stroker;
         stroker.setWidth(kLineHitMm);
         return stroker.createStroke(path());
+    }
+    // The path's box grown by the hit width: QGraphicsPathItem's would stroke the whole path (shape())
+    // when the item is first drawn.
+    QRectF boundingRect() const override
+    {
+        return path().controlPointRect().adjusted(-kLineHitMm, -kLineHitMm, kLineHitMm, kLineHitMm);
+    }
+    // Curves are flattened on the screen first (half a pixel, as the rasteriser does) and the polygons
+    // stroked: the same line, without the stroker offsetting every Bézier segment.
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) override
+    {
+        const QTransform toDevice = painter->worldTransform();
+        painter->save();
+        painter->resetTransform();
+        painter->setPen(pen());
+        painter->setBrush(Qt::NoBrush);
+        for (const QPolygonF& line : path().toSubpathPolygons(toDevice)) {
+            if (line.size() > 2 && line.isClosed()) painter->drawPolygon(line.data(), int(line.size()) - 1);
+            else painter->drawPolyline(line);
+        }
+        painter->restore();
     }
 };
 
@@ -679,80 +701,83 @@ void LayoutView::setCard(const CardResult& card)
 
 void LayoutView::setCard(const CardResult& card, std::shared_ptr<const LayoutPicture> picture)
 {
-    scene_->clear();
-    selection_ = nullptr;
-    userZoomed_ = false;
-    picture_ = picture ? std::move(picture) : layoutPictureOf(card);
-    const LayoutPicture& pic = *picture_;
-    const SheetLayout& layout = card.layout;
-    const double W = layout.card.widthMm, H = layout.card.heightMm;
-    sheetRect_ = pic.sheetRect;
-    cardRect_ = pic.cardRect;
-    marks_ = pic.marks;
+    // Off its scene while the items are replaced: the view is then drawn once with them (SceneUpdates.h).
+    replaceSceneItems(this, [&] {
+        scene_->clear();
+        selection_ = nullptr;
+        userZoomed_ = false;
+        picture_ = picture ? std::move(picture) : layoutPictureOf(card);
+        const LayoutPicture& pic = *picture_;
+        const SheetLayout& layout = card.layout;
+        const double W = layout.card.widthMm, H = layout.card.heightMm;
+        sheetRect_ = pic.sheetRect;
+        cardRect_ = pic.cardRect;
+        marks_ = pic.marks;
 
-    auto* paper = scene_->addRect(sheetRect_, QPen(Qt::NoPen), QBrush(Qt::white));
-    paper->setZValue(0);
+        auto* paper = scene_->addRect(sheetRect_, QPen(Qt::NoPen), QBrush(Qt::white));
+        paper->setZValue(0);
 
-    // The tooltips are made here, not with the picture: they follow the language and the length unit.
-    std::vector<QString> patchTips(layout.patches.size());
-    for (const LayoutPicture::PatchShape& shape : pic.patches) {
-        const Patch& patch = layout.patches[static_cast<std::size_t>(shape.patch)];
-        QString tip;
-        if (patch.kind == PatchKind::Layer) {
-            tip = tr("Layer %1, %2 in front of the backdrop").arg(patch.layer).arg(lengthText(patch.distanceMm, unit_));
-        } else if (patch.kind == PatchKind::Connection && patch.connection >= 0 &&
-                   static_cast<std::size_t>(patch.connection) < layout.connections.size()) {
-            const Connection& c = layout.connections[static_cast<std::size_t>(patch.connection)];
-            const QString kind = c.kind == ConnectionKind::Horizontal ? tr("horizontal") : tr("vertical");
-            tip = tr("score %1, width %2, %3").arg(c.score, 0, 'f', 2).arg(lengthText(c.widthMm, unit_)).arg(kind);
-            if (c.reinforcement) tip += tr(" (reinforcement)");
-            tip += tr("\nconnects layer %1 to %2")
-                       .arg(c.source)
-                       .arg(c.target == 0 ? tr("the backdrop") : tr("layer %1").arg(c.target));
-        } else if (patch.kind == PatchKind::Backdrop) {
-            tip = tr("Backdrop");
-        } else if (patch.kind == PatchKind::Ground) {
-            tip = tr("Ground");
+        // The tooltips are made here, not with the picture: they follow the language and the length unit.
+        std::vector<QString> patchTips(layout.patches.size());
+        for (const LayoutPicture::PatchShape& shape : pic.patches) {
+            const Patch& patch = layout.patches[static_cast<std::size_t>(shape.patch)];
+            QString tip;
+            if (patch.kind == PatchKind::Layer) {
+                tip = tr("Layer %1, %2 in front of the backdrop").arg(patch.layer).arg(lengthText(patch.distanceMm, unit_));
+            } else if (patch.kind == PatchKind::Connection && patch.connection >= 0 &&
+                       static_cast<std::size_t>(patch.connection) < layout.connections.size()) {
+                const Connection& c = layout.connections[static_cast<std::size_t>(patch.connection)];
+                const QString kind = c.kind == ConnectionKind::Horizontal ? tr("horizontal") : tr("vertical");
+                tip = tr("score %1, width %2, %3").arg(c.score, 0, 'f', 2).arg(lengthText(c.widthMm, unit_)).arg(kind);
+                if (c.reinforcement) tip += tr(" (reinforcement)");
+                tip += tr("\nconnects layer %1 to %2")
+                           .arg(c.source)
+                           .arg(c.target == 0 ? tr("the backdrop") : tr("layer %1").arg(c.target));
+            } else if (patch.kind == PatchKind::Backdrop) {
+                tip = tr("Backdrop");
+            } else if (patch.kind == PatchKind::Ground) {
+                tip = tr("Ground");
+            }
+            auto* item = scene_->addPath(shape.path, QPen(Qt::NoPen), QBrush(shape.fill));
+            item->setZValue(1);
+            item->setToolTip(tip);
+            patchTips[static_cast<std::size_t>(shape.patch)] = tip;
         }
-        auto* item = scene_->addPath(shape.path, QPen(Qt::NoPen), QBrush(shape.fill));
-        item->setZValue(1);
-        item->setToolTip(tip);
-        patchTips[static_cast<std::size_t>(shape.patch)] = tip;
-    }
 
-    // Unstable layers: a red hatch and outline on top, the stability verdict in the tooltip.
-    std::map<int, const LayerStability*> stabilityOf;
-    for (const LayerStability& s : card.stability.layers) stabilityOf[s.layer] = &s;
-    for (const auto& [layer, path] : pic.simplifiedLayers) {
-        const auto it = stabilityOf.find(layer);
-        if (it == stabilityOf.end() || it->second->rigid) continue;
-        const LayerStability& s = *it->second;
-        QStringList moving;
-        for (int m : s.movingPatches) moving << QString::number(m);
-        QString tip = tr("Layer %1 is not rigid: %2").arg(layer).arg(QString::fromStdString(s.reason));
-        tip += tr("\nPaper rules: %1").arg(s.paperStable ? ruleName(s.paperRule) : ruleName(PaperRule::None));
-        tip += tr("\nMoving patches: %1").arg(moving.isEmpty() ? tr("none listed") : moving.join(QStringLiteral(", ")));
-        QPen outline(unstableColour(), 2.0);
-        outline.setCosmetic(true);
-        QBrush hatch(unstableColour(), Qt::BDiagPattern);
-        auto* item = scene_->addPath(path, outline, hatch);
-        item->setZValue(2);
-        item->setToolTip(tip);
-    }
+        // Unstable layers: a red hatch and outline on top, the stability verdict in the tooltip.
+        std::map<int, const LayerStability*> stabilityOf;
+        for (const LayerStability& s : card.stability.layers) stabilityOf[s.layer] = &s;
+        for (const auto& [layer, path] : pic.simplifiedLayers) {
+            const auto it = stabilityOf.find(layer);
+            if (it == stabilityOf.end() || it->second->rigid) continue;
+            const LayerStability& s = *it->second;
+            QStringList moving;
+            for (int m : s.movingPatches) moving << QString::number(m);
+            QString tip = tr("Layer %1 is not rigid: %2").arg(layer).arg(QString::fromStdString(s.reason));
+            tip += tr("\nPaper rules: %1").arg(s.paperStable ? ruleName(s.paperRule) : ruleName(PaperRule::None));
+            tip += tr("\nMoving patches: %1").arg(moving.isEmpty() ? tr("none listed") : moving.join(QStringLiteral(", ")));
+            QPen outline(unstableColour(), 2.0);
+            outline.setCosmetic(true);
+            QBrush hatch(unstableColour(), Qt::BDiagPattern);
+            auto* item = scene_->addPath(path, outline, hatch);
+            item->setZValue(2);
+            item->setToolTip(tip);
+        }
 
-    addHoldMarks(patchTips);
+        addHoldMarks(patchTips);
 
-    addStroke(scene_, pic.cuts, linePen(toQColor(ex::kCutColour), {}), 3, tr("Cut"));
-    for (const LayoutPicture::FoldStroke& f : pic.folds) {
-        const QPen pen = f.mountain ? linePen(mountainColour(), ex::kMountainDash) : linePen(valleyColour(), ex::kValleyDash);
-        addStroke(scene_, f.line, pen, 4,
-                  (f.mountain ? tr("Mountain fold") : tr("Valley fold")) + tr(" at v = %1").arg(lengthText(f.vMm, unit_)));
-    }
+        addStroke(scene_, pic.cuts, linePen(toQColor(ex::kCutColour), {}), 3, tr("Cut"));
+        for (const LayoutPicture::FoldStroke& f : pic.folds) {
+            const QPen pen = f.mountain ? linePen(mountainColour(), ex::kMountainDash) : linePen(valleyColour(), ex::kValleyDash);
+            addStroke(scene_, f.line, pen, 4,
+                      (f.mountain ? tr("Mountain fold") : tr("Valley fold")) + tr(" at v = %1").arg(lengthText(f.vMm, unit_)));
+        }
 
-    auto* border = scene_->addRect(sheetRect_, linePen(toQColor(ex::kOutlineColour), {}), Qt::NoBrush);
-    border->setZValue(5);
+        auto* border = scene_->addRect(sheetRect_, linePen(toQColor(ex::kOutlineColour), {}), Qt::NoBrush);
+        border->setZValue(5);
 
-    scene_->setSceneRect(sheetRect_.adjusted(-W * 0.5, -H * 0.5, W * 0.5, H * 0.5));
+        scene_->setSceneRect(sheetRect_.adjusted(-W * 0.5, -H * 0.5, W * 0.5, H * 0.5));
+    });
     fitToSheet();
     placeLegend();
     const int keep = selectedLayer_;

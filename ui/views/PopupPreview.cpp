@@ -117,7 +117,9 @@ void setMatrix(vtkMatrix4x4* out, const Mat4& m)
 }
 
 // One patch on screen: its panel, its cut edges and the folds it carries, all in sheet
-// coordinates (x, v, 0); the pose is the actors' user matrix.
+// coordinates (x, v, 0); the pose is the actors' user matrix. Each actor draws a polydata of its own
+// that shares the picture's arrays: a new card's picture is copied into it (shallowly), so the actor,
+// its mapper and the mapper's shaders stay from card to card.
 struct PatchActors {
     vtkSmartPointer<vtkActor> panel, edges, folds;
     QColor colour;
@@ -333,44 +335,52 @@ struct PopupPreview::Private {
         gl->interactor()->SetInteractorStyle(style);
     }
 
-    // The picture's panels as actors: only mappers, actors and colours are made here, on the GUI thread.
+    // The picture's panels as actors: only mappers, actors and colours are made here, on the GUI thread,
+    // and only for the patches the last card did not have; the others take the new panels' arrays.
     void buildPatches()
     {
-        for (const PatchActors& a : actors) {
-            renderer()->RemoveActor(a.panel);
-            renderer()->RemoveActor(a.edges);
-            renderer()->RemoveActor(a.folds);
-        }
         const auto n = picture->patches.size();
-        actors.assign(n, {});
-        for (std::size_t i = 0; i < n; ++i) {
-            const PreviewPicture::Panel& panel = picture->patches[i];
+        for (std::size_t i = n; i < actors.size(); ++i)
+            for (vtkActor* a : {actors[i].panel.Get(), actors[i].edges.Get(), actors[i].folds.Get()}) renderer()->RemoveActor(a);
+        const std::size_t kept = std::min(n, actors.size());
+        actors.resize(n);
+        auto makeActor = [&] {
+            vtkNew<vtkPolyDataMapper> mapper;
+            mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+            auto actor = vtkSmartPointer<vtkActor>::New();
+            actor->SetMapper(mapper);
+            renderer()->AddActor(actor);
+            return actor;
+        };
+        for (std::size_t i = kept; i < n; ++i) {
             PatchActors& a = actors[i];
-            a.colour = panel.colour;
-            auto makeActor = [&](vtkPolyData* data) {
-                vtkNew<vtkPolyDataMapper> mapper;
-                mapper->SetInputData(data);
-                auto actor = vtkSmartPointer<vtkActor>::New();
-                actor->SetMapper(mapper);
-                renderer()->AddActor(actor);
-                return actor;
-            };
-            a.panel = makeActor(panel.panel);
+            a.panel = makeActor();
             a.panel->GetMapper()->ScalarVisibilityOff();
             vtkProperty* p = a.panel->GetProperty();
             // Matte paper: ambient + diffuse ≤ 1 keeps the lit colour a multiple of the base colour.
             p->SetAmbient(0.45);
             p->SetDiffuse(0.55);
             p->SetSpecular(0.0);
-            a.edges = makeActor(panel.edges);
+            a.edges = makeActor();
             a.edges->GetMapper()->ScalarVisibilityOff();
             a.edges->GetProperty()->SetColor(0.18, 0.18, 0.2);
             a.edges->GetProperty()->SetLineWidth(1.2f);
             a.edges->GetProperty()->LightingOff();
-            a.folds = makeActor(panel.folds);
+            a.folds = makeActor();
             a.folds->GetMapper()->SetScalarModeToUseCellData();
             a.folds->GetProperty()->SetLineWidth(2.0f);
             a.folds->GetProperty()->LightingOff();
+        }
+        const auto show = [](vtkActor* actor, vtkPolyData* data) {
+            vtkPolyData::SafeDownCast(actor->GetMapper()->GetInputDataObject(0, 0))->ShallowCopy(data);
+        };
+        for (std::size_t i = 0; i < n; ++i) {
+            const PreviewPicture::Panel& panel = picture->patches[i];
+            PatchActors& a = actors[i];
+            a.colour = panel.colour;
+            show(a.panel, panel.panel);
+            show(a.edges, panel.edges);
+            show(a.folds, panel.folds);
             applyColour(i);
         }
     }

@@ -128,4 +128,23 @@ template <std::size_t N> struct PackedMaps {
     }
 };
 
+/// N label maps parked for a scope: their pixels come back when it ends, however it ends, unless
+/// `dismiss` says the maps were replaced meanwhile.
+template <std::size_t N> class ParkedMaps {
+public:
+    explicit ParkedMaps(const std::array<LabelMap*, N>& maps) : maps_(maps) { runs_.park(maps_); }
+    ~ParkedMaps()
+    {
+        if (!dismissed_) runs_.unpack(maps_);
+    }
+    ParkedMaps(const ParkedMaps&) = delete;
+    ParkedMaps& operator=(const ParkedMaps&) = delete;
+    void dismiss() { dismissed_ = true; }
+
+private:
+    std::array<LabelMap*, N> maps_;
+    PackedMaps<N> runs_;
+    bool dismissed_ = false;
+};
+
 } // namespace origamic

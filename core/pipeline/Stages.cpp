@@ -153,13 +153,7 @@ void layOutOnce(const PipelineParams& params, CardResult& result, std::atomic<in
     {
         // The refinement reads the layers, not the shape stage: its label maps wait as runs meanwhile (64 MB at 2048²).
         ShapeResult& s = result.shape;
-        const std::array<LabelMap*, 4> maps{&s.pieces, &s.grownSegments, &s.unmergedSegments, &s.segments};
-        struct Waiting {
-            const std::array<LabelMap*, 4>& maps;
-            PackedMaps<4> runs;
-            ~Waiting() { runs.unpack(maps); }
-        } waiting{maps, {}};
-        waiting.runs.park(maps);
+        const ParkedMaps<4> waiting({&s.pieces, &s.grownSegments, &s.unmergedSegments, &s.segments});
         refineUntilRigid(result.initialLayers, params, result, layersToBeat);
     }
     clock.lap(result.times, "layout+refinement");

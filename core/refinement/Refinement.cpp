@@ -1237,15 +1237,7 @@ void reviveMerged(RefinementResult& result, CardMerit& merit, const LayerSet& in
         if (n == 0) return;
         for (std::size_t c = 0; c < n; ++c) tried.insert(initial.layers[static_cast<std::size_t>(candidates[c].from - 1)].segments);
         // The tries read only the card's layers: its front view and sheet wait as runs meanwhile (48 MB at 2048²).
-        struct Parked {
-            SheetLayout* layout;
-            PackedMaps<2> rasters;
-            ~Parked()
-            {
-                if (layout) rasters.unpack({&layout->front, &layout->sheet});
-            }
-        } parked{&result.layout, {}};
-        parked.rasters.park({&result.layout.front, &result.layout.sheet});
+        ParkedMaps<2> parked({&result.layout.front, &result.layout.sheet});
         std::vector<std::future<Try>> later;
         for (std::size_t c = 1; c < n; ++c) later.push_back(std::async(std::launch::async, attempt, std::cref(candidates[c])));
         std::vector<Try> tries;
@@ -1267,7 +1259,7 @@ void reviveMerged(RefinementResult& result, CardMerit& merit, const LayerSet& in
             best->result.log = std::move(log);
             best->result.initialStability = std::move(result.initialStability);
             best->result.sharedRounds = result.sharedRounds;
-            parked.layout = nullptr;  // replaced whole
+            parked.dismiss();  // replaced whole
             result = std::move(best->result);
             merit = best->merit;
         }

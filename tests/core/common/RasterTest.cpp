@@ -132,3 +132,25 @@ TEST(Raster, PackedMapsParkFreesThePixelsAndUnpackGivesThemBack)
     EXPECT_EQ(c, a0);
     EXPECT_EQ(d, b0);
 }
+
+TEST(Raster, ParkedMapsComeBackAtTheScopesEndUnlessDismissed)
+{
+    std::mt19937 rng(12);
+    LabelMap a(19, 31, 0);
+    for (int y = 0; y < a.height; ++y) {
+        const std::vector<std::int32_t> row = runsRow<std::int32_t>(rng, a.width);
+        std::copy(row.begin(), row.end(), a.pixels.begin() + static_cast<std::ptrdiff_t>(a.index(0, y)));
+    }
+    const LabelMap a0 = a;
+    {
+        const ParkedMaps<1> parked({&a});
+        EXPECT_EQ(a.pixels.capacity(), 0u);  // waiting as runs
+    }
+    EXPECT_EQ(a, a0);
+    {
+        ParkedMaps<1> parked({&a});
+        a = LabelMap(3, 4, 7);  // replaced meanwhile: the runs must not overwrite it
+        parked.dismiss();
+    }
+    EXPECT_EQ(a, LabelMap(3, 4, 7));
+}

@@ -1369,7 +1369,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphModel</name>
     <message>
-        <location filename="../ui/graph/LayerGraphModel.cpp" line="+99"/>
+        <location filename="../ui/graph/LayerGraphModel.cpp" line="+128"/>
         <source>stands on the ground</source>
         <translation>立于地板上</translation>
     </message>
@@ -1404,7 +1404,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>被前方的图层遮住</translation>
     </message>
     <message>
-        <location line="+142"/>
+        <location line="+147"/>
         <source>node %1</source>
         <translation>节点 %1</translation>
     </message>
@@ -1520,7 +1520,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphView</name>
     <message>
-        <location filename="../ui/views/LayerGraphView.cpp" line="+66"/>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+69"/>
         <source>rule 1 · ground and backdrop</source>
         <translation>规则 1 · 地板与背板</translation>
     </message>
@@ -1540,17 +1540,19 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>无适用的论文规则</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+118"/>
         <source>Layer %1</source>
         <translation>图层 %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-51"/>
+        <location line="+52"/>
         <source>Ground</source>
         <translation>地板</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-51"/>
+        <location line="+52"/>
         <source>Backdrop</source>
         <translation>背板</translation>
     </message>
@@ -1619,7 +1621,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>在卡片图层 %1 中，%2</translation>
     </message>
     <message>
-        <location line="+179"/>
+        <location line="+186"/>
         <source>Zoom in</source>
         <translation>放大</translation>
     </message>
@@ -1639,12 +1641,12 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>适应所选内容</translation>
     </message>
     <message>
-        <location line="+141"/>
+        <location line="+202"/>
         <source>%1 → %2: shared border %3 px</source>
         <translation>%1 → %2：共同边界 %3 px</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+31"/>
         <source>Ground: the card&apos;s lower half, lying flat; layers that reach it stand on it.</source>
         <translation>地板：卡片的下半部，平放；接触到它的图层立于其上。</translation>
     </message>
@@ -1654,7 +1656,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>背板：卡片的上半部，直立；所有图层都在它的前方。</translation>
     </message>
     <message>
-        <location line="-398"/>
+        <location line="-467"/>
         <source>vertical, fixed · %1</source>
         <translation>垂直，固定 · %1</translation>
     </message>
@@ -1669,7 +1671,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>面积 %1</translation>
     </message>
     <message>
-        <location line="+376"/>
+        <location line="+445"/>
         <source>Layer %1: %2 in front of the backdrop (rank %3 of %4), area %5, mean depth %6</source>
         <translation>图层 %1：位于背板前方 %2（等级 %3，共 %4 级），面积 %5，平均深度 %6</translation>
     </message>
@@ -1920,7 +1922,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
 <context>
     <name>origamic::ui::LayoutView</name>
     <message>
-        <location filename="../ui/views/LayoutView.cpp" line="+343"/>
+        <location filename="../ui/views/LayoutView.cpp" line="+365"/>
         <source>rule 1 (ground and backdrop)</source>
         <translation>规则 1（地板与背板）</translation>
     </message>
@@ -1940,7 +1942,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>三条规则均不满足</translation>
     </message>
     <message>
-        <location line="+176"/>
+        <location line="+360"/>
         <source>horizontal</source>
         <translation>水平</translation>
     </message>
@@ -1962,20 +1964,20 @@ connects layer %1 to %2</source>
 连接图层 %1 与%2</translation>
     </message>
     <message>
-        <location line="-292"/>
-        <location line="+294"/>
+        <location line="-476"/>
+        <location line="+478"/>
         <source>the backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="-306"/>
+        <location line="-490"/>
         <location line="+12"/>
-        <location line="+294"/>
+        <location line="+478"/>
         <source>layer %1</source>
         <translation>图层 %1</translation>
     </message>
     <message>
-        <location line="-303"/>
+        <location line="-487"/>
         <source>layers %1</source>
         <translation>图层 %1</translation>
     </message>
@@ -2045,7 +2047,7 @@ connects layer %1 to %2</source>
         <translation>%1：与落地条相似，但遮住较深图层的一部分</translation>
     </message>
     <message>
-        <location line="+95"/>
+        <location line="+96"/>
         <source>Legend</source>
         <translation>图例</translation>
     </message>
@@ -2075,12 +2077,12 @@ connects layer %1 to %2</source>
         <translation>支撑条</translation>
     </message>
     <message>
-        <location line="+78"/>
+        <location line="+263"/>
         <source>Layer %1, %2 in front of the backdrop</source>
         <translation>图层 %1，位于背板前方 %2</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
         <source>score %1, width %2, %3</source>
         <translation>%3连接，分数 %1，宽度 %2</translation>
     </message>
@@ -2095,7 +2097,7 @@ connects layer %1 to %2</source>
         <translation>地板</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>Layer %1 is not rigid: %2</source>
         <translation>图层 %1 非刚性：%2</translation>
     </message>
@@ -2119,12 +2121,12 @@ Moving patches: %1</source>
         <translation>未列出</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+15"/>
         <source> at v = %1</source>
         <translation>（位于 v = %1）</translation>
     </message>
     <message>
-        <location line="+131"/>
+        <location line="+21"/>
         <source>
 Click to select layer %1</source>
         <translation>
@@ -2151,25 +2153,25 @@ Click to select layer %1</source>
         <translation>遮住%1的一部分</translation>
     </message>
     <message>
-        <location line="-456"/>
-        <location line="+304"/>
+        <location line="-519"/>
+        <location line="+481"/>
         <source>Cut</source>
         <translation>切割线</translation>
     </message>
     <message>
-        <location line="-325"/>
+        <location line="-502"/>
         <source>Support strip of layer %1, hides %2 of %3</source>
         <translation>图层 %1 的支撑条，遮住%3的 %2</translation>
     </message>
     <message>
         <location line="+22"/>
-        <location line="+311"/>
+        <location line="+484"/>
         <source>Mountain fold</source>
         <translation>山折</translation>
     </message>
     <message>
-        <location line="-310"/>
-        <location line="+310"/>
+        <location line="-483"/>
+        <location line="+483"/>
         <source>Valley fold</source>
         <translation>谷折</translation>
     </message>
@@ -2363,13 +2365,13 @@ Click to select layer %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+475"/>
+        <location line="+498"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-471"/>
+        <location line="-494"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -2479,7 +2481,7 @@ Click to select layer %1</source>
         <translation>关于 Origamic Studio(&amp;A)</translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+61"/>
         <source>Stopped: %1</source>
         <translation>已停止：%1</translation>
     </message>
@@ -2499,13 +2501,13 @@ Click to select layer %1</source>
         <translation>%1（正在更新…）</translation>
     </message>
     <message>
-        <location line="+34"/>
-        <location line="+366"/>
+        <location line="+45"/>
+        <location line="+377"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-362"/>
+        <location line="-373"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>刚性卡片：%n 个图层</numerusform>
@@ -2517,7 +2519,7 @@ Click to select layer %1</source>
         <translation>非刚性：%1</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+30"/>
         <source>projection</source>
         <translation>投影</translation>
     </message>
@@ -2552,7 +2554,17 @@ Click to select layer %1</source>
         <translation>%1 %2 ms</translation>
     </message>
     <message>
-        <location line="+102"/>
+        <location line="+1"/>
+        <source>projection kept</source>
+        <translation>沿用投影</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>projection and shape kept</source>
+        <translation>沿用投影与形状</translation>
+    </message>
+    <message>
+        <location line="+103"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -2622,7 +2634,7 @@ Click to select layer %1</source>
         <translation>无法打开</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Opened %1</source>
         <translation>已打开 %1</translation>
     </message>
@@ -2632,7 +2644,7 @@ Click to select layer %1</source>
         <translation>无法导入</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Projects and models (*.oaproj %1);;%2;;%3</source>
         <translation>项目与模型 (*.oaproj %1);;%2;;%3</translation>
     </message>
@@ -2642,15 +2654,15 @@ Click to select layer %1</source>
         <translation>卡片仍在制作中；请等状态栏不再显示“正在更新”后再导出。</translation>
     </message>
     <message>
-        <location line="-79"/>
-        <location line="+43"/>
+        <location line="-81"/>
+        <location line="+45"/>
         <location line="+1"/>
         <source>Open</source>
         <translation>打开</translation>
     </message>
     <message>
-        <location line="-23"/>
-        <location line="+33"/>
+        <location line="-24"/>
+        <location line="+34"/>
         <location line="+1"/>
         <source>Import model</source>
         <translation>导入模型</translation>
@@ -2890,7 +2902,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::PipelineRunner</name>
     <message>
-        <location filename="../ui/document/PipelineRunner.cpp" line="+166"/>
+        <location filename="../ui/document/PipelineRunner.cpp" line="+180"/>
         <source>not enough memory to make this card: use a simplified model, a lower resolution or a smaller card</source>
         <translation>内存不足，无法制作这张卡片：请使用简化的模型、较低的分辨率或较小的卡片</translation>
     </message>
@@ -2898,7 +2910,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::PopupPreview</name>
     <message>
-        <location filename="../ui/views/PopupPreview.cpp" line="+441"/>
+        <location filename="../ui/views/PopupPreview.cpp" line="+500"/>
         <source>Drag to orbit, scroll to zoom.</source>
         <translation>拖动可环绕旋转视角，滚动滚轮可缩放。</translation>
     </message>
@@ -2914,12 +2926,12 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+163"/>
+        <location line="+172"/>
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location line="-160"/>
+        <location line="-169"/>
         <source>Open and close the card</source>
         <translation>反复打开与合上卡片</translation>
     </message>
@@ -2929,7 +2941,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>打开角度：</translation>
     </message>
     <message>
-        <location line="+157"/>
+        <location line="+166"/>
         <source>Pause</source>
         <translation>暂停</translation>
     </message>
@@ -2937,27 +2949,27 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::SegmentCanvas</name>
     <message>
-        <location filename="../ui/views/SegmentCanvas.cpp" line="+34"/>
+        <location filename="../ui/views/SegmentCanvas.cpp" line="+36"/>
         <source>Click a segment to select it, shift-click a neighbour to add it, M merges, Esc clears.</source>
         <translation>单击区块可将其选中，按住 Shift 单击相邻区块可加入选择，按 M 合并，按 Esc 清除选择。</translation>
     </message>
     <message>
-        <location line="+130"/>
+        <location line="+155"/>
         <source>Select at least two neighbouring segments to merge.</source>
         <translation>请至少选择两个相邻的区块再合并。</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+39"/>
         <source>No segments yet: generate a card first.</source>
         <translation>尚无区块：请先生成卡片。</translation>
     </message>
     <message>
-        <location line="+48"/>
+        <location line="+49"/>
         <source>Segment %1 does not touch the selection; only neighbours can be merged.</source>
         <translation>区块 %1 与所选区块不相邻；只能合并相邻的区块。</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>Segment %1: depth %2, %3 px (%4)</source>
         <translation>区块 %1：深度 %2，%3 px（%4）</translation>
     </message>
@@ -3014,7 +3026,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location line="+9"/>
+        <location line="+27"/>
         <source>Current card: score %1, %n layer(s)</source>
         <translation>
             <numerusform>当前卡片：分数 %1，%n 个图层</numerusform>
@@ -3034,7 +3046,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
 <context>
     <name>origamic::ui::TeachingPanel</name>
     <message>
-        <location filename="../ui/views/TeachingPanel.cpp" line="+185"/>
+        <location filename="../ui/views/TeachingPanel.cpp" line="+208"/>
         <source>Rule 1: connected with both the ground and the backdrop.</source>
         <translation>规则 1：同时与地板和背板相连。</translation>
     </message>

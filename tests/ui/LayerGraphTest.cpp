@@ -4,6 +4,7 @@
 // exactly the edits the core accepts and refuse the rest with a reason, GraphEditCommand undoes
 // and redoes the document's edit list, and the teaching panel explains rules and steps.
 
+#include "ImageChecks.h"
 #include "SampleScene.h"
 #include "commands/GraphEditCommand.h"
 #include "graph/LayerGraphModel.h"
@@ -411,6 +412,12 @@ private slots:
                                                 view.nodeRect(view.model()->backdrop())))
                               .boundingRect();
         QVERIFY2(view.viewport()->rect().contains(all), qPrintable(QStringLiteral("%1 %2").arg(all.left()).arg(all.right())));
+        // So far out the node's words would be under 8 px: its number is drawn instead, large enough to read.
+        QVERIFY2(13 * view.zoom() < 8, qPrintable(QString::number(view.zoom())));
+        const QImage overview = view.viewport()->grab().toImage();
+        saveShot(overview, QStringLiteral("layer-graph-fit-all.png"));
+        const QRect seventh = view.mapFromScene(view.nodeRect(7)).boundingRect() & overview.rect();
+        QVERIFY2(origamic::test::countNear(overview.copy(seventh), QColor(222, 226, 232), 40) > 12, "the far-out node shows its number");
         // Fit selection: the chosen layer, large enough to read again.
         view.selectLayer(7);
         view.fitSelectionAction()->trigger();

@@ -34,6 +34,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -303,6 +304,11 @@ private slots:
         QVERIFY(waitForRun(*window));
         QCOMPARE(static_cast<int>(window->shownResult()->initialLayers.layers.size()), layers - 1);
         QCOMPARE(graph->model()->layerCount(), layers - 1);  // the editor shows the rerun's graph
+        // The status bar times what the edit reran, not the kept projection's and shape's old figures.
+        const QString timing = window->timingText();
+        QVERIFY2(timing.contains(QLatin1String("layout ")) && timing.endsWith(QLatin1String("projection and shape kept")),
+                 qPrintable(timing));
+        QVERIFY2(!timing.contains(QRegularExpression(QStringLiteral("(projection|shape) [0-9]"))), qPrintable(timing));
         doc->undoStack()->undo();
         QVERIFY(doc->params().edits.empty());
         QVERIFY(waitForRun(*window));

@@ -7,6 +7,7 @@
 
 #include <QAction>
 #include <QContextMenuEvent>
+#include <QFontMetricsF>
 #include <QGraphicsItem>
 #include <QGraphicsScene>
 #include <QGraphicsSceneMouseEvent>
@@ -95,7 +96,7 @@ void paintBadge(QPainter* p, const QPointF& c, double r, LayerGraphModel::Rigidi
         p->drawLine(c + QPointF(-k, -k), c + QPointF(k, k));
         p->drawLine(c + QPointF(-k, k), c + QPointF(k, -k));
     } else {
-        p->setFont(uiFont(LayerGraphView::kSmallestTextPx, true));
+        p->setFont(uiFont(std::max(double(LayerGraphView::kSmallestTextPx), r * 1.4), true));
         p->drawText(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r), Qt::AlignCenter, QStringLiteral("?"));
     }
 }
@@ -132,6 +133,23 @@ public:
     {
         return QRectF(-LayerGraphView::kNodeWidth / 2, -height_ / 2, LayerGraphView::kNodeWidth, height_);
     }
+    /// Zoomed far out (Fit all on a big graph) words cannot be read: the layer's number and its
+    /// rigidity badge, drawn large enough to read, stand for the node.
+    void paintFarOut(QPainter* p, const QRectF& b, double lod, bool layer) const
+    {
+        const QString name = layer                        ? QString::number(node_.id)
+                             : node_.kind == Kind::Ground ? LayerGraphView::tr("Ground")
+                                                          : LayerGraphView::tr("Backdrop");
+        const double badge = layer ? std::min(b.height() * 0.3, 7.0 / lod) : 0.0;
+        const QRectF room = b.adjusted(b.width() * 0.05, 0, -(b.width() * 0.05 + 2.2 * badge), 0);
+        QFont font = uiFont(std::min(b.height() * 0.6, 12.0 / lod), true);
+        const double wide = QFontMetricsF(font).horizontalAdvance(name);
+        if (wide > room.width()) font.setPixelSize(std::max(1, int(font.pixelSize() * room.width() / wide)));
+        p->setFont(font);
+        p->setPen(kText);
+        p->drawText(room, Qt::AlignCenter, name);
+        if (layer) paintBadge(p, QPointF(b.right() - b.width() * 0.05 - badge, b.center().y()), badge, node_.rigidity);
+    }
     QPointF inPort() const { return pos() + QPointF(-LayerGraphView::kNodeWidth / 2, 0); }
     QPointF outPort() const { return pos() + QPointF(LayerGraphView::kNodeWidth / 2, 0); }
     double homeX = 0; ///< Centre x of its column, where a refused drag returns it.
@@ -159,7 +177,7 @@ public:
         p->setPen(selected ? QPen(kHighlight, 2.4) : QPen(QColor(18, 19, 22), 1.2));
         p->setBrush(Qt::NoBrush);
         p->drawRoundedRect(b, kCorner, kCorner);
-        if (lod < 0.25) return; // Far out the boxes alone read better than blurred text.
+        if (13 * lod < 8) return paintFarOut(p, b, lod, layer);  // the title would be under 8 px on screen
 
         // Ports where edges enter (left) and leave (right).
         p->setPen(QPen(QColor(18, 19, 22), 1));

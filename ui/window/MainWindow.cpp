@@ -432,7 +432,10 @@ void MainWindow::connectDocument()
     connect(doc_, &StudioDocument::modifiedChanged, this, [this] { updateTitle(); });
     connect(doc_, &StudioDocument::filePathChanged, this, [this] { updateTitle(); });
 
-    connect(runner_, &PipelineRunner::started, this, [this] { progress_->setVisible(true); });
+    connect(runner_, &PipelineRunner::started, this, [this](quint64 g, PipelineStage from) {
+        runFrom_[g] = from;
+        progress_->setVisible(true);
+    });
     connect(runner_, &PipelineRunner::stageReady, this,
             [this](quint64 g, PipelineStage s, const CardResultPtr& r, const CardPicturesPtr& p) { showStage(g, s, r, p); });
     connect(runner_, &PipelineRunner::finished, this,
@@ -599,11 +602,14 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
     timing_->setText(timingText());
 }
 
-void MainWindow::runFinished(quint64, const CardResultPtr& result, const CardPicturesPtr& pictures)
+void MainWindow::runFinished(quint64 generation, const CardResultPtr& result, const CardPicturesPtr& pictures)
 {
     progress_->setVisible(runner_->isBusy());  // a drag's newest value may run next
     shown_ = result;
     shownPictures_ = pictures;
+    // A run that found nothing to redo started nothing: the card and its figures are the last run's.
+    if (const auto from = runFrom_.find(generation); from != runFrom_.end()) shownFrom_ = from->second;
+    runFrom_.erase(runFrom_.begin(), runFrom_.upper_bound(generation));
     const bool rigid = result->rigid();
     for (QAction* a : exportActions_) {
         a->setEnabled(rigid);
@@ -636,8 +642,14 @@ QString MainWindow::timingText() const
             }
         parts.push_back({name, ms});
     };
+    // A rerun keeps the earlier stages' figures in the card: showing them would be an old run's time.
+    auto stageOf = [](const QString& stage) {
+        if (stage == QLatin1String("project")) return PipelineStage::Projection;
+        return stage.startsWith(QLatin1String("shape.")) ? PipelineStage::Shape : PipelineStage::Layout;
+    };
     for (const StageTime& t : shown_->times) {
         const QString stage = QString::fromStdString(t.stage);
+        if (stageOf(stage) < shownFrom_) continue;
         if (stage == QLatin1String("project")) add(tr("projection"), t.milliseconds);
         else if (stage == QLatin1String("shape.band-search")) add(tr("all cuts tried"), t.milliseconds);
         else if (stage.startsWith(QLatin1String("shape."))) add(tr("shape"), t.milliseconds);
@@ -647,6 +659,8 @@ QString MainWindow::timingText() const
     }
     QStringList text;
     for (const auto& [name, ms] : parts) text << tr("%1 %2 ms").arg(name).arg(ms, 0, 'f', 0);
+    if (shownFrom_ == PipelineStage::Shape) text << tr("projection kept");
+    if (shownFrom_ == PipelineStage::Layout) text << tr("projection and shape kept");
     return text.join(QStringLiteral(" · "));
 }
 

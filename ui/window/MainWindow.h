@@ -13,6 +13,7 @@
 #include <QMessageBox>
 
 #include <functional>
+#include <map>
 #include <optional>
 
 class QAction;
@@ -67,7 +68,8 @@ public:
     CardResultPtr shownResult() const { return shown_; }
     /// Number of segments the canvas shows.
     int segmentCount() const;
-    /// The status bar's timing text ("project 38 ms · shape 55 ms · ...").
+    /// The status bar's timing text ("projection 38 ms · shape 55 ms · ..."): the stages the shown card's
+    /// run made, then which it kept from an earlier run.
     QString timingText() const;
     /// Help's tour: shows the teaching panel at its first step and steps on every `stepMs`.
     void startTeachingTour(int stepMs = 7000);
@@ -190,6 +192,8 @@ private:
 
     CardResultPtr shown_;
     CardPicturesPtr shownPictures_;  ///< The pictures of shown_ the runner made (null parts: the views make them).
+    std::map<quint64, PipelineStage> runFrom_;  ///< The stage each started run reran from, until it finishes.
+    PipelineStage shownFrom_ = PipelineStage::Projection;  ///< shown_'s run: the stages before it were kept.
     quint64 gesture_ = 0;   ///< Non-zero while a mouse drag in the model view lasts.
     quint64 wheelGesture_ = 0;  ///< The wheel's current burst in the model view.
     QElapsedTimer wheelClock_;  ///< Since the last wheel notch.

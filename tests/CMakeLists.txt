@@ -4,8 +4,16 @@ include(GoogleTest)
 # Real meshes from Debian's libcgal-demo (shared/DATA.md); scripts/setup.sh installs the package,
 # and configure unpacks the few meshes the tests use. They are never committed.
 set(ORIGAMIC_CGAL_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz")
-set(ORIGAMIC_TEST_MESHES cow.off elephant.off dino.off pig.off bunny00.off bull.off diplodocus.off elk.off)
-if(EXISTS "${ORIGAMIC_CGAL_ARCHIVE}" AND NOT EXISTS "${ORIGAMIC_TEST_MESH_DIR}/elk.off")
+# The animals past elk are for the benchmarks' pipeline per model of docs/results.md (issue 14).
+set(ORIGAMIC_TEST_MESHES cow.off elephant.off dino.off pig.off bunny00.off bull.off diplodocus.off elk.off
+    bear.off camel.off lion.off triceratops.off armadillo.off bear_bis.off ChineseDragon-10kv.off)
+set(missing_meshes FALSE)
+foreach(m IN LISTS ORIGAMIC_TEST_MESHES)
+  if(NOT EXISTS "${ORIGAMIC_TEST_MESH_DIR}/${m}")
+    set(missing_meshes TRUE)
+  endif()
+endforeach()
+if(EXISTS "${ORIGAMIC_CGAL_ARCHIVE}" AND missing_meshes)
   file(MAKE_DIRECTORY "${ORIGAMIC_TEST_MESH_DIR}")
   set(members "")
   foreach(m IN LISTS ORIGAMIC_TEST_MESHES)

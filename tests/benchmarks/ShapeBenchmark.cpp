@@ -37,7 +37,7 @@ const Scene& scene(const std::string& which)
     auto& slot = cache[which];
     if (!slot) {
         slot = std::make_unique<Scene>();
-        // The five models of docs/results.md by name (the dino seen from +x, as there), CGAL's bunny.
+        // The models of docs/results.md by name (the dino seen from +x, as there), CGAL's bunny.
         Mesh mesh = which == "sphere100k" ? test::makeSphere({0, 0, 0}, 1, 224, 224)
             : which == "bunny"            ? loadMesh(test::sampleModel())
             : which == "bunny00"          ? loadMesh(test::cgalMesh("bunny00.off"))
@@ -164,7 +164,8 @@ ORIGAMIC_SHAPE_BENCH(BM_ShapeStage);
 ORIGAMIC_SHAPE_BENCH(BM_Whole);
 
 /// The whole pipeline of `origamic generate` (projection to a rigid layout, no file output): with
-/// the default depth-band search, and with the thesis' segments alone (`--depth-band 0`).
+/// the default depth-band search, and with the thesis' segments alone (`--depth-band 0`). Wall time,
+/// and the CPU of every thread: the refinement's starts run on threads.
 void BM_Pipeline(benchmark::State& state, const std::string& which, bool searchBands)
 {
     PipelineParams params;
@@ -186,17 +187,32 @@ void BM_Pipeline(benchmark::State& state, const std::string& which, bool searchB
         state.counters[stage] = benchmark::Counter(ms / static_cast<double>(state.iterations()));
     state.SetLabel(which + ": " + std::to_string(layers) + " layers, " + (rigid ? "rigid" : "not rigid"));
 }
-BENCHMARK_CAPTURE(BM_Pipeline, bunny, std::string("bunny"), true)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Pipeline, bunnyOneCut, std::string("bunny"), false)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, bunny, std::string("bunny"), true)->Arg(512)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, bunnyOneCut, std::string("bunny"), false)->Arg(512)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 // The other four models of docs/results.md at 1024² (issue 14: a benchmark per model).
-BENCHMARK_CAPTURE(BM_Pipeline, cow, std::string("cow"), true)->Arg(1024)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Pipeline, cowOneCut, std::string("cow"), false)->Arg(1024)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Pipeline, elephant, std::string("elephant"), true)->Arg(1024)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Pipeline, elephantOneCut, std::string("elephant"), false)->Arg(1024)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Pipeline, dino, std::string("dino"), true)->Arg(1024)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Pipeline, dinoOneCut, std::string("dino"), false)->Arg(1024)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Pipeline, pig, std::string("pig"), true)->Arg(1024)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Pipeline, pigOneCut, std::string("pig"), false)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, cow, std::string("cow"), true)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, cowOneCut, std::string("cow"), false)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, elephant, std::string("elephant"), true)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, elephantOneCut, std::string("elephant"), false)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, dino, std::string("dino"), true)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, dinoOneCut, std::string("dino"), false)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, pig, std::string("pig"), true)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Pipeline, pigOneCut, std::string("pig"), false)->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
+// The animals the method was not tuned for (docs/results.md), each seen along z (its `+y,+z` row).
+#define ORIGAMIC_PIPELINE(name)                                                                     \
+    BENCHMARK_CAPTURE(BM_Pipeline, name, std::string(#name), true)                                 \
+        ->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond)
+ORIGAMIC_PIPELINE(bear);
+ORIGAMIC_PIPELINE(bull);
+ORIGAMIC_PIPELINE(camel);
+ORIGAMIC_PIPELINE(diplodocus);
+ORIGAMIC_PIPELINE(elk);
+ORIGAMIC_PIPELINE(lion);
+ORIGAMIC_PIPELINE(triceratops);
+ORIGAMIC_PIPELINE(armadillo);
+ORIGAMIC_PIPELINE(bear_bis);
+BENCHMARK_CAPTURE(BM_Pipeline, ChineseDragon, std::string("ChineseDragon-10kv"), true)
+    ->Arg(1024)->MeasureProcessCPUTime()->UseRealTime()->Unit(benchmark::kMillisecond);
 
 /// A layout-only rerun as the studio makes it (`PipelineRunner`: a graph edit keeps the projection and
 /// the chosen cut, issue 14): the layers, layout and refinement again on the kept shape stage. With

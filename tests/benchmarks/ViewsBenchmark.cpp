@@ -71,7 +71,7 @@ void BM_CardPicturesInTheWorker(benchmark::State& state)
 }
 
 /// Its parts: 0 the canvas's, 1 the layout view's, 2 the graph's without and 3 with its forecasts, 4 the
-/// preview's, 5 the Suggestions dock's.
+/// preview's, 5 the Suggestions dock's, 6 the teaching panel's (made only while the panel is shown).
 void BM_PictureInTheWorker(benchmark::State& state)
 {
     const CardResult& c = bunnyCard(static_cast<int>(state.range(1)));
@@ -83,6 +83,7 @@ void BM_PictureInTheWorker(benchmark::State& state)
         if (part == 2 || part == 3) benchmark::DoNotOptimize(ui::graphPictureOf(c, part == 3 ? &params : nullptr));
         if (part == 4) benchmark::DoNotOptimize(ui::previewPictureOf(c.layout));
         if (part == 5) benchmark::DoNotOptimize(ui::currentCardPictureOf(c));
+        if (part == 6) benchmark::DoNotOptimize(ui::teachingPictureOf(c));
     }
 }
 
@@ -98,6 +99,12 @@ void BM_LayoutViewSwapIn(benchmark::State& state)
     const CardResult& card = bunnyCard(static_cast<int>(state.range(0)));
     const auto picture = ui::layoutPictureOf(card);
     viewBenchmark<ui::LayoutView>(state, [&](ui::LayoutView& v, const CardResult& c) { v.setCard(c, picture); });
+}
+void BM_TeachingPanelSwapIn(benchmark::State& state)
+{
+    const CardResult& card = bunnyCard(static_cast<int>(state.range(0)));
+    const auto picture = ui::teachingPictureOf(card);
+    viewBenchmark<ui::TeachingPanel>(state, [&](ui::TeachingPanel& v, const CardResult& c) { v.setCard(c, picture); });
 }
 void BM_LayerGraphViewSwapIn(benchmark::State& state)
 {
@@ -140,10 +147,11 @@ void BM_SuggestionsPanelSwapIn(benchmark::State& state)
 
 BENCHMARK(BM_SuggestionsPanelSetCurrentCard)->Arg(1024)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SuggestionsPanelSwapIn)->Arg(1024)->Arg(0)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PictureInTheWorker)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {1024, 0}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PictureInTheWorker)->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {1024, 0}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SegmentCanvasSwapIn)->Arg(1024)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LayoutViewSwapIn)->Arg(1024)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LayerGraphViewSwapIn)->Arg(1024)->Arg(0)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TeachingPanelSwapIn)->Arg(1024)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OutlineOfInTheWorker)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LayoutViewSetCard)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SegmentCanvasSetResult)->Arg(1024)->Arg(2048)->Arg(0)->Unit(benchmark::kMillisecond);

@@ -436,6 +436,14 @@ private slots:
         QVERIFY(teachingDock);
         teachingDock->raise();
         QTRY_VERIFY(window->teachingPanel()->isVisible());
+        // Shown, its pictures come from the worker with the next run's.
+        auto* epsilon = qobject_cast<QDoubleSpinBox*>(window->parametersPanel()->editorOf(QStringLiteral("epsilon")));
+        const int undoBefore = doc->undoStack()->index();
+        epsilon->setValue(epsilon->value() + 0.05);
+        QVERIFY(waitForRun(*window));
+        QVERIFY(runner->latestPictures() && runner->latestPictures()->teaching);
+        while (doc->undoStack()->index() > undoBefore) doc->undoStack()->undo();
+        QVERIFY(waitForRun(*window));
         const CardResultPtr r = window->shownResult();
         const Layer& first = r->initialLayers.layers.front();
         const int cardLayer = window->layerGraphView()->model()->node(first.id)->cardLayer;
@@ -619,6 +627,26 @@ private slots:
         const QImage a = swappedPreview.vtkWidget()->grabScene(), b = ownPreview.vtkWidget()->grabScene();
         QVERIFY(!a.isNull() && distinctColours(a) > 20);
         QCOMPARE(differingPixels(a, b), 0);
+
+        // The teaching panel's pictures are made only while it is shown (tens of MB at 1024²): then in
+        // the worker too, and they draw every step as the panel's own do.
+        QVERIFY(!pictures->teaching);
+        solo.setTeachingShown(true);
+        ++input.revisions.layout;
+        finished.clear();
+        solo.request(input);
+        QTRY_VERIFY_WITH_TIMEOUT(!finished.isEmpty(), runTimeoutMs);
+        const CardPicturesPtr withTeaching = solo.latestPictures();
+        QVERIFY(withTeaching && withTeaching->teaching);
+        QVERIFY(withTeaching->madeOn != std::this_thread::get_id());
+        TeachingPanel swappedTeaching, ownTeaching;
+        swappedTeaching.setCard(*solo.latest(), withTeaching->teaching);
+        ownTeaching.setCard(*solo.latest());
+        QCOMPARE(swappedTeaching.model()->layerCount(), ownTeaching.model()->layerCount());
+        for (int step = 0; step < ownTeaching.stepCount(); ++step) {
+            QVERIFY(!ownTeaching.stepImage(step).isNull());
+            QCOMPARE(differingPixels(swappedTeaching.stepImage(step), ownTeaching.stepImage(step)), 0);
+        }
     }
 
     void editsFasterThanTheWorkerLetItsRunFinish()

@@ -147,7 +147,7 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
                     // The best card so far is shown while finer cuts are tried: the window never waits for all.
                     auto shown = std::make_shared<CardResult>(better);
                     if (!shown->layout.sheet.empty()) shown->outline = std::make_shared<const CardOutline>(outlineOf(shown->layout));
-                    const CardPicturesPtr pictures = picturesOf(*shown, &input.params.layout);
+                    const CardPicturesPtr pictures = picturesOf(*shown, &input.params.layout, nullptr, teachingShown_);
                     const std::shared_ptr<const CardResult> result = shown;
                     post([this, generation, result, pictures] {
                         emit stageReady(generation, PipelineStage::Shape, result, pictures);
@@ -172,7 +172,7 @@ void PipelineRunner::run(const PipelineInput& input, quint64 generation)
             clock.lap(cache_.times, "outline");
         }
         // The views' pictures too: the GUI thread only swaps them in.
-        cachePictures_ = picturesOf(cache_, &input.params.layout, cacheSegments_);
+        cachePictures_ = picturesOf(cache_, &input.params.layout, cacheSegments_, teachingShown_);
         cacheLayout_ = rev.layout;
     } catch (const std::exception& e) {
         // The worker's allocation failing says nothing to a user as "std::bad_alloc"; what to lower does.

@@ -45,6 +45,8 @@ public:
     /// While a mouse drag lasts the run going on is finished however long it takes (the user sees it);
     /// when the drag ends a run of an older value stops for the newest.
     void setDragging(bool dragging);
+    /// While the teaching panel is shown the worker makes its pictures too (CardPictures::teaching).
+    void setTeachingShown(bool shown) { teachingShown_ = shown; }
     bool isBusy() const { return busy_; }
     quint64 lastFinished() const { return lastFinished_; }
     /// The newest complete result, null before the first run finishes.
@@ -81,6 +83,7 @@ private:
     std::atomic<quint64> requested_{0};  ///< The newest request.
     std::atomic<quint64> kept_{0};       ///< The run the worker goes on with; any other stops.
     std::atomic<long> workerTid_{0};
+    std::atomic<bool> teachingShown_{false};
     std::thread worker_;
 
     // Worker-thread cache: the stages kept between runs and the revisions they were made from.

@@ -3,7 +3,7 @@
 namespace origamic::ui {
 
 CardPicturesPtr picturesOf(const CardResult& card, const LayoutParams* forecastParams,
-                           std::shared_ptr<const SegmentPicture> segments)
+                           std::shared_ptr<const SegmentPicture> segments, bool teaching)
 {
     auto out = std::make_shared<CardPictures>();
     out->madeOn = std::this_thread::get_id();
@@ -13,6 +13,7 @@ CardPicturesPtr picturesOf(const CardResult& card, const LayoutParams* forecastP
         out->graph = graphPictureOf(card, forecastParams);
         out->preview = previewPictureOf(card.layout);
         out->current = currentCardPictureOf(card);
+        if (teaching) out->teaching = teachingPictureOf(card);
     }
     return out;
 }

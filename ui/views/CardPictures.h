@@ -2,7 +2,8 @@
 // The pictures of one card for the studio's views, made off the GUI thread (issue 14: a finished run
 // holds the GUI thread at most 16 ms): the segment canvas's image, the layout view's patch, mark and
 // cut outlines, the layer graph's nodes, thumbnails, drawing and hold forecasts, the 3D preview's
-// panel geometry, the Suggestions dock's thumbnail and score of the current card. PipelineRunner's
+// panel geometry, the Suggestions dock's thumbnail and score of the current card, the teaching panel's
+// step pictures. PipelineRunner's
 // worker makes them right after the cut curves; the views only swap them in. What may change without
 // a rerun stays out of them and is added on the GUI thread when they are swapped in: every translated
 // word and every length in the user's unit (tooltips, the graph's hold texts), the selection, the
@@ -26,6 +27,7 @@ struct LayoutPicture;   ///< LayoutView: the sheet's patch, layer, hold-mark, cu
 struct GraphPicture;    ///< LayerGraphView: the graph's nodes with thumbnails, its drawing, forecasts.
 struct PreviewPicture;  ///< PopupPreview: per patch its panel, cut-edge and fold polydata.
 struct CurrentCardPicture;  ///< SuggestionsPanel: the current card's thumbnail and score.
+struct TeachingPicture;     ///< TeachingPanel: its graph, each step's picture and the side-view spans.
 
 /// Each part is null when not made (e.g. a shape stage's result has only `segments`).
 struct CardPictures {
@@ -34,6 +36,7 @@ struct CardPictures {
     std::shared_ptr<const GraphPicture> graph;
     std::shared_ptr<const PreviewPicture> preview;
     std::shared_ptr<const CurrentCardPicture> current;
+    std::shared_ptr<const TeachingPicture> teaching;
     std::thread::id madeOn;  ///< The thread that made them (tests: the runner's worker, not the GUI thread).
 };
 using CardPicturesPtr = std::shared_ptr<const CardPictures>;
@@ -52,9 +55,13 @@ std::shared_ptr<const PreviewPicture> previewPictureOf(const SheetLayout& layout
 /// The Suggestions dock's line on the current card (SuggestionsPanel::setCurrentCard's).
 std::shared_ptr<const CurrentCardPicture> currentCardPictureOf(const CardResult& card);
 
-/// All five for a card with a layout (`segments` reused when given: the shape stage did not change);
-/// only the segments' when the card has no layout yet.
+/// The teaching panel's picture of `card` (TeachingPanel::setCard's).
+std::shared_ptr<const TeachingPicture> teachingPictureOf(const CardResult& card);
+
+/// All of them for a card with a layout (`segments` reused when given: the shape stage did not change;
+/// the teaching panel's only with `teaching`: tens of MB at 1024², for a panel mostly hidden); only
+/// the segments' when the card has no layout yet.
 CardPicturesPtr picturesOf(const CardResult& card, const LayoutParams* forecastParams = nullptr,
-                           std::shared_ptr<const SegmentPicture> segments = nullptr);
+                           std::shared_ptr<const SegmentPicture> segments = nullptr, bool teaching = false);
 
 } // namespace origamic::ui

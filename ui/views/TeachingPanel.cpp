@@ -428,23 +428,44 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent), model_(new Laye
     showStep();
 }
 
-void TeachingPanel::setCard(const CardResult& card)
+struct TeachingPicture {
+    LayerGraphModel::Graph graph;
+    std::array<QImage, TeachingPanel::StepCount> images;
+    QRect sheetCrop;               ///< Part of the sheet the sheet pictures show.
+    std::vector<PatchSpan> spans;  ///< Side-view span of each of the layout's patches.
+};
+
+std::shared_ptr<const TeachingPicture> teachingPictureOf(const CardResult& card)
 {
-    model_->setCard(card);
+    using P = TeachingPanel;
+    auto out = std::make_shared<TeachingPicture>();
+    out->graph = LayerGraphModel::graphOf(card);
+    out->images[P::Shading] = shadingImage(card.shape);
+    out->images[P::Edges] = edgesImage(card.shape);
+    out->images[P::Pieces] = labelImage(card.shape.pieces);
+    out->images[P::Segments] = labelImage(card.shape.segments);
+    out->images[P::Layers] = layersImage(card.initialLayers);
+    out->images[P::Layout] = sheetImage(card, SheetTint::Shades, out->sheetCrop);
+    out->images[P::Connections] = sheetImage(card, SheetTint::Scores, out->sheetCrop);
+    out->images[P::StableCard] = sheetImage(card, SheetTint::Stability, out->sheetCrop);
+    out->spans = patchSpans(card.layout);
+    return out;
+}
+
+void TeachingPanel::setCard(const CardResult& card) { setCard(card, nullptr); }
+
+void TeachingPanel::setCard(const CardResult& card, std::shared_ptr<const TeachingPicture> picture)
+{
+    if (!picture) picture = teachingPictureOf(card);
+    model_->setGraph(picture->graph, &card.holds);
     connections_ = card.layout.connections;
     cardLayers_ = card.layout.layers.layers;
     holds_ = card.holds;
     stableCardLayers_.clear();
     for (const LayerStability& s : card.stability.layers)
         if (s.paperStable) stableCardLayers_.push_back(s.layer);
-    images_[Shading] = shadingImage(card.shape);
-    images_[Edges] = edgesImage(card.shape);
-    images_[Pieces] = labelImage(card.shape.pieces);
-    images_[Segments] = labelImage(card.shape.segments);
-    images_[Layers] = layersImage(card.initialLayers);
-    images_[Layout] = sheetImage(card, SheetTint::Shades, sheetCrop_);
-    images_[Connections] = sheetImage(card, SheetTint::Scores, sheetCrop_);
-    images_[StableCard] = sheetImage(card, SheetTint::Stability, sheetCrop_);
+    images_ = picture->images;  // implicitly shared: no pixel is copied
+    sheetCrop_ = picture->sheetCrop;
     custom_.fill(false);
     frontLayers_ = card.initialLayers.labels;
     sheet_ = card.layout.sheet;
@@ -457,7 +478,7 @@ void TeachingPanel::setCard(const CardResult& card)
     linkage_.patches = card.layout.patches;
     linkage_.folds = card.layout.folds;
     linkage_.connections = card.layout.connections;
-    spans_ = patchSpans(card.layout);
+    spans_ = picture->spans;
     stability_ = card.stability;
     // The first layout has the graph's layers (ids and all) unless slivers or merges came before it.
     initial_.clear();

@@ -9,6 +9,7 @@
 
 #include "graph/LayerGraphModel.h"
 #include "locale/Lengths.h"
+#include "views/CardPictures.h"
 #include "views/LinkageDiagram.h"
 #include "pipeline/Pipeline.h"
 
@@ -37,6 +38,8 @@ public:
 
     /// Takes what it explains from `card` (stage rasters, layers, layout, stability) and shows step 0.
     void setCard(const CardResult& card);
+    /// The same with the pictures made beforehand (teachingPictureOf, any thread); null makes them here.
+    void setCard(const CardResult& card, std::shared_ptr<const TeachingPicture> picture);
     /// Replaces a step's picture, e.g. with a grab of the layout view.
     void setStepImage(int step, const QImage& image);
 

@@ -281,13 +281,15 @@ void MainWindow::buildDocks()
     tabifyDockWidget(graphDock, teachingDock);
     graphDock->raise();
     // The teaching panel and the 3D preview are the costliest views to refresh (bench_views): a hidden
-    // one only notes that it is stale and catches up when it is shown.
+    // one only notes that it is stale and catches up when it is shown; while the teaching panel is
+    // shown, the worker makes its pictures with the others.
     const std::pair<QDockWidget*, int> lazy[] = {{teachingDock, 0}, {previewDock_, 1}};
     for (const auto& [d, which] : lazy) {
         connect(d, &QDockWidget::visibilityChanged, this, [this, which](bool visible) {
+            if (which == 0) runner_->setTeachingShown(visible);
             if (!visible || !shown_ || shown_->layout.patches.empty()) return;
             if (which == 0 && teachingStale_) {
-                teaching_->setCard(*shown_);
+                teaching_->setCard(*shown_, shownPictures_ ? shownPictures_->teaching : nullptr);
                 const std::vector<int>& nodes = graph_->selectedNodes();
                 teaching_->selectLayer(nodes.size() == 1 ? nodes.front() : 0);
                 teachingStale_ = false;
@@ -588,7 +590,7 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
         else suggestions_->setCurrentCard(*result);
         teachingStale_ = previewStale_ = true;
         if (teaching_->isVisible()) {
-            teaching_->setCard(*result);
+            teaching_->setCard(*result, made.teaching);
             teachingStale_ = false;
         }
         if (preview_->isVisible()) {

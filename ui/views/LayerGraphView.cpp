@@ -142,7 +142,7 @@ public:
                                                           : LayerGraphView::tr("Backdrop");
         const double badge = layer ? std::min(b.height() * 0.3, 7.0 / lod) : 0.0;
         const QRectF room = b.adjusted(b.width() * 0.05, 0, -(b.width() * 0.05 + 2.2 * badge), 0);
-        QFont font = uiFont(std::min(b.height() * 0.6, 12.0 / lod), true);
+        QFont font = uiFont(std::min(b.height() * 0.95, 12.0 / lod), true);  // digits fill the box before text can read
         const double wide = QFontMetricsF(font).horizontalAdvance(name);
         if (wide > room.width()) font.setPixelSize(std::max(1, int(font.pixelSize() * room.width() / wide)));
         p->setFont(font);

@@ -10,21 +10,18 @@
 
 namespace origamic {
 
+PipelineStage stageOfTime(const std::string& name)
+{
+    if (name == "project") return PipelineStage::Projection;
+    return name.rfind("shape.", 0) == 0 ? PipelineStage::Shape : PipelineStage::Layout;
+}
+
 namespace {
 
 /// Drops the times of `stage` and of every later stage, so a rerun reports fresh figures only.
 void dropTimesFrom(StageTimes& times, PipelineStage stage)
 {
-    auto later = [stage](const StageTime& t) {
-        const bool shape = t.stage.rfind("shape.", 0) == 0;
-        const bool layout = t.stage == "layers" || t.stage == "layout+refinement" || t.stage == "outline";
-        switch (stage) {
-        case PipelineStage::Projection: return true;
-        case PipelineStage::Shape: return shape || layout;
-        case PipelineStage::Layout: return layout;
-        }
-        return true;
-    };
+    auto later = [stage](const StageTime& t) { return stageOfTime(t.stage) >= stage; };
     times.erase(std::remove_if(times.begin(), times.end(), later), times.end());
 }
 

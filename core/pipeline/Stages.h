@@ -8,6 +8,10 @@ namespace origamic {
 
 enum class PipelineStage { Projection = 0, Shape = 1, Layout = 2 };
 
+/// The stage whose run timed `name` in CardResult::times: "project", "shape.…", else the layout's
+/// ("layers", "layout+refinement", and the studio's "outline").
+PipelineStage stageOfTime(const std::string& name);
+
 /// Fills result.projection; clears everything downstream. Validates params.
 void runProjectionStage(const Scene& scene, const PipelineParams& params, CardResult& result);
 /// Needs result.projection; fills result.shape and clears the layout stage.

@@ -435,7 +435,7 @@ void MainWindow::connectDocument()
     connect(doc_, &StudioDocument::filePathChanged, this, [this] { updateTitle(); });
 
     connect(runner_, &PipelineRunner::started, this, [this](quint64 g, PipelineStage from) {
-        runFrom_[g] = from;
+        lastStart_ = {g, from};
         progress_->setVisible(true);
     });
     connect(runner_, &PipelineRunner::stageReady, this,
@@ -609,9 +609,9 @@ void MainWindow::runFinished(quint64 generation, const CardResultPtr& result, co
     progress_->setVisible(runner_->isBusy());  // a drag's newest value may run next
     shown_ = result;
     shownPictures_ = pictures;
-    // A run that found nothing to redo started nothing: the card and its figures are the last run's.
-    if (const auto from = runFrom_.find(generation); from != runFrom_.end()) shownFrom_ = from->second;
-    runFrom_.erase(runFrom_.begin(), runFrom_.upper_bound(generation));
+    // The worker runs one request at a time, so a run finishes before the next starts. One that found
+    // nothing to redo started nothing: the card and its figures are the last run's.
+    if (lastStart_.first == generation) shownFrom_ = lastStart_.second;
     const bool rigid = result->rigid();
     for (QAction* a : exportActions_) {
         a->setEnabled(rigid);
@@ -644,14 +644,10 @@ QString MainWindow::timingText() const
             }
         parts.push_back({name, ms});
     };
-    // A rerun keeps the earlier stages' figures in the card: showing them would be an old run's time.
-    auto stageOf = [](const QString& stage) {
-        if (stage == QLatin1String("project")) return PipelineStage::Projection;
-        return stage.startsWith(QLatin1String("shape.")) ? PipelineStage::Shape : PipelineStage::Layout;
-    };
     for (const StageTime& t : shown_->times) {
+        // A rerun keeps the earlier stages' figures in the card: showing them would be an old run's time.
+        if (stageOfTime(t.stage) < shownFrom_) continue;
         const QString stage = QString::fromStdString(t.stage);
-        if (stageOf(stage) < shownFrom_) continue;
         if (stage == QLatin1String("project")) add(tr("projection"), t.milliseconds);
         else if (stage == QLatin1String("shape.band-search")) add(tr("all cuts tried"), t.milliseconds);
         else if (stage.startsWith(QLatin1String("shape."))) add(tr("shape"), t.milliseconds);

@@ -13,8 +13,8 @@
 #include <QMessageBox>
 
 #include <functional>
-#include <map>
 #include <optional>
+#include <utility>
 
 class QAction;
 class QDockWidget;
@@ -192,7 +192,7 @@ private:
 
     CardResultPtr shown_;
     CardPicturesPtr shownPictures_;  ///< The pictures of shown_ the runner made (null parts: the views make them).
-    std::map<quint64, PipelineStage> runFrom_;  ///< The stage each started run reran from, until it finishes.
+    std::pair<quint64, PipelineStage> lastStart_{0, PipelineStage::Projection};  ///< The newest run started, and from where.
     PipelineStage shownFrom_ = PipelineStage::Projection;  ///< shown_'s run: the stages before it were kept.
     quint64 gesture_ = 0;   ///< Non-zero while a mouse drag in the model view lasts.
     quint64 wheelGesture_ = 0;  ///< The wheel's current burst in the model view.

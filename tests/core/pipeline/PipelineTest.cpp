@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 using namespace origamic;
 
 namespace {
@@ -363,6 +365,34 @@ TEST(Pipeline, TheLayoutStageGivesTheShapeStagesMapsBack)
     EXPECT_TRUE(r.cancelled);
     EXPECT_EQ(r.shape.segments, before.segments);
     EXPECT_EQ(r.shape.pieces, before.pieces);
+}
+
+TEST(Stages, EachTimeNamesTheStageThatMadeIt)
+{
+    // The studio shows a rerun's own times and names the kept stages by stageOfTime: every figure a
+    // stage adds must map to that stage, and a rerun must keep the earlier stages' figures alone.
+    const Scene scene = bunny();
+    PipelineParams params = smallCard();
+    params.shape.searchDepthBands = false;
+    params.layers.searchDepthModes = false;
+    CardResult r;
+    const auto addedBy = [&](PipelineStage stage, const std::function<void()>& run) {
+        const std::size_t before = r.times.size();
+        run();
+        ASSERT_GT(r.times.size(), before);
+        for (std::size_t i = before; i < r.times.size(); ++i) EXPECT_EQ(stageOfTime(r.times[i].stage), stage) << r.times[i].stage;
+    };
+    addedBy(PipelineStage::Projection, [&] { runProjectionStage(scene, params, r); });
+    addedBy(PipelineStage::Shape, [&] { runShapeStageOf(params, r); });
+    const StageTimes kept = r.times;
+    addedBy(PipelineStage::Layout, [&] { runLayoutStage(params, r); });
+    const std::size_t laidOut = r.times.size();
+    runLayoutStage(params, r);
+    ASSERT_EQ(r.times.size(), laidOut);
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+        EXPECT_EQ(r.times[i].stage, kept[i].stage);
+        EXPECT_EQ(r.times[i].milliseconds, kept[i].milliseconds);
+    }
 }
 
 TEST(SearchChoice, AnEditsRerunLaysOutTheEditedCardAloneAsAFreshRunMakesIt)

@@ -27,6 +27,15 @@ PipelineParams smallCard()
     return params;
 }
 
+/// The small card from the thesis' segments alone, in one quantization: the stages without a search.
+PipelineParams oneCutCard()
+{
+    PipelineParams params = smallCard();
+    params.shape.searchDepthBands = false;
+    params.layers.searchDepthModes = false;
+    return params;
+}
+
 /// A delete of `card`'s smallest first layer: a graph edit the studio reruns the layout stage for.
 GraphEdit deleteSmallestLayer(const CardResult& card)
 {
@@ -343,9 +352,7 @@ TEST(Pipeline, TheLayoutStageGivesTheShapeStagesMapsBack)
 {
     // The refinement parks the shape stage's label maps as runs: finished or cancelled, they come back.
     const Scene scene = bunny();
-    PipelineParams params = smallCard();
-    params.shape.searchDepthBands = false;
-    params.layers.searchDepthModes = false;
+    PipelineParams params = oneCutCard();
     CardResult r;
     runProjectionStage(scene, params, r);
     runShapeStageOf(params, r);
@@ -372,9 +379,7 @@ TEST(Stages, EachTimeNamesTheStageThatMadeIt)
     // The studio shows a rerun's own times and names the kept stages by stageOfTime: every figure a
     // stage adds must map to that stage, and a rerun must keep the earlier stages' figures alone.
     const Scene scene = bunny();
-    PipelineParams params = smallCard();
-    params.shape.searchDepthBands = false;
-    params.layers.searchDepthModes = false;
+    PipelineParams params = oneCutCard();
     CardResult r;
     const auto addedBy = [&](PipelineStage stage, const std::function<void()>& run) {
         const std::size_t before = r.times.size();

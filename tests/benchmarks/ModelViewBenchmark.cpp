@@ -20,6 +20,7 @@
 
 #include <QApplication>
 #include <QGridLayout>
+#include <QMouseEvent>
 
 #include <benchmark/benchmark.h>
 
@@ -69,6 +70,47 @@ void BM_LightDragFrame(benchmark::State& state, const std::string& which, bool p
     }
     const std::size_t drawn = scene.drawn ? scene.drawn->triangles.size() : scene.mesh->triangles.size();
     state.counters["triangles_drawn"] = static_cast<double>(drawn);
+    state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void sendMouse(QWidget* w, QEvent::Type type, QPointF at)
+{
+    const Qt::MouseButtons held = type == QEvent::MouseButtonRelease ? Qt::NoButton : Qt::LeftButton;
+    QMouseEvent e(type, at, w->mapToGlobal(at), type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton, held, Qt::ShiftModifier);
+    QCoreApplication::sendEvent(w, &e);
+}
+
+/// One frame of a Shift+drag of the light per iteration, by mouse events as a user makes them: the
+/// huge mesh drawn still from its preview copy (kPreviewTriangles) and during the drag from its
+/// coarser copy (draggedOf, kDragTriangles). The release, after the loop, draws the finer copy again.
+void BM_LightDragByMouse(benchmark::State& state, const std::string& which)
+{
+    ui::ModelLightScene scene;
+    scene.mesh = mesh(which);
+    scene.drawn = ui::previewOf(*scene.mesh);
+    scene.dragged = ui::draggedOf(*scene.mesh, scene.drawn);
+    ui::ModelLightView view;
+    view.resize(900, 600);
+    view.setScene(scene);
+    view.show();
+    QCoreApplication::processEvents();
+    QWidget* gl = view.vtkWidget();
+    view.vtkWidget()->repaint();
+    const QPointF centre(gl->width() / 2.0, gl->height() / 2.0);
+    sendMouse(gl, QEvent::MouseButtonPress, centre);
+    sendMouse(gl, QEvent::MouseMove, centre + QPointF(1, 0));
+    view.vtkWidget()->repaint();  // the first coarse frame builds its GPU arrays: not a drag frame
+    const std::size_t drawn = view.drawnTriangles();
+    int step = 0;
+    for (auto _ : state) {
+        const double a = (step++ % 90) * 2 * std::numbers::pi / 180;
+        sendMouse(gl, QEvent::MouseMove, centre + QPointF(std::cos(a), std::sin(a)) * (gl->height() / 5.0));
+        view.vtkWidget()->repaint();
+        QCoreApplication::processEvents();
+    }
+    sendMouse(gl, QEvent::MouseButtonRelease, centre);
+    state.counters["triangles_drawn"] = static_cast<double>(drawn);
+    state.counters["triangles_after_release"] = static_cast<double>(view.drawnTriangles());
     state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
@@ -219,6 +261,7 @@ BENCHMARK_CAPTURE(BM_LightDragFrame, sphere6M_drawnWhole, std::string("sphere6M"
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_LightDragFrame, sphere6M_drawnFromPreview, std::string("sphere6M"), true)
     ->Arg(200000)->Arg(static_cast<long>(ui::kPreviewTriangles))->Arg(50000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LightDragByMouse, sphere6M, std::string("sphere6M"))->Unit(benchmark::kMillisecond)->UseRealTime();
 
 } // namespace
 } // namespace origamic

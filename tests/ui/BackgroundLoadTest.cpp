@@ -364,6 +364,10 @@ private slots:
         QVERIFY(added.preview);
         QVERIFY2(added.preview->triangles.size() <= kPreviewTriangles && added.preview->triangles.size() >= kPreviewTriangles / 4,
                  qPrintable(QString::number(added.preview->triangles.size())));
+        // A drag draws a coarser copy still, clustered from the drawn one.
+        QVERIFY(added.dragged);
+        QVERIFY2(added.dragged->triangles.size() <= kDragTriangles && added.dragged->triangles.size() >= kDragTriangles / 4,
+                 qPrintable(QString::number(added.dragged->triangles.size())));
         QCOMPARE(doc->input().scene->models.back().mesh.get(), added.mesh.get());
         const auto* note = window->findChild<QLabel*>(QStringLiteral("drawnSimplified"));
         QVERIFY(note);

@@ -3,6 +3,7 @@
 // in grabbed frames and on the X screen), and mouse drags rotate the model or move the light.
 
 #include "ImageChecks.h"
+#include "mesh/Clustering.h"
 #include "mesh/Mesh.h"
 #include "views/ModelLightView.h"
 #include "vtk/VtkOpenGLWidget.h"
@@ -218,6 +219,52 @@ private slots:
         QCOMPARE(spy.count(), 2);
         QCOMPARE(spy.at(0).at(0).toDouble(), 1.0);   // a notch towards the viewer: 1 mm
         QCOMPARE(spy.at(1).at(0).toDouble(), -0.1);  // shift: a tenth, away
+    }
+
+    // A drag draws the coarser copies of the model and of the other models, the release the finer
+    // ones again; a click without a move keeps the finer picture.
+    void aDragDrawsTheCoarserCopies()
+    {
+        const auto fine = std::make_shared<const origamic::Mesh>(bunny);
+        const auto coarse = std::make_shared<const origamic::Mesh>(origamic::clusterVertices(bunny, 1000));
+        QVERIFY(coarse->triangles.size() <= 1000 && coarse->triangles.size() > 200);
+        ModelLightScene scene;
+        scene.mesh = fine;
+        scene.dragged = coarse;
+        origamic::Mat4 shrink;
+        shrink(0, 0) = shrink(1, 1) = shrink(2, 2) = 0.4;
+        shrink(0, 3) = 55;
+        scene.context.push_back({fine, shrink * origamic::modelToCard(bunny, scene.placement, scene.card), coarse});
+        view->setScene(scene);
+        view->setLight(-0.45, 0.75, 0.5);
+        settle();
+        const std::size_t still = 2 * bunny.triangles.size();
+        QCOMPARE(view->drawnTriangles(), still);
+        const QImage before = gl->grabScene();
+
+        const QPoint p0(gl->width() / 2, gl->height() / 2);
+        QTest::mousePress(gl, Qt::LeftButton, Qt::ShiftModifier, p0);
+        QCOMPARE(view->drawnTriangles(), still);  // a press alone: no coarser frame
+        QTest::mouseMove(gl, p0 + QPoint(gl->width() / 4, 0));
+        QCOMPARE(view->drawnTriangles(), 2 * coarse->triangles.size());
+        settle();
+        const ShadeStats dragged = shadeStats(gl->grabScene());
+        QVERIFY2(dragged.lit > 0 && dragged.dark > 0, "the coarse copies are shaded as they are dragged");
+        QTest::mouseRelease(gl, Qt::LeftButton, Qt::ShiftModifier, p0 + QPoint(gl->width() / 4, 0));
+        QCOMPARE(view->drawnTriangles(), still);
+
+        // The still picture after the drag is the one before it, pixel for pixel, at the same light.
+        view->setLight(-0.45, 0.75, 0.5);
+        settle();
+        QVERIFY2(gl->grabScene() == before, "the finer copies are drawn again after the release");
+
+        QTest::mousePress(gl, Qt::LeftButton, Qt::NoModifier, p0);
+        QTest::mouseRelease(gl, Qt::LeftButton, Qt::NoModifier, p0);
+        QCOMPARE(view->drawnTriangles(), still);
+        ModelLightScene back;
+        back.mesh = fine;
+        view->setScene(back);
+        settle();
     }
 
     void otherModelsAreShadedByTheSameLight()

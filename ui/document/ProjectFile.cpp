@@ -23,8 +23,9 @@ ProjectContents readProject(const QString& path)
     for (std::size_t i = 0; i < project.models.size(); ++i) {
         ProjectModel& pm = project.models[i];
         std::shared_ptr<const Mesh> preview = previewOf(*scene.models[i].mesh);
+        std::shared_ptr<const Mesh> dragged = draggedOf(*scene.models[i].mesh, preview);
         contents.models.push_back({QString::fromStdString(pm.path.string()), std::move(pm.file),
-                                   std::move(scene.models[i].mesh), pm.placement, std::move(preview)});
+                                   std::move(scene.models[i].mesh), pm.placement, std::move(preview), std::move(dragged)});
     }
     contents.params = std::move(project.params);
     contents.uiState = std::move(project.uiState);

@@ -19,6 +19,7 @@ ModelEntry loadModelFile(const QString& path, const LoadProgress& progress)
     if (!progress) {
         entry.mesh = std::make_shared<const Mesh>(loadMesh(file));
         entry.preview = previewOf(*entry.mesh);
+        entry.dragged = draggedOf(*entry.mesh, entry.preview);
         return entry;
     }
     // The drawn copy of a huge mesh takes about a second (six million triangles): the bar's last part,
@@ -27,6 +28,7 @@ ModelEntry loadModelFile(const QString& path, const LoadProgress& progress)
     entry.mesh = std::make_shared<const Mesh>(loadMesh(file, reading));
     if (!progress(kReadShareOfLoad)) throw LoadCancelled();
     entry.preview = previewOf(*entry.mesh);
+    entry.dragged = draggedOf(*entry.mesh, entry.preview);
     if (!progress(1)) throw LoadCancelled();
     return entry;
 }
@@ -35,6 +37,13 @@ std::shared_ptr<const Mesh> previewOf(const Mesh& mesh)
 {
     if (mesh.triangles.size() <= kPreviewTriangles) return nullptr;
     return std::make_shared<const Mesh>(clusterVertices(mesh, kPreviewTriangles));
+}
+
+std::shared_ptr<const Mesh> draggedOf(const Mesh& mesh, const std::shared_ptr<const Mesh>& preview)
+{
+    const Mesh& still = preview ? *preview : mesh;  // clustered from the lighter copy: a few ms, not a second
+    if (still.triangles.size() <= kDragTriangles) return nullptr;
+    return std::make_shared<const Mesh>(clusterVertices(still, kDragTriangles));
 }
 
 StudioDocument::StudioDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this))

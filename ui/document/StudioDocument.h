@@ -26,6 +26,8 @@ struct ModelEntry {
     /// What the model view draws instead of `mesh` when set: a clustered copy of a mesh too big to draw
     /// at the speed of a drag (previewOf), made where the file is read.
     std::shared_ptr<const Mesh> preview;
+    /// What it draws while a drag moves the light or the model, when set: a coarser copy (draggedOf).
+    std::shared_ptr<const Mesh> dragged;
 };
 
 /// Triangles the model view draws at most; a bigger mesh is drawn from a clustered copy.
@@ -33,6 +35,14 @@ inline constexpr std::size_t kPreviewTriangles = 100000;
 
 /// The clustered copy of a mesh over kPreviewTriangles, or null when the mesh itself is light enough.
 std::shared_ptr<const Mesh> previewOf(const Mesh& mesh);
+
+/// Triangles the model view draws at most while a drag moves the light or the model: software GL
+/// draws about 30 frames a second at 44,000 (docs/performance.md), and the still frame is the finer one.
+inline constexpr std::size_t kDragTriangles = 20000;
+
+/// The copy drawn during a drag: what is drawn still (`preview`, else `mesh`) clustered to
+/// kDragTriangles, or null when that is light enough.
+std::shared_ptr<const Mesh> draggedOf(const Mesh& mesh, const std::shared_ptr<const Mesh>& preview);
 
 /// Reads and parses a model file. Throws InputError naming the file and what is wrong; with a
 /// `progress`, throws LoadCancelled once it returned false (see mesh/LoadProgress.h). Touches no document,

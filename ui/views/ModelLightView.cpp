@@ -158,6 +158,8 @@ struct ModelLightView::Private {
 
     ModelLightScene scene;
     std::shared_ptr<const Mesh> drawn;  ///< scene.drawn or else scene.mesh, given normals where it had none.
+    std::shared_ptr<const Mesh> dragged;  ///< scene.dragged, given normals where it had none.
+    bool coarse = false;  ///< a drag is drawing the coarser copies
     Vec3 rotationDeg;
     Vec3 lightDir = normalized(Vec3{-0.45, 0.75, 0.5});  // the shape stage's default light
     double k = 0.5;
@@ -197,6 +199,31 @@ struct ModelLightView::Private {
     explicit Private(ModelLightView* owner) : q(owner) {}
 
     vtkRenderer* renderer() const { return gl->renderer(); }
+
+    const Mesh& meshDrawn() const { return coarse && dragged ? *dragged : *drawn; }
+    static const Mesh& otherDrawn(const ModelLightScene::Other& o, bool coarse) { return coarse && o.dragged ? *o.dragged : *o.mesh; }
+
+    static std::shared_ptr<const Mesh> withNormals(std::shared_ptr<const Mesh> mesh)
+    {
+        if (!mesh || mesh->normals.size() == mesh->positions.size()) return mesh;
+        auto copy = std::make_shared<Mesh>(*mesh);
+        copy->computeNormals();
+        return copy;
+    }
+
+    // A drag draws the coarser copies (a frame of a 100,000-triangle copy takes 49 ms under software
+    // GL), the release the finer ones again.
+    void setCoarse(bool on)
+    {
+        const bool anyCopy = (hasModel && dragged)
+            || std::any_of(scene.context.begin(), scene.context.end(), [](const auto& o) { return o.dragged != nullptr; });
+        if (on == coarse || (on && !anyCopy)) return;
+        coarse = on;
+        model->SetPolys(nullptr);  // the other copy's triangles
+        rebuildModel();
+        rebuildContext();
+        gl->requestRender();
+    }
 
     void buildPipeline()
     {
@@ -297,7 +324,10 @@ struct ModelLightView::Private {
             dragging = Drag::Move;
         };
         style->drag = [this](int x, int y) { onDrag(x, y); };
-        style->release = [this] { dragging = Drag::None; };
+        style->release = [this] {
+            dragging = Drag::None;
+            setCoarse(false);
+        };
         // Depth is invisible in the front view, so the wheel moves the model along z: 1 mm a notch, 0.1 with shift.
         style->wheel = [this](int notches, bool fine) { emit q->depthMoved(notches * (fine ? kFineDepthStepMm : kDepthStepMm)); };
         gl->interactor()->SetInteractorStyle(style);
@@ -364,9 +394,9 @@ struct ModelLightView::Private {
     void rebuildContext()
     {
         std::size_t n = 0, triangles = 0;
-        for (const auto& [mesh, toCard] : scene.context) {
-            n += mesh->positions.size();
-            triangles += mesh->triangles.size();
+        for (const ModelLightScene::Other& o : scene.context) {
+            n += otherDrawn(o, coarse).positions.size();
+            triangles += otherDrawn(o, coarse).triangles.size();
         }
         vtkNew<vtkFloatArray> xyz, normals;
         sized(xyz, n);
@@ -376,11 +406,12 @@ struct ModelLightView::Private {
         corners->SetNumberOfValues(static_cast<vtkIdType>(3 * triangles));
         vtkIdType* out = corners->GetPointer(0);
         std::size_t base = 0;
-        for (const auto& [mesh, toCard] : scene.context) {
-            toCardArrays(*mesh, toCard, xyz->GetPointer(static_cast<vtkIdType>(3 * base)),
+        for (const ModelLightScene::Other& o : scene.context) {
+            const Mesh& mesh = otherDrawn(o, coarse);
+            toCardArrays(mesh, o.toCard, xyz->GetPointer(static_cast<vtkIdType>(3 * base)),
                          normals->GetPointer(static_cast<vtkIdType>(3 * base)));
-            out = writeCorners(*mesh, static_cast<vtkIdType>(base), out);
-            base += mesh->positions.size();
+            out = writeCorners(mesh, static_cast<vtkIdType>(base), out);
+            base += mesh.positions.size();
         }
         vtkNew<vtkPoints> points;
         points->SetData(xyz);
@@ -435,7 +466,7 @@ struct ModelLightView::Private {
     {
         if (!hasModel) return;
         modelToCard = computeModelToCard();
-        const Mesh& mesh = *drawn;
+        const Mesh& mesh = meshDrawn();
         vtkNew<vtkFloatArray> xyz, normals;
         sized(xyz, mesh.positions.size());
         sized(normals, mesh.positions.size());
@@ -547,6 +578,7 @@ struct ModelLightView::Private {
 
     void onDrag(int x, int y)
     {
+        if (dragging != Drag::None) setCoarse(true);  // not on the press: a click alone keeps the finer picture
         if (dragging == Drag::Rotate) {
             q->setRotation(wrapDegrees(pressRotation.x - (y - pressY) * kDegPerPixel),
                            wrapDegrees(pressRotation.y + (x - pressX) * kDegPerPixel), pressRotation.z);
@@ -682,14 +714,14 @@ void ModelLightView::setScene(const ModelLightScene& scene)
     const bool newMesh = scene.mesh != d->scene.mesh || scene.drawn != d->scene.drawn;
     const bool newContext = scene.context != d->scene.context;
     d->scene = scene;
+    const bool newDragged = scene.dragged != d->scene.dragged;
     if (newMesh) {
-        d->drawn = scene.drawn ? scene.drawn : scene.mesh;
-        if (d->drawn && d->drawn->normals.size() != d->drawn->positions.size()) {
-            auto withNormals = std::make_shared<Mesh>(*d->drawn);
-            withNormals->computeNormals();
-            d->drawn = std::move(withNormals);
-        }
+        d->drawn = Private::withNormals(scene.drawn ? scene.drawn : scene.mesh);
         d->model->SetPolys(nullptr);  // triangles of a previous mesh must not survive
+    }
+    if (newMesh || newDragged) {
+        d->dragged = Private::withNormals(scene.dragged);
+        d->model->SetPolys(nullptr);
     }
     d->hasModel = scene.mesh && d->drawn && !d->drawn->positions.empty() && !d->drawn->triangles.empty();
     const bool lighter = d->hasModel && scene.drawn && scene.drawn != scene.mesh;
@@ -712,6 +744,13 @@ Vec3 ModelLightView::rotation() const { return d->rotationDeg; }
 Vec3 ModelLightView::light() const { return d->lightDir; }
 double ModelLightView::threshold() const { return d->k; }
 Mat4 ModelLightView::currentModelToCard() const { return d->modelToCard; }
+
+std::size_t ModelLightView::drawnTriangles() const
+{
+    std::size_t n = d->hasModel ? d->meshDrawn().triangles.size() : 0;
+    for (const ModelLightScene::Other& o : d->scene.context) n += Private::otherDrawn(o, d->coarse).triangles.size();
+    return n;
+}
 VtkOpenGLWidget* ModelLightView::vtkWidget() const { return d->gl; }
 
 QColor ModelLightView::litColor() { return QColor(250, 240, 218); }   // warm white

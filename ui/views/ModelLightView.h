@@ -11,6 +11,7 @@
 #include <QColor>
 #include <QWidget>
 
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -27,6 +28,9 @@ struct ModelLightScene {
     std::shared_ptr<const Mesh> mesh;
     /// Drawn instead of `mesh` when set (a lighter copy of it); the placement is still computed from `mesh`.
     std::shared_ptr<const Mesh> drawn;
+    /// Drawn instead while a mouse drag moves the light or the model, when set (a coarser copy still):
+    /// the finer picture comes back when the button is released.
+    std::shared_ptr<const Mesh> dragged;
     CardSpec card;
     /// Used when modelToCard is empty: the view re-places the model with core's modelToCard on every
     /// rotation, exactly as the pipeline does. Its rotationDeg is the view's starting rotation.
@@ -34,8 +38,14 @@ struct ModelLightScene {
     /// A fixed row-major model-to-card matrix instead of `placement`; the view's rotation then turns
     /// the model about its own centre on top of it.
     std::optional<Mat4> modelToCard;
-    /// The scene's other models, already placed (mesh or its lighter copy, model-to-card), shaded by the same light and k.
-    std::vector<std::pair<std::shared_ptr<const Mesh>, Mat4>> context;
+    /// One of the scene's other models, already placed, shaded by the same light and k.
+    struct Other {
+        std::shared_ptr<const Mesh> mesh;  ///< the model or its lighter copy
+        Mat4 toCard;
+        std::shared_ptr<const Mesh> dragged = nullptr;  ///< drawn during a drag, when set
+        bool operator==(const Other&) const = default;
+    };
+    std::vector<Other> context;
 
     bool operator==(const ModelLightScene&) const = default;
 };
@@ -53,6 +63,8 @@ public:
     Vec3 light() const;        ///< Unit direction towards the light, card space.
     double threshold() const;  ///< k of n.l >= k.
     Mat4 currentModelToCard() const;
+    /// Triangles drawn now, the other models' included: fewer while a drag draws the coarser copies.
+    std::size_t drawnTriangles() const;
 
     VtkOpenGLWidget* vtkWidget() const;
 

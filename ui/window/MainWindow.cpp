@@ -704,14 +704,15 @@ void MainWindow::syncModelView()
     ModelLightScene scene;
     scene.mesh = m.mesh;
     scene.drawn = m.preview;
+    scene.dragged = m.dragged;
     scene.card = doc_->params().card;
     scene.placement = m.placement;
     for (std::size_t i = 0; i < doc_->models().size(); ++i) {
         if (static_cast<int>(i) == currentModel_) continue;
         const ModelEntry& other = doc_->models()[i];
         try {
-            scene.context.emplace_back(other.preview ? other.preview : other.mesh,
-                                       modelToCard(*other.mesh, other.placement, scene.card));
+            scene.context.push_back({other.preview ? other.preview : other.mesh,
+                                     modelToCard(*other.mesh, other.placement, scene.card), other.dragged});
         } catch (const std::exception&) {
             // An invalid placement is reported by the pipeline run; the view just leaves the model out.
         }

@@ -44,6 +44,20 @@ std::shared_ptr<const Mesh> mesh(const std::string& which)
     return slot;
 }
 
+/// A 900 × 600 model view of `scene`, shown, its first frame drawn: that frame builds the GPU arrays,
+/// so it is not a frame of a drag.
+void showFirstFrame(ui::ModelLightView& view, const ui::ModelLightScene& scene)
+{
+    view.resize(900, 600);
+    view.setScene(scene);
+    view.show();
+    QCoreApplication::processEvents();
+    view.vtkWidget()->repaint();
+}
+
+/// The light's direction `step` frames into a drag: 2° a frame along an arc over the viewer's hemisphere.
+double dragAngle(int step) { return (step % 90) * 2 * std::numbers::pi / 180; }
+
 /// One frame of a drag per iteration: the light moves 2° along an arc over the viewer's hemisphere.
 /// With `cap`, the mesh is drawn from its clustered copy of at most `cap` triangles (the studio's previewOf).
 void BM_LightDragFrame(benchmark::State& state, const std::string& which, bool preview)
@@ -56,14 +70,10 @@ void BM_LightDragFrame(benchmark::State& state, const std::string& which, bool p
                                                    : std::make_shared<const Mesh>(clusterVertices(*scene.mesh, cap));
     }
     ui::ModelLightView view;
-    view.resize(900, 600);
-    view.setScene(scene);
-    view.show();
-    QCoreApplication::processEvents();
-    view.vtkWidget()->repaint();  // the first frame builds the GPU arrays: not a drag frame
+    showFirstFrame(view, scene);
     int step = 0;
     for (auto _ : state) {
-        const double a = (step++ % 90) * 2 * std::numbers::pi / 180;
+        const double a = dragAngle(step++);
         view.setLight(std::cos(a) * 0.7, 0.5, 0.5 + 0.3 * std::sin(a));
         view.vtkWidget()->repaint();
         QCoreApplication::processEvents();
@@ -90,12 +100,8 @@ void BM_LightDragByMouse(benchmark::State& state, const std::string& which)
     scene.drawn = ui::previewOf(*scene.mesh);
     scene.dragged = ui::draggedOf(*scene.mesh, scene.drawn);
     ui::ModelLightView view;
-    view.resize(900, 600);
-    view.setScene(scene);
-    view.show();
-    QCoreApplication::processEvents();
+    showFirstFrame(view, scene);
     QWidget* gl = view.vtkWidget();
-    view.vtkWidget()->repaint();
     const QPointF centre(gl->width() / 2.0, gl->height() / 2.0);
     sendMouse(gl, QEvent::MouseButtonPress, centre);
     sendMouse(gl, QEvent::MouseMove, centre + QPointF(1, 0));
@@ -103,7 +109,7 @@ void BM_LightDragByMouse(benchmark::State& state, const std::string& which)
     const std::size_t drawn = view.drawnTriangles();
     int step = 0;
     for (auto _ : state) {
-        const double a = (step++ % 90) * 2 * std::numbers::pi / 180;
+        const double a = dragAngle(step++);
         sendMouse(gl, QEvent::MouseMove, centre + QPointF(std::cos(a), std::sin(a)) * (gl->height() / 5.0));
         view.vtkWidget()->repaint();
         QCoreApplication::processEvents();
@@ -114,6 +120,14 @@ void BM_LightDragByMouse(benchmark::State& state, const std::string& which)
     state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+/// A 900 × 700 3D preview, shown.
+void showPreview(ui::PopupPreview& view)
+{
+    view.resize(900, 700);
+    view.show();
+    QCoreApplication::processEvents();
+}
+
 /// A finished run as the studio shows it with the 3D preview's tab raised: the card's panels rebuilt,
 /// posed and drawn once (MainWindow::showStage). Argument 0: the studio's default card (BunnyCard.h).
 void BM_PopupPreviewSetCard(benchmark::State& state)
@@ -121,9 +135,7 @@ void BM_PopupPreviewSetCard(benchmark::State& state)
     const CardResult& card = bench::bunnyCard(static_cast<int>(state.range(0)));
     const std::shared_ptr<const CardResult> shared(std::shared_ptr<const CardResult>(), &card);  // as the runner hands it over
     ui::PopupPreview view;
-    view.resize(900, 700);
-    view.show();
-    QCoreApplication::processEvents();
+    showPreview(view);
     for (auto _ : state) {
         view.setCard(shared);
         view.vtkWidget()->repaint();
@@ -139,9 +151,7 @@ void BM_PopupPreviewSwapIn(benchmark::State& state)
     const std::shared_ptr<const CardResult> shared(std::shared_ptr<const CardResult>(), &card);
     const auto picture = ui::previewPictureOf(card.layout);
     ui::PopupPreview view;
-    view.resize(900, 700);
-    view.show();
-    QCoreApplication::processEvents();
+    showPreview(view);
     for (auto _ : state) {
         view.setCard(shared, picture);
         view.vtkWidget()->repaint();
@@ -156,10 +166,8 @@ void BM_PopupPreviewFrame(benchmark::State& state)
     const CardResult& card = bench::bunnyCard(static_cast<int>(state.range(0)));
     const std::shared_ptr<const CardResult> shared(std::shared_ptr<const CardResult>(), &card);
     ui::PopupPreview view;
-    view.resize(900, 700);
-    view.show();
     view.setCard(shared);
-    QCoreApplication::processEvents();
+    showPreview(view);
     view.vtkWidget()->repaint();  // the first frame builds the GPU arrays
     for (auto _ : state) {
         view.vtkWidget()->repaint();

@@ -319,6 +319,62 @@ private slots:
         QCOMPARE(static_cast<std::size_t>(doc->undoStack()->count()), steps);
     }
 
+    // A rerun keeps the selection on the layer of the same segments in every view; a layer the
+    // rerun deleted is unselected in every view, not left highlighted in one.
+    void theSelectionFollowsItsLayerThroughARerun()
+    {
+        LayerGraphView* graph = window->layerGraphView();
+        const auto selectedEverywhere = [&](int node) {
+            const int cardLayer = node ? graph->model()->node(node)->cardLayer : 0;
+            return (node ? graph->selectedNodes() == std::vector<int>{node} : graph->selectedNodes().empty())
+                && window->layoutView()->selectedLayer() == cardLayer && window->teachingPanel()->selectedLayer() == node;
+        };
+        const auto sortedSegments = [](const Layer& l) {
+            std::vector<int> v = l.segments;
+            std::sort(v.begin(), v.end());
+            return v;
+        };
+        CardResultPtr r = window->shownResult();
+        QVERIFY(r->initialLayers.layers.size() >= 2);
+        int biggest = 1, victim = 0;
+        for (const Layer& l : r->initialLayers.layers)
+            if (l.pixelCount > r->initialLayers.layers[static_cast<std::size_t>(biggest - 1)].pixelCount) biggest = l.id;
+        for (const Layer& l : r->initialLayers.layers)
+            if (l.id != biggest && graph->model()->deleteLayer(l.id)) victim = l.id;
+        QVERIFY(victim);
+        const std::vector<int> biggestSegments = sortedSegments(r->initialLayers.layers[static_cast<std::size_t>(biggest - 1)]);
+
+        // A layout parameter reruns the layout: the same layer stays selected in the graph, the layout and the teaching panel.
+        const auto click = [&](int node) {  // as a click in the editor: the node selected, then the signal
+            graph->selectLayer(node);
+            emit graph->layerSelected(node);
+        };
+        click(biggest);
+        QVERIFY(selectedEverywhere(biggest));
+        const int undoBefore = doc->undoStack()->index();
+        auto* epsilon = qobject_cast<QDoubleSpinBox*>(window->parametersPanel()->editorOf(QStringLiteral("epsilon")));
+        epsilon->setValue(epsilon->value() + 0.05);
+        QVERIFY(waitForRun(*window));
+        r = window->shownResult();
+        QCOMPARE(graph->selectedNodes().size(), std::size_t(1));
+        const int kept = graph->selectedNodes().front();
+        QCOMPARE(sortedSegments(r->initialLayers.layers[static_cast<std::size_t>(kept - 1)]), biggestSegments);
+        QVERIFY2(selectedEverywhere(kept), "the layout view and the teaching panel follow the graph's selection");
+        while (doc->undoStack()->index() > undoBefore) doc->undoStack()->undo();
+        QVERIFY(waitForRun(*window));
+
+        // The selected layer deleted: nothing is selected in any view afterwards.
+        click(victim);
+        QVERIFY(selectedEverywhere(victim));
+        QVERIFY(window->layoutView()->selectedLayer() != 0);
+        QVERIFY(graph->requestDelete(victim));
+        QVERIFY(waitForRun(*window));
+        QVERIFY2(selectedEverywhere(0), qPrintable(QStringLiteral("layout view still selects layer %1").arg(window->layoutView()->selectedLayer())));
+        doc->undoStack()->undo();
+        QVERIFY(waitForRun(*window));
+        QVERIFY(selectedEverywhere(0));
+    }
+
     void aHoldChoiceFromTheGraphMenuReachesTheCardSavesAndUndoes()
     {
         LayerGraphView* graph = window->layerGraphView();

@@ -582,6 +582,15 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
         if (made.segments) segments_->setPicture(made.segments);
         else segments_->setResult(result->shape, result->projection.card);
     }
+    // The selection follows its layer through a rerun: the layer under its anchor, if it is made of
+    // the same segments still; a layer deleted, merged or cut anew is unselected in every view.
+    std::optional<Layer> wasSelected;  // a copy: the old card may go below
+    if (stage == PipelineStage::Layout && shown_) {
+        const std::vector<int>& nodes = graph_->selectedNodes();
+        const LayerSet& before = shown_->initialLayers;
+        if (nodes.size() == 1 && graph_->model()->isLayer(nodes.front()) && nodes.front() <= static_cast<int>(before.layers.size()))
+            wasSelected = before.layers[static_cast<std::size_t>(nodes.front() - 1)];
+    }
     if (stage == PipelineStage::Layout) {
         layout_->setCard(*result, made.layout);
         graph_->setLayoutParams(doc_->params().layout);  // for the menu's forecasts of repairs
@@ -602,6 +611,20 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
     shown_ = result;
     shownPictures_ = pictures;
     timing_->setText(timingText());
+    if (stage == PipelineStage::Layout) {
+        int node = 0;
+        if (wasSelected) {
+            const LayerSet& now = result->initialLayers;
+            const int at = layerAt(now, wasSelected->anchorMm, 0);
+            const auto sorted = [](std::vector<int> v) {
+                std::sort(v.begin(), v.end());
+                return v;
+            };
+            if (at > 0 && sorted(now.layers[static_cast<std::size_t>(at - 1)].segments) == sorted(wasSelected->segments)) node = at;
+        }
+        // Nothing was selected: the layout view does not keep its last layer id, which may name another layer now.
+        if (node || layout_->selectedLayer()) selectLayerEverywhere(node, nullptr);
+    }
 }
 
 void MainWindow::runFinished(quint64 generation, const CardResultPtr& result, const CardPicturesPtr& pictures)

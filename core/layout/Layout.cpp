@@ -166,6 +166,14 @@ int addStrip(SheetLayout& layout, const LayoutParams& params, int source, const 
     return -1;
 }
 
+/// The end of a note on a strip laid beyond ε: its own erosion, then why none within ε would do.
+std::string beyondEpsilon(const Connection& strip, const LayoutParams& params, const std::string& whyNotWithin)
+{
+    char text[96];
+    std::snprintf(text, sizeof text, " (its erosion Δ = %.2f, ε = %.2f, eq. 5.5); within ε, ", strip.erosion, params.epsilon);
+    return text + whyNotWithin;
+}
+
 void finish(SheetLayout& layout)
 {
     rebuild(layout);
@@ -329,7 +337,9 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params)
         if (added < 0 && !firstWhy.empty())
             layout.notes.push_back(layerName(layer) + ": no connection to a deeper patch could be added, " + firstWhy);
         else if (added >= 0 && !firstWhy.empty())
-            layout.notes.push_back(layerName(layer) + ": reinforced with a connection beyond ε, " + firstWhy);
+            layout.notes.push_back(layerName(layer) + ": reinforced with a connection to "
+                                   + layerName(layout.connections[static_cast<std::size_t>(added)].target) + " beyond ε"
+                                   + beyondEpsilon(layout.connections[static_cast<std::size_t>(added)], params, firstWhy));
         why.clear();
     }
 
@@ -369,6 +379,9 @@ bool reinforceLayer(SheetLayout& layout, int layer, const LayoutParams& params)
                 best = addStrip(layout, params, front, tops, [&](const Window&) { return layer; }, firstWhy, &why);
                 changed = best >= 0 || changed;
                 ctx = makeContext(layout, params);
+                if (best >= 0 && !firstWhy.empty())
+                    layout.notes.push_back(layerName(layer) + ": held up by a strip from " + layerName(front) + " beyond ε"
+                                           + beyondEpsilon(layout.connections[static_cast<std::size_t>(best)], params, firstWhy));
             } else
                 why = "no front layer below it";
         }

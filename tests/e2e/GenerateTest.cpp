@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -97,6 +99,19 @@ TEST_P(Generate, WritesARigidCardThatTheCheckerAccepts)
         EXPECT_NE(r.output.find("layer " + std::to_string(layer.at("id").get<int>()) + ": rigid, "), std::string::npos) << r.output;
     }
     EXPECT_GE(large, m.minLayers) << "layers of at least 1 % of the front view";
+    // A horizontal connection laid beyond ε (eq. 5.5) because none within it would hold its layer is
+    // named in the notes, with its own erosion: physics overrode the thesis' rule, and the report says where.
+    const double epsilon = json.at("parameters").at("epsilon").get<double>();
+    for (const auto& con : json.at("connections")) {
+        if (con.at("kind") != "horizontal" || con.at("erosion").get<double>() <= epsilon) continue;
+        char erosion[32];
+        std::snprintf(erosion, sizeof erosion, "%.2f", con.at("erosion").get<double>());
+        const auto named = std::any_of(json.at("notes").begin(), json.at("notes").end(), [&](const auto& n) {
+            const std::string note = n.template get<std::string>();
+            return note.find("beyond ε (its erosion Δ = " + std::string(erosion)) != std::string::npos;
+        });
+        EXPECT_TRUE(named) << "connection " << con.dump() << " erodes beyond ε and no note says so";
+    }
     const double agreement = json.at("depth_agreement").get<double>();
     EXPECT_TRUE(agreement >= -1 && agreement <= 1) << agreement;
     EXPECT_GE(agreement, m.minAgreement) << "the card's depths against the model's";

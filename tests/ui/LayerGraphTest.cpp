@@ -418,6 +418,13 @@ private slots:
         saveShot(overview, QStringLiteral("layer-graph-fit-all.png"));
         const QRect seventh = view.mapFromScene(view.nodeRect(7)).boundingRect() & overview.rect();
         QVERIFY2(origamic::test::countNear(overview.copy(seventh), QColor(222, 226, 232), 40) > 12, "the far-out node shows its number");
+        // And each column its rank above the nodes, not a heading too small to read.
+        double nodesTop = view.nodeRect(view.model()->ground()).top();
+        for (const auto& n : view.model()->nodes()) nodesTop = std::min(nodesTop, view.nodeRect(n.id).top());
+        const double x = LayerGraphView::columnX(3);
+        const QRect heading = view.mapFromScene(QRectF(x - LayerGraphView::kColumnPitch / 2, nodesTop - 84,
+                                                       LayerGraphView::kColumnPitch, 80)).boundingRect() & overview.rect();
+        QVERIFY2(origamic::test::countNear(overview.copy(heading), QColor(222, 226, 232), 40) > 12, "the far-out column shows its rank");
         // Fit selection: the chosen layer, large enough to read again.
         view.selectLayer(7);
         view.fitSelectionAction()->trigger();

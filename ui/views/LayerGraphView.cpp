@@ -978,6 +978,8 @@ void LayerGraphView::drawBackground(QPainter* painter, const QRectF& rect)
     grid(120, kGridMajor);
     if (nodeItems_.empty()) return;
     const double top = graphRect_.top(), bottom = graphRect_.bottom() + 20;
+    const double lod = painter->worldTransform().m11();
+    const bool farOut = 12 * lod < 8;  // the headings' words would be under 8 px on screen
     for (int c = 0; c < model_->columnCount(); ++c) {
         const double x = columnX(c);
         const QRectF band(x - kColumnPitch / 2 + 6, top - 8, kColumnPitch - 12, bottom - top + 8);
@@ -990,6 +992,18 @@ void LayerGraphView::drawBackground(QPainter* painter, const QRectF& rect)
         painter->setPen(Qt::NoPen);
         painter->setBrush(fill);
         painter->drawRoundedRect(band, 8, 8);
+        if (farOut) {
+            // The rank alone, as large as the room above the nodes and the band's width allow (as paintFarOut).
+            const QString name = c == 0 ? tr("Ground") : c == model_->columnCount() - 1 ? tr("Backdrop") : tr("r%1").arg(c - 1);
+            const QRectF room(band.left() + band.width() * 0.05, top - 24, band.width() * 0.9, 76);
+            QFont font = uiFont(std::min(room.height() * 0.8, 12.0 / lod), true);
+            const double wide = QFontMetricsF(font).horizontalAdvance(name);
+            if (wide > room.width()) font.setPixelSize(std::max(1, int(font.pixelSize() * room.width() / wide)));
+            painter->setPen(kText);
+            painter->setFont(font);
+            painter->drawText(room, Qt::AlignCenter, name);
+            continue;
+        }
         QString head, sub;
         if (c == 0) {
             head = tr("GROUND");

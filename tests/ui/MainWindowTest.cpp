@@ -360,6 +360,20 @@ private slots:
         const int kept = graph->selectedNodes().front();
         QCOMPARE(sortedSegments(r->initialLayers.layers[static_cast<std::size_t>(kept - 1)]), biggestSegments);
         QVERIFY2(selectedEverywhere(kept), "the layout view and the teaching panel follow the graph's selection");
+        // A search shows the cards of other cuts before its best: the selection leaves with them and
+        // comes back with the layer; a finished card without it lets it go.
+        const CardResultPtr same = window->shownResult();
+        auto otherCut = std::make_shared<CardResult>(*same);
+        for (Layer& l : otherCut->initialLayers.layers) l.segments.push_back(-l.id);  // no layer of the same segments
+        emit runner->stageReady(0, PipelineStage::Layout, otherCut, nullptr);
+        QVERIFY(selectedEverywhere(0));
+        emit runner->stageReady(0, PipelineStage::Layout, same, nullptr);
+        QVERIFY2(selectedEverywhere(kept), "the best card brings the selection back");
+        emit runner->stageReady(0, PipelineStage::Layout, otherCut, nullptr);
+        emit runner->finished(0, otherCut, nullptr);
+        emit runner->stageReady(0, PipelineStage::Layout, same, nullptr);
+        QVERIFY(selectedEverywhere(0));
+        emit runner->finished(0, same, nullptr);
         while (doc->undoStack()->index() > undoBefore) doc->undoStack()->undo();
         QVERIFY(waitForRun(*window));
 

@@ -582,15 +582,6 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
         if (made.segments) segments_->setPicture(made.segments);
         else segments_->setResult(result->shape, result->projection.card);
     }
-    // The selection follows its layer through a rerun: the layer under its anchor, if it is made of
-    // the same segments still; a layer deleted, merged or cut anew is unselected in every view.
-    std::optional<Layer> wasSelected;  // a copy: the old card may go below
-    if (stage == PipelineStage::Layout && shown_) {
-        const std::vector<int>& nodes = graph_->selectedNodes();
-        const LayerSet& before = shown_->initialLayers;
-        if (nodes.size() == 1 && graph_->model()->isLayer(nodes.front()) && nodes.front() <= static_cast<int>(before.layers.size()))
-            wasSelected = before.layers[static_cast<std::size_t>(nodes.front() - 1)];
-    }
     if (stage == PipelineStage::Layout) {
         layout_->setCard(*result, made.layout);
         graph_->setLayoutParams(doc_->params().layout);  // for the menu's forecasts of repairs
@@ -612,24 +603,28 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
     shownPictures_ = pictures;
     timing_->setText(timingText());
     if (stage == PipelineStage::Layout) {
-        int node = 0;
-        if (wasSelected) {
-            const LayerSet& now = result->initialLayers;
-            const int at = layerAt(now, wasSelected->anchorMm, 0);
-            const auto sorted = [](std::vector<int> v) {
-                std::sort(v.begin(), v.end());
-                return v;
-            };
-            if (at > 0 && sorted(now.layers[static_cast<std::size_t>(at - 1)].segments) == sorted(wasSelected->segments)) node = at;
-        }
-        // Nothing was selected: the layout view does not keep its last layer id, which may name another layer now.
-        if (node || layout_->selectedLayer()) selectLayerEverywhere(node, nullptr);
+        // The selection follows its layer through a rerun; the layout view does not keep a layer id that may name another layer now.
+        const int node = wantedNode(*result);
+        if (node || layout_->selectedLayer() || !graph_->selectedNodes().empty()) selectLayerEverywhere(node, nullptr);
     }
+}
+
+int MainWindow::wantedNode(const CardResult& card) const
+{
+    if (!selectionWanted_) return 0;
+    const LayerSet& now = card.initialLayers;
+    const int at = layerAt(now, selectionWanted_->anchorMm, 0);
+    const auto sorted = [](std::vector<int> v) {
+        std::sort(v.begin(), v.end());
+        return v;
+    };
+    return at > 0 && sorted(now.layers[static_cast<std::size_t>(at - 1)].segments) == sorted(selectionWanted_->segments) ? at : 0;
 }
 
 void MainWindow::runFinished(quint64 generation, const CardResultPtr& result, const CardPicturesPtr& pictures)
 {
     progress_->setVisible(runner_->isBusy());  // a drag's newest value may run next
+    if (!wantedNode(*result)) selectionWanted_.reset();  // the finished card has no such layer
     shown_ = result;
     shownPictures_ = pictures;
     // The worker runs one request at a time, so a run finishes before the next starts. One that found
@@ -698,6 +693,11 @@ void MainWindow::selectLayerEverywhere(int node, QObject* from)
     const QScopedValueRollback<bool> guard(selecting_, true);
     const LayerGraphModel::Node* n = graph_->model()->node(node);
     if (!n || n->kind != LayerGraphModel::NodeKind::Layer) node = 0;
+    if (from && shown_) {  // the user's choice, not a rerun's
+        selectionWanted_.reset();
+        if (node && node <= static_cast<int>(shown_->initialLayers.layers.size()))
+            selectionWanted_ = shown_->initialLayers.layers[static_cast<std::size_t>(node - 1)];
+    }
     if (from != graph_) graph_->selectLayer(node);
     if (from != layout_) layout_->selectLayer(node ? n->cardLayer : 0);
     teaching_->selectLayer(node);

@@ -142,6 +142,8 @@ private:
     /// The card layer of the one layer selected in the graph (the 3D preview highlights it), else 0.
     int selectedCardLayer() const;
     void selectLayerEverywhere(int node, QObject* from);
+    /// The graph node of `card` that is the layer the user selected (selectionWanted_), else 0.
+    int wantedNode(const CardResult& card) const;
 
     /// Reads `path` on a worker thread (as a project if `projects` allows and it is one) while the window
     /// keeps running behind a progress dialog titled `title`. Reports a failure under `failTitle`; nullopt
@@ -171,6 +173,10 @@ private:
     bool teachingStale_ = false;  ///< Hidden views skip reruns and catch up when shown.
     bool previewStale_ = false;
     bool selecting_ = false;  ///< Selection sync in progress: views' echoes are ignored.
+    /// The layer the user selected last, as it was in its card: each card shown selects the layer of
+    /// the same segments under its anchor (a search's other cuts in between unselect it for a while);
+    /// a finished run without it lets it go.
+    std::optional<Layer> selectionWanted_;
     QComboBox* modelChoice_ = nullptr;
     QDoubleSpinBox* offset_[3] = {};
     LengthUnit lengthUnit_ = LengthUnit::Millimetres;

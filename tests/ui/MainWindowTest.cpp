@@ -867,6 +867,19 @@ private slots:
         QCOMPARE(doc->models().size(), before);
     }
 
+    // The first model into an empty window: the status bar says the card is being made, not that there is no model.
+    void aFirstModelIsNotCalledMissingWhileItsCardIsMade()
+    {
+        Studio studio;
+        studio.window()->show();
+        const auto* verdict = studio.window()->findChild<QLabel*>(QStringLiteral("cardState"));
+        QVERIFY(verdict);
+        QVERIFY(studio.window()->openFile(QStringLiteral(ORIGAMIC_SAMPLE_MODEL)));
+        QVERIFY2(!verdict->text().startsWith(QLatin1String("No model")), qPrintable(verdict->text()));
+        QVERIFY(waitForRun(*studio.window()));
+        QVERIFY2(verdict->text().startsWith(QLatin1String("Rigid card")), qPrintable(verdict->text()));
+    }
+
     void switchingTheLanguageRebuildsTheWindowAndKeepsTheWork()
     {
         Studio studio;

@@ -557,10 +557,12 @@ void MainWindow::rerun()
 {
     if (doc_->models().empty()) {
         verdict_ = tr("No model: use File › Import Model");
+        noModelVerdict_ = true;
         cardState_->setStyleSheet({});
         showVerdict();
         return;
     }
+    if (std::exchange(noModelVerdict_, false)) verdict_.clear();  // "Making the card…" until a run with the model ends
     runner_->request(doc_->input());
     showVerdict();
 }

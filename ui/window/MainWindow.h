@@ -190,6 +190,7 @@ private:
     QLabel* timing_ = nullptr;
     QLabel* cardState_ = nullptr;
     QString verdict_;  ///< What the last finished run gave; cardState_ adds that a newer one is coming.
+    bool noModelVerdict_ = false;  ///< verdict_ says there is no model: a run with one makes it stale at once.
     QTimer* autosave_ = nullptr;
     QTimer* tour_ = nullptr;
     bool touring_ = false;  ///< The tour itself is changing the step.

@@ -335,6 +335,35 @@ private slots:
         settle();
     }
 
+    // A new card reuses the last card's panel actors and makes only the ones it lacks: a card with
+    // fewer panels, then one with more, is drawn as a fresh preview draws it (no panel of the other card left over).
+    void aCardAfterAnotherIsDrawnAsAFreshPreviewDrawsIt()
+    {
+        CardResult hand;
+        hand.layout = origamic::test::supportedStaircaseCard();
+        hand.stability = origamic::assessStability(hand.layout);
+        QVERIFY(hand.layout.patches.size() < card.layout.patches.size());
+        const auto freshShot = [&](const CardResult& c) {
+            PopupPreview fresh;
+            fresh.setCard(c);
+            fresh.setAngle(90);
+            fresh.resize(view->size());
+            fresh.show();
+            [&] { QVERIFY(QTest::qWaitForWindowExposed(&fresh)); }();
+            settle();
+            return fresh.vtkWidget()->grabScene();
+        };
+        view->setAngle(90);
+        view->setCard(card);
+        settle();
+        view->setCard(hand);  // fewer panels: the bunny's others must go
+        settle();
+        QCOMPARE(differingPixels(gl->grabScene(), freshShot(hand)), 0);
+        view->setCard(card);  // more panels: the kept ones take the bunny's arrays, the rest are new
+        settle();
+        QCOMPARE(differingPixels(gl->grabScene(), freshShot(card)), 0);
+    }
+
     void showMotionFollowsTheLinkageMode()
     {
         // A layer held only by connections to the backdrop slides up and down (GEOMETRY.md): its

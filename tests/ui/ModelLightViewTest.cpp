@@ -261,6 +261,17 @@ private slots:
         QTest::mousePress(gl, Qt::LeftButton, Qt::NoModifier, p0);
         QTest::mouseRelease(gl, Qt::LeftButton, Qt::NoModifier, p0);
         QCOMPARE(view->drawnTriangles(), still);
+
+        // A scene of the same mesh with another drag copy drags that copy.
+        const auto coarser = std::make_shared<const origamic::Mesh>(origamic::clusterVertices(bunny, 400));
+        QVERIFY(coarser->triangles.size() < coarse->triangles.size());
+        scene.dragged = coarser;
+        view->setScene(scene);
+        QTest::mousePress(gl, Qt::LeftButton, Qt::ShiftModifier, p0);
+        QTest::mouseMove(gl, p0 + QPoint(gl->width() / 5, 0));
+        QCOMPARE(view->drawnTriangles(), coarser->triangles.size() + coarse->triangles.size());
+        QTest::mouseRelease(gl, Qt::LeftButton, Qt::ShiftModifier, p0 + QPoint(gl->width() / 5, 0));
+        QCOMPARE(view->drawnTriangles(), still);
         ModelLightScene back;
         back.mesh = fine;
         view->setScene(back);

@@ -713,8 +713,8 @@ void ModelLightView::setScene(const ModelLightScene& scene)
     if (scene == d->scene && r == d->rotationDeg) return;
     const bool newMesh = scene.mesh != d->scene.mesh || scene.drawn != d->scene.drawn;
     const bool newContext = scene.context != d->scene.context;
-    d->scene = scene;
     const bool newDragged = scene.dragged != d->scene.dragged;
+    d->scene = scene;
     if (newMesh) {
         d->drawn = Private::withNormals(scene.drawn ? scene.drawn : scene.mesh);
         d->model->SetPolys(nullptr);  // triangles of a previous mesh must not survive

@@ -1547,22 +1547,25 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
     <message>
         <location line="-51"/>
         <location line="+52"/>
+        <location line="+804"/>
         <source>Ground</source>
         <translation>地板</translation>
     </message>
     <message>
-        <location line="-51"/>
+        <location line="-855"/>
         <location line="+52"/>
+        <location line="+803"/>
         <source>Backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-798"/>
+        <location line="+798"/>
         <source>r%1</source>
         <translation>%1级</translation>
     </message>
     <message numerus="yes">
-        <location line="+11"/>
+        <location line="-787"/>
         <source>holds %n layer(s) from below</source>
         <translation>
             <numerusform>从下方支撑 %n 个图层</numerusform>
@@ -1899,7 +1902,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>等级 %1（%2）</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+56"/>
         <source>GROUND</source>
         <translation>地板</translation>
     </message>
@@ -2333,7 +2336,7 @@ Click to select layer %1</source>
         <translation>教学</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+44"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
@@ -2365,13 +2368,13 @@ Click to select layer %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+498"/>
+        <location line="+521"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>保存项目</translation>
     </message>
     <message>
-        <location line="-494"/>
+        <location line="-517"/>
         <source>&amp;Import Model…</source>
         <translation>导入模型(&amp;I)…</translation>
     </message>
@@ -2491,7 +2494,7 @@ Click to select layer %1</source>
         <translation>没有模型：请使用 文件 › 导入模型</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>Making the card…</source>
         <translation>正在制作卡片…</translation>
     </message>
@@ -2501,13 +2504,13 @@ Click to select layer %1</source>
         <translation>%1（正在更新…）</translation>
     </message>
     <message>
-        <location line="+45"/>
-        <location line="+377"/>
+        <location line="+64"/>
+        <location line="+379"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非刚性，因此无法导出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-373"/>
+        <location line="-375"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>刚性卡片：%n 个图层</numerusform>
@@ -2519,7 +2522,7 @@ Click to select layer %1</source>
         <translation>非刚性：%1</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+26"/>
         <source>projection</source>
         <translation>投影</translation>
     </message>
@@ -2564,7 +2567,7 @@ Click to select layer %1</source>
         <translation>沿用投影与形状</translation>
     </message>
     <message>
-        <location line="+103"/>
+        <location line="+109"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -2795,7 +2798,7 @@ Click to select layer %1</source>
 <context>
     <name>origamic::ui::ModelLightView</name>
     <message>
-        <location filename="../ui/views/ModelLightView.cpp" line="+602"/>
+        <location filename="../ui/views/ModelLightView.cpp" line="+634"/>
         <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
         <translation>拖动可旋转模型。按住 Shift 拖动，或拖动太阳图标，可移动光源。</translation>
     </message>
@@ -3121,7 +3124,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>下一步 ▶</translation>
     </message>
     <message>
-        <location line="+208"/>
+        <location line="+252"/>
         <source>Select a layer in the graph to see what holds it up.</source>
         <translation>在图层图中选择一个图层，即可查看是什么支撑着它。</translation>
     </message>
@@ -3136,14 +3139,16 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>垂直</translation>
     </message>
     <message>
-        <location line="-395"/>
-        <location line="+398"/>
+        <location line="-439"/>
+        <location line="+325"/>
+        <location line="+120"/>
         <source>the backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="-397"/>
-        <location line="+397"/>
+        <location line="-444"/>
+        <location line="+324"/>
+        <location line="+120"/>
         <source>layer %1</source>
         <translation>图层 %1</translation>
     </message>
@@ -3234,7 +3239,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>三条规则均不适用：它%1，%2，并且%3。</translation>
     </message>
     <message>
-        <location line="-465"/>
+        <location line="-512"/>
         <source>the fixed ground</source>
         <translation>固定的地板</translation>
     </message>
@@ -3325,7 +3330,12 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>这是你的选择。</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+37"/>
+        <source>Erosion Δ</source>
+        <translation>侵蚀 Δ</translation>
+    </message>
+    <message>
+        <location line="+25"/>
         <source>The layer seen from the side: bars are patches, circles the folds that hinge them</source>
         <translation>从侧面看此图层：杆是面片，圆圈是铰接它们的折线</translation>
     </message>
@@ -3350,12 +3360,17 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>在侧视图中播放此图层在成品卡片中如何运动</translation>
     </message>
     <message>
-        <location line="+169"/>
+        <location line="+197"/>
         <source>None of its pixels made it into the card, so no layer of the card holds them.</source>
         <translation>它的像素都没有进入卡片，因此卡片中没有图层支撑它们。</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+15"/>
+        <source>Its connection %1, with %2 at h = %3, erodes Δ = %4, beyond the thesis&apos; limit ε = %5 (eq. 5.5): the thesis would refuse it, but no connection within ε could hold the layer, and the card must stand first.</source>
+        <translation>它的连接 %1（与%2相连，位于 h = %3）的侵蚀 Δ = %4，超出学位论文的上限 ε = %5（式 5.5）：学位论文会拒绝它，但 ε 以内没有能撑住这个图层的连接，而卡片首先必须立得住。</translation>
+    </message>
+    <message>
+        <location line="+27"/>
         <source>It needed no repair: nothing moves, before or after.</source>
         <translation>它不需要修补：修补前后都没有运动。</translation>
     </message>
@@ -3406,7 +3421,12 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>图层 %1 — 位于背板前方 %2，等级 %3</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+33"/>
+        <source>%1 &gt; ε</source>
+        <translation>%1 &gt; ε</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>The physical test agrees: the hinge linkage holds every patch of it.</source>
         <translation>物理检验的结论一致：铰链机构固定住了它的每一个面片。</translation>
     </message>

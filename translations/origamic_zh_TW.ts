@@ -1547,22 +1547,25 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
     <message>
         <location line="-51"/>
         <location line="+52"/>
+        <location line="+804"/>
         <source>Ground</source>
         <translation>地板</translation>
     </message>
     <message>
-        <location line="-51"/>
+        <location line="-855"/>
         <location line="+52"/>
+        <location line="+803"/>
         <source>Backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-798"/>
+        <location line="+798"/>
         <source>r%1</source>
         <translation>%1級</translation>
     </message>
     <message numerus="yes">
-        <location line="+11"/>
+        <location line="-787"/>
         <source>holds %n layer(s) from below</source>
         <translation>
             <numerusform>從下方支撐 %n 個圖層</numerusform>
@@ -1899,7 +1902,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>等級 %1（%2）</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+56"/>
         <source>GROUND</source>
         <translation>地板</translation>
     </message>
@@ -2333,7 +2336,7 @@ Click to select layer %1</source>
         <translation>教學</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+44"/>
         <source>&amp;File</source>
         <translation>檔案(&amp;F)</translation>
     </message>
@@ -2365,13 +2368,13 @@ Click to select layer %1</source>
     <message>
         <location line="+1"/>
         <location line="+1"/>
-        <location line="+498"/>
+        <location line="+521"/>
         <location line="+1"/>
         <source>Save project</source>
         <translation>儲存專案</translation>
     </message>
     <message>
-        <location line="-494"/>
+        <location line="-517"/>
         <source>&amp;Import Model…</source>
         <translation>匯入模型(&amp;I)…</translation>
     </message>
@@ -2491,7 +2494,7 @@ Click to select layer %1</source>
         <translation>沒有模型：請使用 檔案 › 匯入模型</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>Making the card…</source>
         <translation>正在製作卡片…</translation>
     </message>
@@ -2501,13 +2504,13 @@ Click to select layer %1</source>
         <translation>%1（正在更新…）</translation>
     </message>
     <message>
-        <location line="+45"/>
-        <location line="+377"/>
+        <location line="+64"/>
+        <location line="+379"/>
         <source>The card is not rigid yet, so it cannot be exported.</source>
         <translation>卡片尚非剛性，因此無法匯出。</translation>
     </message>
     <message numerus="yes">
-        <location line="-373"/>
+        <location line="-375"/>
         <source>Rigid card: %n layer(s)</source>
         <translation>
             <numerusform>剛性卡片：%n 個圖層</numerusform>
@@ -2519,7 +2522,7 @@ Click to select layer %1</source>
         <translation>非剛性：%1</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+26"/>
         <source>projection</source>
         <translation>投影</translation>
     </message>
@@ -2564,7 +2567,7 @@ Click to select layer %1</source>
         <translation>沿用投影與形狀</translation>
     </message>
     <message>
-        <location line="+103"/>
+        <location line="+109"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
@@ -2795,7 +2798,7 @@ Click to select layer %1</source>
 <context>
     <name>origamic::ui::ModelLightView</name>
     <message>
-        <location filename="../ui/views/ModelLightView.cpp" line="+602"/>
+        <location filename="../ui/views/ModelLightView.cpp" line="+634"/>
         <source>Drag to rotate the model. Shift+drag, or drag the sun, to move the light.</source>
         <translation>拖曳可旋轉模型。按住 Shift 拖曳，或拖曳太陽圖示，可移動光源。</translation>
     </message>
@@ -3121,7 +3124,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>下一步 ▶</translation>
     </message>
     <message>
-        <location line="+208"/>
+        <location line="+252"/>
         <source>Select a layer in the graph to see what holds it up.</source>
         <translation>在圖層圖中選取一個圖層，即可查看是什麼支撐著它。</translation>
     </message>
@@ -3136,14 +3139,16 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>垂直</translation>
     </message>
     <message>
-        <location line="-395"/>
-        <location line="+398"/>
+        <location line="-439"/>
+        <location line="+325"/>
+        <location line="+120"/>
         <source>the backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="-397"/>
-        <location line="+397"/>
+        <location line="-444"/>
+        <location line="+324"/>
+        <location line="+120"/>
         <source>layer %1</source>
         <translation>圖層 %1</translation>
     </message>
@@ -3234,7 +3239,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>三條規則皆不適用：它%1，%2，並且%3。</translation>
     </message>
     <message>
-        <location line="-465"/>
+        <location line="-512"/>
         <source>the fixed ground</source>
         <translation>固定的地板</translation>
     </message>
@@ -3325,7 +3330,12 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>這是你的選擇。</translation>
     </message>
     <message>
-        <location line="+62"/>
+        <location line="+37"/>
+        <source>Erosion Δ</source>
+        <translation>侵蝕 Δ</translation>
+    </message>
+    <message>
+        <location line="+25"/>
         <source>The layer seen from the side: bars are patches, circles the folds that hinge them</source>
         <translation>從側面看此圖層：桿是面片，圓圈是铰接它們的摺線</translation>
     </message>
@@ -3350,12 +3360,17 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>在側視圖中播放此圖層在成品卡片中如何運動</translation>
     </message>
     <message>
-        <location line="+169"/>
+        <location line="+197"/>
         <source>None of its pixels made it into the card, so no layer of the card holds them.</source>
         <translation>它的像素都沒有進入卡片，因此卡片中沒有圖層支撐它們。</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+15"/>
+        <source>Its connection %1, with %2 at h = %3, erodes Δ = %4, beyond the thesis&apos; limit ε = %5 (eq. 5.5): the thesis would refuse it, but no connection within ε could hold the layer, and the card must stand first.</source>
+        <translation>它的連接 %1（與%2相連，位於 h = %3）的侵蝕 Δ = %4，超出學位論文的上限 ε = %5（式 5.5）：學位論文會拒絕它，但 ε 以內沒有能撐住這個圖層的連接，而卡片首先必須立得住。</translation>
+    </message>
+    <message>
+        <location line="+27"/>
         <source>It needed no repair: nothing moves, before or after.</source>
         <translation>它不需要修補：修補前後都沒有運動。</translation>
     </message>
@@ -3406,7 +3421,12 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>圖層 %1 — 位於背板前方 %2，等級 %3</translation>
     </message>
     <message>
-        <location line="+61"/>
+        <location line="+33"/>
+        <source>%1 &gt; ε</source>
+        <translation>%1 &gt; ε</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>The physical test agrees: the hinge linkage holds every patch of it.</source>
         <translation>物理檢驗的結論一致：鉸鏈機構固定住了它的每一個面片。</translation>
     </message>

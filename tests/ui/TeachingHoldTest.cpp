@@ -16,6 +16,7 @@
 #include <QGroupBox>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QTreeWidget>
 #include <QTest>
 
 #include <algorithm>
@@ -212,6 +213,54 @@ private slots:
             QVERIFY2(seen.count(HoldKind::SupportStrip), "no layer on a support strip");
             QVERIFY2(seen.count(HoldKind::GroundStrip), "no layer on a ground strip");
         }
+    }
+
+    // A horizontal connection beyond ε (eq. 5.5) is pointed out: in the hold paragraph, with its Δ and
+    // ε, and in the connection table; within ε, or under a larger ε, it is not.
+    void aConnectionBeyondEpsilonIsPointedOut()
+    {
+        const double epsilon = origamic::LayoutParams{}.epsilon;
+        CardResult card = fine;
+        TeachingPanel panel;
+        panel.setCard(card);
+        const auto& model = *panel.model();
+        int node = 0, connection = -1;
+        for (int id = 1; id <= model.layerCount() && connection < 0; ++id) {
+            const int L = model.node(id)->cardLayer;
+            if (!holdOf(card, L)) continue;
+            bool within = true;
+            int first = -1;
+            for (std::size_t i = 0; i < card.layout.connections.size(); ++i) {
+                const origamic::Connection& c = card.layout.connections[i];
+                if (c.source != L && c.target != L) continue;
+                within = within && (c.kind != origamic::ConnectionKind::Horizontal || c.erosion <= epsilon);
+                if (first < 0 && c.kind == origamic::ConnectionKind::Horizontal) first = static_cast<int>(i);
+            }
+            if (within && first >= 0) {
+                node = id;
+                connection = first;
+            }
+        }
+        QVERIFY2(connection >= 0, "no held layer of the bunny's card with horizontal connections all within ε");
+        panel.selectLayer(node);
+        QVERIFY2(!panel.holdParagraph().contains("beyond the thesis' limit"), qPrintable(panel.holdParagraph()));
+
+        card.layout.connections[static_cast<std::size_t>(connection)].erosion = epsilon + 0.35;  // as a strip laid beyond ε
+        panel.setCard(card);
+        panel.selectLayer(node);
+        const QString text = panel.holdParagraph();
+        QVERIFY2(text.contains(QString("Its connection %1, with ").arg(connection)) && text.contains("erodes Δ = 0.95")
+                     && text.contains("beyond the thesis' limit ε = 0.60 (eq. 5.5)"),
+                 qPrintable(text));
+        const auto* table = panel.findChild<QTreeWidget*>();
+        QVERIFY(table);
+        bool marked = false;
+        for (int r = 0; r < table->topLevelItemCount(); ++r)
+            marked = marked || (table->topLevelItem(r)->text(0) == QString::number(connection) && table->topLevelItem(r)->text(4) == "0.95 > ε");
+        QVERIFY2(marked, "the connection table marks its Δ beyond ε");
+
+        panel.setEpsilon(1.0);  // a larger ε takes it in
+        QVERIFY2(!panel.holdParagraph().contains("beyond the thesis' limit"), qPrintable(panel.holdParagraph()));
     }
 
     void lengthsFollowTheUnit()

@@ -336,7 +336,7 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent), model_(new Laye
     connectionTable_ = new QTreeWidget(layerBox);
     connectionTable_->setRootIsDecorated(false);
     connectionTable_->setAlternatingRowColors(true);
-    connectionTable_->setHeaderLabels({tr("Connection"), tr("Kind"), tr("Score"), tr("Width"), tr("Joins")});
+    connectionTable_->setHeaderLabels({tr("Connection"), tr("Kind"), tr("Score"), tr("Width"), tr("Erosion Δ"), tr("Joins")});
     connectionTable_->header()->setStretchLastSection(true);
     connectionTable_->setMinimumHeight(96);
     connectionTable_->setMaximumHeight(120);
@@ -551,6 +551,13 @@ void TeachingPanel::setLengthUnit(LengthUnit unit)
     showLayer();
 }
 
+void TeachingPanel::setEpsilon(double epsilon)
+{
+    if (epsilon == epsilon_) return;
+    epsilon_ = epsilon;
+    showLayer();
+}
+
 void TeachingPanel::showHold(const LayerGraphModel::Node& node)
 {
     for (QPushButton* b : {motionBefore_, motionAfter_}) b->setChecked(false);
@@ -565,7 +572,23 @@ void TeachingPanel::showHold(const LayerGraphModel::Node& node)
     }
     // Built once per selection: the side view, the chain and both motions (one linkage analysis).
     diagram_->setView(sideViewOf(linkage_, spans_, *hold, stability_));
-    holdParagraph_->setText(holdParagraphOf(*hold, diagram_->view(), unit_));
+    // Physics over the thesis: a strip beyond ε (eq. 5.5) is laid only when none within it holds the layer.
+    QStringList beyond;
+    for (std::size_t i = 0; i < connections_.size(); ++i) {
+        const Connection& c = connections_[i];
+        if (c.kind != ConnectionKind::Horizontal || (c.source != hold->layer && c.target != hold->layer) || !(c.erosion > epsilon_))
+            continue;
+        const int other = c.source == hold->layer ? c.target : c.source;
+        beyond << tr("Its connection %1, with %2 at h = %3, erodes Δ = %4, beyond the thesis' limit ε = %5 (eq. 5.5): "
+                     "the thesis would refuse it, but no connection within ε could hold the layer, and the card must "
+                     "stand first.")
+                      .arg(i)
+                      .arg(other == 0 ? tr("the backdrop") : tr("layer %1").arg(other), lengthText(c.heightMm, unit_),
+                           QString::number(c.erosion, 'f', 2), QString::number(epsilon_, 'f', 2));
+    }
+    QString text = holdParagraphOf(*hold, diagram_->view(), unit_);
+    if (!beyond.isEmpty()) text += QLatin1Char(' ') + beyond.join(QLatin1Char(' '));
+    holdParagraph_->setText(text);
     const bool drawn = !diagram_->view().bars.empty();
     motionBefore_->setEnabled(drawn);
     motionAfter_->setEnabled(drawn);
@@ -677,12 +700,15 @@ void TeachingPanel::showLayer()
         row->setText(1, c.kind == ConnectionKind::Horizontal ? tr("horizontal") : tr("vertical"));
         row->setText(2, QString::number(c.score, 'f', 2));
         row->setText(3, lengthText(c.widthMm, unit_));
+        // Eq. 5.5's Δ of a horizontal connection, against ε; a vertical one's erosion is another measure (eq. 5.6).
+        if (c.kind == ConnectionKind::Horizontal)
+            row->setText(4, c.erosion > epsilon_ ? tr("%1 > ε").arg(QString::number(c.erosion, 'f', 2)) : QString::number(c.erosion, 'f', 2));
         const QString to = other == 0 ? tr("the backdrop") : tr("layer %1").arg(other);
-        row->setText(4, (c.source == card ? tr("to %1") : tr("from %1")).arg(to) +
+        row->setText(5, (c.source == card ? tr("to %1") : tr("from %1")).arg(to) +
                             (c.reinforcement ? tr(" (reinforcement)") : QString()));
-        for (int col = 2; col <= 3; ++col) row->setTextAlignment(col, Qt::AlignRight | Qt::AlignVCenter);
+        for (int col = 2; col <= 4; ++col) row->setTextAlignment(col, Qt::AlignRight | Qt::AlignVCenter);
     }
-    for (int col = 0; col < 4; ++col) connectionTable_->resizeColumnToContents(col);
+    for (int col = 0; col < 5; ++col) connectionTable_->resizeColumnToContents(col);
     connectionTable_->setVisible(connectionTable_->topLevelItemCount() > 0);
     noConnections_->setVisible(connectionTable_->topLevelItemCount() == 0);
 

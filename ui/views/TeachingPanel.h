@@ -56,6 +56,8 @@ public:
     /// What the side view says of the motion it plays (before / after the repair).
     QString motionCaption() const;
     void setLengthUnit(LengthUnit unit);
+    /// ε of eq. 5.5 the card was laid out with: connections beyond it are pointed out to the learner.
+    void setEpsilon(double epsilon);
 
     int stepCount() const { return StepCount; }
     int currentStep() const { return step_; }
@@ -105,6 +107,7 @@ private:
     StabilityReport stability_;         ///< Final, with the linkage's modes.
     std::vector<LayerStability> initial_; ///< First layout's verdict per graph layer id; empty when its ids differ.
     LengthUnit unit_ = LengthUnit::Millimetres;
+    double epsilon_ = LayoutParams{}.epsilon;
     int layer_ = 0;
     int step_ = 0;
 

@@ -591,6 +591,7 @@ void MainWindow::showStage(quint64, PipelineStage stage, const CardResultPtr& re
         if (made.current) suggestions_->setCurrentCard(*made.current);
         else suggestions_->setCurrentCard(*result);
         teachingStale_ = previewStale_ = true;
+        teaching_->setEpsilon(doc_->params().layout.epsilon);
         if (teaching_->isVisible()) {
             teaching_->setCard(*result, made.teaching);
             teachingStale_ = false;

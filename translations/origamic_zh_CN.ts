@@ -1520,7 +1520,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphView</name>
     <message>
-        <location filename="../ui/views/LayerGraphView.cpp" line="+69"/>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+78"/>
         <source>rule 1 · ground and backdrop</source>
         <translation>规则 1 · 地板与背板</translation>
     </message>
@@ -1540,20 +1540,20 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>无适用的论文规则</translation>
     </message>
     <message>
-        <location line="+118"/>
+        <location line="+115"/>
         <source>Layer %1</source>
         <translation>图层 %1</translation>
     </message>
     <message>
-        <location line="-51"/>
-        <location line="+52"/>
+        <location line="-48"/>
+        <location line="+49"/>
         <location line="+804"/>
         <source>Ground</source>
         <translation>地板</translation>
     </message>
     <message>
-        <location line="-855"/>
-        <location line="+52"/>
+        <location line="-852"/>
+        <location line="+49"/>
         <location line="+803"/>
         <source>Backdrop</source>
         <translation>背板</translation>
@@ -1902,7 +1902,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>等级 %1（%2）</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+53"/>
         <source>GROUND</source>
         <translation>地板</translation>
     </message>
@@ -3064,7 +3064,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>规则 3：至少与两个不同的稳定图层相连。</translation>
     </message>
     <message>
-        <location line="+109"/>
+        <location line="+115"/>
         <source>Why this layer stands</source>
         <translation>这个图层为什么能立起来</translation>
     </message>
@@ -3124,7 +3124,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>下一步 ▶</translation>
     </message>
     <message>
-        <location line="+252"/>
+        <location line="+256"/>
         <source>Select a layer in the graph to see what holds it up.</source>
         <translation>在图层图中选择一个图层，即可查看是什么支撑着它。</translation>
     </message>
@@ -3139,21 +3139,19 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>垂直</translation>
     </message>
     <message>
-        <location line="-439"/>
-        <location line="+325"/>
-        <location line="+120"/>
+        <location line="-449"/>
+        <location line="+46"/>
         <source>the backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="-444"/>
-        <location line="+324"/>
-        <location line="+120"/>
+        <location line="-45"/>
+        <location line="+45"/>
         <source>layer %1</source>
         <translation>图层 %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+410"/>
         <source>to %1</source>
         <translation>连至%1</translation>
     </message>
@@ -3239,7 +3237,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>三条规则均不适用：它%1，%2，并且%3。</translation>
     </message>
     <message>
-        <location line="-512"/>
+        <location line="-522"/>
         <source>the fixed ground</source>
         <translation>固定的地板</translation>
     </message>
@@ -3330,7 +3328,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>这是你的选择。</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+43"/>
         <source>Erosion Δ</source>
         <translation>侵蚀 Δ</translation>
     </message>
@@ -3360,12 +3358,12 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>在侧视图中播放此图层在成品卡片中如何运动</translation>
     </message>
     <message>
-        <location line="+197"/>
+        <location line="+202"/>
         <source>None of its pixels made it into the card, so no layer of the card holds them.</source>
         <translation>它的像素都没有进入卡片，因此卡片中没有图层支撑它们。</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+14"/>
         <source>Its connection %1, with %2 at h = %3, erodes Δ = %4, beyond the thesis&apos; limit ε = %5 (eq. 5.5): the thesis would refuse it, but no connection within ε could hold the layer, and the card must stand first.</source>
         <translation>它的连接 %1（与%2相连，位于 h = %3）的侵蚀 Δ = %4，超出学位论文的上限 ε = %5（式 5.5）：学位论文会拒绝它，但 ε 以内没有能撑住这个图层的连接，而卡片首先必须立得住。</translation>
     </message>

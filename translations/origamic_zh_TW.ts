@@ -1520,7 +1520,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
 <context>
     <name>origamic::ui::LayerGraphView</name>
     <message>
-        <location filename="../ui/views/LayerGraphView.cpp" line="+69"/>
+        <location filename="../ui/views/LayerGraphView.cpp" line="+78"/>
         <source>rule 1 · ground and backdrop</source>
         <translation>規則 1 · 地板與背板</translation>
     </message>
@@ -1540,20 +1540,20 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>無適用的論文規則</translation>
     </message>
     <message>
-        <location line="+118"/>
+        <location line="+115"/>
         <source>Layer %1</source>
         <translation>圖層 %1</translation>
     </message>
     <message>
-        <location line="-51"/>
-        <location line="+52"/>
+        <location line="-48"/>
+        <location line="+49"/>
         <location line="+804"/>
         <source>Ground</source>
         <translation>地板</translation>
     </message>
     <message>
-        <location line="-855"/>
-        <location line="+52"/>
+        <location line="-852"/>
+        <location line="+49"/>
         <location line="+803"/>
         <source>Backdrop</source>
         <translation>背板</translation>
@@ -1902,7 +1902,7 @@ You chose a support strip for it, but the card does not hold it that way.</sourc
         <translation>等級 %1（%2）</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+53"/>
         <source>GROUND</source>
         <translation>地板</translation>
     </message>
@@ -3064,7 +3064,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>規則 3：至少與兩個不同的穩定圖層相連。</translation>
     </message>
     <message>
-        <location line="+109"/>
+        <location line="+115"/>
         <source>Why this layer stands</source>
         <translation>這個圖層為什麼能立起來</translation>
     </message>
@@ -3124,7 +3124,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>下一步 ▶</translation>
     </message>
     <message>
-        <location line="+252"/>
+        <location line="+256"/>
         <source>Select a layer in the graph to see what holds it up.</source>
         <translation>在圖層圖中選取一個圖層，即可查看是什麼支撐著它。</translation>
     </message>
@@ -3139,21 +3139,19 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>垂直</translation>
     </message>
     <message>
-        <location line="-439"/>
-        <location line="+325"/>
-        <location line="+120"/>
+        <location line="-449"/>
+        <location line="+46"/>
         <source>the backdrop</source>
         <translation>背板</translation>
     </message>
     <message>
-        <location line="-444"/>
-        <location line="+324"/>
-        <location line="+120"/>
+        <location line="-45"/>
+        <location line="+45"/>
         <source>layer %1</source>
         <translation>圖層 %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+410"/>
         <source>to %1</source>
         <translation>連至%1</translation>
     </message>
@@ -3239,7 +3237,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>三條規則皆不適用：它%1，%2，並且%3。</translation>
     </message>
     <message>
-        <location line="-512"/>
+        <location line="-522"/>
         <source>the fixed ground</source>
         <translation>固定的地板</translation>
     </message>
@@ -3330,7 +3328,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>這是你的選擇。</translation>
     </message>
     <message>
-        <location line="+37"/>
+        <location line="+43"/>
         <source>Erosion Δ</source>
         <translation>侵蝕 Δ</translation>
     </message>
@@ -3360,12 +3358,12 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>在側視圖中播放此圖層在成品卡片中如何運動</translation>
     </message>
     <message>
-        <location line="+197"/>
+        <location line="+202"/>
         <source>None of its pixels made it into the card, so no layer of the card holds them.</source>
         <translation>它的像素都沒有進入卡片，因此卡片中沒有圖層支撐它們。</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+14"/>
         <source>Its connection %1, with %2 at h = %3, erodes Δ = %4, beyond the thesis&apos; limit ε = %5 (eq. 5.5): the thesis would refuse it, but no connection within ε could hold the layer, and the card must stand first.</source>
         <translation>它的連接 %1（與%2相連，位於 h = %3）的侵蝕 Δ = %4，超出學位論文的上限 ε = %5（式 5.5）：學位論文會拒絕它，但 ε 以內沒有能撐住這個圖層的連接，而卡片首先必須立得住。</translation>
     </message>

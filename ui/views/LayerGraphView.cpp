@@ -63,6 +63,15 @@ QFont uiFont(double pixelSize, bool bold = false)
     return f;
 }
 
+/// A bold font of `pixelSize`, shrunk until `text` fits in `width` (the far-out numbers and ranks).
+QFont fittedFont(const QString& text, double pixelSize, double width)
+{
+    QFont font = uiFont(pixelSize, true);
+    const double wide = QFontMetricsF(font).horizontalAdvance(text);
+    if (wide > width) font.setPixelSize(std::max(1, int(font.pixelSize() * width / wide)));
+    return font;
+}
+
 QString ruleText(PaperRule rule)
 {
     switch (rule) {
@@ -142,10 +151,7 @@ public:
                                                           : LayerGraphView::tr("Backdrop");
         const double badge = layer ? std::min(b.height() * 0.3, 7.0 / lod) : 0.0;
         const QRectF room = b.adjusted(b.width() * 0.05, 0, -(b.width() * 0.05 + 2.2 * badge), 0);
-        QFont font = uiFont(std::min(b.height() * 0.95, 12.0 / lod), true);  // digits fill the box before text can read
-        const double wide = QFontMetricsF(font).horizontalAdvance(name);
-        if (wide > room.width()) font.setPixelSize(std::max(1, int(font.pixelSize() * room.width() / wide)));
-        p->setFont(font);
+        p->setFont(fittedFont(name, std::min(b.height() * 0.95, 12.0 / lod), room.width()));  // digits fill the box before text can read
         p->setPen(kText);
         p->drawText(room, Qt::AlignCenter, name);
         if (layer) paintBadge(p, QPointF(b.right() - b.width() * 0.05 - badge, b.center().y()), badge, node_.rigidity);
@@ -996,11 +1002,8 @@ void LayerGraphView::drawBackground(QPainter* painter, const QRectF& rect)
             // The rank alone, as large as the room above the nodes and the band's width allow (as paintFarOut).
             const QString name = c == 0 ? tr("Ground") : c == model_->columnCount() - 1 ? tr("Backdrop") : tr("r%1").arg(c - 1);
             const QRectF room(band.left() + band.width() * 0.05, top - 24, band.width() * 0.9, 76);
-            QFont font = uiFont(std::min(room.height() * 0.8, 12.0 / lod), true);
-            const double wide = QFontMetricsF(font).horizontalAdvance(name);
-            if (wide > room.width()) font.setPixelSize(std::max(1, int(font.pixelSize() * room.width() / wide)));
             painter->setPen(kText);
-            painter->setFont(font);
+            painter->setFont(fittedFont(name, std::min(room.height() * 0.8, 12.0 / lod), room.width()));
             painter->drawText(room, Qt::AlignCenter, name);
             continue;
         }

@@ -303,6 +303,12 @@ QString holdParagraphOf(const LayerHold& h, const SideView& v, LengthUnit unit)
     return out.join(QLatin1Char(' '));
 }
 
+/// What a connection joins on its other side.
+QString joinedName(int other) { return other == 0 ? TeachingPanel::tr("the backdrop") : TeachingPanel::tr("layer %1").arg(other); }
+
+/// Δ and ε of eq. 5.5 as the panel shows them.
+QString erosionText(double value) { return QString::number(value, 'f', 2); }
+
 QString patchList(const std::vector<int>& ids)
 {
     QStringList out;
@@ -551,6 +557,11 @@ void TeachingPanel::setLengthUnit(LengthUnit unit)
     showLayer();
 }
 
+bool TeachingPanel::beyondEpsilon(const Connection& c) const
+{
+    return c.kind == ConnectionKind::Horizontal && c.erosion > epsilon_;
+}
+
 void TeachingPanel::setEpsilon(double epsilon)
 {
     if (epsilon == epsilon_) return;
@@ -576,15 +587,14 @@ void TeachingPanel::showHold(const LayerGraphModel::Node& node)
     QStringList beyond;
     for (std::size_t i = 0; i < connections_.size(); ++i) {
         const Connection& c = connections_[i];
-        if (c.kind != ConnectionKind::Horizontal || (c.source != hold->layer && c.target != hold->layer) || !(c.erosion > epsilon_))
-            continue;
+        if ((c.source != hold->layer && c.target != hold->layer) || !beyondEpsilon(c)) continue;
         const int other = c.source == hold->layer ? c.target : c.source;
         beyond << tr("Its connection %1, with %2 at h = %3, erodes Δ = %4, beyond the thesis' limit ε = %5 (eq. 5.5): "
                      "the thesis would refuse it, but no connection within ε could hold the layer, and the card must "
                      "stand first.")
                       .arg(i)
-                      .arg(other == 0 ? tr("the backdrop") : tr("layer %1").arg(other), lengthText(c.heightMm, unit_),
-                           QString::number(c.erosion, 'f', 2), QString::number(epsilon_, 'f', 2));
+                      .arg(joinedName(other), lengthText(c.heightMm, unit_), erosionText(c.erosion),
+                           erosionText(epsilon_));
     }
     QString text = holdParagraphOf(*hold, diagram_->view(), unit_);
     if (!beyond.isEmpty()) text += QLatin1Char(' ') + beyond.join(QLatin1Char(' '));
@@ -702,8 +712,8 @@ void TeachingPanel::showLayer()
         row->setText(3, lengthText(c.widthMm, unit_));
         // Eq. 5.5's Δ of a horizontal connection, against ε; a vertical one's erosion is another measure (eq. 5.6).
         if (c.kind == ConnectionKind::Horizontal)
-            row->setText(4, c.erosion > epsilon_ ? tr("%1 > ε").arg(QString::number(c.erosion, 'f', 2)) : QString::number(c.erosion, 'f', 2));
-        const QString to = other == 0 ? tr("the backdrop") : tr("layer %1").arg(other);
+            row->setText(4, beyondEpsilon(c) ? tr("%1 > ε").arg(erosionText(c.erosion)) : erosionText(c.erosion));
+        const QString to = joinedName(other);
         row->setText(5, (c.source == card ? tr("to %1") : tr("from %1")).arg(to) +
                             (c.reinforcement ? tr(" (reinforcement)") : QString()));
         for (int col = 2; col <= 4; ++col) row->setTextAlignment(col, Qt::AlignRight | Qt::AlignVCenter);

@@ -90,6 +90,8 @@ private:
     void showLayer();
     void showStep();
     void showHold(const LayerGraphModel::Node& node);
+    /// A horizontal connection laid with an erosion beyond ε (eq. 5.5).
+    bool beyondEpsilon(const Connection& c) const;
 
     LayerGraphModel* model_;
     std::vector<Connection> connections_;

@@ -4,7 +4,7 @@
 <context>
     <name>Arguments</name>
     <message>
-        <location filename="../app/cli/Arguments.cpp" line="+12"/>
+        <location filename="../app/cli/Arguments.cpp" line="+15"/>
         <source>unexpected value &quot;%1&quot;</source>
         <translation>不應有的值「%1」</translation>
     </message>
@@ -63,6 +63,26 @@
         <location line="+12"/>
         <source>%1: a merge joins at least two points, &quot;%2&quot; has one</source>
         <translation>%1：每次合併至少需要兩個點，「%2」只有一個</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: %2 is a folder, not a file</source>
+        <translation>%1：%2 是資料夾，不是檔案</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: the folder %2 does not exist</source>
+        <translation>%1：資料夾 %2 不存在</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: the folder %2 is not writable</source>
+        <translation>%1：資料夾 %2 無法寫入</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: %2 is the model itself; writing there would destroy it</source>
+        <translation>%1：%2 就是模型檔案本身；寫入那裡會毀掉它</translation>
     </message>
 </context>
 <context>
@@ -179,14 +199,19 @@ Commands:
     <name>GenerateCommand</name>
     <message>
         <location filename="../app/cli/GenerateCommand.cpp" line="+47"/>
-        <location line="+19"/>
+        <location line="+35"/>
         <location line="+10"/>
         <location line="+222"/>
         <source>%1: expected %2, got &quot;%3&quot;</source>
         <translation>%1：應為 %2，實際為「%3」</translation>
     </message>
     <message>
-        <location line="-94"/>
+        <location line="-253"/>
+        <source>%1 and %2 both name %3: each output needs a file of its own</source>
+        <translation>%1 和 %2 都指向 %3：每個輸出都需要自己的檔案</translation>
+    </message>
+    <message>
+        <location line="+159"/>
         <source>--depth-mode: expected auto, rank, longest-path or measured, got &quot;%1&quot;</source>
         <translation>--depth-mode：應為 auto、rank、longest-path 或 measured，實際收到「%1」</translation>
     </message>
@@ -267,7 +292,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
 </translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+24"/>
         <source>note: %1
 </source>
         <translation>提示：%1
@@ -326,7 +351,7 @@ Exit status: 0 a rigid card was written, 1 bad input file, 2 bad arguments,
         <translation>剛性</translation>
     </message>
     <message>
-        <location line="-278"/>
+        <location line="-281"/>
         <source>%1: &quot;%2&quot; is not a way to hold a layer (shelf, strip, rank, merge or auto)</source>
         <translation>%1：“%2”不是支撐圖層的方式（shelf、strip、rank、merge 或 auto）</translation>
     </message>
@@ -377,7 +402,7 @@ repeatable, applied in the order given, before the refinement):
 </translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+62"/>
         <source>read %1: %2, %3 (%4 degenerate skipped) in %5 ms
 </source>
         <translation>已讀取 %1：%2，%3（略過 %4 個退化三角形），耗時 %5 ms
@@ -1009,7 +1034,7 @@ Shape stage (thesis section 4.1):
 </translation>
     </message>
     <message>
-        <location line="+58"/>
+        <location line="+59"/>
         <source>read %1: %2, %3 (%4, %5 degenerate skipped) in %6 ms
 </source>
         <translation>已讀取 %1：%2，%3（%4，略過 %5 個退化三角形），耗時 %6 ms

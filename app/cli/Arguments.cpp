@@ -2,7 +2,10 @@
 
 #include "common/CardPresets.h"
 
+#include <QFileInfo>
+
 #include <cmath>
+#include <system_error>
 
 namespace origamic::cli {
 
@@ -120,6 +123,20 @@ std::vector<MergeGroup> Arguments::parseMerges(const QString& option, const QStr
         groups.push_back(std::move(group));
     }
     return groups;
+}
+
+void Arguments::checkOutputFile(const QString& option, const std::filesystem::path& path, const std::filesystem::path& model)
+{
+    namespace fs = std::filesystem;
+    const QString name = QString::fromStdString(path.string());
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw UsageError(tr("%1: %2 is a folder, not a file").arg(option, name));
+    const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    const QString folderName = QString::fromStdString(folder.string());
+    if (!fs::is_directory(folder, ec)) throw UsageError(tr("%1: the folder %2 does not exist").arg(option, folderName));
+    if (!QFileInfo(folderName).isWritable()) throw UsageError(tr("%1: the folder %2 is not writable").arg(option, folderName));
+    if (!model.empty() && fs::exists(path, ec) && fs::equivalent(path, model, ec))
+        throw UsageError(tr("%1: %2 is the model itself; writing there would destroy it").arg(option, name));
 }
 
 } // namespace origamic::cli

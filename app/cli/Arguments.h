@@ -11,6 +11,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 
@@ -50,6 +51,10 @@ public:
     static Vec2 parsePoint(const QString& option, const QString& text);
     /// "X,Y+X,Y[+...]" card points in mm; several groups separated by ';'.
     static std::vector<MergeGroup> parseMerges(const QString& option, const QString& text);
+    /// UsageError naming `option` when `path` cannot take a file written at the end of the run: a
+    /// folder, in a folder that is missing or not writable, or the model itself. Checked before the
+    /// run, so a mistyped folder costs no seconds of work and an existing model is never overwritten.
+    static void checkOutputFile(const QString& option, const std::filesystem::path& path, const std::filesystem::path& model);
 
 private:
     QStringList args_;

@@ -48,6 +48,22 @@ std::pair<QString, QString> splitPair(const QString& option, const QString& text
     return {parts[0], parts[1]};
 }
 
+/// Every output given can be written, and no two name one file (the second would overwrite the first).
+void checkOutputs(const std::vector<std::pair<QString, std::filesystem::path>>& outputs, const std::filesystem::path& model)
+{
+    std::vector<std::pair<QString, std::filesystem::path>> given;
+    for (const auto& [option, path] : outputs) {
+        if (path.empty()) continue;
+        Arguments::checkOutputFile(option, path, model);
+        const std::filesystem::path absolute = std::filesystem::absolute(path).lexically_normal();
+        for (const auto& [earlier, other] : given)
+            if (other == absolute)
+                throw UsageError(GenerateCommand::tr("%1 and %2 both name %3: each output needs a file of its own")
+                                     .arg(earlier, option, q(path)));
+        given.emplace_back(option, absolute);
+    }
+}
+
 } // namespace
 
 GraphEdit GenerateCommand::parseEdit(const QString& option, const QString& text)
@@ -316,6 +332,9 @@ int GenerateCommand::run(const QStringList& argv, QTextStream& out, QTextStream&
     params.card = o.card;
     params.shape = o.shape;
     params.merges = o.merges;
+    checkOutputs({{QStringLiteral("-o"), svg}, {QStringLiteral("--pdf"), pdf}, {QStringLiteral("--dxf"), dxf},
+                  {QStringLiteral("--png"), png}, {QStringLiteral("--report"), report}},
+                 o.model);
 
     return runReportingErrors(err, [&]() -> int {
         checkCardFitsInMemory(o.card);  // before the model is read: a card this machine cannot hold is refused at once

@@ -178,6 +178,7 @@ int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
     }
     if (output.empty())
         throw UsageError(tr("no output file given (-o segments.png)"));
+    Arguments::checkOutputFile(QStringLiteral("-o"), output, o.model);
     checkShapeOptions(o);
 
     return runReportingErrors(err, [&]() -> int {

@@ -189,47 +189,12 @@ void checkCairo(cairo_status_t status, const std::filesystem::path& path)
     if (status != CAIRO_STATUS_SUCCESS) throw std::runtime_error(cannotWrite(path, cairo_status_to_string(status)));
 }
 
-} // namespace
-
-PaperSheet paperSheet(PaperSize paper)
-{
-    switch (paper) {
-    case PaperSize::Letter: return {215.9, 279.4, "Letter (215.9 x 279.4 mm)"};
-    case PaperSize::A5: return {148, 210, "A5 (148 x 210 mm)"};
-    case PaperSize::A4: break;
-    }
-    return {210, 297, "A4 (210 x 297 mm)"};
-}
-
-std::optional<PaperSize> paperSizeNamed(std::string_view name)
-{
-    std::string lower(name);
-    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (lower == "a4") return PaperSize::A4;
-    if (lower == "letter") return PaperSize::Letter;
-    if (lower == "a5") return PaperSize::A5;
-    return std::nullopt;
-}
-
-void writePdf(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
-              const ExportOptions& options)
+/// The PDF into `file`, errors naming `path` (the file the user asked for).
+void drawPdf(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& file,
+             const std::filesystem::path& path, const ExportOptions& options, double pw, double ph)
 {
     const double W = outline.widthMm, H = outline.heightMm;
-    const PaperSheet paper = paperSheet(options.paper);
-    const double shortSide = paper.widthMm, longSide = paper.heightMm;
-    const char* paperName = paper.name;
-    // Portrait or landscape, whichever fits 1:1 with the margins; prefer more room for the legend.
-    double pw = 0, ph = 0;
-    for (const auto& [w, h] : {std::pair{shortSide, longSide}, std::pair{longSide, shortSide}}) {
-        if (W + 2 * kMarginMm > w || H + 2 * kMarginMm > h) continue;
-        if (pw == 0 || h - H > ph - H) pw = w, ph = h;
-    }
-    if (pw == 0)
-        throw std::runtime_error("card " + num(W) + " x " + num(H) + " mm does not fit on " + paperName
-                                 + " at 1:1 with " + num(kMarginMm) + " mm margins, portrait or landscape ("
-                                 + path.string() + ")");
-
-    Surface surface(cairo_pdf_surface_create(path.c_str(), pw * kPointsPerMm, ph * kPointsPerMm));
+    Surface surface(cairo_pdf_surface_create(file.c_str(), pw * kPointsPerMm, ph * kPointsPerMm));
     checkCairo(cairo_surface_status(surface.get()), path);
     cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, options.texts.title.c_str());
     cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "Origamic Studio " ORIGAMIC_VERSION);
@@ -281,6 +246,49 @@ void writePdf(const SheetLayout& layout, const CardOutline& outline, const std::
     checkCairo(cairo_surface_status(surface.get()), path);
 }
 
+} // namespace
+
+PaperSheet paperSheet(PaperSize paper)
+{
+    switch (paper) {
+    case PaperSize::Letter: return {215.9, 279.4, "Letter (215.9 x 279.4 mm)"};
+    case PaperSize::A5: return {148, 210, "A5 (148 x 210 mm)"};
+    case PaperSize::A4: break;
+    }
+    return {210, 297, "A4 (210 x 297 mm)"};
+}
+
+std::optional<PaperSize> paperSizeNamed(std::string_view name)
+{
+    std::string lower(name);
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (lower == "a4") return PaperSize::A4;
+    if (lower == "letter") return PaperSize::Letter;
+    if (lower == "a5") return PaperSize::A5;
+    return std::nullopt;
+}
+
+void writePdf(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
+              const ExportOptions& options)
+{
+    const double W = outline.widthMm, H = outline.heightMm;
+    const PaperSheet paper = paperSheet(options.paper);
+    const double shortSide = paper.widthMm, longSide = paper.heightMm;
+    const char* paperName = paper.name;
+    // Portrait or landscape, whichever fits 1:1 with the margins; prefer more room for the legend.
+    double pw = 0, ph = 0;
+    for (const auto& [w, h] : {std::pair{shortSide, longSide}, std::pair{longSide, shortSide}}) {
+        if (W + 2 * kMarginMm > w || H + 2 * kMarginMm > h) continue;
+        if (pw == 0 || h - H > ph - H) pw = w, ph = h;
+    }
+    if (pw == 0)
+        throw std::runtime_error("card " + num(W) + " x " + num(H) + " mm does not fit on " + paperName
+                                 + " at 1:1 with " + num(kMarginMm) + " mm margins, portrait or landscape ("
+                                 + path.string() + ")");
+
+    replaceFile(path, [&](const std::filesystem::path& temporary) { drawPdf(layout, outline, temporary, path, options, pw, ph); });
+}
+
 void writePng(const SheetLayout& layout, const CardOutline& outline, const std::filesystem::path& path,
               const ExportOptions& options)
 {
@@ -301,7 +309,9 @@ void writePng(const SheetLayout& layout, const CardOutline& outline, const std::
     drawLabels(cr.get(), layout, at, 3);
     cr.reset();
     cairo_surface_flush(surface.get());
-    checkCairo(cairo_surface_write_to_png(surface.get(), path.c_str()), path);
+    replaceFile(path, [&](const std::filesystem::path& temporary) {
+        checkCairo(cairo_surface_write_to_png(surface.get(), temporary.c_str()), path);
+    });
 }
 
 } // namespace origamic
@@ -353,7 +363,9 @@ void writeContactSheet(const std::vector<ContactSheetCard>& cards, const std::fi
     }
     cr.reset();
     cairo_surface_flush(surface.get());
-    checkCairo(cairo_surface_write_to_png(surface.get(), path.c_str()), path);
+    replaceFile(path, [&](const std::filesystem::path& temporary) {
+        checkCairo(cairo_surface_write_to_png(surface.get(), temporary.c_str()), path);
+    });
 }
 
 } // namespace origamic

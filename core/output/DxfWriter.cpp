@@ -113,16 +113,18 @@ void writeDxf(const CardOutline& outline, const std::filesystem::path& path)
         else addPolyline(layers[0], pts, c.closed);
     }
 
-    FILE* fp = std::fopen(path.c_str(), "wb");
-    if (!fp) throw std::runtime_error(cannotWrite(path, std::strerror(errno)));
-    bool ok = false;
-    {
-        dimeOutput out;
-        out.setFileHandle(fp);
-        ok = model.write(&out);
-    }
-    const bool closedOk = std::fclose(fp) == 0;
-    if (!ok || !closedOk) throw std::runtime_error(cannotWrite(path, "DXF output failed"));
+    replaceFile(path, [&](const std::filesystem::path& temporary) {
+        FILE* fp = std::fopen(temporary.c_str(), "wb");
+        if (!fp) throw std::runtime_error(cannotWrite(path, std::strerror(errno)));
+        bool ok = false;
+        {
+            dimeOutput out;
+            out.setFileHandle(fp);
+            ok = model.write(&out);
+        }
+        const bool closedOk = std::fclose(fp) == 0;
+        if (!ok || !closedOk) throw std::runtime_error(cannotWrite(path, "DXF output failed"));
+    });
 }
 
 } // namespace origamic

@@ -2,10 +2,12 @@
 #include "output/ExportCommon.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -160,6 +162,33 @@ void flatten(const CubicSegment& s, double toleranceMm, std::vector<SheetPoint>&
 std::string cannotWrite(const std::filesystem::path& path, const std::string& reason)
 {
     return "cannot write " + path.string() + ": " + reason;
+}
+
+void replaceFile(const std::filesystem::path& path, const std::function<void(const std::filesystem::path& temporary)>& write)
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path target = fs::is_symlink(path, ec) ? fs::weakly_canonical(path, ec) : path;
+    if (fs::exists(target, ec)) {
+        // Opened for appending, it is neither changed nor truncated: only asked whether it may be written.
+        std::ofstream probe(target, std::ios::binary | std::ios::app);
+        if (!probe) throw std::runtime_error(cannotWrite(path, std::strerror(errno)));
+    }
+    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
+    const fs::path temporary = target.parent_path() / ("." + target.filename().string() + "." + std::to_string(stamp) + ".part");
+    try {
+        write(temporary);
+    } catch (...) {
+        fs::remove(temporary, ec);
+        throw;
+    }
+    if (fs::exists(target, ec)) fs::permissions(temporary, fs::status(target, ec).permissions(), ec);
+    fs::rename(temporary, target, ec);
+    if (ec) {
+        const std::string reason = ec.message();
+        fs::remove(temporary, ec);
+        throw std::runtime_error(cannotWrite(path, reason));
+    }
 }
 
 } // namespace origamic::exportdetail

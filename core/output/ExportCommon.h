@@ -7,6 +7,7 @@
 #include "output/CardOutline.h"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,5 +56,10 @@ bool isStraight(const CubicSegment& s);
 void flatten(const CubicSegment& s, double toleranceMm, std::vector<SheetPoint>& out);
 
 std::string cannotWrite(const std::filesystem::path& path, const std::string& reason);
+
+/// Has `write` make the file in a temporary beside `path`, renamed over `path` only once it succeeded:
+/// a failed export (a full disk, an error half-way) leaves the file that was there whole. A file the
+/// user cannot write stays refused, and a link keeps naming the file it named.
+void replaceFile(const std::filesystem::path& path, const std::function<void(const std::filesystem::path& temporary)>& write);
 
 } // namespace origamic::exportdetail

@@ -180,11 +180,14 @@ void writeReport(const SheetLayout& layout, const StabilityReport& stability, co
     for (const LayerNote& n : layout.layers.notes) notes.push_back(n.message);
     j["notes"] = notes;
 
-    std::ofstream file(path, std::ios::binary | std::ios::trunc);
-    if (!file) throw std::runtime_error(exportdetail::cannotWrite(path, std::strerror(errno)));
-    file << j.dump(2) << '\n';
-    file.close();
-    if (!file) throw std::runtime_error(exportdetail::cannotWrite(path, "write failed"));
+    const std::string text = j.dump(2) + '\n';
+    exportdetail::replaceFile(path, [&](const std::filesystem::path& temporary) {
+        std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+        if (!file) throw std::runtime_error(exportdetail::cannotWrite(path, std::strerror(errno)));
+        file << text;
+        file.close();
+        if (!file) throw std::runtime_error(exportdetail::cannotWrite(path, "write failed"));
+    });
 }
 
 } // namespace origamic

@@ -131,12 +131,14 @@ void writeSvg(const SheetLayout& layout, const CardOutline& outline, const std::
           << " text-anchor=\"middle\" dominant-baseline=\"central\">" << l.layer << "</text>\n";
     o << "</g>\n</svg>\n";
 
-    std::ofstream file(path, std::ios::binary | std::ios::trunc);
-    if (!file) throw std::runtime_error(cannotWrite(path, std::strerror(errno)));
     const std::string text = o.str();
-    file.write(text.data(), static_cast<std::streamsize>(text.size()));
-    file.close();
-    if (!file) throw std::runtime_error(cannotWrite(path, "write failed"));
+    replaceFile(path, [&](const std::filesystem::path& temporary) {
+        std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+        if (!file) throw std::runtime_error(cannotWrite(path, std::strerror(errno)));
+        file.write(text.data(), static_cast<std::streamsize>(text.size()));
+        file.close();
+        if (!file) throw std::runtime_error(cannotWrite(path, "write failed"));
+    });
 }
 
 } // namespace origamic

@@ -149,6 +149,28 @@ TEST(Cli, BadArgumentsNameTheOption)
     });
 }
 
+TEST(Cli, OutputsThatCannotBeWrittenAreRefusedBeforeTheRun)
+{
+    // Each would have failed only after the seconds of the card's search, or destroyed a file.
+    const fs::path dir = freshDir("outputs");
+    const fs::path model = dir / "bunny.obj";
+    fs::copy_file(sampleModel(), model);
+    const std::string card = quoted((dir / "card.svg").string());
+    expectUsageErrors(cli() + " generate " + quoted(model.string()), {
+        {"-o /nonexistent/folder/card.svg", "-o: the folder /nonexistent/folder does not exist"},
+        {"-o " + quoted(dir.string()), "-o: " + dir.string() + " is a folder, not a file"},
+        {"-o " + card + " --pdf /nonexistent/card.pdf", "--pdf: the folder /nonexistent does not exist"},
+        {"-o " + card + " --report " + quoted((dir / "." / "card.svg").string()), "-o and --report both name"},
+        {"-o " + quoted(model.string()), "is the model itself"},
+    });
+    expectUsageErrors(cli() + " segment " + quoted(model.string()), {
+        {"-o /nonexistent/segments.png", "-o: the folder /nonexistent does not exist"},
+        {"-o " + quoted(model.string()), "is the model itself"},
+    });
+    EXPECT_EQ(readFile(model), readFile(sampleModel()));
+    EXPECT_FALSE(fs::exists(dir / "card.svg"));
+}
+
 TEST(Cli, MissingModelFileIsNamed)
 {
     auto r = runCommand(cli() + " segment /nonexistent/cat.obj -o /tmp/x.png");

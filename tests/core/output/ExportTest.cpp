@@ -4,6 +4,7 @@
 #include "RunProcess.h"
 #include "SvgChecker.h"
 #include "output/Export.h"
+#include "output/ExportCommon.h"
 #include "stability/Stability.h"
 
 #include <dime/Input.h>
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -210,6 +212,73 @@ TEST(Svg, UnwritablePathThrowsNamingIt)
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("cannot write " + bad.string() + ": "), std::string::npos) << e.what();
     }
+}
+
+namespace {
+
+/// The names in `dir`, sorted: what a user sees there after an export.
+std::vector<std::string> namesIn(const fs::path& dir)
+{
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+} // namespace
+
+TEST(Export, AFailedWriteLeavesTheOldFileWhole)
+{
+    const fs::path dir = outDir() / "replace-failed";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path card = dir / "card.svg";
+    std::ofstream(card) << "the card the user printed last week";
+    try {
+        exportdetail::replaceFile(card, [](const fs::path& temporary) {
+            std::ofstream(temporary) << "half a card";  // the disk fills up here
+            throw std::runtime_error("cannot write: No space left on device");
+        });
+        FAIL() << "no exception";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("No space left"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(slurp(card), "the card the user printed last week");
+    EXPECT_EQ(namesIn(dir), std::vector<std::string>{"card.svg"});  // no temporary left behind
+}
+
+TEST(Export, EveryWriterReplacesAnExistingFileKeepingItsModeAndLinks)
+{
+    const fs::path dir = outDir() / "replace-ok";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const SheetLayout l = boxCard();
+    const CardOutline outline = outlineOf(l);
+    const std::vector<std::pair<std::string, std::function<void(const fs::path&)>>> writers{
+        {"card.svg", [&](const fs::path& p) { writeSvg(l, outline, p); }},
+        {"card.pdf", [&](const fs::path& p) { writePdf(l, outline, p); }},
+        {"card.dxf", [&](const fs::path& p) { writeDxf(outline, p); }},
+        {"card.png", [&](const fs::path& p) { writePng(l, outline, p); }},
+        {"card.json", [&](const fs::path& p) { writeReport(l, handStability(), {}, p); }},
+    };
+    for (const auto& [name, write] : writers) {
+        std::ofstream(dir / name) << "old";
+        fs::permissions(dir / name, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+        write(dir / name);
+        EXPECT_GT(fs::file_size(dir / name), 3u) << name;
+        EXPECT_EQ(fs::status(dir / name).permissions() & fs::perms::all,
+                  fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read)
+            << name;
+    }
+    // A link to the card in another folder stays a link, and the card it names is the new one.
+    const fs::path elsewhere = outDir() / "replace-ok-target.svg";
+    std::ofstream(elsewhere) << "old";
+    fs::create_symlink(elsewhere, dir / "linked.svg");
+    writeSvg(l, outline, dir / "linked.svg");
+    EXPECT_TRUE(fs::is_symlink(dir / "linked.svg"));
+    EXPECT_NE(slurp(elsewhere).find("<svg"), std::string::npos);
+    EXPECT_EQ(namesIn(dir), (std::vector<std::string>{"card.dxf", "card.json", "card.pdf", "card.png", "card.svg", "linked.svg"}));
+    fs::remove(elsewhere);
 }
 
 TEST(Svg, SupportedStaircaseRendersWithRsvg)

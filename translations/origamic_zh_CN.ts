@@ -3089,7 +3089,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>规则 3：至少与两个不同的稳定图层相连。</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+145"/>
         <source>Why this layer stands</source>
         <translation>这个图层为什么能立起来</translation>
     </message>
@@ -3124,7 +3124,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>没有任何连接触及它：它的任何部分都没有与其他图层或背板相连。</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+14"/>
         <source>Show motion</source>
         <translation>显示运动</translation>
     </message>
@@ -3149,12 +3149,12 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>下一步 ▶</translation>
     </message>
     <message>
-        <location line="+256"/>
+        <location line="+258"/>
         <source>Select a layer in the graph to see what holds it up.</source>
         <translation>在图层图中选择一个图层，即可查看是什么支撑着它。</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+48"/>
         <source>horizontal</source>
         <translation>水平</translation>
     </message>
@@ -3164,7 +3164,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>垂直</translation>
     </message>
     <message>
-        <location line="-449"/>
+        <location line="-487"/>
         <location line="+46"/>
         <source>the backdrop</source>
         <translation>背板</translation>
@@ -3176,7 +3176,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>图层 %1</translation>
     </message>
     <message>
-        <location line="+410"/>
+        <location line="+448"/>
         <source>to %1</source>
         <translation>连至%1</translation>
     </message>
@@ -3191,7 +3191,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>（加固）</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>The card&apos;s stability has not been assessed.</source>
         <translation>尚未评估卡片的稳定性。</translation>
     </message>
@@ -3262,7 +3262,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>三条规则均不适用：它%1，%2，并且%3。</translation>
     </message>
     <message>
-        <location line="-522"/>
+        <location line="-561"/>
         <source>the fixed ground</source>
         <translation>固定的地板</translation>
     </message>
@@ -3353,12 +3353,67 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>这是你的选择。</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+15"/>
+        <source>its top cannot be made straight at any height of B (§5.2)</source>
+        <translation>在 B 的任何高度上，它的顶边都无法拉直（§5.2）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>it would erode the layer by Δ = %1, more than ε = %2, at every height of B (eq. 5.5)</source>
+        <translation>在 B 的每个高度上，它对图层的侵蚀 Δ = %1，都超过 ε = %2（式 5.5）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>its border has no rows</source>
+        <translation>它的边界没有任何像素行</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the border is %1 high, and the ensuring, connecting and eroding parts need %2 (§5.3)</source>
+        <translation>边界高 %1，而保证部分、连接部分和侵蚀部分共需 %2（§5.3）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>its strip would leave the card</source>
+        <translation>它的纸条会超出卡片</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the layer is not W_C = %1 wide under its strip (eq. 5.6)</source>
+        <translation>图层在纸条下方不足 W_C = %1 宽（式 5.6）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the deeper layer does not reach above its strip</source>
+        <translation>较深的图层没有延伸到纸条上方</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>it is %1 wide, narrower than the narrowest connection, %2 (§5.4)</source>
+        <translation>它宽 %1，比最窄连接宽度 %2 还窄（§5.4）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>its place on the sheet belongs to another layer or connection (rule 1, §5.2)</source>
+        <translation>它在纸张上的位置已属于另一个图层或连接（规则 1，§5.2）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>it would cut layer %1 into pieces (rule 2, §5.2)</source>
+        <translation>它会把图层 %1 切成碎块（规则 2，§5.2）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>narrowed to fit, it would erode Δ = %1, more than ε = %2 (eq. 5.5)</source>
+        <translation>收窄到放得下之后，它的侵蚀 Δ = %1，超过 ε = %2（式 5.5）</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>Erosion Δ</source>
         <translation>侵蚀 Δ</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+29"/>
         <source>The layer seen from the side: bars are patches, circles the folds that hinge them</source>
         <translation>从侧面看此图层：杆是面片，圆圈是铰接它们的折线</translation>
     </message>
@@ -3383,7 +3438,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>在侧视图中播放此图层在成品卡片中如何运动</translation>
     </message>
     <message>
-        <location line="+202"/>
+        <location line="+204"/>
         <source>None of its pixels made it into the card, so no layer of the card holds them.</source>
         <translation>它的像素都没有进入卡片，因此卡片中没有图层支撑它们。</translation>
     </message>
@@ -3439,7 +3494,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>在成品卡片中它仍按图示运动；“显示运动”会在三维预览中播放。</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>Layer %1 — %2 in front of the backdrop, rank %3</source>
         <translation>图层 %1 — 位于背板前方 %2，等级 %3</translation>
     </message>
@@ -3449,7 +3504,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>%1 &gt; ε</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
         <source>The physical test agrees: the hinge linkage holds every patch of it.</source>
         <translation>物理检验的结论一致：铰链机构固定住了它的每一个面片。</translation>
     </message>
@@ -3464,7 +3519,29 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>在卡片中它属于图层 %1：%2。</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+19"/>
+        <source>A horizontal connection to %1 at x = %2: %3</source>
+        <translation>连至%1、位于 x = %2 的水平连接：%3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A vertical connection to %1 at x = %2: %3</source>
+        <translation>连至%1、位于 x = %2 的垂直连接：%3</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>and %n more</source>
+        <translation>
+            <numerusform>另有 %n 个</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Connections tried from it and not placed:</source>
+        <translation>从它出发尝试过但未放置的连接：</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Shading</source>
         <translation>着色</translation>
     </message>

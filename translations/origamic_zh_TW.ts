@@ -3089,7 +3089,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>規則 3：至少與兩個不同的穩定圖層相連。</translation>
     </message>
     <message>
-        <location line="+115"/>
+        <location line="+145"/>
         <source>Why this layer stands</source>
         <translation>這個圖層為什麼能立起來</translation>
     </message>
@@ -3124,7 +3124,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>沒有任何連接觸及它：它的任何部分都沒有與其他圖層或背板相連。</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+14"/>
         <source>Show motion</source>
         <translation>顯示運動</translation>
     </message>
@@ -3149,12 +3149,12 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>下一步 ▶</translation>
     </message>
     <message>
-        <location line="+256"/>
+        <location line="+258"/>
         <source>Select a layer in the graph to see what holds it up.</source>
         <translation>在圖層圖中選取一個圖層，即可查看是什麼支撐著它。</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+48"/>
         <source>horizontal</source>
         <translation>水平</translation>
     </message>
@@ -3164,7 +3164,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>垂直</translation>
     </message>
     <message>
-        <location line="-449"/>
+        <location line="-487"/>
         <location line="+46"/>
         <source>the backdrop</source>
         <translation>背板</translation>
@@ -3176,7 +3176,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>圖層 %1</translation>
     </message>
     <message>
-        <location line="+410"/>
+        <location line="+448"/>
         <source>to %1</source>
         <translation>連至%1</translation>
     </message>
@@ -3191,7 +3191,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>（補強）</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>The card&apos;s stability has not been assessed.</source>
         <translation>尚未評估卡片的穩定性。</translation>
     </message>
@@ -3262,7 +3262,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>三條規則皆不適用：它%1，%2，並且%3。</translation>
     </message>
     <message>
-        <location line="-522"/>
+        <location line="-561"/>
         <source>the fixed ground</source>
         <translation>固定的地板</translation>
     </message>
@@ -3353,12 +3353,67 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>這是你的選擇。</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+15"/>
+        <source>its top cannot be made straight at any height of B (§5.2)</source>
+        <translation>在 B 的任何高度上，它的頂邊都無法拉直（§5.2）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>it would erode the layer by Δ = %1, more than ε = %2, at every height of B (eq. 5.5)</source>
+        <translation>在 B 的每個高度上，它對圖層的侵蝕 Δ = %1，都超過 ε = %2（式 5.5）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>its border has no rows</source>
+        <translation>它的邊界沒有任何像素列</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the border is %1 high, and the ensuring, connecting and eroding parts need %2 (§5.3)</source>
+        <translation>邊界高 %1，而保證部分、連接部分和侵蝕部分共需 %2（§5.3）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>its strip would leave the card</source>
+        <translation>它的紙條會超出卡片</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the layer is not W_C = %1 wide under its strip (eq. 5.6)</source>
+        <translation>圖層在紙條下方不足 W_C = %1 寬（式 5.6）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the deeper layer does not reach above its strip</source>
+        <translation>較深的圖層沒有延伸到紙條上方</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>it is %1 wide, narrower than the narrowest connection, %2 (§5.4)</source>
+        <translation>它寬 %1，比最窄連接寬度 %2 還窄（§5.4）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>its place on the sheet belongs to another layer or connection (rule 1, §5.2)</source>
+        <translation>它在紙張上的位置已屬於另一個圖層或連接（規則 1，§5.2）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>it would cut layer %1 into pieces (rule 2, §5.2)</source>
+        <translation>它會把圖層 %1 切成碎塊（規則 2，§5.2）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>narrowed to fit, it would erode Δ = %1, more than ε = %2 (eq. 5.5)</source>
+        <translation>收窄到放得下之後，它的侵蝕 Δ = %1，超過 ε = %2（式 5.5）</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>Erosion Δ</source>
         <translation>侵蝕 Δ</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+29"/>
         <source>The layer seen from the side: bars are patches, circles the folds that hinge them</source>
         <translation>從側面看此圖層：桿是面片，圓圈是铰接它們的摺線</translation>
     </message>
@@ -3383,7 +3438,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>在側視圖中播放此圖層在成品卡片中如何運動</translation>
     </message>
     <message>
-        <location line="+202"/>
+        <location line="+204"/>
         <source>None of its pixels made it into the card, so no layer of the card holds them.</source>
         <translation>它的像素都沒有進入卡片，因此卡片中沒有圖層支撐它們。</translation>
     </message>
@@ -3439,7 +3494,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>在成品卡片中它仍依圖示運動；“顯示運動”會在三維預覽中播放。</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>Layer %1 — %2 in front of the backdrop, rank %3</source>
         <translation>圖層 %1 — 位於背板前方 %2，等級 %3</translation>
     </message>
@@ -3449,7 +3504,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>%1 &gt; ε</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
         <source>The physical test agrees: the hinge linkage holds every patch of it.</source>
         <translation>物理檢驗的結論一致：鉸鏈機構固定住了它的每一個面片。</translation>
     </message>
@@ -3464,7 +3519,29 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>在卡片中它屬於圖層 %1：%2。</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+19"/>
+        <source>A horizontal connection to %1 at x = %2: %3</source>
+        <translation>連至%1、位於 x = %2 的水平連接：%3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A vertical connection to %1 at x = %2: %3</source>
+        <translation>連至%1、位於 x = %2 的垂直連接：%3</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>and %n more</source>
+        <translation>
+            <numerusform>另有 %n 個</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Connections tried from it and not placed:</source>
+        <translation>從它出發嘗試過但未放置的連接：</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Shading</source>
         <translation>著色</translation>
     </message>

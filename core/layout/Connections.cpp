@@ -328,7 +328,7 @@ void commit(Context& ctx, const Candidate& cand)
 }
 
 Candidate horizontalCandidate(const Context& ctx, int source, int target, int c0, int c1, int minRow, int maxRow,
-                              std::string& why)
+                              Refusal& why)
 {
     const int rows = ctx.frontRows;
     const double eps = ctx.params->epsilon;
@@ -392,19 +392,20 @@ Candidate horizontalCandidate(const Context& ctx, int source, int target, int c0
         why.clear();
         return cand;
     }
-    why = lastDelta < 0 ? std::string("its top cannot be straightened at any height of B")
-                        : "erosion Δ = " + std::to_string(lastDelta) + " > ε = " + std::to_string(eps)
-                              + " at every height of B (eq. 5.5)";
+    if (lastDelta < 0) why = {Refusal::Reason::NotStraightened, 0, 0, 0, "its top cannot be straightened at any height of B"};
+    else
+        why = {Refusal::Reason::ErosionEverywhere, lastDelta, eps, 0,
+               "erosion Δ = " + std::to_string(lastDelta) + " > ε = " + std::to_string(eps) + " at every height of B (eq. 5.5)"};
     return {};
 }
 
 Candidate verticalCandidate(const Context& ctx, int source, int target, std::uint8_t side,
-                            const std::vector<std::pair<int, int>>& borderRows, std::string& why)
+                            const std::vector<std::pair<int, int>>& borderRows, Refusal& why)
 {
     Candidate cand;
     const LabelMap& f = ctx.layout->front;
     if (borderRows.empty()) {
-        why = "empty segment";
+        why = {Refusal::Reason::EmptySegment, 0, 0, 0, "empty segment"};
         return {};
     }
     const int s = side == Right ? 1 : -1;  // the target lies at x + s
@@ -415,8 +416,9 @@ Candidate verticalCandidate(const Context& ctx, int source, int target, std::uin
     const int wPx = ctx.toPx(ctx.params->verticalWidthMm);
     const int n = rBot - rTop + 1;
     if (dPx <= 0 || n < ensure + dPx + 1) {
-        why = "segment " + std::to_string(n) + " px high, needs " + std::to_string(ensure + dPx + 1)
-            + " (ensuring part + |D| + eroding part, §5.3)";
+        why = {Refusal::Reason::TooShort, ctx.toMm(n), ctx.toMm(ensure + dPx + 1), 0,
+               "segment " + std::to_string(n) + " px high, needs " + std::to_string(ensure + dPx + 1)
+                   + " (ensuring part + |D| + eroding part, §5.3)"};
         return {};
     }
     const int rowBelow = rBot - ensure + 1, rowAbove = rowBelow - 1;
@@ -424,12 +426,13 @@ Candidate verticalCandidate(const Context& ctx, int source, int target, std::uin
     const int xb0 = border.at(rowBelow);
     const int c0 = s > 0 ? xb0 - wPx + 1 : xb0, c1 = c0 + wPx;
     if (c0 < 0 || c1 > ctx.width) {
-        why = "no room for the strip beside the card edge";
+        why = {Refusal::Reason::NoRoomAtEdge, 0, 0, 0, "no room for the strip beside the card edge"};
         return {};
     }
     for (int c = c0; c < c1; ++c)
         if (f.at(c, rowBelow) != source) {
-            why = "the source is not " + std::to_string(ctx.params->verticalWidthMm) + " mm wide under the strip";
+            why = {Refusal::Reason::SourceTooNarrow, ctx.params->verticalWidthMm, 0, 0,
+                   "the source is not " + std::to_string(ctx.params->verticalWidthMm) + " mm wide under the strip"};
             return {};
         }
     const int erodeBottom = rowBelow - dPx - 1;  // lowest row of S_E
@@ -457,7 +460,7 @@ Candidate verticalCandidate(const Context& ctx, int source, int target, std::uin
         for (const PixelEdit& e : cand.edits)
             if (e.x == c && e.y == rowAbove) above = e.label;
         if (ctx.distance(above) >= ctx.distance(source) || above == source) {
-            why = "the target does not reach above the strip";
+            why = {Refusal::Reason::TargetTooLow, 0, 0, 0, "the target does not reach above the strip"};
             return {};
         }
     }
@@ -477,18 +480,19 @@ Candidate verticalCandidate(const Context& ctx, int source, int target, std::uin
     return cand;
 }
 
-bool place(Context& ctx, Candidate cand, bool mayNarrow, std::string& why)
+bool place(Context& ctx, Candidate cand, bool mayNarrow, Refusal& why)
 {
     if (cand.c1 - cand.c0 < ctx.minPx) {
-        why = "narrower than --min-connection (" + std::to_string(ctx.toMm(cand.c1 - cand.c0)) + " mm < "
-            + std::to_string(ctx.params->minConnectionMm) + " mm, §5.4)";
+        why = {Refusal::Reason::TooNarrow, ctx.toMm(cand.c1 - cand.c0), ctx.params->minConnectionMm, 0,
+               "narrower than --min-connection (" + std::to_string(ctx.toMm(cand.c1 - cand.c0)) + " mm < "
+                   + std::to_string(ctx.params->minConnectionMm) + " mm, §5.4)"};
         return false;
     }
     // Rule 1 (§5.2): its sheet cells must be free of any other layer and of placed connections.
     const std::vector<bool> free = freeColumns(ctx, cand);
     if (std::find(free.begin(), free.end(), false) != free.end()) {
         if (!mayNarrow) {
-            why = "its sheet area is taken by another layer or connection (rule 1, §5.2)";
+            why = {Refusal::Reason::SheetTaken, 0, 0, 0, "its sheet area is taken by another layer or connection (rule 1, §5.2)"};
             return false;
         }
         int a = -1, b = -1;
@@ -506,7 +510,7 @@ bool place(Context& ctx, Candidate cand, bool mayNarrow, std::string& why)
             i = e;
         }
         if (b - a < ctx.minPx) {
-            why = "its sheet area is taken by another layer or connection (rule 1, §5.2)";
+            why = {Refusal::Reason::SheetTaken, 0, 0, 0, "its sheet area is taken by another layer or connection (rule 1, §5.2)"};
             return false;
         }
         restrict(ctx, cand, cand.c0 + a, cand.c0 + b);
@@ -516,13 +520,14 @@ bool place(Context& ctx, Candidate cand, bool mayNarrow, std::string& why)
     const int step = std::max(1, ctx.minPx / 2);
     while (breaksALayer(ctx, cand.edits, &broken)) {
         if (!mayNarrow || cand.c1 - cand.c0 - 2 * step < ctx.minPx) {
-            why = "it would break " + layerName(broken) + " into pieces (rule 2, §5.2)";
+            why = {Refusal::Reason::BreaksLayer, 0, 0, broken, "it would break " + layerName(broken) + " into pieces (rule 2, §5.2)"};
             return false;
         }
         restrict(ctx, cand, cand.c0 + step, cand.c1 - step);
     }
     if (cand.con.kind == ConnectionKind::Horizontal && cand.con.erosion > ctx.params->epsilon) {
-        why = "erosion Δ = " + std::to_string(cand.con.erosion) + " > ε after narrowing (eq. 5.5)";
+        why = {Refusal::Reason::ErosionAfterNarrowing, cand.con.erosion, ctx.params->epsilon, 0,
+               "erosion Δ = " + std::to_string(cand.con.erosion) + " > ε after narrowing (eq. 5.5)"};
         return false;
     }
     commit(ctx, cand);

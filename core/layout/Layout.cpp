@@ -85,7 +85,7 @@ struct Seed {
     std::vector<std::pair<int, int>> border;     // vertical: (row, source column at the border)
 };
 
-Candidate candidateOf(const Context& ctx, const Seed& s, std::string& why)
+Candidate candidateOf(const Context& ctx, const Seed& s, Refusal& why)
 {
     if (s.kind == ConnectionKind::Horizontal)
         return horizontalCandidate(ctx, s.source, s.target, s.window.c0, s.window.c1, s.window.minRow,
@@ -93,12 +93,25 @@ Candidate candidateOf(const Context& ctx, const Seed& s, std::string& why)
     return verticalCandidate(ctx, s.source, s.target, s.side, s.border, why);
 }
 
+/// The candidate's leftmost column: its window's, or its vertical border's top row's.
+int leftColumn(const Seed& s)
+{
+    return s.kind == ConnectionKind::Horizontal ? s.window.c0 : (s.border.empty() ? 0 : s.border.front().second);
+}
+
 std::string describe(const Context& ctx, const Seed& s)
 {
-    const int c0 = s.kind == ConnectionKind::Horizontal ? s.window.c0 : (s.border.empty() ? 0 : s.border.front().second);
+    const int c0 = leftColumn(s);
     return std::string(s.kind == ConnectionKind::Horizontal ? "horizontal" : "vertical") + " connection from "
         + layerName(s.source) + " to " + layerName(s.target) + " near x = "
         + std::to_string(static_cast<int>(std::lround(ctx.layout->xOfColumnLeft(c0)))) + " mm";
+}
+
+/// Notes a refused candidate twice: for the report in English, and with its reason for the learner.
+void refuse(const Context& ctx, SheetLayout& out, const Seed& s, bool generated, Refusal why)
+{
+    out.notes.push_back(describe(ctx, s) + (generated ? ": abandoned, " : ": not generated, ") + why.text);
+    out.refused.push_back({s.kind, s.source, s.target, ctx.layout->xOfColumnLeft(leftColumn(s)), generated, std::move(why)});
 }
 
 /// True when an already placed connection of the same source covers the candidate (a neighbouring
@@ -146,7 +159,7 @@ int addStrip(SheetLayout& layout, const LayoutParams& params, int source, const 
     LayoutParams relaxed = params;
     relaxed.epsilon = std::numeric_limits<double>::max();
     firstWhy.clear();
-    std::string why;
+    Refusal why;
     for (const LayoutParams* attempt : std::array<const LayoutParams*, 2>{&params, &relaxed}) {
         Context ctx = makeContext(layout, *attempt);
         for (const Window& w : windowsOf(tops, ctx.bandPx)) {
@@ -160,9 +173,9 @@ int addStrip(SheetLayout& layout, const LayoutParams& params, int source, const 
                 return static_cast<int>(layout.connections.size()) - 1;
             }
         }
-        if (attempt == &params) firstWhy = why;
+        if (attempt == &params) firstWhy = why.text;
     }
-    if (lastWhy) *lastWhy = why;
+    if (lastWhy) *lastWhy = why.text;
     return -1;
 }
 
@@ -247,10 +260,10 @@ SheetLayout layoutCard(const LayerSet& layers, const LayoutParams& params)
                 if (run.size() > best.size()) best = run;
             }
             seed.border = best;
-            std::string why;
+            Refusal why;
             const Candidate probe = verticalCandidate(ctx, seed.source, seed.target, seed.side, seed.border, why);
             if (!why.empty()) {  // e.g. too short for ensuring + connecting + eroding parts (§5.3)
-                out.notes.push_back(describe(ctx, seed) + ": not generated, " + why);
+                refuse(ctx, out, seed, false, std::move(why));
                 continue;
             }
             seed.score = probe.con.score;  // eq. 5.7, H
@@ -267,15 +280,18 @@ SheetLayout layoutCard(const LayerSet& layers, const LayoutParams& params)
     });
     std::map<int, int> tooNarrow;
     for (const Seed& seed : seeds) {
-        std::string why;
+        Refusal why;
         Candidate cand = candidateOf(ctx, seed, why);
         if (why.empty() && alreadyCovered(ctx, cand)) continue;
         if (why.empty() && cand.c1 - cand.c0 < ctx.minPx) {
-            ++tooNarrow[seed.source];
+            ++tooNarrow[seed.source];  // one note per layer below; the learner sees each
+            out.refused.push_back({seed.kind, seed.source, seed.target, ctx.layout->xOfColumnLeft(leftColumn(seed)), true,
+                                   {Refusal::Reason::TooNarrow, ctx.toMm(cand.c1 - cand.c0), params.minConnectionMm, 0,
+                                    "narrower than --min-connection (§5.4)"}});
             continue;
         }
         if (why.empty()) place(ctx, cand, seed.kind == ConnectionKind::Horizontal, why);
-        if (!why.empty()) out.notes.push_back(describe(ctx, seed) + ": abandoned, " + why);
+        if (!why.empty()) refuse(ctx, out, seed, true, std::move(why));
     }
     for (const auto& [layer, count] : tooNarrow)
         out.notes.push_back(layerName(layer) + ": " + std::to_string(count)

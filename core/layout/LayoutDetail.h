@@ -104,15 +104,15 @@ void commit(Context& ctx, const Candidate& cand);
 /// [minRow, maxRow] (§5.2): chooses h from the bottom of B upwards until Δ ≤ ε, extends the base.
 /// Empty `why` on success; otherwise the reason it was abandoned.
 Candidate horizontalCandidate(const Context& ctx, int source, int target, int c0, int c1, int minRow, int maxRow,
-                              std::string& why);
+                              Refusal& why);
 
 /// Vertical candidate (§5.3, eq. 5.6) from a segment whose neighbour `target` lies on `side`.
 Candidate verticalCandidate(const Context& ctx, int source, int target, std::uint8_t side,
-                            const std::vector<std::pair<int, int>>& borderRows, std::string& why);
+                            const std::vector<std::pair<int, int>>& borderRows, Refusal& why);
 
 /// Tries rules 1 and 2 and the width rule on `cand`, narrowing it when allowed; commits it and
 /// returns true, or fills `why`.
-bool place(Context& ctx, Candidate cand, bool mayNarrow, std::string& why);
+bool place(Context& ctx, Candidate cand, bool mayNarrow, Refusal& why);
 
 /// Widens connection `index` outward (dir −1 left, +1 right) along its source's top at the same
 /// h; with `toBackdrop` only over columns whose far end is its target or the backdrop, and only

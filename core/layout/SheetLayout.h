@@ -55,6 +55,40 @@ struct Connection {
     bool reinforcement = false; ///< Added by the rigidity refinement, not by §5.2/§5.3.
 };
 
+/// Why the layout refused a candidate connection (§5.2–5.4), with the numbers its reason names: what
+/// a learner is shown, in the user's language (the report keeps `text`, in English).
+struct Refusal {
+    enum class Reason {
+        None,
+        NotStraightened,        ///< Its top cannot be straightened at any height of B (§5.2).
+        ErosionEverywhere,      ///< Δ > ε at every height of B (eq. 5.5): a = the last Δ, b = ε.
+        EmptySegment,           ///< A vertical candidate with no border rows.
+        TooShort,               ///< §5.3: the border is a mm high, the ensuring, connecting and eroding parts need b mm.
+        NoRoomAtEdge,           ///< A vertical strip would leave the card.
+        SourceTooNarrow,        ///< The source is not W_C = a mm wide under a vertical strip.
+        TargetTooLow,           ///< The target does not reach above a vertical strip.
+        TooNarrow,              ///< §5.4 rule 1: a mm wide, narrower than --min-connection = b mm.
+        SheetTaken,             ///< Rule 1 (§5.2): its sheet area is another layer's or connection's.
+        BreaksLayer,            ///< Rule 2 (§5.2): it would break `layer` into pieces.
+        ErosionAfterNarrowing,  ///< Narrowed for rules 1 and 2, its Δ = a exceeds ε = b (eq. 5.5).
+    };
+    Reason reason = Reason::None;
+    double a = 0, b = 0;
+    int layer = 0;
+    std::string text;
+    bool empty() const { return reason == Reason::None; }
+    void clear() { *this = {}; }
+};
+
+/// A candidate connection of §5.2–5.4 that the layout did not place.
+struct RefusedConnection {
+    ConnectionKind kind = ConnectionKind::Horizontal;
+    int source = 0, target = 0;  ///< Layer ids; target 0 = the backdrop.
+    double xMm = 0;              ///< Card x of its left end.
+    bool generated = false;      ///< False: refused before it was made (a vertical border too short); true: abandoned when placed.
+    Refusal why;
+};
+
 /// Per contour point scores of eqs. 5.1 and 5.2, for the layout view and teaching.
 struct ContourPoint {
     int layer = 0, neighbour = 0;  ///< Layer whose contour it is, and the layer (0 = backdrop) across it.
@@ -72,6 +106,7 @@ struct SheetLayout {
     std::vector<Connection> connections;
     std::vector<ContourPoint> contour;
     std::vector<std::string> notes;  ///< Connections abandoned and why, for the report.
+    std::vector<RefusedConnection> refused;  ///< The candidates of layoutCard not placed, with their reasons.
 
     int sheetRows() const { return static_cast<int>(std::lround(card.heightMm * card.pxPerMm)); }
     /// v (mm) of the top boundary of sheet row r.

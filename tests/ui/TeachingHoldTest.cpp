@@ -263,6 +263,51 @@ private slots:
         QVERIFY2(!panel.holdParagraph().contains("beyond the thesis' limit"), qPrintable(panel.holdParagraph()));
     }
 
+    void eachRefusedCandidateIsListedWithItsReason()
+    {
+        using Reason = origamic::Refusal::Reason;
+        TeachingPanel panel;
+        panel.setCard(fine);
+        const auto& model = *panel.model();
+        int listed = 0;
+        for (int id = 1; id <= model.layerCount(); ++id) {
+            const int L = model.node(id)->cardLayer;
+            std::vector<origamic::RefusedConnection> own;
+            for (const auto& r : fine.layout.refused)
+                if (r.source == L) own.push_back(r);
+            // Listed with the candidates abandoned when placed first.
+            std::stable_partition(own.begin(), own.end(), [](const origamic::RefusedConnection& r) { return r.generated; });
+            panel.selectLayer(id);
+            const QString text = panel.refusedList();
+            if (own.empty()) {
+                QVERIFY2(text.isEmpty(), qPrintable(text));
+                continue;
+            }
+            ++listed;
+            QVERIFY2(text.contains("Connections tried from it and not placed:"), qPrintable(text));
+            const int shown = std::min<int>(static_cast<int>(own.size()), 6);
+            QCOMPARE(text.count("<li>"), shown + (static_cast<int>(own.size()) > shown ? 1 : 0));
+            for (int i = 0; i < shown; ++i) {
+                const origamic::Refusal& why = own[static_cast<std::size_t>(i)].why;
+                QString expected;
+                switch (why.reason) {
+                case Reason::ErosionEverywhere:
+                case Reason::ErosionAfterNarrowing:
+                    expected = QString("Δ = %1, more than ε = %2").arg(why.a, 0, 'f', 2).arg(why.b, 0, 'f', 2);
+                    break;
+                case Reason::TooShort: expected = "the ensuring, connecting and eroding parts need"; break;
+                case Reason::SheetTaken: expected = "(rule 1, §5.2)"; break;
+                case Reason::BreaksLayer: expected = QString("cut layer %1 into pieces").arg(why.layer); break;
+                case Reason::TooNarrow: expected = "narrower than the narrowest connection"; break;
+                case Reason::NotStraightened: expected = "cannot be made straight"; break;
+                default: expected = QString(); break;
+                }
+                QVERIFY2(text.contains(expected.toHtmlEscaped()), qPrintable(expected + " in " + text));
+            }
+        }
+        QVERIFY2(listed > 0, "no layer of the bunny's card had a refused candidate");
+    }
+
     void lengthsFollowTheUnit()
     {
         TeachingPanel panel;

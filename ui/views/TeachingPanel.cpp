@@ -309,6 +309,36 @@ QString joinedName(int other) { return other == 0 ? TeachingPanel::tr("the backd
 /// Δ and ε of eq. 5.5 as the panel shows them.
 QString erosionText(double value) { return QString::number(value, 'f', 2); }
 
+/// Why the layout refused a candidate, in the thesis' terms and the user's language and unit.
+QString refusalText(const Refusal& why, LengthUnit unit)
+{
+    using R = Refusal::Reason;
+    switch (why.reason) {
+    case R::NotStraightened: return TeachingPanel::tr("its top cannot be made straight at any height of B (§5.2)");
+    case R::ErosionEverywhere:
+        return TeachingPanel::tr("it would erode the layer by Δ = %1, more than ε = %2, at every height of B (eq. 5.5)")
+            .arg(erosionText(why.a), erosionText(why.b));
+    case R::EmptySegment: return TeachingPanel::tr("its border has no rows");
+    case R::TooShort:
+        return TeachingPanel::tr("the border is %1 high, and the ensuring, connecting and eroding parts need %2 (§5.3)")
+            .arg(lengthText(why.a, unit), lengthText(why.b, unit));
+    case R::NoRoomAtEdge: return TeachingPanel::tr("its strip would leave the card");
+    case R::SourceTooNarrow:
+        return TeachingPanel::tr("the layer is not W_C = %1 wide under its strip (eq. 5.6)").arg(lengthText(why.a, unit));
+    case R::TargetTooLow: return TeachingPanel::tr("the deeper layer does not reach above its strip");
+    case R::TooNarrow:
+        return TeachingPanel::tr("it is %1 wide, narrower than the narrowest connection, %2 (§5.4)")
+            .arg(lengthText(why.a, unit), lengthText(why.b, unit));
+    case R::SheetTaken: return TeachingPanel::tr("its place on the sheet belongs to another layer or connection (rule 1, §5.2)");
+    case R::BreaksLayer: return TeachingPanel::tr("it would cut layer %1 into pieces (rule 2, §5.2)").arg(why.layer);
+    case R::ErosionAfterNarrowing:
+        return TeachingPanel::tr("narrowed to fit, it would erode Δ = %1, more than ε = %2 (eq. 5.5)")
+            .arg(erosionText(why.a), erosionText(why.b));
+    case R::None: break;
+    }
+    return QString::fromStdString(why.text);
+}
+
 QString patchList(const std::vector<int>& ids)
 {
     QStringList out;
@@ -352,6 +382,10 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent), model_(new Laye
                                 layerBox);
     noConnections_->setWordWrap(true);
     lb->addWidget(noConnections_);
+    refusedList_ = new QLabel(layerBox);
+    refusedList_->setWordWrap(true);
+    refusedList_->setTextFormat(Qt::RichText);
+    lb->addWidget(refusedList_);
     auto* rigidRow = new QHBoxLayout();
     rigidityVerdict_ = new QLabel(layerBox);
     rigidityVerdict_->setWordWrap(true);
@@ -465,6 +499,7 @@ void TeachingPanel::setCard(const CardResult& card, std::shared_ptr<const Teachi
     if (!picture) picture = teachingPictureOf(card);
     model_->setGraph(picture->graph, &card.holds);
     connections_ = card.layout.connections;
+    refused_ = card.layout.refused;
     cardLayers_ = card.layout.layers.layers;
     holds_ = card.holds;
     stableCardLayers_.clear();
@@ -548,6 +583,7 @@ QImage TeachingPanel::highlightedStepImage(int step) const
 QColor TeachingPanel::highlightColour() { return {205, 40, 190}; } // Magenta: no fold, score or depth colour.
 
 QString TeachingPanel::holdParagraph() const { return holdParagraph_->text(); }
+QString TeachingPanel::refusedList() const { return refusedList_->text(); }
 QString TeachingPanel::motionCaption() const { return motionCaption_->text(); }
 
 void TeachingPanel::setLengthUnit(LengthUnit unit)
@@ -669,6 +705,8 @@ void TeachingPanel::showLayer()
         showMotion_->setHidden(true);
         connectionTable_->setVisible(false);
         noConnections_->setVisible(false);
+        refusedList_->clear();
+        refusedList_->setVisible(false);
         holdParagraph_->clear();
         diagram_->clear();
         motionBefore_->setEnabled(false);
@@ -721,6 +759,7 @@ void TeachingPanel::showLayer()
     for (int col = 0; col < 5; ++col) connectionTable_->resizeColumnToContents(col);
     connectionTable_->setVisible(connectionTable_->topLevelItemCount() > 0);
     noConnections_->setVisible(connectionTable_->topLevelItemCount() == 0);
+    showRefused(card);
 
     if (n->rigidity == LayerGraphModel::Rigidity::Unknown) {
         ruleVerdict_->setText(tr("The card's stability has not been assessed."));
@@ -761,6 +800,34 @@ void TeachingPanel::showLayer()
     rigidityVerdict_->setText(physical);
     showMotion_->setHidden(rigid || n->movingPatches.empty());
     showMotion_->setEnabled(!n->movingPatches.empty());
+}
+
+void TeachingPanel::showRefused(int cardLayer)
+{
+    constexpr int kShown = 6;  // more would push the verdicts out of a docked panel
+    // Those abandoned when placed first: made, then refused by a rule, they teach the rules.
+    std::vector<RefusedConnection> own;
+    for (const RefusedConnection& r : refused_)
+        if (r.source == cardLayer) own.push_back(r);
+    std::stable_partition(own.begin(), own.end(), [](const RefusedConnection& r) { return r.generated; });
+    QStringList lines;
+    int more = 0;
+    for (const RefusedConnection& r : own) {
+        if (lines.size() == kShown) {
+            ++more;
+            continue;
+        }
+        const QString where = lengthText(r.xMm, unit_);
+        const QString line = r.kind == ConnectionKind::Horizontal
+                                 ? tr("A horizontal connection to %1 at x = %2: %3").arg(joinedName(r.target), where, refusalText(r.why, unit_))
+                                 : tr("A vertical connection to %1 at x = %2: %3").arg(joinedName(r.target), where, refusalText(r.why, unit_));
+        lines << QStringLiteral("<li>%1</li>").arg(line.toHtmlEscaped());
+    }
+    if (more > 0) lines << QStringLiteral("<li>%1</li>").arg(tr("and %n more", nullptr, more).toHtmlEscaped());
+    refusedList_->setText(lines.isEmpty() ? QString()
+                                          : QStringLiteral("%1<ul style='margin-left:-24px'>%2</ul>")
+                                                .arg(tr("Connections tried from it and not placed:").toHtmlEscaped(), lines.join(QString())));
+    refusedList_->setVisible(!lines.isEmpty());
 }
 
 QString TeachingPanel::stepTitle(int step)

@@ -52,6 +52,7 @@ public:
     bool motionAvailable() const;
     /// The paragraph on what holds the selected layer's card layer, and the side view drawn of it.
     QString holdParagraph() const;
+    QString refusedList() const;  ///< The selected layer's candidates not placed (rich text), empty when none.
     const LinkageDiagram* linkageDiagram() const { return diagram_; }
     /// What the side view says of the motion it plays (before / after the repair).
     QString motionCaption() const;
@@ -90,11 +91,14 @@ private:
     void showLayer();
     void showStep();
     void showHold(const LayerGraphModel::Node& node);
+    /// The card layer's candidate connections the layout refused, each with its reason.
+    void showRefused(int cardLayer);
     /// A horizontal connection laid with an erosion beyond ε (eq. 5.5).
     bool beyondEpsilon(const Connection& c) const;
 
     LayerGraphModel* model_;
     std::vector<Connection> connections_;
+    std::vector<RefusedConnection> refused_;  ///< The candidates the final layout did not place (§5.2–5.4).
     std::vector<Layer> cardLayers_;
     std::vector<LayerHold> holds_;      ///< What holds each card layer (core/refinement).
     std::vector<int> stableCardLayers_; ///< Card layers stable by the paper's rules.
@@ -118,6 +122,7 @@ private:
     QLabel* ruleVerdict_;
     QTreeWidget* connectionTable_;
     QLabel* noConnections_;
+    QLabel* refusedList_;  ///< The selected layer's candidates not placed, and why.
     QLabel* rigidityVerdict_;
     QPushButton* showMotion_;
     QLabel* holdParagraph_;

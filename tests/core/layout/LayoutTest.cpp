@@ -203,6 +203,35 @@ TEST(Layout, TooNarrowTopGetsNoConnectionAndANote)
     const SheetLayout l = layoutCard(layersOf(b), LayoutParams{});
     EXPECT_TRUE(l.connections.empty());
     EXPECT_FALSE(l.notes.empty());
+    // The learner is told which candidate and why, with its numbers.
+    ASSERT_EQ(l.refused.size(), 1u) << allNotes(l);
+    const RefusedConnection& r = l.refused.front();
+    EXPECT_EQ(r.kind, ConnectionKind::Horizontal);
+    EXPECT_EQ(r.source, 1);
+    EXPECT_EQ(r.target, 0);
+    EXPECT_EQ(r.why.reason, Refusal::Reason::TooNarrow);
+    EXPECT_NEAR(r.why.a, 2.0, 0.5);
+    EXPECT_DOUBLE_EQ(r.why.b, LayoutParams{}.minConnectionMm);
+    EXPECT_NEAR(r.xMm, -1.0, 0.5);
+}
+
+TEST(Layout, AVerticalBorderTooShortForItsDepthStepIsRefusedWithItsHeights)
+{
+    // Layer 1 (20 mm out) has layer 2 (10 mm out) beside it for only 10 mm of its side: a vertical
+    // connection must be |D| = 10 mm high plus its ensuring part (§5.3).
+    LayoutBuilder b(smallCard());
+    b.layer(20, -20, 0, 0, 30);
+    b.layer(10, 0, 20, 0, 10);
+    const SheetLayout l = layoutCard(layersOf(b), LayoutParams{});
+    const auto it = std::find_if(l.refused.begin(), l.refused.end(), [](const RefusedConnection& r) {
+        return r.kind == ConnectionKind::Vertical && r.source == 1 && r.target == 2;
+    });
+    ASSERT_NE(it, l.refused.end()) << allNotes(l);
+    EXPECT_EQ(it->why.reason, Refusal::Reason::TooShort);
+    EXPECT_FALSE(it->generated);
+    EXPECT_NEAR(it->why.a, 10.0, 1.0);   // the border's height
+    EXPECT_GT(it->why.b, 15.0 - 1e-9);   // |D| + |D|/2 + a row
+    EXPECT_NE(allNotes(l).find("not generated, " + it->why.text), std::string::npos) << allNotes(l);
 }
 
 TEST(Layout, StaircaseGetsFrontToBackAndBackToBackdrop)

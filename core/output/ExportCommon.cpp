@@ -179,7 +179,10 @@ void replaceFile(const std::filesystem::path& path, const std::function<void(con
     try {
         write(temporary);
     } catch (...) {
+        const bool made = fs::exists(temporary, ec);
         fs::remove(temporary, ec);
+        // A folder that takes no new file may still hold a file the user may write: written in place, as before.
+        if (!made && fs::exists(target, ec)) return write(target);
         throw;
     }
     if (fs::exists(target, ec)) fs::permissions(temporary, fs::status(target, ec).permissions(), ec);

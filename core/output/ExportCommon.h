@@ -59,7 +59,8 @@ std::string cannotWrite(const std::filesystem::path& path, const std::string& re
 
 /// Has `write` make the file in a temporary beside `path`, renamed over `path` only once it succeeded:
 /// a failed export (a full disk, an error half-way) leaves the file that was there whole. A file the
-/// user cannot write stays refused, and a link keeps naming the file it named.
+/// user cannot write stays refused, and a link keeps naming the file it named. Where no temporary can be
+/// made (a folder closed to new files), an existing file is written in place.
 void replaceFile(const std::filesystem::path& path, const std::function<void(const std::filesystem::path& temporary)>& write);
 
 } // namespace origamic::exportdetail

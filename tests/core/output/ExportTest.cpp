@@ -247,6 +247,28 @@ TEST(Export, AFailedWriteLeavesTheOldFileWhole)
     EXPECT_EQ(namesIn(dir), std::vector<std::string>{"card.svg"});  // no temporary left behind
 }
 
+TEST(Export, AFolderClosedToNewFilesStillTakesTheExistingFileInPlace)
+{
+    const fs::path dir = outDir() / "replace-closed";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path card = dir / "card.svg";
+    std::ofstream(card) << "last week's card";
+    // The folder refuses the temporary (as a folder the user may not add to does); the card itself is writable.
+    exportdetail::replaceFile(card, [&](const fs::path& p) {
+        if (p != card) throw std::runtime_error("cannot write " + p.string() + ": Permission denied");
+        std::ofstream(p) << "this week's card";
+    });
+    EXPECT_EQ(slurp(card), "this week's card");
+    EXPECT_EQ(namesIn(dir), std::vector<std::string>{"card.svg"});
+    // Without a file there, the refusal stands.
+    EXPECT_THROW(exportdetail::replaceFile(dir / "new.svg", [&](const fs::path& p) {
+                     throw std::runtime_error("cannot write " + p.string() + ": Permission denied");
+                 }),
+                 std::runtime_error);
+    EXPECT_FALSE(fs::exists(dir / "new.svg"));
+}
+
 TEST(Export, EveryWriterReplacesAnExistingFileKeepingItsModeAndLinks)
 {
     const fs::path dir = outDir() / "replace-ok";

@@ -76,13 +76,19 @@
     </message>
     <message>
         <location line="+1"/>
+        <location line="+16"/>
         <source>%1: the folder %2 is not writable</source>
         <translation>%1：文件夹 %2 不可写入</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-14"/>
         <source>%1: %2 is the model itself; writing there would destroy it</source>
         <translation>%1：%2 就是模型文件本身；写入那里会毁掉它</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1: %2 is a file, not a folder</source>
+        <translation>%1：%2 是文件，不是文件夹</translation>
     </message>
 </context>
 <context>
@@ -1225,7 +1231,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>未给出输出目录（-o DIR）</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>--full (%1) must not exceed --candidates (%2)</source>
         <translation>--full（%1）不得超过 --candidates（%2）</translation>
     </message>
@@ -3519,7 +3525,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>在卡片中它属于图层 %1：%2。</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+23"/>
         <source>A horizontal connection to %1 at x = %2: %3</source>
         <translation>连至%1、位于 x = %2 的水平连接：%3</translation>
     </message>

@@ -76,13 +76,19 @@
     </message>
     <message>
         <location line="+1"/>
+        <location line="+16"/>
         <source>%1: the folder %2 is not writable</source>
         <translation>%1：資料夾 %2 無法寫入</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-14"/>
         <source>%1: %2 is the model itself; writing there would destroy it</source>
         <translation>%1：%2 就是模型檔案本身；寫入那裡會毀掉它</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1: %2 is a file, not a folder</source>
+        <translation>%1：%2 是檔案，不是資料夾</translation>
     </message>
 </context>
 <context>
@@ -1225,7 +1231,7 @@ Exit status: 0 suggestions written, 1 bad input file, 2 bad arguments, 3 no rigi
         <translation>未給出輸出目錄（-o DIR）</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>--full (%1) must not exceed --candidates (%2)</source>
         <translation>--full（%1）不得超過 --candidates（%2）</translation>
     </message>
@@ -3519,7 +3525,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>在卡片中它屬於圖層 %1：%2。</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+23"/>
         <source>A horizontal connection to %1 at x = %2: %3</source>
         <translation>連至%1、位於 x = %2 的水平連接：%3</translation>
     </message>

@@ -139,4 +139,18 @@ void Arguments::checkOutputFile(const QString& option, const std::filesystem::pa
         throw UsageError(tr("%1: %2 is the model itself; writing there would destroy it").arg(option, name));
 }
 
+void Arguments::checkOutputFolder(const QString& option, const std::filesystem::path& folder)
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    // The nearest part of the path that exists decides: it must be a folder this user may write in.
+    fs::path existing = fs::absolute(folder, ec).lexically_normal();
+    while (!existing.empty() && !fs::exists(existing, ec) && existing.has_parent_path() && existing.parent_path() != existing)
+        existing = existing.parent_path();
+    const QString name = QString::fromStdString(existing.string());
+    if (!fs::is_directory(existing, ec))
+        throw UsageError(tr("%1: %2 is a file, not a folder").arg(option, name));
+    if (!QFileInfo(name).isWritable()) throw UsageError(tr("%1: the folder %2 is not writable").arg(option, name));
+}
+
 } // namespace origamic::cli

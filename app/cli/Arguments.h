@@ -55,6 +55,9 @@ public:
     /// folder, in a folder that is missing or not writable, or the model itself. Checked before the
     /// run, so a mistyped folder costs no seconds of work and an existing model is never overwritten.
     static void checkOutputFile(const QString& option, const std::filesystem::path& path, const std::filesystem::path& model);
+    /// UsageError naming `option` when `folder` cannot be made or written: a file, or below a file or
+    /// an unwritable folder (checked before the run: it is made only once there is something to write).
+    static void checkOutputFolder(const QString& option, const std::filesystem::path& folder);
 
 private:
     QStringList args_;

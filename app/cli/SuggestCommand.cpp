@@ -102,6 +102,7 @@ int SuggestCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
             parseShapeOptionOrModel(args, t, isOption, o, haveModel);
     }
     if (dir.empty()) throw UsageError(tr("no output directory given (-o DIR)"));
+    Arguments::checkOutputFolder(QStringLiteral("-o"), dir);
     checkShapeOptions(o);
     search.fullResolution = full.value_or(std::max(6, search.count));
     if (search.fullResolution > search.candidates)

@@ -167,8 +167,15 @@ TEST(Cli, OutputsThatCannotBeWrittenAreRefusedBeforeTheRun)
         {"-o /nonexistent/segments.png", "-o: the folder /nonexistent does not exist"},
         {"-o " + quoted(model.string()), "is the model itself"},
     });
+    // suggest writes a folder of cards after minutes of search: a file in the way is refused at once.
+    std::ofstream(dir / "notes.txt") << "mine";
+    expectUsageErrors(cli() + " suggest " + quoted(model.string()), {
+        {"-o " + quoted((dir / "notes.txt").string()), "-o: " + (dir / "notes.txt").string() + " is a file, not a folder"},
+        {"-o " + quoted((dir / "notes.txt" / "cards").string()), "is a file, not a folder"},
+    });
     EXPECT_EQ(readFile(model), readFile(sampleModel()));
     EXPECT_FALSE(fs::exists(dir / "card.svg"));
+    EXPECT_EQ(readFile(dir / "notes.txt"), "mine");
 }
 
 TEST(Cli, MissingModelFileIsNamed)

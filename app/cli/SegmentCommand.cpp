@@ -179,6 +179,7 @@ int SegmentCommand::run(const QStringList& argv, QTextStream& out, QTextStream& 
     if (output.empty())
         throw UsageError(tr("no output file given (-o segments.png)"));
     Arguments::checkOutputFile(QStringLiteral("-o"), output, o.model);
+    if (!debugDir.empty()) Arguments::checkOutputFolder(QStringLiteral("--debug-dir"), debugDir);
     checkShapeOptions(o);
 
     return runReportingErrors(err, [&]() -> int {

@@ -166,6 +166,8 @@ TEST(Cli, OutputsThatCannotBeWrittenAreRefusedBeforeTheRun)
     expectUsageErrors(cli() + " segment " + quoted(model.string()), {
         {"-o /nonexistent/segments.png", "-o: the folder /nonexistent does not exist"},
         {"-o " + quoted(model.string()), "is the model itself"},
+        {"-o " + quoted((dir / "segments.png").string()) + " --debug-dir " + quoted(model.string()),
+         "--debug-dir: " + model.string() + " is a file, not a folder"},
     });
     // suggest writes a folder of cards after minutes of search: a file in the way is refused at once.
     std::ofstream(dir / "notes.txt") << "mine";

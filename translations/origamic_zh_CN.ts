@@ -1040,7 +1040,7 @@ Shape stage (thesis section 4.1):
 </translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+60"/>
         <source>read %1: %2, %3 (%4, %5 degenerate skipped) in %6 ms
 </source>
         <translation>已读取 %1：%2，%3（%4，跳过 %5 个退化三角形），耗时 %6 ms
@@ -3525,7 +3525,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>在卡片中它属于图层 %1：%2。</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+21"/>
         <source>A horizontal connection to %1 at x = %2: %3</source>
         <translation>连至%1、位于 x = %2 的水平连接：%3</translation>
     </message>
@@ -3535,7 +3535,7 @@ Shift+拖动或拖动太阳图标：移动光源</translation>
         <translation>连至%1、位于 x = %2 的垂直连接：%3</translation>
     </message>
     <message numerus="yes">
-        <location line="+3"/>
+        <location line="+4"/>
         <source>and %n more</source>
         <translation>
             <numerusform>另有 %n 个</numerusform>

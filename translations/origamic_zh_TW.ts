@@ -1040,7 +1040,7 @@ Shape stage (thesis section 4.1):
 </translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+60"/>
         <source>read %1: %2, %3 (%4, %5 degenerate skipped) in %6 ms
 </source>
         <translation>已讀取 %1：%2，%3（%4，略過 %5 個退化三角形），耗時 %6 ms
@@ -3525,7 +3525,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>在卡片中它屬於圖層 %1：%2。</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+21"/>
         <source>A horizontal connection to %1 at x = %2: %3</source>
         <translation>連至%1、位於 x = %2 的水平連接：%3</translation>
     </message>
@@ -3535,7 +3535,7 @@ Shift+拖曳或拖曳太陽圖示：移動光源</translation>
         <translation>連至%1、位於 x = %2 的垂直連接：%3</translation>
     </message>
     <message numerus="yes">
-        <location line="+3"/>
+        <location line="+4"/>
         <source>and %n more</source>
         <translation>
             <numerusform>另有 %n 個</numerusform>

@@ -107,11 +107,17 @@ std::string describe(const Context& ctx, const Seed& s)
         + std::to_string(static_cast<int>(std::lround(ctx.layout->xOfColumnLeft(c0)))) + " mm";
 }
 
-/// Notes a refused candidate twice: for the report in English, and with its reason for the learner.
+/// Keeps a refused candidate with its reason, for the learner.
+void remember(const Context& ctx, SheetLayout& out, const Seed& s, bool generated, Refusal why)
+{
+    out.refused.push_back({s.kind, s.source, s.target, ctx.layout->xOfColumnLeft(leftColumn(s)), generated, std::move(why)});
+}
+
+/// A refused candidate told twice: in the report's English notes, and with its reason for the learner.
 void refuse(const Context& ctx, SheetLayout& out, const Seed& s, bool generated, Refusal why)
 {
     out.notes.push_back(describe(ctx, s) + (generated ? ": abandoned, " : ": not generated, ") + why.text);
-    out.refused.push_back({s.kind, s.source, s.target, ctx.layout->xOfColumnLeft(leftColumn(s)), generated, std::move(why)});
+    remember(ctx, out, s, generated, std::move(why));
 }
 
 /// True when an already placed connection of the same source covers the candidate (a neighbouring
@@ -285,9 +291,9 @@ SheetLayout layoutCard(const LayerSet& layers, const LayoutParams& params)
         if (why.empty() && alreadyCovered(ctx, cand)) continue;
         if (why.empty() && cand.c1 - cand.c0 < ctx.minPx) {
             ++tooNarrow[seed.source];  // one note per layer below; the learner sees each
-            out.refused.push_back({seed.kind, seed.source, seed.target, ctx.layout->xOfColumnLeft(leftColumn(seed)), true,
-                                   {Refusal::Reason::TooNarrow, ctx.toMm(cand.c1 - cand.c0), params.minConnectionMm, 0,
-                                    "narrower than --min-connection (§5.4)"}});
+            remember(ctx, out, seed, true,
+                     {Refusal::Reason::TooNarrow, ctx.toMm(cand.c1 - cand.c0), params.minConnectionMm, 0,
+                      "narrower than --min-connection (§5.4)"});
             continue;
         }
         if (why.empty()) place(ctx, cand, seed.kind == ConnectionKind::Horizontal, why);

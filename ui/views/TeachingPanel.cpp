@@ -817,10 +817,9 @@ void TeachingPanel::showRefused(int cardLayer)
             ++more;
             continue;
         }
-        const QString where = lengthText(r.xMm, unit_);
-        const QString line = r.kind == ConnectionKind::Horizontal
-                                 ? tr("A horizontal connection to %1 at x = %2: %3").arg(joinedName(r.target), where, refusalText(r.why, unit_))
-                                 : tr("A vertical connection to %1 at x = %2: %3").arg(joinedName(r.target), where, refusalText(r.why, unit_));
+        const QString pattern = r.kind == ConnectionKind::Horizontal ? tr("A horizontal connection to %1 at x = %2: %3")
+                                                                      : tr("A vertical connection to %1 at x = %2: %3");
+        const QString line = pattern.arg(joinedName(r.target), lengthText(r.xMm, unit_), refusalText(r.why, unit_));
         lines << QStringLiteral("<li>%1</li>").arg(line.toHtmlEscaped());
     }
     if (more > 0) lines << QStringLiteral("<li>%1</li>").arg(tr("and %n more", nullptr, more).toHtmlEscaped());

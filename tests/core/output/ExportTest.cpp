@@ -225,13 +225,20 @@ std::vector<std::string> namesIn(const fs::path& dir)
     return names;
 }
 
+/// A folder of its own for one test, empty.
+fs::path emptyFolder(const std::string& name)
+{
+    const fs::path dir = outDir() / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
 } // namespace
 
 TEST(Export, AFailedWriteLeavesTheOldFileWhole)
 {
-    const fs::path dir = outDir() / "replace-failed";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = emptyFolder("replace-failed");
     const fs::path card = dir / "card.svg";
     std::ofstream(card) << "the card the user printed last week";
     try {
@@ -249,9 +256,7 @@ TEST(Export, AFailedWriteLeavesTheOldFileWhole)
 
 TEST(Export, AFolderClosedToNewFilesStillTakesTheExistingFileInPlace)
 {
-    const fs::path dir = outDir() / "replace-closed";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = emptyFolder("replace-closed");
     const fs::path card = dir / "card.svg";
     std::ofstream(card) << "last week's card";
     // The folder refuses the temporary (as a folder the user may not add to does); the card itself is writable.
@@ -271,9 +276,7 @@ TEST(Export, AFolderClosedToNewFilesStillTakesTheExistingFileInPlace)
 
 TEST(Export, EveryWriterReplacesAnExistingFileKeepingItsModeAndLinks)
 {
-    const fs::path dir = outDir() / "replace-ok";
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = emptyFolder("replace-ok");
     const SheetLayout l = boxCard();
     const CardOutline outline = outlineOf(l);
     const std::vector<std::pair<std::string, std::function<void(const fs::path&)>>> writers{
